@@ -29,6 +29,19 @@ struct Sample {
 
 inline constexpr std::uint32_t kSampleSaturated = 1u << 0;
 inline constexpr std::uint32_t kSampleParamsApplied = 1u << 1;
+// Run phases other than the experiment (hardware runs). Such samples are recorded and drawn
+// but not counted in the experiment's metrics or energies.
+//   approach: before the experiment clock starts (t_s < 0), the actuator moves from where it
+//             rests to x_d(0) on a limited-speed trajectory (xd_m is that trajectory);
+//   hold:     paused on hardware, the loop keeps running and holds the reference frozen
+//             (t_s is the experiment time at which it was paused);
+//   tripped:  the safety supervisor forces the safe output (u_V, urv_V are what was written).
+inline constexpr std::uint32_t kSampleApproach = 1u << 2;
+inline constexpr std::uint32_t kSampleHold = 1u << 3;
+inline constexpr std::uint32_t kSampleTripped = 1u << 4;
+// The command written differs from the controller's (vetoed by the supervisor).
+inline constexpr std::uint32_t kSampleVetoed = 1u << 5;
+inline constexpr std::uint32_t kSampleNotExperiment = kSampleApproach | kSampleHold;
 
 class SampleSink {
 public:

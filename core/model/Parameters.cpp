@@ -36,6 +36,12 @@ ParameterSpec withChoices(ParameterSpec s, std::vector<std::string> names) {
     return s;
 }
 
+// A parameter read only when a run starts (see ParameterSpec::liveTunable).
+ParameterSpec structural(ParameterSpec s) {
+    s.liveTunable = false;
+    return s;
+}
+
 std::vector<ParameterSpec> buildTable() {
     const double bar = 1.0 / kBar;
     const double lpm = 1.0 / kLitrePerMinute;
@@ -81,7 +87,7 @@ std::vector<ParameterSpec> buildTable() {
         row("vspc.pipe_diameter", "m", 0.010, 1e-3, 0.2, "mm", 1e3, "Pipe diameter d (eq 11)."),
         row("vspc.feed_guard", "1", 1.0, 0.0, 1.0, "", 1.0, "Keep p_sd >= (1 + sigma1) p1 whenever the valve feeds chamber 1 (1 = on).", true),
         // --- control
-        row("control.sample_time", "s", 1e-3, 1e-4, 1e-2, "ms", 1e3, "Control period Ts (zero-order hold on u and the supply command)."),
+        structural(row("control.sample_time", "s", 1e-3, 1e-4, 1e-2, "ms", 1e3, "Control period Ts (zero-order hold on u and the supply command).")),
         // --- ABSMC (eqs 18-31)
         row("absmc.k1", "1/s", 100.0, 0.0, 1e4, "1/s", 1.0, "Position error gain k1 (x2d = xd' - k1 e1)."),
         row("absmc.k2", "1/s", 200.0, 0.0, 1e4, "1/s", 1.0, "Velocity error gain k2 (eq 24)."),
@@ -109,8 +115,8 @@ std::vector<ParameterSpec> buildTable() {
         // --- physical load-sensing pump (MODEL.md section 2, paper Fig. 2), supply.model = 1.
         // Defaults reproduce the lumped model's steady state p_s = p_m + k_rv u_rv to within the
         // PRV override Q_th / K_prv = 0.17 bar (PhysicalLoadSensingPump.h).
-        withChoices(row("supply.model", "1", 0.0, 0.0, 1.0, "", 1.0, "Load-sensing pump model: 0 = lumped first-order lag (reference), 1 = physical (compensator spool, swash plate, throttle, PRV, outlet hose).", true),
-                    {"lumped", "physical"}),
+        structural(withChoices(row("supply.model", "1", 0.0, 0.0, 1.0, "", 1.0, "Load-sensing pump model: 0 = lumped first-order lag (reference), 1 = physical (compensator spool, swash plate, throttle, PRV, outlet hose).", true),
+                    {"lumped", "physical"})),
         row("supply.ls_q_max", "m^3/s", 25 * kLitrePerMinute, 1e-6, 1e-2, "L/min", lpm, "Physical LS pump: flow at full swash angle (displacement x shaft speed)."),
         row("supply.ls_hose_volume", "m^3", 2e-4, 1e-7, 1e-2, "cm^3", 1e6, "Physical LS pump: pump-outlet hose volume V_h; its pressure is p_s at the valve's P port."),
         row("supply.ls_line_volume", "m^3", 5e-5, 1e-8, 1e-2, "cm^3", 1e6, "Physical LS pump: LS line volume between the throttle and the PRV."),
@@ -125,7 +131,7 @@ std::vector<ParameterSpec> buildTable() {
         row("profile.bulk_modulus_factor", "1", 1.0, 0.1, 10.0, "", 1.0, "Plant bulk modulus / plant.bulk_modulus (non-ideal 0.8: 0.8e9 Pa); the controller keeps plant.bulk_modulus."),
         row("profile.flow_gain_factor", "1", 1.0, 0.1, 10.0, "", 1.0, "Plant valve flow gain / valve.flow_gain (non-ideal 0.95: kq kx 5 % low)."),
         row("profile.coulomb_friction_factor", "1", 1.0, 0.0, 100.0, "", 1.0, "Plant Coulomb friction / plant.coulomb_friction (non-ideal 3: F_c = 150 N)."),
-        row("profile.spool_time_constant", "s", 0.0, 0.0, 0.1, "ms", 1e3, "Valve spool first-order lag in the plant (0 = ideal valve; non-ideal 4 ms); a plant state."),
+        structural(row("profile.spool_time_constant", "s", 0.0, 0.0, 0.1, "ms", 1e3, "Valve spool first-order lag in the plant (0 = ideal valve; non-ideal 4 ms); a plant state.")),
         row("profile.valve_deadband", "V", 0.0, 0.0, 5.0, "V", 1.0, "Valve deadband: |u| below it opens nothing; above, the opening is u - sgn(u) db."),
         row("profile.valve_hysteresis", "V", 0.0, 0.0, 5.0, "V", 1.0, "Valve hysteresis: width of the play between command and spool (backlash operator)."),
         row("sensor.velocity_from_position", "1", 0.0, 0.0, 1.0, "", 1.0, "Velocity signal from the position signal by backward difference and a first-order filter (1, non-ideal) instead of an exact sensor (0).", true),
@@ -134,11 +140,21 @@ std::vector<ParameterSpec> buildTable() {
         row("sensor.pressure_noise", "Pa", 0.0, 0.0, 1e6, "bar", bar, "Standard deviation of Gaussian noise on each pressure signal p1, p2, p_s (independent seeded streams)."),
         row("sensor.position_resolution", "m", 0.0, 0.0, 1e-2, "mm", 1e3, "ADC quantisation step of the position signal (0 = none)."),
         row("sensor.pressure_resolution", "Pa", 0.0, 0.0, 1e6, "bar", bar, "ADC quantisation step of the pressure signals (0 = none)."),
-        row("sensor.noise_seed", "1", 1.0, 0.0, 2147483647.0, "", 1.0, "Seed of the sensor noise; each sensor draws from its own stream.", true),
+        structural(row("sensor.noise_seed", "1", 1.0, 0.0, 2147483647.0, "", 1.0, "Seed of the sensor noise; each sensor draws from its own stream.", true)),
         row("load.profile", "1", 0.0, 0.0, 2.0, "", 1.0, "Load-force profile added to plant.load_force in the plant: 0 = constant, 1 = step, 2 = sine.", true),
         row("load.amplitude", "N", 0.0, -1e6, 1e6, "N", 1.0, "Load profile amplitude (step height or sine amplitude), positive opposing extension (eq 4)."),
         row("load.frequency", "Hz", 1.0, 0.0, 1e3, "Hz", 1.0, "Frequency of the sinusoidal load profile."),
         row("load.step_time", "s", 5.0, 0.0, 86400.0, "s", 1.0, "Time of the load step."),
+        // --- safety of hardware runs (rig::SafetySupervisor, ExperimentRunner's approach), read
+        // when a run starts.
+        structural(row("safety.approach_speed", "m/s", 0.05, 1e-3, 1.0, "mm/s", 1e3, "Approach before the experiment clock starts: peak speed of the quintic move from the rest position to x_d(0).")),
+        structural(row("safety.approach_accel", "m/s^2", 0.5, 0.01, 10.0, "mm/s^2", 1e3, "Approach: peak acceleration of the move to x_d(0).")),
+        structural(row("safety.approach_tolerance", "m", 1e-3, 1e-5, 0.05, "mm", 1e3, "Approach: a rest position closer than this to x_d(0) starts the experiment at once.")),
+        structural(row("safety.approach_settle", "s", 0.3, 0.0, 10.0, "s", 1.0, "Approach: time held at x_d(0) after the move, before the experiment clock starts.")),
+        structural(row("safety.following_error_max", "m", 0.02, 1e-4, 1.0, "mm", 1e3, "Following-error interlock: |x - x_d| above this for longer than safety.following_error_time trips (not during the approach).")),
+        structural(row("safety.following_error_time", "s", 0.1, 1e-3, 10.0, "ms", 1e3, "Following-error interlock: how long |x - x_d| may stay above safety.following_error_max.")),
+        structural(row("safety.overload_fraction", "1", 0.25, 0.01, 1.0, "", 1.0, "Loop-overload interlock: fraction of the control ticks in safety.overload_window that may be skipped (late loop or slow rig) before it trips.")),
+        structural(row("safety.overload_window", "s", 1.0, 0.05, 60.0, "s", 1.0, "Loop-overload interlock: the sliding window over which skipped ticks are counted.")),
     };
 }
 

@@ -36,6 +36,10 @@ struct ParameterSpec {
     // Names of the values 0, 1, ... of a switch ("lumped", "physical"): accepted wherever a
     // value is (--set KEY=NAME, a JSON string), and shown in messages and listings.
     std::vector<std::string> choices;
+    // Takes effect when changed during a run (at the next tick). Structural parameters
+    // (the supply model, the spool state, the control period, the safety limits, ...) are
+    // read when a run starts: editors refuse them while a run is active.
+    bool liveTunable = true;
 
     // Index of a choice name, or -1.
     int choiceIndex(std::string_view name) const;
