@@ -57,6 +57,7 @@ void LoopBridge::begin(const LiveRequest& request) {
     lc.realtimePriority = req.realtimePriority;
     lc.lockMemory = req.lockMemory;
     lc.nominalTicks = br.url.scheme == "sim";  // a simulation keeps its own clock
+    lc.holdWhilePaused = !lc.nominalTicks;     // a rig is held, never left on its last command
     auto live = std::make_unique<experiment::LiveRun>(std::move(runner), lc);
 
     std::vector<int> lanes;
@@ -73,6 +74,8 @@ void LoopBridge::begin(const LiveRequest& request) {
     supervisor_ = std::move(supervisor);
     backend_ = backend;
     lastState_ = -1;
+    lastPhase_ = -1;
+    tripsSeen_ = rearmsSeen_ = 0;
     timer_.start();
     drain();
 }
@@ -129,6 +132,25 @@ void LoopBridge::drain() {
     drained_ += static_cast<std::uint64_t>(n);
     experiment::ParameterAppliedEvent ev;
     while (live_->parameterEvents().pop(ev)) emit parametersApplied(ev.version, ev.tick, ev.t_s);
+    // Trips and re-arms after the samples that led to them, so a chart shows them in place.
+    const experiment::LiveStatus ls = live_->status();
+    if (supervisor_) {
+        const std::uint64_t trips = supervisor_->tripCount(), rearms = supervisor_->rearmCount();
+        if (trips != tripsSeen_) {
+            tripsSeen_ = trips;
+            const rig::TripInfo info = supervisor_->tripInfo();
+            emit tripped(QString::fromStdString(info.describe()), info.experimentTime_s);
+        }
+        if (rearms != rearmsSeen_) {
+            rearmsSeen_ = rearms;
+            emit rearmed(ls.experimentTime_s);
+        }
+    }
+    const int phase = static_cast<int>(ls.phase);
+    if (phase != lastPhase_) {
+        lastPhase_ = phase;
+        emit phaseChanged(phase);
+    }
     const int st = static_cast<int>(live_->state());
     if (st != lastState_) {
         lastState_ = st;

@@ -79,6 +79,11 @@ signals:
     void stateChanged(int state);  // experiment::LiveState as int
     void statusUpdated();
     void runEnded(bool ok, const QString& message);
+    // The supervisor tripped (its cause, as TripInfo::describe() words it, at experiment time
+    // t_s) or was re-armed; the run went into or out of its approach or hold (RunPhase as int).
+    void tripped(const QString& cause, double t_s);
+    void rearmed(double t_s);
+    void phaseChanged(int phase);
 
 private:
     SampleStore& store_;
@@ -91,6 +96,8 @@ private:
     std::vector<double> frameTimes_;
     std::uint64_t drained_ = 0;
     int lastState_ = -1;
+    int lastPhase_ = -1;
+    std::uint64_t tripsSeen_ = 0, rearmsSeen_ = 0;
     bool ended_ = false;
 };
 

@@ -139,6 +139,7 @@ int runHardware(experiment::RunnerConfig cfg, const HardwareRunOptions& hw, bool
     nlohmann::json hwj;
     hwj["url"] = hw.url;
     hwj["supply"] = model::supplyName(cfg.supplies.front());
+    hwj["approach_s"] = st.approach_s;  // the move to x_d(0) before the experiment clock started
     hwj["ticks_done"] = st.ticksDone;
     hwj["ticks_skipped"] = st.ticksSkipped;
     hwj["overruns"] = st.overruns;

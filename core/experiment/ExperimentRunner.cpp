@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "model/Quintic.h"
 #include "rig/SimulatedBackend.h"
 
 namespace ehss::experiment {
@@ -32,7 +33,8 @@ ExperimentRunner::ExperimentRunner(const RunnerConfig& config,
     }
     if (!config_.experiment.reference) throw std::invalid_argument("runner: experiment has no reference");
     sampleTime_ = active_.get("control.sample_time");
-    totalTicks_ = static_cast<std::uint64_t>(std::llround(config_.experiment.duration_s / sampleTime_));
+    experimentTicks_ = static_cast<std::uint64_t>(std::llround(config_.experiment.duration_s / sampleTime_));
+    totalTicks_.store(experimentTicks_);
     for (std::size_t i = 0; i < backends.size(); ++i) {
         Lane lane;
         lane.supply = config_.supplies[i];
@@ -44,19 +46,60 @@ ExperimentRunner::ExperimentRunner(const RunnerConfig& config,
 
 ExperimentRunner::~ExperimentRunner() = default;
 
+const char* runPhaseName(RunPhase phase) {
+    switch (phase) {
+        case RunPhase::Approach: return "approach";
+        case RunPhase::Experiment: return "experiment";
+        case RunPhase::Hold: return "hold";
+    }
+    return "?";
+}
+
 void ExperimentRunner::start() {
     const ReferenceSample r0 = config_.experiment.reference->evaluate(0.0);
-    for (auto& lane : lanes_) {
+    std::vector<model::Measurement> rest(lanes_.size());
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+        Lane& lane = lanes_[i];
         if (lane.backend->state() != rig::BackendState::Active) lane.backend->activate();
         lane.backend->setParameters(active_);
-        model::Measurement y;
+        model::Measurement& y = rest[i];
         const rig::IoStatus st = lane.backend->read(0.0, y);
         if (st != rig::IoStatus::Ok) {
             throw std::runtime_error(std::string("backend '") + lane.backend->name() +
                                      "' failed its first read: " + rig::statusText(st) + ": " +
                                      lane.backend->lastError());
         }
-        lane.controller->reset(y, r0);
+        if (guard_) {
+            if (const std::string why = guard_->checkStart(i, y); !why.empty()) {
+                lane.backend->write({0.0, 0.0, false});
+                throw std::runtime_error("cannot start on '" + lane.backend->name() + "': " + why);
+            }
+        }
+    }
+    // The approach: every lane moves from where it rests to x_d(0) in the same time, set by the
+    // farthest one; a quintic q(s) = 10 s^3 - 15 s^4 + 6 s^5 peaks at 1.875 d / T in speed and
+    // 5.7735 d / T^2 in acceleration.
+    double farthest = 0.0;
+    for (const auto& y : rest) farthest = std::max(farthest, std::fabs(y.position_m - r0.position_m));
+    sampleTime_ = active_.get("control.sample_time");
+    approach_s_ = approachMove_s_ = 0.0;
+    if (farthest > active_.get("safety.approach_tolerance")) {
+        approachMove_s_ = std::max({1.875 * farthest / active_.get("safety.approach_speed"),
+                                    std::sqrt(5.7735 * farthest / active_.get("safety.approach_accel")), sampleTime_});
+        approach_s_ = std::ceil((approachMove_s_ + active_.get("safety.approach_settle")) / sampleTime_ - 1e-9) *
+                      sampleTime_;
+    }
+    offset_s_ = approach_s_;
+    holdRequested_ = false;
+    rate_ = 1.0;
+    holdRamp_s_ = active_.get("safety.hold_ramp");
+    lastLoopTime_s_ = 0.0;
+    totalTicks_.store(experimentTicks_ + static_cast<std::uint64_t>(std::llround(approach_s_ / sampleTime_)),
+                      std::memory_order_release);
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+        Lane& lane = lanes_[i];
+        lane.rest_m = rest[i].position_m;
+        lane.controller->reset(rest[i], referenceAt(lane, -approach_s_));
         lane.metrics = LaneMetrics{};
         lane.lastValve_V = 0.0;
         lane.lastCmd = {0.0, 0.0, false};
@@ -69,8 +112,33 @@ void ExperimentRunner::start() {
     valveCoeff_ = active_.get("valve.flow_gain") * std::sqrt(2.0 / active_.get("plant.oil_density"));
     valveMax_V = active_.get("valve.u_max");
     tick_ = 0;
-    lastTickTime_ = 0.0;
+    experimentTicksDone_ = 0;
+    lastExperimentTime_ = 0.0;
+    phase_.store(static_cast<int>(approach_s_ > 0.0 ? RunPhase::Approach : RunPhase::Experiment));
+    experimentTime_.store(-approach_s_);
     failure_.clear();
+}
+
+ReferenceSample ExperimentRunner::referenceAt(const Lane& lane, double te, double rate, double rateDot) const noexcept {
+    ReferenceSample r{};
+    if (te >= -0.5 * sampleTime_) {
+        r = config_.experiment.reference->evaluate(te);
+    } else {
+        // Approach: the quintic from the rest position over approachMove_s_, then x_d(0) held.
+        const double d = config_.experiment.reference->evaluate(0.0).position_m - lane.rest_m;
+        const model::Quintic q = model::quintic((te + approach_s_) / approachMove_s_, approachMove_s_);
+        r.position_m = lane.rest_m + d * q.q;
+        r.velocity_m_s = d * q.dq;
+        r.accel_m_s2 = d * q.ddq;
+        r.jerk_m_s3 = d * q.dddq;
+    }
+    if (rate != 1.0) {
+        const double v = r.velocity_m_s, a = r.accel_m_s2, j = r.jerk_m_s3;
+        r.velocity_m_s = rate * v;
+        r.accel_m_s2 = rate * rate * a + rateDot * v;
+        r.jerk_m_s3 = rate * rate * rate * j + 3.0 * rate * rateDot * a;
+    }
+    return r;
 }
 
 void ExperimentRunner::submitParameters(const model::ParameterSet& params) {
@@ -100,25 +168,58 @@ void ExperimentRunner::applyPending() noexcept {
 
 TickStatus ExperimentRunner::tick(double t_s) noexcept {
     if (!failure_.empty()) return TickStatus::Failed;
-    if (tick_ >= totalTicks_) return TickStatus::Finished;
+    if (tick_ >= totalTicks()) return TickStatus::Finished;
     applyPending();
-    const ReferenceSample r = config_.experiment.reference->evaluate(t_s);
+    // The experiment clock of this tick: the loop clock less the approach and what holds took.
+    // A hold slows it to a stop over holdRamp_s_ (and a resume speeds it up), the offset growing
+    // by the loop time the experiment did not get (trapezoid over the tick).
+    const double dLoop = tick_ == 0 ? 0.0 : t_s - lastLoopTime_s_;
+    lastLoopTime_s_ = t_s;
+    const double target = holdRequested_ ? 0.0 : 1.0;
+    double rateDot = 0.0;
+    if (rate_ != target || rate_ != 1.0) {
+        const double step = dLoop / holdRamp_s_;
+        const double next = target < rate_ ? std::max(target, rate_ - step) : std::min(target, rate_ + step);
+        offset_s_ += (1.0 - 0.5 * (rate_ + next)) * dLoop;
+        if (next != rate_) rateDot = target < rate_ ? -1.0 / holdRamp_s_ : 1.0 / holdRamp_s_;
+        rate_ = next;
+    }
+    const double te = t_s - offset_s_;
+    const bool hold = holdRequested_ || rate_ < 1.0;
+    const RunPhase ph = hold ? RunPhase::Hold : te < -0.5 * sampleTime_ ? RunPhase::Approach : RunPhase::Experiment;
+    if (hold || rateDot != 0.0) {
+        // The run ends later by the hold: this tick, then what is left of the experiment.
+        const double left = std::max(0.0, config_.experiment.duration_s - te);
+        totalTicks_.store(static_cast<std::uint64_t>(std::llround(t_s / sampleTime_ + left / sampleTime_)),
+                          std::memory_order_release);
+    }
+    phase_.store(static_cast<int>(ph), std::memory_order_release);
+    experimentTime_.store(te, std::memory_order_release);
+    if (guard_) guard_->onTick(te, ph == RunPhase::Approach);
+    const std::uint32_t phaseFlags = ph == RunPhase::Approach ? kSampleApproach : ph == RunPhase::Hold ? kSampleHold : 0u;
     for (std::size_t i = 0; i < lanes_.size(); ++i) {
         Lane& lane = lanes_[i];
         model::Measurement y;
         const rig::IoStatus st = lane.backend->read(t_s, y);
-        ReferenceSample rl = r;  // the reference this lane's controller sees
         // A hardware read that waited for a slow reply returns a state newer than the tick's
         // wake-up: the lane works at the measurement's time (reference, guard, controller and
         // sample), so a late reply is not taken for a tracking error. Simulated backends
         // measure at t_s exactly.
         double tl = t_s;
+        double tel = te;
         if (st == rig::IoStatus::Ok && y.t_s > t_s + kLateMeasurement_s) {
             tl = y.t_s;
-            rl = config_.experiment.reference->evaluate(tl);
+            tel = te + rate_ * (tl - t_s);
         }
+        ReferenceSample rl = referenceAt(lane, tel, rate_, rateDot);  // the reference this lane's controller sees
         const double dt = tick_ == 0 ? sampleTime_ : tl - lane.lastTime_s;
         lane.lastTime_s = tl;
+        std::uint32_t flags = phaseFlags;
+        model::ActuatorCommands cmd{0.0, 0.0, false};
+        control::ControllerOutput out{};
+        double psd = 0.0;
+        control::SupplyCommand sc{};
+        bool control = true;
         if (guard_) {
             rig::ReferenceOffset off;
             const rig::GuardVerdict v = guard_->afterRead(
@@ -127,36 +228,47 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
                 lane.lastCmd = v == rig::GuardVerdict::Safe ? guard_->safeOutput() : lane.lastCmd;
                 lane.lastValve_V = lane.lastCmd.valve_V;
                 lane.backend->write(lane.lastCmd);
-                continue;
-            }
-            rl.position_m += off.position_m;
-            rl.velocity_m_s += off.velocity_m_s;
-            rl.accel_m_s2 += off.accel_m_s2;
-            rl.jerk_m_s3 += off.jerk_m_s3;
-            if (v == rig::GuardVerdict::Rearm) {
-                lane.controller->reset(y, rl);
-                lane.lastValve_V = 0.0;
+                // A held-over failure has no data (a gap); a trip with a clean reading is
+                // recorded with the safe output that was written.
+                if (v == rig::GuardVerdict::Hold || st != rig::IoStatus::Ok) continue;
+                cmd = lane.lastCmd;
+                flags |= kSampleTripped;
+                control = false;
+            } else {
+                rl.position_m += off.position_m;
+                rl.velocity_m_s += off.velocity_m_s;
+                rl.accel_m_s2 += off.accel_m_s2;
+                rl.jerk_m_s3 += off.jerk_m_s3;
+                if (v == rig::GuardVerdict::Rearm) {
+                    lane.controller->reset(y, rl);
+                    lane.lastValve_V = 0.0;
+                }
             }
         } else if (st != rig::IoStatus::Ok) {
             // Allocation is acceptable here: the run is over.
             failure_ = std::string(model::supplyName(lane.supply)) + " lane: " + rig::statusText(st) +
-                       " at t = " + model::formatValue(t_s) + " s: " + lane.backend->lastError();
+                       " at t = " + model::formatValue(te) + " s: " + lane.backend->lastError();
             writeSafeOutput();
             return TickStatus::Failed;
         }
-        const double psd = vspc_.desiredPressure(rl.velocity_m_s, y.p1_Pa, y.p2_Pa, lane.lastValve_V);
-        const control::SupplyCommand sc = vspc_.command(lane.supply, psd);
-        const control::ControllerOutput out = lane.controller->step(y, rl, dt);
-        model::ActuatorCommands cmd{out.valve_V, sc.prv_V, true};
-        if (guard_ && !guard_->beforeWrite(i, tl, cmd)) cmd = guard_->safeOutput();
-        lane.backend->write(cmd);
-        lane.lastCmd = cmd;
+        if (control) {
+            psd = vspc_.desiredPressure(rl.velocity_m_s, y.p1_Pa, y.p2_Pa, lane.lastValve_V);
+            sc = vspc_.command(lane.supply, psd);
+            out = lane.controller->step(y, rl, dt);
+            cmd = {out.valve_V, sc.prv_V, true};
+            if (guard_ && !guard_->beforeWrite(i, tl, cmd)) {
+                cmd = guard_->safeOutput();
+                flags |= kSampleVetoed | kSampleTripped;
+            }
+            lane.backend->write(cmd);
+            lane.lastCmd = cmd;
+        }
 
         Sample s;
         s.tick = tick_;
         s.lane = static_cast<std::int32_t>(i);
         s.supply = static_cast<std::int32_t>(lane.supply);
-        s.t_s = tl;
+        s.t_s = tel;
         s.xd_m = rl.position_m;
         s.xdDot_m_s = rl.velocity_m_s;
         s.x_m = y.position_m;
@@ -166,10 +278,12 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
         s.ps_Pa = y.ps_Pa;
         s.psd_Pa = psd;
         s.psCmd_Pa = sc.command_Pa;
-        s.u_V = out.valve_V;
-        s.urv_V = sc.prv_V;
+        // What was written (a vetoed or tripped tick wrote the safe output, not the controller's).
+        s.u_V = cmd.valve_V;
+        s.urv_V = cmd.prv_V;
         // Margin for the valve's actual direction: the command in force while measured.
         s.margin_Pa = lane.lastValve_V >= 0.0 ? y.ps_Pa - y.p1_Pa : y.ps_Pa - y.p2_Pa;
+        const bool experimentTick = (flags & kSampleNotExperiment) == 0;
         if (const rig::EnergyTruth* e = lane.backend->truth()) {
             s.pumpFlow_m3_s = e->pumpFlow_m3_s;
             s.supply_J = e->supply_J;
@@ -187,25 +301,31 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
             const double dp = u >= 0.0 ? y.ps_Pa - y.p1_Pa : y.ps_Pa - y.p2_Pa;
             const double qp = std::fabs(u) * valveCoeff_ * std::sqrt(std::max(dp, 0.0));
             s.pumpFlow_m3_s = std::isfinite(qp) ? qp : 0.0;
-            // Over the time since the last sample, so held ticks (no sample) are not lost.
-            const double sinceSample = tl - lane.lastSampleTime_s;
-            if (lane.haveSample && sinceSample > 0.0 && std::isfinite(y.ps_Pa)) {
+            // The experiment's energy, over the time since its last sample, so held-over ticks
+            // (no sample) are not lost; the approach and pauses are not the experiment's.
+            const double sinceSample = tel - lane.lastSampleTime_s;
+            if (experimentTick && lane.haveSample && sinceSample > 0.0 && std::isfinite(y.ps_Pa)) {
                 lane.estimatedSupply_J += y.ps_Pa * s.pumpFlow_m3_s * sinceSample;
             }
             s.supply_J = lane.estimatedSupply_J;
         }
         s.theta1 = out.theta1;
         s.theta2 = out.theta2;
-        s.flags = out.saturated ? kSampleSaturated : 0u;
-        lane.metrics.add(s);
-        lane.lastSampleTime_s = tl;
-        lane.haveSample = true;
-        lane.lastValve_V = out.valve_V;
+        s.flags = flags | (out.saturated ? kSampleSaturated : 0u);
+        if (experimentTick) {
+            if ((flags & kSampleTripped) == 0) lane.metrics.add(s);
+            lane.lastSampleTime_s = tel;
+            lane.haveSample = true;
+        }
+        lane.lastValve_V = cmd.valve_V;
         for (auto* sink : sinks_) sink->onSample(s);
     }
-    lastTickTime_ = t_s;
+    if (ph == RunPhase::Experiment) {
+        lastExperimentTime_ = te;
+        ++experimentTicksDone_;
+    }
     ++tick_;
-    return tick_ >= totalTicks_ ? TickStatus::Finished : TickStatus::Running;
+    return tick_ >= totalTicks() ? TickStatus::Finished : TickStatus::Running;
 }
 
 void ExperimentRunner::writeSafeOutput() noexcept {
@@ -217,11 +337,11 @@ RunResult ExperimentRunner::finish() {
     res.experiment = config_.experiment.id;
     res.controller = control::controllerName(config_.controller);
     res.alpha = active_.get("vspc.alpha");
-    res.ticks = tick_;
-    res.duration_s = static_cast<double>(tick_) * sampleTime_;
+    res.ticks = experimentTicksDone_;
+    res.duration_s = static_cast<double>(experimentTicksDone_) * sampleTime_;
     // A paced live run may skip late deadlines: the run lasted up to its last tick + Ts.
-    if (tick_ > 0 && lastTickTime_ + sampleTime_ > res.duration_s + 0.5 * sampleTime_) {
-        res.duration_s = lastTickTime_ + sampleTime_;
+    if (experimentTicksDone_ > 0 && lastExperimentTime_ + sampleTime_ > res.duration_s + 0.5 * sampleTime_) {
+        res.duration_s = lastExperimentTime_ + sampleTime_;
     }
     res.ok = failure_.empty();
     res.error = failure_;
@@ -232,7 +352,7 @@ RunResult ExperimentRunner::finish() {
         lr.backend = lane.backend->name();
         if (res.ok) {
             model::Measurement y;
-            lane.backend->read(tEnd, y);  // the plant moves on to the end of the last interval
+            lane.backend->read(tEnd + offset_s_, y);  // the plant moves on to the end of the last interval
         }
         lr.metrics = lane.metrics;
         if (const rig::EnergyTruth* e = lane.backend->truth()) {

@@ -63,6 +63,18 @@ struct RunResult {
 
 enum class TickStatus { Running, Finished, Failed };
 
+// Where a run is. Experiment: the experiment clock runs and the metrics count. Approach: the
+// actuator rests more than safety.approach_tolerance from x_d(0) (a hardware rig after a stop),
+// so it first moves there on a quintic of bounded speed and acceleration and settles
+// (safety.approach_*), with the experiment clock at -T_approach..0. Hold: a paused hardware run;
+// the loop keeps running (heartbeat, fresh commands) while the experiment clock slows to a stop
+// over safety.hold_ramp and stands still, so the reference stops on its own path and the
+// actuator is held there; on resume the clock speeds up again over the same ramp. Time scaling
+// keeps the reference continuous in position and velocity: x_r(t) = x_d(te(t)) with
+// dte/dt = s(t) in [0, 1], so v_r = s v_d, a_r = s^2 a_d + (ds/dt) v_d, j_r ~ s^3 j_d + 3 s (ds/dt) a_d.
+enum class RunPhase : int { Approach = 0, Experiment = 1, Hold = 2 };
+const char* runPhaseName(RunPhase phase);
+
 class ExperimentRunner {
 public:
     // One backend per entry of config.supplies, in the same order.
@@ -72,13 +84,26 @@ public:
     void addSink(SampleSink* sink) { sinks_.push_back(sink); }
 
     // Activates the backends, reads the rest state and resets the controllers (bumpless).
+    // Throws std::runtime_error naming the lane and the reason when the tick guard refuses the
+    // start (position unknown or outside the soft limits); plans the approach to x_d(0).
     void start();
-    // One control tick at time t_s (k * Ts in batch runs; the true clock in live runs).
+    // One control tick at loop time t_s (k * Ts in batch runs; the true clock in live runs).
+    // The loop clock runs through the approach and paused holds; the experiment clock (the
+    // samples' t_s, the reference's argument) is the loop clock less their durations.
     TickStatus tick(double t_s) noexcept;
-    // Nominal time of tick k.
+    // Nominal loop time of tick k.
     double tickTime(std::uint64_t k) const { return static_cast<double>(k) * sampleTime_; }
     std::uint64_t ticksDone() const { return tick_; }
-    std::uint64_t totalTicks() const { return totalTicks_; }
+    // Ticks of the whole run: the experiment's, plus the approach and the holds so far (grows
+    // while holding). Thread-safe.
+    std::uint64_t totalTicks() const { return totalTicks_.load(std::memory_order_acquire); }
+    // Loop thread (LiveRun): hold (pause on hardware) from the next tick on, or resume.
+    void setHold(bool hold) noexcept { holdRequested_ = hold; }
+    // Thread-safe: the phase and the experiment clock of the last tick; the approach planned by
+    // start() (0 when the actuator rested at x_d(0)).
+    RunPhase phase() const { return static_cast<RunPhase>(phase_.load(std::memory_order_acquire)); }
+    double experimentTime_s() const { return experimentTime_.load(std::memory_order_acquire); }
+    double approachDuration_s() const { return approach_s_; }
     double sampleTime_s() const { return sampleTime_; }
     // Final read at the end time, energies and metrics. Safe output is written.
     RunResult finish();
@@ -115,10 +140,14 @@ private:
         model::ActuatorCommands lastCmd{0.0, 0.0, false};  // for a guard's Hold verdict
         double estimatedSupply_J = 0.0;  // hardware: integral(ps QP dt), QP from eq (1)
         double lastTime_s = 0.0;         // the time this lane last worked at (its dt)
-        double lastSampleTime_s = 0.0;   // the time of its last sample (energy estimate)
+        double lastSampleTime_s = 0.0;   // the time of its last experiment sample (energy estimate)
         bool haveSample = false;
+        double rest_m = 0.0;             // measured at start(): where the approach begins
     };
     void applyPending() noexcept;
+    // The reference of lane at experiment time te (the approach quintic before 0, then the
+    // experiment's), time-scaled by the clock rate s = rate and its derivative rateDot.
+    ReferenceSample referenceAt(const Lane& lane, double te, double rate = 1.0, double rateDot = 0.0) const noexcept;
 
     RunnerConfig config_;
     model::ParameterSet active_;
@@ -126,9 +155,20 @@ private:
     std::vector<Lane> lanes_;
     std::vector<SampleSink*> sinks_;
     double sampleTime_ = 1e-3;
-    std::uint64_t totalTicks_ = 0;
-    std::uint64_t tick_ = 0;
-    double lastTickTime_ = 0.0;
+    std::uint64_t experimentTicks_ = 0;  // the experiment's own (duration / Ts)
+    std::atomic<std::uint64_t> totalTicks_{0};
+    std::uint64_t tick_ = 0;              // loop ticks done
+    std::uint64_t experimentTicksDone_ = 0;
+    double lastExperimentTime_ = 0.0;     // experiment clock of the last experiment tick
+    // Approach and holds: loop clock - experiment clock.
+    double approach_s_ = 0.0, approachMove_s_ = 0.0;
+    double offset_s_ = 0.0;
+    bool holdRequested_ = false;
+    double rate_ = 1.0;          // experiment clock / loop clock (1 but for a hold and its ramps)
+    double holdRamp_s_ = 0.1;    // safety.hold_ramp
+    double lastLoopTime_s_ = 0.0;
+    std::atomic<int> phase_{static_cast<int>(RunPhase::Experiment)};
+    std::atomic<double> experimentTime_{0.0};
     std::string failure_;
     rig::TickGuard* guard_ = nullptr;
     double valveCoeff_ = 0.0;  // c = kq kx sqrt(2 / rho), for the hardware pump-flow estimate

@@ -198,6 +198,9 @@ LiveStatus LiveRun::status() const {
     s.clockSlips = clockSlips_.load(std::memory_order_acquire);
     s.overruns = overruns_.load(std::memory_order_acquire);
     s.lateness = lateness_.stats();
+    s.phase = runner_->phase();
+    s.experimentTime_s = runner_->experimentTime_s();
+    s.approach_s = runner_->approachDuration_s();
     s.samplesPushed = samples_.pushed();
     s.samplesDropped = samples_.dropped();
     s.eventsDropped = events_.dropped();
@@ -225,6 +228,35 @@ void LiveRun::applyRealtimeRequests() {
     }
 }
 
+void LiveRun::countLoad(std::uint64_t k, std::uint64_t skipped, double t_s) noexcept {
+    // Bucket b holds the ticks k with k / bucketTicks_ == b (mod kLoadBuckets); a bucket is
+    // cleared when its turn comes round again, and the window is reported at each new bucket.
+    static_assert(kLoadBuckets > 1);
+    const std::uint64_t span = bucketTicks_ * kLoadBuckets;
+    // The skipped ticks first, then tick k itself (a stall longer than the window: its end).
+    for (std::uint64_t j = skipped > 2 * span ? k - 2 * span : k - skipped; j <= k; ++j) {
+        const auto bucket = static_cast<std::size_t>((j / bucketTicks_) % kLoadBuckets);
+        if (j % bucketTicks_ == 0) {
+            bucketScheduled_[bucket] = 0;
+            bucketSkipped_[bucket] = 0;
+            rig::TickGuard* guard = runner_->tickGuard();
+            if (j > 0 && guard) {
+                std::uint64_t scheduledSum = 0, skippedSum = 0;
+                for (int b = 0; b < kLoadBuckets; ++b) {
+                    scheduledSum += bucketScheduled_[static_cast<std::size_t>(b)];
+                    skippedSum += bucketSkipped_[static_cast<std::size_t>(b)];
+                }
+                rig::LinkStats link;
+                const double reply = runner_->backend(0).linkStats(link) ? link.roundTripP50_s : 0.0;
+                const double ts = runner_->sampleTime_s();
+                guard->onLoopLoad(t_s, skippedSum, scheduledSum, static_cast<double>(scheduledSum) * ts, reply, ts);
+            }
+        }
+        ++bucketScheduled_[bucket];
+        if (j < k) ++bucketSkipped_[bucket];
+    }
+}
+
 bool LiveRun::tickOnce(double t_s) {
     const TickStatus st = runner_->tick(t_s);
     simTime_s_.store(t_s, std::memory_order_release);
@@ -239,8 +271,12 @@ bool LiveRun::tickOnce(double t_s) {
 void LiveRun::loop() {
     applyRealtimeRequests();
     const double ts = runner_->sampleTime_s();
-    const std::uint64_t total = runner_->totalTicks();
     const std::size_t lanes = runner_->laneCount();
+    const double window = runner_->activeParameters().get("safety.overload_window");
+    bucketTicks_ = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::llround(window / kLoadBuckets / ts)));
+    bucketScheduled_.fill(0);
+    bucketSkipped_.fill(0);
+    bool holding = false;
 
     std::uint64_t k = 0;  // next scheduled tick
     std::int64_t wallAnchor = monotonicNs();
@@ -264,13 +300,22 @@ void LiveRun::loop() {
             endState = LiveState::Stopped;
             break;
         }
+        std::uint64_t total = runner_->totalTicks();  // grows during the approach and holds
         if (k >= total) break;
         if (static_cast<double>(k) * ts >= pauseAt_s_.load(std::memory_order_acquire)) {
             pauseAt_s_.store(std::numeric_limits<double>::infinity(), std::memory_order_release);
             pauseRequested_.store(true, std::memory_order_release);
         }
+        const bool pause = pauseRequested_.load(std::memory_order_acquire);
+        if (config_.holdWhilePaused && pause != holding) {
+            // Hardware: the loop goes on, holding the reference (see LiveRunConfig).
+            holding = pause;
+            runner_->setHold(holding);
+            stepRequests_.store(0, std::memory_order_release);
+            setState(holding ? LiveState::Paused : LiveState::Running);
+        }
 
-        if (pauseRequested_.load(std::memory_order_acquire)) {
+        if (pause && !config_.holdWhilePaused) {
             std::int64_t now = monotonicNs();
             updateWall(now);
             wallBefore = wallRunning_s_.load();
@@ -335,6 +380,7 @@ void LiveRun::loop() {
 
         // Paced: sleep to the absolute deadline of tick k.
         const double period_ns = ts / speed * 1e9;
+        const std::uint64_t kBefore = k;
         const std::int64_t deadline =
             wallAnchor + static_cast<std::int64_t>(std::llround((static_cast<double>(k) * ts - simAnchor) / speed * 1e9));
         sleepUntilNs(deadline);
@@ -367,6 +413,7 @@ void LiveRun::loop() {
                              ? static_cast<double>(k) * ts
                              : simAnchor + static_cast<double>(now - wallAnchor) * 1e-9 * speed;
         const bool more = tickOnce(t);
+        if (!config_.nominalTicks) countLoad(k, k - kBefore, t);
         ++k;
         const std::int64_t after = monotonicNs();
         const std::int64_t nextDeadline =

@@ -8,7 +8,10 @@
 // accumulate. The tick is handed the true elapsed simulated time at wake-up,
 // sim_anchor + (now - wall_anchor) speed, not the nominal k Ts. A late wake-up never bursts:
 // every deadline already passed by more than a period is skipped and counted, so
-//     ticksDone + ticksSkipped == totalTicks   when the run ends on its own.
+//     ticksDone + ticksSkipped == totalTicks   when the run ends on its own
+// (totalTicks includes the approach and any hardware hold). Skipped ticks are also counted in a
+// sliding window (safety.overload_window, in ten buckets) that is reported to the runner's tick
+// guard ten times per window: a loop or a rig that cannot keep the period trips as an overload.
 // With LiveRunConfig::nominalTicks (simulated backends) nothing is skipped: ticks run at k Ts
 // and a late wake-up re-anchors the clock instead (the simulation slips behind the wall).
 // The anchors are reset on resume and on a speed change (the simulated clock continues where
@@ -61,6 +64,10 @@ struct LiveRunConfig {
     // in clockSlips) instead of skipping ticks, so a paced simulated run is tick for tick the
     // batch run. Hardware runs (false) skip missed ticks and hand the tick the true time.
     bool nominalTicks = false;
+    // Hardware: pause keeps the loop running and the runner holds the reference frozen
+    // (RunPhase::Hold), so the rig gets fresh commands and heartbeats and never sits on the
+    // last valve command until its watchdog fires (ros2_control #1756). step() is ignored then.
+    bool holdWhilePaused = false;
 };
 
 enum class LiveState : int { Idle = 0, Running, Paused, Finished, Stopped, Failed };
@@ -103,6 +110,9 @@ struct LiveStatus {
     std::uint64_t overruns = 0;          // ticks that ended after the next deadline
     std::uint64_t clockSlips = 0;        // nominalTicks: re-anchors after a late wake-up
     LatencyHistogram::Stats lateness;    // wake-up lateness (paced mode only)
+    RunPhase phase = RunPhase::Experiment;
+    double experimentTime_s = 0.0;       // the experiment clock (negative during the approach)
+    double approach_s = 0.0;             // the approach planned at start (0: none)
     std::uint64_t samplesPushed = 0;
     std::uint64_t samplesDropped = 0;    // ring full
     std::uint64_t eventsDropped = 0;
@@ -180,6 +190,11 @@ private:
     std::atomic<std::uint64_t> ticksSkipped_{0};
     std::atomic<std::uint64_t> overruns_{0};
     std::atomic<std::uint64_t> clockSlips_{0};
+    // Overload window (loop thread only): scheduled and skipped ticks per bucket.
+    static constexpr int kLoadBuckets = 10;
+    std::array<std::uint64_t, kLoadBuckets> bucketScheduled_{}, bucketSkipped_{};
+    std::uint64_t bucketTicks_ = 100;
+    void countLoad(std::uint64_t k, std::uint64_t skipped, double t_s) noexcept;
     LatencyHistogram lateness_;
     std::atomic<bool> fifoGranted_{false}, mlockGranted_{false};
     std::atomic<int> fifoErrno_{0}, mlockErrno_{0};

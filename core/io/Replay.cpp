@@ -1,7 +1,10 @@
 #include "io/Replay.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+
+#include "experiment/Sample.h"
 
 namespace ehss::io {
 
@@ -13,7 +16,8 @@ ReplayResult replayRecording(const std::string& path) {
         ReplayLane lane;
     };
     std::vector<Acc> acc;
-    int it = -1, ixd = -1;
+    int it = -1, ixd = -1, iflags = -1;
+    bool started = false;
     double t0 = 0, lastT = 0;
     auto find = [](const std::vector<std::string>& cols, const std::string& name) {
         for (std::size_t i = 0; i < cols.size(); ++i) {
@@ -35,9 +39,16 @@ ReplayResult replayRecording(const std::string& path) {
                 a.q = find(cols, s + ".pump_flow_m3_s");
                 a.e = find(cols, s + ".supply_J");
                 a.x = find(cols, s + ".x_m");
+                if (iflags < 0) iflags = find(cols, s + ".flags");
                 acc.push_back(a);
             }
             if (it < 0 || ixd < 0) throw std::invalid_argument(path + ": no t_s / xd_m columns");
+        }
+        // The approach to x_d(0) and paused holds of a hardware run are recorded but are not the
+        // experiment's (experiment::kSampleNotExperiment); the phases are common to all lanes.
+        if (iflags >= 0 && (static_cast<std::uint32_t>(row[iflags]) & experiment::kSampleNotExperiment) != 0) return;
+        if (!started) {
+            started = true;
             t0 = row[it];
         } else {
             const double dt = row[it] - lastT;

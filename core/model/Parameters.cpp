@@ -151,6 +151,7 @@ std::vector<ParameterSpec> buildTable() {
         structural(row("safety.approach_accel", "m/s^2", 0.5, 0.01, 10.0, "mm/s^2", 1e3, "Approach: peak acceleration of the move to x_d(0).")),
         structural(row("safety.approach_tolerance", "m", 1e-3, 1e-5, 0.05, "mm", 1e3, "Approach: a rest position closer than this to x_d(0) starts the experiment at once.")),
         structural(row("safety.approach_settle", "s", 0.3, 0.0, 10.0, "s", 1.0, "Approach: time held at x_d(0) after the move, before the experiment clock starts.")),
+        structural(row("safety.hold_ramp", "s", 0.1, 1e-3, 5.0, "ms", 1e3, "Pause on hardware: the experiment clock slows to a stop over this time (and speeds up again on resume), so the reference stops on its own path.")),
         structural(row("safety.following_error_max", "m", 0.02, 1e-4, 1.0, "mm", 1e3, "Following-error interlock: |x - x_d| above this for longer than safety.following_error_time trips (not during the approach).")),
         structural(row("safety.following_error_time", "s", 0.1, 1e-3, 10.0, "ms", 1e3, "Following-error interlock: how long |x - x_d| may stay above safety.following_error_max.")),
         structural(row("safety.overload_fraction", "1", 0.25, 0.01, 1.0, "", 1.0, "Loop-overload interlock: fraction of the control ticks in safety.overload_window that may be skipped (late loop or slow rig) before it trips.")),

@@ -399,10 +399,12 @@ IoStatus ModbusBackend::read(double t_s, model::Measurement& out) noexcept {
     const double entered_s = nowSeconds();
     IoStatus st = fresh_ ? lastStatus_ : cycle(false);
     fresh_ = false;
-    // The loop was late (or stalled inside the transaction): sample again rather than act on
-    // values from before the stall. Twice at most, so a slow link costs a bounded time.
-    for (int again = 0; again < 2 && st == IoStatus::Ok && nowSeconds() - lastSampleTime_s_ > config_.maxSampleAge_s;
-         ++again) {
+    // The loop stalled after the reply came (preempted between its write and this read):
+    // sample again rather than act on values from before the stall. The age counts from the
+    // reply, not the request: a slow rig's reply is as old as its round trip however often it
+    // is read, and a re-read would only add another slow transaction (a rig that cannot keep
+    // the period is the supervisor's loop-overload trip). Once at most.
+    if (st == IoStatus::Ok && nowSeconds() - lastReplyTime_s_ > config_.maxSampleAge_s) {
         sampleRereads_.fetch_add(1, std::memory_order_relaxed);
         st = cycle(false);
     }

@@ -9,9 +9,10 @@
 // status word; the next read() returns those values. If the map keeps sensors in input
 // registers (FC23 reads holding registers only) write() falls back to FC16 + FC4 (+ FC3).
 // read() performs its own read-only transaction when no write() came before it (the first
-// read after activate()) and when the read-ahead values are older than maxSampleAge: a loop
-// that woke up late (preempted between its write and its next read) must not act on a
-// position sampled before the stall under the time stamp of after it. An enable coil is
+// read after activate()) and when the read-ahead values' reply is older than maxSampleAge: a
+// loop that woke up late (preempted between its write and its next read) must not act on a
+// position sampled before the stall under the time stamp of after it. A slow reply is never
+// re-read (it would be as slow again). An enable coil is
 // written (FC5) only when it changes.
 //
 // Fast path (read/write): noexcept, no allocation, no lock; every transaction is bounded by
@@ -40,8 +41,8 @@ struct ModbusBackendConfig {
     int port = 1502;
     RegisterMap map = RegisterMap::defaultMap();
     double replyTimeout_s = 0.020;       // per transaction
-    // Oldest sample read() hands out, aged from the request that read it (steady clock);
-    // older ones are read again (twice at most). Default: two periods at 1 kHz. [1e-4, 10] s.
+    // Oldest sample read() hands out, aged from the reply that brought it (steady clock);
+    // older ones are read again (once at most). Default: two periods at 1 kHz. [1e-4, 10] s.
     double maxSampleAge_s = 0.002;
     double connectTimeout_s = 1.0;       // activate()
     double reconnectInterval_s = 0.1;    // fast-path reconnect attempts after a lost link
@@ -56,7 +57,7 @@ struct ModbusStats {
     std::uint64_t commErrors = 0;
     std::uint64_t badReplies = 0;
     std::uint64_t staleReplies = 0;       // late replies skipped by transaction id
-    std::uint64_t sampleRereads = 0;      // reads repeated: sample older than maxSampleAge
+    std::uint64_t sampleRereads = 0;      // reads repeated: reply older than maxSampleAge
     std::uint64_t reconnects = 0;
     std::uint64_t deviceFaults = 0;       // cycles with a fault bit in the status word
     DurationHistogram::Stats roundTrip;   // send to matching reply

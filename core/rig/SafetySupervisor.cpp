@@ -7,11 +7,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/Quintic.h"
+
 namespace ehss::rig {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMinLoadWindow_s = 0.2;
 
 double sensorValue(const model::Measurement& y, int i) noexcept {
     switch (i) {
@@ -42,37 +45,56 @@ const char* tripCauseName(TripCause c) {
         case TripCause::PositionLimit: return "position soft limit";
         case TripCause::PressureLimit: return "pressure limit";
         case TripCause::ValveRate: return "valve command rate";
+        case TripCause::CommandNotFinite: return "command not a number";
+        case TripCause::FollowingError: return "following error";
+        case TripCause::Overload: return "loop overload";
     }
     return "?";
 }
 
 std::string TripInfo::describe() const {
     if (cause == TripCause::None) return "not tripped";
-    char buf[256];
+    char buf[384];
     const char* sig = signal >= 0 ? signalName(static_cast<SignalId>(signal)) : "";
+    const double t = experimentTime_s;
     switch (cause) {
         case TripCause::CommLoss:
             std::snprintf(buf, sizeof buf, "%s: %g consecutive failed transactions (last: %s) at t = %.3f s, lane %d",
-                          tripCauseName(cause), value, statusText(static_cast<IoStatus>(ioStatus)), t_s, lane);
+                          tripCauseName(cause), value, statusText(static_cast<IoStatus>(ioStatus)), t, lane);
             break;
         case TripCause::SensorNaN:
         case TripCause::SensorRange:
         case TripCause::PositionLimit:
         case TripCause::PressureLimit:
             std::snprintf(buf, sizeof buf, "%s: %s = %g (SI) at t = %.3f s, lane %d", tripCauseName(cause), sig,
-                          value, t_s, lane);
+                          value, t, lane);
             break;
         case TripCause::SensorFrozen:
             std::snprintf(buf, sizeof buf, "%s: every sensor unchanged for %g cycles at t = %.3f s, lane %d",
-                          tripCauseName(cause), value, t_s, lane);
+                          tripCauseName(cause), value, t, lane);
             break;
         case TripCause::ValveRate:
-            std::snprintf(buf, sizeof buf, "%s: %g V/s at t = %.3f s, lane %d", tripCauseName(cause), value, t_s,
-                          lane);
+            std::snprintf(buf, sizeof buf, "%s: %g V/s (limit %g V/s) at t = %.3f s, lane %d", tripCauseName(cause),
+                          value, limit, t, lane);
+            break;
+        case TripCause::CommandNotFinite:
+            std::snprintf(buf, sizeof buf, "%s: %s command %g at t = %.3f s, lane %d", tripCauseName(cause), sig, value,
+                          t, lane);
+            break;
+        case TripCause::FollowingError:
+            std::snprintf(buf, sizeof buf,
+                          "%s: |x - x_d| = %.1f mm above %.1f mm for longer than %.0f ms at t = %.3f s, lane %d",
+                          tripCauseName(cause), value * 1e3, limit * 1e3, limitTime_s * 1e3, t, lane);
+            break;
+        case TripCause::Overload:
+            std::snprintf(buf, sizeof buf,
+                          "%s: %.0f %% of the ticks skipped (limit %.0f %%); the rig's reply time %.2f ms against the "
+                          "%.2f ms control period at t = %.3f s",
+                          tripCauseName(cause), value * 100.0, limit * 100.0, replyTime_s * 1e3, period_s * 1e3, t);
             break;
         default:
             std::snprintf(buf, sizeof buf, "%s (%s) at t = %.3f s, lane %d", tripCauseName(cause),
-                          statusText(static_cast<IoStatus>(ioStatus)), t_s, lane);
+                          statusText(static_cast<IoStatus>(ioStatus)), t, lane);
     }
     return buf;
 }
@@ -84,6 +106,10 @@ SafetyLimits SafetyLimits::defaults(const model::ParameterSet& params) {
     l.positionMax_m = stroke - 0.0125 * stroke;
     l.validMin.fill(-kInf);
     l.validMax.fill(kInf);
+    l.followingErrorMax_m = params.get("safety.following_error_max");
+    l.followingErrorTime_s = params.get("safety.following_error_time");
+    l.overloadFraction = params.get("safety.overload_fraction");
+    l.overloadWindow_s = params.get("safety.overload_window");
     return l;
 }
 
@@ -159,6 +185,45 @@ SafetySupervisor::SafetySupervisor(const SafetyLimits& limits) : limits_(limits)
 void SafetySupervisor::onStart(std::size_t laneCount, double) noexcept {
     laneCount_ = std::min(laneCount, kMaxLanes);
     for (auto& ls : lanes_) ls = LaneState{};
+    haveExperimentTime_ = false;
+    approach_ = false;
+}
+
+std::string SafetySupervisor::checkStart(std::size_t lane, const model::Measurement& y) const {
+    const std::string where = "lane " + std::to_string(lane) + ": ";
+    if (!std::isfinite(y.position_m)) {
+        return where + "the position is unknown (the sensor reads " + model::formatValue(y.position_m) + ")";
+    }
+    if (y.position_m < limits_.positionMin_m || y.position_m > limits_.positionMax_m) {
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "the position %.1f mm is outside the soft limits [%.1f, %.1f] mm",
+                      y.position_m * 1e3, limits_.positionMin_m * 1e3, limits_.positionMax_m * 1e3);
+        return where + buf;
+    }
+    return {};
+}
+
+void SafetySupervisor::onTick(double experimentTime_s, bool approach) noexcept {
+    experimentTime_s_ = experimentTime_s;
+    haveExperimentTime_ = true;
+    if (approach != approach_) {
+        for (auto& ls : lanes_) ls.following = false;
+    }
+    approach_ = approach;
+}
+
+void SafetySupervisor::onLoopLoad(double t_s, std::uint64_t skipped, std::uint64_t scheduled, double window_s,
+                                  double replyTime_s, double period_s) noexcept {
+    if (scheduled == 0 || tripped_.load(std::memory_order_acquire)) return;
+    // Judged once the counts cover 0.2 s (or the whole window if shorter): a hiccup over a few
+    // ticks is not an overload, and a rig too slow for the period is named as such before its
+    // consequences (a following error) trip first.
+    if (window_s < std::min(kMinLoadWindow_s, limits_.overloadWindow_s) - 1e-9) return;
+    const double fraction = static_cast<double>(skipped) / static_cast<double>(scheduled);
+    if (fraction <= limits_.overloadFraction) return;
+    tripReply_.store(replyTime_s, std::memory_order_relaxed);
+    tripPeriod_.store(period_s, std::memory_order_relaxed);
+    trip(TripCause::Overload, 0, t_s, -1, fraction, IoStatus::Ok, limits_.overloadFraction);
 }
 
 TripInfo SafetySupervisor::tripInfo() const noexcept {
@@ -169,13 +234,26 @@ TripInfo SafetySupervisor::tripInfo() const noexcept {
     t.signal = signal_.load(std::memory_order_relaxed);
     t.value = tripValue_.load(std::memory_order_relaxed);
     t.ioStatus = ioStatus_.load(std::memory_order_relaxed);
+    t.experimentTime_s = tripExperimentTime_.load(std::memory_order_relaxed);
+    t.limit = tripLimit_.load(std::memory_order_relaxed);
+    t.replyTime_s = tripReply_.load(std::memory_order_relaxed);
+    t.period_s = tripPeriod_.load(std::memory_order_relaxed);
+    t.limitTime_s = tripLimitTime_.load(std::memory_order_relaxed);
     return t;
 }
 
-void SafetySupervisor::trip(TripCause cause, std::size_t lane, double t_s, int signal, double value,
-                            IoStatus st) noexcept {
+void SafetySupervisor::trip(TripCause cause, std::size_t lane, double t_s, int signal, double value, IoStatus st,
+                            double limit) noexcept {
     if (tripped_.load(std::memory_order_relaxed)) return;  // the first cause stays latched
     lane_.store(static_cast<int>(lane), std::memory_order_relaxed);
+    tripExperimentTime_.store(haveExperimentTime_ ? experimentTime_s_ : t_s, std::memory_order_relaxed);
+    tripLimit_.store(limit, std::memory_order_relaxed);
+    tripLimitTime_.store(cause == TripCause::FollowingError ? limits_.followingErrorTime_s : 0.0,
+                         std::memory_order_relaxed);
+    if (cause != TripCause::Overload) {  // onLoopLoad() has stored them
+        tripReply_.store(0.0, std::memory_order_relaxed);
+        tripPeriod_.store(0.0, std::memory_order_relaxed);
+    }
     tripTime_.store(t_s, std::memory_order_relaxed);
     signal_.store(signal, std::memory_order_relaxed);
     tripValue_.store(value, std::memory_order_relaxed);
@@ -247,13 +325,10 @@ void SafetySupervisor::blend(LaneState& ls, double t_s, const ReferenceOffset& r
         ls.blending = false;
         return;
     }
-    const double c = std::max(s, 0.0);
-    // r_seen - r = (1 - q)(x0 - r), q = 10 s^3 - 15 s^4 + 6 s^5 (the quintic of MODEL.md
-    // section 5), differentiated with r's own derivatives.
-    const double q = c * c * c * (10.0 - 15.0 * c + 6.0 * c * c);
-    const double q1 = 30.0 * c * c * (1.0 - 2.0 * c + c * c) / T;
-    const double q2 = 60.0 * c * (1.0 - 3.0 * c + 2.0 * c * c) / (T * T);
-    const double q3 = 60.0 * (1.0 - 6.0 * c + 6.0 * c * c) / (T * T * T);
+    // r_seen - r = (1 - q)(x0 - r), q the quintic of MODEL.md section 5, differentiated with
+    // r's own derivatives.
+    const model::Quintic qs = model::quintic(std::max(s, 0.0), T);
+    const double q = qs.q, q1 = qs.dq, q2 = qs.ddq, q3 = qs.dddq;
     const double d = ls.blendFrom_m - r.position_m;
     off.position_m = (1.0 - q) * d;
     off.velocity_m_s = -q1 * d - (1.0 - q) * r.velocity_m_s;
@@ -283,6 +358,7 @@ GuardVerdict SafetySupervisor::afterRead(std::size_t lane, double t_s, IoStatus 
             other.frozen = 0;
             other.haveWrite = false;
             other.blending = false;
+            other.following = false;
             other.blendDuration_s = -1.0;  // marks "re-arm pending" for the lane
         }
         rearms_.fetch_add(1, std::memory_order_relaxed);
@@ -307,6 +383,18 @@ GuardVerdict SafetySupervisor::afterRead(std::size_t lane, double t_s, IoStatus 
         return GuardVerdict::Rearm;
     }
     blend(ls, t_s, nominal, offset);
+    // Following error against the reference the controller sees (nominal + offset).
+    const double err = std::fabs(y.position_m - (nominal.position_m + offset.position_m));
+    if (approach_ || !(err > limits_.followingErrorMax_m)) {
+        ls.following = false;
+    } else if (!ls.following) {
+        ls.following = true;
+        ls.followingSince_s = t_s;
+    } else if (t_s - ls.followingSince_s > limits_.followingErrorTime_s) {
+        trip(TripCause::FollowingError, lane, t_s, static_cast<int>(SignalId::Position), err, IoStatus::Ok,
+             limits_.followingErrorMax_m);
+        return GuardVerdict::Safe;
+    }
     return GuardVerdict::Proceed;
 }
 
@@ -314,13 +402,16 @@ bool SafetySupervisor::beforeWrite(std::size_t lane, double t_s, const model::Ac
     LaneState& ls = lanes_[std::min(lane, kMaxLanes - 1)];
     if (tripped_.load(std::memory_order_acquire)) return false;
     if (!std::isfinite(cmd.valve_V) || !std::isfinite(cmd.prv_V)) {
-        trip(TripCause::ValveRate, lane, t_s, static_cast<int>(SignalId::Valve), cmd.valve_V, IoStatus::Ok);
+        const bool valve = !std::isfinite(cmd.valve_V);
+        trip(TripCause::CommandNotFinite, lane, t_s, static_cast<int>(valve ? SignalId::Valve : SignalId::Prv),
+             valve ? cmd.valve_V : cmd.prv_V, IoStatus::Ok);
         return false;
     }
     if (ls.haveWrite && t_s > ls.lastWrite_s) {
         const double rate = std::fabs(cmd.valve_V - ls.lastValve_V) / (t_s - ls.lastWrite_s);
         if (rate > limits_.valveRateMax_V_s) {
-            trip(TripCause::ValveRate, lane, t_s, static_cast<int>(SignalId::Valve), rate, IoStatus::Ok);
+            trip(TripCause::ValveRate, lane, t_s, static_cast<int>(SignalId::Valve), rate, IoStatus::Ok,
+                 limits_.valveRateMax_V_s);
             return false;
         }
     }

@@ -17,6 +17,14 @@
 //   position limit     outside the soft limits
 //   pressure limit     p1 or p2 above p12_max, ps above ps_max
 //   valve rate         |du/dt| of the command above valve_rate_max (true elapsed time)
+//   command not finite a NaN or infinite valve or PRV command
+//   following error    |x - x_d| (the reference the controller sees) above
+//                      safety.following_error_max for longer than safety.following_error_time;
+//                      not during the approach to x_d(0)
+//   loop overload      more than safety.overload_fraction of the ticks of the last
+//                      safety.overload_window skipped (the loop or the rig cannot keep the period)
+// A run may not start from a position that is unknown (not finite) or outside the soft
+// limits (checkStart).
 // A trip latches the cause; the safe output is written every tick until requestReset(). The
 // reset takes effect at the next tick whose reading is clean; the runner then resets the
 // controller from the measured state and the supervisor blends the reference from the
@@ -45,11 +53,16 @@ struct SafetyLimits {
     int frozenCycles = 200;          // 0 = off
     int commLossTransactions = 3;
     double rearmSpeed_m_s = 0.02;
+    double followingErrorMax_m = 0.02;   // safety.following_error_max
+    double followingErrorTime_s = 0.1;   // safety.following_error_time
+    double overloadFraction = 0.25;      // safety.overload_fraction
+    double overloadWindow_s = 1.0;       // safety.overload_window
     // Plausibility bands per sensor (position, velocity, p1, p2, ps), SI; +-inf = unchecked.
     std::array<double, kSensorCount> validMin{};
     std::array<double, kSensorCount> validMax{};
 
-    // Soft limits from the stroke (1.25 % in from each end), bands unchecked.
+    // Soft limits from the stroke (1.25 % in from each end), bands unchecked; following error
+    // and overload from the safety.* parameters.
     static SafetyLimits defaults(const model::ParameterSet& params);
     // defaults(), then the map's plausibility bands and its "safety" object. Keys:
     // position_min_mm, position_max_mm, p12_max_bar, ps_max_bar, valve_rate_max_V_per_s,
@@ -60,7 +73,7 @@ struct SafetyLimits {
 
 enum class TripCause {
     None = 0, EmergencyStop, CommLoss, DeviceFault, BackendFault, SensorNaN, SensorRange,
-    SensorFrozen, PositionLimit, PressureLimit, ValveRate
+    SensorFrozen, PositionLimit, PressureLimit, ValveRate, CommandNotFinite, FollowingError, Overload
 };
 const char* tripCauseName(TripCause cause);
 
@@ -71,6 +84,13 @@ struct TripInfo {
     int signal = -1;           // SignalId of the sensor, -1 if none
     double value = 0.0;        // the offending value (SI), or the failed-transaction count
     int ioStatus = 0;          // IoStatus of the read that tripped
+    // The experiment clock at the trip (what the charts show; t_s is the loop's own clock,
+    // which also runs through the approach and paused holds).
+    double experimentTime_s = 0.0;
+    double limit = 0.0;        // the limit it crossed (SI), where there is one
+    double limitTime_s = 0.0;  // following error: how long the error may stay above the limit
+    double replyTime_s = 0.0;  // overload: the rig's median transaction time
+    double period_s = 0.0;     // overload: the control period
     std::string describe() const;  // allocates: call off the loop thread
 };
 
@@ -82,6 +102,10 @@ public:
     GuardVerdict afterRead(std::size_t lane, double t_s, IoStatus status, const model::Measurement& y,
                            const ReferenceOffset& nominal, ReferenceOffset& offset) noexcept override;
     bool beforeWrite(std::size_t lane, double t_s, const model::ActuatorCommands& cmd) noexcept override;
+    std::string checkStart(std::size_t lane, const model::Measurement& y) const override;
+    void onTick(double experimentTime_s, bool approach) noexcept override;
+    void onLoopLoad(double t_s, std::uint64_t skipped, std::uint64_t scheduled, double window_s, double replyTime_s,
+                    double period_s) noexcept override;
 
     // Any thread; effective within one cycle.
     void requestEmergencyStop() noexcept { estopRequested_.store(true, std::memory_order_release); }
@@ -108,11 +132,15 @@ private:
         bool haveWrite = false;
         double lastValve_V = 0.0;
         double lastWrite_s = 0.0;
+        // Following error: since when |x - x_d| has been above the limit (NaN: it is not).
+        double followingSince_s = 0.0;
+        bool following = false;
         // Re-arm blend.
         bool blending = false;
         double blendStart_s = 0.0, blendDuration_s = 0.0, blendFrom_m = 0.0;
     };
-    void trip(TripCause cause, std::size_t lane, double t_s, int signal, double value, IoStatus st) noexcept;
+    void trip(TripCause cause, std::size_t lane, double t_s, int signal, double value, IoStatus st,
+              double limit = 0.0) noexcept;
     // Cause found in this reading, or None (does not latch).
     TripCause check(LaneState& ls, IoStatus st, const model::Measurement& y, int& signal, double& value) noexcept;
     void blend(LaneState& ls, double t_s, const ReferenceOffset& nominal, ReferenceOffset& off) noexcept;
@@ -126,7 +154,13 @@ private:
     std::atomic<double> tripTime_{0.0}, tripValue_{0.0};
     std::atomic<std::uint64_t> tripCount_{0}, held_{0}, rearms_{0};
     std::atomic<int> maxFailures_{0};
+    std::atomic<double> tripExperimentTime_{0.0}, tripLimit_{0.0}, tripReply_{0.0}, tripPeriod_{0.0};
+    std::atomic<double> tripLimitTime_{0.0};
     std::size_t laneCount_ = 1;
+    // Loop thread only: this tick's experiment clock and phase (onTick).
+    double experimentTime_s_ = 0.0;
+    bool haveExperimentTime_ = false;
+    bool approach_ = false;
 };
 
 }  // namespace ehss::rig

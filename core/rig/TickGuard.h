@@ -3,6 +3,8 @@
 // consulted after every backend read() and before every backend write(), on the loop thread.
 // Both calls are noexcept, allocation-free and lock-free.
 #include <cstddef>
+#include <cstdint>
+#include <string>
 
 #include "model/Signals.h"
 #include "rig/Backend.h"
@@ -40,6 +42,20 @@ public:
     virtual bool beforeWrite(std::size_t lane, double t_s, const model::ActuatorCommands& cmd) noexcept = 0;
     // Valve centred, PRV to its minimum, enable off.
     virtual model::ActuatorCommands safeOutput() const noexcept { return {0.0, 0.0, false}; }
+
+    // runner.start(), after a lane's first read: empty if the run may start from y, else the
+    // reason it must not (position unknown or outside the soft limits). May allocate.
+    virtual std::string checkStart(std::size_t /*lane*/, const model::Measurement& /*y*/) const { return {}; }
+    // Before each tick's reads: the experiment clock of this tick (negative during the approach,
+    // frozen while holding a pause) and whether the actuator is approaching x_d(0), when
+    // motion interlocks that compare with the experiment (following error) do not apply.
+    virtual void onTick(double /*experimentTime_s*/, bool /*approach*/) noexcept {}
+    // From the paced loop (LiveRun), a few times per overload window: of the `scheduled` ticks
+    // of the last window_s (at most the window; less at the start of a run), `skipped` were
+    // skipped; replyTime_s is the backend's median transaction time (0 if it has no link) and
+    // period_s the control period.
+    virtual void onLoopLoad(double /*t_s*/, std::uint64_t /*skipped*/, std::uint64_t /*scheduled*/,
+                            double /*window_s*/, double /*replyTime_s*/, double /*period_s*/) noexcept {}
 };
 
 }  // namespace ehss::rig

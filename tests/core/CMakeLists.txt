@@ -3,6 +3,7 @@ ehss_add_test(NAME tst_parameters SOURCES tst_parameters.cpp LIBS ehss_model LAB
 ehss_add_test(NAME tst_plant SOURCES tst_plant.cpp LIBS ehss_rig LABELS core)
 ehss_add_test(NAME tst_control SOURCES tst_control.cpp LIBS ehss_control LABELS core)
 ehss_add_test(NAME tst_runner SOURCES tst_runner.cpp LIBS ehss_experiment LABELS core TIMEOUT 600)
+ehss_add_test(NAME tst_run_phases SOURCES tst_run_phases.cpp LIBS ehss_experiment LABELS core TIMEOUT 600)
 ehss_add_test(NAME tst_reference SOURCES tst_reference.cpp LIBS ehss_experiment LABELS core)
 ehss_add_test(NAME tst_cli SOURCES tst_cli.cpp LIBS nlohmann_json::nlohmann_json LABELS core TIMEOUT 600)
 target_compile_definitions(tst_cli PRIVATE EHSS_CLI_PATH="$<TARGET_FILE:ehss-cli>"

@@ -5,11 +5,14 @@ ehss_add_test(NAME tst_supervisor SOURCES tst_supervisor.cpp LIBS ehss_experimen
 ehss_add_test(NAME tst_modbus_interop SOURCES tst_modbus_interop.cpp RigTestSupport.h
               LIBS ehss_rig PkgConfig::MODBUS LABELS rig TIMEOUT 180)
 add_dependencies(tst_modbus_interop ehss-virtual-rig)
-ehss_add_test(NAME tst_modbus_rig SOURCES tst_modbus_rig.cpp RigTestSupport.h
+ehss_add_test(NAME tst_modbus_rig SOURCES tst_modbus_rig.cpp RigTestSupport.h HardwareRunSupport.h
               LIBS ehss_experiment PkgConfig::MODBUS LABELS rig TIMEOUT 300)
 add_dependencies(tst_modbus_rig ehss-virtual-rig ehss-cli)
+ehss_add_test(NAME tst_rig_safety SOURCES tst_rig_safety.cpp RigTestSupport.h HardwareRunSupport.h
+              LIBS ehss_experiment PkgConfig::MODBUS LABELS rig TIMEOUT 300)
+add_dependencies(tst_rig_safety ehss-virtual-rig)
 # Real-time runs against a real-time child process: not beside other CPU-heavy tests on 2 vCPUs.
-set_tests_properties(tst_modbus_rig PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(tst_modbus_rig tst_rig_safety PROPERTIES RUN_SERIAL TRUE)
 # The GUI on the hardware backend against ehss-virtual-rig (offscreen).
 if(EHSS_BUILD_GUI)
   ehss_add_test(NAME tst_ui_rig SOURCES tst_ui_rig.cpp RigTestSupport.h

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "HardwareRunSupport.h"
 #include "RigTestSupport.h"
 #include "experiment/LiveRun.h"
 #include "experiment/RunReport.h"
@@ -21,44 +22,6 @@
 using namespace ehss;
 using namespace ehss::rigtest;
 using rig::TripCause;
-
-namespace {
-
-experiment::RunnerConfig harmonic(double duration_s) {
-    experiment::RunnerConfig cfg;
-    cfg.experiment = experiment::makeBuiltinExperiment("harmonic");
-    cfg.experiment.duration_s = duration_s;
-    cfg.supplies = {model::SupplyKind::LoadSensing};
-    return cfg;
-}
-
-// A hardware run as ehss-cli does it: Modbus backend, supervisor in the tick path, LiveRun 1x.
-struct HardwareRun {
-    rig::SafetySupervisor supervisor;
-    rig::ModbusBackend* modbus = nullptr;
-    std::unique_ptr<experiment::LiveRun> live;
-
-    HardwareRun(const std::string& url, const experiment::RunnerConfig& cfg)
-        : supervisor(limitsFor(url, cfg)) {
-        auto backends = rig::makeBackends(url, options(cfg));
-        modbus = dynamic_cast<rig::ModbusBackend*>(backends.front().get());
-        auto runner = std::make_unique<experiment::ExperimentRunner>(cfg, std::move(backends));
-        runner->setTickGuard(&supervisor);
-        live = std::make_unique<experiment::LiveRun>(std::move(runner), experiment::LiveRunConfig{});
-        live->start();
-    }
-    static rig::BackendOptions options(const experiment::RunnerConfig& cfg) {
-        rig::BackendOptions o;
-        o.supplies = cfg.supplies;
-        o.params = cfg.experiment.applyTo(cfg.params);
-        return o;
-    }
-    static rig::SafetyLimits limitsFor(const std::string& url, const experiment::RunnerConfig& cfg) {
-        return rig::safetyLimitsFor(url, options(cfg));
-    }
-};
-
-}  // namespace
 
 class TestModbusRig : public QObject {
     Q_OBJECT
@@ -152,18 +115,25 @@ private slots:
         // The read-ahead value would show about 1/40 of this travel.
         QVERIFY2(moved > 0.7 * speed * stall_s, qPrintable(QString::number(moved)));
 
-        // A slow rig (every reply 6 ms late): the read that had to wait stamps its values that
-        // much after the tick's time, so the runner works the tick when the values were taken.
+        // A slow rig (every reply 6 ms late): the write's transaction waits for its reply, and
+        // the read that follows hands out those values without another transaction. A re-read
+        // would be as slow again and no fresher (before the fix each late sample was re-read
+        // twice, so one tick cost three slow transactions).
         Monitor mon(rigProc.port());
         QVERIFY(mon.writeHolding(rig::RegisterMap::defaultMap()[rig::SignalId::FaultLatency].address, 6));
-        QCOMPARE(b.write(open), rig::IoStatus::Ok);
-        const auto slowBefore = b.stats().sampleRereads;
-        QCOMPARE(b.read(1.0, y), rig::IoStatus::Ok);
-        const double late_s = y.t_s - 1.0;
-        qInfo("slow rig: measurement stamped %.2f ms after the tick, %llu re-reads", late_s * 1e3,
-              static_cast<unsigned long long>(b.stats().sampleRereads - slowBefore));
-        QVERIFY(b.stats().sampleRereads > slowBefore);
-        QVERIFY2(late_s >= 0.006 && late_s < 0.1, qPrintable(QString::number(late_s)));
+        // Five cycles; a read may still re-read when this thread is preempted for more than
+        // maxSampleAge between the write's reply and the read (CI load), so one is tolerated.
+        int reread = 0;
+        for (int k = 0; k < 5; ++k) {
+            QCOMPARE(b.write(open), rig::IoStatus::Ok);
+            const auto before = b.stats();
+            QCOMPARE(b.read(1.0, y), rig::IoStatus::Ok);
+            const auto after = b.stats();
+            QCOMPARE(after.transactions - before.transactions, after.sampleRereads - before.sampleRereads);
+            reread += static_cast<int>(after.sampleRereads - before.sampleRereads);
+        }
+        QVERIFY2(reread <= 1, qPrintable(QString::number(reread)));
+        QVERIFY2(b.stats().roundTrip.max_s >= 0.006, qPrintable(QString::number(b.stats().roundTrip.max_s)));
         QVERIFY(mon.writeHolding(rig::RegisterMap::defaultMap()[rig::SignalId::FaultLatency].address, 0));
         QCOMPARE(b.write(open), rig::IoStatus::Ok);
         QCOMPARE(b.read(2.0, y), rig::IoStatus::Ok);
@@ -312,7 +282,7 @@ private slots:
         experiment::Sample rearm;
         QVERIFY(waitFor([&] {
             while (hw.live->samples().pop(s)) {
-                if (first && s.t_s > trip.t_s) {
+                if (first && s.t_s > trip.experimentTime_s && !(s.flags & experiment::kSampleTripped)) {
                     rearm = s;
                     first = false;
                 }

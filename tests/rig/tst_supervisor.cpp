@@ -167,8 +167,9 @@ private slots:
         double last = off.position_m;
         double peak = 0.0;
         for (int i = 1; i <= 8000; ++i) {
-            y.position_m += 1e-7 * (i % 3);
-            d.sup.afterRead(0, 1.0 + i * 1e-3, IoStatus::Ok, y, {xd, 0.0, 0.0, 0.0}, off);
+            // The actuator follows the blended reference (else the following error trips).
+            y.position_m = xd + off.position_m + 1e-7 * (i % 3);
+            QCOMPARE(d.sup.afterRead(0, 1.0 + i * 1e-3, IoStatus::Ok, y, {xd, 0.0, 0.0, 0.0}, off), GuardVerdict::Proceed);
             QVERIFY(std::fabs(off.position_m) <= std::fabs(last) + 1e-15);
             last = off.position_m;
             peak = std::max(peak, std::fabs(off.velocity_m_s));
@@ -209,12 +210,25 @@ private slots:
         for (; k < 2500; ++k) runner.tick(runner.tickTime(k));  // 1 s in the safe state
         QVERIFY(sup.tripped());
         QCOMPARE(sup.tripInfo().cause, TripCause::EmergencyStop);
-        QCOMPARE(log.s.size(), std::size_t{1500});  // no control while tripped
+        // No control while tripped: those ticks are recorded with the safe output that was
+        // written (valve centred, PRV zero) and flagged, not left out or shown as controlled.
+        QCOMPARE(log.s.size(), std::size_t{2500});
+        for (std::size_t i = 0; i < log.s.size(); ++i) {
+            const bool tripped = (log.s[i].flags & experiment::kSampleTripped) != 0;
+            QCOMPARE(tripped, i >= 1500);
+            if (tripped) {
+                QCOMPARE(log.s[i].u_V, 0.0);
+                QCOMPARE(log.s[i].urv_V, 0.0);
+            }
+        }
         const double xStopped = log.s.back().x_m;
         sup.requestReset();
         for (; k < 14500; ++k) runner.tick(runner.tickTime(k));
         QVERIFY2(!sup.tripped(), sup.tripInfo().describe().c_str());
         QCOMPARE(sup.rearmCount(), std::uint64_t{1});
+        // The tripped ticks are not the experiment's tracking: the metrics leave them out.
+        QCOMPARE(log.s.size(), std::size_t{14500});
+        log.s.erase(log.s.begin() + 1500, log.s.begin() + 2500);
         const experiment::Sample& first = log.s[1500];
         // The reference the controller sees starts at the measured position (the nominal
         // reference is 50+ mm away by now)...
@@ -240,6 +254,86 @@ private slots:
         const experiment::Sample& last = log.s.back();
         QVERIFY(std::fabs(last.xd_m - cfg.experiment.reference->evaluate(last.t_s).position_m) < 1e-12);
         QVERIFY2(std::fabs(last.x_m - last.xd_m) < 0.003, qPrintable(QString::number(last.x_m - last.xd_m)));
+    }
+
+    void followingErrorTripsAfterItsTime() {
+        // 20 mm for 100 ms by default: 100 ticks above the limit are held, the next trips; a
+        // shorter excursion and any excursion during the approach do not.
+        Drive d;
+        d.sup.onStart(1, 0.0);
+        const double lim = d.sup.limits().followingErrorMax_m;
+        QCOMPARE(lim, 0.02);
+        QCOMPARE(d.sup.limits().followingErrorTime_s, 0.1);
+        for (int i = 0; i < 50; ++i) QCOMPARE(d.read(IoStatus::Ok, rest(i % 7), 0.1 + 1.5 * lim), GuardVerdict::Proceed);
+        for (int i = 0; i < 10; ++i) QCOMPARE(d.ok(), GuardVerdict::Proceed);  // back inside: the timer restarts
+        d.sup.onTick(-1.0, true);  // approaching x_d(0): not the experiment's following error
+        for (int i = 0; i < 300; ++i) QCOMPARE(d.read(IoStatus::Ok, rest(i % 7), 0.3), GuardVerdict::Proceed);
+        d.sup.onTick(2.5, false);
+        GuardVerdict v = GuardVerdict::Proceed;
+        int ticks = 0;
+        while (v == GuardVerdict::Proceed && ticks < 1000) {
+            v = d.read(IoStatus::Ok, rest(ticks % 7), 0.1 - 1.5 * lim);
+            ++ticks;
+        }
+        QCOMPARE(v, GuardVerdict::Safe);
+        QVERIFY2(ticks >= 100 && ticks <= 102, qPrintable(QString::number(ticks)));
+        const rig::TripInfo t = d.sup.tripInfo();
+        QCOMPARE(t.cause, TripCause::FollowingError);
+        QCOMPARE(t.experimentTime_s, 2.5);  // the experiment clock the runner handed over
+        QVERIFY(std::fabs(t.value - 1.5 * lim) < 1e-5);  // plus the readings' LSB noise
+        const std::string text = t.describe();
+        QVERIFY2(text.find("following error: |x - x_d| = 30.0 mm above 20.0 mm for longer than 100 ms at t = 2.500 s") !=
+                     std::string::npos,
+                 text.c_str());
+    }
+
+    void startRefusedOutsideTheSoftLimits_data() {
+        QTest::addColumn<double>("position");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("unknown") << std::numeric_limits<double>::quiet_NaN() << "position is unknown";
+        QTest::newRow("below") << 0.001 << "outside the soft limits [5.0, 395.0] mm";
+        QTest::newRow("above") << 0.399 << "the position 399.0 mm is outside";
+        QTest::newRow("inside") << 0.3 << "";
+    }
+    void startRefusedOutsideTheSoftLimits() {
+        QFETCH(double, position);
+        QFETCH(QString, reason);
+        rig::SafetySupervisor sup(limits());
+        model::Measurement y = rest();
+        y.position_m = position;
+        const std::string why = sup.checkStart(0, y);
+        if (reason.isEmpty()) QVERIFY2(why.empty(), why.c_str());
+        else QVERIFY2(QString::fromStdString(why).contains(reason), why.c_str());
+    }
+
+    void loopOverloadTripsWithTheReplyTime() {
+        rig::SafetySupervisor sup(limits());
+        sup.onStart(1, 0.0);
+        sup.onTick(3.25, false);
+        // Counts over less than 0.2 s are not judged; a window at the limit (25 %) does not trip.
+        sup.onLoopLoad(0.1, 90, 100, 0.1, 0.005, 0.001);
+        sup.onLoopLoad(1.0, 225, 900, 0.9, 0.005, 0.001);
+        QVERIFY(!sup.tripped());
+        sup.onLoopLoad(1.1, 560, 900, 0.9, 0.0052, 0.001);
+        QVERIFY(sup.tripped());
+        const rig::TripInfo t = sup.tripInfo();
+        QCOMPARE(t.cause, TripCause::Overload);
+        const std::string text = t.describe();
+        QVERIFY2(text.find("loop overload: 62 % of the ticks skipped (limit 25 %); the rig's reply time 5.20 ms against "
+                           "the 1.00 ms control period at t = 3.250 s") != std::string::npos,
+                 text.c_str());
+        rig::ReferenceOffset off;
+        QCOMPARE(sup.afterRead(0, 1.2, IoStatus::Ok, rest(), {0.1, 0, 0, 0}, off), GuardVerdict::Safe);
+    }
+
+    void nonFiniteCommandIsNamedAsSuch() {
+        Drive d;
+        d.sup.onStart(1, 0.0);
+        QCOMPARE(d.ok(), GuardVerdict::Proceed);
+        QVERIFY(!d.sup.beforeWrite(0, d.t, {std::nan(""), 1.0, true}));
+        QCOMPARE(d.sup.tripInfo().cause, TripCause::CommandNotFinite);
+        QVERIFY2(d.sup.tripInfo().describe().find("command not a number: valve command nan") != std::string::npos,
+                 d.sup.tripInfo().describe().c_str());
     }
 };
 

@@ -256,14 +256,25 @@ private slots:
                  qPrintable(w.bridge()->interlockCause()));
         QTRY_VERIFY(w.findChild<QLabel*>("statusState")->text().contains("TRIPPED"));
         w.bridge()->drain();
-        const auto samples = w.store().totalSamples();
+        // Controlled samples of one lane; the tripped ticks are recorded too, flagged, with the
+        // safe output that was written (valve centred, PRV zero).
+        auto controlled = [&w] {
+            std::size_t n = 0;
+            for (const auto& s : w.store().lane(0)) n += (s.flags & experiment::kSampleTripped) ? 0 : 1;
+            return n;
+        };
+        const auto samples = controlled();
         const auto ticks = w.bridge()->status().ticksDone;
         QTRY_VERIFY(w.bridge()->status().ticksDone > ticks + 100);  // still ticking, safe output
         w.bridge()->drain();
-        QCOMPARE(w.store().totalSamples(), samples);  // latched: no new controlled samples
+        QCOMPARE(controlled(), samples);  // latched: no new controlled samples
+        const auto& last = w.store().lane(0).back();
+        QVERIFY(last.flags & experiment::kSampleTripped);
+        QCOMPARE(last.u_V, 0.0);
+        QCOMPARE(last.urv_V, 0.0);
         w.findChild<QAction*>("actionRearm")->trigger();
         QTRY_VERIFY(!w.bridge()->interlockTripped());
-        QTRY_VERIFY(w.store().totalSamples() > samples + 300);  // running again
+        QTRY_VERIFY(controlled() > samples + 100);  // running again
         w.findChild<QAction*>("actionStop")->trigger();
         QTRY_VERIFY(!w.bridge()->isActive());
     }

@@ -1,0 +1,56 @@
+#pragma once
+// A hardware run as ehss-cli and the GUI do it, for the rig tests: the Modbus backend of a
+// register map, the safety supervisor in the tick path, a LiveRun at 1x on the true clock that
+// holds the rig while paused.
+#include <memory>
+#include <string>
+
+#include "experiment/LiveRun.h"
+#include "rig/BackendFactory.h"
+#include "rig/ModbusBackend.h"
+#include "rig/SafetySupervisor.h"
+
+namespace ehss::rigtest {
+
+inline experiment::RunnerConfig harmonic(double duration_s) {
+    experiment::RunnerConfig cfg;
+    cfg.experiment = experiment::makeBuiltinExperiment("harmonic");
+    cfg.experiment.duration_s = duration_s;
+    cfg.supplies = {model::SupplyKind::LoadSensing};
+    return cfg;
+}
+
+inline experiment::LiveRunConfig hardwareLoop() {
+    experiment::LiveRunConfig c;
+    c.holdWhilePaused = true;
+    return c;
+}
+
+struct HardwareRun {
+    rig::SafetySupervisor supervisor;
+    rig::ModbusBackend* modbus = nullptr;
+    std::unique_ptr<experiment::LiveRun> live;
+
+    // Starts the run (connects, activates, approaches); throws what LiveRun::start() throws.
+    HardwareRun(const std::string& url, const experiment::RunnerConfig& cfg,
+                const experiment::LiveRunConfig& loop = hardwareLoop())
+        : supervisor(limitsFor(url, cfg)) {
+        auto backends = rig::makeBackends(url, options(cfg));
+        modbus = dynamic_cast<rig::ModbusBackend*>(backends.front().get());
+        auto runner = std::make_unique<experiment::ExperimentRunner>(cfg, std::move(backends));
+        runner->setTickGuard(&supervisor);
+        live = std::make_unique<experiment::LiveRun>(std::move(runner), loop);
+        live->start();
+    }
+    static rig::BackendOptions options(const experiment::RunnerConfig& cfg) {
+        rig::BackendOptions o;
+        o.supplies = cfg.supplies;
+        o.params = cfg.experiment.applyTo(cfg.params);
+        return o;
+    }
+    static rig::SafetyLimits limitsFor(const std::string& url, const experiment::RunnerConfig& cfg) {
+        return rig::safetyLimitsFor(url, options(cfg));
+    }
+};
+
+}  // namespace ehss::rigtest
