@@ -9,12 +9,25 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "Channels.h"
+#include "control/Controller.h"
+#include "model/PlantProfile.h"
 #include "plot/Plot.h"
 
 namespace ehss::ui {
+
+namespace {
+constexpr double kKJ = 1e-3;  // J -> kJ
+// Loaded run: a black ring; overlay run: a grey diamond outline (the charts' overlay grey).
+const QColor kLoadedInk(0x11, 0x11, 0x11);
+const QColor kOverlayInk(0x20, 0x20, 0x20, 150);
+MarkerShape supplyMarker(int supply) { return supply == 1 ? MarkerShape::Circle : MarkerShape::Square; }
+QString alphaText(double alpha) { return QString::number(alpha, 'g', 3); }
+}  // namespace
 
 experiment::RunnerConfig AlphaExplorer::withAlpha(experiment::RunnerConfig c, double alpha) {
     // The experiment's own alpha override would win over the set: drop it for the sweep.
@@ -66,23 +79,51 @@ AlphaExplorer::AlphaExplorer(QWidget* parent) : QWidget(parent) {
     buttons->addWidget(cancelButton_);
     buttons->addWidget(progress_, 1);
 
+    loadedLabel_ = new QLabel;
+    loadedLabel_->setObjectName("alphaLoaded");
+    loadedLabel_->setWordWrap(true);
+
     errorPlot_ = makePlot(this);
     errorPlot_->setTitle(tr("Energy vs mean tracking error"));
-    errorPlot_->setAxisTitles(tr("mean |e| [mm]"), tr("kJ"));
+    errorPlot_->setAxisTitles(tr("mean |e| [mm]"), tr("supply energy [kJ]"));
     marginPlot_ = makePlot(this);
     marginPlot_->setTitle(tr("Energy vs max pressure margin"));
-    marginPlot_->setAxisTitles(tr("max margin [bar]"), tr("kJ"));
+    marginPlot_->setAxisTitles(tr("max margin [bar]"), tr("supply energy [kJ]"));
     for (Plot* p : {errorPlot_, marginPlot_}) {
-        for (int s = 1; s < 3; ++s) p->addTrace({supplyTitle(s), supplyColor(s), Qt::SolidLine, 1.0, true});
+        for (int s = 1; s < 3; ++s) {
+            TraceStyle st{supplyTitle(s), supplyColor(s), Qt::SolidLine, 1.0, true};
+            st.marker = supplyMarker(s);
+            st.markerSize = s == 1 ? 9.0 : 8.0;
+            p->addTrace(st);
+        }
+        TraceStyle loaded{tr("loaded"), kLoadedInk, Qt::SolidLine, 2.0, true};
+        loaded.markerSize = 17.0;
+        loaded.hollow = true;
+        p->addTrace(loaded);
+        TraceStyle over{tr("overlay"), kOverlayInk, Qt::SolidLine, 2.0, true};
+        over.marker = MarkerShape::Diamond;
+        over.markerSize = 21.0;
+        over.hollow = true;
+        p->addTrace(over);
+        p->setTraceVisible(kLoadedMark, false);
+        p->setTraceVisible(kOverlayMark, false);
+        p->setHoverLine(false);
+        connect(p, &Plot::pointHovered, this, [this, p](int trace, int index) { showHover(p, trace, index); });
         p->widget()->setMinimumHeight(170);
         connect(p, &Plot::pointClicked, this, [this](int trace, int index, Qt::KeyboardModifiers mods) {
             if (trace < 0 || trace >= static_cast<int>(traceToPoint_.size())) return;
             const auto& map = traceToPoint_[static_cast<std::size_t>(trace)];
             if (index < 0 || index >= static_cast<int>(map.size())) return;
             const SweepPoint& pt = points_[static_cast<std::size_t>(map[static_cast<std::size_t>(index)])];
+            const bool asOverlay = overlay_->isChecked() || mods.testFlag(Qt::ShiftModifier);
             message_->setText(tr("loading alpha = %1").arg(pt.alpha));
-            emit loadRequested(pt.alpha, overlay_->isChecked() || mods.testFlag(Qt::ShiftModifier));
+            emit loadRequested(pt.alpha, asOverlay);
+            markLoaded(pt.alpha, asOverlay);
         });
+    }
+    for (int s = 1; s < 3; ++s) {
+        errorPlot_->addTrace({tr("%1 front").arg(supplyTitle(s)), supplyColor(s).darker(115),
+                              s == 1 ? Qt::SolidLine : Qt::DashLine, 1.3, false});
     }
     errorPlot_->widget()->setObjectName("alphaErrorPlot");
     marginPlot_->widget()->setObjectName("alphaMarginPlot");
@@ -93,6 +134,7 @@ AlphaExplorer::AlphaExplorer(QWidget* parent) : QWidget(parent) {
     v->addLayout(buttons);
     v->addWidget(message_);
     v->addWidget(overlay_);
+    v->addWidget(loadedLabel_);
     v->addWidget(errorPlot_->widget(), 1);
     v->addWidget(marginPlot_->widget(), 1);
     auto* hint = new QLabel(tr("Click a point to load its traces into the charts; Shift+click to overlay."));
@@ -143,6 +185,10 @@ bool AlphaExplorer::startSweep() {
     experiment::RunnerConfig base = provider_();
     joinWorker();
     points_.clear();
+    swept_ = base;
+    loaded_.reset();
+    overlayAlpha_.reset();
+    updateMarks();
     redrawPlots();
     cancel_ = false;
     running_ = true;
@@ -204,30 +250,133 @@ void AlphaExplorer::onDone(bool cancelled) {
     emit sweepFinished(cancelled);
 }
 
+std::vector<int> AlphaExplorer::paretoFront(const std::vector<SweepPoint>& points, int supply) {
+    // (mean error, energy, point) of the supply's successful points, by error then energy:
+    // a point is on the front when its energy is below that of every point with less error.
+    struct Entry {
+        double error, energy;
+        int index;
+    };
+    std::vector<Entry> e;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        if (!points[i].ok) continue;
+        for (const auto& l : points[i].lanes) {
+            if (l.supply == supply) e.push_back({l.meanError_m, l.energy_J, static_cast<int>(i)});
+        }
+    }
+    std::sort(e.begin(), e.end(), [](const Entry& a, const Entry& b) {
+        return a.error < b.error || (a.error == b.error && a.energy < b.energy);
+    });
+    std::vector<int> front;
+    double best = std::numeric_limits<double>::infinity();
+    for (const Entry& x : e) {
+        if (x.energy < best) {
+            front.push_back(x.index);
+            best = x.energy;
+        }
+    }
+    return front;
+}
+
+QString AlphaExplorer::describePoint(int index, int supply) const {
+    if (index < 0 || index >= static_cast<int>(points_.size())) return {};
+    const SweepPoint& p = points_[static_cast<std::size_t>(index)];
+    const auto lane = std::find_if(p.lanes.begin(), p.lanes.end(), [supply](const auto& l) { return l.supply == supply; });
+    if (lane == p.lanes.end()) return {};
+    const experiment::Experiment& ex = swept_.experiment;
+    const QString experimentName = QString::fromStdString(ex.title.empty() ? ex.id : ex.title);
+    QString text = tr("alpha = %1, %2").arg(alphaText(p.alpha), supplyTitle(supply));
+    text += QLatin1Char('\n') + tr("energy %1 kJ").arg(lane->energy_J * kKJ, 0, 'f', 3);
+    text += QLatin1Char('\n') + tr("mean |e| %1 mm, max |e| %2 mm")
+                                    .arg(lane->meanError_m * kMm, 0, 'f', 3)
+                                    .arg(lane->maxError_m * kMm, 0, 'f', 3);
+    text += QLatin1Char('\n') + tr("max margin %1 bar").arg(lane->maxMargin_Pa * kBarPerPa, 0, 'f', 1);
+    text += QLatin1Char('\n') + tr("experiment: %1").arg(experimentName);
+    text += QLatin1Char('\n') + tr("controller: %1").arg(QString::fromLatin1(control::controllerName(swept_.controller)));
+    text += QLatin1Char('\n') +
+            tr("plant: %1").arg(QString::fromStdString(model::describeProfile(swept_.experiment.applyTo(swept_.params))));
+    if (loaded_ && *loaded_ == p.alpha) text += QLatin1Char('\n') + tr("loaded in the charts");
+    if (overlayAlpha_ && *overlayAlpha_ == p.alpha) text += QLatin1Char('\n') + tr("overlay in the charts");
+    return text;
+}
+
+void AlphaExplorer::showHover(Plot* plot, int trace, int index) {
+    if (trace != kVspcPoints && trace != kLsPoints) {
+        plot->setCursorText({});
+        return;
+    }
+    const auto& map = traceToPoint_[static_cast<std::size_t>(trace)];
+    if (index < 0 || index >= static_cast<int>(map.size())) return;
+    plot->setCursorText(describePoint(map[static_cast<std::size_t>(index)], trace == kVspcPoints ? 1 : 2));
+}
+
+void AlphaExplorer::markLoaded(std::optional<double> alpha, bool asOverlay) {
+    (asOverlay ? overlayAlpha_ : loaded_) = alpha;
+    updateMarks();
+}
+
+void AlphaExplorer::updateMarks() {
+    const QString loadedName = loaded_ ? tr("loaded: alpha = %1").arg(alphaText(*loaded_)) : QString();
+    const QString overlayName = overlayAlpha_ ? tr("overlay: alpha = %1").arg(alphaText(*overlayAlpha_)) : QString();
+    for (Plot* p : {errorPlot_, marginPlot_}) {
+        p->setTraceName(kLoadedMark, loadedName);
+        p->setTraceName(kOverlayMark, overlayName);
+    }
+    QStringList parts;
+    if (loaded_) parts << tr("Charts: alpha = %1").arg(alphaText(*loaded_));
+    if (overlayAlpha_) parts << tr("overlay: alpha = %1").arg(alphaText(*overlayAlpha_));
+    loadedLabel_->setText(parts.join(QStringLiteral(" · ")));
+    redrawPlots();
+}
+
 void AlphaExplorer::redrawPlots() {
     traceToPoint_.assign(2, {});
     for (int which = 0; which < 2; ++which) {
         Plot* plot = which == 0 ? errorPlot_ : marginPlot_;
+        const auto xOf = [which](const SweepPoint::Lane& l) {
+            return which == 0 ? l.meanError_m * kMm : l.maxMargin_Pa * kBarPerPa;
+        };
         double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
+        QList<QPointF> loadedPts, overlayPts;
         for (int s = 1; s < 3; ++s) {
             QList<QPointF> pts;
             std::vector<int> map;
             for (std::size_t i = 0; i < points_.size(); ++i) {
                 for (const auto& l : points_[i].lanes) {
                     if (l.supply != s || !points_[i].ok) continue;
-                    const double x = which == 0 ? l.meanError_m * 1e3 : l.maxMargin_Pa * 1e-5;
-                    const double y = l.energy_J / 1000.0;
+                    const double x = xOf(l);
+                    const double y = l.energy_J * kKJ;
                     pts.append(QPointF(x, y));
                     map.push_back(static_cast<int>(i));
+                    if (loaded_ && *loaded_ == points_[i].alpha) loadedPts.append(QPointF(x, y));
+                    if (overlayAlpha_ && *overlayAlpha_ == points_[i].alpha) overlayPts.append(QPointF(x, y));
                     xlo = std::min(xlo, x);
                     xhi = std::max(xhi, x);
                     ylo = std::min(ylo, y);
                     yhi = std::max(yhi, y);
                 }
             }
-            plot->setTraceData(s - 1, pts);
-            if (which == 0) traceToPoint_[static_cast<std::size_t>(s - 1)] = map;
+            plot->setTraceData(s == 1 ? kVspcPoints : kLsPoints, pts);
+            traceToPoint_[static_cast<std::size_t>(s - 1)] = map;
+            if (which == 0) {
+                // The staircase through the front: from each point level to the next one's
+                // error, then down to its energy (every point right of it costs at least as much).
+                QList<QPointF> stairs;
+                for (int idx : paretoFront(points_, s)) {
+                    for (const auto& l : points_[static_cast<std::size_t>(idx)].lanes) {
+                        if (l.supply != s) continue;
+                        const QPointF q(xOf(l), l.energy_J * kKJ);
+                        if (!stairs.isEmpty()) stairs.append(QPointF(q.x(), stairs.back().y()));
+                        stairs.append(q);
+                    }
+                }
+                plot->setTraceData(s == 1 ? kVspcFront : kLsFront, stairs);
+            }
         }
+        plot->setTraceData(kLoadedMark, loadedPts);
+        plot->setTraceData(kOverlayMark, overlayPts);
+        plot->setTraceVisible(kLoadedMark, loaded_.has_value());
+        plot->setTraceVisible(kOverlayMark, overlayAlpha_.has_value());
         if (xhi >= xlo) {
             const double px = std::max((xhi - xlo) * 0.1, std::abs(xhi) * 0.02 + 1e-6);
             plot->setXRange(xlo - px, xhi + px);

@@ -3,10 +3,17 @@
 // std::thread, runSimulation per point, cancellable between points through an atomic flag),
 // and plots supply energy against tracking error and against the pressure margin, per
 // supply. Clicking a point asks the main window to load that run's traces (Shift+click, or
-// the overlay box, loads it as the overlay for comparison).
+// the overlay box, loads it as the overlay for comparison); the loaded point and the overlay
+// point are ringed and named in the legend. Hovering a point shows its alpha, the swept
+// experiment, controller and plant profile, its energy and errors. The energy-vs-error plot
+// draws each supply's Pareto front: the points no other point beats in both energy and mean
+// tracking error, joined as a staircase (the best energy reachable for a given error).
+#include <QList>
+#include <QPointF>
 #include <QWidget>
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -54,6 +61,18 @@ public:
     Plot* marginPlot() const { return marginPlot_; }
     // A config for the alpha of point i (for re-running it with a recorder).
     static experiment::RunnerConfig withAlpha(experiment::RunnerConfig c, double alpha);
+    // Marks the run loaded into the charts (asOverlay: the overlay run); nullopt clears it.
+    // A click marks the point it asks to load.
+    void markLoaded(std::optional<double> alpha, bool asOverlay);
+    std::optional<double> loadedAlpha() const { return loaded_; }
+    std::optional<double> overlayAlpha() const { return overlayAlpha_; }
+    // The read-out of lane `supply` of point `index` (what hovering it shows).
+    QString describePoint(int index, int supply) const;
+    // Indices of the points whose `supply` lane no other point beats in both supply energy and
+    // mean tracking error (failed points left out), by ascending error.
+    static std::vector<int> paretoFront(const std::vector<SweepPoint>& points, int supply);
+    // Plot trace indices (the same on both plots for the scatter and the marks).
+    enum Trace { kVspcPoints = 0, kLsPoints = 1, kLoadedMark = 2, kOverlayMark = 3, kVspcFront = 4, kLsFront = 5 };
 
 signals:
     void pointFinished(int index);
@@ -65,6 +84,8 @@ private:
     void onDone(bool cancelled);
     void redrawPlots();
     void joinWorker();
+    void showHover(Plot* plot, int trace, int index);
+    void updateMarks();
 
     ConfigProvider provider_;
     sim::IntegratorConfig integrator_ = sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4);
@@ -72,6 +93,8 @@ private:
     std::atomic<bool> cancel_{false};
     bool running_ = false;
     std::vector<SweepPoint> points_;
+    experiment::RunnerConfig swept_;  // the configuration the points were swept from
+    std::optional<double> loaded_, overlayAlpha_;
     std::vector<std::vector<int>> traceToPoint_;  // per trace: point index of each plotted point
     QDoubleSpinBox* from_ = nullptr;
     QDoubleSpinBox* to_ = nullptr;
@@ -81,6 +104,7 @@ private:
     QProgressBar* progress_ = nullptr;
     QLabel* message_ = nullptr;
     QCheckBox* overlay_ = nullptr;
+    QLabel* loadedLabel_ = nullptr;
     Plot* errorPlot_ = nullptr;
     Plot* marginPlot_ = nullptr;
 };

@@ -24,7 +24,8 @@ inline constexpr double kLpmPerM3s = 60000.0;  // m^3/s -> L/min
 namespace ch {
 inline double xd(const experiment::Sample& s) { return s.xd_m * kMm; }
 inline double x(const experiment::Sample& s) { return s.x_m * kMm; }
-inline double error(const experiment::Sample& s) { return (s.xd_m - s.x_m) * kMm; }
+// Tracking error e = x - x_d (MODEL.md, as the metrics): positive where x is above x_d.
+inline double error(const experiment::Sample& s) { return (s.x_m - s.xd_m) * kMm; }
 inline double p1(const experiment::Sample& s) { return s.p1_Pa * kBarPerPa; }
 inline double p2(const experiment::Sample& s) { return s.p2_Pa * kBarPerPa; }
 inline double ps(const experiment::Sample& s) { return s.ps_Pa * kBarPerPa; }

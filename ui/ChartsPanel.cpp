@@ -24,7 +24,13 @@ const QColor kDark(0x34, 0x3a, 0x40);
 const QColor kRed(0xd6, 0x27, 0x28);
 const QColor kPurple(0x94, 0x67, 0xbd);
 const QColor kTeal(0x17, 0xbe, 0xcf);
-const QColor kOverlay(0x8e, 0x44, 0xad);
+// The overlay run: near-black, half transparent, dash-dot (no channel draws dash-dot, and the
+// margin's purple dots stay distinct from it).
+const QColor kOverlay(0x20, 0x20, 0x20, 150);
+constexpr Qt::PenStyle kOverlayStyle = Qt::DashDotLine;
+// Run phases shaded behind the traces (translucent over the white plot area).
+const QColor kApproachBand(0x5d, 0xa5, 0xda, 55);
+const QColor kTrippedBand(0xe0, 0x4b, 0x3c, 60);
 }  // namespace
 
 QString ChartsPanel::chartName(int chart) {
@@ -36,6 +42,28 @@ QString ChartsPanel::chartName(int chart) {
         case kFlow: return QStringLiteral("pump-flow");
     }
     return QStringLiteral("chart");
+}
+
+QString ChartsPanel::unitOf(int chart) {
+    switch (chart) {
+        case kPosition:
+        case kError: return QStringLiteral("mm");
+        case kPressure: return QStringLiteral("bar");
+        case kCommand: return QStringLiteral("V");
+        case kFlow: return QStringLiteral("L/min");
+    }
+    return {};
+}
+
+QString ChartsPanel::valueTitle(int chart) {
+    switch (chart) {
+        case kPosition: return tr("position [mm]");
+        case kError: return tr("e = x - x_d [mm]");
+        case kPressure: return tr("pressure [bar]");
+        case kCommand: return tr("command [V]");
+        case kFlow: return tr("pump flow [L/min]");
+    }
+    return {};
 }
 
 ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
@@ -84,14 +112,15 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     auto* grid = new QGridLayout;
     grid->setContentsMargins(2, 2, 2, 2);
     grid->setSpacing(2);
-    const QString titles[kChartCount] = {tr("Position"), tr("Tracking error x_d - x"), tr("Pressures"),
+    const QString titles[kChartCount] = {tr("Position"), tr("Tracking error e = x - x_d"), tr("Pressures"),
                                          tr("Commands"), tr("Pump flow (all supplies)")};
-    const QString units[kChartCount] = {"mm", "mm", "bar", "V", "L/min"};
     for (int c = 0; c < kChartCount; ++c) {
         Plot* p = makePlot(this);
         p->setTitle(titles[c]);
-        // No time-axis title: it costs a text row that small charts need for tick labels.
-        p->setAxisTitles(QString(), units[c]);
+        // No time-axis title: it costs a text row that small charts need for tick labels; the
+        // value axis only names the unit (the chart's title names the quantity). An exported
+        // image has both in full (exportChart).
+        p->setAxisTitles(QString(), unitOf(c));
         p->widget()->setObjectName("chart-" + chartName(c));
         plots_.push_back(p);
         connect(p, &Plot::userXRangeChanged, this, [this, c](double lo, double hi) { onUserRange(c, lo, hi); });
@@ -114,18 +143,18 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
 
     addTrace(kPosition, {tr("x_d"), "mm", ch::xd, kDark, Qt::DashLine});
     addTrace(kPosition, {tr("x"), "mm", ch::x, kBlue});
-    addTrace(kPosition, {tr("x (overlay)"), "mm", ch::x, kOverlay, Qt::DotLine}, -1, true);
+    addTrace(kPosition, {tr("x"), "mm", ch::x, kOverlay, kOverlayStyle}, -1, true);
     addTrace(kError, {tr("e"), "mm", ch::error, kRed});
-    addTrace(kError, {tr("e (overlay)"), "mm", ch::error, kOverlay, Qt::DotLine}, -1, true);
+    addTrace(kError, {tr("e"), "mm", ch::error, kOverlay, kOverlayStyle}, -1, true);
     addTrace(kPressure, {tr("p1"), "bar", ch::p1, kBlue});
     addTrace(kPressure, {tr("p2"), "bar", ch::p2, kTeal});
     addTrace(kPressure, {tr("ps"), "bar", ch::ps, kRed});
     addTrace(kPressure, {tr("p_sd"), "bar", ch::psd, kDark, Qt::DashLine});
     addTrace(kPressure, {tr("margin"), "bar", ch::margin, kPurple, Qt::DotLine});
-    addTrace(kPressure, {tr("ps (overlay)"), "bar", ch::ps, kOverlay, Qt::DotLine}, -1, true);
+    addTrace(kPressure, {tr("ps"), "bar", ch::ps, kOverlay, kOverlayStyle}, -1, true);
     addTrace(kCommand, {tr("u_d"), "V", ch::u, kBlue});
     addTrace(kCommand, {tr("u_rv"), "V", ch::urv, kRed});
-    addTrace(kCommand, {tr("u_d (overlay)"), "V", ch::u, kOverlay, Qt::DotLine}, -1, true);
+    addTrace(kCommand, {tr("u_d"), "V", ch::u, kOverlay, kOverlayStyle}, -1, true);
     // Fixed and VSPC pumps deliver the same Q_fix: the VSPC line is dashed over the fixed one.
     for (int s = 0; s < model::kSupplyCount; ++s) {
         addTrace(kFlow, {supplyTitle(s), "L/min", ch::flow, supplyColor(s), s == 1 ? Qt::DashLine : Qt::SolidLine}, s);
@@ -149,9 +178,15 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
 }
 
 void ChartsPanel::addTrace(int chart, const Channel& c, int supply, bool overlay) {
-    TraceStyle st{c.name, c.color, c.style, overlay ? 1.4 : (supply == 0 ? 3.0 : 1.6), false};
+    TraceStyle st{c.name, c.color, c.style, overlay ? 1.5 : (supply == 0 ? 3.0 : 1.6), false};
     const int idx = plots_[static_cast<std::size_t>(chart)]->addTrace(st);
     traces_.push_back({chart, idx, c, supply, overlay});
+}
+
+// Legend and read-out name: the channel, and for an overlay trace the overlay's label.
+QString ChartsPanel::traceLabel(const Trace& t) const {
+    if (!t.overlay) return t.channel.name;
+    return QStringLiteral("%1 (%2)").arg(t.channel.name, overlayName_.isEmpty() ? tr("overlay") : overlayName_);
 }
 
 void ChartsPanel::setStore(const SampleStore* store) {
@@ -161,8 +196,12 @@ void ChartsPanel::setStore(const SampleStore* store) {
 
 void ChartsPanel::setOverlay(const SampleStore* overlay, const QString& label) {
     overlay_ = overlay;
+    overlayName_ = overlay ? label : QString();
     for (const auto& t : traces_) {
-        if (t.overlay) plots_[static_cast<std::size_t>(t.chart)]->setTraceVisible(t.index, overlay != nullptr);
+        if (!t.overlay) continue;
+        Plot* p = plots_[static_cast<std::size_t>(t.chart)];
+        p->setTraceName(t.index, traceLabel(t));
+        p->setTraceVisible(t.index, overlay != nullptr);
     }
     overlayLabel_->setText(overlay ? tr("overlay: %1").arg(label) : QString());
     redraw();
@@ -213,16 +252,35 @@ void ChartsPanel::onUserRange(int chart, double lo, double hi) {
     redraw();
 }
 
+bool ChartsPanel::timeSpan(double& first, double& last) const {
+    bool any = false;
+    for (const SampleStore* s : {store_, overlay_}) {
+        if (!s) continue;
+        for (int l = 0; l < s->laneCount(); ++l) {
+            const auto& v = s->lane(l);
+            if (v.empty()) continue;
+            first = any ? std::min(first, v.front().t_s) : v.front().t_s;
+            last = any ? std::max(last, v.back().t_s) : v.back().t_s;
+            any = true;
+        }
+    }
+    return any;
+}
+
 void ChartsPanel::xRange(double& lo, double& hi) const {
-    const double end = std::max(store_ ? store_->endTime_s() : 0.0, overlay_ ? overlay_->endTime_s() : 0.0);
+    // The approach runs at t < 0: the views begin at the first sample then, else at 0.
+    double first = 0.0, last = 0.0;
+    if (!timeSpan(first, last)) first = last = 0.0;
+    const double start = std::min(first, 0.0);
+    const double end = std::max(last, 0.0);
     switch (mode_) {
         case ViewMode::Rolling:
-            hi = std::max(end, window_);
+            hi = std::max(last, start + window_);
             lo = hi - window_;
             break;
         case ViewMode::WholeRun:
-            lo = 0.0;
-            hi = std::max({duration_, end, 0.1});
+            lo = start;
+            hi = std::max({duration_, end, lo + 0.1});
             break;
         case ViewMode::Manual:
             lo = manualLo_;
@@ -258,11 +316,53 @@ void simplifyForDisplay(const Plot& p, double lo, double hi, QList<QPointF>& pts
 
 }  // namespace
 
+void ChartsPanel::scanLanes() {
+    scans_.erase(std::remove_if(scans_.begin(), scans_.end(),
+                                [this](const Scan& s) { return s.store != store_ && s.store != overlay_; }),
+                 scans_.end());
+    for (const SampleStore* src : {store_, overlay_}) {
+        if (!src) continue;
+        for (int lane = 0; lane < src->laneCount(); ++lane) {
+            auto it = std::find_if(scans_.begin(), scans_.end(),
+                                   [&](const Scan& s) { return s.store == src && s.lane == lane; });
+            if (it == scans_.end()) {
+                scans_.push_back({src, lane, LaneScan()});
+                it = scans_.end() - 1;
+            }
+            const auto& samples = src->lane(lane);
+            it->scan.update({src, src->generation(), lane}, samples.data(), samples.size());
+        }
+    }
+}
+
+const LaneScan* ChartsPanel::scanOf(const SampleStore* store, int lane) const {
+    for (const Scan& s : scans_) {
+        if (s.store == store && s.lane == lane) return &s.scan;
+    }
+    return nullptr;
+}
+
+QList<PlotBand> ChartsPanel::bands() const {
+    QList<PlotBand> out;
+    const LaneScan* scan = store_ ? scanOf(store_, store_->laneOfSupply(supply_)) : nullptr;
+    if (!scan) return out;
+    for (const LaneScan::Interval& iv : scan->intervals()) {
+        if (iv.flag == experiment::kSampleApproach) out.append({iv.t0_s, iv.t1_s, kApproachBand, tr("approach")});
+        else if (iv.flag == experiment::kSampleTripped) out.append({iv.t0_s, iv.t1_s, kTrippedBand, tr("tripped")});
+    }
+    return out;
+}
+
 void ChartsPanel::redraw() {
+    scanLanes();
     double lo = 0.0, hi = 1.0;
     xRange(lo, hi);
+    const QList<PlotBand> phaseBands = bands();
     for (Plot* p : plots_) p->beginUpdate();
-    for (Plot* p : plots_) p->setXRange(lo, hi);
+    for (Plot* p : plots_) {
+        p->setXRange(lo, hi);
+        p->setBands(phaseBands);
+    }
     // Traces reading the same lane at the same column count are decimated in one pass, each
     // group by its own incremental decimator (kept across redraws while the group exists).
     const std::size_t nt = traces_.size();
@@ -300,8 +400,9 @@ void ChartsPanel::redraw() {
         }
         it->used = true;
         const auto& samples = src->lane(lane);
+        const LaneScan* scan = scanOf(src, lane);
         it->decimator.run({src, src->generation(), lane}, samples.data(), samples.size(), gets.data(), gets.size(), lo,
-                          hi, columns, outs.data());
+                          hi, columns, outs.data(), scan ? scan->gap_s() : kNoGap);
     }
     decimators_.erase(std::remove_if(decimators_.begin(), decimators_.end(), [](const GroupDecimator& g) { return !g.used; }),
                       decimators_.end());
@@ -319,6 +420,11 @@ void ChartsPanel::redraw() {
 QString ChartsPanel::cursorText(int chart, double t) const {
     if (!store_) return {};
     QString text = QStringLiteral("t = %1 s").arg(t, 0, 'f', 3);
+    if (const experiment::Sample* s = store_->nearest(store_->laneOfSupply(supply_), t); s && std::abs(s->t_s - t) <= 0.5) {
+        if (s->flags & experiment::kSampleTripped) text += QStringLiteral("  ") + tr("tripped");
+        else if (s->flags & experiment::kSampleApproach) text += QStringLiteral("  ") + tr("approach");
+        else if (s->flags & experiment::kSampleHold) text += QStringLiteral("  ") + tr("hold");
+    }
     bool any = false;
     for (const auto& tr : traces_) {
         if (tr.chart != chart) continue;
@@ -327,7 +433,7 @@ QString ChartsPanel::cursorText(int chart, double t) const {
         const int lane = src->laneOfSupply(tr.supply >= 0 ? tr.supply : supply_);
         const experiment::Sample* s = src->nearest(lane, t);
         if (!s || std::abs(s->t_s - t) > 0.5) continue;
-        text += QStringLiteral("\n%1 = %2 %3").arg(tr.channel.name).arg(tr.channel.get(*s), 0, 'g', 5).arg(tr.channel.unit);
+        text += QStringLiteral("\n%1 = %2 %3").arg(traceLabel(tr)).arg(tr.channel.get(*s), 0, 'g', 5).arg(tr.channel.unit);
         any = true;
     }
     return any ? text : QString();
@@ -338,8 +444,13 @@ void ChartsPanel::updateCursor() {
     plots_[static_cast<std::size_t>(cursorChart_)]->setCursorText(cursorText(cursorChart_, cursorT_));
 }
 
-bool ChartsPanel::exportChart(int chart, const QString& path) {
-    return plots_[static_cast<std::size_t>(chart)]->saveImage(path);
+bool ChartsPanel::exportChart(int chart, const QString& path, double scale) {
+    if (chart < 0 || chart >= kChartCount) return false;
+    Plot* p = plots_[static_cast<std::size_t>(chart)];
+    p->setAxisTitles(tr("t [s]"), valueTitle(chart));
+    const bool ok = p->saveImage(path, scale);
+    p->setAxisTitles(QString(), unitOf(chart));
+    return ok;
 }
 
 }  // namespace ehss::ui

@@ -4,6 +4,9 @@
 // time except for the pump flow, which compares all lanes. The time axes are linked: a rolling
 // window (default 20 s) or the whole run, and the user's zoom/pan (which stops following the
 // live edge until Follow or a double click). redraw() decimates from the full-resolution store.
+// Run phases of the shown lane (approach before the experiment clock, t < 0; tripped by the
+// safety supervisor) are shaded on every chart; a gap in a lane's samples (more than 3 sample
+// periods without one) breaks its lines instead of bridging it.
 #include <QList>
 #include <QPointF>
 #include <QWidget>
@@ -11,6 +14,7 @@
 
 #include "Channels.h"
 #include "Decimate.h"
+#include "plot/Plot.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -19,7 +23,6 @@ class QLabel;
 
 namespace ehss::ui {
 
-class Plot;
 class SampleStore;
 
 class ChartsPanel : public QWidget {
@@ -31,7 +34,8 @@ public:
     explicit ChartsPanel(QWidget* parent = nullptr);
 
     void setStore(const SampleStore* store);
-    // A second run drawn dashed over the first (nullptr removes it).
+    // A second run drawn over the first (grey dash-dot, its legend entries named with the
+    // label; nullptr removes it).
     void setOverlay(const SampleStore* overlay, const QString& label);
     void setDuration(double duration_s) { duration_ = duration_s; }
     void setWindow(double seconds);
@@ -46,8 +50,16 @@ public:
     void redraw();
     Plot* plot(int chart) const { return plots_[static_cast<std::size_t>(chart)]; }
     int pointCount(int chart, int trace) const;
-    bool exportChart(int chart, const QString& path);
+    // PNG or SVG by the suffix, with both axis titles ("t [s]" and the quantity with its unit)
+    // though the charts on screen leave the time title out. scale: device pixels per pixel of
+    // a PNG (1, 2, 4 for print); an SVG is vector and ignores it.
+    bool exportChart(int chart, const QString& path, double scale = 1.0);
     static QString chartName(int chart);
+    // The value-axis title of an exported chart, e.g. "pressure [bar]"; on screen the unit.
+    static QString valueTitle(int chart);
+    static QString unitOf(int chart);
+    // The shaded run phases now drawn (the same on every chart).
+    QList<PlotBand> bands() const;
 
 signals:
     void viewChanged();
@@ -65,6 +77,12 @@ private:
     void onUserRange(int chart, double lo, double hi);
     void updateCursor();
     QString cursorText(int chart, double t) const;
+    // Brings the phase and period scan of every lane of the store and the overlay up to date.
+    void scanLanes();
+    const LaneScan* scanOf(const SampleStore* store, int lane) const;
+    // Earliest and latest sample time over the lanes of the store and the overlay.
+    bool timeSpan(double& first, double& last) const;
+    QString traceLabel(const Trace& t) const;
 
     const SampleStore* store_ = nullptr;
     const SampleStore* overlay_ = nullptr;
@@ -80,6 +98,13 @@ private:
         bool used;
     };
     std::vector<GroupDecimator> decimators_;
+    struct Scan {
+        const SampleStore* store;
+        int lane;
+        LaneScan scan;
+    };
+    std::vector<Scan> scans_;
+    QString overlayName_;
     ViewMode mode_ = ViewMode::Rolling;
     ViewMode followMode_ = ViewMode::Rolling;
     double window_ = 20.0;

@@ -29,14 +29,19 @@ ColumnExtremes reduceColumn(const experiment::Sample* samples, std::size_t i, st
 }  // namespace
 
 void decimateMinMaxMulti(const experiment::Sample* samples, std::size_t n, const SampleGetter* gets,
-                         std::size_t channels, double t0_s, double t1_s, int columns, QList<QPointF>* const* outs) {
+                         std::size_t channels, double t0_s, double t1_s, int columns, QList<QPointF>* const* outs,
+                         double gap_s) {
     if (n == 0 || channels == 0) return;
     columns = std::max(columns, 1);
+    const auto gapBefore = [&](std::size_t i) { return i > 0 && samples[i].t_s - samples[i - 1].t_s > gap_s; };
     if (n <= static_cast<std::size_t>(2 * columns) || !(t1_s > t0_s)) {
         for (std::size_t k = 0; k < channels; ++k) {
             QList<QPointF>& out = *outs[k];
             out.reserve(out.size() + static_cast<qsizetype>(n));
-            for (std::size_t i = 0; i < n; ++i) out.append(QPointF(samples[i].t_s, gets[k](samples[i])));
+            for (std::size_t i = 0; i < n; ++i) {
+                if (gapBefore(i)) out.append(gapBreak(samples[i - 1].t_s, samples[i].t_s));
+                out.append(QPointF(samples[i].t_s, gets[k](samples[i])));
+            }
         }
         return;
     }
@@ -51,7 +56,9 @@ void decimateMinMaxMulti(const experiment::Sample* samples, std::size_t n, const
         const double tEnd = t0_s + (c + 1.0) / scale;
         std::size_t j = i + 1;
         while (j < n && samples[j].t_s < tEnd) ++j;
+        const bool gap = gapBefore(i);
         for (std::size_t k = 0; k < channels; ++k) {
+            if (gap) outs[k]->append(gapBreak(samples[i - 1].t_s, samples[i].t_s));
             const ColumnExtremes e = reduceColumn(samples, i, j, gets[k]);
             outs[k]->append(e.a);
             if (e.two) outs[k]->append(e.b);
@@ -61,9 +68,9 @@ void decimateMinMaxMulti(const experiment::Sample* samples, std::size_t n, const
 }
 
 void decimateMinMax(const experiment::Sample* samples, std::size_t n, SampleGetter get,
-                    double t0_s, double t1_s, int columns, QList<QPointF>& out) {
+                    double t0_s, double t1_s, int columns, QList<QPointF>& out, double gap_s) {
     QList<QPointF>* outs[1] = {&out};
-    decimateMinMaxMulti(samples, n, &get, 1, t0_s, t1_s, columns, outs);
+    decimateMinMaxMulti(samples, n, &get, 1, t0_s, t1_s, columns, outs, gap_s);
 }
 
 namespace {
@@ -140,6 +147,7 @@ void IncrementalDecimator::reset() {
     source_ = {};
     gets_.clear();
     width_ = 0.0;
+    gap_ = kNoGap;
     cols_.clear();
     pairs_.clear();
     head_ = 0;
@@ -167,7 +175,7 @@ std::size_t IncrementalDecimator::appendColumns(const experiment::Sample* sample
         std::size_t j = i + 1;
         while (j < n && samples[j].t_s < tEnd) ++j;
         scanned_ += j - i;
-        cols_.push_back({k, i});
+        cols_.push_back({k, i, i > 0 && t - samples[i - 1].t_s > gap_});
         for (std::size_t c = 0; c < m; ++c) {
             const ColumnExtremes e = reduceColumn(samples, i, j, gets_[c]);
             pairs_.push_back({e.a, e.b, e.two});
@@ -179,12 +187,14 @@ std::size_t IncrementalDecimator::appendColumns(const experiment::Sample* sample
 
 void IncrementalDecimator::run(const Source& source, const experiment::Sample* samples, std::size_t n,
                                const SampleGetter* gets, std::size_t channels, double t0_s, double t1_s,
-                               int columns, QList<QPointF>* const* outs) {
+                               int columns, QList<QPointF>* const* outs, double gap_s) {
     scanned_ = 0;
     if (channels == 0) return;
     columns = std::max(columns, 1);
     if (!(t1_s > t0_s) || !std::isfinite(t0_s) || !std::isfinite(t1_s)) {
-        for (std::size_t c = 0; c < channels; ++c) decimateMinMax(samples, n, gets[c], t0_s, t1_s, columns, *outs[c]);
+        for (std::size_t c = 0; c < channels; ++c) {
+            decimateMinMax(samples, n, gets[c], t0_s, t1_s, columns, *outs[c], gap_s);
+        }
         reset();
         return;
     }
@@ -194,7 +204,7 @@ void IncrementalDecimator::run(const Source& source, const experiment::Sample* s
     if (width_ > 0.0 && std::abs(width - width_) <= 1e-9 * width_) width = width_;
     const auto kLo = static_cast<std::int64_t>(std::floor(t0_s / width)) - 1;
     const auto kHi = static_cast<std::int64_t>(std::floor(t1_s / width)) + 1;
-    const bool sameKey = source == source_ && width == width_ && gets_.size() == channels &&
+    const bool sameKey = source == source_ && width == width_ && gap_s == gap_ && gets_.size() == channels &&
                          std::equal(gets_.begin(), gets_.end(), gets);
     // Reusable when nothing left of the cached start is wanted and the history only grew.
     bool usable = sameKey && kStart_ <= kLo && next_ <= n;
@@ -209,6 +219,7 @@ void IncrementalDecimator::run(const Source& source, const experiment::Sample* s
         source_ = source;
         gets_.assign(gets, gets + channels);
         width_ = width;
+        gap_ = gap_s;
         kStart_ = kLo;
         const double tFirst = static_cast<double>(kLo) * width;
         next_ = static_cast<std::size_t>(
@@ -229,14 +240,63 @@ void IncrementalDecimator::run(const Source& source, const experiment::Sample* s
         head_ = 0;
     }
     for (std::size_t c = 0; c < channels; ++c) outs[c]->reserve(outs[c]->size() + 2 * (columns + 3));
+    bool any = false;  // no break before the first column shown: nothing to break from
     for (std::size_t col = head_; col < cols_.size() && cols_[col].k <= kHi; ++col) {
         if (cols_[col].k < kLo) continue;
+        const bool gap = any && cols_[col].gapBefore;
+        any = true;
         for (std::size_t c = 0; c < channels; ++c) {
+            if (gap) {
+                const std::size_t f = cols_[col].first;
+                outs[c]->append(gapBreak(samples[f - 1].t_s, samples[f].t_s));
+            }
             const Pair& p = pairs_[col * channels + c];
             outs[c]->append(p.a);
             if (p.two) outs[c]->append(p.b);
         }
     }
+}
+
+void LaneScan::update(const IncrementalDecimator::Source& source, const experiment::Sample* samples, std::size_t n) {
+    if (!started_ || !(source == source_) || n < next_) {
+        source_ = source;
+        started_ = true;
+        next_ = 0;
+        intervals_.clear();
+        open_.clear();
+        steps_.clear();
+        period_ = 0.0;
+    }
+    scanned_ = n - next_;
+    constexpr std::size_t kSteps = 15;
+    for (std::size_t i = next_; i < n; ++i) {
+        const experiment::Sample& s = samples[i];
+        if (period_ == 0.0 && i > 0 && s.t_s > samples[i - 1].t_s) {
+            steps_.push_back(s.t_s - samples[i - 1].t_s);
+            if (steps_.size() == kSteps) {
+                std::nth_element(steps_.begin(), steps_.begin() + kSteps / 2, steps_.end());
+                period_ = steps_[kSteps / 2];
+            }
+        }
+        // Close the phases this sample is out of; open or extend the ones it is in.
+        for (std::size_t k = 0; k < open_.size();) {
+            Interval& iv = intervals_[open_[k].second];
+            iv.t1_s = s.t_s;
+            if (s.flags & open_[k].first) {
+                ++k;
+            } else {
+                open_.erase(open_.begin() + static_cast<std::ptrdiff_t>(k));
+            }
+        }
+        for (std::uint32_t bit = 1; bit != 0 && bit <= flags_; bit <<= 1) {
+            if (!(flags_ & bit) || !(s.flags & bit)) continue;
+            const bool isOpen = std::any_of(open_.begin(), open_.end(), [bit](const auto& o) { return o.first == bit; });
+            if (isOpen) continue;
+            intervals_.push_back({s.t_s, s.t_s, bit});
+            open_.emplace_back(bit, intervals_.size() - 1);
+        }
+    }
+    next_ = n;
 }
 
 }  // namespace ehss::ui

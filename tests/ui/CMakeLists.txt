@@ -6,3 +6,5 @@ ehss_add_test(NAME tst_ui_screenshot SOURCES tst_screenshot.cpp LIBS Qt6::Gui LA
 target_compile_definitions(tst_ui_screenshot PRIVATE EHSS_LAB_EXE="$<TARGET_FILE:ehss-lab>")
 add_dependencies(tst_ui_screenshot ehss-lab)
 ehss_add_test(NAME tst_ui_help SOURCES tst_help.cpp LIBS ehss_ui LABELS ui GUI)
+ehss_add_test(NAME tst_ui_charts SOURCES tst_charts.cpp LIBS ehss_ui LABELS ui GUI TIMEOUT 120)
+ehss_add_test(NAME tst_ui_charts_explorer SOURCES tst_charts_explorer.cpp LIBS ehss_ui LABELS ui GUI TIMEOUT 180)

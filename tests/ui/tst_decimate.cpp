@@ -2,7 +2,9 @@
 // bounded by two per column, small inputs pass through unchanged, time order is kept.
 // Sub-pixel simplification: every dropped point lies within the tolerance of the kept line,
 // a spike and the extremes of a sine survive, a straight line collapses to its ends, NaN
-// points split the line and are kept.
+// points split the line and are kept. Gaps (no samples for more than the threshold) become
+// breaks, with negative times (the approach) and held times; the lane scan finds the run
+// phases and the sample period reading only new samples.
 #include <QtTest>
 
 #include <algorithm>
@@ -200,6 +202,160 @@ private slots:
         ui::IncrementalDecimator().run({&all, 8, 0}, all.data(), all.size(), gets, 1, 10.0, 30.0, columns, of);
         QCOMPARE(o, f);
         QCOMPARE(o.front().x() < 10.0, true);  // one column left of the view: lines reach the edge
+    }
+    // A lane at 1 kHz from t0 with a hole [holeFrom, holeTo) where no sample arrived.
+    static std::vector<experiment::Sample> withHole(double t0, double t1, double holeFrom, double holeTo) {
+        std::vector<experiment::Sample> v;
+        for (std::int64_t k = std::llround(t0 * 1e3); k < std::llround(t1 * 1e3); ++k) {
+            const double t = static_cast<double>(k) * 1e-3;
+            if (t >= holeFrom && t < holeTo) continue;
+            experiment::Sample s;
+            s.t_s = t;
+            s.x_m = std::sin(t);
+            v.push_back(s);
+        }
+        return v;
+    }
+    static int breaks(const QList<QPointF>& pts) {
+        return static_cast<int>(std::count_if(pts.begin(), pts.end(), [](QPointF p) { return std::isnan(p.y()); }));
+    }
+    // A hole longer than the gap threshold gives one break, between the samples either side
+    // (incremental and fresh alike, the approach's negative times included); holes below it or
+    // without a threshold give none.
+    void gapsBecomeBreaks_data() {
+        QTest::addColumn<double>("t0");
+        QTest::addColumn<double>("holeFrom");
+        QTest::addColumn<double>("holeTo");
+        QTest::addColumn<int>("columns");
+        QTest::addColumn<double>("gap");
+        QTest::addColumn<int>("expected");
+        QTest::newRow("comm-loss-1s-decimated") << 0.0 << 4.0 << 5.0 << 600 << 0.003 << 1;
+        QTest::newRow("comm-loss-in-approach") << -3.0 << -2.0 << -1.5 << 600 << 0.003 << 1;
+        QTest::newRow("across-zero") << -3.0 << -0.2 << 0.3 << 600 << 0.003 << 1;
+        QTest::newRow("passthrough-small-input") << 0.0 << 4.0 << 5.0 << 6000 << 0.003 << 1;
+        QTest::newRow("two-periods-is-no-gap") << 0.0 << 4.0 << 4.001 << 6000 << 0.003 << 0;
+        QTest::newRow("no-threshold") << 0.0 << 4.0 << 5.0 << 600 << ui::kNoGap << 0;
+    }
+    void gapsBecomeBreaks() {
+        QFETCH(double, t0);
+        QFETCH(double, holeFrom);
+        QFETCH(double, holeTo);
+        QFETCH(int, columns);
+        QFETCH(double, gap);
+        QFETCH(int, expected);
+        const auto v = withHole(t0, t0 + 10.0, holeFrom, holeTo);
+        const ui::SampleGetter gets[1] = {getX};
+        const ui::IncrementalDecimator::Source src{&v, 1, 0};
+        // Grown in frames of 77 samples with the whole history in view, then compared.
+        ui::IncrementalDecimator live;
+        QList<QPointF> a;
+        for (std::size_t n = 77; n < v.size() + 77; n += 77) {
+            a.clear();
+            QList<QPointF>* oa[1] = {&a};
+            live.run(src, v.data(), std::min(n, v.size()), gets, 1, t0, t0 + 10.0, columns, oa, gap);
+        }
+        QList<QPointF> b;
+        QList<QPointF>* ob[1] = {&b};
+        ui::IncrementalDecimator().run(src, v.data(), v.size(), gets, 1, t0, t0 + 10.0, columns, ob, gap);
+        QList<QPointF> c;
+        ui::decimateMinMax(v.data(), v.size(), getX, t0, t0 + 10.0, columns, c, gap);
+        QCOMPARE(breaks(a), expected);
+        QCOMPARE(breaks(b), expected);
+        QCOMPARE(breaks(c), expected);
+        for (const QList<QPointF>* pts : {&a, &b, &c}) {
+            for (qsizetype i = 0; i < pts->size(); ++i) {
+                if (!std::isnan((*pts)[i].y())) continue;
+                // The break sits inside the hole, between the last sample before it and the
+                // first after it, so nothing is drawn across the hole.
+                QVERIFY(i > 0 && i + 1 < pts->size());
+                QVERIFY((*pts)[i - 1].x() < holeFrom);
+                QVERIFY((*pts)[i + 1].x() >= holeTo);
+                QVERIFY((*pts)[i].x() > (*pts)[i - 1].x() && (*pts)[i].x() < (*pts)[i + 1].x());
+            }
+        }
+        // Apart from the breaks the incremental result is the fresh one.
+        QCOMPARE(a.size(), b.size());
+        for (qsizetype i = 0; i < a.size(); ++i) {
+            QCOMPARE(a[i].x(), b[i].x());
+            QCOMPARE(std::isnan(a[i].y()), std::isnan(b[i].y()));
+            if (!std::isnan(a[i].y())) QCOMPARE(a[i].y(), b[i].y());
+        }
+    }
+    // A rolling window sliding over negative times (the approach) reuses its columns as over
+    // positive ones, and matches a decimation from scratch on the same column grid. (hi - lo
+    // of a sliding window wobbles in the last bits; the live decimator keeps its first width,
+    // so the reference is given that width first, with no samples, then recomputes all.)
+    void incrementalWithNegativeTimes() {
+        const auto v = withHole(-8.0, 4.0, 100.0, 100.0);
+        const ui::SampleGetter gets[1] = {getX};
+        const ui::IncrementalDecimator::Source src{&v, 3, 0};
+        ui::IncrementalDecimator live;
+        std::size_t worst = 0;
+        const double lo0 = v[999].t_s - 2.0, hi0 = v[999].t_s;
+        for (std::size_t n = 1000; n <= v.size(); n += 50) {
+            const double hi = v[n - 1].t_s, lo = hi - 2.0;
+            QList<QPointF> a, b;
+            QList<QPointF>* oa[1] = {&a};
+            QList<QPointF>* ob[1] = {&b};
+            live.run(src, v.data(), n, gets, 1, lo, hi, 400, oa, 0.003);
+            if (n > 1000) worst = std::max(worst, live.lastScanned());
+            ui::IncrementalDecimator fresh;
+            fresh.run({nullptr, 0, 0}, v.data(), 0, gets, 1, lo0, hi0, 400, ob, 0.003);
+            fresh.run(src, v.data(), n, gets, 1, lo, hi, 400, ob, 0.003);
+            QVERIFY(fresh.lastScanned() >= std::min<std::size_t>(n, 2000) - 10);  // recomputed
+            QCOMPARE(a, b);
+            if (lo > v.front().t_s) QVERIFY(a.front().x() < lo + 0.01);  // a column left of the view
+        }
+        // 50 new samples and the last 5 ms column again.
+        QVERIFY2(worst <= 50 + 2 * 5 + 2, qPrintable(QString("scanned %1 per frame").arg(worst)));
+    }
+    // Approach, then the experiment with a trip and a hold inside: the intervals and the
+    // period come out the same whether the lane is scanned at once or frame by frame, and a
+    // frame reads only its new samples.
+    void laneScanFindsPhasesIncrementally() {
+        std::vector<experiment::Sample> v;
+        auto add = [&](double t, std::uint32_t flags) {
+            experiment::Sample s;
+            s.t_s = t;
+            s.flags = flags;
+            v.push_back(s);
+        };
+        for (int k = -2000; k < 0; ++k) add(k * 1e-3, experiment::kSampleApproach);
+        for (int k = 0; k < 3000; ++k) add(k * 1e-3, k >= 1200 && k < 1500 ? experiment::kSampleTripped : 0u);
+        for (int k = 0; k < 400; ++k) add(3.0, experiment::kSampleHold);  // paused: t frozen
+        for (int k = 3000; k < 4000; ++k) add(k * 1e-3, experiment::kSampleSaturated);
+        const std::vector<ui::LaneScan::Interval> expected = {
+            {-2.0, 0.0, experiment::kSampleApproach}, {1.2, 1.5, experiment::kSampleTripped}};
+        ui::LaneScan once;
+        once.update({&v, 5, 0}, v.data(), v.size());
+        QCOMPARE(once.intervals().size(), expected.size());
+        for (std::size_t i = 0; i < expected.size(); ++i) {
+            QCOMPARE(once.intervals()[i].flag, expected[i].flag);
+            QVERIFY(std::abs(once.intervals()[i].t0_s - expected[i].t0_s) < 1e-9);
+            QVERIFY(std::abs(once.intervals()[i].t1_s - expected[i].t1_s) < 1e-9);
+        }
+        QVERIFY(std::abs(once.period_s() - 1e-3) < 1e-9);
+        QVERIFY(std::abs(once.gap_s() - 3e-3) < 1e-9);
+
+        ui::LaneScan framed;
+        std::size_t worst = 0;
+        for (std::size_t n = 0; n <= v.size(); n += 33) {
+            framed.update({&v, 5, 0}, v.data(), n);
+            worst = std::max(worst, framed.lastScanned());
+        }
+        framed.update({&v, 5, 0}, v.data(), v.size());
+        QCOMPARE(framed.intervals(), once.intervals());
+        QVERIFY(worst <= 33);
+        // While the trip lasts its interval ends at the newest sample.
+        ui::LaneScan live;
+        live.update({&v, 5, 0}, v.data(), 2000 + 1300);
+        QCOMPARE(live.intervals().size(), std::size_t{2});
+        QVERIFY(std::abs(live.intervals()[1].t1_s - 1.299) < 1e-9);
+        // A new generation starts over.
+        live.update({&v, 6, 0}, v.data(), 10);
+        QCOMPARE(live.intervals().size(), std::size_t{1});
+        QCOMPARE(live.period_s(), 0.0);  // too few steps yet: no gap threshold
+        QCOMPARE(live.gap_s(), ui::kNoGap);
     }
     void emptyInput() {
         QList<QPointF> out;

@@ -13,10 +13,13 @@
 #include <QPoint>
 #include <QPointF>
 #include <QString>
+#include <QStringList>
 
 class QWidget;
 
 namespace ehss::ui {
+
+enum class MarkerShape { Circle, Square, Diamond, Triangle };
 
 struct TraceStyle {
     QString name;
@@ -24,6 +27,18 @@ struct TraceStyle {
     Qt::PenStyle style = Qt::SolidLine;
     qreal width = 1.6;
     bool scatter = false;  // markers instead of a line
+    MarkerShape marker = MarkerShape::Circle;
+    qreal markerSize = 9.0;
+    bool hollow = false;  // scatter: outline only (a ring around the marker it highlights)
+};
+
+// A shaded interval of the time axis [x0, x1], drawn translucent behind the traces across the
+// whole plot area, with its label in the top-left corner when the band is wide enough.
+struct PlotBand {
+    double x0 = 0.0, x1 = 0.0;
+    QColor color;
+    QString label;
+    bool operator==(const PlotBand&) const = default;
 };
 
 class Plot : public QObject {
@@ -37,9 +52,16 @@ public:
     virtual void setAxisTitles(const QString& x, const QString& y) = 0;
     virtual int addTrace(const TraceStyle& style) = 0;
     virtual void setTraceVisible(int trace, bool visible) = 0;
+    virtual void setTraceName(int trace, const QString& name) = 0;
+    // The style the trace is drawn with (name as now shown in the legend).
+    virtual TraceStyle traceStyle(int trace) const = 0;
     virtual void setTraceData(int trace, const QList<QPointF>& points) = 0;
     virtual int pointCount(int trace) const = 0;
     virtual int traceCount() const = 0;
+    // Pieces the trace's line is drawn in now (1 + the breaks between finite points; 0 if empty).
+    virtual int segmentCount(int trace) const = 0;
+    virtual void setBands(const QList<PlotBand>& bands) = 0;
+    virtual QList<PlotBand> bands() const = 0;
     virtual void setXRange(double lo, double hi) = 0;
     // Between beginUpdate() and endUpdate() the time range and trace data are collected and
     // applied together at endUpdate(), in the order cheapest for the implementation (a live
@@ -61,11 +83,19 @@ public:
     // mouse (the view's viewport), and that widget; (-1,-1) when the index is out of range.
     virtual QPoint pointPosition(int trace, int index) const = 0;
     virtual QWidget* mouseTarget() = 0;
+    // Where the value point (x, y) is drawn, in mouseTarget() coordinates.
+    virtual QPoint mapToWidget(QPointF value) const = 0;
+    // Tick labels of the time (Qt::Horizontal) or value (Qt::Vertical) axis, in axis order.
+    virtual QStringList tickLabels(Qt::Orientation axis) const = 0;
+    // Whether hovering draws the vertical time cursor (scatter plots turn it off).
+    virtual void setHoverLine(bool on) = 0;
     virtual void setCursorText(const QString& text) = 0;
     // The read-out shown now (empty when the pointer is outside the plot area).
     virtual QString cursorText() const = 0;
-    // PNG (raster grab) or SVG (QSvgGenerator), chosen by the file suffix. False on failure.
-    virtual bool saveImage(const QString& path) = 0;
+    // PNG (raster, `scale` device pixels per pixel of the on-screen size: 1, 2, 4 ...) or SVG
+    // (QSvgGenerator, vector: the scale does not apply), chosen by the file suffix. The image
+    // shows the chart as it is now, titles included. False on failure.
+    virtual bool saveImage(const QString& path, double scale) = 0;
 
 signals:
     // The user zoomed or panned the time axis (the owner stops following the live edge).
@@ -75,6 +105,8 @@ signals:
     void cursorLeft();
     // A scatter point was clicked (index into the trace's last data).
     void pointClicked(int trace, int index, Qt::KeyboardModifiers modifiers);
+    // The pointer is over a scatter point (within 10 px), or over none (-1, -1).
+    void pointHovered(int trace, int index);
 };
 
 // The plot implementation of this build (Qt Charts), owned by parent. Its widget() is put

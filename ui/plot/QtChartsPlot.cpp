@@ -1,5 +1,6 @@
 #include "plot/QtChartsPlot.h"
 
+#include <QCoreApplication>
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
@@ -15,6 +16,8 @@
 #include <cmath>
 #include <limits>
 
+#include "plot/NiceTicks.h"
+
 namespace ehss::ui {
 
 namespace {
@@ -24,6 +27,25 @@ bool openGlUsable() {
     if (QGuiApplication::platformName() == QLatin1String("offscreen")) return false;
     QOpenGLContext ctx;
     return ctx.create();
+}
+
+bool isBreak(QPointF p) { return !std::isfinite(p.x()) || !std::isfinite(p.y()); }
+
+// About one tick per 80 px of time axis and per 24 px of value axis, three at least (8 pt
+// labels do not crowd; a small chart still has a scale to read).
+int tickTarget(const QRectF& area, Qt::Orientation o) {
+    return o == Qt::Horizontal ? std::clamp(static_cast<int>(area.width() / 80.0), 2, 10)
+                               : std::clamp(static_cast<int>(area.height() / 24.0), 3, 8);
+}
+
+QScatterSeries::MarkerShape qtShape(MarkerShape m) {
+    switch (m) {
+        case MarkerShape::Circle: return QScatterSeries::MarkerShapeCircle;
+        case MarkerShape::Square: return QScatterSeries::MarkerShapeRectangle;
+        case MarkerShape::Diamond: return QScatterSeries::MarkerShapeRotatedRectangle;
+        case MarkerShape::Triangle: return QScatterSeries::MarkerShapeTriangle;
+    }
+    return QScatterSeries::MarkerShapeCircle;
 }
 
 }  // namespace
@@ -98,7 +120,7 @@ QtChartsPlot::QtChartsPlot(QObject* parent) : Plot(parent) {
     chart_->setAnimationOptions(QChart::NoAnimation);
     chart_->setTheme(QChart::ChartThemeLight);
     chart_->setBackgroundRoundness(0);
-    chart_->setMargins(QMargins(4, 2, 6, 2));
+    chart_->setMargins(QMargins(4, 2, 12, 2));  // right: room for half the last time label
     chart_->layout()->setContentsMargins(0, 0, 0, 0);
     QFont title = chart_->titleFont();
     title.setPointSizeF(9.5);
@@ -109,9 +131,10 @@ QtChartsPlot::QtChartsPlot(QObject* parent) : Plot(parent) {
     lf.setPointSizeF(8.5);
     chart_->legend()->setFont(lf);
     chart_->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
-    axisX_ = new QValueAxis;
-    axisY_ = new QValueAxis;
-    for (QValueAxis* a : {axisX_, axisY_}) {
+    axisX_ = new QCategoryAxis;
+    axisY_ = new QCategoryAxis;
+    for (QCategoryAxis* a : {axisX_, axisY_}) {
+        a->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
         QFont f = a->labelsFont();
         f.setPointSizeF(8);
         a->setLabelsFont(f);
@@ -120,14 +143,20 @@ QtChartsPlot::QtChartsPlot(QObject* parent) : Plot(parent) {
         tf.setBold(false);
         a->setTitleFont(tf);
         a->setGridLineColor(QColor(0xe3, 0xe6, 0xea));
-        a->setLabelFormat("%.4g");
+        connect(a, &QValueAxis::rangeChanged, this, [this, a] {
+            updateTicks(a);
+            layoutBands();
+        });
     }
-    axisX_->setTickCount(6);
-    axisY_->setTickCount(5);
     chart_->addAxis(axisX_, Qt::AlignBottom);
     chart_->addAxis(axisY_, Qt::AlignLeft);
     axisX_->setRange(0, 20);
     axisY_->setRange(0, 1);
+    connect(chart_, &QChart::plotAreaChanged, this, [this] {
+        updateTicks(axisX_);
+        updateTicks(axisY_);
+        layoutBands();
+    });
     view_ = new ChartView(chart_, this);
     useOpenGl_ = openGlUsable();
 
@@ -163,9 +192,18 @@ int QtChartsPlot::addTrace(const TraceStyle& style) {
     QXYSeries* s = nullptr;
     if (style.scatter) {
         auto* sc = new QScatterSeries;
-        sc->setMarkerSize(9);
-        sc->setColor(style.color);
-        sc->setBorderColor(style.color.darker(130));
+        sc->setMarkerShape(qtShape(style.marker));
+        sc->setMarkerSize(style.markerSize);
+        if (style.hollow) {
+            sc->setColor(Qt::transparent);
+            sc->setBorderColor(style.color);
+            QPen pen(style.color, style.width);
+            pen.setCosmetic(true);
+            sc->setPen(pen);
+        } else {
+            sc->setColor(style.color);
+            sc->setBorderColor(style.color.darker(130));
+        }
         s = sc;
     } else {
         auto* ls = new QLineSeries;
@@ -184,13 +222,87 @@ int QtChartsPlot::addTrace(const TraceStyle& style) {
     s->attachAxis(axisX_);
     s->attachAxis(axisY_);
     series_.push_back(s);
+    styles_.push_back(style);
+    pieces_.emplace_back();
+    piecesUsed_.push_back(0);
     data_.emplace_back();
     return static_cast<int>(series_.size()) - 1;
 }
 
+QLineSeries* QtChartsPlot::addPiece(std::size_t trace) {
+    auto* first = static_cast<QLineSeries*>(series_[trace]);
+    auto* ls = new QLineSeries;
+    ls->setPen(first->pen());
+    ls->setName(first->name());
+    if (useOpenGl_) ls->setUseOpenGL(true);
+    chart_->addSeries(ls);
+    ls->attachAxis(axisX_);
+    ls->attachAxis(axisY_);
+    ls->setVisible(first->isVisible());
+    for (auto* m : chart_->legend()->markers(ls)) m->setVisible(false);  // one legend entry per trace
+    pieces_[trace].push_back(ls);
+    return ls;
+}
+
 void QtChartsPlot::setTraceVisible(int trace, bool visible) {
-    series_[static_cast<std::size_t>(trace)]->setVisible(visible);
-    for (auto* m : chart_->legend()->markers(series_[static_cast<std::size_t>(trace)])) m->setVisible(visible);
+    const auto i = static_cast<std::size_t>(trace);
+    series_[i]->setVisible(visible);
+    for (auto* m : chart_->legend()->markers(series_[i])) m->setVisible(visible);
+    for (QLineSeries* p : pieces_[i]) {
+        p->setVisible(visible);
+        for (auto* m : chart_->legend()->markers(p)) m->setVisible(false);
+    }
+}
+
+void QtChartsPlot::setTraceName(int trace, const QString& name) {
+    const auto i = static_cast<std::size_t>(trace);
+    series_[i]->setName(name);
+    styles_[i].name = name;
+    for (QLineSeries* p : pieces_[i]) p->setName(name);
+}
+
+void QtChartsPlot::applyData(std::size_t trace) {
+    QXYSeries* first = series_[trace];
+    const QList<QPointF>& pts = data_[trace];
+    const int usedBefore = piecesUsed_[trace];
+    if (qobject_cast<QScatterSeries*>(first) || std::none_of(pts.cbegin(), pts.cend(), isBreak)) {
+        first->replace(pts);
+        piecesUsed_[trace] = 0;
+    } else {
+        // Runs of finite points: the first into the trace's own series, the others into pieces.
+        int run = 0;
+        qsizetype start = 0;
+        for (qsizetype k = 0; k <= pts.size(); ++k) {
+            if (k < pts.size() && !isBreak(pts[k])) continue;
+            if (k > start) {
+                const QList<QPointF> part = pts.mid(start, k - start);
+                if (run == 0) {
+                    first->replace(part);
+                } else {
+                    const auto p = static_cast<std::size_t>(run - 1);
+                    (p < pieces_[trace].size() ? pieces_[trace][p] : addPiece(trace))->replace(part);
+                }
+                ++run;
+            }
+            start = k + 1;
+        }
+        if (run == 0 && first->count() > 0) first->clear();
+        piecesUsed_[trace] = std::max(run - 1, 0);
+    }
+    for (int p = piecesUsed_[trace]; p < usedBefore; ++p) pieces_[trace][static_cast<std::size_t>(p)]->clear();
+}
+
+void QtChartsPlot::clearSeries() {
+    for (std::size_t i = 0; i < series_.size(); ++i) {
+        if (series_[i]->count() > 0) series_[i]->clear();
+        for (int p = 0; p < piecesUsed_[i]; ++p) pieces_[i][static_cast<std::size_t>(p)]->clear();
+        piecesUsed_[i] = 0;
+    }
+}
+
+int QtChartsPlot::segmentCount(int trace) const {
+    const auto i = static_cast<std::size_t>(trace);
+    return (series_[i]->count() > 0 ? 1 : 0) + piecesUsed_[i];
 }
 
 void QtChartsPlot::setTraceData(int trace, const QList<QPointF>& points) {
@@ -200,7 +312,7 @@ void QtChartsPlot::setTraceData(int trace, const QList<QPointF>& points) {
         dirty_[i] = 1;
         return;
     }
-    series_[i]->replace(points);
+    applyData(i);
     if (autoscale_) autoscaleY();
 }
 
@@ -218,23 +330,24 @@ void QtChartsPlot::endUpdate() {
     // fill each once: one expensive update per series instead of two or three.
     const bool xChanges = pendingX_ && (pendingX_->first != axisX_->min() || pendingX_->second != axisX_->max());
     if (xChanges || autoscale_) {
-        for (QXYSeries* s : series_) {
-            if (s->count() > 0) s->clear();
-        }
+        clearSeries();
         if (pendingX_) applyXRange(pendingX_->first, pendingX_->second);
         if (autoscale_) autoscaleY();
-        for (std::size_t i = 0; i < series_.size(); ++i) series_[i]->replace(data_[i]);
+        for (std::size_t i = 0; i < series_.size(); ++i) applyData(i);
     } else {
         if (pendingX_) applyXRange(pendingX_->first, pendingX_->second);
         for (std::size_t i = 0; i < series_.size(); ++i) {
-            if (dirty_[i]) series_[i]->replace(data_[i]);
+            if (dirty_[i]) applyData(i);
         }
     }
     pendingX_.reset();
 }
 
 int QtChartsPlot::pointCount(int trace) const {
-    return static_cast<int>(series_[static_cast<std::size_t>(trace)]->count());
+    const auto i = static_cast<std::size_t>(trace);
+    qsizetype n = series_[i]->count();
+    for (int p = 0; p < piecesUsed_[i]; ++p) n += pieces_[i][static_cast<std::size_t>(p)]->count();
+    return static_cast<int>(n);
 }
 
 void QtChartsPlot::setXRange(double lo, double hi) {
@@ -246,19 +359,76 @@ void QtChartsPlot::setXRange(double lo, double hi) {
     applyXRange(lo, hi);
 }
 
-void QtChartsPlot::applyXRange(double lo, double hi) {
-    // Ticks at multiples of a 1-2-5 step anchored at 0, as on a scope: while the window
-    // scrolls the grid moves with the data and the labels keep their values.
-    const double raw = (hi - lo) / 5.0;
-    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-    const double f = raw / mag;
-    const double step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
-    if (axisX_->tickType() != QValueAxis::TicksDynamic) {
-        axisX_->setTickType(QValueAxis::TicksDynamic);
-        axisX_->setTickAnchor(0.0);
+// Ticks at multiples of a 1-2-5 step, as on a scope: while the window scrolls the grid moves
+// with the data and the labels keep their values (updateTicks, on the range change).
+void QtChartsPlot::applyXRange(double lo, double hi) { axisX_->setRange(lo, hi); }
+
+void QtChartsPlot::updateTicks(QCategoryAxis* axis) {
+    const Qt::Orientation o = axis == axisX_ ? Qt::Horizontal : Qt::Vertical;
+    const NiceTicks t = niceTicks(axis->min(), axis->max(), tickTarget(chart_->plotArea(), o));
+    QList<double>& now = o == Qt::Horizontal ? ticksX_ : ticksY_;
+    if (t.values == now) return;
+    now = t.values;
+    // A category per tick, ending on it, its label drawn on that value; the first begins one
+    // step lower (outside the range: no grid line there). Every category ends inside the range
+    // (Qt draws an out-of-range label clamped to the plot edge).
+    const QStringList old = axis->categoriesLabels();
+    for (const QString& l : old) axis->remove(l);
+    axis->setStartValue(t.values.isEmpty() ? axis->min() : t.values.front() - t.step);
+    for (qsizetype k = 0; k < t.values.size(); ++k) axis->append(t.labels[k], t.values[k]);
+}
+
+QStringList QtChartsPlot::tickLabels(Qt::Orientation axis) const {
+    return (axis == Qt::Horizontal ? axisX_ : axisY_)->categoriesLabels();
+}
+
+void QtChartsPlot::setBands(const QList<PlotBand>& bands) {
+    if (bands == bands_) return;
+    bands_ = bands;
+    layoutBands();
+}
+
+void QtChartsPlot::layoutBands() {
+    while (bandRects_.size() < static_cast<std::size_t>(bands_.size())) {
+        auto* r = new QGraphicsRectItem(chart_);
+        r->setPen(Qt::NoPen);
+        r->setZValue(0.5);  // over the plot-area background (0), under shades, grid and series
+        auto* t = new QGraphicsSimpleTextItem(r);
+        QFont f = t->font();
+        f.setPointSizeF(7.5);
+        t->setFont(f);
+        bandRects_.push_back(r);
+        bandLabels_.push_back(t);
     }
-    if (axisX_->tickInterval() != step) axisX_->setTickInterval(step);
-    axisX_->setRange(lo, hi);
+    const QRectF area = chart_->plotArea();
+    const double x0 = axisX_->min(), span = axisX_->max() - x0;
+    for (std::size_t i = 0; i < bandRects_.size(); ++i) {
+        QGraphicsRectItem* r = bandRects_[i];
+        if (i >= static_cast<std::size_t>(bands_.size()) || !(span > 0.0) || area.isEmpty()) {
+            r->hide();
+            continue;
+        }
+        const PlotBand& b = bands_[static_cast<qsizetype>(i)];
+        double left = area.left() + (b.x0 - x0) / span * area.width();
+        double right = area.left() + (b.x1 - x0) / span * area.width();
+        if (right - left < 2.0) right = left + 2.0;  // an instant (a trip while held) stays visible
+        left = std::max(left, area.left());
+        right = std::min(right, area.right());
+        if (!(right > left)) {
+            r->hide();
+            continue;
+        }
+        r->setRect(QRectF(left, area.top(), right - left, area.height()));
+        r->setBrush(b.color);
+        QGraphicsSimpleTextItem* t = bandLabels_[i];
+        t->setText(b.label);
+        QColor ink = b.color.darker(250);
+        ink.setAlpha(255);
+        t->setBrush(ink);
+        t->setPos(left + 3.0, area.top() + 2.0);
+        t->setVisible(t->boundingRect().width() + 6.0 <= right - left);
+        r->show();
+    }
 }
 
 double QtChartsPlot::xMin() const { return axisX_->min(); }
@@ -295,8 +465,9 @@ void QtChartsPlot::autoscaleY() {
     const double curLo = axisY_->min(), curHi = axisY_->max();
     const double curSpan = curHi - curLo;
     if (lo >= curLo && hi <= curHi && (hi - lo) > 0.6 * curSpan) return;
+    // Ends on round values, to a tenth of the span (a coarser snap would waste height).
+    niceRange(lo, hi, 10);
     axisY_->setRange(lo, hi);
-    axisY_->applyNiceNumbers();
 }
 
 int QtChartsPlot::plotWidthPx() const {
@@ -320,8 +491,18 @@ QPoint QtChartsPlot::pointPosition(int trace, int index) const {
 
 QWidget* QtChartsPlot::mouseTarget() { return view_ ? view_->viewport() : nullptr; }
 
+QPoint QtChartsPlot::mapToWidget(QPointF value) const {
+    if (!view_) return {-1, -1};
+    const QRectF area = chart_->plotArea();
+    const double sx = axisX_->max() - axisX_->min(), sy = axisY_->max() - axisY_->min();
+    if (!(sx > 0.0) || !(sy > 0.0)) return {-1, -1};
+    const QPointF inChart(area.left() + (value.x() - axisX_->min()) / sx * area.width(),
+                          area.bottom() - (value.y() - axisY_->min()) / sy * area.height());
+    return view_->mapFromScene(chart_->mapToScene(inChart));
+}
+
 void QtChartsPlot::setCursorText(const QString& text) {
-    if (text.isEmpty() || !cursorLine_->isVisible()) {
+    if (text.isEmpty() || !hovering_) {
         cursorBox_->hide();
         cursorText_->hide();
         return;
@@ -340,7 +521,13 @@ void QtChartsPlot::setCursorText(const QString& text) {
 
 QString QtChartsPlot::cursorText() const { return cursorText_->isVisible() ? cursorText_->text() : QString(); }
 
-bool QtChartsPlot::saveImage(const QString& path) {
+bool QtChartsPlot::saveImage(const QString& path, double scale) {
+    // Titles or labels changed just before (an export sets the axis titles): lay the chart out
+    // now, twice, as the new plot area can change the ticks and so the label widths.
+    for (int pass = 0; pass < 2; ++pass) {
+        QCoreApplication::sendPostedEvents(chart_, QEvent::LayoutRequest);
+        chart_->layout()->activate();
+    }
     if (path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) {
         QSvgGenerator gen;
         gen.setFileName(path);
@@ -352,7 +539,18 @@ bool QtChartsPlot::saveImage(const QString& path) {
         view_->render(&painter);
         return painter.end();
     }
-    return view_->grab().save(path);
+    if (!(scale >= 1.0) || scale > 8.0) return false;
+    // Rendered, not grabbed: the scene is painted at `scale` device pixels per pixel (text and
+    // lines sharp), not a screen grab scaled up.
+    QImage image(view_->size() * scale, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(scale);
+    image.fill(Qt::white);
+    QPainter painter;
+    if (!painter.begin(&image)) return false;
+    painter.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
+    view_->render(&painter);
+    painter.end();
+    return image.save(path);
 }
 
 void QtChartsPlot::wheelZoom(double factor, QPointF scenePos, bool valueAxis) {
@@ -391,21 +589,39 @@ void QtChartsPlot::hover(QPointF scenePos) {
         return;
     }
     lastHover_ = local;
-    cursorLine_->setLine(QLineF(local.x(), area.top(), local.x(), area.bottom()));
-    cursorLine_->show();
+    hovering_ = true;
+    if (hoverLine_) {
+        cursorLine_->setLine(QLineF(local.x(), area.top(), local.x(), area.bottom()));
+        cursorLine_->show();
+    }
     const QPointF v = chart_->mapToValue(local);
     emit cursorMoved(v.x(), v.y());
+    const auto picked = pick(local);
+    if (picked != hovered_) {
+        hovered_ = picked;
+        emit pointHovered(picked.first, picked.second);
+    }
 }
 
 void QtChartsPlot::leave() {
+    hovering_ = false;
     cursorLine_->hide();
     cursorBox_->hide();
     cursorText_->hide();
+    if (hovered_.first >= 0) {
+        hovered_ = {-1, -1};
+        emit pointHovered(-1, -1);
+    }
     emit cursorLeft();
 }
 
 void QtChartsPlot::click(QPointF scenePos, Qt::KeyboardModifiers mods) {
-    const QPointF local = chart_->mapFromScene(scenePos);
+    const auto [trace, index] = pick(chart_->mapFromScene(scenePos));
+    if (trace >= 0) emit pointClicked(trace, index, mods);
+}
+
+// The visible scatter point nearest to `local` (chart coordinates) within 10 px, or (-1, -1).
+std::pair<int, int> QtChartsPlot::pick(QPointF local) const {
     int bestTrace = -1, bestIndex = -1;
     double best = 10.0 * 10.0;  // px^2
     for (std::size_t t = 0; t < series_.size(); ++t) {
@@ -421,7 +637,7 @@ void QtChartsPlot::click(QPointF scenePos, Qt::KeyboardModifiers mods) {
             }
         }
     }
-    if (bestTrace >= 0) emit pointClicked(bestTrace, bestIndex, mods);
+    return {bestTrace, bestIndex};
 }
 
 Plot* makePlot(QObject* parent) { return new QtChartsPlot(parent); }

@@ -2,7 +2,19 @@
 // Plot on Qt Charts: QChartView with line/scatter series, value axes, and the interaction of
 // Plot.h. OpenGL series are used only when EHSS_OPENGL=1 and a QOpenGLContext can be created
 // (under the offscreen platform Qt Charts' OpenGL path crashes).
+//
+// Line breaks: Qt Charts (6.4, LineChartItem::updateGeometry) joins every point of a
+// QLineSeries with lineTo and maps NaN through the axes unchanged, and QPainterPath drops a
+// non-finite point with a warning: a NaN point does not break the line, the line is drawn
+// straight across it. So a trace is a pool of QLineSeries, one per piece between breaks; the
+// first carries the legend entry, the others are kept (empty) for the next frame.
+//
+// Axes are QCategoryAxis with labels on the values: the tick values and their text come from
+// niceTicks() (exact zero, decimals to the step). QValueAxis' dynamic ticks accumulate the
+// interval (0 drawn as -2.776e-17 with "%.4g", "-0.0" with "%.1f") and applyNiceNumbers()
+// picks 10.21 and 8.649. Categories are rebuilt only when the ticks in range change.
 #include <QPointer>
+#include <QtCharts/QCategoryAxis>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QScatterSeries>
@@ -32,9 +44,14 @@ public:
     void setAxisTitles(const QString& x, const QString& y) override;
     int addTrace(const TraceStyle& style) override;
     void setTraceVisible(int trace, bool visible) override;
+    void setTraceName(int trace, const QString& name) override;
+    TraceStyle traceStyle(int trace) const override { return styles_[static_cast<std::size_t>(trace)]; }
     void setTraceData(int trace, const QList<QPointF>& points) override;
     int pointCount(int trace) const override;
     int traceCount() const override { return static_cast<int>(series_.size()); }
+    int segmentCount(int trace) const override;
+    void setBands(const QList<PlotBand>& bands) override;
+    QList<PlotBand> bands() const override { return bands_; }
     void setXRange(double lo, double hi) override;
     void beginUpdate() override;
     void endUpdate() override;
@@ -48,9 +65,12 @@ public:
     double yMax() const override;
     QPoint pointPosition(int trace, int index) const override;
     QWidget* mouseTarget() override;
+    QPoint mapToWidget(QPointF value) const override;
+    QStringList tickLabels(Qt::Orientation axis) const override;
+    void setHoverLine(bool on) override { hoverLine_ = on; }
     void setCursorText(const QString& text) override;
     QString cursorText() const override;
-    bool saveImage(const QString& path) override;
+    bool saveImage(const QString& path, double scale) override;
 
     // From the view.
     void wheelZoom(double factor, QPointF scenePos, bool valueAxis);
@@ -62,15 +82,33 @@ public:
 private:
     void autoscaleY();
     void applyXRange(double lo, double hi);
+    // Hands data_[trace] to its series: one per run of finite points (line traces).
+    void applyData(std::size_t trace);
+    QLineSeries* addPiece(std::size_t trace);
+    void clearSeries();
+    // Rebuilds the axis' categories when the nice ticks of its range changed.
+    void updateTicks(QCategoryAxis* axis);
+    void layoutBands();
+    std::pair<int, int> pick(QPointF local) const;
     bool batching_ = false;
     std::optional<std::pair<double, double>> pendingX_;
     std::vector<char> dirty_;
     QPointer<ChartView> view_;
     QChart* chart_ = nullptr;
-    QValueAxis* axisX_ = nullptr;
-    QValueAxis* axisY_ = nullptr;
-    std::vector<QXYSeries*> series_;
+    QCategoryAxis* axisX_ = nullptr;
+    QCategoryAxis* axisY_ = nullptr;
+    QList<double> ticksX_, ticksY_;  // the tick values the categories hold now
+    std::vector<QXYSeries*> series_;          // per trace: the first (or only) series
+    std::vector<std::vector<QLineSeries*>> pieces_;  // per trace: further pieces of the line
+    std::vector<int> piecesUsed_;             // per trace: pieces holding points now
     std::vector<QList<QPointF>> data_;
+    std::vector<TraceStyle> styles_;
+    QList<PlotBand> bands_;
+    std::vector<QGraphicsRectItem*> bandRects_;
+    std::vector<QGraphicsSimpleTextItem*> bandLabels_;
+    bool hoverLine_ = true;
+    bool hovering_ = false;
+    std::pair<int, int> hovered_{-1, -1};
     bool autoscale_ = true;
     bool useOpenGl_ = false;
     QGraphicsLineItem* cursorLine_ = nullptr;
