@@ -96,14 +96,17 @@ AlphaExplorer::AlphaExplorer(QWidget* parent) : QWidget(parent) {
             st.markerSize = s == 1 ? 9.0 : 8.0;
             p->addTrace(st);
         }
+        // The marks say what they mark beside the points; the legend keeps to the data.
         TraceStyle loaded{tr("loaded"), kLoadedInk, Qt::SolidLine, 2.0, true};
         loaded.markerSize = 17.0;
         loaded.hollow = true;
+        loaded.inLegend = false;
         p->addTrace(loaded);
         TraceStyle over{tr("overlay"), kOverlayInk, Qt::SolidLine, 2.0, true};
         over.marker = MarkerShape::Diamond;
         over.markerSize = 21.0;
         over.hollow = true;
+        over.inLegend = false;
         p->addTrace(over);
         p->setTraceVisible(kLoadedMark, false);
         p->setTraceVisible(kOverlayMark, false);
@@ -283,8 +286,8 @@ QString AlphaExplorer::describePoint(int index, int supply) const {
     const SweepPoint& p = points_[static_cast<std::size_t>(index)];
     const auto lane = std::find_if(p.lanes.begin(), p.lanes.end(), [supply](const auto& l) { return l.supply == supply; });
     if (lane == p.lanes.end()) return {};
-    const experiment::Experiment& ex = swept_.experiment;
-    const QString experimentName = QString::fromStdString(ex.title.empty() ? ex.id : ex.title);
+    // The id: the title of a built-in names its own alpha, which the sweep overrides.
+    const QString experimentName = QString::fromStdString(swept_.experiment.id);
     QString text = tr("alpha = %1, %2").arg(alphaText(p.alpha), supplyTitle(supply));
     text += QLatin1Char('\n') + tr("energy %1 kJ").arg(lane->energy_J * kKJ, 0, 'f', 3);
     text += QLatin1Char('\n') + tr("mean |e| %1 mm, max |e| %2 mm")
@@ -321,6 +324,8 @@ void AlphaExplorer::updateMarks() {
     for (Plot* p : {errorPlot_, marginPlot_}) {
         p->setTraceName(kLoadedMark, loadedName);
         p->setTraceName(kOverlayMark, overlayName);
+        p->setPointText(kLoadedMark, loaded_ ? tr("loaded %1").arg(alphaText(*loaded_)) : QString());
+        p->setPointText(kOverlayMark, overlayAlpha_ ? tr("overlay %1").arg(alphaText(*overlayAlpha_)) : QString());
     }
     QStringList parts;
     if (loaded_) parts << tr("Charts: alpha = %1").arg(alphaText(*loaded_));
@@ -378,7 +383,8 @@ void AlphaExplorer::redrawPlots() {
         plot->setTraceVisible(kLoadedMark, loaded_.has_value());
         plot->setTraceVisible(kOverlayMark, overlayAlpha_.has_value());
         if (xhi >= xlo) {
-            const double px = std::max((xhi - xlo) * 0.1, std::abs(xhi) * 0.02 + 1e-6);
+            // Room left and right for the marks' text (centred on the point).
+            const double px = std::max((xhi - xlo) * 0.15, std::abs(xhi) * 0.02 + 1e-6);
             plot->setXRange(xlo - px, xhi + px);
             const double py = std::max((yhi - ylo) * 0.1, std::abs(yhi) * 0.02 + 1e-6);
             plot->setYRange(ylo - py, yhi + py);

@@ -374,6 +374,22 @@ private slots:
         QVERIFY(panel().exportChart(ChartsPanel::kPressure, png, scale));
         const QImage img(png);
         QCOMPARE(img.size(), p->widget()->size() * scale);
+        // The same picture as at scale 1, only finer: scaled back down it differs from the
+        // 1x export by little more than antialiasing (a double-scaled render is far off).
+        const QString one = dir.filePath("one.png");
+        QVERIFY(panel().exportChart(ChartsPanel::kPressure, one, 1.0));
+        const QImage a = QImage(one).convertToFormat(QImage::Format_RGB32);
+        const QImage b = img.scaled(a.size(), Qt::IgnoreAspectRatio, Qt::SmoothTransformation)
+                             .convertToFormat(QImage::Format_RGB32);
+        double diff = 0.0;
+        for (int y = 0; y < a.height(); ++y) {
+            for (int x = 0; x < a.width(); ++x) {
+                const QRgb u = a.pixel(x, y), v = b.pixel(x, y);
+                diff += std::abs(qRed(u) - qRed(v)) + std::abs(qGreen(u) - qGreen(v)) + std::abs(qBlue(u) - qBlue(v));
+            }
+        }
+        diff /= 3.0 * a.width() * a.height();
+        QVERIFY2(diff < 6.0, qPrintable(QString("mean difference %1 of 255").arg(diff)));
         const QString shots = qEnvironmentVariable("EHSS_SHOT_DIR");
         if (!shots.isEmpty()) img.save(QDir(shots).filePath(QString("export-x%1.png").arg(scale)));
         const QString svg = dir.filePath("pressures.svg");

@@ -154,7 +154,7 @@ private slots:
                                     QString("plant: reference")}) {
             QVERIFY2(text.contains(must), qPrintable(text + "\nlacks: " + must));
         }
-        QVERIFY(text.contains("harmonic", Qt::CaseInsensitive));
+        QVERIFY(text.contains("experiment: harmonic"));
         // Off the points: no read-out, and no vertical time cursor on a scatter plot.
         hover(errorPlot, at + QPoint(40, 40));
         QTRY_VERIFY(errorPlot->cursorText().isEmpty() || !errorPlot->cursorText().contains("alpha"));
@@ -169,8 +169,8 @@ private slots:
         QCOMPARE(load.count(), 2);
         QCOMPARE(ex_->overlayAlpha(), std::optional<double>(ex_->points()[3].alpha));
         for (ui::Plot* p : {ex_->errorPlot(), ex_->marginPlot()}) {
-            QVERIFY(p->traceStyle(AlphaExplorer::kLoadedMark).name.contains("loaded: alpha = 0.5"));
-            QVERIFY(p->traceStyle(AlphaExplorer::kOverlayMark).name.contains("overlay: alpha = 0.8"));
+            QCOMPARE(p->pointText(AlphaExplorer::kLoadedMark), QString("loaded 0.5"));
+            QCOMPARE(p->pointText(AlphaExplorer::kOverlayMark), QString("overlay 0.8"));
             QCOMPARE(p->pointCount(AlphaExplorer::kLoadedMark), 2);  // both supplies' points ringed
             QCOMPARE(p->pointCount(AlphaExplorer::kOverlayMark), 2);
         }
@@ -192,6 +192,7 @@ private slots:
         sweep();
         QVERIFY(!ex_->loadedAlpha() && !ex_->overlayAlpha());
         QCOMPARE(ex_->errorPlot()->pointCount(AlphaExplorer::kLoadedMark), 0);
+        QVERIFY(ex_->errorPlot()->pointText(AlphaExplorer::kLoadedMark).isEmpty());
     }
 
     // No two traces of a plot look alike: markers differ in shape, colour or fill; lines in

@@ -30,6 +30,7 @@ struct TraceStyle {
     MarkerShape marker = MarkerShape::Circle;
     qreal markerSize = 9.0;
     bool hollow = false;  // scatter: outline only (a ring around the marker it highlights)
+    bool inLegend = true;
 };
 
 // A shaded interval of the time axis [x0, x1], drawn translucent behind the traces across the
@@ -55,6 +56,9 @@ public:
     virtual void setTraceName(int trace, const QString& name) = 0;
     // The style the trace is drawn with (name as now shown in the legend).
     virtual TraceStyle traceStyle(int trace) const = 0;
+    // Text written beside every point of the trace (empty: none), e.g. what a mark marks.
+    virtual void setPointText(int trace, const QString& text) = 0;
+    virtual QString pointText(int trace) const = 0;
     virtual void setTraceData(int trace, const QList<QPointF>& points) = 0;
     virtual int pointCount(int trace) const = 0;
     virtual int traceCount() const = 0;

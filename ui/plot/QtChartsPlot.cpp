@@ -1,6 +1,7 @@
 #include "plot/QtChartsPlot.h"
 
 #include <QCoreApplication>
+#include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
@@ -120,7 +121,7 @@ QtChartsPlot::QtChartsPlot(QObject* parent) : Plot(parent) {
     chart_->setAnimationOptions(QChart::NoAnimation);
     chart_->setTheme(QChart::ChartThemeLight);
     chart_->setBackgroundRoundness(0);
-    chart_->setMargins(QMargins(4, 2, 12, 2));  // right: room for half the last time label
+    chart_->setMargins(QMargins(4, 2, 12, 2));  // right: fitRightMargin()
     chart_->layout()->setContentsMargins(0, 0, 0, 0);
     QFont title = chart_->titleFont();
     title.setPointSizeF(9.5);
@@ -219,6 +220,9 @@ int QtChartsPlot::addTrace(const TraceStyle& style) {
     s->setName(style.name);
     if (useOpenGl_) s->setUseOpenGL(true);
     chart_->addSeries(s);
+    if (!style.inLegend) {
+        for (auto* m : chart_->legend()->markers(s)) m->setVisible(false);
+    }
     s->attachAxis(axisX_);
     s->attachAxis(axisY_);
     series_.push_back(s);
@@ -247,7 +251,7 @@ QLineSeries* QtChartsPlot::addPiece(std::size_t trace) {
 void QtChartsPlot::setTraceVisible(int trace, bool visible) {
     const auto i = static_cast<std::size_t>(trace);
     series_[i]->setVisible(visible);
-    for (auto* m : chart_->legend()->markers(series_[i])) m->setVisible(visible);
+    for (auto* m : chart_->legend()->markers(series_[i])) m->setVisible(visible && styles_[i].inLegend);
     for (QLineSeries* p : pieces_[i]) {
         p->setVisible(visible);
         for (auto* m : chart_->legend()->markers(p)) m->setVisible(false);
@@ -298,6 +302,23 @@ void QtChartsPlot::clearSeries() {
         for (int p = 0; p < piecesUsed_[i]; ++p) pieces_[i][static_cast<std::size_t>(p)]->clear();
         piecesUsed_[i] = 0;
     }
+}
+
+void QtChartsPlot::setPointText(int trace, const QString& text) {
+    QXYSeries* s = series_[static_cast<std::size_t>(trace)];
+    // A format without @xPoint / @yPoint is written as it is at every point.
+    s->setPointLabelsFormat(text);
+    s->setPointLabelsColor(styles_[static_cast<std::size_t>(trace)].color.darker(120));
+    QFont f = s->pointLabelsFont();
+    f.setPointSizeF(8);
+    s->setPointLabelsFont(f);
+    s->setPointLabelsClipping(false);  // a mark near the plot edge keeps its whole text
+    s->setPointLabelsVisible(!text.isEmpty());
+}
+
+QString QtChartsPlot::pointText(int trace) const {
+    const QXYSeries* s = series_[static_cast<std::size_t>(trace)];
+    return s->pointLabelsVisible() ? s->pointLabelsFormat() : QString();
 }
 
 int QtChartsPlot::segmentCount(int trace) const {
@@ -376,6 +397,18 @@ void QtChartsPlot::updateTicks(QCategoryAxis* axis) {
     for (const QString& l : old) axis->remove(l);
     axis->setStartValue(t.values.isEmpty() ? axis->min() : t.values.front() - t.step);
     for (qsizetype k = 0; k < t.values.size(); ++k) axis->append(t.labels[k], t.values[k]);
+    if (o == Qt::Horizontal) fitRightMargin();
+}
+
+void QtChartsPlot::fitRightMargin() {
+    const QFontMetricsF fm(axisX_->labelsFont());
+    double widest = 0.0;
+    for (const QString& l : axisX_->categoriesLabels()) widest = std::max(widest, fm.horizontalAdvance(l));
+    QMargins m = chart_->margins();
+    const int right = std::max(6, static_cast<int>(std::ceil(widest / 2.0)) + 2);
+    if (right <= m.right() && right + 8 >= m.right()) return;  // close enough: no relayout
+    m.setRight(right);
+    chart_->setMargins(m);
 }
 
 QStringList QtChartsPlot::tickLabels(Qt::Orientation axis) const {
@@ -509,10 +542,16 @@ void QtChartsPlot::setCursorText(const QString& text) {
     }
     cursorText_->setText(text);
     const QRectF area = chart_->plotArea();
+    const QRectF whole = chart_->rect();
     const QRectF tr = cursorText_->boundingRect();
     double left = lastHover_.x() + 10;
     if (left + tr.width() + 8 > area.right()) left = lastHover_.x() - tr.width() - 18;
-    const QPointF at(left, area.top() + 6);
+    left = std::clamp(left, whole.left() + 2, std::max(whole.left() + 2, whole.right() - tr.width() - 10));
+    // A time cursor's box sits at the top; a point's read-out just below the point.
+    double top = hoverLine_ ? area.top() + 6 : lastHover_.y() + 12;
+    if (top + tr.height() + 6 > whole.bottom()) top = lastHover_.y() - tr.height() - 18;
+    top = std::max(top, whole.top() + 2);
+    const QPointF at(left, top);
     cursorText_->setPos(at + QPointF(4, 3));
     cursorBox_->setRect(QRectF(at, tr.size() + QSizeF(8, 6)));
     cursorBox_->show();
@@ -540,16 +579,32 @@ bool QtChartsPlot::saveImage(const QString& path, double scale) {
         return painter.end();
     }
     if (!(scale >= 1.0) || scale > 8.0) return false;
-    // Rendered, not grabbed: the scene is painted at `scale` device pixels per pixel (text and
-    // lines sharp), not a screen grab scaled up.
-    QImage image(view_->size() * scale, QImage::Format_ARGB32_Premultiplied);
+    // The scene rendered, not the widget grabbed: painted at `scale` device pixels per pixel
+    // (text and lines sharp, not a screen grab scaled up). QWidget::render onto an image
+    // with a device pixel ratio scales twice in Qt 6.4, the scene's render once.
+    const QSize size = view_->viewport()->size();
+    QImage image(size * scale, QImage::Format_ARGB32_Premultiplied);
     image.setDevicePixelRatio(scale);
     image.fill(Qt::white);
     QPainter painter;
     if (!painter.begin(&image)) return false;
     painter.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
-    view_->render(&painter);
+    // Line widths are cosmetic (device pixels) on screen; in the image they scale with it.
+    std::vector<std::pair<QLineSeries*, QPen>> pens;
+    for (std::size_t i = 0; i < series_.size(); ++i) {
+        std::vector<QLineSeries*> all = pieces_[i];
+        if (auto* ls = qobject_cast<QLineSeries*>(series_[i])) all.push_back(ls);
+        for (QLineSeries* ls : all) {
+            pens.emplace_back(ls, ls->pen());
+            QPen p = ls->pen();
+            p.setCosmetic(false);
+            ls->setPen(p);
+        }
+    }
+    const QRectF source = view_->mapToScene(view_->viewport()->rect()).boundingRect();
+    view_->scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), source);
     painter.end();
+    for (auto& [ls, pen] : pens) ls->setPen(pen);
     return image.save(path);
 }
 

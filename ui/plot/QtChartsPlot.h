@@ -46,6 +46,8 @@ public:
     void setTraceVisible(int trace, bool visible) override;
     void setTraceName(int trace, const QString& name) override;
     TraceStyle traceStyle(int trace) const override { return styles_[static_cast<std::size_t>(trace)]; }
+    void setPointText(int trace, const QString& text) override;
+    QString pointText(int trace) const override;
     void setTraceData(int trace, const QList<QPointF>& points) override;
     int pointCount(int trace) const override;
     int traceCount() const override { return static_cast<int>(series_.size()); }
@@ -89,6 +91,8 @@ private:
     // Rebuilds the axis' categories when the nice ticks of its range changed.
     void updateTicks(QCategoryAxis* axis);
     void layoutBands();
+    // Right margin for half the widest time label: the last one is centred on the plot edge.
+    void fitRightMargin();
     std::pair<int, int> pick(QPointF local) const;
     bool batching_ = false;
     std::optional<std::pair<double, double>> pendingX_;
