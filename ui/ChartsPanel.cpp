@@ -14,6 +14,7 @@
 #include "Decimate.h"
 #include "SampleStore.h"
 #include "model/PlantParams.h"
+#include "plot/NiceTicks.h"
 #include "plot/Plot.h"
 
 namespace ehss::ui {
@@ -419,7 +420,7 @@ void ChartsPanel::redraw() {
 
 QString ChartsPanel::cursorText(int chart, double t) const {
     if (!store_) return {};
-    QString text = QStringLiteral("t = %1 s").arg(t, 0, 'f', 3);
+    QString text = QStringLiteral("t = %1 s").arg(niceLabel(t, 3));  // "0.000", never "-0.000"
     if (const experiment::Sample* s = store_->nearest(store_->laneOfSupply(supply_), t); s && std::abs(s->t_s - t) <= 0.5) {
         if (s->flags & experiment::kSampleTripped) text += QStringLiteral("  ") + tr("tripped");
         else if (s->flags & experiment::kSampleApproach) text += QStringLiteral("  ") + tr("approach");
@@ -433,7 +434,9 @@ QString ChartsPanel::cursorText(int chart, double t) const {
         const int lane = src->laneOfSupply(tr.supply >= 0 ? tr.supply : supply_);
         const experiment::Sample* s = src->nearest(lane, t);
         if (!s || std::abs(s->t_s - t) > 0.5) continue;
-        text += QStringLiteral("\n%1 = %2 %3").arg(traceLabel(tr)).arg(tr.channel.get(*s), 0, 'g', 5).arg(tr.channel.unit);
+        // A difference of equal values can come out as 1e-13 mm: far below any sensor, shown as 0.
+        const double v = tr.channel.get(*s);
+        text += QStringLiteral("\n%1 = %2 %3").arg(traceLabel(tr)).arg(std::abs(v) < 1e-9 ? 0.0 : v, 0, 'g', 5).arg(tr.channel.unit);
         any = true;
     }
     return any ? text : QString();

@@ -285,6 +285,22 @@ private slots:
         QTRY_VERIFY2(err->cursorText().contains("e = 1 mm"), qPrintable(err->cursorText()));
     }
 
+    // Equal values whose difference rounds to 5.6e-14 mm read out as 0, not "5.5511e-14".
+    void readOutWritesZero() {
+        fill(store_, 0.0, 2.0, [](experiment::Sample& s) {
+            s.x_m = 0.1 + 0.2;
+            s.xd_m = 0.3;
+        });
+        QVERIFY(ehss::ui::ch::error(*store_.last(2)) != 0.0);  // the case in point
+        panel().setStore(&store_);
+        panel().setViewMode(ChartsPanel::ViewMode::WholeRun);
+        settle();
+        ui::Plot* err = panel().plot(ChartsPanel::kError);
+        hover(err, {1.0, 0.0});
+        QTRY_VERIFY2(err->cursorText().contains("e = 0 mm"), qPrintable(err->cursorText()));
+        QVERIFY(!err->cursorText().contains("e-"));
+    }
+
     // Every axis of every chart is labelled with round numbers of a 1-2-5 step: positions of
     // 8.6 .. 31 mm give 10, 15, 20 ... (never 8.649), the time axis 0, 1, 2 ...
     void tickLabelsAreRound_data() {
@@ -324,8 +340,10 @@ private slots:
         other.setLanes({0, 1, 2});
         fill(other, 0.0, 3.0, [](experiment::Sample& s) { s.x_m += 2e-3; });
         panel().setStore(&store_);
-        panel().setOverlay(&other, "alpha = 0.9");
+        panel().setOverlay(&other, "alpha = 0.123456789 first");
         panel().setViewMode(ChartsPanel::ViewMode::WholeRun);
+        settle();
+        panel().setOverlay(&other, "alpha = 0.9");  // replaced while shown: the legend follows
         grab("charts-overlay");
         int overlays = 0;
         for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
