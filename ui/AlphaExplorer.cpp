@@ -84,11 +84,12 @@ AlphaExplorer::AlphaExplorer(QWidget* parent) : QWidget(parent) {
     loadedLabel_->setWordWrap(true);
 
     errorPlot_ = makePlot(this);
-    errorPlot_->setTitle(tr("Energy vs mean tracking error"));
-    errorPlot_->setAxisTitles(tr("mean |e| [mm]"), tr("supply energy [kJ]"));
+    errorPlot_->setTitle(tr("Supply energy E vs mean tracking error"));
+    // Value title short: a rotated title longer than the plot is cut.
+    errorPlot_->setAxisTitles(tr("mean |e| [mm]"), tr("E [kJ]"));
     marginPlot_ = makePlot(this);
-    marginPlot_->setTitle(tr("Energy vs max pressure margin"));
-    marginPlot_->setAxisTitles(tr("max margin [bar]"), tr("supply energy [kJ]"));
+    marginPlot_->setTitle(tr("Supply energy E vs max pressure margin"));
+    marginPlot_->setAxisTitles(tr("max margin [bar]"), tr("E [kJ]"));
     for (Plot* p : {errorPlot_, marginPlot_}) {
         for (int s = 1; s < 3; ++s) {
             TraceStyle st{supplyTitle(s), supplyColor(s), Qt::SolidLine, 1.0, true};
@@ -383,10 +384,11 @@ void AlphaExplorer::redrawPlots() {
         plot->setTraceVisible(kLoadedMark, loaded_.has_value());
         plot->setTraceVisible(kOverlayMark, overlayAlpha_.has_value());
         if (xhi >= xlo) {
-            // Room left and right for the marks' text (centred on the point).
-            const double px = std::max((xhi - xlo) * 0.15, std::abs(xhi) * 0.02 + 1e-6);
+            // Room left and right for the marks' text (centred on the point); a single point
+            // (or all alike) gets a few percent of its value either side.
+            const double px = xhi > xlo ? (xhi - xlo) * 0.15 : std::abs(xhi) * 0.05 + 1e-6;
             plot->setXRange(xlo - px, xhi + px);
-            const double py = std::max((yhi - ylo) * 0.1, std::abs(yhi) * 0.02 + 1e-6);
+            const double py = yhi > ylo ? (yhi - ylo) * 0.12 : std::abs(yhi) * 0.05 + 1e-6;
             plot->setYRange(ylo - py, yhi + py);
         }
     }

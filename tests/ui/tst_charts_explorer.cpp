@@ -142,6 +142,20 @@ private slots:
             QCOMPARE(errorPlot->pointCount(trace), static_cast<int>(2 * front.size() - 1));
         }
 
+        // The axes fit the points (errors differ by 1 % of their size here: a padding relative
+        // to the values, not to their spread, would squeeze the points into the middle).
+        double lo = 1e300, hi = -1e300;
+        for (const auto& p : ex_->points()) {
+            for (const auto& l : p.lanes) {
+                if (l.supply == 0) continue;
+                lo = std::min(lo, l.meanError_m * 1e3);
+                hi = std::max(hi, l.meanError_m * 1e3);
+            }
+        }
+        QVERIFY(hi > lo);
+        QVERIFY2(errorPlot->xMax() - errorPlot->xMin() <= 1.31 * (hi - lo),
+                 qPrintable(QString("%1 .. %2 for %3 .. %4").arg(errorPlot->xMin()).arg(errorPlot->xMax()).arg(lo).arg(hi)));
+
         // Hover the second load-sensing point: its read-out.
         const QPoint at = errorPlot->pointPosition(AlphaExplorer::kLsPoints, 1);
         hover(errorPlot, at);
