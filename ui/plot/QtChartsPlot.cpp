@@ -1,5 +1,6 @@
 #include "plot/QtChartsPlot.h"
 
+#include <QCoreApplication>
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <limits>
 
+
 namespace ehss::ui {
 
 namespace {
@@ -24,6 +26,18 @@ bool openGlUsable() {
     if (QGuiApplication::platformName() == QLatin1String("offscreen")) return false;
     QOpenGLContext ctx;
     return ctx.create();
+}
+
+bool isBreak(QPointF p) { return !std::isfinite(p.x()) || !std::isfinite(p.y()); }
+
+QScatterSeries::MarkerShape qtShape(MarkerShape m) {
+    switch (m) {
+        case MarkerShape::Circle: return QScatterSeries::MarkerShapeCircle;
+        case MarkerShape::Square: return QScatterSeries::MarkerShapeRectangle;
+        case MarkerShape::Diamond: return QScatterSeries::MarkerShapeRotatedRectangle;
+        case MarkerShape::Triangle: return QScatterSeries::MarkerShapeTriangle;
+    }
+    return QScatterSeries::MarkerShapeCircle;
 }
 
 }  // namespace
@@ -98,7 +112,7 @@ QtChartsPlot::QtChartsPlot(QObject* parent) : Plot(parent) {
     chart_->setAnimationOptions(QChart::NoAnimation);
     chart_->setTheme(QChart::ChartThemeLight);
     chart_->setBackgroundRoundness(0);
-    chart_->setMargins(QMargins(4, 2, 6, 2));
+    chart_->setMargins(QMargins(4, 2, 12, 2));  // right: fitRightMargin()
     chart_->layout()->setContentsMargins(0, 0, 0, 0);
     QFont title = chart_->titleFont();
     title.setPointSizeF(9.5);
@@ -109,9 +123,10 @@ QtChartsPlot::QtChartsPlot(QObject* parent) : Plot(parent) {
     lf.setPointSizeF(8.5);
     chart_->legend()->setFont(lf);
     chart_->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
-    axisX_ = new QValueAxis;
-    axisY_ = new QValueAxis;
-    for (QValueAxis* a : {axisX_, axisY_}) {
+    axisX_ = new QCategoryAxis;
+    axisY_ = new QCategoryAxis;
+    for (QCategoryAxis* a : {axisX_, axisY_}) {
+        a->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
         QFont f = a->labelsFont();
         f.setPointSizeF(8);
         a->setLabelsFont(f);
@@ -120,14 +135,20 @@ QtChartsPlot::QtChartsPlot(QObject* parent) : Plot(parent) {
         tf.setBold(false);
         a->setTitleFont(tf);
         a->setGridLineColor(QColor(0xe3, 0xe6, 0xea));
-        a->setLabelFormat("%.4g");
+        connect(a, &QValueAxis::rangeChanged, this, [this, a] {
+            updateTicks(a);
+            layoutBands();
+        });
     }
-    axisX_->setTickCount(6);
-    axisY_->setTickCount(5);
     chart_->addAxis(axisX_, Qt::AlignBottom);
     chart_->addAxis(axisY_, Qt::AlignLeft);
     axisX_->setRange(0, 20);
     axisY_->setRange(0, 1);
+    connect(chart_, &QChart::plotAreaChanged, this, [this] {
+        updateTicks(axisX_);
+        updateTicks(axisY_);
+        layoutBands();
+    });
     view_ = new ChartView(chart_, this);
     useOpenGl_ = openGlUsable();
 
@@ -163,9 +184,18 @@ int QtChartsPlot::addTrace(const TraceStyle& style) {
     QXYSeries* s = nullptr;
     if (style.scatter) {
         auto* sc = new QScatterSeries;
-        sc->setMarkerSize(9);
-        sc->setColor(style.color);
-        sc->setBorderColor(style.color.darker(130));
+        sc->setMarkerShape(qtShape(style.marker));
+        sc->setMarkerSize(style.markerSize);
+        if (style.hollow) {
+            sc->setColor(Qt::transparent);
+            sc->setBorderColor(style.color);
+            QPen pen(style.color, style.width);
+            pen.setCosmetic(true);
+            sc->setPen(pen);
+        } else {
+            sc->setColor(style.color);
+            sc->setBorderColor(style.color.darker(130));
+        }
         s = sc;
     } else {
         auto* ls = new QLineSeries;
@@ -181,16 +211,110 @@ int QtChartsPlot::addTrace(const TraceStyle& style) {
     s->setName(style.name);
     if (useOpenGl_) s->setUseOpenGL(true);
     chart_->addSeries(s);
+    if (!style.inLegend) {
+        for (auto* m : chart_->legend()->markers(s)) m->setVisible(false);
+    }
     s->attachAxis(axisX_);
     s->attachAxis(axisY_);
     series_.push_back(s);
+    styles_.push_back(style);
+    pieces_.emplace_back();
+    piecesUsed_.push_back(0);
     data_.emplace_back();
     return static_cast<int>(series_.size()) - 1;
 }
 
+QLineSeries* QtChartsPlot::addPiece(std::size_t trace) {
+    auto* first = static_cast<QLineSeries*>(series_[trace]);
+    auto* ls = new QLineSeries;
+    ls->setPen(first->pen());
+    ls->setName(first->name());
+    if (useOpenGl_) ls->setUseOpenGL(true);
+    chart_->addSeries(ls);
+    ls->attachAxis(axisX_);
+    ls->attachAxis(axisY_);
+    ls->setVisible(first->isVisible());
+    for (auto* m : chart_->legend()->markers(ls)) m->setVisible(false);  // one legend entry per trace
+    pieces_[trace].push_back(ls);
+    return ls;
+}
+
 void QtChartsPlot::setTraceVisible(int trace, bool visible) {
-    series_[static_cast<std::size_t>(trace)]->setVisible(visible);
-    for (auto* m : chart_->legend()->markers(series_[static_cast<std::size_t>(trace)])) m->setVisible(visible);
+    const auto i = static_cast<std::size_t>(trace);
+    series_[i]->setVisible(visible);
+    for (auto* m : chart_->legend()->markers(series_[i])) m->setVisible(visible && styles_[i].inLegend);
+    for (QLineSeries* p : pieces_[i]) {
+        p->setVisible(visible);
+        for (auto* m : chart_->legend()->markers(p)) m->setVisible(false);
+    }
+}
+
+void QtChartsPlot::setTraceName(int trace, const QString& name) {
+    const auto i = static_cast<std::size_t>(trace);
+    series_[i]->setName(name);
+    styles_[i].name = name;
+    for (QLineSeries* p : pieces_[i]) p->setName(name);
+}
+
+void QtChartsPlot::applyData(std::size_t trace) {
+    QXYSeries* first = series_[trace];
+    const QList<QPointF>& pts = data_[trace];
+    const int usedBefore = piecesUsed_[trace];
+    if (qobject_cast<QScatterSeries*>(first) || std::none_of(pts.cbegin(), pts.cend(), isBreak)) {
+        first->replace(pts);
+        piecesUsed_[trace] = 0;
+    } else {
+        // Runs of finite points: the first into the trace's own series, the others into pieces.
+        int run = 0;
+        qsizetype start = 0;
+        for (qsizetype k = 0; k <= pts.size(); ++k) {
+            if (k < pts.size() && !isBreak(pts[k])) continue;
+            if (k > start) {
+                const QList<QPointF> part = pts.mid(start, k - start);
+                if (run == 0) {
+                    first->replace(part);
+                } else {
+                    const auto p = static_cast<std::size_t>(run - 1);
+                    (p < pieces_[trace].size() ? pieces_[trace][p] : addPiece(trace))->replace(part);
+                }
+                ++run;
+            }
+            start = k + 1;
+        }
+        if (run == 0 && first->count() > 0) first->clear();
+        piecesUsed_[trace] = std::max(run - 1, 0);
+    }
+    for (int p = piecesUsed_[trace]; p < usedBefore; ++p) pieces_[trace][static_cast<std::size_t>(p)]->clear();
+}
+
+void QtChartsPlot::clearSeries() {
+    for (std::size_t i = 0; i < series_.size(); ++i) {
+        if (series_[i]->count() > 0) series_[i]->clear();
+        for (int p = 0; p < piecesUsed_[i]; ++p) pieces_[i][static_cast<std::size_t>(p)]->clear();
+        piecesUsed_[i] = 0;
+    }
+}
+
+void QtChartsPlot::setPointText(int trace, const QString& text) {
+    QXYSeries* s = series_[static_cast<std::size_t>(trace)];
+    // A format without @xPoint / @yPoint is written as it is at every point.
+    s->setPointLabelsFormat(text);
+    s->setPointLabelsColor(styles_[static_cast<std::size_t>(trace)].color.darker(120));
+    QFont f = s->pointLabelsFont();
+    f.setPointSizeF(8);
+    s->setPointLabelsFont(f);
+    s->setPointLabelsClipping(false);  // a mark near the plot edge keeps its whole text
+    s->setPointLabelsVisible(!text.isEmpty());
+}
+
+QString QtChartsPlot::pointText(int trace) const {
+    const QXYSeries* s = series_[static_cast<std::size_t>(trace)];
+    return s->pointLabelsVisible() ? s->pointLabelsFormat() : QString();
+}
+
+int QtChartsPlot::segmentCount(int trace) const {
+    const auto i = static_cast<std::size_t>(trace);
+    return (series_[i]->count() > 0 ? 1 : 0) + piecesUsed_[i];
 }
 
 void QtChartsPlot::setTraceData(int trace, const QList<QPointF>& points) {
@@ -200,7 +324,7 @@ void QtChartsPlot::setTraceData(int trace, const QList<QPointF>& points) {
         dirty_[i] = 1;
         return;
     }
-    series_[i]->replace(points);
+    applyData(i);
     if (autoscale_) autoscaleY();
 }
 
@@ -218,97 +342,25 @@ void QtChartsPlot::endUpdate() {
     // fill each once: one expensive update per series instead of two or three.
     const bool xChanges = pendingX_ && (pendingX_->first != axisX_->min() || pendingX_->second != axisX_->max());
     if (xChanges || autoscale_) {
-        for (QXYSeries* s : series_) {
-            if (s->count() > 0) s->clear();
-        }
+        clearSeries();
         if (pendingX_) applyXRange(pendingX_->first, pendingX_->second);
         if (autoscale_) autoscaleY();
-        for (std::size_t i = 0; i < series_.size(); ++i) series_[i]->replace(data_[i]);
+        for (std::size_t i = 0; i < series_.size(); ++i) applyData(i);
     } else {
         if (pendingX_) applyXRange(pendingX_->first, pendingX_->second);
         for (std::size_t i = 0; i < series_.size(); ++i) {
-            if (dirty_[i]) series_[i]->replace(data_[i]);
+            if (dirty_[i]) applyData(i);
         }
     }
     pendingX_.reset();
 }
 
 int QtChartsPlot::pointCount(int trace) const {
-    return static_cast<int>(series_[static_cast<std::size_t>(trace)]->count());
+    const auto i = static_cast<std::size_t>(trace);
+    qsizetype n = series_[i]->count();
+    for (int p = 0; p < piecesUsed_[i]; ++p) n += pieces_[i][static_cast<std::size_t>(p)]->count();
+    return static_cast<int>(n);
 }
-
-void QtChartsPlot::setXRange(double lo, double hi) {
-    if (!(hi > lo)) hi = lo + 1e-9;
-    if (batching_) {
-        pendingX_ = std::make_pair(lo, hi);
-        return;
-    }
-    applyXRange(lo, hi);
-}
-
-void QtChartsPlot::applyXRange(double lo, double hi) {
-    // Ticks at multiples of a 1-2-5 step anchored at 0, as on a scope: while the window
-    // scrolls the grid moves with the data and the labels keep their values.
-    const double raw = (hi - lo) / 5.0;
-    const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-    const double f = raw / mag;
-    const double step = (f < 1.5 ? 1.0 : f < 3.5 ? 2.0 : f < 7.5 ? 5.0 : 10.0) * mag;
-    if (axisX_->tickType() != QValueAxis::TicksDynamic) {
-        axisX_->setTickType(QValueAxis::TicksDynamic);
-        axisX_->setTickAnchor(0.0);
-    }
-    if (axisX_->tickInterval() != step) axisX_->setTickInterval(step);
-    axisX_->setRange(lo, hi);
-}
-
-double QtChartsPlot::xMin() const { return axisX_->min(); }
-double QtChartsPlot::xMax() const { return axisX_->max(); }
-
-void QtChartsPlot::setYRange(double lo, double hi) {
-    autoscale_ = false;
-    if (!(hi > lo)) hi = lo + 1e-9;
-    axisY_->setRange(lo, hi);
-}
-
-void QtChartsPlot::setYAutoscale(bool on) {
-    autoscale_ = on;
-    if (on) autoscaleY();
-}
-
-void QtChartsPlot::autoscaleY() {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    const double x0 = axisX_->min(), x1 = axisX_->max();
-    for (std::size_t i = 0; i < data_.size(); ++i) {
-        if (!series_[i]->isVisible()) continue;
-        for (const QPointF& p : data_[i]) {
-            if (p.x() < x0 || p.x() > x1 || !std::isfinite(p.y())) continue;
-            lo = std::min(lo, p.y());
-            hi = std::max(hi, p.y());
-        }
-    }
-    if (!std::isfinite(lo)) return;
-    double span = hi - lo;
-    if (span < 1e-9) span = std::max(std::abs(hi) * 0.1, 1.0);
-    lo -= 0.08 * span;
-    hi += 0.08 * span;
-    // Keep the axis still while the data wobble inside it (no jitter at 30 Hz).
-    const double curLo = axisY_->min(), curHi = axisY_->max();
-    const double curSpan = curHi - curLo;
-    if (lo >= curLo && hi <= curHi && (hi - lo) > 0.6 * curSpan) return;
-    axisY_->setRange(lo, hi);
-    axisY_->applyNiceNumbers();
-}
-
-int QtChartsPlot::plotWidthPx() const {
-    return std::max(50, static_cast<int>(chart_->plotArea().width()));
-}
-
-int QtChartsPlot::plotHeightPx() const {
-    return std::max(20, static_cast<int>(chart_->plotArea().height()));
-}
-
-double QtChartsPlot::yMin() const { return axisY_->min(); }
-double QtChartsPlot::yMax() const { return axisY_->max(); }
 
 QPoint QtChartsPlot::pointPosition(int trace, int index) const {
     if (trace < 0 || trace >= traceCount() || !view_) return {-1, -1};
@@ -320,18 +372,34 @@ QPoint QtChartsPlot::pointPosition(int trace, int index) const {
 
 QWidget* QtChartsPlot::mouseTarget() { return view_ ? view_->viewport() : nullptr; }
 
+QPoint QtChartsPlot::mapToWidget(QPointF value) const {
+    if (!view_) return {-1, -1};
+    const QRectF area = chart_->plotArea();
+    const double sx = axisX_->max() - axisX_->min(), sy = axisY_->max() - axisY_->min();
+    if (!(sx > 0.0) || !(sy > 0.0)) return {-1, -1};
+    const QPointF inChart(area.left() + (value.x() - axisX_->min()) / sx * area.width(),
+                          area.bottom() - (value.y() - axisY_->min()) / sy * area.height());
+    return view_->mapFromScene(chart_->mapToScene(inChart));
+}
+
 void QtChartsPlot::setCursorText(const QString& text) {
-    if (text.isEmpty() || !cursorLine_->isVisible()) {
+    if (text.isEmpty() || !hovering_) {
         cursorBox_->hide();
         cursorText_->hide();
         return;
     }
     cursorText_->setText(text);
     const QRectF area = chart_->plotArea();
+    const QRectF whole = chart_->rect();
     const QRectF tr = cursorText_->boundingRect();
     double left = lastHover_.x() + 10;
     if (left + tr.width() + 8 > area.right()) left = lastHover_.x() - tr.width() - 18;
-    const QPointF at(left, area.top() + 6);
+    left = std::clamp(left, whole.left() + 2, std::max(whole.left() + 2, whole.right() - tr.width() - 10));
+    // A time cursor's box sits at the top; a point's read-out just below the point.
+    double top = hoverLine_ ? area.top() + 6 : lastHover_.y() + 12;
+    if (top + tr.height() + 6 > whole.bottom()) top = lastHover_.y() - tr.height() - 18;
+    top = std::max(top, whole.top() + 2);
+    const QPointF at(left, top);
     cursorText_->setPos(at + QPointF(4, 3));
     cursorBox_->setRect(QRectF(at, tr.size() + QSizeF(8, 6)));
     cursorBox_->show();
@@ -340,7 +408,13 @@ void QtChartsPlot::setCursorText(const QString& text) {
 
 QString QtChartsPlot::cursorText() const { return cursorText_->isVisible() ? cursorText_->text() : QString(); }
 
-bool QtChartsPlot::saveImage(const QString& path) {
+bool QtChartsPlot::saveImage(const QString& path, double scale) {
+    // Titles or labels changed just before (an export sets the axis titles): lay the chart out
+    // now, twice, as the new plot area can change the ticks and so the label widths.
+    for (int pass = 0; pass < 2; ++pass) {
+        QCoreApplication::sendPostedEvents(chart_, QEvent::LayoutRequest);
+        chart_->layout()->activate();
+    }
     if (path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) {
         QSvgGenerator gen;
         gen.setFileName(path);
@@ -352,7 +426,34 @@ bool QtChartsPlot::saveImage(const QString& path) {
         view_->render(&painter);
         return painter.end();
     }
-    return view_->grab().save(path);
+    if (!(scale >= 1.0) || scale > 8.0) return false;
+    // The scene rendered, not the widget grabbed: painted at `scale` device pixels per pixel
+    // (text and lines sharp, not a screen grab scaled up). QWidget::render onto an image
+    // with a device pixel ratio scales twice in Qt 6.4, the scene's render once.
+    const QSize size = view_->viewport()->size();
+    QImage image(size * scale, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(scale);
+    image.fill(Qt::white);
+    QPainter painter;
+    if (!painter.begin(&image)) return false;
+    painter.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
+    // Line widths are cosmetic (device pixels) on screen; in the image they scale with it.
+    std::vector<std::pair<QLineSeries*, QPen>> pens;
+    for (std::size_t i = 0; i < series_.size(); ++i) {
+        std::vector<QLineSeries*> all = pieces_[i];
+        if (auto* ls = qobject_cast<QLineSeries*>(series_[i])) all.push_back(ls);
+        for (QLineSeries* ls : all) {
+            pens.emplace_back(ls, ls->pen());
+            QPen p = ls->pen();
+            p.setCosmetic(false);
+            ls->setPen(p);
+        }
+    }
+    const QRectF source = view_->mapToScene(view_->viewport()->rect()).boundingRect();
+    view_->scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), source);
+    painter.end();
+    for (auto& [ls, pen] : pens) ls->setPen(pen);
+    return image.save(path);
 }
 
 void QtChartsPlot::wheelZoom(double factor, QPointF scenePos, bool valueAxis) {
@@ -391,21 +492,39 @@ void QtChartsPlot::hover(QPointF scenePos) {
         return;
     }
     lastHover_ = local;
-    cursorLine_->setLine(QLineF(local.x(), area.top(), local.x(), area.bottom()));
-    cursorLine_->show();
+    hovering_ = true;
+    if (hoverLine_) {
+        cursorLine_->setLine(QLineF(local.x(), area.top(), local.x(), area.bottom()));
+        cursorLine_->show();
+    }
     const QPointF v = chart_->mapToValue(local);
     emit cursorMoved(v.x(), v.y());
+    const auto picked = pick(local);
+    if (picked != hovered_) {
+        hovered_ = picked;
+        emit pointHovered(picked.first, picked.second);
+    }
 }
 
 void QtChartsPlot::leave() {
+    hovering_ = false;
     cursorLine_->hide();
     cursorBox_->hide();
     cursorText_->hide();
+    if (hovered_.first >= 0) {
+        hovered_ = {-1, -1};
+        emit pointHovered(-1, -1);
+    }
     emit cursorLeft();
 }
 
 void QtChartsPlot::click(QPointF scenePos, Qt::KeyboardModifiers mods) {
-    const QPointF local = chart_->mapFromScene(scenePos);
+    const auto [trace, index] = pick(chart_->mapFromScene(scenePos));
+    if (trace >= 0) emit pointClicked(trace, index, mods);
+}
+
+// The visible scatter point nearest to `local` (chart coordinates) within 10 px, or (-1, -1).
+std::pair<int, int> QtChartsPlot::pick(QPointF local) const {
     int bestTrace = -1, bestIndex = -1;
     double best = 10.0 * 10.0;  // px^2
     for (std::size_t t = 0; t < series_.size(); ++t) {
@@ -421,7 +540,7 @@ void QtChartsPlot::click(QPointF scenePos, Qt::KeyboardModifiers mods) {
             }
         }
     }
-    if (bestTrace >= 0) emit pointClicked(bestTrace, bestIndex, mods);
+    return {bestTrace, bestIndex};
 }
 
 Plot* makePlot(QObject* parent) { return new QtChartsPlot(parent); }
