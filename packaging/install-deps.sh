@@ -7,9 +7,10 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git file dpkg-dev
-  # Qt 6 (Widgets, Charts, SerialBus, Test, translations); Charts needs the OpenGL dev package
+  # Qt 6 (Widgets, Charts, SerialBus, Test, translations); Charts needs the OpenGL dev package;
+  # qt6-translations-l10n has Qt's own qtbase_de.qm (German standard buttons with --lang de)
   qt6-base-dev qt6-charts-dev qt6-serialbus-dev libqt6opengl6-dev qt6-tools-dev
-  qt6-tools-dev-tools qt6-l10n-tools libgl1-mesa-dev qt6-svg-dev
+  qt6-tools-dev-tools qt6-l10n-tools libgl1-mesa-dev qt6-svg-dev qt6-translations-l10n
   # numerics and I/O
   libeigen3-dev libsundials-dev nlohmann-json3-dev libmodbus-dev libmatio-dev
   # tests: interop peers, screenshots, desktop-file and AppStream validation, fonts

@@ -2,6 +2,7 @@
 
 #include <QDesktopServices>
 #include <QFile>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -12,10 +13,24 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include "Translations.h"
+
 namespace ehss::ui {
 
 namespace {
 const QString kHelpRoot = QStringLiteral("qrc:/help/");
+const QString kHelpPath = QStringLiteral("/help/");
+
+bool isEnglish(const QString& lang) { return lang.isEmpty() || lang == QLatin1String("en"); }
+
+// The Markdown text of an embedded page URL (empty if it is not one).
+QString readPage(const QUrl& url) {
+    const QUrl u = url.adjusted(QUrl::RemoveFragment);
+    if (!HelpBrowser::isHelpPage(u)) return {};
+    QFile f(QLatin1Char(':') + u.path());
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return QString::fromUtf8(f.readAll());
+}
 }  // namespace
 
 std::vector<HelpPage> HelpBrowser::pages() {
@@ -30,24 +45,43 @@ std::vector<HelpPage> HelpBrowser::pages() {
     };
 }
 
-QUrl HelpBrowser::pageUrl(const QString& file) { return QUrl(kHelpRoot).resolved(QUrl(file)); }
+QString HelpBrowser::language() { return Translations::current(); }
 
-QString HelpBrowser::pageMarkdown(const QString& file) {
-    const QUrl u = pageUrl(file);
-    if (!isHelpPage(u)) return {};
-    QFile f(QLatin1Char(':') + u.path());
-    if (!f.open(QIODevice::ReadOnly)) return {};
-    return QString::fromUtf8(f.readAll());
+QUrl HelpBrowser::pageUrl(const QString& file, const QString& lang) {
+    return QUrl(isEnglish(lang) ? kHelpRoot : kHelpRoot + lang + QLatin1Char('/')).resolved(QUrl(file));
 }
+
+QUrl HelpBrowser::pageUrl(const QString& file) {
+    const QString lang = language();
+    if (!isEnglish(lang)) {
+        const QUrl translated = pageUrl(file, lang);
+        if (isHelpPage(translated.adjusted(QUrl::RemoveFragment))) return translated;
+    }
+    return pageUrl(file, QStringLiteral("en"));
+}
+
+QString HelpBrowser::pageMarkdown(const QString& file, const QString& lang) { return readPage(pageUrl(file, lang)); }
+
+QString HelpBrowser::pageMarkdown(const QString& file) { return readPage(pageUrl(file)); }
 
 QUrl HelpBrowser::resolveLink(const QUrl& from, const QUrl& link) {
     if (!link.isRelative()) return link;
-    return (from.isValid() && !from.isEmpty() ? from : QUrl(kHelpRoot + QStringLiteral("index.md"))).resolved(link);
+    return (from.isValid() && !from.isEmpty() ? from : pageUrl(QStringLiteral("index.md"))).resolved(link);
+}
+
+QUrl HelpBrowser::localized(const QUrl& url) {
+    if (url.scheme() != QLatin1String("qrc") || !url.path().startsWith(kHelpPath)) return url;
+    QString file = url.path().mid(kHelpPath.size());  // "charts.md" or "de/charts.md"
+    const qsizetype slash = file.indexOf(QLatin1Char('/'));
+    if (slash > 0 && QFileInfo(QLatin1Char(':') + kHelpPath + file.left(slash)).isDir()) file = file.mid(slash + 1);
+    QUrl u = pageUrl(file);
+    u.setFragment(url.fragment());
+    return u;
 }
 
 bool HelpBrowser::isHelpPage(const QUrl& url) {
-    if (url.scheme() != QLatin1String("qrc") || !url.path().startsWith(QLatin1String("/help/"))) return false;
-    return QFile::exists(QLatin1Char(':') + url.path());
+    if (url.scheme() != QLatin1String("qrc") || !url.path().startsWith(kHelpPath)) return false;
+    return QFileInfo(QLatin1Char(':') + url.path()).isFile();
 }
 
 HelpBrowser::HelpBrowser(QWidget* parent) : QWidget(parent, Qt::Window) {
@@ -145,7 +179,7 @@ QUrl HelpBrowser::currentUrl() const { return text_->source(); }
 QString HelpBrowser::currentFile() const { return text_->source().adjusted(QUrl::RemoveFragment).fileName(); }
 
 void HelpBrowser::openLink(const QUrl& link) {
-    const QUrl target = resolveLink(text_->source(), link);
+    const QUrl target = localized(resolveLink(text_->source(), link));
     if (target.scheme() == QLatin1String("http") || target.scheme() == QLatin1String("https") ||
         target.scheme() == QLatin1String("mailto")) {
         QDesktopServices::openUrl(target);

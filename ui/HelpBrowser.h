@@ -3,6 +3,9 @@
 // a QTextBrowser, with a contents list, back / forward / home, and links between pages
 // (`charts.md` resolves against the current page). External links (http, https, mailto) open
 // in the desktop's browser; a link to a page that does not exist is refused with a message.
+// Pages are shown in the language of the installed translation (Translations::current()):
+// qrc:/help/de/<file> for German (resources/help/de/, same file names and anchors), falling
+// back to the English page, page by page, where a translation has none.
 #include <QUrl>
 #include <QWidget>
 #include <vector>
@@ -15,7 +18,7 @@ class QToolButton;
 namespace ehss::ui {
 
 struct HelpPage {
-    QString file;   // "charts.md", relative to qrc:/help/
+    QString file;   // "charts.md", relative to qrc:/help/ (or qrc:/help/<lang>/)
     QString title;  // translated menu / contents title
 };
 
@@ -27,12 +30,21 @@ public:
 
     // Every page of the guide, index first, in contents order.
     static std::vector<HelpPage> pages();
-    // qrc:/help/<file>
+    // The language the pages are shown in: that of the installed translation ("en" if none).
+    static QString language();
+    // qrc:/help/<lang>/<file> in language() if that page exists, else the English qrc:/help/<file>.
     static QUrl pageUrl(const QString& file);
-    // The Markdown text of an embedded page (empty if it does not exist).
+    // The page in one language, without fallback: qrc:/help/<file> for "en", else qrc:/help/<lang>/<file>.
+    static QUrl pageUrl(const QString& file, const QString& lang);
+    // The Markdown text of the page pageUrl(file) shows (empty if it does not exist).
     static QString pageMarkdown(const QString& file);
+    // The Markdown text of the page in one language, without fallback (empty if there is none).
+    static QString pageMarkdown(const QString& file, const QString& lang);
     // A link target seen from page `from`, resolved to an absolute URL.
     static QUrl resolveLink(const QUrl& from, const QUrl& link);
+    // A help page URL of any language (qrc:/help/[<lang>/]<file>#anchor) as pageUrl() would
+    // show it now, anchor kept; other URLs unchanged.
+    static QUrl localized(const QUrl& url);
     // True when url is an embedded help page that exists.
     static bool isHelpPage(const QUrl& url);
 

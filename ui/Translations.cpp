@@ -5,17 +5,22 @@
 #include <QLibraryInfo>
 #include <QLocale>
 #include <QTranslator>
+#include <utility>
 
 namespace ehss::ui {
 
 namespace {
 const QString kDir = QStringLiteral(":/i18n");
 const QString kPrefix = QStringLiteral("ehss_lab_");
+// The instance whose translation is installed now (translators are process-wide).
+const Translations* gActive = nullptr;
 }  // namespace
 
-Translations::Translations() = default;
+Translations::Translations(QString qtTranslationsDir) : qtDir_(std::move(qtTranslationsDir)) {}
 
 Translations::~Translations() { remove(); }
+
+QString Translations::defaultQtTranslationsDir() { return QLibraryInfo::path(QLibraryInfo::TranslationsPath); }
 
 QStringList Translations::available() {
     QStringList codes{QStringLiteral("en")};
@@ -24,16 +29,20 @@ QStringList Translations::available() {
     return codes;
 }
 
+QString Translations::current() { return gActive ? gActive->language() : QStringLiteral("en"); }
+
 void Translations::remove() {
     for (auto* t : {&app_, &qt_}) {
         if (*t) QCoreApplication::removeTranslator(t->get());
         t->reset();
     }
     language_ = QStringLiteral("en");
+    if (gActive == this) gActive = nullptr;
 }
 
 bool Translations::install(const QString& code, QString* warning) {
     remove();
+    if (warning) warning->clear();
     const QLocale locale(code);
     const QString lang = QLocale::languageToCode(locale.language());
     if (lang == QLatin1String("en") && code.startsWith(QLatin1String("en"))) return true;
@@ -49,20 +58,29 @@ bool Translations::install(const QString& code, QString* warning) {
     }
     QCoreApplication::installTranslator(app.get());
     app_ = std::move(app);
+    language_ = lang;
+    gActive = this;
+    // Qt's own strings: qtbase_de_AT.qm, then qtbase_de.qm.
     auto qt = std::make_unique<QTranslator>();
-    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
+    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), qtDir_)) {
         QCoreApplication::installTranslator(qt.get());
         qt_ = std::move(qt);
+    } else if (warning) {
+        *warning = QCoreApplication::translate("ehss::ui::Translations",
+                                               "Qt's own translation qtbase_%1.qm is not in '%2'; Qt's standard "
+                                               "buttons and dialogs stay in English")
+                       .arg(lang, QDir::toNativeSeparators(qtDir_));
     }
-    language_ = lang;
     return true;
 }
 
-void Translations::installForSystemLocale() {
+void Translations::installForSystemLocale(QString* warning) {
+    if (warning) warning->clear();
     for (const QString& ui : QLocale::system().uiLanguages()) {
         const QString code = QLocale(ui).name();
         if (code.startsWith(QLatin1String("en")) || code == QLatin1String("C")) return;  // English first: keep it
-        if (install(code)) return;
+        if (install(code, warning)) return;
+        if (warning) warning->clear();  // no translation for this one: try the next, quietly
     }
 }
 

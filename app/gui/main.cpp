@@ -33,16 +33,13 @@ int main(int argc, char** argv) {
         std::printf("ehss-lab %s\n", EHSS_VERSION);
         return 0;
     }
-    // Translations before the first window: --lang wins over the system locale.
+    // Translations before the first window: --lang wins over the system locale. A warning is
+    // an unknown language (English then) or Qt's own translation missing (its buttons English).
     ehss::ui::Translations translations;
-    if (opt.lang) {
-        QString warning;
-        if (!translations.install(QString::fromStdString(*opt.lang), &warning)) {
-            std::fprintf(stderr, "ehss-lab: warning: %s\n", qPrintable(warning));
-        }
-    } else {
-        translations.installForSystemLocale();
-    }
+    QString warning;
+    if (opt.lang) translations.install(QString::fromStdString(*opt.lang), &warning);
+    else translations.installForSystemLocale(&warning);
+    if (!warning.isEmpty()) std::fprintf(stderr, "ehss-lab: warning: %s\n", qPrintable(warning));
     std::unique_ptr<QSettings> settings =
         opt.settingsFile ? std::make_unique<QSettings>(QString::fromStdString(*opt.settingsFile), QSettings::IniFormat)
                          : std::make_unique<QSettings>();

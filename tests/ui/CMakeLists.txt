@@ -6,3 +6,7 @@ ehss_add_test(NAME tst_ui_screenshot SOURCES tst_screenshot.cpp LIBS Qt6::Gui LA
 target_compile_definitions(tst_ui_screenshot PRIVATE EHSS_LAB_EXE="$<TARGET_FILE:ehss-lab>")
 add_dependencies(tst_ui_screenshot ehss-lab)
 ehss_add_test(NAME tst_ui_help SOURCES tst_help.cpp LIBS ehss_ui LABELS ui GUI)
+# German: Qt's own translation, the help pages in German and their fallback to English
+# (i18n/english-only.md is a page that only the test embeds).
+ehss_add_test(NAME tst_ui_i18n SOURCES tst_i18n.cpp LIBS ehss_ui LABELS ui GUI)
+qt_add_resources(tst_ui_i18n tst_i18n_pages PREFIX /help BASE i18n FILES i18n/english-only.md)

@@ -1,9 +1,9 @@
 // In-app help, About and translations under the offscreen platform: every help page the GUI
 // refers to is embedded and renders; every link between pages resolves and is followed by the
-// browser; F1 opens the guide on its index; the context help opens each panel's page; the
-// About dialog names the version and the licences; the German translation retranslates the
-// menus of a freshly built window, and an unknown language falls back to English.
-// Every test gets a fresh window and a temporary settings file.
+// browser, in English and with German active; F1 opens the guide on its index; the context
+// help opens each panel's page; the About dialog names the version and the licences; the
+// German translation retranslates the menus of a freshly built window, and an unknown language
+// falls back to English. Every test gets a fresh window and a temporary settings file.
 #include <QAction>
 #include <QLineEdit>
 #include <QListWidget>
@@ -14,7 +14,6 @@
 #include <QSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
-#include <QTextBlock>
 #include <QTextBrowser>
 #include <QTextDocument>
 #include <QToolButton>
@@ -25,33 +24,18 @@
 #include "TuningPanel.h"
 #include "model/Parameters.h"
 #include "HelpBrowser.h"
+#include "HelpMarkdown.h"
 #include "MainWindow.h"
 #include "Translations.h"
 #include "ehss/Version.h"
 
 using ehss::ui::HelpBrowser;
 using ehss::ui::MainWindow;
+using ehss::test::anchorsOf;
+using ehss::test::isExternal;
+using ehss::test::linksOf;
 
 namespace {
-
-// Every link target in a Markdown page, as written.
-QList<QUrl> linksOf(const QString& markdown) {
-    QTextDocument doc;
-    doc.setMarkdown(markdown);
-    QList<QUrl> links;
-    for (QTextBlock b = doc.begin(); b.isValid(); b = b.next()) {
-        for (auto it = b.begin(); !it.atEnd(); ++it) {
-            const QTextCharFormat f = it.fragment().charFormat();
-            if (f.isAnchor() && !f.anchorHref().isEmpty()) links << QUrl(f.anchorHref());
-        }
-    }
-    return links;
-}
-
-bool isExternal(const QUrl& u) {
-    return u.scheme() == QLatin1String("http") || u.scheme() == QLatin1String("https") ||
-           u.scheme() == QLatin1String("mailto");
-}
 
 // The pages the window refers to: its actions and widgets carry a "helpPage" property.
 QSet<QString> pagesReferencedBy(const MainWindow& w) {
@@ -124,9 +108,19 @@ private slots:
         QVERIFY(HelpBrowser::pageMarkdown("no-such-page.md").isEmpty());
     }
 
-    // Crawl from the index: every link resolves to an embedded page, and clicking it in the
-    // browser shows that page. Every page of the contents is reachable.
+    // Crawl from the index, in English and with German active: every link resolves to an
+    // embedded page of the same language (and to an anchor in it, where it names one), and
+    // clicking it in the browser shows that page. Every page of the contents is reachable.
+    void linksResolveAndAreFollowed_data() {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("en") << "en";
+        QTest::newRow("de") << "de";
+    }
     void linksResolveAndAreFollowed() {
+        QFETCH(QString, lang);
+        ehss::ui::Translations t;
+        QVERIFY(t.install(lang));
+        QCOMPARE(HelpBrowser::language(), lang);
         HelpBrowser b;
         QStringList queue{"index.md"};
         QSet<QString> seen{"index.md"};
@@ -134,20 +128,26 @@ private slots:
         while (!queue.isEmpty()) {
             const QString page = queue.takeFirst();
             const QUrl from = HelpBrowser::pageUrl(page);
+            QCOMPARE(from, HelpBrowser::pageUrl(page, lang));
             for (const QUrl& link : linksOf(HelpBrowser::pageMarkdown(page))) {
                 if (isExternal(link)) continue;
-                const QUrl target = HelpBrowser::resolveLink(from, link);
+                const QUrl target = HelpBrowser::localized(HelpBrowser::resolveLink(from, link));
                 const QUrl file = target.adjusted(QUrl::RemoveFragment);
-                QVERIFY2(HelpBrowser::isHelpPage(file),
-                         qPrintable(QString("%1 links to %2, which does not exist").arg(page, link.toString())));
+                const QString name = file.fileName();
+                QVERIFY2(file == HelpBrowser::pageUrl(name, lang) && HelpBrowser::isHelpPage(file),
+                         qPrintable(QString("%1/%2 links to %3, which does not exist").arg(lang, page, link.toString())));
+                if (target.hasFragment()) {
+                    QVERIFY2(anchorsOf(HelpBrowser::pageMarkdown(name, lang)).contains(target.fragment()),
+                             qPrintable(QString("%1/%2: no anchor %3").arg(lang, page, link.toString())));
+                }
                 QVERIFY(b.showPage(page));
                 emit b.textBrowser()->anchorClicked(link);  // what a click on the link does
-                QCOMPARE(b.currentFile(), file.fileName());
+                QCOMPARE(b.currentUrl().adjusted(QUrl::RemoveFragment), file);
                 QVERIFY(!b.textBrowser()->toPlainText().trimmed().isEmpty());
                 ++followed;
-                if (!seen.contains(file.fileName())) {
-                    seen.insert(file.fileName());
-                    queue << file.fileName();
+                if (!seen.contains(name)) {
+                    seen.insert(name);
+                    queue << name;
                 }
             }
         }

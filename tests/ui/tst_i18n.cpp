@@ -1,0 +1,178 @@
+// German under the offscreen platform: Translations installs Qt's own qtbase_de.qm beside the
+// application's translation, so QMessageBox and QFileDialog show German texts, and says so
+// (English for Qt's strings) when that file is missing; every help page has a German page with
+// the same links, anchors and headings; with German active the main window's help shows the
+// German pages, and a page without a German version falls back to English, page by page (the
+// German links are crawled by tst_ui_help's linksResolveAndAreFollowed).
+#include <QAbstractButton>
+#include <QDir>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTextBrowser>
+#include <QTextDocument>
+#include <QtTest>
+#include <memory>
+
+#include "HelpBrowser.h"
+#include "HelpMarkdown.h"
+#include "MainWindow.h"
+#include "Translations.h"
+
+using ehss::ui::HelpBrowser;
+using ehss::ui::MainWindow;
+using ehss::ui::Translations;
+using namespace ehss::test;
+
+namespace {
+
+const QString kHelpSourceDir = QStringLiteral(EHSS_SOURCE_DIR "/resources/help");
+
+QStringList markdownFiles(const QString& dir) {
+    return QDir(dir).entryList({QStringLiteral("*.md")}, QDir::Files, QDir::Name);
+}
+
+QString buttonText(const QMessageBox& box, QMessageBox::StandardButton b) {
+    const QAbstractButton* button = box.button(b);
+    return button ? button->text() : QStringLiteral("(no button)");
+}
+
+}  // namespace
+
+class TestI18n : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() {
+        Q_INIT_RESOURCE(ehss_lab);  // ehss_ui is static: its help pages need registering
+        QVERIFY(Translations::available().contains("de"));
+        QCOMPARE(Translations::current(), QString("en"));
+    }
+
+    void cleanup() { QCOMPARE(Translations::current(), QString("en")); }  // each test removes its own
+
+    // Item 1: Qt's own strings follow --lang de (the standard buttons of every dialog).
+    void qtStandardButtonsAreGerman() {
+        {
+            Translations t;
+            QString warning;
+            QVERIFY(t.install("de", &warning));
+            QVERIFY2(warning.isEmpty(), qPrintable(warning));
+            QVERIFY2(t.hasQtTranslation(), qPrintable("no qtbase_de.qm in " + Translations::defaultQtTranslationsDir()));
+            QMessageBox box(QMessageBox::Warning, "EHSS Lab", "Save the setup?",
+                            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+            QCOMPARE(buttonText(box, QMessageBox::Save), QString("Speichern"));
+            QCOMPARE(buttonText(box, QMessageBox::Discard), QString("Verwerfen"));
+            QCOMPARE(buttonText(box, QMessageBox::Cancel), QString("Abbrechen"));
+            // Qt's own file dialog (the one used where the platform has no native dialog).
+            QFileDialog dialog(nullptr, "Open setup");
+            dialog.setOption(QFileDialog::DontUseNativeDialog);
+            auto* lookIn = dialog.findChild<QLabel*>("lookInLabel");
+            QVERIFY(lookIn);
+            QCOMPARE(lookIn->text(), QString("Suchen in:"));
+        }
+        QMessageBox english(QMessageBox::Warning, "EHSS Lab", "Save the setup?", QMessageBox::Save);
+        QCOMPARE(buttonText(english, QMessageBox::Save), QString("Save"));  // removed with the translation
+    }
+
+    // Without qtbase_de.qm the application is German, Qt's buttons English, and the warning
+    // (printed once by ehss-lab on stderr) names the file and the folder.
+    void missingQtTranslationWarnsAndKeepsQtStringsEnglish() {
+        QTemporaryDir empty;
+        QVERIFY(empty.isValid());
+        Translations t(empty.path());
+        QString warning;
+        QVERIFY(t.install("de", &warning));
+        QCOMPARE(t.language(), QString("de"));
+        QVERIFY(!t.hasQtTranslation());
+        QVERIFY2(warning.contains("qtbase_de.qm") && warning.contains(QDir::toNativeSeparators(empty.path())) &&
+                     warning.contains("English"),
+                 qPrintable(warning));
+        QCOMPARE(QCoreApplication::translate("ehss::ui::MainWindow", "&Help"), QString("&Hilfe"));
+        QMessageBox box(QMessageBox::Warning, "EHSS Lab", "Save the setup?", QMessageBox::Save | QMessageBox::Cancel);
+        QCOMPARE(buttonText(box, QMessageBox::Save), QString("Save"));
+        QCOMPARE(buttonText(box, QMessageBox::Cancel), QString("Cancel"));
+        QVERIFY(t.install("en", &warning));  // English needs no file and warns about none
+        QVERIFY(warning.isEmpty());
+    }
+
+    // Item 2: every page of resources/help/ has its German page in resources/help/de/, embedded,
+    // with the same links (file names and anchors) and the same headings, and translated.
+    void everyPageHasAGermanPage_data() {
+        QTest::addColumn<QString>("page");
+        const QStringList english = markdownFiles(kHelpSourceDir);
+        QVERIFY(english.size() >= 7);
+        QCOMPARE(markdownFiles(kHelpSourceDir + "/de"), english);  // no German page without an English one
+        for (const QString& p : english) QTest::newRow(qPrintable(p)) << p;
+    }
+    void everyPageHasAGermanPage() {
+        QFETCH(QString, page);
+        const QString en = HelpBrowser::pageMarkdown(page, "en");
+        const QString de = HelpBrowser::pageMarkdown(page, "de");
+        QVERIFY2(!en.isEmpty(), qPrintable(page + " is not embedded"));
+        QVERIFY2(!de.isEmpty(), qPrintable("de/" + page + " is not embedded"));
+        QVERIFY(de.startsWith(QLatin1String("# ")));
+        QVERIFY2(de.section('\n', 0, 0) != en.section('\n', 0, 0), qPrintable(de.section('\n', 0, 0)));  // translated
+        QCOMPARE(linksOf(de), linksOf(en));
+        QCOMPARE(anchorsOf(de), anchorsOf(en));
+        QCOMPARE(headingsOf(de), headingsOf(en));
+        QTextDocument doc;
+        doc.setMarkdown(de);
+        QVERIFY(doc.toPlainText().trimmed().size() > 100);
+    }
+
+    // The main window's help (F1, the Help menu, the context help) in German, English again
+    // once the translation is removed.
+    void showHelpShowsTheGermanPage() {
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+        {
+            Translations t;
+            QVERIFY(t.install("de"));
+            MainWindow w(&settings);
+            w.setDiscardOnClose(true);
+            w.show();
+            QVERIFY(w.showHelp("index.md"));
+            QVERIFY(w.helpBrowser() && w.helpBrowser()->isVisible());
+            QCOMPARE(w.helpBrowser()->currentUrl(), QUrl("qrc:/help/de/index.md"));
+            QCOMPARE(w.helpBrowser()->currentFile(), QString("index.md"));
+            const QString text = w.helpBrowser()->textBrowser()->toPlainText();
+            QVERIFY2(text.contains("EHSS Lab Benutzerhandbuch") && text.contains("Differentialzylinder"), qPrintable(text));
+            QVERIFY(w.helpBrowser()->windowTitle().contains("Benutzerhandbuch"));
+            auto* context = w.findChild<QAction*>("contextHelp-charts.md");
+            QVERIFY(context);
+            context->trigger();
+            QCOMPARE(w.helpBrowser()->currentUrl(), QUrl("qrc:/help/de/charts.md"));
+            QVERIFY(w.helpBrowser()->textBrowser()->toPlainText().contains("Die Diagramme"));
+        }
+        HelpBrowser b;
+        QVERIFY(b.showPage("index.md"));
+        QCOMPARE(b.currentUrl(), QUrl("qrc:/help/index.md"));
+        QVERIFY(b.textBrowser()->toPlainText().contains("EHSS Lab user guide"));
+    }
+
+    // A page with no German version shows in English while German is active, and its links
+    // lead back to the German pages; anchors are kept.
+    void fallsBackToEnglishPerPage() {
+        Translations t;
+        QVERIFY(t.install("de"));
+        QVERIFY(HelpBrowser::pageMarkdown("english-only.md", "de").isEmpty());
+        QCOMPARE(HelpBrowser::pageUrl("english-only.md"), QUrl("qrc:/help/english-only.md"));
+        QCOMPARE(HelpBrowser::localized(QUrl("qrc:/help/de/english-only.md")), QUrl("qrc:/help/english-only.md"));
+        QCOMPARE(HelpBrowser::localized(QUrl("qrc:/help/charts.md#lane")), QUrl("qrc:/help/de/charts.md#lane"));
+        QCOMPARE(HelpBrowser::localized(QUrl("https://example.org/a.md")), QUrl("https://example.org/a.md"));
+        HelpBrowser b;
+        QVERIFY(b.showPage("english-only.md"));
+        QCOMPARE(b.currentUrl(), QUrl("qrc:/help/english-only.md"));
+        QVERIFY(b.textBrowser()->toPlainText().contains("English-only test page"));
+        emit b.textBrowser()->anchorClicked(QUrl("index.md"));
+        QCOMPARE(b.currentUrl(), QUrl("qrc:/help/de/index.md"));
+        QVERIFY(!b.showPage("no-such-page.md"));  // in neither language
+        QVERIFY(!HelpBrowser::isHelpPage(QUrl("qrc:/help/de")));  // a folder is no page
+    }
+};
+
+QTEST_MAIN(TestI18n)
+#include "tst_i18n.moc"
