@@ -3,13 +3,17 @@
 // (English for Qt's strings) when that file is missing; every help page has a German page with
 // the same links, anchors and headings; with German active the main window's help shows the
 // German pages, and a page without a German version falls back to English, page by page (the
-// German links are crawled by tst_ui_help's linksResolveAndAreFollowed).
+// German links are crawled by tst_ui_help's linksResolveAndAreFollowed); the tabified docks'
+// tab titles are not elided.
 #include <QAbstractButton>
+#include <QDockWidget>
 #include <QDir>
 #include <QFileDialog>
 #include <QLabel>
 #include <QMessageBox>
 #include <QSettings>
+#include <QStyle>
+#include <QTabBar>
 #include <QTemporaryDir>
 #include <QTextBrowser>
 #include <QTextDocument>
@@ -32,6 +36,24 @@ const QString kHelpSourceDir = QStringLiteral(EHSS_SOURCE_DIR "/resources/help")
 
 QStringList markdownFiles(const QString& dir) {
     return QDir(dir).entryList({QStringLiteral("*.md")}, QDir::Files, QDir::Name);
+}
+
+// The tabs of the main window's tabified docks whose title does not fit: a QMainWindow elides
+// dock tab titles (Qt::ElideRight) when the dock column is narrower than the tabs.
+QStringList elidedDockTabs(const QMainWindow& w, int* tabsSeen) {
+    QStringList elided;
+    for (const QTabBar* bar : w.findChildren<QTabBar*>(Qt::FindDirectChildrenOnly)) {  // not the centre tabs
+        if (!bar->isVisible()) continue;
+        const int frame = bar->style()->pixelMetric(QStyle::PM_TabBarTabHSpace, nullptr, bar);
+        for (int i = 0; i < bar->count(); ++i) {
+            ++*tabsSeen;
+            const int needed = bar->fontMetrics().size(Qt::TextShowMnemonic, bar->tabText(i)).width() + frame;
+            if (bar->tabRect(i).width() < needed) {
+                elided << QStringLiteral("'%1' %2 of %3 px").arg(bar->tabText(i)).arg(bar->tabRect(i).width()).arg(needed);
+            }
+        }
+    }
+    return elided;
 }
 
 QString buttonText(const QMessageBox& box, QMessageBox::StandardButton b) {
@@ -151,6 +173,38 @@ private slots:
         QVERIFY(b.showPage("index.md"));
         QCOMPARE(b.currentUrl(), QUrl("qrc:/help/index.md"));
         QVERIFY(b.textBrowser()->toPlainText().contains("EHSS Lab user guide"));
+    }
+
+    // Item 3: the tabified docks ("Live-Abstimmung" | "Alle Parameter") show their titles in
+    // full, at the size ehss-lab opens with on first start (no --size, no saved geometry: the
+    // window's size hint) and at 1600x1000 (the screenshot size).
+    void dockTabsAreNotElided_data() {
+        QTest::addColumn<QString>("lang");
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("de-first-start") << "de" << QSize();
+        QTest::newRow("en-first-start") << "en" << QSize();
+        QTest::newRow("de-1600x1000") << "de" << QSize(1600, 1000);
+    }
+    void dockTabsAreNotElided() {
+        QFETCH(QString, lang);
+        QFETCH(QSize, size);
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+        Translations t;
+        QVERIFY(t.install(lang));
+        MainWindow w(&settings);
+        w.setDiscardOnClose(true);
+        if (size.isValid()) w.resize(size);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        int tabs = 0;
+        const QStringList elided = elidedDockTabs(w, &tabs);
+        QVERIFY(tabs >= 2);  // the tuning and all-parameters docks are tabified
+        // Until MainWindow::buildDocks gives the tabified docks' column the width of their tabs,
+        // that column is 167 px at the first-start size, and both languages elide.
+        QEXPECT_FAIL("de-first-start", "needs the MainWindow::buildDocks change (dock column width)", Abort);
+        QEXPECT_FAIL("en-first-start", "needs the MainWindow::buildDocks change (dock column width)", Abort);
+        QVERIFY2(elided.isEmpty(), qPrintable(elided.join(", ")));
     }
 
     // A page with no German version shows in English while German is active, and its links
