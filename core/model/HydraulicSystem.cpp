@@ -22,9 +22,12 @@ void HydraulicSystem::setOptions(const PlantOptions& options) noexcept {
     if (hasSpool_) options_.spoolTimeConstant_s = std::max(options_.spoolTimeConstant_s, 1e-4);
 }
 
-double HydraulicSystem::valveOpening(std::span<const double> x) const noexcept {
-    if (!hasSpool_) return u_;
-    return std::clamp(x[spoolIndex()], -p_.uMax, p_.uMax);
+HydraulicSystem::Opening HydraulicSystem::opening(std::span<const double> x) const noexcept {
+    if (!hasSpool_) return {u_, 0.0};
+    const double xs = x[spoolIndex()];
+    if (xs <= -p_.uMax) return {-p_.uMax, 0.0};
+    if (xs >= p_.uMax) return {p_.uMax, 0.0};
+    return {xs, 1.0};
 }
 
 void HydraulicSystem::setInputs(double valve_V, double prv_V) noexcept {
@@ -47,20 +50,46 @@ ValveFlows HydraulicSystem::valveFlows(std::span<const double> x) const noexcept
     return valveFlows(x, valveOpening(x));
 }
 
-ValveFlows HydraulicSystem::valveFlows(std::span<const double> x, double u) const noexcept {
+ValveFlows HydraulicSystem::valveFlows(std::span<const double> x, double u,
+                                       ValveFlowSlopes* slopes) const noexcept {
     const double p1 = x[kP1], p2 = x[kP2], ps = supplyPressure(x);
+    // One metering edge of eq (1), q = c u r(dp), with dq/d(dp) and dq/du when asked for.
+    struct Edge {
+        double q = 0.0, dq_ddp = 0.0, dq_du = 0.0;
+    };
+    auto edge = [&](double dp) {
+        const double r = signedRoot(dp, p_.pEps);
+        Edge e{p_.c * u * r};
+        if (slopes) {
+            e.dq_ddp = p_.c * u * signedRootSlope(dp, p_.pEps);
+            e.dq_du = p_.c * r;
+        }
+        return e;
+    };
     ValveFlows f;
+    ValveFlowSlopes d;
     if (u >= 0.0) {  // P->A, B->T
-        f.Q1 = p_.c * u * signedRoot(ps - p1, p_.pEps);
-        if (p_.checkValve) f.Q1 = std::max(f.Q1, 0.0);
-        f.Q2 = p_.c * u * signedRoot(p2 - p_.pt, p_.pEps);
+        const Edge in = edge(ps - p1), out = edge(p2 - p_.pt);
+        if (!(p_.checkValve && in.q < 0.0)) {
+            f.Q1 = in.q;
+            d.Q1 = {.dp1 = -in.dq_ddp, .dp2 = 0.0, .dps = in.dq_ddp, .du = in.dq_du};
+        }
+        f.Q2 = out.q;
+        d.Q2 = {.dp1 = 0.0, .dp2 = out.dq_ddp, .dps = 0.0, .du = out.dq_du};
         f.QP = f.Q1;
+        d.QP = d.Q1;
     } else {  // P->B, A->T
-        f.Q1 = p_.c * u * signedRoot(p1 - p_.pt, p_.pEps);
-        f.Q2 = p_.c * u * signedRoot(ps - p2, p_.pEps);
-        if (p_.checkValve) f.Q2 = std::min(f.Q2, 0.0);
+        const Edge out = edge(p1 - p_.pt), in = edge(ps - p2);
+        f.Q1 = out.q;
+        d.Q1 = {.dp1 = out.dq_ddp, .dp2 = 0.0, .dps = 0.0, .du = out.dq_du};
+        if (!(p_.checkValve && in.q > 0.0)) {
+            f.Q2 = in.q;
+            d.Q2 = {.dp1 = 0.0, .dp2 = -in.dq_ddp, .dps = in.dq_ddp, .du = in.dq_du};
+        }
         f.QP = -f.Q2;
+        d.QP = {.dp1 = -d.Q2.dp1, .dp2 = -d.Q2.dp2, .dps = -d.Q2.dps, .du = -d.Q2.du};
     }
+    if (slopes) *slopes = d;
     return f;
 }
 
@@ -144,34 +173,12 @@ int HydraulicSystem::calcJacobian(double /*t*/, std::span<const double> x,
     auto at = [&](int row, int col) -> double& { return J[col * n + row]; };
 
     const double pos = x[kX], v = x[kV], p1 = x[kP1], p2 = x[kP2];
-    const double ps = supplyPressure(x);
-    const double u = valveOpening(x);
-    const ValveFlows f = valveFlows(x, u);
+    // Flows and their slopes from the one opening and the one branch calcDerivatives uses.
+    const Opening o = opening(x);
+    ValveFlowSlopes d;
+    const ValveFlows f = valveFlows(x, o.u_V, &d);
     const double V1 = p_.volume1(pos), V2 = p_.volume2(pos);
     const double h1 = p_.beta / V1, h2 = p_.beta / V2;
-
-    // Flow partials (zero where the check valve clips), also with respect to the opening u
-    // (used when u is the spool state).
-    double dQ1_dp1 = 0, dQ1_dps = 0, dQ2_dp2 = 0, dQ2_dps = 0, dQ1_du = 0, dQ2_du = 0;
-    if (u >= 0.0) {
-        if (!(p_.checkValve && p_.c * u * signedRoot(ps - p1, p_.pEps) < 0.0)) {
-            const double g = p_.c * u * signedRootSlope(ps - p1, p_.pEps);
-            dQ1_dps = g;
-            dQ1_dp1 = -g;
-            dQ1_du = p_.c * signedRoot(ps - p1, p_.pEps);
-        }
-        dQ2_dp2 = p_.c * u * signedRootSlope(p2 - p_.pt, p_.pEps);
-        dQ2_du = p_.c * signedRoot(p2 - p_.pt, p_.pEps);
-    } else {
-        dQ1_dp1 = p_.c * u * signedRootSlope(p1 - p_.pt, p_.pEps);
-        dQ1_du = p_.c * signedRoot(p1 - p_.pt, p_.pEps);
-        if (!(p_.checkValve && p_.c * u * signedRoot(ps - p2, p_.pEps) > 0.0)) {
-            const double g = p_.c * u * signedRootSlope(ps - p2, p_.pEps);
-            dQ2_dps = g;
-            dQ2_dp2 = -g;
-            dQ2_du = p_.c * signedRoot(ps - p2, p_.pEps);
-        }
-    }
 
     // x' = v
     at(kX, kV) = 1.0;
@@ -191,17 +198,17 @@ int HydraulicSystem::calcJacobian(double /*t*/, std::span<const double> x,
     const double dV1_dx = (p_.V01 + p_.A1 * pos > 0.05 * p_.V01) ? p_.A1 : 0.0;
     at(kP1, kX) = -h1 / V1 * dV1_dx * F1;
     at(kP1, kV) = -h1 * p_.A1;
-    at(kP1, kP1) = h1 * (dQ1_dp1 - p_.Ct);
-    at(kP1, kP2) = h1 * p_.Ci;
-    at(kP1, ips) += h1 * dQ1_dps;
+    at(kP1, kP1) = h1 * (d.Q1.dp1 - p_.Ct);
+    at(kP1, kP2) = h1 * (d.Q1.dp2 + p_.Ci);
+    at(kP1, ips) = h1 * d.Q1.dps;
     // p2'
     const double F2 = -f.Q2 + p_.A2 * v - (p_.Ct * p2 - p_.Ci * p1);
     const double dV2_dx = (p_.V02 + p_.A2 * (p_.stroke - pos) > 0.05 * p_.V02) ? -p_.A2 : 0.0;
     at(kP2, kX) = -h2 / V2 * dV2_dx * F2;
     at(kP2, kV) = h2 * p_.A2;
-    at(kP2, kP2) = h2 * (-dQ2_dp2 - p_.Ct);
-    at(kP2, kP1) = h2 * p_.Ci;
-    at(kP2, ips) += -h2 * dQ2_dps;
+    at(kP2, kP2) = h2 * (-d.Q2.dp2 - p_.Ct);
+    at(kP2, kP1) = h2 * (-d.Q2.dp1 + p_.Ci);
+    at(kP2, ips) = -h2 * d.Q2.dps;
 
     // Supply block, plus its coupling through the valve flow Q_P.
     double dds_ds[kMaxSupplyStates * kMaxSupplyStates];
@@ -210,33 +217,20 @@ int HydraulicSystem::calcJacobian(double /*t*/, std::span<const double> x,
                                std::span<double>(dds_ds, ns * ns), std::span<double>(dds_dq, ns))) {
         return -1;
     }
-    // dQ_P / d(p1, p2, ps)
-    double dQP_dp1 = 0, dQP_dp2 = 0, dQP_dps = 0;
-    if (u_ >= 0.0) {
-        dQP_dp1 = dQ1_dp1;
-        dQP_dps = dQ1_dps;
-    } else {
-        dQP_dp2 = -dQ2_dp2;
-        dQP_dps = -dQ2_dps;
-    }
     for (int r = 0; r < ns; ++r) {
         for (int c = 0; c < ns; ++c) at(kSupplyStates + r, kSupplyStates + c) = dds_ds[c * ns + r];
-        at(kSupplyStates + r, kP1) += dds_dq[r] * dQP_dp1;
-        at(kSupplyStates + r, kP2) += dds_dq[r] * dQP_dp2;
-        at(kSupplyStates + r, ips) += dds_dq[r] * dQP_dps;
+        at(kSupplyStates + r, kP1) += dds_dq[r] * d.QP.dp1;
+        at(kSupplyStates + r, kP2) += dds_dq[r] * d.QP.dp2;
+        at(kSupplyStates + r, ips) += dds_dq[r] * d.QP.dps;
     }
     // Spool state: its own lag row, and the flows' dependence on the opening (zero while the
     // spool is beyond +-u_max, where the opening is clamped).
     if (hasSpool_) {
         const int is = spoolIndex();
         at(is, is) = -1.0 / options_.spoolTimeConstant_s;
-        const double xs = x[is];
-        if (xs > -p_.uMax && xs < p_.uMax) {
-            at(kP1, is) = h1 * dQ1_du;
-            at(kP2, is) = -h2 * dQ2_du;
-            const double dQP_du = u >= 0.0 ? dQ1_du : -dQ2_du;
-            for (int r = 0; r < ns; ++r) at(kSupplyStates + r, is) += dds_dq[r] * dQP_du;
-        }
+        at(kP1, is) = h1 * d.Q1.du * o.dU_dSpool;
+        at(kP2, is) = -h2 * d.Q2.du * o.dU_dSpool;
+        for (int r = 0; r < ns; ++r) at(kSupplyStates + r, is) += dds_dq[r] * d.QP.du * o.dU_dSpool;
     }
     return 0;
 }

@@ -54,6 +54,15 @@ struct ValveFlows {
     double QP = 0.0;  // into the valve's P port
 };
 
+// Partial derivatives of one valve flow (m^3/s) with respect to p1, p2, p_s (per Pa) and the
+// valve opening (per V); zero where the check valve clips the flow.
+struct FlowSlopes {
+    double dp1 = 0.0, dp2 = 0.0, dps = 0.0, du = 0.0;
+};
+struct ValveFlowSlopes {
+    FlowSlopes Q1, Q2, QP;
+};
+
 class HydraulicSystem final : public sim::OdeSystem {
 public:
     HydraulicSystem(const PlantParams& plant, std::unique_ptr<SupplyModel> supply,
@@ -73,8 +82,9 @@ public:
     const PlantOptions& options() const noexcept { return options_; }
     bool hasSpoolState() const noexcept { return hasSpool_; }
     int spoolIndex() const noexcept { return kSupplyStates + supply_->stateSize(); }
-    // Valve opening in V the flows see: the spool state, or the held command.
-    double valveOpening(std::span<const double> x) const noexcept;
+    // Valve opening in V the flows see: the spool state clamped to +-u_max, or the held
+    // command. The one place that decides it, for calcDerivatives and calcJacobian alike.
+    double valveOpening(std::span<const double> x) const noexcept { return opening(x).u_V; }
     double loadForce(double t_s) const noexcept { return p_.loadForce + options_.load.extraForce(t_s); }
 
     int stateSize() const override { return kSupplyStates + supply_->stateSize() + (hasSpool_ ? 1 : 0); }
@@ -93,13 +103,22 @@ public:
         return x[kSupplyStates + supply_->pressureIndex()];
     }
     ValveFlows valveFlows(std::span<const double> x) const noexcept;
-    ValveFlows valveFlows(std::span<const double> x, double opening_V) const noexcept;
+    // Flows of eq (1) at a given opening; with slopes, also their partial derivatives, from
+    // the same branch (direction of the opening, check valve) that gives the flows.
+    ValveFlows valveFlows(std::span<const double> x, double opening_V,
+                          ValveFlowSlopes* slopes = nullptr) const noexcept;
     SupplyPower supplyPower(std::span<const double> x) const noexcept;
     double kineticEnergy(std::span<const double> x) const noexcept;
     double stopSpringEnergy(std::span<const double> x) const noexcept;
     double endStopForce(double x, double v) const noexcept;
 
 private:
+    struct Opening {
+        double u_V = 0.0;
+        double dU_dSpool = 0.0;  // d opening / d spool state: 0 without it or while clamped
+    };
+    Opening opening(std::span<const double> x) const noexcept;
+
     PlantParams p_;
     std::unique_ptr<SupplyModel> supply_;
     PlantOptions options_;
