@@ -1,6 +1,7 @@
 ehss_add_test(NAME tst_integrators SOURCES tst_integrators.cpp LIBS ehss_sim LABELS core)
 ehss_add_test(NAME tst_parameters SOURCES tst_parameters.cpp LIBS ehss_model LABELS core)
 ehss_add_test(NAME tst_plant SOURCES tst_plant.cpp LIBS ehss_rig LABELS core)
+ehss_add_test(NAME tst_jacobian SOURCES tst_jacobian.cpp LIBS ehss_model LABELS core)
 ehss_add_test(NAME tst_control SOURCES tst_control.cpp LIBS ehss_control LABELS core)
 ehss_add_test(NAME tst_runner SOURCES tst_runner.cpp LIBS ehss_experiment LABELS core TIMEOUT 600)
 ehss_add_test(NAME tst_run_phases SOURCES tst_run_phases.cpp LIBS ehss_experiment LABELS core TIMEOUT 600)
