@@ -237,8 +237,8 @@ void LiveRun::countLoad(std::uint64_t k, std::uint64_t skipped, double t_s) noex
     for (std::uint64_t j = skipped > 2 * span ? k - 2 * span : k - skipped; j <= k; ++j) {
         const auto bucket = static_cast<std::size_t>((j / bucketTicks_) % kLoadBuckets);
         if (j % bucketTicks_ == 0) {
-            bucketScheduled_[bucket] = 0;
-            bucketSkipped_[bucket] = 0;
+            // Bucket `bucket` still holds the oldest complete one: the ten buckets are the last
+            // window, reported before it is cleared for reuse.
             rig::TickGuard* guard = runner_->tickGuard();
             if (j > 0 && guard) {
                 std::uint64_t scheduledSum = 0, skippedSum = 0;
@@ -251,6 +251,8 @@ void LiveRun::countLoad(std::uint64_t k, std::uint64_t skipped, double t_s) noex
                 const double ts = runner_->sampleTime_s();
                 guard->onLoopLoad(t_s, skippedSum, scheduledSum, static_cast<double>(scheduledSum) * ts, reply, ts);
             }
+            bucketScheduled_[bucket] = 0;
+            bucketSkipped_[bucket] = 0;
         }
         ++bucketScheduled_[bucket];
         if (j < k) ++bucketSkipped_[bucket];

@@ -89,8 +89,9 @@ std::string TripInfo::describe() const {
         case TripCause::Overload:
             std::snprintf(buf, sizeof buf,
                           "%s: %.0f %% of the ticks skipped (limit %.0f %%); the rig's reply time %.2f ms against the "
-                          "%.2f ms control period at t = %.3f s",
-                          tripCauseName(cause), value * 100.0, limit * 100.0, replyTime_s * 1e3, period_s * 1e3, t);
+                          "%.2f ms control period%s at t = %.3f s",
+                          tripCauseName(cause), value * 100.0, limit * 100.0, replyTime_s * 1e3, period_s * 1e3,
+                          replyTime_s > period_s ? "" : ", so the loop itself is late (machine load or stalls)", t);
             break;
         default:
             std::snprintf(buf, sizeof buf, "%s (%s) at t = %.3f s, lane %d", tripCauseName(cause),
@@ -215,10 +216,13 @@ void SafetySupervisor::onTick(double experimentTime_s, bool approach) noexcept {
 void SafetySupervisor::onLoopLoad(double t_s, std::uint64_t skipped, std::uint64_t scheduled, double window_s,
                                   double replyTime_s, double period_s) noexcept {
     if (scheduled == 0 || tripped_.load(std::memory_order_acquire)) return;
-    // Judged once the counts cover 0.2 s (or the whole window if shorter): a hiccup over a few
-    // ticks is not an overload, and a rig too slow for the period is named as such before its
-    // consequences (a following error) trip first.
-    if (window_s < std::min(kMinLoadWindow_s, limits_.overloadWindow_s) - 1e-9) return;
+    // A rig whose median reply takes longer than the control period cannot serve the rate at
+    // all: judged once the counts cover 0.2 s, so it is named before its consequences (a
+    // following error) trip. A late loop (stalls, machine load) is judged over the whole
+    // window only: a hiccup is not an overload.
+    const bool rigTooSlow = replyTime_s > period_s;
+    const double needed = rigTooSlow ? std::min(kMinLoadWindow_s, limits_.overloadWindow_s) : limits_.overloadWindow_s;
+    if (window_s < needed - 0.5 * period_s) return;
     const double fraction = static_cast<double>(skipped) / static_cast<double>(scheduled);
     if (fraction <= limits_.overloadFraction) return;
     tripReply_.store(replyTime_s, std::memory_order_relaxed);

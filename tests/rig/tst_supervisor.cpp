@@ -326,6 +326,23 @@ private slots:
         QCOMPARE(sup.afterRead(0, 1.2, IoStatus::Ok, rest(), {0.1, 0, 0, 0}, off), GuardVerdict::Safe);
     }
 
+    void lateLoopIsJudgedOverTheWholeWindow() {
+        // The rig answers in 0.1 ms: skipped ticks are the loop's own lateness (stalls, load).
+        // Half a second of it, however bad, is a hiccup; a whole window over the limit trips,
+        // and the message says that the loop, not the rig, is late.
+        rig::SafetySupervisor sup(limits());
+        sup.onStart(1, 0.0);
+        sup.onLoopLoad(0.5, 400, 500, 0.5, 1e-4, 0.001);
+        sup.onLoopLoad(0.9, 800, 900, 0.9, 1e-4, 0.001);
+        QVERIFY(!sup.tripped());
+        sup.onLoopLoad(1.0, 300, 1000, 1.0, 1e-4, 0.001);
+        QVERIFY(sup.tripped());
+        const std::string text = sup.tripInfo().describe();
+        QVERIFY2(text.find("30 % of the ticks skipped") != std::string::npos &&
+                     text.find("so the loop itself is late") != std::string::npos,
+                 text.c_str());
+    }
+
     void nonFiniteCommandIsNamedAsSuch() {
         Drive d;
         d.sup.onStart(1, 0.0);

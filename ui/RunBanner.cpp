@@ -1,0 +1,86 @@
+#include "RunBanner.h"
+
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+namespace ehss::ui {
+
+RunBanner::RunBanner(QWidget* parent) : QFrame(parent) {
+    setObjectName("runBanner");
+    setFrameShape(QFrame::StyledPanel);
+    title_ = new QLabel;
+    title_->setObjectName("runBannerTitle");
+    QFont f = title_->font();
+    f.setBold(true);
+    f.setPointSizeF(f.pointSizeF() * 1.25);
+    title_->setFont(f);
+    title_->setWordWrap(true);
+    detail_ = new QLabel;
+    detail_->setObjectName("runBannerDetail");
+    detail_->setWordWrap(true);
+    detail_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    rearm_ = new QPushButton(tr("Re-arm"));
+    rearm_->setObjectName("runBannerRearm");
+    rearm_->setToolTip(tr("Reset the interlock once its cause is cleared; the actuator resumes from where it stands"));
+    connect(rearm_, &QPushButton::clicked, this, &RunBanner::rearmRequested);
+    auto* text = new QVBoxLayout;
+    text->setSpacing(2);
+    text->addWidget(title_);
+    text->addWidget(detail_);
+    auto* h = new QHBoxLayout(this);
+    h->setContentsMargins(10, 6, 10, 6);
+    h->addLayout(text, 1);
+    h->addWidget(rearm_, 0, Qt::AlignVCenter);
+    refresh();
+}
+
+void RunBanner::showTrip(const QString& cause, double t_s) {
+    tripped_ = true;
+    tripTitle_ = tr("SAFETY TRIP at t = %1 s").arg(t_s, 0, 'f', 3);
+    tripDetail_ = cause + "\n" +
+                  tr("Safe output latched: valve centred, PRV at its minimum, enable off. Clear the cause, "
+                     "then Re-arm: the actuator resumes from where it stands.");
+    refresh();
+}
+
+void RunBanner::clearTrip() {
+    tripped_ = false;
+    refresh();
+}
+
+void RunBanner::showPhase(const QString& text) {
+    phase_ = text;
+    refresh();
+}
+
+QString RunBanner::text() const {
+    return isHidden() ? QString() : title_->text() + "\n" + detail_->text();
+}
+
+void RunBanner::refresh() {
+    if (tripped_) {
+        setStyleSheet("#runBanner { background: #c0392b; border: 2px solid #922b21; }"
+                      "#runBanner QLabel { color: white; }");
+        title_->setText(tripTitle_);
+        detail_->setText(tripDetail_);
+        detail_->show();
+        rearm_->show();
+        show();
+        return;
+    }
+    rearm_->hide();
+    if (phase_.isEmpty()) {
+        hide();
+        return;
+    }
+    setStyleSheet("#runBanner { background: #d6eaf8; border: 1px solid #5dade2; }"
+                  "#runBanner QLabel { color: #1b4f72; }");
+    title_->setText(phase_);
+    detail_->clear();
+    detail_->hide();
+    show();
+}
+
+}  // namespace ehss::ui
