@@ -34,6 +34,7 @@ QString kJ(double j) { return QString::number(j / 1000.0, 'f', 2) + " kJ"; }
 EnergyBars::EnergyBars(QWidget* parent) : QWidget(parent) {
     setObjectName("energyBars");
     paper_.fill(std::nan(""));
+    estimate_.fill(std::nan(""));
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
 }
 
@@ -48,6 +49,7 @@ void EnergyBars::paintEvent(QPaintEvent*) {
     double maxV = 1.0;
     for (int i = 0; i < 3; ++i) {
         maxV = std::max(maxV, lanes_[static_cast<std::size_t>(i)].supply_J);
+        if (std::isfinite(estimate_[static_cast<std::size_t>(i)])) maxV = std::max(maxV, estimate_[static_cast<std::size_t>(i)]);
         if (std::isfinite(paper_[static_cast<std::size_t>(i)])) maxV = std::max(maxV, paper_[static_cast<std::size_t>(i)]);
     }
     // Grow the scale in steps so the bars visibly grow instead of the axis shrinking.
@@ -62,7 +64,7 @@ void EnergyBars::paintEvent(QPaintEvent*) {
     const int barX = area.left() + labelW;
     const int barW = std::max(40, area.width() - labelW - valueW);
     const int rowH = area.height() / 3;
-    const double fixedJ = lanes_[0].present ? lanes_[0].supply_J : std::nan("");
+    const double fixedJ = lanes_[0].present ? lanes_[0].supply_J : estimate_[0];
     for (int i = 0; i < 3; ++i) {
         const LaneEnergy& e = lanes_[static_cast<std::size_t>(i)];
         const int y = area.top() + i * rowH;
@@ -77,6 +79,21 @@ void EnergyBars::paintEvent(QPaintEvent*) {
         p.setPen(QColor(0xcc, 0xcc, 0xcc));
         p.setBrush(QColor(0xf7, 0xf9, 0xf9));
         p.drawRect(QRect(barX, by, barW, barH));
+        const double est = estimate_[static_cast<std::size_t>(i)];
+        if (!e.present && std::isfinite(est)) {
+            // Not driven: a hatched outline, labelled, never a filled (simulated) bar.
+            const QRectF bar(barX, by, est / scaleMax_ * barW, barH);
+            p.setPen(QPen(supplyColor(i), 1.5, Qt::DashLine));
+            p.setBrush(QBrush(supplyColor(i), Qt::BDiagPattern));
+            p.drawRect(bar);
+            p.setPen(palette().text().color());
+            QString value = tr("≈ %1 paper-style estimate").arg(kJ(est));
+            if (i > 0 && std::isfinite(fixedJ) && fixedJ > 0) {
+                value += tr("  (%1 % saved)").arg(100.0 * (1.0 - est / fixedJ), 0, 'f', 1);
+            }
+            p.drawText(QRect(barX + 6, by, barW + valueW, barH), Qt::AlignVCenter, value);
+            continue;
+        }
         if (!e.present) {
             p.setPen(Qt::gray);
             p.drawText(QRect(barX + 6, by, barW, barH), Qt::AlignVCenter, tr("not in this run"));
@@ -141,6 +158,12 @@ void EnergyBars::paintEvent(QPaintEvent*) {
 EnergyPanel::EnergyPanel(QWidget* parent) : QWidget(parent) {
     setObjectName("energyPanel");
     bars_ = new EnergyBars;
+    estimate_.fill(std::nan(""));
+    caption_ = new QLabel;
+    caption_->setObjectName("energyCaption");
+    caption_->setStyleSheet("color: #34495e; font-weight: bold; padding: 0 4px;");
+    caption_->setTextFormat(Qt::PlainText);
+    caption_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     summary_ = new QLabel;
     summary_->setObjectName("energySummary");
     summary_->setTextFormat(Qt::RichText);
@@ -150,10 +173,14 @@ EnergyPanel::EnergyPanel(QWidget* parent) : QWidget(parent) {
     summaryTimer_ = new QTimer(this);
     summaryTimer_->setSingleShot(true);
     connect(summaryTimer_, &QTimer::timeout, this, [this] { showSummary(true); });
-    auto* h = new QHBoxLayout(this);
-    h->setContentsMargins(4, 4, 4, 4);
+    auto* v = new QVBoxLayout(this);
+    v->setContentsMargins(4, 2, 4, 4);
+    v->setSpacing(2);
+    v->addWidget(caption_);
+    auto* h = new QHBoxLayout;
     h->addWidget(bars_, 3);
     h->addWidget(summary_, 1);
+    v->addLayout(h, 1);
     clear();
 }
 
@@ -178,7 +205,20 @@ void EnergyPanel::setExperiment(const experiment::Experiment& e) {
     bars_->setPaper(p);
 }
 
+void EnergyPanel::setCaption(const QString& text) {
+    caption_->setText(text);
+    caption_->setToolTip(text);
+}
+
+QString EnergyPanel::caption() const { return caption_->text(); }
+
+void EnergyPanel::setEstimates(const std::array<double, 3>& estimate_J) {
+    estimate_ = estimate_J;
+    bars_->setEstimates(estimate_J);
+}
+
 void EnergyPanel::clear() {
+    setEstimates({std::nan(""), std::nan(""), std::nan("")});
     bars_->setLanes({});
     update({nullptr, nullptr, nullptr});
     showSummary(true);  // a reset shows at once
@@ -193,17 +233,21 @@ void EnergyPanel::update(const std::array<const experiment::Sample*, 3>& last) {
     }
     bars_->setLanes(lanes);
     auto pct = [](double v) { return std::isfinite(v) ? QString::number(100 * v, 'f', 1) + " %" : QString("–"); };
+    // A supply the run did not drive counts with its paper-style estimate, marked as such.
+    auto energyOf = [&](std::size_t i) { return lanes[i].present ? lanes[i].supply_J : estimate_[i]; };
     auto saved = [&](std::size_t i) {
-        return lanes[0].present && lanes[i].present && lanes[0].supply_J > 0
-                   ? 1.0 - lanes[i].supply_J / lanes[0].supply_J
-                   : std::nan("");
+        const double f = energyOf(0), e = energyOf(i);
+        return std::isfinite(f) && std::isfinite(e) && f > 0 ? 1.0 - e / f : std::nan("");
+    };
+    auto mark = [&](std::size_t i) {
+        return !lanes[i].present && std::isfinite(estimate_[i]) ? tr(" (paper-style)") : QString();
     };
     QString html = tr("<b>Saved vs fixed pump</b><table cellspacing=3>"
                       "<tr><td></td><td><i>this run</i></td><td><i>paper</i></td></tr>");
     html += tr("<tr><td>VSPC</td><td><b>%1</b></td><td>%2</td></tr>")
-                .arg(pct(saved(1)), pct(paper_ ? paper_->savingVsFixed_vspc : std::nan("")));
+                .arg(pct(saved(1)) + mark(1) + mark(0), pct(paper_ ? paper_->savingVsFixed_vspc : std::nan("")));
     html += tr("<tr><td>Load sensing</td><td><b>%1</b></td><td>%2</td></tr></table>")
-                .arg(pct(saved(2)), pct(paper_ ? paper_->savingVsFixed_loadSensing : std::nan("")));
+                .arg(pct(saved(2)) + mark(0), pct(paper_ ? paper_->savingVsFixed_loadSensing : std::nan("")));
     if (paper_ && !paper_->notes.empty()) {
         html += "<p style='color:#7f8c8d'>" + QString::fromStdString(paper_->notes).toHtmlEscaped() + "</p>";
     }

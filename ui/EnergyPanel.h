@@ -2,7 +2,11 @@
 // Side-by-side energy comparison: one bar per supply architecture that grows live, split into
 // stacked segments (useful work, metering losses, relief/overflow, leakage, friction, the rest
 // stored or in transit), the saving versus the fixed pump, and the paper's reported figures
-// beside them (a marker on each bar and a table row). Energies in kJ.
+// beside them (a marker on each bar and a table row). Energies in kJ. The panel shows one
+// run: its caption names it, and the paper figures are those of that run's experiment, so a
+// newly chosen experiment never sits beside an older run's bars. A supply a hardware run did
+// not drive is shown hatched as a paper-style estimate from the driven lane's ps trace
+// (E_fixed = p_fix Q_fix T, E_vspc = Q_fix integral(ps dt)), never as if it had been run.
 #include <QElapsedTimer>
 #include <QString>
 #include <QWidget>
@@ -27,7 +31,11 @@ public:
     explicit EnergyBars(QWidget* parent = nullptr);
     void setLanes(const std::array<LaneEnergy, 3>& lanes) { lanes_ = lanes; update(); }
     void setPaper(const std::array<double, 3>& paper_J) { paper_ = paper_J; update(); }
+    // Paper-style estimates for supplies not in the run (NaN: none).
+    void setEstimates(const std::array<double, 3>& estimate_J) { estimate_ = estimate_J; update(); }
     double barValue_J(int supply) const { return lanes_[static_cast<std::size_t>(supply)].supply_J; }
+    double paper_J(int supply) const { return paper_[static_cast<std::size_t>(supply)]; }
+    double estimate_J(int supply) const { return estimate_[static_cast<std::size_t>(supply)]; }
     QSize sizeHint() const override { return {560, 190}; }
     QSize minimumSizeHint() const override { return {360, 150}; }
 
@@ -37,6 +45,7 @@ protected:
 private:
     std::array<LaneEnergy, 3> lanes_{};
     std::array<double, 3> paper_{};
+    std::array<double, 3> estimate_{};
     double scaleMax_ = 1.0;
 };
 
@@ -45,6 +54,10 @@ class EnergyPanel : public QWidget {
 public:
     explicit EnergyPanel(QWidget* parent = nullptr);
     void setExperiment(const experiment::Experiment& e);
+    // Whose figures these are: "last run: harmonic, ABSMC, sim" or "no run yet: harmonic".
+    void setCaption(const QString& text);
+    QString caption() const;
+    void setEstimates(const std::array<double, 3>& estimate_J);
     // Latest sample per supply (nullptr: lane not in the run).
     void update(const std::array<const experiment::Sample*, 3>& last);
     void clear();
@@ -59,11 +72,13 @@ private:
     void showSummary(bool now);
     static constexpr int kSummaryMs = 250;
     EnergyBars* bars_;
+    QLabel* caption_;
     QLabel* summary_;
     QTimer* summaryTimer_;
     QElapsedTimer summarySet_;
     QString latestSummary_;
     std::optional<experiment::PaperFigures> paper_;
+    std::array<double, 3> estimate_{};
 };
 
 }  // namespace ehss::ui

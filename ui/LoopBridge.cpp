@@ -1,12 +1,13 @@
 #include "LoopBridge.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "rig/BackendFactory.h"
 
 namespace ehss::ui {
 
-LoopBridge::LoopBridge(SampleStore& store, QObject* parent) : QObject(parent), store_(store) {
+LoopBridge::LoopBridge(QObject* parent) : QObject(parent) {
     buffer_.resize(8192);
     timer_.setInterval(33);
     timer_.setTimerType(Qt::PreciseTimer);
@@ -17,14 +18,8 @@ LoopBridge::~LoopBridge() {
     if (live_) live_->stop();
 }
 
-void LoopBridge::begin(const LiveRequest& request) {
-    if (live_) {
-        live_->stop();
-        live_->join();
-        live_.reset();
-    }
-    backend_ = nullptr;
-    ended_ = false;
+void LoopBridge::begin(const LiveRequest& request, SampleStore& store) {
+    if (isActive()) throw std::logic_error("a run is active: stop it before starting another");
     experiment::LiveRun::validateSpeed(request.speed);
     LiveRequest req = request;
     BackendRequest br;
@@ -58,18 +53,21 @@ void LoopBridge::begin(const LiveRequest& request) {
     lc.lockMemory = req.lockMemory;
     lc.nominalTicks = br.url.scheme == "sim";  // a simulation keeps its own clock
     auto live = std::make_unique<experiment::LiveRun>(std::move(runner), lc);
+    live->pauseAt(req.pauseAt_s);
+    live->start();  // may throw (backend activation): nothing of the previous run touched yet
 
+    // Started: the samples wait in the ring until the first drain (this thread).
     std::vector<int> lanes;
     for (auto s : req.runner.supplies) lanes.push_back(static_cast<int>(s));
-    store_.setLanes(lanes);
+    store.setLanes(lanes);
     const double ts = br.params.get("control.sample_time");
-    store_.reserve(static_cast<std::size_t>(req.runner.experiment.duration_s / ts) + 16);
+    store.reserve(static_cast<std::size_t>(req.runner.experiment.duration_s / ts) + 16);
+    store_ = &store;
     frameTimes_.clear();
     frameTimes_.reserve(1 << 14);
     drained_ = 0;
-    live->pauseAt(req.pauseAt_s);
-    live->start();  // may throw (backend activation)
-    live_ = std::move(live);  // the previous run's loop (if any) is joined here
+    ended_ = false;
+    live_ = std::move(live);  // the previous (ended) run's loop is joined here
     supervisor_ = std::move(supervisor);
     backend_ = backend;
     lastState_ = -1;
@@ -122,7 +120,9 @@ void LoopBridge::drain() {
     auto& ring = live_->samples();
     for (;;) {
         const std::size_t got = ring.popBulk(buffer_.data(), buffer_.size());
-        for (std::size_t i = 0; i < got; ++i) store_.append(buffer_[i]);
+        if (store_) {
+            for (std::size_t i = 0; i < got; ++i) store_->append(buffer_[i]);
+        }
         n += static_cast<int>(got);
         if (got < buffer_.size()) break;
     }

@@ -35,12 +35,18 @@ struct LiveRequest {
 class LoopBridge : public QObject {
     Q_OBJECT
 public:
-    explicit LoopBridge(SampleStore& store, QObject* parent = nullptr);
+    explicit LoopBridge(QObject* parent = nullptr);
     ~LoopBridge() override;
 
-    // Builds the backends and starts the loop; throws (BackendUnavailable, invalid_argument,
-    // runtime_error) with a message for the operator. The store is reset to the new lanes.
-    void begin(const LiveRequest& request);
+    // Builds the backends and starts the loop, draining into store (set to the lanes driven);
+    // throws (BackendUnavailable, invalid_argument, runtime_error) with a message for the
+    // operator. A start that throws changes nothing: the previous run (its result, its store)
+    // stays as it was. Refused (logic_error) while a run is active.
+    void begin(const LiveRequest& request, SampleStore& store);
+    // The store of the current run is going away: drain no more into it.
+    void forgetStore(const SampleStore* store) {
+        if (store_ == store) store_ = nullptr;
+    }
     bool isActive() const { return live_ && !ended_; }
     bool hasRun() const { return live_ != nullptr; }
     experiment::LiveState state() const;
@@ -81,7 +87,7 @@ signals:
     void runEnded(bool ok, const QString& message);
 
 private:
-    SampleStore& store_;
+    SampleStore* store_ = nullptr;
     // Declared before live_: the loop thread uses the supervisor until live_ is destroyed.
     std::unique_ptr<rig::SafetySupervisor> supervisor_;
     std::unique_ptr<experiment::LiveRun> live_;

@@ -8,6 +8,8 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QKeyEvent>
+#include <QLineEdit>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
@@ -27,7 +29,8 @@
 #include "EnergyPanel.h"
 #include "LoopBridge.h"
 #include "RigConnectionDialog.h"
-#include "RunExport.h"
+#include "ElidedLabel.h"
+#include "RunsPanel.h"
 #include "SetupPanel.h"
 #include "TuningPanel.h"
 
@@ -36,16 +39,6 @@ static void initEhssResources() { Q_INIT_RESOURCE(ehss_lab); }
 namespace ehss::ui {
 
 namespace {
-
-// Records a batch run into a store (alpha explorer point re-runs).
-class StoreSink final : public experiment::SampleSink {
-public:
-    explicit StoreSink(SampleStore& s) : store_(s) {}
-    void onSample(const experiment::Sample& s) noexcept override { store_.append(s); }
-
-private:
-    SampleStore& store_;
-};
 
 QString us(double s) { return QString::number(s * 1e6, 'f', 0) + QStringLiteral(" µs"); }
 }  // namespace
@@ -56,9 +49,9 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     setWindowTitle(tr("EHSS Lab — energy-saving electro-hydraulic servo"));
     setWindowIcon(QIcon(":/icons/ehss-lab.svg"));
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
-    bridge_ = new LoopBridge(store_, this);
+    bridge_ = new LoopBridge(this);
     charts_ = new ChartsPanel;
-    charts_->setStore(&store_);
+    charts_->setStore(&idleStore_);
     explorer_ = new AlphaExplorer;
     buildDocks();
     buildActions();
@@ -66,17 +59,12 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
 
     connect(bridge_, &LoopBridge::batchArrived, this, [this](int) { onBatch(); });
     connect(bridge_, &LoopBridge::parametersApplied, this, &MainWindow::onApplied);
-    connect(bridge_, &LoopBridge::stateChanged, this, [this](int st) {
-        updateActions();
-        emit runStateChanged(st);
-    });
+    connect(bridge_, &LoopBridge::stateChanged, this, &MainWindow::onRunStateChanged);
     connect(bridge_, &LoopBridge::statusUpdated, this, &MainWindow::updateStatus);
-    connect(bridge_, &LoopBridge::runEnded, this, [this](bool ok, const QString& msg) {
-        redrawNow();
-        updateActions();
-        if (!ok) showError(tr("Run failed"), msg);
-        else statusBar()->showMessage(tr("run finished"), 5000);
-    });
+    connect(bridge_, &LoopBridge::runEnded, this, &MainWindow::onRunEnded);
+    connect(runsPanel_, &RunsPanel::showRequested, this, &MainWindow::showRun);
+    connect(runsPanel_, &RunsPanel::overlayRequested, this, &MainWindow::overlayRun);
+    connect(runsPanel_, &RunsPanel::overlayCleared, this, [this] { overlayRun(0); });
     connect(tuning_, &TuningPanel::parameterEdited, this, &MainWindow::onParameterEdited);
     connect(setup_, &SetupPanel::experimentChanged, this, &MainWindow::onExperimentChanged);
     connect(setup_, &SetupPanel::controllerChanged, this, &MainWindow::onControllerChanged);
@@ -89,6 +77,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
             return;
         }
         tuning_->setParameters(params_);
+        tuning_->setDefaults(experimentDefaults());
         statusBar()->showMessage(tr("plant profile: %1").arg(QString::fromStdString(setup_->profile())), 5000);
     });
     connect(explorer_, &AlphaExplorer::loadRequested, this, [this](double a, bool ov) { loadSweepRun(a, ov); });
@@ -98,11 +87,34 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     Setup defaults;
     applySetup(defaults, tr("defaults"));
     restoreSettings();
+    displayRun(nullptr);
     updateActions();
     updateStatus();
+    // Ctrl+E and friends while a value box has focus (eventFilter).
+    qApp->installEventFilter(this);
 }
 
 MainWindow::~MainWindow() = default;
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
+    // A QLineEdit claims Ctrl+E (end of line, emacs style) through ShortcutOverride, so the
+    // export shortcut would never fire from a tuning box or the table's editor. For the
+    // window's own run shortcuts the override is declined: the shortcut wins, the box keeps
+    // its text.
+    if (e->type() == QEvent::ShortcutOverride) {
+        auto* edit = qobject_cast<QLineEdit*>(watched);
+        if (edit && isAncestorOf(edit)) {
+            const QKeySequence pressed(static_cast<QKeyEvent*>(e)->keyCombination());
+            for (const QAction* a : {exportAct_}) {
+                if (a && a->isEnabled() && a->shortcut() == pressed) {
+                    e->ignore();
+                    return true;
+                }
+            }
+        }
+    }
+    return QMainWindow::eventFilter(watched, e);
+}
 
 void MainWindow::buildDocks() {
     setup_ = new SetupPanel;
@@ -110,6 +122,11 @@ void MainWindow::buildDocks() {
     energy_ = new EnergyPanel;
     eventLog_ = new QListWidget;
     eventLog_->setObjectName("eventLog");
+    // Readable at the dock's width: lines wrap (the full line is also the item's tooltip).
+    eventLog_->setWordWrap(true);
+    eventLog_->setTextElideMode(Qt::ElideNone);
+    eventLog_->setResizeMode(QListView::Adjust);
+    eventLog_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     auto dock = [this](const QString& title, const char* name, QWidget* w, Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
@@ -130,6 +147,10 @@ void MainWindow::buildDocks() {
     auto* dAll = dock(tr("All parameters"), "dockAllParameters", tuning_->allParametersWidget(), Qt::RightDockWidgetArea);
     auto* dLog = dock(tr("Event log"), "dockEvents", eventLog_, Qt::RightDockWidgetArea);
     auto* dEnergy = dock(tr("Energy comparison"), "dockEnergy", energy_, Qt::BottomDockWidgetArea);
+    runsPanel_ = new RunsPanel;
+    auto* dRuns = dock(tr("Runs"), "dockRuns", runsPanel_, Qt::BottomDockWidgetArea);
+    tabifyDockWidget(dEnergy, dRuns);
+    dEnergy->raise();
     splitDockWidget(dTune, dLog, Qt::Vertical);
     tabifyDockWidget(dTune, dAll);
     dTune->raise();
@@ -141,7 +162,7 @@ void MainWindow::buildDocks() {
     resizeDocks({dEnergy}, {210}, Qt::Vertical);
     resizeDocks({dTune, dLog}, {520, 200}, Qt::Vertical);
     viewMenu_ = new QMenu(tr("&View"), this);
-    for (auto* d : {dSetup, dTune, dAll, dLog, dEnergy}) viewMenu_->addAction(d->toggleViewAction());
+    for (auto* d : {dSetup, dTune, dAll, dLog, dEnergy, dRuns}) viewMenu_->addAction(d->toggleViewAction());
 }
 
 void MainWindow::buildActions() {
@@ -196,15 +217,26 @@ void MainWindow::buildActions() {
     tb->addSeparator();
     tb->addAction(estopAct_);
     tb->addAction(rearmAct_);
+    // Start becomes Resume: one width for both texts, so nothing right of it (the emergency
+    // stop) ever moves.
+    if (auto* b = tb->widgetForAction(startAct_)) {
+        int w = 0;
+        for (const QString& t : {tr("&Resume"), tr("&Start")}) {
+            startAct_->setText(t);
+            w = std::max(w, b->sizeHint().width());
+        }
+        b->setFixedWidth(w);
+    }
     tb->addSeparator();
     tb->addWidget(new QLabel(tr(" Backend ")));
     backendBox_ = new QComboBox;
     backendBox_->setObjectName("backendBox");
     backendBox_->setEditable(true);
-    backendBox_->addItem("sim");
-    backendBox_->addItem("modbus://127.0.0.1:1502");
     backendBox_->setMinimumWidth(200);
-    backendBox_->setToolTip(tr("sim (simulated rig) or modbus://HOST:PORT (hardware rig)"));
+    backendBox_->setInsertPolicy(QComboBox::NoInsert);
+    backendBox_->setToolTip(tr("sim (simulated rig) or modbus://HOST:PORT (hardware rig); the list offers the "
+                               "recent rig connections. The window always opens on sim."));
+    rebuildBackendBox();
     tb->addWidget(backendBox_);
     connect(backendBox_, &QComboBox::textActivated, this, [this](const QString& t) { setBackendUrl(t); });
     auto* rigAct = tb->addAction(tr("Connection…"), this, [this] { openRigConnectionDialog(); });
@@ -212,38 +244,42 @@ void MainWindow::buildActions() {
     rigAct->setToolTip(tr("Rig connection: host, port, unit id, reply timeout, register map"));
 
     auto* file = menuBar()->addMenu(tr("&File"));
-    auto* open = file->addAction(tr("&Open setup…"), this, [this] {
-        const QString f = QFileDialog::getOpenFileName(this, tr("Open setup"), {}, tr("Setup (*.json)"));
-        if (!f.isEmpty()) loadSetupFile(f);
+    const QString setupFilter = tr("Setup (*.json)");
+    auto* open = file->addAction(tr("&Open setup…"), this, [this, setupFilter] {
+        askForFile("setup", tr("Open setup"), {}, setupFilter, false, [this](const QString& f) { loadSetupFile(f); });
     });
     open->setShortcut(QKeySequence::Open);
-    auto* save = file->addAction(tr("&Save setup…"), this, [this] {
-        QString f = currentSetupPath_;
-        if (f.isEmpty()) f = QFileDialog::getSaveFileName(this, tr("Save setup"), "setup.json", tr("Setup (*.json)"));
-        if (!f.isEmpty()) saveSetupFile(f);
+    auto saveAs = [this, setupFilter] {
+        askForFile("setup", tr("Save setup"), "setup.json", setupFilter, true, [this](const QString& f) { saveSetupFile(f); });
+    };
+    auto* save = file->addAction(tr("&Save setup…"), this, [this, saveAs] {
+        if (currentSetupPath_.isEmpty()) saveAs();
+        else saveSetupFile(currentSetupPath_);
     });
     save->setShortcut(QKeySequence::Save);
-    file->addAction(tr("Save setup &as…"), this, [this] {
-        const QString f = QFileDialog::getSaveFileName(this, tr("Save setup"), "setup.json", tr("Setup (*.json)"));
-        if (!f.isEmpty()) saveSetupFile(f);
-    });
+    file->addAction(tr("Save setup &as…"), this, saveAs);
     recentMenu_ = file->addMenu(tr("Recent setups"));
     file->addSeparator();
     file->addAction(tr("Import CSV reference…"), this, [this] {
-        const QString f = QFileDialog::getOpenFileName(this, tr("CSV reference"), {}, tr("CSV (*.csv)"));
-        if (!f.isEmpty()) setup_->setCsvFile(f);
+        askForFile("reference", tr("CSV reference"), {}, tr("CSV (*.csv)"), false,
+                   [this](const QString& f) { setup_->setCsvFile(f); });
     });
-    auto* exp = file->addAction(tr("&Export run (CSV)…"), this, [this] {
-        const QString f = QFileDialog::getSaveFileName(this, tr("Export run"), "run.csv", tr("CSV (*.csv);;MAT (*.mat)"));
-        if (!f.isEmpty()) exportCsv(f);
+    exportAct_ = file->addAction(tr("&Export run (CSV)…"), this, [this] {
+        const RunRecord* r = shownRun();
+        if (!r || !r->hasSamples()) {
+            exportCsv({});  // refused with its message
+            return;
+        }
+        askForFile("export", tr("Export %1").arg(QString::fromStdString(r->label)), "run.csv",
+                   tr("CSV (*.csv);;MAT (*.mat)"), true, [this](const QString& f) { exportCsv(f); });
     });
-    exp->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    exportAct_->setObjectName("actionExportRun");
+    exportAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     auto* charts = file->addMenu(tr("Export chart (PNG/SVG)"));
     for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
         charts->addAction(ChartsPanel::chartName(c), this, [this, c] {
-            const QString f = QFileDialog::getSaveFileName(this, tr("Export chart"), ChartsPanel::chartName(c) + ".png",
-                                                           tr("PNG (*.png);;SVG (*.svg)"));
-            if (!f.isEmpty()) exportChart(c, f);
+            askForFile("chart", tr("Export chart"), ChartsPanel::chartName(c) + ".png", tr("PNG (*.png);;SVG (*.svg)"),
+                       true, [this, c](const QString& f) { exportChart(c, f); });
         });
     }
     file->addSeparator();
@@ -260,22 +296,24 @@ void MainWindow::buildActions() {
 }
 
 void MainWindow::buildStatusBar() {
-    // Fixed widths (no jitter as numbers change); the loop statistics take what is left and
-    // never widen the window (the full text is in the tooltip).
-    auto mk = [this](const char* name, int w, int stretch) {
-        auto* l = new QLabel;
+    // Numbers get fixed widths (no jitter as they change); backend, state and the loop
+    // statistics elide to the room they get and carry the full text in their tooltip, so the
+    // state and its cause ("TRIPPED: ...") are never cut without a way to read them.
+    auto mk = [this](auto* l, const char* name, int w, int stretch) {
         l->setObjectName(name);
         l->setContentsMargins(6, 0, 6, 0);
         if (w > 0) l->setFixedWidth(w);
-        else l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
         statusBar()->addPermanentWidget(l, stretch);
         return l;
     };
-    backendLabel_ = mk("statusBackend", 260, 0);
-    stateLabel_ = mk("statusState", 120, 0);
-    timeLabel_ = mk("statusTime", 120, 0);
-    rtfLabel_ = mk("statusRtf", 80, 0);
-    loopLabel_ = mk("statusLoop", 0, 1);
+    backendLabel_ = mk(new ElidedLabel, "statusBackend", 0, 1);
+    backendLabel_->setMaximumWidth(300);
+    stateLabel_ = mk(new ElidedLabel, "statusState", 0, 2);
+    stateLabel_->setMinimumWidth(140);
+    timeLabel_ = mk(new QLabel, "statusTime", 120, 0);
+    rtfLabel_ = mk(new QLabel, "statusRtf", 80, 0);
+    loopLabel_ = mk(new ElidedLabel, "statusLoop", 0, 2);
+    loopLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 }
 
 experiment::RunnerConfig MainWindow::runnerConfig() const {
@@ -286,75 +324,6 @@ experiment::RunnerConfig MainWindow::runnerConfig() const {
     c.controller = controller_;
     c.supplies = setup_->supplies();
     return c;
-}
-
-bool MainWindow::startRun() {
-    using experiment::LiveState;
-    const LiveState st = bridge_->state();
-    if (bridge_->isActive() && st == LiveState::Paused) {
-        bridge_->resume();
-        return true;
-    }
-    if (bridge_->isActive()) return true;
-    const auto cfg = runnerConfig();
-    if (cfg.supplies.empty()) {
-        showError(tr("Cannot start"), tr("Select at least one supply (fixed, VSPC, load sensing)."));
-        return false;
-    }
-    LiveRequest req;
-    req.runner = cfg;
-    req.backendUrl = backendUrl_.toStdString();
-    req.rig = rig_;
-    req.speed = speed_;
-    req.pauseAt_s = breakpoint_s_;
-    try {
-        charts_->setOverlay(nullptr, {});
-        reviewLabel_.clear();
-        events_.erase(std::remove_if(events_.begin(), events_.end(), [](const ParameterEvent& e) { return e.version != 0; }),
-                      events_.end());
-        submitted_ = 0;
-        bridge_->begin(req);
-    } catch (const BackendUnavailable& e) {
-        showError(tr("Hardware backend not available"), QString::fromStdString(e.what()), "backendUnavailableDialog");
-        return false;
-    } catch (const std::exception& e) {
-        showError(tr("Cannot start the run"), QString::fromStdString(e.what()));
-        return false;
-    }
-    unsaved_ = true;
-    charts_->setDuration(experiment_.duration_s);
-    energy_->setExperiment(experiment_);
-    setup_->setRunning(true);
-    refreshEventLog();
-    updateActions();
-    return true;
-}
-
-void MainWindow::pauseRun() { bridge_->pause(); }
-void MainWindow::stepRun() { bridge_->step(); }
-void MainWindow::stopRun() { bridge_->stop(); }
-
-void MainWindow::resetRun() {
-    if (bridge_->isActive()) {
-        bridge_->stop();
-        const auto deadline = QDateTime::currentMSecsSinceEpoch() + 2000;
-        while (bridge_->isActive() && QDateTime::currentMSecsSinceEpoch() < deadline) {
-            bridge_->drain();
-            QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents, 5);
-        }
-    }
-    std::vector<int> lanes;
-    for (auto s : setup_->supplies()) lanes.push_back(static_cast<int>(s));
-    store_.setLanes(lanes);
-    charts_->setOverlay(nullptr, {});
-    energy_->clear();
-    unsaved_ = false;
-    reviewLabel_.clear();
-    setup_->setRunning(false);
-    redrawNow();
-    updateActions();
-    updateStatus();
-    emit runStateChanged(static_cast<int>(experiment::LiveState::Idle));
 }
 
 void MainWindow::setSpeed(double speed) {
@@ -405,7 +374,7 @@ bool MainWindow::setBackendUrl(const QString& url) {
         return false;
     }
     backendUrl_ = url.trimmed();
-    if (backendBox_->currentText() != backendUrl_) backendBox_->setCurrentText(backendUrl_);
+    onBackendChanged();
     const auto parsed = BackendUrl::parse(backendUrl_.toStdString());
     if (!isBackendSchemeAvailable(parsed.scheme)) {
         statusBar()->showMessage(tr("hardware backend '%1' is not available in this build; runs will refuse to start")
@@ -426,97 +395,6 @@ bool MainWindow::setBackendUrl(const QString& url) {
 
 
 
-bool MainWindow::loadSweepRun(double alpha, bool asOverlay) {
-    if (bridge_->isActive()) {
-        showError(tr("Run in progress"), tr("Stop the live run before loading a sweep point."));
-        return false;
-    }
-    auto cfg = AlphaExplorer::withAlpha(runnerConfig(), alpha);
-    SampleStore& target = asOverlay ? overlayStore_ : store_;
-    std::vector<int> lanes;
-    for (auto s : cfg.supplies) lanes.push_back(static_cast<int>(s));
-    target.setLanes(lanes);
-    StoreSink sink(target);
-    try {
-        experiment::runSimulation(cfg, sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4), {&sink});
-    } catch (const std::exception& e) {
-        showError(tr("Sweep point"), QString::fromStdString(e.what()));
-        return false;
-    }
-    const QString label = QStringLiteral("alpha = %1").arg(alpha, 0, 'g', 3);
-    if (asOverlay) {
-        charts_->setOverlay(&overlayStore_, label);
-    } else {
-        reviewLabel_ = label;
-        unsaved_ = true;
-    }
-    charts_->setViewMode(ChartsPanel::ViewMode::WholeRun);
-    centralTabs_->setCurrentWidget(charts_);
-    redrawNow();
-    statusBar()->showMessage(tr("loaded sweep run %1%2").arg(label, asOverlay ? tr(" as overlay") : QString()), 5000);
-    return true;
-}
-
-void MainWindow::redrawFrame() {
-    charts_->redraw();
-    std::array<const experiment::Sample*, 3> last{};
-    for (int s = 0; s < 3; ++s) last[static_cast<std::size_t>(s)] = store_.last(store_.laneOfSupply(s));
-    energy_->update(last);
-}
-
-void MainWindow::redrawNow() {
-    redrawFrame();
-    energy_->showLatestNow();  // outside the stream (end, load, screenshot): nothing held back
-}
-
-void MainWindow::onBatch() { redrawFrame(); }
-
-void MainWindow::onParameterEdited(const QString& key, double oldValue, double newValue) {
-    params_ = tuning_->parameters();
-    ParameterEvent e;
-    e.wallTime = QDateTime::currentDateTime().toString(Qt::ISODateWithMs).toStdString();
-    e.key = key.toStdString();
-    e.oldValue = oldValue;
-    e.newValue = newValue;
-    e.t_s = std::nan("");
-    if (bridge_->submitParameters(params_)) {
-        e.version = ++submitted_;
-        const auto st = bridge_->status();
-        e.t_s = st.simTime_s;
-        e.appliedTick = st.ticksDone;  // the tick count at submission, replaced when applied
-    }
-    events_.push_back(e);
-    refreshEventLog();
-}
-
-void MainWindow::onApplied(quint64 version, quint64 tick, double t_s) {
-    for (auto& e : events_) {
-        if (e.version == version) {
-            e.appliedAt_s = t_s;
-            e.appliedTick = tick;
-        }
-    }
-    refreshEventLog();
-    emit parameterApplied(version, tick, t_s);
-}
-
-void MainWindow::refreshEventLog() {
-    eventLog_->clear();
-    for (const auto& e : events_) {
-        const auto& spec = model::ParameterRegistry::instance().spec(e.key);
-        const double sc = spec.displayScale;
-        QString text = QStringLiteral("%1  %2: %3 → %4 %5")
-                           .arg(QString::fromStdString(e.wallTime).mid(11, 12), QString::fromStdString(e.key))
-                           .arg(e.oldValue * sc, 0, 'g', 5)
-                           .arg(e.newValue * sc, 0, 'g', 5)
-                           .arg(QString::fromStdString(spec.displayUnit == "1" ? "" : spec.displayUnit));
-        if (std::isfinite(e.appliedAt_s)) text += tr("  (applied at t = %1 s)").arg(e.appliedAt_s, 0, 'f', 3);
-        else if (e.version) text += tr("  (pending)");
-        eventLog_->addItem(text);
-    }
-    eventLog_->scrollToBottom();
-}
-
 void MainWindow::updateActions() {
     using experiment::LiveState;
     const LiveState st = bridge_->state();
@@ -527,12 +405,14 @@ void MainWindow::updateActions() {
     stepAct_->setEnabled(active && st == LiveState::Paused);
     stopAct_->setEnabled(active);
     resetAct_->setEnabled(true);
-    if (!active) setup_->setRunning(false);
+    if (!active) {
+        setup_->setRunning(false);
+        tuning_->setRunning(false);
+    }
 }
 
 void MainWindow::updateStatus() {
     const auto st = bridge_->status();
-    backendLabel_->setText(tr("backend: <b>%1</b>").arg(backendUrl_.toHtmlEscaped()));
     QString details = backendUrl_;
     if (backendUrl_.startsWith("modbus")) {  // the connection settings, in the tooltip
         details += tr(" · map %1 · timeout %2 ms · unit %3")
@@ -541,13 +421,18 @@ void MainWindow::updateStatus() {
                        .arg(rig_.replyTimeout_s * 1e3, 0, 'g', 4)
                        .arg(rig_.unitId < 0 ? tr("from map") : QString::number(rig_.unitId));
     }
-    backendLabel_->setToolTip(details);
+    backendLabel_->setFullText(tr("backend: %1").arg(backendUrl_), details);
+    const RunRecord* shown = shownRun();
     QString state = bridge_->hasRun() ? QString(experiment::liveStateName(st.state)) : tr("ready");
-    if (!reviewLabel_.isEmpty() && !bridge_->isActive()) state = tr("review %1").arg(reviewLabel_);
-    if (bridge_->interlockTripped()) {
-        state = tr("<span style='color:#c0392b'>TRIPPED: %1</span>").arg(bridge_->interlockCause().toHtmlEscaped());
+    if (!bridge_->isActive() && shown && shown->id != runs_.latest()->id) {
+        state = tr("review %1").arg(QString::fromStdString(shown->label));
+    } else if (!bridge_->isActive() && !shown) {
+        state = tr("ready");
     }
-    stateLabel_->setText(tr("state: <b>%1</b>").arg(state));
+    const bool tripped = bridge_->interlockTripped();
+    if (tripped) state = tr("TRIPPED: %1").arg(bridge_->interlockCause());
+    stateLabel_->setStyleSheet(tripped ? QStringLiteral("color: #c0392b; font-weight: bold;") : QString());
+    stateLabel_->setFullText(tr("state: %1").arg(state));
     const double dur = bridge_->hasRun() ? st.duration_s : experiment_.duration_s;
     timeLabel_->setText(tr("t = %1 / %2 s").arg(st.simTime_s, 0, 'f', 2).arg(dur, 0, 'f', 1));
     rtfLabel_->setText(tr("RTF %1x").arg(st.realTimeFactor, 0, 'f', 2));
@@ -567,8 +452,7 @@ void MainWindow::updateStatus() {
                     .arg(link.sampleRereads)
                     .arg(us(link.roundTripP50_s), us(link.roundTripP99_s), us(link.roundTripMax_s));
     }
-    loopLabel_->setText(loop);
-    loopLabel_->setToolTip(loop);
+    loopLabel_->setFullText(loop);
 }
 
 void MainWindow::showError(const QString& title, const QString& text, const char* objectName) {
@@ -584,32 +468,5 @@ void MainWindow::showError(const QString& title, const QString& text, const char
 
 
 
-
-void MainWindow::closeEvent(QCloseEvent* e) {
-    if (unsaved_ && !discardOnClose_ && store_.totalSamples() > 0) {
-        e->ignore();
-        auto* box = new QMessageBox(QMessageBox::Question, tr("Unsaved recording"),
-                                    tr("The current run has not been exported. Export it before quitting?"),
-                                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
-        box->setObjectName("unsavedDialog");
-        box->setAttribute(Qt::WA_DeleteOnClose);
-        connect(box, &QMessageBox::finished, this, [this, box](int) {
-            const auto b = box->standardButton(box->clickedButton());
-            if (b == QMessageBox::Save) {
-                const QString f = QFileDialog::getSaveFileName(this, tr("Export run"), "run.csv", tr("CSV (*.csv)"));
-                if (f.isEmpty() || !exportCsv(f)) return;
-                close();
-            } else if (b == QMessageBox::Discard) {
-                discardOnClose_ = true;
-                close();
-            }
-        });
-        box->open();
-        return;
-    }
-    bridge_->stop();
-    saveSettings();
-    e->accept();
-}
 
 }  // namespace ehss::ui

@@ -1,19 +1,27 @@
 #pragma once
 // The operator and student console: toolbar (start/pause/stop/reset/step, speed, backend),
 // live charts in the centre, setup and event log on the left, tuning / all parameters / alpha
-// explorer on the right, the energy comparison below. The loop runs on its own thread
-// (LoopBridge); this window only ever drains, draws and submits parameter snapshots.
+// explorer on the right, the energy comparison and the runs below. The loop runs on its own
+// thread (LoopBridge); this window only ever drains, draws and submits parameter snapshots.
+//
+// Every run (live, hardware, a sweep point) is a RunRecord in the history (the last 10): the
+// charts, the energy panel and exports show one of them with its own parameters, setup and
+// events, whatever the setup has become since. Run control and the run history live in
+// MainWindowRun.cpp; the event log takes lines from anywhere through logEvent().
 #include <QMainWindow>
 #include <QPointer>
+#include <functional>
 #include <limits>
 #include <memory>
 
+#include "RunHistory.h"
 #include "SampleStore.h"
 #include "SetupFile.h"
 #include "experiment/ExperimentRunner.h"
 
 class QAction;
 class QComboBox;
+class QFileDialog;
 class QLabel;
 class QListWidget;
 class QMenu;
@@ -25,10 +33,12 @@ namespace ehss::ui {
 class AboutDialog;
 class AlphaExplorer;
 class ChartsPanel;
+class ElidedLabel;
 class EnergyPanel;
 class HelpBrowser;
 class LoopBridge;
 class RigConnectionDialog;
+class RunsPanel;
 class SetupPanel;
 class TuningPanel;
 
@@ -40,14 +50,21 @@ public:
     explicit MainWindow(QSettings* settings, QWidget* parent = nullptr);
     ~MainWindow() override;
 
-    // Run control (also the toolbar actions). startRun() resumes when paused.
+    // Run control (also the toolbar actions). startRun() resumes when paused; a start that
+    // fails leaves the previous run shown, intact and exportable.
     bool startRun();
     void pauseRun();
     void stopRun();
+    // Discards the shown run (stopping it if live) and gets ready for a new one. An unexported
+    // run is only discarded after the question dialog (objectName "discardRunDialog") says so,
+    // unless setDiscardOnClose(true).
     void resetRun();
     void stepRun();
     void setSpeed(double speed);  // throws std::invalid_argument
+    // A hardware URL is remembered as a recent connection (the backend box offers them); the
+    // window always opens on "sim", whatever the last setup used.
     bool setBackendUrl(const QString& url);
+    QStringList recentBackends() const;
     // The next run pauses by itself at this simulated time (infinity: none).
     void setBreakpoint(double t_s) { breakpoint_s_ = t_s; }
     QString backendUrl() const { return backendUrl_; }
@@ -68,12 +85,34 @@ public:
     const experiment::Experiment& experiment() const { return experiment_; }
     const model::ParameterSet& parameters() const { return params_; }
 
+    // Exports the shown run (.csv or .mat) with its own parameters and events; refused with a
+    // message if there is no run with samples.
     bool exportCsv(const QString& path);
+    bool exportRun(int runId, const QString& path);
     bool exportChart(int chart, const QString& path);
+
+    // The runs of the session; one is shown (charts, energy), another may be overlaid.
+    const RunHistory& runs() const { return runs_; }
+    const RunRecord* shownRun() const { return runs_.find(shownId_); }
+    bool showRun(int runId);     // refused while a live run is active
+    bool overlayRun(int runId);  // 0: no overlay
+    RunsPanel* runsPanel() const { return runsPanel_; }
+
+    // One line in the event log with wall time and run time (NaN: the live run's time, if
+    // any); it also goes to the live run's own events (exported with it). Kinds: start,
+    // pause, resume, stop, finish, failure, export, edit, setup, trip, rearm, approach, ...
+    void logEvent(const QString& kind, const QString& text, double t_s = std::numeric_limits<double>::quiet_NaN());
+    QStringList eventLogLines() const;
+
+    // File dialogs start in the folder last used for their kind ("setup", "reference",
+    // "export", "chart"), kept in the settings. Non-blocking: done(path) runs on accept.
+    QFileDialog* askForFile(const QString& kind, const QString& title, const QString& name, const QString& filter,
+                            bool save, std::function<void(const QString&)> done);
+    QString dialogFolder(const QString& kind) const;
     // Re-runs the sweep point alpha (batch, with a recorder) and shows it (or as the overlay).
     bool loadSweepRun(double alpha, bool asOverlay);
 
-    bool hasUnsavedRecording() const { return unsaved_; }
+    bool hasUnsavedRecording() const { return runs_.unexportedCount() > 0; }
     void setDiscardOnClose(bool discard) { discardOnClose_ = discard; }
     QString lastError() const { return lastError_; }
     const std::vector<ParameterEvent>& events() const { return events_; }
@@ -84,7 +123,8 @@ public:
     AlphaExplorer* explorer() const { return explorer_; }
     SetupPanel* setupPanel() const { return setup_; }
     LoopBridge* bridge() const { return bridge_; }
-    const SampleStore& store() const { return store_; }
+    // The shown run's samples (an empty store with the setup's lanes before any run).
+    const SampleStore& store() const;
     // Redraw charts and energy now (normally once per drained batch).
     void redrawNow();
 
@@ -102,6 +142,8 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent* e) override;
+    // Lets the window's own shortcuts (Ctrl+E) win over a focused value box's editing keys.
+    bool eventFilter(QObject* watched, QEvent* e) override;
 
 private:
     void buildActions();
@@ -117,6 +159,24 @@ private:
     void redrawFrame();  // one streaming frame (the energy summary may lag by <= 250 ms)
     void onParameterEdited(const QString& key, double oldValue, double newValue);
     void onApplied(quint64 version, quint64 tick, double t_s);
+    // Run control internals (MainWindowRun.cpp).
+    void onRunStateChanged(int state);
+    void onRunEnded(bool ok, const QString& message);
+    void discardShownRun();
+    void displayRun(RunRecord* run);  // charts, energy panel, caption (nullptr: no run)
+    void refreshRuns();
+    // Adds to the history; the run dropped to keep the last 10 is let go of safely first.
+    RunRecord& addRun(std::unique_ptr<RunRecord> run);
+    RunRecord* recordingRun() { return runs_.find(recordingId_); }
+    void askDiscard(const QString& objectName, const QString& title, const QString& text,
+                    std::function<void()> discard, std::function<void()> save = {});
+    QString runCaption(const RunRecord& run) const;
+    // Setup internals (MainWindowSetup.cpp).
+    model::ParameterSet experimentDefaults() const;
+    QStringList differingFromDefaults() const;
+    void rememberBackend(const QString& url);
+    void rebuildBackendBox();
+    void onBackendChanged();
     void onExperimentChanged();
     void onControllerChanged();
     void showError(const QString& title, const QString& text, const char* objectName = "errorDialog");
@@ -127,24 +187,42 @@ private:
     void refreshEventLog();
     experiment::RunnerConfig runnerConfig() const;
 
+    // One event log line; edits carry their run and snapshot version to show when applied.
+    struct LogLine {
+        QString wallTime;  // hh:mm:ss.zzz
+        double t_s;
+        QString kind;
+        QString text;
+        int runId = 0;
+        std::uint64_t version = 0;
+        double appliedAt_s = std::numeric_limits<double>::quiet_NaN();
+    };
+    QString logText(const LogLine& l) const;
+
     QSettings* settings_;
-    SampleStore store_;
-    SampleStore overlayStore_;
+    RunHistory runs_;
+    SampleStore idleStore_;  // shown before any run: the setup's lanes, no samples
+    int shownId_ = 0;
+    int overlayId_ = 0;
+    int recordingId_ = 0;  // the live run receiving samples and events (0: none)
+    int lastLiveState_ = 0;
+    std::vector<LogLine> log_;
     LoopBridge* bridge_ = nullptr;
     ChartsPanel* charts_ = nullptr;
     EnergyPanel* energy_ = nullptr;
     TuningPanel* tuning_ = nullptr;
     AlphaExplorer* explorer_ = nullptr;
     SetupPanel* setup_ = nullptr;
+    RunsPanel* runsPanel_ = nullptr;
     QListWidget* eventLog_ = nullptr;
     QTabWidget* centralTabs_ = nullptr;
     QComboBox* backendBox_ = nullptr;
     QComboBox* speedBox_ = nullptr;
-    QLabel* backendLabel_ = nullptr;
-    QLabel* stateLabel_ = nullptr;
+    ElidedLabel* backendLabel_ = nullptr;
+    ElidedLabel* stateLabel_ = nullptr;
     QLabel* timeLabel_ = nullptr;
     QLabel* rtfLabel_ = nullptr;
-    QLabel* loopLabel_ = nullptr;
+    ElidedLabel* loopLabel_ = nullptr;
     QAction* startAct_ = nullptr;
     QAction* pauseAct_ = nullptr;
     QAction* stopAct_ = nullptr;
@@ -152,6 +230,7 @@ private:
     QAction* stepAct_ = nullptr;
     QAction* estopAct_ = nullptr;
     QAction* rearmAct_ = nullptr;
+    QAction* exportAct_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     HelpBrowser* help_ = nullptr;
@@ -167,11 +246,9 @@ private:
     double breakpoint_s_ = std::numeric_limits<double>::infinity();
     std::vector<ParameterEvent> events_;
     std::uint64_t submitted_ = 0;  // snapshot versions submitted to the current run
-    bool unsaved_ = false;
     bool discardOnClose_ = false;
     QString lastError_;
     QString currentSetupPath_;
-    QString reviewLabel_;
 };
 
 }  // namespace ehss::ui

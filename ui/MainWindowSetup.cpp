@@ -1,6 +1,8 @@
-// MainWindow, second half: the setup (experiment, controller, setup files), export of runs
-// and charts, recent files and the settings (layout and last setup).
+// MainWindow, second half: the setup (experiment, controller, setup files, the parameters
+// carried over), the backend and its recent connections, chart export, recent files, file
+// dialogs that remember their folder, and the settings (layout and last setup).
 #include <QComboBox>
+#include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
 #include <QSettings>
@@ -12,13 +14,8 @@
 #include "EnergyPanel.h"
 #include "LoopBridge.h"
 #include "MainWindow.h"
-#include "RunExport.h"
 #include "SetupPanel.h"
 #include "TuningPanel.h"
-#if __has_include("io/Recorder.h")
-#include "io/Recorder.h"
-#define EHSS_HAVE_IO_RECORDER 1
-#endif
 
 namespace ehss::ui {
 
@@ -29,8 +26,20 @@ const char* kState = "window/state";
 const char* kLastSetup = "setup/last";
 const char* kRecent = "files/recent";
 const char* kChartWindow = "charts/window_s";
+const char* kRecentBackends = "backend/recent";
+const char* kDialogFolder = "dialogs/folder_";  // + kind
 }  // namespace keys
 constexpr int kMaxRecent = 8;
+constexpr int kMaxRecentBackends = 5;
+
+// Puts value first in the list under key (once), keeping at most max entries.
+void pushRecent(QSettings& settings, const char* key, const QString& value, int max) {
+    QStringList r = settings.value(key).toStringList();
+    r.removeAll(value);
+    r.prepend(value);
+    while (r.size() > max) r.removeLast();
+    settings.setValue(key, r);
+}
 }  // namespace
 
 bool MainWindow::selectExperiment(const QString& nameOrPath) {
@@ -72,7 +81,7 @@ Setup MainWindow::currentSetup() const {
     Setup s;
     s.experiment = experimentSpec_;
     s.controller = control::controllerName(controller_);
-    s.supplies = setup_->supplies();
+    s.supplies = setup_->chosenSupplies();  // a rig's single lane is not the setup's choice
     s.profile = setup_->profile();
     s.backend = backendUrl_.toStdString();
     s.rig = rig_;
@@ -96,6 +105,7 @@ bool MainWindow::applySetup(const Setup& s, const QString& source) {
         return false;
     }
     const bool newExperiment = experimentSpec_ != s.experiment;
+    const bool firstSetup = experimentSpec_.is_null();
     experimentSpec_ = s.experiment;
     experiment_ = e;
     // A newly chosen experiment brings its own settings (alpha, p_fix); a loaded setup's
@@ -105,23 +115,120 @@ bool MainWindow::applySetup(const Setup& s, const QString& source) {
     speed_ = s.speed;
     backendUrl_ = QString::fromStdString(s.backend);
     rig_ = s.rig;
-    if (backendBox_) backendBox_->setCurrentText(backendUrl_);
     events_ = s.events;
     setup_->apply(s);
+    onBackendChanged();
     setup_->setDescription(QString::fromStdString(e.title) + tr(" — %1 s").arg(e.duration_s, 0, 'g', 4));
     tuning_->setParameters(params_);
+    tuning_->setDefaults(experimentDefaults());
     tuning_->setController(kind);
-    charts_->setDuration(e.duration_s);
-    energy_->setExperiment(e);
-    if (!bridge_->hasRun()) {
+    if (!shownRun()) {
+        // Nothing shown: the energy panel shows the chosen experiment's paper figures. A shown
+        // run keeps its own experiment's (displayRun), never mixed with the new one's.
         std::vector<int> lanes;
         for (auto k : s.supplies) lanes.push_back(static_cast<int>(k));
-        store_.setLanes(lanes);
+        idleStore_.setLanes(lanes);
+        displayRun(nullptr);
     }
-    refreshEventLog();
+    if (newExperiment && !firstSetup && source != "setup-file") {
+        const QStringList carried = differingFromDefaults();
+        const QString text = carried.isEmpty()
+                                 ? tr("experiment %1: every parameter at its defaults").arg(QString::fromStdString(e.id))
+                                 : tr("experiment %1: carried over (differ from its defaults): %2")
+                                       .arg(QString::fromStdString(e.id), carried.join(", "));
+        logEvent(QStringLiteral("setup"), text);
+        statusBar()->showMessage(text, 10000);
+    }
     redrawNow();
     updateStatus();
     return true;
+}
+
+model::ParameterSet MainWindow::experimentDefaults() const {
+    model::ParameterSet d;
+    try {
+        applyPlantProfile(d, setup_->profile());
+    } catch (const std::exception&) {
+        // an unknown profile was refused where it was chosen: the reference plant
+    }
+    return experiment_.applyTo(d);
+}
+
+QStringList MainWindow::differingFromDefaults() const {
+    const model::ParameterSet d = experimentDefaults();
+    QStringList out;
+    for (const auto& s : model::ParameterRegistry::instance().specs()) {
+        const double v = params_.get(s.key);
+        if (v == d.get(s.key)) continue;
+        out << QStringLiteral("%1 = %2 %3")
+                   .arg(QString::fromStdString(s.key))
+                   .arg(v * s.displayScale, 0, 'g', 6)
+                   .arg(QString::fromStdString(s.displayUnit == "1" ? "" : s.displayUnit))
+                   .trimmed();
+    }
+    return out;
+}
+
+void MainWindow::onBackendChanged() {
+    bool hardware = false;
+    try {
+        hardware = BackendUrl::parse(backendUrl_.toStdString()).scheme != "sim";
+    } catch (const std::exception&) {
+        // validated where it was set
+    }
+    if (hardware) rememberBackend(backendUrl_);
+    if (backendBox_ && backendBox_->currentText() != backendUrl_) backendBox_->setCurrentText(backendUrl_);
+    setup_->setHardware(hardware);
+    if (!shownRun() && !bridge_->isActive()) {
+        std::vector<int> lanes;
+        for (auto k : setup_->supplies()) lanes.push_back(static_cast<int>(k));
+        idleStore_.setLanes(lanes);
+    }
+    updateStatus();
+}
+
+QStringList MainWindow::recentBackends() const { return settings_->value(keys::kRecentBackends).toStringList(); }
+
+void MainWindow::rememberBackend(const QString& url) {
+    const QStringList r = recentBackends();
+    if (!r.isEmpty() && r.front() == url) return;
+    pushRecent(*settings_, keys::kRecentBackends, url, kMaxRecentBackends);
+    rebuildBackendBox();
+}
+
+void MainWindow::rebuildBackendBox() {
+    if (!backendBox_) return;
+    const QSignalBlocker block(backendBox_);
+    backendBox_->clear();
+    backendBox_->addItem(QStringLiteral("sim"));
+    const QStringList recent = recentBackends();
+    for (const QString& u : recent) {
+        backendBox_->addItem(u);
+        backendBox_->setItemData(backendBox_->count() - 1, tr("recent rig connection"), Qt::ToolTipRole);
+    }
+    if (recent.isEmpty()) backendBox_->addItem(QStringLiteral("modbus://127.0.0.1:1502"));
+    backendBox_->setCurrentText(backendUrl_);
+}
+
+QString MainWindow::dialogFolder(const QString& kind) const {
+    return settings_->value(keys::kDialogFolder + kind).toString();
+}
+
+QFileDialog* MainWindow::askForFile(const QString& kind, const QString& title, const QString& name,
+                                    const QString& filter, bool save, std::function<void(const QString&)> done) {
+    auto* d = new QFileDialog(this, title, dialogFolder(kind), filter);
+    d->setObjectName("fileDialog-" + kind);
+    d->setAttribute(Qt::WA_DeleteOnClose);
+    d->setAcceptMode(save ? QFileDialog::AcceptSave : QFileDialog::AcceptOpen);
+    d->setFileMode(save ? QFileDialog::AnyFile : QFileDialog::ExistingFile);
+    if (!name.isEmpty()) d->selectFile(name);
+    connect(d, &QFileDialog::fileSelected, this, [this, kind, done](const QString& f) {
+        if (f.isEmpty()) return;
+        settings_->setValue(keys::kDialogFolder + kind, QFileInfo(f).absolutePath());
+        done(f);
+    });
+    d->open();  // window-modal, returns at once
+    return d;
 }
 
 void MainWindow::onExperimentChanged() {
@@ -172,43 +279,6 @@ bool MainWindow::saveSetupFile(const QString& path) {
     return true;
 }
 
-bool MainWindow::exportCsv(const QString& path) {
-    RunInfo info{experiment_.id, control::controllerName(controller_), backendUrl_.toStdString(), setup_->profile()};
-    try {
-        if (path.endsWith(".mat", Qt::CaseInsensitive)) {
-#ifdef EHSS_HAVE_IO_RECORDER
-            // MAT through core/io's recorder (one row per tick, the replay format).
-            io::RecordingInfo ri;
-            ri.experiment = info.experiment;
-            ri.controller = info.controller;
-            ri.profile = info.profile;
-            ri.sampleTime_s = params_.get("control.sample_time");
-            for (int l = 0; l < store_.laneCount(); ++l) ri.supplies.push_back(static_cast<model::SupplyKind>(store_.laneSupply(l)));
-            ri.params = params_;
-            io::Recorder rec(path.toStdString(), ri, io::RingFullPolicy::Wait);
-            std::size_t n = store_.laneCount() > 0 ? store_.lane(0).size() : 0;
-            for (int l = 1; l < store_.laneCount(); ++l) n = std::min(n, store_.lane(l).size());
-            for (std::size_t i = 0; i < n; ++i) {
-                for (int l = 0; l < store_.laneCount(); ++l) rec.onSample(store_.lane(l)[i]);
-            }
-            rec.close();
-            statusBar()->showMessage(tr("exported %1 ticks to %2 (MAT)").arg(n).arg(path), 8000);
-            unsaved_ = false;
-            return true;
-#else
-            throw std::runtime_error(path.toStdString() + ": MAT export needs core/io (not in this build); use .csv");
-#endif
-        }
-        const auto rows = exportRunCsv(path.toStdString(), store_, info, events_);
-        statusBar()->showMessage(tr("exported %1 rows to %2 (CSV)").arg(rows).arg(path), 8000);
-    } catch (const std::exception& e) {
-        showError(tr("Export failed"), QString::fromStdString(e.what()));
-        return false;
-    }
-    unsaved_ = false;
-    return true;
-}
-
 bool MainWindow::exportChart(int chart, const QString& path) {
     if (!charts_->exportChart(chart, path)) {
         showError(tr("Export failed"), tr("%1: cannot write the chart image").arg(path));
@@ -218,12 +288,7 @@ bool MainWindow::exportChart(int chart, const QString& path) {
 }
 
 void MainWindow::addRecent(const QString& path) {
-    QStringList r = settings_->value(keys::kRecent).toStringList();
-    const QString abs = QFileInfo(path).absoluteFilePath();
-    r.removeAll(abs);
-    r.prepend(abs);
-    while (r.size() > kMaxRecent) r.removeLast();
-    settings_->setValue(keys::kRecent, r);
+    pushRecent(*settings_, keys::kRecent, QFileInfo(path).absoluteFilePath(), kMaxRecent);
     rebuildRecentMenu();
 }
 
@@ -249,13 +314,28 @@ void MainWindow::restoreSettings() {
     restoreState(settings_->value(keys::kState).toByteArray());
     charts_->setWindow(settings_->value(keys::kChartWindow, 20.0).toDouble());
     const QString last = settings_->value(keys::kLastSetup).toString();
-    if (!last.isEmpty()) {
-        try {
-            applySetup(parseSetup(last.toStdString(), "last setup", "."), "setup-file");
-        } catch (const std::exception&) {
-            // A stale or damaged stored setup is ignored: the defaults stay.
-        }
+    if (last.isEmpty()) return;
+    Setup s;
+    try {
+        s = parseSetup(last.toStdString(), "last setup", ".");
+    } catch (const std::exception&) {
+        return;  // a stale or damaged stored setup is ignored: the defaults stay
     }
+    // Never silently back on a rig: the first F5 after a launch must not drive hardware. The
+    // last connection is offered in the backend box instead.
+    const QString lastBackend = QString::fromStdString(s.backend);
+    s.backend = "sim";
+    if (!applySetup(s, "setup-file")) return;
+    QStringList notes;
+    if (lastBackend != "sim") {
+        rememberBackend(lastBackend);
+        notes << tr("opened on the simulation; the last rig connection %1 is in the backend list (not connected)")
+                     .arg(lastBackend);
+    }
+    const QStringList carried = differingFromDefaults();
+    if (!carried.isEmpty()) notes << tr("restored from the last session (differ from the defaults): %1").arg(carried.join(", "));
+    for (const QString& n : notes) logEvent(QStringLiteral("setup"), n);
+    if (!notes.isEmpty()) statusBar()->showMessage(notes.join("; "), 15000);
 }
 
 }  // namespace ehss::ui

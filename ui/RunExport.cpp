@@ -1,24 +1,51 @@
 #include "RunExport.h"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
 
 #include "model/PlantParams.h"
+#if __has_include("io/Recorder.h")
+#include "io/Recorder.h"
+#define EHSS_HAVE_IO_RECORDER 1
+#endif
 
 namespace ehss::ui {
 
-std::size_t exportRunCsv(const std::string& path, const SampleStore& store, const RunInfo& info,
-                         const std::vector<ParameterEvent>& events) {
+namespace {
+void requireSamples(const std::string& path, const RunRecord& run) {
+    if (!run.hasSamples()) {
+        throw std::invalid_argument(path + ": " + run.label + " has no samples; nothing to export");
+    }
+}
+}  // namespace
+
+std::size_t exportRunCsv(const std::string& path, const RunRecord& run) {
+    requireSamples(path, run);
     std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
     if (!f) throw std::runtime_error(path + ": cannot open for writing");
     FILE* o = f.get();
+    const SampleStore& store = run.store;
     std::fprintf(o, "# ehss-lab run export (SI units: m, m/s, Pa, V, m^3/s, J)\n");
-    std::fprintf(o, "# experiment: %s\n# controller: %s\n# backend: %s\n# profile: %s\n", info.experiment.c_str(),
-                 info.controller.c_str(), info.backend.c_str(), info.profile.c_str());
-    for (const auto& e : events) {
+    std::fprintf(o, "# run: %s\n# experiment: %s\n# controller: %s\n# backend: %s\n# profile: %s\n", run.label.c_str(),
+                 run.experiment.id.c_str(), run.controller.c_str(), run.backend.c_str(), run.profile.c_str());
+    std::string lanes;
+    for (int l = 0; l < store.laneCount(); ++l) {
+        lanes += (l ? " " : "") + std::string(model::supplyName(static_cast<model::SupplyKind>(store.laneSupply(l))));
+    }
+    std::fprintf(o, "# lanes: %s\n", lanes.c_str());
+    // The run's effective parameters at its start, SI, round-trip precision.
+    for (const auto& s : model::ParameterRegistry::instance().specs()) {
+        std::fprintf(o, "# param %s=%.17g %s\n", s.key.c_str(), run.params.get(s.key), s.unit.c_str());
+    }
+    for (const auto& e : run.edits) {
         std::fprintf(o, "# event %s t_s=%.6g key=%s old=%.9g new=%.9g applied_t_s=%.6g\n", e.wallTime.c_str(), e.t_s,
                      e.key.c_str(), e.oldValue, e.newValue, e.appliedAt_s);
+    }
+    for (const auto& e : run.events) {
+        std::fprintf(o, "# run_event %s t_s=%.6g kind=%s text=%s\n", e.wallTime.c_str(), e.t_s, e.kind.c_str(),
+                     e.text.c_str());
     }
     std::fprintf(o,
                  "lane,supply,tick,t_s,xd_m,x_m,v_m_s,p1_Pa,p2_Pa,ps_Pa,psd_Pa,psCmd_Pa,u_V,urv_V,pumpFlow_m3_s,"
@@ -39,6 +66,38 @@ std::size_t exportRunCsv(const std::string& path, const SampleStore& store, cons
     }
     if (std::ferror(o)) throw std::runtime_error(path + ": write failed");
     return rows;
+}
+
+bool matExportAvailable() {
+#ifdef EHSS_HAVE_IO_RECORDER
+    return true;
+#else
+    return false;
+#endif
+}
+
+std::size_t exportRunMat(const std::string& path, const RunRecord& run) {
+    requireSamples(path, run);
+#ifdef EHSS_HAVE_IO_RECORDER
+    const SampleStore& store = run.store;
+    io::RecordingInfo ri;
+    ri.experiment = run.experiment.id;
+    ri.controller = run.controller;
+    ri.profile = run.profile;
+    ri.sampleTime_s = run.params.get("control.sample_time");
+    for (int l = 0; l < store.laneCount(); ++l) ri.supplies.push_back(static_cast<model::SupplyKind>(store.laneSupply(l)));
+    ri.params = run.params;
+    io::Recorder rec(path, ri, io::RingFullPolicy::Wait);
+    std::size_t n = store.lane(0).size();
+    for (int l = 1; l < store.laneCount(); ++l) n = std::min(n, store.lane(l).size());
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int l = 0; l < store.laneCount(); ++l) rec.onSample(store.lane(l)[i]);
+    }
+    rec.close();
+    return n;
+#else
+    throw std::runtime_error(path + ": MAT export needs core/io (not in this build); use .csv");
+#endif
 }
 
 }  // namespace ehss::ui

@@ -262,6 +262,15 @@ std::vector<model::SupplyKind> SetupPanel::supplies() const {
     return out;
 }
 
+std::vector<model::SupplyKind> SetupPanel::chosenSupplies() const {
+    if (!hardware_) return supplies();
+    std::vector<model::SupplyKind> out;
+    for (int s = 0; s < 3; ++s) {
+        if (simTicks_[s]) out.push_back(static_cast<model::SupplyKind>(s));
+    }
+    return out;
+}
+
 std::string SetupPanel::profile() const { return profileBox_->currentText().toStdString(); }
 
 double SetupPanel::speed() const { return speedBox_->currentData().toDouble(); }
@@ -308,8 +317,10 @@ void SetupPanel::apply(const Setup& s) {
     selectSpec(s.experiment);
     controllerBox_->setCurrentIndex(std::max(0, controllerBox_->findData(QString::fromStdString(s.controller))));
     for (int k = 0; k < 3; ++k) {
-        supplyBoxes_[k]->setChecked(std::find(s.supplies.begin(), s.supplies.end(), static_cast<model::SupplyKind>(k)) !=
-                                    s.supplies.end());
+        const bool want =
+            std::find(s.supplies.begin(), s.supplies.end(), static_cast<model::SupplyKind>(k)) != s.supplies.end();
+        if (hardware_) simTicks_[k] = want;  // shown again when back on the simulation
+        else supplyBoxes_[k]->setChecked(want);
     }
     const int p = profileBox_->findText(QString::fromStdString(s.profile));
     if (p >= 0) profileBox_->setCurrentIndex(p);
@@ -318,11 +329,35 @@ void SetupPanel::apply(const Setup& s) {
 }
 
 void SetupPanel::setRunning(bool running) {
+    running_ = running;
     experimentBox_->setEnabled(!running);
     custom_->setEnabled(!running);
     controllerBox_->setEnabled(!running);
-    for (auto* b : supplyBoxes_) b->setEnabled(!running);
+    for (int s = 0; s < 3; ++s) supplyBoxes_[s]->setEnabled(!running && !(hardware_ && s != 2));
     profileBox_->setEnabled(!running);
+}
+
+void SetupPanel::setHardware(bool hardware) {
+    if (hardware == hardware_) return;
+    filling_ = true;
+    if (hardware) {
+        for (int s = 0; s < 3; ++s) simTicks_[s] = supplyBoxes_[s]->isChecked();
+    }
+    hardware_ = hardware;
+    for (int s = 0; s < 3; ++s) {
+        const bool estimated = hardware && s != static_cast<int>(model::SupplyKind::LoadSensing);
+        supplyBoxes_[s]->setChecked(hardware ? !estimated : simTicks_[s]);
+        supplyBoxes_[s]->setText(estimated ? tr("%1 — paper-style estimate").arg(supplyTitle(s)) : supplyTitle(s));
+        supplyBoxes_[s]->setToolTip(estimated ? tr("The rig drives the load-sensing supply only; this one is estimated "
+                                                   "from its ps trace (paper-style), not run")
+                                              : QString());
+        QFont f = supplyBoxes_[s]->font();
+        f.setItalic(estimated);
+        supplyBoxes_[s]->setFont(f);
+    }
+    filling_ = false;
+    setRunning(running_);
+    emit suppliesChanged();
 }
 
 }  // namespace ehss::ui

@@ -30,13 +30,20 @@ public:
     // The experiment object for experimentFromJson(); throws SetupError naming the field.
     nlohmann::json experimentSpec() const;
     std::string controller() const;
+    // The supplies a run drives now (hardware: load sensing only).
     std::vector<model::SupplyKind> supplies() const;
+    // The supplies chosen for the simulation (kept while a hardware backend is selected).
+    std::vector<model::SupplyKind> chosenSupplies() const;
     std::string profile() const;
     double speed() const;  // 0 = as fast as possible
     // Fills the widgets (no signal).
     void apply(const Setup& s);
     void setCsvFile(const QString& path);
     void setRunning(bool running);
+    // A hardware backend drives one supply (load sensing): the others are shown unticked as
+    // paper-style estimates (from the driven lane's ps trace), restored when back on "sim".
+    void setHardware(bool hardware);
+    bool isHardware() const { return hardware_; }
     void setDescription(const QString& text);
     void setSpeed(double speed);  // shows it (no signal)
 
@@ -65,6 +72,9 @@ private:
     QComboBox* speedBox_ = nullptr;
     QLabel* description_ = nullptr;
     bool filling_ = false;
+    bool hardware_ = false;
+    bool running_ = false;
+    bool simTicks_[3] = {true, true, true};  // the simulation's choice, kept while on hardware
 };
 
 }  // namespace ehss::ui

@@ -1,15 +1,20 @@
 #include "TuningPanel.h"
 
+#include <QAction>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLocale>
+#include <QMenu>
+#include <QPushButton>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSlider>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QHBoxLayout>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -25,6 +30,12 @@ QString tooltipFor(const model::ParameterSpec& s) {
                 "\n" + QObject::tr("range: %1").arg(QString::fromStdString(s.rangeText()));
     if (s.displayUnit != s.unit) t += "\n" + QObject::tr("shown in %1").arg(QString::fromStdString(s.displayUnit));
     return t;
+}
+
+QString structuralText(const std::string& key) {
+    return QObject::tr("%1 is structural: it is read when a run starts and cannot change during the run; stop the "
+                       "run to change it")
+        .arg(QString::fromStdString(key));
 }
 }  // namespace
 
@@ -87,6 +98,7 @@ void TuningPanel::buildRows() {
         }
     }
     auto* page = new QWidget;
+    page->setObjectName("tuningRows");
     auto* grid = new QGridLayout(page);
     grid->setContentsMargins(6, 6, 6, 6);
     grid->setHorizontalSpacing(8);
@@ -106,23 +118,40 @@ void TuningPanel::buildRows() {
             r.hi = s.max;
         }
         const QString name = QString::fromStdString(key.substr(key.find('.') + 1));
-        auto* label = new QLabel(QStringLiteral("<b>%1</b> <span style='color:#7f8c8d'>[%2]</span>")
-                                     .arg(name, QString::fromStdString(s.displayUnit == "1" ? "-" : s.displayUnit)));
-        label->setToolTip(tooltipFor(s));
+        r.label = new QLabel(QStringLiteral("<b>%1</b> <span style='color:#7f8c8d'>[%2]</span>")
+                                 .arg(name, QString::fromStdString(s.displayUnit == "1" ? "-" : s.displayUnit)));
+        r.label->setToolTip(tooltipFor(s));
         r.slider = new QSlider(Qt::Horizontal);
         r.slider->setObjectName(QString::fromStdString("slider-" + key));
         r.slider->setRange(0, kSliderSteps);
+        r.slider->setMinimumWidth(kMinSliderWidth);
         r.slider->setToolTip(tooltipFor(s) + (r.log ? tr("\nslider: logarithmic") : QString()));
         r.edit = new QLineEdit;
         r.edit->setObjectName(QString::fromStdString("edit-" + key));
         r.edit->setToolTip(tooltipFor(s));
-        r.edit->setMaximumWidth(90);
+        // Six significant digits in the worst case ("-0.000123457") fit without clipping.
+        r.edit->setFixedWidth(r.edit->fontMetrics().horizontalAdvance(QStringLiteral("-0.000888888")) + 14);
         r.edit->setAlignment(Qt::AlignRight);
-        grid->addWidget(label, row, 0);
+        r.restore = new QAction(tr("Restore default"), this);
+        r.restore->setObjectName(QString::fromStdString("restoreDefault-" + key));
+        connect(r.restore, &QAction::triggered, this, [this, key] { restoreDefault(key); });
+        for (QWidget* w : {static_cast<QWidget*>(r.label), static_cast<QWidget*>(r.slider)}) {
+            w->addAction(r.restore);
+            w->setContextMenuPolicy(Qt::ActionsContextMenu);
+        }
+        r.edit->setContextMenuPolicy(Qt::CustomContextMenu);
+        connect(r.edit, &QLineEdit::customContextMenuRequested, this, [this, idx = rows_.size()](const QPoint& at) {
+            QMenu* m = rows_[idx].edit->createStandardContextMenu();
+            m->setAttribute(Qt::WA_DeleteOnClose);
+            m->addSeparator();
+            m->addAction(rows_[idx].restore);
+            m->popup(rows_[idx].edit->mapToGlobal(at));
+        });
+        grid->addWidget(r.label, row, 0);
         grid->addWidget(r.slider, row, 1);
         grid->addWidget(r.edit, row, 2);
         // A row is its three widgets; container hides them together.
-        r.container = label;
+        r.container = r.label;
         const std::size_t idx = rows_.size();
         connect(r.slider, &QSlider::valueChanged, this, [this, idx](int pos) {
             if (updating_ || rows_[idx].slider->isSliderDown()) return;
@@ -140,14 +169,31 @@ void TuningPanel::buildRows() {
     }
     grid->setRowStretch(row, 1);
     grid->setColumnStretch(1, 1);
+    scroll_ = new QScrollArea;
+    scroll_->setObjectName("tuningScroll");
+    scroll_->setWidget(page);
+    scroll_->setWidgetResizable(true);
+    scroll_->setFrameShape(QFrame::NoFrame);
+    scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    // Never narrower than a row needs (slider >= kMinSliderWidth), scroll bar included.
+    scroll_->setMinimumWidth(page->minimumSizeHint().width() + scroll_->verticalScrollBar()->sizeHint().width() + 2);
     auto* v = new QVBoxLayout(this);
     v->setContentsMargins(0, 0, 0, 0);
     auto* hint = new QLabel(tr("Changes take effect at the next control tick and are logged with the run."));
     hint->setWordWrap(true);
     hint->setStyleSheet("color: #7f8c8d; padding: 4px 6px;");
-    v->addWidget(hint);
-    v->addWidget(message_);
-    v->addWidget(page, 1);
+    auto* restoreAll = new QPushButton(tr("Restore all defaults"));
+    restoreAll->setObjectName("restoreAllDefaults");
+    restoreAll->setToolTip(tr("Every parameter back to the experiment's default (logged as edits; structural "
+                              "parameters stay during a run)"));
+    connect(restoreAll, &QPushButton::clicked, this, [this] { restoreAllDefaults(); });
+    auto* top = new QHBoxLayout;
+    top->setContentsMargins(0, 0, 6, 0);
+    top->addWidget(hint, 1);
+    top->addWidget(restoreAll);
+    v->addLayout(top);
+    v->addWidget(scroll_, 1);
+    v->addWidget(message_);  // below the rows: showing it moves no row
 }
 
 void TuningPanel::buildTable() {
@@ -190,6 +236,10 @@ void TuningPanel::buildTable() {
         const std::string key = table_->item(item->row(), 0)->text().toStdString();
         enter(key, item->text());
     });
+    table_->setContextMenuPolicy(Qt::CustomContextMenu);
+    tableMenu_ = new QMenu(table_);
+    tableMenu_->setObjectName("parameterTableMenu");
+    connect(table_, &QTableWidget::customContextMenuRequested, this, &TuningPanel::showTableMenu);
     auto* v = new QVBoxLayout(allPage_);
     v->setContentsMargins(0, 0, 0, 0);
     auto* msg = new QLabel(tr("Every parameter (values in the display unit). Edit a value to change it."));
@@ -202,6 +252,98 @@ void TuningPanel::setParameters(const model::ParameterSet& params) {
     params_ = params;
     for (const auto& s : model::ParameterRegistry::instance().specs()) refresh(s.key);
     message_->hide();
+}
+
+void TuningPanel::setDefaults(const model::ParameterSet& defaults) {
+    defaults_ = defaults;
+    updateRestoreTexts();
+}
+
+void TuningPanel::updateRestoreTexts() {
+    for (auto& r : rows_) {
+        const auto& s = spec(r.key);
+        r.restore->setText(tr("Restore default (%1 %2)")
+                               .arg(displayText(r.key, defaults_.get(r.key)),
+                                    QString::fromStdString(s.displayUnit == "1" ? "" : s.displayUnit))
+                               .trimmed());
+    }
+}
+
+void TuningPanel::showTableMenu(const QPoint& pos) {
+    const int row = table_->rowAt(pos.y());
+    if (row < 0) return;
+    const std::string key = table_->item(row, 0)->text().toStdString();
+    tableMenu_->clear();
+    QAction* a = tableMenu_->addAction(tr("Restore default of %1 (%2 %3)")
+                                           .arg(QString::fromStdString(key), displayText(key, defaults_.get(key)),
+                                                QString::fromStdString(spec(key).displayUnit)),
+                                       this, [this, key] { restoreDefault(key); });
+    a->setObjectName("restoreDefaultRow");
+    a->setEnabled(!(running_ && !spec(key).liveTunable));
+    tableMenu_->addAction(tr("Restore all defaults"), this, [this] { restoreAllDefaults(); });
+    tableMenu_->popup(table_->viewport()->mapToGlobal(pos));
+}
+
+void TuningPanel::setRunning(bool running) {
+    if (running == running_) return;
+    running_ = running;
+    updating_ = true;
+    for (const auto& s : model::ParameterRegistry::instance().specs()) {
+        if (s.liveTunable) continue;
+        const auto it = tableRow_.find(s.key);
+        if (it == tableRow_.end()) continue;
+        for (int c = 0; c < table_->columnCount(); ++c) {
+            QTableWidgetItem* item = table_->item(it->second, c);
+            if (c == 1) item->setFlags(running ? item->flags() & ~Qt::ItemIsEditable : item->flags() | Qt::ItemIsEditable);
+            item->setForeground(running ? palette().brush(QPalette::Disabled, QPalette::Text) : palette().text());
+            item->setToolTip(running ? structuralText(s.key) + "\n\n" + tooltipFor(s) : tooltipFor(s));
+        }
+    }
+    for (auto& r : rows_) {
+        const bool locked = running && !spec(r.key).liveTunable;
+        r.slider->setEnabled(!locked);
+        r.edit->setEnabled(!locked);
+    }
+    updating_ = false;
+}
+
+bool TuningPanel::refuseIfStructural(const std::string& key) {
+    if (!running_ || spec(key).liveTunable) return false;
+    refuse(structuralText(key));
+    refresh(key);
+    return true;
+}
+
+bool TuningPanel::restoreDefault(const std::string& key) {
+    if (!model::ParameterRegistry::instance().find(key)) {
+        refuse(tr("unknown parameter '%1'").arg(QString::fromStdString(key)));
+        return false;
+    }
+    return apply(key, defaults_.get(key));
+}
+
+int TuningPanel::restoreAllDefaults() {
+    model::ParameterSet next = params_;
+    std::vector<std::size_t> changed;
+    const auto& specs = model::ParameterRegistry::instance().specs();
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        if (running_ && !specs[i].liveTunable) continue;
+        if (next.at(i) == defaults_.at(i)) continue;
+        next.set(specs[i].key, defaults_.at(i));
+        changed.push_back(i);
+    }
+    try {
+        next.validate();
+    } catch (const std::exception& e) {
+        refuse(tr("defaults not restored: %1").arg(QString::fromUtf8(e.what())));
+        return -1;
+    }
+    const model::ParameterSet before = params_;
+    params_ = next;
+    message_->hide();
+    for (std::size_t i : changed) refresh(specs[i].key);
+    for (std::size_t i : changed) emit parameterEdited(QString::fromStdString(specs[i].key), before.at(i), next.at(i));
+    return static_cast<int>(changed.size());
 }
 
 void TuningPanel::setController(control::ControllerKind kind) {
@@ -245,6 +387,7 @@ bool TuningPanel::enter(const std::string& key, const QString& displayText) {
         refuse(tr("unknown parameter '%1'").arg(QString::fromStdString(key)));
         return false;
     }
+    if (refuseIfStructural(key)) return false;
     const auto& s = spec(key);
     bool ok = false;
     QString t = displayText.trimmed();
@@ -261,6 +404,7 @@ bool TuningPanel::enter(const std::string& key, const QString& displayText) {
 }
 
 bool TuningPanel::apply(const std::string& key, double value) {
+    if (refuseIfStructural(key)) return false;
     const double old = params_.get(key);
     if (value == old) {
         message_->hide();

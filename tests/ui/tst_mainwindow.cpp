@@ -2,7 +2,7 @@
 // bars, live tuning (applied within one tick, invalid entries refused), pause/step/stop/reset,
 // setup save/load and malformed files, the alpha explorer (points, load, cancel), the hardware
 // backend switch, export, settings restore and the unsaved-recording guard.
-// Every test gets a fresh window and a temporary settings file (KeePassXC's TestGui habit).
+// Every test gets a fresh window and a temporary settings file (WindowFixture).
 #include <QAbstractScrollArea>
 #include <QAction>
 #include <QCheckBox>
@@ -32,6 +32,7 @@
 #include "MainWindow.h"
 #include "SetupPanel.h"
 #include "TuningPanel.h"
+#include "WindowFixture.h"
 #include "plot/Plot.h"
 #if __has_include("io/Recording.h")
 #include "io/Recording.h"
@@ -52,39 +53,12 @@ int totalPoints(const ui::ChartsPanel* c) {
 LiveState state(MainWindow& w) { return w.bridge()->state(); }
 }  // namespace
 
-class TestMainWindow : public QObject {
+class TestMainWindow : public uitest::WindowFixture {
     Q_OBJECT
-    std::unique_ptr<QTemporaryDir> dir_;
-    std::unique_ptr<QSettings> settings_;
-    std::unique_ptr<MainWindow> w_;
-
-    MainWindow& fresh() {
-        w_.reset();
-        w_ = std::make_unique<MainWindow>(settings_.get());
-        w_->resize(1280, 800);
-        w_->show();
-        return *w_;
-    }
-    QString tmp(const QString& name) const { return dir_->filePath(name); }
 
 private slots:
-    void init() {
-        dir_ = std::make_unique<QTemporaryDir>();
-        settings_ = std::make_unique<QSettings>(dir_->filePath("settings.ini"), QSettings::IniFormat);
-        fresh();
-    }
-    void cleanup() {
-        if (w_) {
-            w_->setDiscardOnClose(true);
-            w_->close();
-        }
-        w_.reset();
-        settings_.reset();
-        dir_.reset();
-    }
-
     void readyToRun() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         QCOMPARE(w.experiment().id, std::string("harmonic"));
         QCOMPARE(w.currentSetup().controller, std::string("absmc"));
         QCOMPARE(w.currentSetup().supplies.size(), std::size_t{3});
@@ -104,7 +78,7 @@ private slots:
     }
 
     void startFillsChartsAndEnergyBars() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         w.setSpeed(10.0);
         QVERIFY(w.startRun());
         QTRY_VERIFY_WITH_TIMEOUT(totalPoints(w.charts()) > 0, 10000);
@@ -135,7 +109,7 @@ private slots:
     // chart switches every chart to the user's time range, which then stays put while the
     // store grows; hovering shows the values under the pointer; Follow returns to the live edge.
     void zoomPanCursorWhileStreaming() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         w.setSpeed(1.0);
         QVERIFY(w.startRun());
         QTRY_VERIFY_WITH_TIMEOUT(w.store().totalSamples() > 3 * 2500, 20000);  // 2.5 s recorded
@@ -177,7 +151,7 @@ private slots:
     }
     void parameterChangeReachesControllerWithinOneTick() {
         QFETCH(bool, useSlider);
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         w.setSpeed(1.0);
         QVERIFY(w.startRun());
         QTRY_VERIFY(w.bridge()->status().ticksDone > 50);
@@ -220,7 +194,7 @@ private slots:
     void invalidEntryRefused() {
         QFETCH(QString, key);
         QFETCH(QString, text);
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         auto* edit = w.findChild<QLineEdit*>("edit-" + key);
         QVERIFY(edit);
         const QString before = edit->text();
@@ -242,7 +216,7 @@ private slots:
     // samples (the supervisor holds the safe output) while the loop keeps ticking; Re-arm
     // resumes from the measured position.
     void emergencyStopLatchesAndRearms() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         w.setSpeed(1.0);
         QVERIFY(w.startRun());
         QTRY_VERIFY(w.bridge()->status().ticksDone > 200);
@@ -269,7 +243,7 @@ private slots:
     }
 
     void pauseStepStopReset() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         w.setSpeed(1.0);
         QVERIFY(w.startRun());
         QTRY_VERIFY(w.bridge()->status().ticksDone > 20);
@@ -296,7 +270,15 @@ private slots:
         QVERIFY(w.findChild<QAction*>("actionStart")->isEnabled());
         QVERIFY(w.store().totalSamples() > 0);
         w.findChild<QAction*>("actionReset")->trigger();
-        QCOMPARE(w.store().totalSamples(), std::uint64_t{0});
+        // The run was not exported: Reset asks first; Cancel keeps it, Discard drops it.
+        QTRY_VERIFY(w.findChild<QMessageBox*>("discardRunDialog") != nullptr);
+        w.findChild<QMessageBox*>("discardRunDialog")->button(QMessageBox::Cancel)->click();
+        QTRY_VERIFY(w.findChild<QMessageBox*>("discardRunDialog") == nullptr);
+        QVERIFY(w.store().totalSamples() > 0);
+        w.findChild<QAction*>("actionReset")->trigger();
+        QTRY_VERIFY(w.findChild<QMessageBox*>("discardRunDialog") != nullptr);
+        w.findChild<QMessageBox*>("discardRunDialog")->button(QMessageBox::Discard)->click();
+        QTRY_COMPARE(w.store().totalSamples(), std::uint64_t{0});
         QVERIFY(!w.hasUnsavedRecording());
         QCOMPARE(totalPoints(w.charts()), 0);
         QVERIFY(w.startRun());  // ready for a new run
@@ -304,7 +286,7 @@ private slots:
     }
 
     void setupSaveLoadRoundTrip() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         QVERIFY(w.selectController("smc"));
         QVERIFY(w.tuning()->enter("vspc.alpha", "0.72"));
         QVERIFY(w.tuning()->enter("smc.lambda", "40"));
@@ -322,7 +304,7 @@ private slots:
         QCOMPARE(w2.currentSetup().supplies.size(), std::size_t{2});
         QCOMPARE(w2.events().size(), std::size_t{3});
         // Recent files list holds it.
-        QVERIFY(settings_->value("files/recent").toStringList().join(";").contains("setup.json"));
+        QVERIFY(settings().value("files/recent").toStringList().join(";").contains("setup.json"));
     }
 
     void malformedFilesRefusedSetupUntouched_data() {
@@ -338,7 +320,7 @@ private slots:
         QFETCH(QString, file);
         QFETCH(QString, text);
         QFETCH(QString, mustMention);
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         QVERIFY(w.tuning()->enter("vspc.alpha", "0.8"));
         const std::string before = ui::setupToJson(w.currentSetup()).dump();
         std::ofstream(tmp(file).toStdString()) << text.toStdString();
@@ -353,7 +335,7 @@ private slots:
     }
 
     void alphaExplorerProducesPointsAndLoadsRuns() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         ui::AlphaExplorer* ex = w.explorer();
         ex->setRange(0.6, 0.9, 0.1);
         QSignalSpy done(ex, &ui::AlphaExplorer::sweepFinished);
@@ -393,7 +375,7 @@ private slots:
     }
 
     void alphaExplorerCancelsCleanly() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         ui::AlphaExplorer* ex = w.explorer();
         ex->setRange(0.05, 1.0, 0.005);  // 191 points: far more than run before the cancel
         QSignalSpy done(ex, &ui::AlphaExplorer::sweepFinished);
@@ -418,7 +400,7 @@ private slots:
     void hardwareBackendFailureKeepsPanels() {
         QFETCH(bool, unregister);
         if (unregister) ui::registerBackendScheme("modbus", {});
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         const auto docks = w.findChildren<QDockWidget*>().size();
         QVERIFY(w.setBackendUrl("modbus://127.0.0.1:9"));
         QVERIFY(!w.startRun());
@@ -441,7 +423,7 @@ private slots:
     }
 
     void exportCsvAndCharts() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         w.setSpeed(0.0);
         QVERIFY(w.startRun());
         QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->result() != nullptr, 60000);
@@ -474,7 +456,7 @@ private slots:
     }
 
     void settingsRestoreLayoutAndSetup() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         QVERIFY(w.selectExperiment("multistep"));
         w.charts()->setWindow(7.5);
         w.close();
@@ -484,7 +466,7 @@ private slots:
     }
 
     void unsavedRecordingAsksOnQuit() {
-        MainWindow& w = *w_;
+        MainWindow& w = window();
         w.setSpeed(0.0);
         QVERIFY(w.startRun());
         QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->result() != nullptr, 60000);

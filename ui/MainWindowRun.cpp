@@ -1,0 +1,507 @@
+// MainWindow, run control in one place: start / pause / step / stop / reset, the run history
+// (show, overlay, the runs table, sweep points loaded as runs), the event log, the export of a
+// run and the question before an unexported run is discarded (reset, quit).
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QFileDialog>
+#include <QListWidget>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <cmath>
+
+#include "AlphaExplorer.h"
+#include "ChartsPanel.h"
+#include "EnergyPanel.h"
+#include "LoopBridge.h"
+#include "MainWindow.h"
+#include "RunExport.h"
+#include "RunsPanel.h"
+#include "SetupPanel.h"
+#include "TuningPanel.h"
+
+namespace ehss::ui {
+
+namespace {
+
+// Records a batch run into a store (alpha explorer point re-runs).
+class StoreSink final : public experiment::SampleSink {
+public:
+    explicit StoreSink(SampleStore& s) : store_(s) {}
+    void onSample(const experiment::Sample& s) noexcept override { store_.append(s); }
+
+private:
+    SampleStore& store_;
+};
+
+constexpr int kMaxLogLines = 2000;
+
+std::string isoNow() { return QDateTime::currentDateTime().toString(Qt::ISODateWithMs).toStdString(); }
+
+}  // namespace
+
+const SampleStore& MainWindow::store() const {
+    const RunRecord* r = shownRun();
+    return r ? r->store : idleStore_;
+}
+
+QString MainWindow::runCaption(const RunRecord& run) const {
+    const RunRecord* latest = runs_.empty() ? nullptr : &runs_.at(runs_.size() - 1);
+    const QString who = latest == &run ? tr("last run") : QString::fromStdString(run.label);
+    return tr("%1: %2, %3, %4 (%5)")
+        .arg(who, QString::fromStdString(run.experiment.id), QString::fromStdString(run.controller).toUpper(),
+             QString::fromStdString(run.backend), QString::fromStdString(run.label));
+}
+
+bool MainWindow::startRun() {
+    using experiment::LiveState;
+    const LiveState st = bridge_->state();
+    if (bridge_->isActive() && st == LiveState::Paused) {
+        bridge_->resume();
+        lastLiveState_ = static_cast<int>(LiveState::Running);
+        logEvent(QStringLiteral("resume"), tr("resumed"));
+        return true;
+    }
+    if (bridge_->isActive()) return true;
+    const auto cfg = runnerConfig();
+    if (cfg.supplies.empty()) {
+        showError(tr("Cannot start"), tr("Select at least one supply (fixed, VSPC, load sensing)."));
+        return false;
+    }
+    // What this run runs with, kept with it whatever the setup becomes.
+    auto run = std::make_unique<RunRecord>();
+    run->experiment = experiment_;
+    run->controller = control::controllerName(controller_);
+    run->backend = backendUrl_.toStdString();
+    run->profile = setup_->profile();
+    run->params = cfg.params;
+    LiveRequest req;
+    req.runner = cfg;
+    req.backendUrl = run->backend;
+    req.rig = rig_;
+    req.speed = speed_;
+    req.pauseAt_s = breakpoint_s_;
+    try {
+        bridge_->begin(req, run->store);
+    } catch (const std::exception& e) {
+        // Nothing changed: the previous run stays shown and exportable.
+        const QString msg = QString::fromStdString(e.what());
+        logEvent(QStringLiteral("failure"), tr("start refused (%1): %2").arg(backendUrl_, msg));
+        const bool unavailable = dynamic_cast<const BackendUnavailable*>(&e) != nullptr;
+        showError(unavailable ? tr("Hardware backend not available") : tr("Cannot start the run"), msg,
+                  unavailable ? "backendUnavailableDialog" : "errorDialog");
+        return false;
+    }
+    events_.erase(std::remove_if(events_.begin(), events_.end(), [](const ParameterEvent& e) { return e.version != 0; }),
+                  events_.end());
+    submitted_ = 0;
+    lastLiveState_ = static_cast<int>(LiveState::Running);
+    RunRecord& rec = addRun(std::move(run));
+    recordingId_ = rec.id;
+    overlayId_ = 0;
+    displayRun(&rec);
+    setup_->setRunning(true);
+    tuning_->setRunning(true);
+    logEvent(QStringLiteral("start"), tr("%1: %2, %3, %4, %5 lane(s), speed %6")
+                                          .arg(QString::fromStdString(rec.label), QString::fromStdString(rec.experiment.id),
+                                               QString::fromStdString(rec.controller), backendUrl_)
+                                          .arg(rec.store.laneCount())
+                                          .arg(speed_ == 0.0 ? tr("as fast as possible") : QString("%1x").arg(speed_)),
+             0.0);
+    refreshRuns();
+    updateActions();
+    return true;
+}
+
+void MainWindow::pauseRun() {
+    if (bridge_->state() != experiment::LiveState::Running) return;
+    bridge_->pause();
+    lastLiveState_ = static_cast<int>(experiment::LiveState::Paused);  // logged here, not again when seen
+    logEvent(QStringLiteral("pause"), tr("paused"));
+}
+void MainWindow::stepRun() { bridge_->step(); }
+void MainWindow::stopRun() { bridge_->stop(); }
+
+void MainWindow::onRunStateChanged(int state) {
+    using experiment::LiveState;
+    const auto st = static_cast<LiveState>(state);
+    const auto prev = static_cast<LiveState>(lastLiveState_);
+    lastLiveState_ = state;
+    if (recordingId_ != 0 && st != prev) {
+        switch (st) {
+            // Pause and resume by the operator are logged where they are asked for; a pause
+            // seen here first is the loop's own (the breakpoint).
+            case LiveState::Paused: logEvent(QStringLiteral("pause"), tr("paused at the breakpoint")); break;
+            case LiveState::Running: break;
+            case LiveState::Stopped: logEvent(QStringLiteral("stop"), tr("stopped by the operator")); break;
+            case LiveState::Finished: logEvent(QStringLiteral("finish"), tr("finished")); break;
+            case LiveState::Failed: break;  // logged with its message when the run has ended
+            case LiveState::Idle: break;
+        }
+    }
+    updateActions();
+    emit runStateChanged(state);
+}
+
+void MainWindow::onRunEnded(bool ok, const QString& message) {
+    RunRecord* rec = recordingRun();
+    if (rec && bridge_->result()) {
+        rec->result = *bridge_->result();
+        if (!ok) logEvent(QStringLiteral("failure"), tr("run failed: %1").arg(message));
+    }
+    recordingId_ = 0;
+    tuning_->setRunning(false);
+    if (rec && shownId_ == rec->id) displayRun(rec);  // the paper-style estimates are known now
+    refreshRuns();
+    redrawNow();
+    updateActions();
+    if (!ok) showError(tr("Run failed"), message);
+    else statusBar()->showMessage(tr("run finished"), 5000);
+}
+
+void MainWindow::displayRun(RunRecord* run) {
+    shownId_ = run ? run->id : 0;
+    if (!runs_.find(overlayId_)) overlayId_ = 0;
+    const RunRecord* overlay = runs_.find(overlayId_);
+    charts_->setStore(run ? &run->store : &idleStore_);
+    charts_->setOverlay(overlay ? &overlay->store : nullptr, overlay ? QString::fromStdString(overlay->label) : QString());
+    energy_->clear();
+    if (run) {
+        // The run's own experiment and its paper figures, never the one chosen since.
+        charts_->setDuration(run->experiment.duration_s);
+        energy_->setExperiment(run->experiment);
+        energy_->setCaption(runCaption(*run));
+        std::array<double, 3> est{std::nan(""), std::nan(""), std::nan("")};
+        if (run->hardware() && run->result) {
+            if (run->store.laneOfSupply(0) < 0) est[0] = run->result->paperFixed_J;
+            if (run->store.laneOfSupply(1) < 0) est[1] = run->result->paperVspc_J;
+        }
+        energy_->setEstimates(est);
+    } else {
+        charts_->setDuration(experiment_.duration_s);
+        energy_->setExperiment(experiment_);
+        energy_->setCaption(tr("no run yet: %1 (the paper's figures for it)").arg(QString::fromStdString(experiment_.id)));
+    }
+    redrawNow();
+    updateStatus();
+}
+
+RunRecord& MainWindow::addRun(std::unique_ptr<RunRecord> run) {
+    if (runs_.size() >= RunHistory::kMaxRuns) {
+        // The oldest run goes: nothing may point at its store when it does.
+        const RunRecord& oldest = runs_.at(0);
+        if (overlayId_ == oldest.id) {
+            overlayId_ = 0;
+            charts_->setOverlay(nullptr, {});
+        }
+        if (shownId_ == oldest.id) {
+            shownId_ = 0;
+            charts_->setStore(&idleStore_);
+        }
+        bridge_->forgetStore(&oldest.store);
+    }
+    return runs_.add(std::move(run));
+}
+
+void MainWindow::refreshRuns() { runsPanel_->setRuns(runs_, shownId_, overlayId_); }
+
+bool MainWindow::showRun(int runId) {
+    RunRecord* r = runs_.find(runId);
+    if (!r) {
+        showError(tr("Runs"), tr("run %1 is no longer kept (the last %2 runs are)").arg(runId).arg(RunHistory::kMaxRuns));
+        return false;
+    }
+    if (bridge_->isActive()) {
+        showError(tr("Run in progress"), tr("Stop the live run before showing another one."));
+        return false;
+    }
+    if (overlayId_ == runId) overlayId_ = 0;
+    displayRun(r);
+    charts_->setViewMode(ChartsPanel::ViewMode::WholeRun);
+    centralTabs_->setCurrentWidget(charts_);
+    refreshRuns();
+    statusBar()->showMessage(tr("showing %1").arg(QString::fromStdString(r->describe())), 5000);
+    return true;
+}
+
+bool MainWindow::overlayRun(int runId) {
+    const RunRecord* r = runs_.find(runId);
+    if (runId != 0 && !r) return false;
+    overlayId_ = runId;
+    charts_->setOverlay(r ? &r->store : nullptr, r ? QString::fromStdString(r->label) : QString());
+    redrawNow();
+    refreshRuns();
+    return true;
+}
+
+void MainWindow::askDiscard(const QString& objectName, const QString& title, const QString& text,
+                            std::function<void()> discard, std::function<void()> save) {
+    auto* box = new QMessageBox(QMessageBox::Question, title, text,
+                                (save ? QMessageBox::Save : QMessageBox::NoButton) | QMessageBox::Discard |
+                                    QMessageBox::Cancel,
+                                this);
+    box->setObjectName(objectName);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setDefaultButton(QMessageBox::Cancel);
+    connect(box, &QMessageBox::finished, this, [box, discard, save](int) {
+        const auto b = box->standardButton(box->clickedButton());
+        if (b == QMessageBox::Discard) discard();
+        else if (b == QMessageBox::Save && save) save();
+    });
+    box->open();  // window-modal, never blocks the loop or a test
+}
+
+void MainWindow::resetRun() {
+    const RunRecord* r = shownRun();
+    if (r && r->hasSamples() && !r->exported && !discardOnClose_) {
+        askDiscard(QStringLiteral("discardRunDialog"), tr("Discard the run?"),
+                   tr("%1 has not been exported. Reset discards it.").arg(QString::fromStdString(r->describe())),
+                   [this] { discardShownRun(); });
+        return;
+    }
+    discardShownRun();
+}
+
+void MainWindow::discardShownRun() {
+    if (bridge_->isActive()) {
+        bridge_->stop();
+        const auto deadline = QDateTime::currentMSecsSinceEpoch() + 2000;
+        while (bridge_->isActive() && QDateTime::currentMSecsSinceEpoch() < deadline) {
+            bridge_->drain();
+            QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents, 5);
+        }
+    }
+    if (RunRecord* r = runs_.find(shownId_)) {
+        logEvent(QStringLiteral("reset"), tr("%1 discarded").arg(QString::fromStdString(r->label)));
+        bridge_->forgetStore(&r->store);
+        if (recordingId_ == r->id) recordingId_ = 0;
+        runs_.remove(r->id);
+    }
+    std::vector<int> lanes;
+    for (auto s : setup_->supplies()) lanes.push_back(static_cast<int>(s));
+    idleStore_.setLanes(lanes);
+    overlayId_ = 0;
+    displayRun(nullptr);
+    setup_->setRunning(false);
+    tuning_->setRunning(false);
+    refreshRuns();
+    updateActions();
+    emit runStateChanged(static_cast<int>(experiment::LiveState::Idle));
+}
+
+bool MainWindow::loadSweepRun(double alpha, bool asOverlay) {
+    if (bridge_->isActive()) {
+        showError(tr("Run in progress"), tr("Stop the live run before loading a sweep point."));
+        return false;
+    }
+    auto cfg = AlphaExplorer::withAlpha(runnerConfig(), alpha);
+    auto run = std::make_unique<RunRecord>();
+    run->label = QStringLiteral("alpha = %1").arg(alpha, 0, 'g', 3).toStdString();
+    run->experiment = experiment_;
+    run->controller = control::controllerName(controller_);
+    run->backend = "sim";
+    run->profile = setup_->profile();
+    run->params = cfg.experiment.applyTo(cfg.params);
+    std::vector<int> lanes;
+    for (auto s : cfg.supplies) lanes.push_back(static_cast<int>(s));
+    run->store.setLanes(lanes);
+    StoreSink sink(run->store);
+    try {
+        run->result = experiment::runSimulation(cfg, sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4), {&sink});
+    } catch (const std::exception& e) {
+        showError(tr("Sweep point"), QString::fromStdString(e.what()));
+        return false;
+    }
+    // A sweep point is re-run on demand: only one shown as the run asks before it is discarded.
+    run->exported = asOverlay;
+    const QString label = QString::fromStdString(run->label);
+    const int keepShown = shownId_;
+    RunRecord& rec = addRun(std::move(run));
+    logEvent(QStringLiteral("sweep"), tr("loaded sweep run %1%2").arg(label, asOverlay ? tr(" as overlay") : QString()));
+    if (asOverlay) {
+        overlayId_ = rec.id;
+        displayRun(runs_.find(keepShown));
+    } else {
+        displayRun(&rec);
+    }
+    charts_->setViewMode(ChartsPanel::ViewMode::WholeRun);
+    centralTabs_->setCurrentWidget(charts_);
+    refreshRuns();
+    statusBar()->showMessage(tr("loaded sweep run %1%2").arg(label, asOverlay ? tr(" as overlay") : QString()), 5000);
+    return true;
+}
+
+bool MainWindow::exportCsv(const QString& path) { return exportRun(shownId_, path); }
+
+bool MainWindow::exportRun(int runId, const QString& path) {
+    RunRecord* run = runs_.find(runId);
+    if (!run || !run->hasSamples()) {
+        showError(tr("Nothing to export"), tr("There is no run with samples to export (start a run, or show one in "
+                                              "the Runs panel)."));
+        return false;
+    }
+    const bool mat = path.endsWith(".mat", Qt::CaseInsensitive);
+    try {
+        const auto rows = mat ? exportRunMat(path.toStdString(), *run) : exportRunCsv(path.toStdString(), *run);
+        const QString what = mat ? tr("exported %1 ticks of %2 to %3 (MAT)") : tr("exported %1 rows of %2 to %3 (CSV)");
+        const QString text = what.arg(rows).arg(QString::fromStdString(run->label), path);
+        statusBar()->showMessage(text, 8000);
+        run->exported = true;
+        // The run's own event (not the live run's, if another one is live).
+        run->events.push_back({isoNow(), std::nan(""), "export", text.toStdString()});
+        log_.push_back({QTime::currentTime().toString("hh:mm:ss.zzz"), std::nan(""), QStringLiteral("export"), text,
+                        run->id});
+    } catch (const std::exception& e) {
+        showError(tr("Export failed"), QString::fromStdString(e.what()));
+        return false;
+    }
+    refreshEventLog();
+    return true;
+}
+
+void MainWindow::redrawFrame() {
+    charts_->redraw();
+    const SampleStore& s = store();
+    std::array<const experiment::Sample*, 3> last{};
+    for (int k = 0; k < 3; ++k) last[static_cast<std::size_t>(k)] = s.last(s.laneOfSupply(k));
+    energy_->update(last);
+}
+
+void MainWindow::redrawNow() {
+    redrawFrame();
+    energy_->showLatestNow();  // outside the stream (end, load, screenshot): nothing held back
+}
+
+void MainWindow::onBatch() { redrawFrame(); }
+
+void MainWindow::logEvent(const QString& kind, const QString& text, double t_s) {
+    RunRecord* rec = recordingRun();
+    if (!std::isfinite(t_s) && rec) t_s = bridge_->status().simTime_s;
+    LogLine l{QTime::currentTime().toString("hh:mm:ss.zzz"), t_s, kind, text};
+    if (rec) {
+        l.runId = rec->id;
+        rec->events.push_back({isoNow(), t_s, kind.toStdString(), text.toStdString()});
+    }
+    log_.push_back(l);
+    refreshEventLog();
+}
+
+void MainWindow::onParameterEdited(const QString& key, double oldValue, double newValue) {
+    params_ = tuning_->parameters();
+    ParameterEvent e;
+    e.wallTime = isoNow();
+    e.key = key.toStdString();
+    e.oldValue = oldValue;
+    e.newValue = newValue;
+    e.t_s = std::nan("");
+    RunRecord* rec = recordingRun();
+    if (rec && bridge_->submitParameters(params_)) {
+        e.version = ++submitted_;
+        const auto st = bridge_->status();
+        e.t_s = st.simTime_s;
+        e.appliedTick = st.ticksDone;  // the tick count at submission, replaced when applied
+        rec->edits.push_back(e);
+    }
+    events_.push_back(e);
+    const auto& spec = model::ParameterRegistry::instance().spec(e.key);
+    const double sc = spec.displayScale;
+    LogLine l{QTime::currentTime().toString("hh:mm:ss.zzz"), e.t_s, QStringLiteral("edit"),
+              QStringLiteral("%1: %2 → %3 %4")
+                  .arg(key)
+                  .arg(oldValue * sc, 0, 'g', 6)
+                  .arg(newValue * sc, 0, 'g', 6)
+                  .arg(QString::fromStdString(spec.displayUnit == "1" ? "" : spec.displayUnit))
+                  .trimmed()};
+    if (e.version) {
+        l.runId = rec->id;
+        l.version = e.version;
+    }
+    log_.push_back(l);
+    refreshEventLog();
+}
+
+void MainWindow::onApplied(quint64 version, quint64 tick, double t_s) {
+    auto mark = [&](std::vector<ParameterEvent>& list) {
+        for (auto& e : list) {
+            if (e.version == version) {
+                e.appliedAt_s = t_s;
+                e.appliedTick = tick;
+            }
+        }
+    };
+    mark(events_);
+    if (RunRecord* rec = recordingRun()) {
+        mark(rec->edits);
+        for (auto& l : log_) {
+            if (l.runId == rec->id && l.version == version) l.appliedAt_s = t_s;
+        }
+    }
+    refreshEventLog();
+    emit parameterApplied(version, tick, t_s);
+}
+
+QString MainWindow::logText(const LogLine& l) const {
+    const QString t = std::isfinite(l.t_s) ? tr("t %1 s").arg(l.t_s, 0, 'f', 3) : QStringLiteral("t –");
+    QString text = QStringLiteral("%1 · %2 · %3: %4").arg(l.wallTime, t, l.kind, l.text);
+    if (l.version) {
+        text += std::isfinite(l.appliedAt_s) ? tr(" (applied at t = %1 s)").arg(l.appliedAt_s, 0, 'f', 3) : tr(" (pending)");
+    }
+    return text;
+}
+
+QStringList MainWindow::eventLogLines() const {
+    QStringList out;
+    for (const auto& l : log_) out << logText(l);
+    return out;
+}
+
+void MainWindow::refreshEventLog() {
+    if (log_.size() > static_cast<std::size_t>(kMaxLogLines)) log_.erase(log_.begin(), log_.end() - kMaxLogLines);
+    // Lines only change at the end (new) or in their applied time: update in place.
+    while (eventLog_->count() > static_cast<int>(log_.size())) delete eventLog_->takeItem(0);
+    for (std::size_t i = 0; i < log_.size(); ++i) {
+        const QString text = logText(log_[i]);
+        QListWidgetItem* item = static_cast<int>(i) < eventLog_->count() ? eventLog_->item(static_cast<int>(i)) : nullptr;
+        if (!item) {
+            item = new QListWidgetItem;
+            eventLog_->addItem(item);
+        }
+        if (item->text() != text) {
+            item->setText(text);
+            item->setToolTip(text);
+        }
+    }
+    eventLog_->scrollToBottom();
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    const std::size_t unexported = runs_.unexportedCount();
+    if (unexported > 0 && !discardOnClose_) {
+        e->ignore();
+        const RunRecord* shown = shownRun();
+        askDiscard(QStringLiteral("unsavedDialog"), tr("Unexported runs"),
+                   tr("%n run(s) of this session have not been exported. Export the shown run before quitting?", "",
+                      static_cast<int>(unexported)),
+                   [this] {
+                       discardOnClose_ = true;
+                       close();
+                   },
+                   shown && shown->hasSamples() ? std::function<void()>([this] {
+                       askForFile(QStringLiteral("export"), tr("Export run"), QStringLiteral("run.csv"),
+                                  tr("CSV (*.csv);;MAT (*.mat)"), true, [this](const QString& f) {
+                                      if (!exportCsv(f)) return;
+                                      discardOnClose_ = true;
+                                      close();
+                                  });
+                   })
+                                                    : std::function<void()>());
+        return;
+    }
+    bridge_->stop();
+    saveSettings();
+    e->accept();
+}
+
+}  // namespace ehss::ui
