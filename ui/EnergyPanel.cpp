@@ -161,9 +161,8 @@ EnergyPanel::EnergyPanel(QWidget* parent) : QWidget(parent) {
     estimate_.fill(std::nan(""));
     caption_ = new QLabel;
     caption_->setObjectName("energyCaption");
-    caption_->setStyleSheet("color: #34495e; font-weight: bold; padding: 0 4px;");
+    caption_->setStyleSheet("color: #34495e; font-weight: bold;");
     caption_->setTextFormat(Qt::PlainText);
-    caption_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     summary_ = new QLabel;
     summary_->setObjectName("energySummary");
     summary_->setTextFormat(Qt::RichText);
@@ -173,14 +172,17 @@ EnergyPanel::EnergyPanel(QWidget* parent) : QWidget(parent) {
     summaryTimer_ = new QTimer(this);
     summaryTimer_->setSingleShot(true);
     connect(summaryTimer_, &QTimer::timeout, this, [this] { showSummary(true); });
-    auto* v = new QVBoxLayout(this);
-    v->setContentsMargins(4, 2, 4, 4);
+    caption_->setWordWrap(true);
+    caption_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
+    auto* h = new QHBoxLayout(this);
+    h->setContentsMargins(4, 4, 4, 4);
+    h->addWidget(bars_, 3);
+    // The caption heads the summary column: no extra row under the charts.
+    auto* v = new QVBoxLayout;
     v->setSpacing(2);
     v->addWidget(caption_);
-    auto* h = new QHBoxLayout;
-    h->addWidget(bars_, 3);
-    h->addWidget(summary_, 1);
-    v->addLayout(h, 1);
+    v->addWidget(summary_, 1);
+    h->addLayout(v, 1);
     clear();
 }
 

@@ -15,6 +15,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -140,17 +141,23 @@ void MainWindow::buildDocks() {
     centralTabs_->setObjectName("centralTabs");
     centralTabs_->setDocumentMode(true);
     centralTabs_->addTab(charts_, tr("Live charts"));
-    centralTabs_->addTab(explorer_, tr("Alpha explorer"));
+    // The explorer scrolls when the window is short (it needs ~480 px; 1024x700 must fit).
+    auto* explorerScroll = new QScrollArea;
+    explorerScroll->setObjectName("explorerScroll");
+    explorerScroll->setWidget(explorer_);
+    explorerScroll->setWidgetResizable(true);
+    explorerScroll->setFrameShape(QFrame::NoFrame);
+    centralTabs_->addTab(explorerScroll, tr("Alpha explorer"));
+    // The runs table needs the width, not more height under the charts.
+    runsPanel_ = new RunsPanel;
+    centralTabs_->addTab(runsPanel_, tr("Runs"));
     setCentralWidget(centralTabs_);
     auto* dSetup = dock(tr("Setup"), "dockSetup", setup_, Qt::LeftDockWidgetArea);
     auto* dTune = dock(tr("Live tuning"), "dockTuning", tuning_, Qt::RightDockWidgetArea);
     auto* dAll = dock(tr("All parameters"), "dockAllParameters", tuning_->allParametersWidget(), Qt::RightDockWidgetArea);
     auto* dLog = dock(tr("Event log"), "dockEvents", eventLog_, Qt::RightDockWidgetArea);
     auto* dEnergy = dock(tr("Energy comparison"), "dockEnergy", energy_, Qt::BottomDockWidgetArea);
-    runsPanel_ = new RunsPanel;
-    auto* dRuns = dock(tr("Runs"), "dockRuns", runsPanel_, Qt::BottomDockWidgetArea);
-    tabifyDockWidget(dEnergy, dRuns);
-    dEnergy->raise();
+
     splitDockWidget(dTune, dLog, Qt::Vertical);
     tabifyDockWidget(dTune, dAll);
     dTune->raise();
@@ -162,7 +169,7 @@ void MainWindow::buildDocks() {
     resizeDocks({dEnergy}, {210}, Qt::Vertical);
     resizeDocks({dTune, dLog}, {520, 200}, Qt::Vertical);
     viewMenu_ = new QMenu(tr("&View"), this);
-    for (auto* d : {dSetup, dTune, dAll, dLog, dEnergy, dRuns}) viewMenu_->addAction(d->toggleViewAction());
+    for (auto* d : {dSetup, dTune, dAll, dLog, dEnergy}) viewMenu_->addAction(d->toggleViewAction());
 }
 
 void MainWindow::buildActions() {
@@ -197,9 +204,13 @@ void MainWindow::buildActions() {
     rearmAct_->setToolTip(tr("Reset a tripped interlock; the actuator resumes from where it is"));
     connect(estopAct_, &QAction::triggered, this, [this] {
         bridge_->emergencyStop();
+        logEvent(QStringLiteral("trip"), tr("emergency stop by the operator"));
         statusBar()->showMessage(tr("EMERGENCY STOP: safe output latched, press Re-arm to resume"), 10000);
     });
-    connect(rearmAct_, &QAction::triggered, this, [this] { bridge_->resetInterlock(); });
+    connect(rearmAct_, &QAction::triggered, this, [this] {
+        bridge_->resetInterlock();
+        logEvent(QStringLiteral("rearm"), tr("re-arm requested by the operator"));
+    });
     connect(startAct_, &QAction::triggered, this, [this] { startRun(); });
     connect(pauseAct_, &QAction::triggered, this, &MainWindow::pauseRun);
     connect(stepAct_, &QAction::triggered, this, &MainWindow::stepRun);

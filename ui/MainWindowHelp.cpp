@@ -62,7 +62,7 @@ void MainWindow::buildHelpMenu() {
     corner->setToolTip(tr("Help on this page"));
     corner->setProperty("helpPage", QStringLiteral("charts.md"));
     auto cornerPage = [this] {
-        return centralTabs_->currentWidget() == explorer_ ? QStringLiteral("alpha.md") : QStringLiteral("charts.md");
+        return centralTabs_->currentWidget()->isAncestorOf(explorer_) ? QStringLiteral("alpha.md") : QStringLiteral("charts.md");
     };
     connect(centralTabs_, &QTabWidget::currentChanged, corner, [corner, cornerPage] {
         corner->setProperty("helpPage", cornerPage());

@@ -5,6 +5,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <filesystem>
@@ -310,7 +311,12 @@ void MainWindow::saveSettings() {
 }
 
 void MainWindow::restoreSettings() {
-    restoreGeometry(settings_->value(keys::kGeometry).toByteArray());
+    if (!restoreGeometry(settings_->value(keys::kGeometry).toByteArray()) && screen()) {
+        // First launch: the natural size, but never larger than the screen (status bar visible).
+        const QRect avail = screen()->availableGeometry();
+        const QSize hint = sizeHint();
+        resize(std::min(hint.width(), avail.width()), std::min(hint.height(), avail.height()));
+    }
     restoreState(settings_->value(keys::kState).toByteArray());
     charts_->setWindow(settings_->value(keys::kChartWindow, 20.0).toDouble());
     const QString last = settings_->value(keys::kLastSetup).toString();

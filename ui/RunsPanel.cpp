@@ -44,6 +44,8 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
     note_ = new QLabel;
     note_->setObjectName("runsNote");
     note_->setStyleSheet("color: #7f8c8d;");
+    note_->setWordWrap(true);
+    table_->setMinimumWidth(200);
     note_->setText(tr("The last %1 runs are kept (samples, parameters, events).").arg(RunHistory::kMaxRuns));
     connect(show_, &QPushButton::clicked, this, [this] {
         if (const int id = selectedRun()) emit showRequested(id);

@@ -161,6 +161,11 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
     for (double s : kSpeeds) speedBox_->addItem(s == 0.0 ? tr("as fast as possible") : QString("%1x").arg(s), s);
     speedBox_->setCurrentIndex(3);
 
+    // Narrow enough for 1024 px windows: the boxes elide their text, the list shows it whole.
+    for (QComboBox* b : {experimentBox_, controllerBox_, profileBox_, speedBox_}) {
+        b->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        b->setMinimumContentsLength(9);
+    }
     auto* form = new QFormLayout;
     form->setLabelAlignment(Qt::AlignRight);
     form->addRow(tr("Experiment"), experimentBox_);

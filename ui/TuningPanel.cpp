@@ -1,6 +1,7 @@
 #include "TuningPanel.h"
 
 #include <QAction>
+#include <QEvent>
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QHeaderView>
@@ -103,7 +104,6 @@ void TuningPanel::buildRows() {
     grid->setContentsMargins(6, 6, 6, 6);
     grid->setHorizontalSpacing(8);
     grid->setVerticalSpacing(4);
-    int row = 0;
     for (const auto& key : all) {
         const auto& s = spec(key);
         Row r;
@@ -130,7 +130,7 @@ void TuningPanel::buildRows() {
         r.edit->setObjectName(QString::fromStdString("edit-" + key));
         r.edit->setToolTip(tooltipFor(s));
         // Six significant digits in the worst case ("-0.000123457") fit without clipping.
-        r.edit->setFixedWidth(r.edit->fontMetrics().horizontalAdvance(QStringLiteral("-0.000888888")) + 14);
+        r.edit->setFixedWidth(r.edit->fontMetrics().horizontalAdvance(QStringLiteral("-0.00888888")) + 14);
         r.edit->setAlignment(Qt::AlignRight);
         r.restore = new QAction(tr("Restore default"), this);
         r.restore->setObjectName(QString::fromStdString("restoreDefault-" + key));
@@ -147,9 +147,6 @@ void TuningPanel::buildRows() {
             m->addAction(rows_[idx].restore);
             m->popup(rows_[idx].edit->mapToGlobal(at));
         });
-        grid->addWidget(r.label, row, 0);
-        grid->addWidget(r.slider, row, 1);
-        grid->addWidget(r.edit, row, 2);
         // A row is its three widgets; container hides them together.
         r.container = r.label;
         const std::size_t idx = rows_.size();
@@ -165,18 +162,26 @@ void TuningPanel::buildRows() {
             enter(rows_[idx].key, rows_[idx].edit->text());
         });
         rows_.push_back(r);
-        ++row;
     }
-    grid->setRowStretch(row, 1);
-    grid->setColumnStretch(1, 1);
+    grid_ = grid;
+    layRows(false);
     scroll_ = new QScrollArea;
     scroll_->setObjectName("tuningScroll");
     scroll_->setWidget(page);
     scroll_->setWidgetResizable(true);
     scroll_->setFrameShape(QFrame::NoFrame);
     scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    // Never narrower than a row needs (slider >= kMinSliderWidth), scroll bar included.
-    scroll_->setMinimumWidth(page->minimumSizeHint().width() + scroll_->verticalScrollBar()->sizeHint().width() + 2);
+    // One line per row when there is room, two (name above slider and value) when narrow;
+    // never narrower than the two-line rows need (slider >= kMinSliderWidth).
+    int labelW = 0;
+    for (const auto& r : rows_) labelW = std::max(labelW, r.label->sizeHint().width());
+    const int edgeW = grid->contentsMargins().left() + grid->contentsMargins().right() +
+                      scroll_->verticalScrollBar()->sizeHint().width() + 2;
+    const int editW = rows_.front().edit->width();
+    twoLineWidth_ = std::max(labelW, kMinSliderWidth + 8 + editW) + edgeW;
+    oneLineWidth_ = labelW + 8 + kMinSliderWidth + 8 + editW + edgeW;
+    scroll_->setMinimumWidth(twoLineWidth_);
+    scroll_->installEventFilter(this);
     auto* v = new QVBoxLayout(this);
     v->setContentsMargins(0, 0, 0, 0);
     auto* hint = new QLabel(tr("Changes take effect at the next control tick and are logged with the run."));
@@ -251,6 +256,7 @@ void TuningPanel::buildTable() {
 void TuningPanel::setParameters(const model::ParameterSet& params) {
     params_ = params;
     for (const auto& s : model::ParameterRegistry::instance().specs()) refresh(s.key);
+    table_->resizeColumnToContents(1);
     message_->hide();
 }
 
@@ -349,15 +355,43 @@ int TuningPanel::restoreAllDefaults() {
 void TuningPanel::setController(control::ControllerKind kind) {
     controller_ = kind;
     const auto keys = tuningKeys(kind);
-    auto* grid = static_cast<QGridLayout*>(rows_.front().slider->parentWidget()->layout());
-    for (std::size_t i = 0; i < rows_.size(); ++i) {
-        const bool show = std::find(keys.begin(), keys.end(), rows_[i].key) != keys.end();
-        for (int c = 0; c < 3; ++c) {
-            if (auto* item = grid->itemAtPosition(static_cast<int>(i), c); item && item->widget()) {
-                item->widget()->setVisible(show);
-            }
+    for (auto& r : rows_) {
+        const bool show = std::find(keys.begin(), keys.end(), r.key) != keys.end();
+        for (QWidget* w : {static_cast<QWidget*>(r.label), static_cast<QWidget*>(r.slider), static_cast<QWidget*>(r.edit)}) {
+            w->setVisible(show);
         }
     }
+}
+
+void TuningPanel::layRows(bool twoLines) {
+    if (grid_->count() > 0 && twoLines == twoLines_) return;
+    twoLines_ = twoLines;
+    for (auto& r : rows_) {
+        for (QWidget* w : {static_cast<QWidget*>(r.label), static_cast<QWidget*>(r.slider), static_cast<QWidget*>(r.edit)}) {
+            grid_->removeWidget(w);
+        }
+    }
+    for (int c = 0; c < 3; ++c) grid_->setColumnStretch(c, 0);
+    int row = 0;
+    for (auto& r : rows_) {
+        if (twoLines) {
+            grid_->addWidget(r.label, row++, 0, 1, 2);
+            grid_->addWidget(r.slider, row, 0);
+            grid_->addWidget(r.edit, row++, 1);
+        } else {
+            grid_->addWidget(r.label, row, 0);
+            grid_->addWidget(r.slider, row, 1);
+            grid_->addWidget(r.edit, row++, 2);
+        }
+    }
+    for (int i = 0; i < grid_->rowCount(); ++i) grid_->setRowStretch(i, 0);
+    grid_->setRowStretch(row, 1);
+    grid_->setColumnStretch(twoLines ? 0 : 1, 1);
+}
+
+bool TuningPanel::eventFilter(QObject* watched, QEvent* e) {
+    if (watched == scroll_ && e->type() == QEvent::Resize) layRows(scroll_->width() < oneLineWidth_);
+    return QWidget::eventFilter(watched, e);
 }
 
 void TuningPanel::refresh(const std::string& key) {

@@ -9,8 +9,9 @@
 // menu), all at once with "Restore all defaults"; restored values are edits like any other.
 //
 // Layout: the rows scroll; each has a slider of at least kMinSliderWidth px and a value box
-// wide enough for six significant digits, and the panel never gets narrower than that. The
-// refusal banner sits below the rows, so showing it never moves a row under the pointer.
+// wide enough for six significant digits, on one line when there is room and on two (name
+// above slider and value) when the dock is narrow; the panel never gets narrower than that.
+// The refusal banner sits below the rows, so showing it never moves a row under the pointer.
 #include <QWidget>
 #include <map>
 #include <vector>
@@ -27,6 +28,7 @@ class QScrollArea;
 class QSlider;
 class QTableWidget;
 class QTableWidgetItem;
+class QGridLayout;
 class QGroupBox;
 
 namespace ehss::ui {
@@ -75,6 +77,8 @@ private:
         bool log = false;
     };
     void buildRows();
+    void layRows(bool twoLines);
+    bool eventFilter(QObject* watched, QEvent* e) override;
     void buildTable();
     bool apply(const std::string& key, double value);
     void refresh(const std::string& key);
@@ -94,6 +98,9 @@ private:
     QTableWidget* table_ = nullptr;
     QWidget* allPage_ = nullptr;
     QScrollArea* scroll_ = nullptr;
+    QGridLayout* grid_ = nullptr;
+    int oneLineWidth_ = 0, twoLineWidth_ = 0;
+    bool twoLines_ = false;
     QMenu* tableMenu_ = nullptr;
     std::map<std::string, int> tableRow_;
     bool updating_ = false;

@@ -356,9 +356,9 @@ private slots:
 
         // A real mouse click on a marker of the energy-vs-error plot loads that run: show the
         // explorer tab, click the load-sensing marker of the second point with Shift (overlay).
-        auto* tabs = qobject_cast<QTabWidget*>(ex->parentWidget() ? ex->parentWidget()->parentWidget() : nullptr);
+        auto* tabs = w.findChild<QTabWidget*>("centralTabs");
         QVERIFY(tabs);
-        tabs->setCurrentWidget(ex);
+        tabs->setCurrentWidget(w.findChild<QWidget*>("explorerScroll"));  // the explorer's page
         QTest::qWait(50);  // layout and chart geometry
         ui::Plot* plot = ex->errorPlot();
         const QPoint at = plot->pointPosition(1, 1);

@@ -135,6 +135,9 @@ private slots:
         QFETCH(QSize, size);
         MainWindow& w = fresh(size);
         QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY2(w.size() == size, qPrintable(QString("window is %1x%2, minimum %3x%4")
+                                                   .arg(w.width()).arg(w.height())
+                                                   .arg(w.minimumSizeHint().width()).arg(w.minimumSizeHint().height())));
         QVERIFY(w.tuning()->enter("vspc.alpha", "0.123457"));
         QTest::qWait(20);
         int rows = 0;
