@@ -165,7 +165,7 @@ void MainWindow::buildDocks() {
     setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     resizeDocks({dSetup}, {240}, Qt::Horizontal);
-    resizeDocks({dTune}, {330}, Qt::Horizontal);
+    resizeDocks({dTune}, {350}, Qt::Horizontal);  // one-line tuning rows at the default size
     resizeDocks({dEnergy}, {210}, Qt::Vertical);
     resizeDocks({dTune, dLog}, {520, 200}, Qt::Vertical);
     viewMenu_ = new QMenu(tr("&View"), this);
@@ -435,7 +435,7 @@ void MainWindow::updateStatus() {
     backendLabel_->setFullText(tr("backend: %1").arg(backendUrl_), details);
     const RunRecord* shown = shownRun();
     QString state = bridge_->hasRun() ? QString(experiment::liveStateName(st.state)) : tr("ready");
-    if (!bridge_->isActive() && shown && shown->id != runs_.latest()->id) {
+    if (!bridge_->isActive() && shown && shown->id != lastLiveId_) {
         state = tr("review %1").arg(QString::fromStdString(shown->label));
     } else if (!bridge_->isActive() && !shown) {
         state = tr("ready");

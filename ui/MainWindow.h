@@ -205,6 +205,7 @@ private:
     int shownId_ = 0;
     int overlayId_ = 0;
     int recordingId_ = 0;  // the live run receiving samples and events (0: none)
+    int lastLiveId_ = 0;   // the last live run started (others shown are "review")
     int lastLiveState_ = 0;
     std::vector<LogLine> log_;
     LoopBridge* bridge_ = nullptr;

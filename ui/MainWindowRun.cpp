@@ -100,6 +100,7 @@ bool MainWindow::startRun() {
     lastLiveState_ = static_cast<int>(LiveState::Running);
     RunRecord& rec = addRun(std::move(run));
     recordingId_ = rec.id;
+    lastLiveId_ = rec.id;
     overlayId_ = 0;
     displayRun(&rec);
     setup_->setRunning(true);

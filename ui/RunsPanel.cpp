@@ -127,7 +127,9 @@ void RunsPanel::setRuns(const RunHistory& runs, int shownId, int overlayId) {
         for (const auto& l : r.lanes) {
             const auto& m = l.metrics;
             addRow(run, supplyTitle(static_cast<int>(l.supply)),
-                   {num(l.energy_J, 1e-3, 2), num(experiment::savingVsFixed(r, l.supply), 100, 1) + " %",
+                   {num(l.energy_J, 1e-3, 2),
+                    l.supply == model::SupplyKind::Fixed ? QStringLiteral("–")
+                                                         : num(experiment::savingVsFixed(r, l.supply), 100, 1) + " %",
                     num(m.maxAbsError_m, 1e3, 3), num(m.meanAbsError_m(), 1e3, 3), num(m.rmsError_m(), 1e3, 3),
                     num(m.maxMargin_Pa, 1e-5, 2), num(m.peakPumpFlow_m3_s, 6e4, 1)},
                    false, mark);

@@ -151,6 +151,14 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
             if (!filling_) emit suppliesChanged();
         });
     }
+    hardwareNote_ = new QLabel(tr("A rig drives the load-sensing supply only: the fixed pump and VSPC are paper-style "
+                                  "estimates from its ps trace, not runs."));
+    hardwareNote_->setObjectName("hardwareSupplyNote");
+    hardwareNote_->setWordWrap(true);
+    hardwareNote_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // wraps, never widens
+    hardwareNote_->setStyleSheet("color: #7f8c8d; font-style: italic;");
+    hardwareNote_->hide();
+    sv->addWidget(hardwareNote_);
 
     profileBox_ = new QComboBox;
     profileBox_->setObjectName("profileBox");
@@ -352,7 +360,7 @@ void SetupPanel::setHardware(bool hardware) {
     for (int s = 0; s < 3; ++s) {
         const bool estimated = hardware && s != static_cast<int>(model::SupplyKind::LoadSensing);
         supplyBoxes_[s]->setChecked(hardware ? !estimated : simTicks_[s]);
-        supplyBoxes_[s]->setText(estimated ? tr("%1 — paper-style estimate").arg(supplyTitle(s)) : supplyTitle(s));
+        supplyBoxes_[s]->setText(estimated ? tr("≈ %1").arg(supplyTitle(s)) : supplyTitle(s));  // the note says why
         supplyBoxes_[s]->setToolTip(estimated ? tr("The rig drives the load-sensing supply only; this one is estimated "
                                                    "from its ps trace (paper-style), not run")
                                               : QString());
@@ -360,6 +368,7 @@ void SetupPanel::setHardware(bool hardware) {
         f.setItalic(estimated);
         supplyBoxes_[s]->setFont(f);
     }
+    hardwareNote_->setVisible(hardware);
     filling_ = false;
     setRunning(running_);
     emit suppliesChanged();

@@ -71,6 +71,7 @@ private:
     QComboBox* profileBox_ = nullptr;
     QComboBox* speedBox_ = nullptr;
     QLabel* description_ = nullptr;
+    QLabel* hardwareNote_ = nullptr;
     bool filling_ = false;
     bool hardware_ = false;
     bool running_ = false;

@@ -192,12 +192,13 @@ void TuningPanel::buildRows() {
     restoreAll->setToolTip(tr("Every parameter back to the experiment's default (logged as edits; structural "
                               "parameters stay during a run)"));
     connect(restoreAll, &QPushButton::clicked, this, [this] { restoreAllDefaults(); });
-    auto* top = new QHBoxLayout;
-    top->setContentsMargins(0, 0, 6, 0);
-    top->addWidget(hint, 1);
-    top->addWidget(restoreAll);
-    v->addLayout(top);
+    auto* bottom = new QHBoxLayout;
+    bottom->setContentsMargins(6, 0, 6, 4);
+    bottom->addStretch(1);
+    bottom->addWidget(restoreAll);
+    v->addWidget(hint);
     v->addWidget(scroll_, 1);
+    v->addLayout(bottom);
     v->addWidget(message_);  // below the rows: showing it moves no row
 }
 

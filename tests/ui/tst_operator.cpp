@@ -301,12 +301,17 @@ private slots:
         QVERIFY(w.setBackendUrl("modbus://127.0.0.1:1"));
         for (const char* s : {"supply-fixed", "supply-vspc"}) {
             auto* b = w.findChild<QCheckBox*>(s);
-            QVERIFY2(!b->isChecked() && !b->isEnabled() && b->text().contains("paper-style"), s);
+            QVERIFY2(!b->isChecked() && !b->isEnabled() && b->text().startsWith("≈"), s);
         }
+        QVERIFY(w.findChild<QLabel*>("hardwareSupplyNote")->isVisibleTo(&w));
+        QVERIFY(w.findChild<QLabel*>("hardwareSupplyNote")->text().contains("paper-style"));
+        w.resize(1024, 700);  // the labels never make the setup column (and the window) wider
+        QTRY_COMPARE(w.size(), QSize(1024, 700));
         QVERIFY(w.findChild<QCheckBox*>("supply-load_sensing")->isChecked());
         QVERIFY(w.setBackendUrl("sim"));
         QVERIFY(w.findChild<QCheckBox*>("supply-fixed")->isChecked());
-        QVERIFY(!w.findChild<QCheckBox*>("supply-fixed")->text().contains("paper-style"));
+        QVERIFY(!w.findChild<QCheckBox*>("supply-fixed")->text().startsWith("≈"));
+        QVERIFY(!w.findChild<QLabel*>("hardwareSupplyNote")->isVisibleTo(&w));
 
         // A hardware run's record as the bridge leaves it: one lane, paper-style figures.
         ui::RunHistory history;
