@@ -79,6 +79,20 @@ void EnergyBars::paintEvent(QPaintEvent*) {
         p.setPen(QColor(0xcc, 0xcc, 0xcc));
         p.setBrush(QColor(0xf7, 0xf9, 0xf9));
         p.drawRect(QRect(barX, by, barW, barH));
+        // The paper's figure for this supply: a dashed marker on the bar.
+        auto paperMarker = [&](int supply, int barTop, int barHeight) {
+            const double pj = paper_[static_cast<std::size_t>(supply)];
+            if (!std::isfinite(pj)) return;
+            const double px = barX + pj / scaleMax_ * barW;
+            p.setPen(QPen(QColor(0x2c, 0x3e, 0x50), 2, Qt::DashLine));
+            p.drawLine(QPointF(px, barTop - 4), QPointF(px, barTop + barHeight + 4));
+            p.setPen(QColor(0x2c, 0x3e, 0x50));
+            QFont sf = f;
+            sf.setPointSizeF(7.5);
+            p.setFont(sf);
+            p.drawText(QPointF(px + 3, barTop - 2), tr("paper %1").arg(kJ(pj)));
+            p.setFont(f);
+        };
         const double est = estimate_[static_cast<std::size_t>(i)];
         if (!e.present && std::isfinite(est)) {
             // Not driven: a hatched outline, labelled, never a filled (simulated) bar.
@@ -92,6 +106,7 @@ void EnergyBars::paintEvent(QPaintEvent*) {
                 value += tr("  (%1 % saved)").arg(100.0 * (1.0 - est / fixedJ), 0, 'f', 1);
             }
             p.drawText(QRect(barX + 6, by, barW + valueW, barH), Qt::AlignVCenter, value);
+            paperMarker(i, by, barH);
             continue;
         }
         if (!e.present) {
@@ -115,18 +130,7 @@ void EnergyBars::paintEvent(QPaintEvent*) {
         p.setPen(QPen(supplyColor(i), 2));
         p.setBrush(Qt::NoBrush);
         p.drawRect(QRectF(barX, by, e.supply_J / scaleMax_ * barW, barH));
-        const double pj = paper_[static_cast<std::size_t>(i)];
-        if (std::isfinite(pj)) {
-            const double px = barX + pj / scaleMax_ * barW;
-            p.setPen(QPen(QColor(0x2c, 0x3e, 0x50), 2, Qt::DashLine));
-            p.drawLine(QPointF(px, by - 4), QPointF(px, by + barH + 4));
-            p.setPen(QColor(0x2c, 0x3e, 0x50));
-            QFont sf = f;
-            sf.setPointSizeF(7.5);
-            p.setFont(sf);
-            p.drawText(QPointF(px + 3, by - 2), tr("paper %1").arg(kJ(pj)));
-            p.setFont(f);
-        }
+        paperMarker(i, by, barH);
         QString value = kJ(e.supply_J);
         if (i > 0 && std::isfinite(fixedJ) && fixedJ > 0) {
             value += tr("  (%1 % saved)").arg(100.0 * (1.0 - e.supply_J / fixedJ), 0, 'f', 1);
@@ -241,15 +245,14 @@ void EnergyPanel::update(const std::array<const experiment::Sample*, 3>& last) {
         const double f = energyOf(0), e = energyOf(i);
         return std::isfinite(f) && std::isfinite(e) && f > 0 ? 1.0 - e / f : std::nan("");
     };
-    auto mark = [&](std::size_t i) {
-        return !lanes[i].present && std::isfinite(estimate_[i]) ? tr(" (paper-style)") : QString();
-    };
+    auto estimated = [&](std::size_t i) { return !lanes[i].present && std::isfinite(estimate_[i]); };
+    auto mark = [&](std::size_t i) { return estimated(i) || estimated(0) ? tr(" (paper-style)") : QString(); };
     QString html = tr("<b>Saved vs fixed pump</b><table cellspacing=3>"
                       "<tr><td></td><td><i>this run</i></td><td><i>paper</i></td></tr>");
     html += tr("<tr><td>VSPC</td><td><b>%1</b></td><td>%2</td></tr>")
-                .arg(pct(saved(1)) + mark(1) + mark(0), pct(paper_ ? paper_->savingVsFixed_vspc : std::nan("")));
+                .arg(pct(saved(1)) + mark(1), pct(paper_ ? paper_->savingVsFixed_vspc : std::nan("")));
     html += tr("<tr><td>Load sensing</td><td><b>%1</b></td><td>%2</td></tr></table>")
-                .arg(pct(saved(2)) + mark(0), pct(paper_ ? paper_->savingVsFixed_loadSensing : std::nan("")));
+                .arg(pct(saved(2)) + mark(2), pct(paper_ ? paper_->savingVsFixed_loadSensing : std::nan("")));
     if (paper_ && !paper_->notes.empty()) {
         html += "<p style='color:#7f8c8d'>" + QString::fromStdString(paper_->notes).toHtmlEscaped() + "</p>";
     }
