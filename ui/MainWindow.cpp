@@ -271,10 +271,12 @@ void MainWindow::buildActions() {
     file->addAction(tr("Save setup &as…"), this, saveAs);
     recentMenu_ = file->addMenu(tr("Recent setups"));
     file->addSeparator();
-    file->addAction(tr("Import CSV reference…"), this, [this] {
-        askForFile("reference", tr("CSV reference"), {}, tr("CSV (*.csv)"), false,
+    auto browseReference = [this] {
+        askForFile("reference", tr("CSV reference"), {}, tr("CSV (*.csv);;All files (*)"), false,
                    [this](const QString& f) { setup_->setCsvFile(f); });
-    });
+    };
+    file->addAction(tr("Import CSV reference…"), this, browseReference);
+    connect(setup_, &SetupPanel::browseReferenceRequested, this, browseReference);
     exportAct_ = file->addAction(tr("&Export run (CSV)…"), this, [this] {
         const RunRecord* r = shownRun();
         if (!r || !r->hasSamples()) {

@@ -3,7 +3,6 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -106,10 +105,9 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
         auto* browse = new QPushButton(tr("Browse…"));
         h->addWidget(csvPath_, 1);
         h->addWidget(browse);
-        connect(browse, &QPushButton::clicked, this, [this] {
-            const QString f = QFileDialog::getOpenFileName(this, tr("CSV reference"), {}, tr("CSV (*.csv);;All files (*)"));
-            if (!f.isEmpty()) setCsvFile(f);
-        });
+        browse->setObjectName("browseReference");
+        // The window's file dialog (it remembers the folder); setCsvFile() takes the answer.
+        connect(browse, &QPushButton::clicked, this, &SetupPanel::browseReferenceRequested);
         connect(csvPath_, &QLineEdit::editingFinished, this, [this] {
             if (!filling_) emit experimentChanged();
         });

@@ -53,6 +53,7 @@ signals:
     void suppliesChanged();
     void speedChanged(double speed);
     void profileChanged();
+    void browseReferenceRequested();  // "Browse…" for a CSV reference
 
 private:
     void selectSpec(const nlohmann::json& spec);

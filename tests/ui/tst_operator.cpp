@@ -292,6 +292,10 @@ private slots:
         d = w.findChild<QFileDialog*>("fileDialog-export");
         QCOMPARE(QDir(d->directory()).absolutePath(), QFileInfo(target).absolutePath());
         d->reject();
+        // The setup's "Browse…" for a CSV reference uses the window's dialog (kind "reference").
+        w.findChild<QPushButton*>("browseReference")->click();
+        QTRY_VERIFY(w.findChild<QFileDialog*>("fileDialog-reference") != nullptr);
+        w.findChild<QFileDialog*>("fileDialog-reference")->reject();
     }
 
     // Item 16: a hardware setup drives the load-sensing supply only; the others are shown as
