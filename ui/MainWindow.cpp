@@ -289,11 +289,18 @@ void MainWindow::buildActions() {
     exportAct_->setObjectName("actionExportRun");
     exportAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     auto* charts = file->addMenu(tr("Export chart (PNG/SVG)"));
+    charts->setObjectName("exportChartMenu");
+    const auto scales = chartExportScales();
     for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
-        charts->addAction(ChartsPanel::chartName(c), this, [this, c] {
-            askForFile("chart", tr("Export chart"), ChartsPanel::chartName(c) + ".png", tr("PNG (*.png);;SVG (*.svg)"),
-                       true, [this, c](const QString& f) { exportChart(c, f); });
-        });
+        QMenu* target = charts;
+        if (scales.size() > 1) target = charts->addMenu(ChartsPanel::chartName(c));  // one entry per resolution
+        for (double scale : scales) {
+            const QString text = scales.size() > 1 ? tr("%1x resolution").arg(scale) : ChartsPanel::chartName(c);
+            target->addAction(text, this, [this, c, scale] {
+                askForFile("chart", tr("Export chart"), ChartsPanel::chartName(c) + ".png", tr("PNG (*.png);;SVG (*.svg)"),
+                           true, [this, c, scale](const QString& f) { exportChart(c, f, scale); });
+            });
+        }
     }
     file->addSeparator();
     auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);

@@ -89,7 +89,10 @@ public:
     // message if there is no run with samples.
     bool exportCsv(const QString& path);
     bool exportRun(int runId, const QString& path);
-    bool exportChart(int chart, const QString& path);
+    // scale: 1, 2 or 4 times the on-screen resolution, where the charts panel offers it
+    // (chartExportScales(); otherwise only 1).
+    bool exportChart(int chart, const QString& path, double scale = 1.0);
+    static std::vector<double> chartExportScales();
 
     // The runs of the session; one is shown (charts, energy), another may be overlaid.
     const RunHistory& runs() const { return runs_; }

@@ -280,11 +280,29 @@ bool MainWindow::saveSetupFile(const QString& path) {
     return true;
 }
 
-bool MainWindow::exportChart(int chart, const QString& path) {
-    if (!charts_->exportChart(chart, path)) {
-        showError(tr("Export failed"), tr("%1: cannot write the chart image").arg(path));
+namespace {
+// ChartsPanel::exportChart(chart, path, scale) where the charts panel has it (else 1x only).
+template <typename Panel>
+constexpr bool kScaledChartExport = requires(Panel* p) { p->exportChart(0, QString(), 2.0); };
+
+template <typename Panel>
+bool exportChartAt(Panel* panel, int chart, const QString& path, double scale) {
+    if constexpr (kScaledChartExport<Panel>) return panel->exportChart(chart, path, scale);
+    else return scale == 1.0 && panel->exportChart(chart, path);
+}
+}  // namespace
+
+std::vector<double> MainWindow::chartExportScales() {
+    if constexpr (kScaledChartExport<ChartsPanel>) return {1.0, 2.0, 4.0};
+    else return {1.0};
+}
+
+bool MainWindow::exportChart(int chart, const QString& path, double scale) {
+    if (!exportChartAt(charts_, chart, path, scale)) {
+        showError(tr("Export failed"), tr("%1: cannot write the chart image at %2x").arg(path).arg(scale));
         return false;
     }
+    statusBar()->showMessage(tr("chart exported to %1 (%2x)").arg(path).arg(scale), 5000);
     return true;
 }
 

@@ -10,6 +10,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QFile>
+#include <QImage>
 #include <QLineEdit>
 #include <QMouseEvent>
 #include <QWheelEvent>
@@ -453,6 +454,16 @@ private slots:
             QVERIFY(w.exportChart(ui::ChartsPanel::kPressure, p));
             QVERIFY(QFileInfo(p).size() > 1000);
         }
+        // Resolutions: 1x always; 2x and 4x where the charts panel renders scaled images.
+        const auto scales = MainWindow::chartExportScales();
+        QCOMPARE(scales.front(), 1.0);
+        const QImage one(tmp("pressures.png"));
+        for (std::size_t i = 1; i < scales.size(); ++i) {
+            const QString p = tmp(QString("pressures-%1x.png").arg(scales[i]));
+            QVERIFY(w.exportChart(ui::ChartsPanel::kPressure, p, scales[i]));
+            QCOMPARE(QImage(p).width(), static_cast<int>(one.width() * scales[i]));
+        }
+        if (scales.size() == 1) QVERIFY(!w.exportChart(ui::ChartsPanel::kPressure, tmp("refused.png"), 2.0));
     }
 
     void settingsRestoreLayoutAndSetup() {
