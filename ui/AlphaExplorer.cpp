@@ -121,8 +121,7 @@ AlphaExplorer::AlphaExplorer(QWidget* parent) : QWidget(parent) {
             const SweepPoint& pt = points_[static_cast<std::size_t>(map[static_cast<std::size_t>(index)])];
             const bool asOverlay = overlay_->isChecked() || mods.testFlag(Qt::ShiftModifier);
             message_->setText(tr("loading alpha = %1").arg(pt.alpha));
-            emit loadRequested(pt.alpha, asOverlay);
-            markLoaded(pt.alpha, asOverlay);
+            emit loadRequested(pt.alpha, asOverlay);  // the window marks it once it has loaded
         });
     }
     for (int s = 1; s < 3; ++s) {

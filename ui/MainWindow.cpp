@@ -8,16 +8,20 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QKeyEvent>
+#include <QLineEdit>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
 #include <QTabWidget>
 #include <QToolBar>
+#include <QVBoxLayout>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -27,7 +31,9 @@
 #include "EnergyPanel.h"
 #include "LoopBridge.h"
 #include "RigConnectionDialog.h"
-#include "RunExport.h"
+#include "RunBanner.h"
+#include "ElidedLabel.h"
+#include "RunsPanel.h"
 #include "SetupPanel.h"
 #include "TuningPanel.h"
 
@@ -36,16 +42,6 @@ static void initEhssResources() { Q_INIT_RESOURCE(ehss_lab); }
 namespace ehss::ui {
 
 namespace {
-
-// Records a batch run into a store (alpha explorer point re-runs).
-class StoreSink final : public experiment::SampleSink {
-public:
-    explicit StoreSink(SampleStore& s) : store_(s) {}
-    void onSample(const experiment::Sample& s) noexcept override { store_.append(s); }
-
-private:
-    SampleStore& store_;
-};
 
 QString us(double s) { return QString::number(s * 1e6, 'f', 0) + QStringLiteral(" µs"); }
 }  // namespace
@@ -56,9 +52,9 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     setWindowTitle(tr("EHSS Lab — energy-saving electro-hydraulic servo"));
     setWindowIcon(QIcon(":/icons/ehss-lab.svg"));
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
-    bridge_ = new LoopBridge(store_, this);
+    bridge_ = new LoopBridge(this);
     charts_ = new ChartsPanel;
-    charts_->setStore(&store_);
+    charts_->setStore(&idleStore_);
     explorer_ = new AlphaExplorer;
     buildDocks();
     buildActions();
@@ -66,17 +62,19 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
 
     connect(bridge_, &LoopBridge::batchArrived, this, [this](int) { onBatch(); });
     connect(bridge_, &LoopBridge::parametersApplied, this, &MainWindow::onApplied);
-    connect(bridge_, &LoopBridge::stateChanged, this, [this](int st) {
-        updateActions();
-        emit runStateChanged(st);
-    });
+    connect(bridge_, &LoopBridge::stateChanged, this, &MainWindow::onRunStateChanged);
     connect(bridge_, &LoopBridge::statusUpdated, this, &MainWindow::updateStatus);
-    connect(bridge_, &LoopBridge::runEnded, this, [this](bool ok, const QString& msg) {
-        redrawNow();
-        updateActions();
-        if (!ok) showError(tr("Run failed"), msg);
-        else statusBar()->showMessage(tr("run finished"), 5000);
+    connect(bridge_, &LoopBridge::runEnded, this, &MainWindow::onRunEnded);
+    connect(bridge_, &LoopBridge::tripped, this, &MainWindow::onTripped);
+    connect(bridge_, &LoopBridge::rearmed, this, [this](double t_s) {
+        banner_->clearTrip();
+        logEvent(QStringLiteral("rearm"), tr("re-armed: control resumes from where the actuator stands"), t_s);
+        updateStatus();
     });
+    connect(bridge_, &LoopBridge::phaseChanged, this, &MainWindow::onPhaseChanged);
+    connect(runsPanel_, &RunsPanel::showRequested, this, &MainWindow::showRun);
+    connect(runsPanel_, &RunsPanel::overlayRequested, this, &MainWindow::overlayRun);
+    connect(runsPanel_, &RunsPanel::overlayCleared, this, [this] { overlayRun(0); });
     connect(tuning_, &TuningPanel::parameterEdited, this, &MainWindow::onParameterEdited);
     connect(setup_, &SetupPanel::experimentChanged, this, &MainWindow::onExperimentChanged);
     connect(setup_, &SetupPanel::controllerChanged, this, &MainWindow::onControllerChanged);
@@ -89,6 +87,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
             return;
         }
         tuning_->setParameters(params_);
+        tuning_->setDefaults(experimentDefaults());
         statusBar()->showMessage(tr("plant profile: %1").arg(QString::fromStdString(setup_->profile())), 5000);
     });
     connect(explorer_, &AlphaExplorer::loadRequested, this, [this](double a, bool ov) { loadSweepRun(a, ov); });
@@ -98,11 +97,34 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     Setup defaults;
     applySetup(defaults, tr("defaults"));
     restoreSettings();
+    displayRun(nullptr);
     updateActions();
     updateStatus();
+    // Ctrl+E and friends while a value box has focus (eventFilter).
+    qApp->installEventFilter(this);
 }
 
 MainWindow::~MainWindow() = default;
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
+    // A QLineEdit claims Ctrl+E (end of line, emacs style) through ShortcutOverride, so the
+    // export shortcut would never fire from a tuning box or the table's editor. For the
+    // window's own run shortcuts the override is declined: the shortcut wins, the box keeps
+    // its text.
+    if (e->type() == QEvent::ShortcutOverride) {
+        auto* edit = qobject_cast<QLineEdit*>(watched);
+        if (edit && isAncestorOf(edit)) {
+            const QKeySequence pressed(static_cast<QKeyEvent*>(e)->keyCombination());
+            for (const QAction* a : {exportAct_}) {
+                if (a && a->isEnabled() && a->shortcut() == pressed) {
+                    e->ignore();
+                    return true;
+                }
+            }
+        }
+    }
+    return QMainWindow::eventFilter(watched, e);
+}
 
 void MainWindow::buildDocks() {
     setup_ = new SetupPanel;
@@ -110,6 +132,11 @@ void MainWindow::buildDocks() {
     energy_ = new EnergyPanel;
     eventLog_ = new QListWidget;
     eventLog_->setObjectName("eventLog");
+    // Readable at the dock's width: lines wrap (the full line is also the item's tooltip).
+    eventLog_->setWordWrap(true);
+    eventLog_->setTextElideMode(Qt::ElideNone);
+    eventLog_->setResizeMode(QListView::Adjust);
+    eventLog_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     auto dock = [this](const QString& title, const char* name, QWidget* w, Qt::DockWidgetArea area) {
         auto* d = new QDockWidget(title, this);
         d->setObjectName(name);
@@ -123,13 +150,32 @@ void MainWindow::buildDocks() {
     centralTabs_->setObjectName("centralTabs");
     centralTabs_->setDocumentMode(true);
     centralTabs_->addTab(charts_, tr("Live charts"));
-    centralTabs_->addTab(explorer_, tr("Alpha explorer"));
-    setCentralWidget(centralTabs_);
+    // The explorer scrolls when the window is short (it needs ~480 px; 1024x700 must fit).
+    auto* explorerScroll = new QScrollArea;
+    explorerScroll->setObjectName("explorerScroll");
+    explorerScroll->setWidget(explorer_);
+    explorerScroll->setWidgetResizable(true);
+    explorerScroll->setFrameShape(QFrame::NoFrame);
+    centralTabs_->addTab(explorerScroll, tr("Alpha explorer"));
+    // The runs table needs the width, not more height under the charts.
+    runsPanel_ = new RunsPanel;
+    centralTabs_->addTab(runsPanel_, tr("Runs"));
+    // The banner above the pages: a trip nobody can miss, and the approach / hold of a rig.
+    banner_ = new RunBanner;
+    connect(banner_, &RunBanner::rearmRequested, rearmAct_, &QAction::trigger);
+    auto* centre = new QWidget;
+    auto* centreLayout = new QVBoxLayout(centre);
+    centreLayout->setContentsMargins(0, 0, 0, 0);
+    centreLayout->setSpacing(0);
+    centreLayout->addWidget(banner_);
+    centreLayout->addWidget(centralTabs_, 1);
+    setCentralWidget(centre);
     auto* dSetup = dock(tr("Setup"), "dockSetup", setup_, Qt::LeftDockWidgetArea);
     auto* dTune = dock(tr("Live tuning"), "dockTuning", tuning_, Qt::RightDockWidgetArea);
     auto* dAll = dock(tr("All parameters"), "dockAllParameters", tuning_->allParametersWidget(), Qt::RightDockWidgetArea);
     auto* dLog = dock(tr("Event log"), "dockEvents", eventLog_, Qt::RightDockWidgetArea);
     auto* dEnergy = dock(tr("Energy comparison"), "dockEnergy", energy_, Qt::BottomDockWidgetArea);
+
     splitDockWidget(dTune, dLog, Qt::Vertical);
     tabifyDockWidget(dTune, dAll);
     dTune->raise();
@@ -137,7 +183,7 @@ void MainWindow::buildDocks() {
     setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
     resizeDocks({dSetup}, {240}, Qt::Horizontal);
-    resizeDocks({dTune}, {330}, Qt::Horizontal);
+    resizeDocks({dTune}, {350}, Qt::Horizontal);  // one-line tuning rows at the default size
     resizeDocks({dEnergy}, {210}, Qt::Vertical);
     resizeDocks({dTune, dLog}, {520, 200}, Qt::Vertical);
     viewMenu_ = new QMenu(tr("&View"), this);
@@ -176,9 +222,13 @@ void MainWindow::buildActions() {
     rearmAct_->setToolTip(tr("Reset a tripped interlock; the actuator resumes from where it is"));
     connect(estopAct_, &QAction::triggered, this, [this] {
         bridge_->emergencyStop();
+        logEvent(QStringLiteral("estop"), tr("emergency stop by the operator"));
         statusBar()->showMessage(tr("EMERGENCY STOP: safe output latched, press Re-arm to resume"), 10000);
     });
-    connect(rearmAct_, &QAction::triggered, this, [this] { bridge_->resetInterlock(); });
+    connect(rearmAct_, &QAction::triggered, this, [this] {
+        bridge_->resetInterlock();
+        logEvent(QStringLiteral("rearm"), tr("re-arm requested by the operator"));
+    });
     connect(startAct_, &QAction::triggered, this, [this] { startRun(); });
     connect(pauseAct_, &QAction::triggered, this, &MainWindow::pauseRun);
     connect(stepAct_, &QAction::triggered, this, &MainWindow::stepRun);
@@ -196,15 +246,26 @@ void MainWindow::buildActions() {
     tb->addSeparator();
     tb->addAction(estopAct_);
     tb->addAction(rearmAct_);
+    // Start becomes Resume: one width for both texts, so nothing right of it (the emergency
+    // stop) ever moves.
+    if (auto* b = tb->widgetForAction(startAct_)) {
+        int w = 0;
+        for (const QString& t : {tr("&Resume"), tr("&Start")}) {
+            startAct_->setText(t);
+            w = std::max(w, b->sizeHint().width());
+        }
+        b->setFixedWidth(w);
+    }
     tb->addSeparator();
     tb->addWidget(new QLabel(tr(" Backend ")));
     backendBox_ = new QComboBox;
     backendBox_->setObjectName("backendBox");
     backendBox_->setEditable(true);
-    backendBox_->addItem("sim");
-    backendBox_->addItem("modbus://127.0.0.1:1502");
     backendBox_->setMinimumWidth(200);
-    backendBox_->setToolTip(tr("sim (simulated rig) or modbus://HOST:PORT (hardware rig)"));
+    backendBox_->setInsertPolicy(QComboBox::NoInsert);
+    backendBox_->setToolTip(tr("sim (simulated rig) or modbus://HOST:PORT (hardware rig); the list offers the "
+                               "recent rig connections. The window always opens on sim."));
+    rebuildBackendBox();
     tb->addWidget(backendBox_);
     connect(backendBox_, &QComboBox::textActivated, this, [this](const QString& t) { setBackendUrl(t); });
     auto* rigAct = tb->addAction(tr("Connection…"), this, [this] { openRigConnectionDialog(); });
@@ -212,39 +273,50 @@ void MainWindow::buildActions() {
     rigAct->setToolTip(tr("Rig connection: host, port, unit id, reply timeout, register map"));
 
     auto* file = menuBar()->addMenu(tr("&File"));
-    auto* open = file->addAction(tr("&Open setup…"), this, [this] {
-        const QString f = QFileDialog::getOpenFileName(this, tr("Open setup"), {}, tr("Setup (*.json)"));
-        if (!f.isEmpty()) loadSetupFile(f);
+    const QString setupFilter = tr("Setup (*.json)");
+    auto* open = file->addAction(tr("&Open setup…"), this, [this, setupFilter] {
+        askForFile("setup", tr("Open setup"), {}, setupFilter, false, [this](const QString& f) { loadSetupFile(f); });
     });
     open->setShortcut(QKeySequence::Open);
-    auto* save = file->addAction(tr("&Save setup…"), this, [this] {
-        QString f = currentSetupPath_;
-        if (f.isEmpty()) f = QFileDialog::getSaveFileName(this, tr("Save setup"), "setup.json", tr("Setup (*.json)"));
-        if (!f.isEmpty()) saveSetupFile(f);
+    auto saveAs = [this, setupFilter] {
+        askForFile("setup", tr("Save setup"), "setup.json", setupFilter, true, [this](const QString& f) { saveSetupFile(f); });
+    };
+    auto* save = file->addAction(tr("&Save setup…"), this, [this, saveAs] {
+        if (currentSetupPath_.isEmpty()) saveAs();
+        else saveSetupFile(currentSetupPath_);
     });
     save->setShortcut(QKeySequence::Save);
-    file->addAction(tr("Save setup &as…"), this, [this] {
-        const QString f = QFileDialog::getSaveFileName(this, tr("Save setup"), "setup.json", tr("Setup (*.json)"));
-        if (!f.isEmpty()) saveSetupFile(f);
-    });
+    file->addAction(tr("Save setup &as…"), this, saveAs);
     recentMenu_ = file->addMenu(tr("Recent setups"));
     file->addSeparator();
-    file->addAction(tr("Import CSV reference…"), this, [this] {
-        const QString f = QFileDialog::getOpenFileName(this, tr("CSV reference"), {}, tr("CSV (*.csv)"));
-        if (!f.isEmpty()) setup_->setCsvFile(f);
+    auto browseReference = [this] {
+        askForFile("reference", tr("CSV reference"), {}, tr("CSV (*.csv);;All files (*)"), false,
+                   [this](const QString& f) { setup_->setCsvFile(f); });
+    };
+    file->addAction(tr("Import CSV reference…"), this, browseReference);
+    connect(setup_, &SetupPanel::browseReferenceRequested, this, browseReference);
+    exportAct_ = file->addAction(tr("&Export run (CSV)…"), this, [this] {
+        const RunRecord* r = shownRun();
+        if (!r || !r->hasSamples()) {
+            exportCsv({});  // refused with its message
+            return;
+        }
+        askForFile("export", tr("Export %1").arg(QString::fromStdString(r->label)), "run.csv",
+                   tr("CSV (*.csv);;MAT (*.mat)"), true, [this](const QString& f) { exportCsv(f); });
     });
-    auto* exp = file->addAction(tr("&Export run (CSV)…"), this, [this] {
-        const QString f = QFileDialog::getSaveFileName(this, tr("Export run"), "run.csv", tr("CSV (*.csv);;MAT (*.mat)"));
-        if (!f.isEmpty()) exportCsv(f);
-    });
-    exp->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
+    exportAct_->setObjectName("actionExportRun");
+    exportAct_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_E));
     auto* charts = file->addMenu(tr("Export chart (PNG/SVG)"));
+    charts->setObjectName("exportChartMenu");
+    const auto scales = chartExportScales();
     for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
-        charts->addAction(ChartsPanel::chartName(c), this, [this, c] {
-            const QString f = QFileDialog::getSaveFileName(this, tr("Export chart"), ChartsPanel::chartName(c) + ".png",
-                                                           tr("PNG (*.png);;SVG (*.svg)"));
-            if (!f.isEmpty()) exportChart(c, f);
-        });
+        QMenu* target = charts->addMenu(ChartsPanel::chartName(c));  // one entry per resolution
+        for (double scale : scales) {
+            target->addAction(tr("%1x resolution").arg(scale), this, [this, c, scale] {
+                askForFile("chart", tr("Export chart"), ChartsPanel::chartName(c) + ".png", tr("PNG (*.png);;SVG (*.svg)"),
+                           true, [this, c, scale](const QString& f) { exportChart(c, f, scale); });
+            });
+        }
     }
     file->addSeparator();
     auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
@@ -260,22 +332,24 @@ void MainWindow::buildActions() {
 }
 
 void MainWindow::buildStatusBar() {
-    // Fixed widths (no jitter as numbers change); the loop statistics take what is left and
-    // never widen the window (the full text is in the tooltip).
-    auto mk = [this](const char* name, int w, int stretch) {
-        auto* l = new QLabel;
+    // Numbers get fixed widths (no jitter as they change); backend, state and the loop
+    // statistics elide to the room they get and carry the full text in their tooltip, so the
+    // state and its cause ("TRIPPED: ...") are never cut without a way to read them.
+    auto mk = [this](auto* l, const char* name, int w, int stretch) {
         l->setObjectName(name);
         l->setContentsMargins(6, 0, 6, 0);
         if (w > 0) l->setFixedWidth(w);
-        else l->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
         statusBar()->addPermanentWidget(l, stretch);
         return l;
     };
-    backendLabel_ = mk("statusBackend", 260, 0);
-    stateLabel_ = mk("statusState", 120, 0);
-    timeLabel_ = mk("statusTime", 120, 0);
-    rtfLabel_ = mk("statusRtf", 80, 0);
-    loopLabel_ = mk("statusLoop", 0, 1);
+    backendLabel_ = mk(new ElidedLabel, "statusBackend", 0, 1);
+    backendLabel_->setMaximumWidth(300);
+    stateLabel_ = mk(new ElidedLabel, "statusState", 0, 2);
+    stateLabel_->setMinimumWidth(140);
+    timeLabel_ = mk(new QLabel, "statusTime", 120, 0);
+    rtfLabel_ = mk(new QLabel, "statusRtf", 80, 0);
+    loopLabel_ = mk(new ElidedLabel, "statusLoop", 0, 2);
+    loopLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
 }
 
 experiment::RunnerConfig MainWindow::runnerConfig() const {
@@ -286,75 +360,6 @@ experiment::RunnerConfig MainWindow::runnerConfig() const {
     c.controller = controller_;
     c.supplies = setup_->supplies();
     return c;
-}
-
-bool MainWindow::startRun() {
-    using experiment::LiveState;
-    const LiveState st = bridge_->state();
-    if (bridge_->isActive() && st == LiveState::Paused) {
-        bridge_->resume();
-        return true;
-    }
-    if (bridge_->isActive()) return true;
-    const auto cfg = runnerConfig();
-    if (cfg.supplies.empty()) {
-        showError(tr("Cannot start"), tr("Select at least one supply (fixed, VSPC, load sensing)."));
-        return false;
-    }
-    LiveRequest req;
-    req.runner = cfg;
-    req.backendUrl = backendUrl_.toStdString();
-    req.rig = rig_;
-    req.speed = speed_;
-    req.pauseAt_s = breakpoint_s_;
-    try {
-        charts_->setOverlay(nullptr, {});
-        reviewLabel_.clear();
-        events_.erase(std::remove_if(events_.begin(), events_.end(), [](const ParameterEvent& e) { return e.version != 0; }),
-                      events_.end());
-        submitted_ = 0;
-        bridge_->begin(req);
-    } catch (const BackendUnavailable& e) {
-        showError(tr("Hardware backend not available"), QString::fromStdString(e.what()), "backendUnavailableDialog");
-        return false;
-    } catch (const std::exception& e) {
-        showError(tr("Cannot start the run"), QString::fromStdString(e.what()));
-        return false;
-    }
-    unsaved_ = true;
-    charts_->setDuration(experiment_.duration_s);
-    energy_->setExperiment(experiment_);
-    setup_->setRunning(true);
-    refreshEventLog();
-    updateActions();
-    return true;
-}
-
-void MainWindow::pauseRun() { bridge_->pause(); }
-void MainWindow::stepRun() { bridge_->step(); }
-void MainWindow::stopRun() { bridge_->stop(); }
-
-void MainWindow::resetRun() {
-    if (bridge_->isActive()) {
-        bridge_->stop();
-        const auto deadline = QDateTime::currentMSecsSinceEpoch() + 2000;
-        while (bridge_->isActive() && QDateTime::currentMSecsSinceEpoch() < deadline) {
-            bridge_->drain();
-            QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents, 5);
-        }
-    }
-    std::vector<int> lanes;
-    for (auto s : setup_->supplies()) lanes.push_back(static_cast<int>(s));
-    store_.setLanes(lanes);
-    charts_->setOverlay(nullptr, {});
-    energy_->clear();
-    unsaved_ = false;
-    reviewLabel_.clear();
-    setup_->setRunning(false);
-    redrawNow();
-    updateActions();
-    updateStatus();
-    emit runStateChanged(static_cast<int>(experiment::LiveState::Idle));
 }
 
 void MainWindow::setSpeed(double speed) {
@@ -405,7 +410,7 @@ bool MainWindow::setBackendUrl(const QString& url) {
         return false;
     }
     backendUrl_ = url.trimmed();
-    if (backendBox_->currentText() != backendUrl_) backendBox_->setCurrentText(backendUrl_);
+    onBackendChanged();
     const auto parsed = BackendUrl::parse(backendUrl_.toStdString());
     if (!isBackendSchemeAvailable(parsed.scheme)) {
         statusBar()->showMessage(tr("hardware backend '%1' is not available in this build; runs will refuse to start")
@@ -416,107 +421,6 @@ bool MainWindow::setBackendUrl(const QString& url) {
     return true;
 }
 
-
-
-
-
-
-
-
-
-
-
-bool MainWindow::loadSweepRun(double alpha, bool asOverlay) {
-    if (bridge_->isActive()) {
-        showError(tr("Run in progress"), tr("Stop the live run before loading a sweep point."));
-        return false;
-    }
-    auto cfg = AlphaExplorer::withAlpha(runnerConfig(), alpha);
-    SampleStore& target = asOverlay ? overlayStore_ : store_;
-    std::vector<int> lanes;
-    for (auto s : cfg.supplies) lanes.push_back(static_cast<int>(s));
-    target.setLanes(lanes);
-    StoreSink sink(target);
-    try {
-        experiment::runSimulation(cfg, sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4), {&sink});
-    } catch (const std::exception& e) {
-        showError(tr("Sweep point"), QString::fromStdString(e.what()));
-        return false;
-    }
-    const QString label = QStringLiteral("alpha = %1").arg(alpha, 0, 'g', 3);
-    if (asOverlay) {
-        charts_->setOverlay(&overlayStore_, label);
-    } else {
-        reviewLabel_ = label;
-        unsaved_ = true;
-    }
-    charts_->setViewMode(ChartsPanel::ViewMode::WholeRun);
-    centralTabs_->setCurrentWidget(charts_);
-    redrawNow();
-    statusBar()->showMessage(tr("loaded sweep run %1%2").arg(label, asOverlay ? tr(" as overlay") : QString()), 5000);
-    return true;
-}
-
-void MainWindow::redrawFrame() {
-    charts_->redraw();
-    std::array<const experiment::Sample*, 3> last{};
-    for (int s = 0; s < 3; ++s) last[static_cast<std::size_t>(s)] = store_.last(store_.laneOfSupply(s));
-    energy_->update(last);
-}
-
-void MainWindow::redrawNow() {
-    redrawFrame();
-    energy_->showLatestNow();  // outside the stream (end, load, screenshot): nothing held back
-}
-
-void MainWindow::onBatch() { redrawFrame(); }
-
-void MainWindow::onParameterEdited(const QString& key, double oldValue, double newValue) {
-    params_ = tuning_->parameters();
-    ParameterEvent e;
-    e.wallTime = QDateTime::currentDateTime().toString(Qt::ISODateWithMs).toStdString();
-    e.key = key.toStdString();
-    e.oldValue = oldValue;
-    e.newValue = newValue;
-    e.t_s = std::nan("");
-    if (bridge_->submitParameters(params_)) {
-        e.version = ++submitted_;
-        const auto st = bridge_->status();
-        e.t_s = st.simTime_s;
-        e.appliedTick = st.ticksDone;  // the tick count at submission, replaced when applied
-    }
-    events_.push_back(e);
-    refreshEventLog();
-}
-
-void MainWindow::onApplied(quint64 version, quint64 tick, double t_s) {
-    for (auto& e : events_) {
-        if (e.version == version) {
-            e.appliedAt_s = t_s;
-            e.appliedTick = tick;
-        }
-    }
-    refreshEventLog();
-    emit parameterApplied(version, tick, t_s);
-}
-
-void MainWindow::refreshEventLog() {
-    eventLog_->clear();
-    for (const auto& e : events_) {
-        const auto& spec = model::ParameterRegistry::instance().spec(e.key);
-        const double sc = spec.displayScale;
-        QString text = QStringLiteral("%1  %2: %3 → %4 %5")
-                           .arg(QString::fromStdString(e.wallTime).mid(11, 12), QString::fromStdString(e.key))
-                           .arg(e.oldValue * sc, 0, 'g', 5)
-                           .arg(e.newValue * sc, 0, 'g', 5)
-                           .arg(QString::fromStdString(spec.displayUnit == "1" ? "" : spec.displayUnit));
-        if (std::isfinite(e.appliedAt_s)) text += tr("  (applied at t = %1 s)").arg(e.appliedAt_s, 0, 'f', 3);
-        else if (e.version) text += tr("  (pending)");
-        eventLog_->addItem(text);
-    }
-    eventLog_->scrollToBottom();
-}
-
 void MainWindow::updateActions() {
     using experiment::LiveState;
     const LiveState st = bridge_->state();
@@ -524,15 +428,19 @@ void MainWindow::updateActions() {
     startAct_->setEnabled(!active || st == LiveState::Paused);
     startAct_->setText(active && st == LiveState::Paused ? tr("&Resume") : tr("&Start"));
     pauseAct_->setEnabled(active && st == LiveState::Running);
-    stepAct_->setEnabled(active && st == LiveState::Paused);
+    // Single ticks are for the simulation: a paused rig is held by the running loop.
+    const RunRecord* live = recordingRun();
+    stepAct_->setEnabled(active && st == LiveState::Paused && live && live->backend == "sim");
     stopAct_->setEnabled(active);
     resetAct_->setEnabled(true);
-    if (!active) setup_->setRunning(false);
+    if (!active) {
+        setup_->setRunning(false);
+        tuning_->setRunning(false);
+    }
 }
 
 void MainWindow::updateStatus() {
     const auto st = bridge_->status();
-    backendLabel_->setText(tr("backend: <b>%1</b>").arg(backendUrl_.toHtmlEscaped()));
     QString details = backendUrl_;
     if (backendUrl_.startsWith("modbus")) {  // the connection settings, in the tooltip
         details += tr(" · map %1 · timeout %2 ms · unit %3")
@@ -541,15 +449,22 @@ void MainWindow::updateStatus() {
                        .arg(rig_.replyTimeout_s * 1e3, 0, 'g', 4)
                        .arg(rig_.unitId < 0 ? tr("from map") : QString::number(rig_.unitId));
     }
-    backendLabel_->setToolTip(details);
+    backendLabel_->setFullText(tr("backend: %1").arg(backendUrl_), details);
+    const RunRecord* shown = shownRun();
     QString state = bridge_->hasRun() ? QString(experiment::liveStateName(st.state)) : tr("ready");
-    if (!reviewLabel_.isEmpty() && !bridge_->isActive()) state = tr("review %1").arg(reviewLabel_);
-    if (bridge_->interlockTripped()) {
-        state = tr("<span style='color:#c0392b'>TRIPPED: %1</span>").arg(bridge_->interlockCause().toHtmlEscaped());
+    if (!bridge_->isActive() && shown && shown->id != lastLiveId_) {
+        state = tr("review %1").arg(QString::fromStdString(shown->label));
+    } else if (!bridge_->isActive() && !shown) {
+        state = tr("ready");
     }
-    stateLabel_->setText(tr("state: <b>%1</b>").arg(state));
+    if (bridge_->isActive() && st.phase == experiment::RunPhase::Approach) state = tr("approach to x_d(0)");
+    if (bridge_->isActive() && st.phase == experiment::RunPhase::Hold) state = tr("paused, holding the rig");
+    const bool tripped = bridge_->interlockTripped();
+    if (tripped) state = tr("TRIPPED: %1").arg(bridge_->interlockCause());
+    stateLabel_->setStyleSheet(tripped ? QStringLiteral("color: #c0392b; font-weight: bold;") : QString());
+    stateLabel_->setFullText(tr("state: %1").arg(state));
     const double dur = bridge_->hasRun() ? st.duration_s : experiment_.duration_s;
-    timeLabel_->setText(tr("t = %1 / %2 s").arg(st.simTime_s, 0, 'f', 2).arg(dur, 0, 'f', 1));
+    timeLabel_->setText(tr("t = %1 / %2 s").arg(st.experimentTime_s, 0, 'f', 2).arg(dur, 0, 'f', 1));
     rtfLabel_->setText(tr("RTF %1x").arg(st.realTimeFactor, 0, 'f', 2));
     QString loop = tr("ticks %1 · skipped %2 · slips %3 · overruns %4")
                        .arg(st.ticksDone).arg(st.ticksSkipped).arg(st.clockSlips).arg(st.overruns);
@@ -567,8 +482,7 @@ void MainWindow::updateStatus() {
                     .arg(link.sampleRereads)
                     .arg(us(link.roundTripP50_s), us(link.roundTripP99_s), us(link.roundTripMax_s));
     }
-    loopLabel_->setText(loop);
-    loopLabel_->setToolTip(loop);
+    loopLabel_->setFullText(loop);
 }
 
 void MainWindow::showError(const QString& title, const QString& text, const char* objectName) {
@@ -584,32 +498,5 @@ void MainWindow::showError(const QString& title, const QString& text, const char
 
 
 
-
-void MainWindow::closeEvent(QCloseEvent* e) {
-    if (unsaved_ && !discardOnClose_ && store_.totalSamples() > 0) {
-        e->ignore();
-        auto* box = new QMessageBox(QMessageBox::Question, tr("Unsaved recording"),
-                                    tr("The current run has not been exported. Export it before quitting?"),
-                                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
-        box->setObjectName("unsavedDialog");
-        box->setAttribute(Qt::WA_DeleteOnClose);
-        connect(box, &QMessageBox::finished, this, [this, box](int) {
-            const auto b = box->standardButton(box->clickedButton());
-            if (b == QMessageBox::Save) {
-                const QString f = QFileDialog::getSaveFileName(this, tr("Export run"), "run.csv", tr("CSV (*.csv)"));
-                if (f.isEmpty() || !exportCsv(f)) return;
-                close();
-            } else if (b == QMessageBox::Discard) {
-                discardOnClose_ = true;
-                close();
-            }
-        });
-        box->open();
-        return;
-    }
-    bridge_->stop();
-    saveSettings();
-    e->accept();
-}
 
 }  // namespace ehss::ui

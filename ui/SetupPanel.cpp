@@ -3,7 +3,6 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -106,10 +105,9 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
         auto* browse = new QPushButton(tr("Browse…"));
         h->addWidget(csvPath_, 1);
         h->addWidget(browse);
-        connect(browse, &QPushButton::clicked, this, [this] {
-            const QString f = QFileDialog::getOpenFileName(this, tr("CSV reference"), {}, tr("CSV (*.csv);;All files (*)"));
-            if (!f.isEmpty()) setCsvFile(f);
-        });
+        browse->setObjectName("browseReference");
+        // The window's file dialog (it remembers the folder); setCsvFile() takes the answer.
+        connect(browse, &QPushButton::clicked, this, &SetupPanel::browseReferenceRequested);
         connect(csvPath_, &QLineEdit::editingFinished, this, [this] {
             if (!filling_) emit experimentChanged();
         });
@@ -151,6 +149,14 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
             if (!filling_) emit suppliesChanged();
         });
     }
+    hardwareNote_ = new QLabel(tr("A rig drives the load-sensing supply only: the fixed pump and VSPC are paper-style "
+                                  "estimates from its ps trace, not runs."));
+    hardwareNote_->setObjectName("hardwareSupplyNote");
+    hardwareNote_->setWordWrap(true);
+    hardwareNote_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // wraps, never widens
+    hardwareNote_->setStyleSheet("color: #7f8c8d; font-style: italic;");
+    hardwareNote_->hide();
+    sv->addWidget(hardwareNote_);
 
     profileBox_ = new QComboBox;
     profileBox_->setObjectName("profileBox");
@@ -161,6 +167,11 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
     for (double s : kSpeeds) speedBox_->addItem(s == 0.0 ? tr("as fast as possible") : QString("%1x").arg(s), s);
     speedBox_->setCurrentIndex(3);
 
+    // Narrow enough for 1024 px windows: the boxes elide their text, the list shows it whole.
+    for (QComboBox* b : {experimentBox_, controllerBox_, profileBox_, speedBox_}) {
+        b->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        b->setMinimumContentsLength(9);
+    }
     auto* form = new QFormLayout;
     form->setLabelAlignment(Qt::AlignRight);
     form->addRow(tr("Experiment"), experimentBox_);
@@ -262,6 +273,15 @@ std::vector<model::SupplyKind> SetupPanel::supplies() const {
     return out;
 }
 
+std::vector<model::SupplyKind> SetupPanel::chosenSupplies() const {
+    if (!hardware_) return supplies();
+    std::vector<model::SupplyKind> out;
+    for (int s = 0; s < 3; ++s) {
+        if (simTicks_[s]) out.push_back(static_cast<model::SupplyKind>(s));
+    }
+    return out;
+}
+
 std::string SetupPanel::profile() const { return profileBox_->currentText().toStdString(); }
 
 double SetupPanel::speed() const { return speedBox_->currentData().toDouble(); }
@@ -308,8 +328,10 @@ void SetupPanel::apply(const Setup& s) {
     selectSpec(s.experiment);
     controllerBox_->setCurrentIndex(std::max(0, controllerBox_->findData(QString::fromStdString(s.controller))));
     for (int k = 0; k < 3; ++k) {
-        supplyBoxes_[k]->setChecked(std::find(s.supplies.begin(), s.supplies.end(), static_cast<model::SupplyKind>(k)) !=
-                                    s.supplies.end());
+        const bool want =
+            std::find(s.supplies.begin(), s.supplies.end(), static_cast<model::SupplyKind>(k)) != s.supplies.end();
+        if (hardware_) simTicks_[k] = want;  // shown again when back on the simulation
+        else supplyBoxes_[k]->setChecked(want);
     }
     const int p = profileBox_->findText(QString::fromStdString(s.profile));
     if (p >= 0) profileBox_->setCurrentIndex(p);
@@ -318,11 +340,36 @@ void SetupPanel::apply(const Setup& s) {
 }
 
 void SetupPanel::setRunning(bool running) {
+    running_ = running;
     experimentBox_->setEnabled(!running);
     custom_->setEnabled(!running);
     controllerBox_->setEnabled(!running);
-    for (auto* b : supplyBoxes_) b->setEnabled(!running);
+    for (int s = 0; s < 3; ++s) supplyBoxes_[s]->setEnabled(!running && !(hardware_ && s != 2));
     profileBox_->setEnabled(!running);
+}
+
+void SetupPanel::setHardware(bool hardware) {
+    if (hardware == hardware_) return;
+    filling_ = true;
+    if (hardware) {
+        for (int s = 0; s < 3; ++s) simTicks_[s] = supplyBoxes_[s]->isChecked();
+    }
+    hardware_ = hardware;
+    for (int s = 0; s < 3; ++s) {
+        const bool estimated = hardware && s != static_cast<int>(model::SupplyKind::LoadSensing);
+        supplyBoxes_[s]->setChecked(hardware ? !estimated : simTicks_[s]);
+        supplyBoxes_[s]->setText(estimated ? tr("≈ %1").arg(supplyTitle(s)) : supplyTitle(s));  // the note says why
+        supplyBoxes_[s]->setToolTip(estimated ? tr("The rig drives the load-sensing supply only; this one is estimated "
+                                                   "from its ps trace (paper-style), not run")
+                                              : QString());
+        QFont f = supplyBoxes_[s]->font();
+        f.setItalic(estimated);
+        supplyBoxes_[s]->setFont(f);
+    }
+    hardwareNote_->setVisible(hardware);
+    filling_ = false;
+    setRunning(running_);
+    emit suppliesChanged();
 }
 
 }  // namespace ehss::ui

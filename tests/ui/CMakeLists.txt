@@ -1,5 +1,5 @@
 # GUI tests: offscreen (set on the test by the GUI flag), temporary settings, label ui.
-ehss_add_test(NAME tst_ui_mainwindow SOURCES tst_mainwindow.cpp LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
+ehss_add_test(NAME tst_ui_mainwindow SOURCES tst_mainwindow.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
 ehss_add_test(NAME tst_ui_decimate SOURCES tst_decimate.cpp LIBS ehss_ui LABELS ui GUI)
 ehss_add_test(NAME tst_ui_setupfile SOURCES tst_setupfile.cpp LIBS ehss_ui LABELS ui GUI)
 ehss_add_test(NAME tst_ui_screenshot SOURCES tst_screenshot.cpp LIBS Qt6::Gui LABELS ui GUI TIMEOUT 120)
@@ -12,3 +12,6 @@ ehss_add_test(NAME tst_ui_charts_explorer SOURCES tst_charts_explorer.cpp LIBS e
 # (i18n/english-only.md is a page that only the test embeds).
 ehss_add_test(NAME tst_ui_i18n SOURCES tst_i18n.cpp LIBS ehss_ui LABELS ui GUI)
 qt_add_resources(tst_ui_i18n tst_i18n_pages PREFIX /help BASE i18n FILES i18n/english-only.md)
+# Operator-grade GUI: runs as records of their own, and the operator's details.
+ehss_add_test(NAME tst_ui_runs SOURCES tst_runs.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
+ehss_add_test(NAME tst_ui_operator SOURCES tst_operator.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
