@@ -158,14 +158,32 @@ int runRun(Args& args) {
         sinks.push_back(recorder.get());
     }
     const experiment::RunResult res = experiment::runSimulation(cfg, integ, sinks);
-    if (recorder) recorder->close();
+    // A failed recording (full disk, I/O error) fails the run: exit 1, the report still
+    // printed with the error in it (as a hardware run does).
+    std::string recordError;
+    if (recorder) {
+        try {
+            recorder->close();
+        } catch (const std::exception& e) {
+            recordError = e.what();
+        }
+    }
     if (json) {
         auto j = experiment::toJson(res, &cfg.experiment);
         j["integrator"] = sim::integratorName(integ.kind);
         j["profile"] = model::describeProfile(params);
+        if (recorder) {
+            j["recording"] = {{"path", recordPath},
+                              {"rows", recorder->rowsWritten()},
+                              {"error", recordError.empty() ? nlohmann::json(nullptr) : nlohmann::json(recordError)}};
+        }
         std::cout << j.dump(2) << '\n';
     } else {
         std::fputs(experiment::formatTable(res, &cfg.experiment).c_str(), stdout);
+    }
+    if (!recordError.empty()) {
+        std::fprintf(stderr, "ehss-cli: recording %s failed: %s\n", recordPath.c_str(), recordError.c_str());
+        return 1;
     }
     if (!res.ok) {
         std::fprintf(stderr, "ehss-cli: run failed: %s\n", res.error.c_str());

@@ -11,6 +11,8 @@ namespace ehss::io {
 
 namespace {
 
+// After the last row, finish() writes the trailer "# end: N rows", so a reader can tell a
+// complete recording from one cut short by a crash or a full disk.
 class CsvFormat final : public RecordFormat {
 public:
     CsvFormat(const std::string& path, const nlohmann::json& header, const std::vector<std::string>& columns)
@@ -20,14 +22,17 @@ public:
             throw std::invalid_argument("--record '" + path + "': cannot create file (" +
                                         std::strerror(errno) + ")");
         }
-        std::istringstream lines(header.dump(1));
-        std::string line;
-        while (std::getline(lines, line)) std::fprintf(f_, "# %s\n", line.c_str());
-        for (std::size_t i = 0; i < columns.size(); ++i) {
-            std::fprintf(f_, "%s%s", i ? "," : "", columns[i].c_str());
+        try {
+            std::istringstream lines(header.dump(1));
+            std::string line;
+            while (std::getline(lines, line)) put("# " + line + "\n");
+            std::string names;
+            for (std::size_t i = 0; i < columns.size(); ++i) names += (i ? "," : "") + columns[i];
+            put(names + "\n");
+            flush();
+        } catch (const std::runtime_error& e) {
+            throw std::invalid_argument("--record '" + path + "': cannot write the file: " + e.what());
         }
-        std::fputc('\n', f_);
-        flush();
     }
     ~CsvFormat() override {
         if (f_) std::fclose(f_);
@@ -38,25 +43,38 @@ public:
         for (std::size_t r = 0; r < rows; ++r) {
             for (std::size_t c = 0; c < cols; ++c) {
                 const int n = std::snprintf(buf, sizeof buf, c ? ",%.9g" : "%.9g", v[r * cols + c]);
-                std::fwrite(buf, 1, static_cast<std::size_t>(n), f_);
+                put(buf, static_cast<std::size_t>(n));
             }
-            std::fputc('\n', f_);
+            put("\n", 1);
         }
-        if (std::ferror(f_)) throw std::runtime_error("write error on " + path_);
+        rows_ += rows;
     }
     void flush() override {
-        if (std::fflush(f_) != 0) throw std::runtime_error("flush failed on " + path_);
+        errno = 0;
+        if (std::fflush(f_) != 0) fail("flush failed");
     }
     void finish() override {
+        put("# end: " + std::to_string(rows_) + " rows\n");
         flush();
+        errno = 0;
         const int rc = std::fclose(f_);
         f_ = nullptr;
-        if (rc != 0) throw std::runtime_error("close failed on " + path_);
+        if (rc != 0) fail("close failed");
     }
 
 private:
+    void put(const char* p, std::size_t n) {
+        errno = 0;
+        if (std::fwrite(p, 1, n, f_) != n) fail("write failed");
+    }
+    void put(const std::string& s) { put(s.data(), s.size()); }
+    [[noreturn]] void fail(const char* what) const {
+        throw std::runtime_error(path_ + ": " + what + " (" + std::strerror(errno ? errno : EIO) + ")");
+    }
+
     std::string path_;
     std::FILE* f_ = nullptr;
+    std::size_t rows_ = 0;
 };
 
 }  // namespace
@@ -66,8 +84,8 @@ std::unique_ptr<RecordFormat> makeCsvFormat(const std::string& path, const nlohm
     return std::make_unique<CsvFormat>(path, header, columns);
 }
 
-nlohmann::json readCsvRecording(const std::string& path, std::vector<std::string>& columns,
-                                const RowCallback& onRow) {
+void readCsvRecording(const std::string& path, bool& complete, const HeaderCallback& onHeader,
+                      const RowCallback& onRow) {
     std::ifstream in(path);
     if (!in) throw std::invalid_argument(path + ": cannot open recording");
     std::string line, headerText;
@@ -78,18 +96,34 @@ nlohmann::json readCsvRecording(const std::string& path, std::vector<std::string
     } catch (const std::exception& e) {
         throw std::invalid_argument(path + ": bad JSON header block (" + std::string(e.what()) + ")");
     }
-    columns.clear();
+    std::vector<std::string> columns;
     {
         std::stringstream ss(line);
         std::string c;
         while (std::getline(ss, c, ',')) columns.push_back(c);
     }
     if (columns.empty()) throw std::invalid_argument(path + ": no column names after the header");
+    onHeader(header, columns);
     std::vector<double> row(columns.size());
-    std::size_t lineNo = 0;
+    std::size_t lineNo = 0, rows = 0;
+    complete = false;
     while (std::getline(in, line)) {
         ++lineNo;
         if (line.empty()) continue;
+        if (complete) throw std::invalid_argument(path + ": data after the '# end' trailer (line " + std::to_string(lineNo) + ")");
+        if (line.rfind("#", 0) == 0) {  // the trailer "# end: N rows" written by finish()
+            unsigned long long n = 0;
+            char tail = 0;
+            if (std::sscanf(line.c_str(), "# end: %llu rows%c", &n, &tail) != 1) {
+                throw std::invalid_argument(path + ": data row " + std::to_string(lineNo) + " is malformed");
+            }
+            if (n != rows) {
+                throw std::invalid_argument(path + ": the trailer says " + std::to_string(n) + " rows, the file holds " +
+                                            std::to_string(rows));
+            }
+            complete = true;
+            continue;
+        }
         const char* p = line.c_str();
         std::size_t c = 0;
         bool ok = true;
@@ -109,14 +143,15 @@ nlohmann::json readCsvRecording(const std::string& path, std::vector<std::string
                 ++p;
             }
         }
-        // A last line cut off by a crash is ignored; a bad line elsewhere is an error.
+        // A last line cut off by a crash or a full disk is ignored (the file then has no
+        // trailer: complete = false); a bad line elsewhere is an error.
         if (!ok || *p != '\0') {
             if (in.peek() == EOF) break;
             throw std::invalid_argument(path + ": data row " + std::to_string(lineNo) + " is malformed");
         }
+        ++rows;
         onRow(columns, row.data());
     }
-    return header;
 }
 
 }  // namespace ehss::io

@@ -1,9 +1,17 @@
 // MAT v5 recordings with matio (Recorder.h describes the chunked and the final layout).
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <matio.h>
 
@@ -18,9 +26,10 @@ struct MatFile {
     ~MatFile() {
         if (mat) Mat_Close(mat);
     }
-    void close() {
-        if (mat) Mat_Close(mat);
+    int close() {  // Mat_Close's return code (fclose errors included)
+        const int rc = mat ? Mat_Close(mat) : 0;
         mat = nullptr;
+        return rc;
     }
 };
 
@@ -52,12 +61,78 @@ matvar_t* scalarVar(double v) {
     return Mat_VarCreate(nullptr, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, &v, 0);
 }
 
+// matio ignores most short fwrite()s (a full disk: ENOSPC), so every write is verified
+// afterwards against the file on disk (ElementWalk); errno is kept for the message.
+thread_local int gFirstErrno = 0;  // per writer thread (reset by each verified section)
+void noteErrno() {
+    if (errno != 0 && gFirstErrno == 0) gFirstErrno = errno;
+}
+
 void write(mat_t* mat, matvar_t* var, const std::string& path, const char* what) {
     MatVar owner(var);
-    if (!var || Mat_VarWrite(mat, var, MAT_COMPRESSION_NONE) != 0) {
-        throw std::runtime_error(path + ": matio failed to write '" + what + "'");
+    errno = 0;
+    const int rc = var ? Mat_VarWrite(mat, var, MAT_COMPRESSION_NONE) : -1;
+    noteErrno();
+    if (rc != 0) {
+        throw std::runtime_error(path + ": matio failed to write '" + std::string(what) + "'" +
+                                 (gFirstErrno ? " (" + std::string(std::strerror(gFirstErrno)) + ")" : ""));
     }
 }
+
+// The top-level elements of a MAT v5 file from byte `from` on: each starts with an 8-byte tag
+// (uint32 type, uint32 byte count, native byte order as matio writes them). A write cut short
+// by a full disk shows as an element that runs past the end of the file, as too few elements,
+// or (matio fills in the count from the file position after writing the data, which a failed
+// write does not move) as an element smaller than the data it should hold.
+struct ElementWalk {
+    std::vector<std::uint64_t> bytes;  // each whole element's byte count
+    std::uint64_t end = 0;             // where the last whole element ends
+    std::uint64_t size = 0;            // the file's size
+};
+
+ElementWalk walkElements(const std::string& path, std::uint64_t from) {
+    ElementWalk w;
+    w.end = from;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw std::runtime_error(path + ": cannot reopen to verify (" + std::strerror(errno) + ")");
+    struct stat st {};
+    if (::fstat(fd, &st) == 0) w.size = static_cast<std::uint64_t>(st.st_size);
+    while (w.end + 8 <= w.size) {
+        std::uint32_t tag[2];
+        if (::pread(fd, tag, sizeof tag, static_cast<off_t>(w.end)) != static_cast<ssize_t>(sizeof tag)) break;
+        const std::uint64_t next = w.end + 8 + tag[1];
+        if (next > w.size) break;
+        w.end = next;
+        w.bytes.push_back(tag[1]);
+    }
+    ::close(fd);
+    return w;
+}
+
+// Throws unless the elements after `from` are exactly the ones written, each at least as
+// large as its data (minBytes), and end at the end of the file; returns that end.
+std::uint64_t verifyElements(const std::string& path, std::uint64_t from, const std::vector<std::uint64_t>& minBytes) {
+    const ElementWalk w = walkElements(path, from);
+    std::size_t whole = 0;
+    while (whole < w.bytes.size() && whole < minBytes.size() && w.bytes[whole] >= minBytes[whole]) ++whole;
+    if (whole == minBytes.size() && w.bytes.size() == minBytes.size() && w.end == w.size) return w.end;
+    const std::string reason = gFirstErrno ? std::strerror(gFirstErrno) : "the file on disk is shorter than written";
+    throw std::runtime_error(path + ": write failed (" + reason + "): " + std::to_string(whole) + " of " +
+                             std::to_string(minBytes.size()) + " variables complete on disk");
+}
+
+// Smallest byte count of a whole double matrix element of n values: array flags, dimensions,
+// name and data tag take at least 48 bytes besides the data.
+std::uint64_t matrixMinBytes(std::size_t n) { return 48 + 8 * static_cast<std::uint64_t>(n); }
+
+// The header variables' smallest byte counts: their text, and one double per parameter.
+std::vector<std::uint64_t> headerMinBytes(const nlohmann::json& header, const std::vector<std::string>& columns) {
+    std::uint64_t names = 0;
+    for (const auto& c : columns) names += c.size() + 1;
+    return {header.dump().size(), names - 1, 8 * static_cast<std::uint64_t>(header.at("parameters").size())};
+}
+
+constexpr std::uint64_t kMatHeaderBytes = 128;
 
 // params.<group>.<name> from the flat {"group.name": value} object.
 matvar_t* paramsStruct(const nlohmann::json& params) {
@@ -82,18 +157,33 @@ matvar_t* paramsStruct(const nlohmann::json& params) {
     return top;
 }
 
+// A real char variable's text; empty if it is missing or of another kind.
 std::string readChar(mat_t* mat, const char* name) {
     MatVar v(Mat_VarRead(mat, name));
-    if (!v.v || v.v->class_type != MAT_C_CHAR || !v.v->data) return {};
-    const std::size_t n = v.v->nbytes / static_cast<std::size_t>(std::max(v.v->data_size, 1));
+    if (!v.v || v.v->class_type != MAT_C_CHAR || v.v->isComplex || !v.v->data) return {};
+    if (v.v->data_size != 1 && v.v->data_size != 2) return {};
+    const std::size_t n = v.v->nbytes / static_cast<std::size_t>(v.v->data_size);
     std::string s;
     if (v.v->data_size == 1) {
         s.assign(static_cast<const char*>(v.v->data), n);
-    } else if (v.v->data_size == 2) {
+    } else {
         const auto* d = static_cast<const std::uint16_t*>(v.v->data);
         for (std::size_t i = 0; i < n; ++i) s.push_back(static_cast<char>(d[i]));
     }
     return s;
+}
+
+// A recording's numbers are real double matrices whose element count matio's int-indexed
+// reads can address; anything else (complex, single, integer, sparse, cell) is refused
+// rather than read as wrong values.
+void checkRealDouble(const matvar_t* v, const std::string& path, const std::string& what) {
+    const std::string name = "'" + clipForMessage(what) + "'";
+    if (v->class_type != MAT_C_DOUBLE) throw std::invalid_argument(path + ": " + name + " is not a double matrix");
+    if (v->isComplex) throw std::invalid_argument(path + ": " + name + " is complex (a recording holds real values)");
+    if (v->rank != 2) throw std::invalid_argument(path + ": " + name + " is not two-dimensional");
+    if (v->dims[0] != 0 && v->dims[1] > static_cast<std::size_t>(INT_MAX) / v->dims[0]) {
+        throw std::invalid_argument(path + ": " + name + " is too large");
+    }
 }
 
 std::vector<std::unique_ptr<MatVar>> chunkInfos(mat_t* mat) {
@@ -119,13 +209,22 @@ class MatFormat final : public RecordFormat {
 public:
     MatFormat(const std::string& path, const nlohmann::json& header, const std::vector<std::string>& columns)
         : path_(path), header_(header), columns_(columns) {
+        gFirstErrno = 0;
         file_.mat = Mat_CreateVer(path.c_str(), "ehss-lab recording (MAT v5, chunked while running)", MAT_FT_MAT5);
-        if (!file_.mat) throw std::invalid_argument("--record '" + path + "': cannot create MAT file");
-        writeHeaderVars(file_.mat, path_, header_, columns_);
-        flush();
+        if (!file_.mat) {
+            throw std::invalid_argument("--record '" + path + "': cannot create MAT file (" + std::strerror(errno) + ")");
+        }
+        try {
+            writeHeaderVars(file_.mat, path_, header_, columns_);
+            pending_ = headerMinBytes(header_, columns_);
+            flush();
+        } catch (const std::runtime_error& e) {
+            throw std::invalid_argument("--record '" + path + "': cannot write the file: " + e.what());
+        }
     }
 
     void writeRows(const double* v, std::size_t rows, std::size_t cols) override {
+        if (failed_) throw std::runtime_error(path_ + ": writing after a failed write");
         // Column-major rows x cols matrix.
         colMajor_.resize(rows * cols);
         for (std::size_t r = 0; r < rows; ++r) {
@@ -134,59 +233,126 @@ public:
         char name[32];
         std::snprintf(name, sizeof name, "chunk_%06zu", ++chunks_);
         size_t dims[2] = {rows, cols};
-        write(file_.mat, Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, colMajor_.data(), 0), path_, name);
+        pending_.push_back(matrixMinBytes(rows * cols));
+        try {
+            write(file_.mat, Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, colMajor_.data(), 0), path_,
+                  name);
+        } catch (const std::runtime_error&) {
+            restoreLastFlush();
+            throw;
+        }
     }
 
-    // matio writes through a stdio FILE it does not expose: flush every output stream.
-    void flush() override { std::fflush(nullptr); }
+    // matio writes through a stdio FILE it does not expose: flush every output stream, then
+    // verify that every variable written since the last flush is whole on disk. On a failure
+    // the file is cut back to the last verified flush, so it stays a valid chunked recording.
+    void flush() override {
+        if (failed_) throw std::runtime_error(path_ + ": writing after a failed write");
+        errno = 0;
+        std::fflush(nullptr);
+        noteErrno();
+        try {
+            verified_ = verifyElements(path_, verified_, pending_);
+            pending_.clear();
+            gFirstErrno = 0;
+        } catch (const std::runtime_error&) {
+            restoreLastFlush();
+            throw;
+        }
+    }
 
     // One column variable per signal, assembled chunk by chunk (one column in memory at a
-    // time), into FILE.tmp, then renamed over FILE.
+    // time), into FILE.tmp; renamed over FILE only once the temp file is verified whole and
+    // synced. On any failure the temp file is removed and the chunked FILE kept.
     void finish() override {
-        file_.close();
+        flush();
+        errno = 0;
+        if (file_.close() != 0) {
+            throw std::runtime_error(path_ + ": close failed (" + std::strerror(errno ? errno : EIO) + ")");
+        }
         const std::string tmp = path_ + ".tmp";
-        {
-            MatFile in, out;
-            in.mat = Mat_Open(path_.c_str(), MAT_ACC_RDONLY);
-            if (!in.mat) throw std::runtime_error(path_ + ": cannot reopen for consolidation");
-            out.mat = Mat_CreateVer(tmp.c_str(), "ehss-lab recording (MAT v5)", MAT_FT_MAT5);
-            if (!out.mat) throw std::runtime_error(tmp + ": cannot create");
-            writeHeaderVars(out.mat, tmp, header_, columns_);
-            // The chunks' headers once (reading data moves the file position, so the scan
-            // must not interleave with the reads); each keeps its data position.
-            const auto chunks = chunkInfos(in.mat);
-            std::vector<double> column, part;
-            for (std::size_t c = 0; c < columns_.size(); ++c) {
-                column.clear();
-                for (const auto& owner : chunks) {
-                    matvar_t* info = owner->v;
-                    const std::size_t rows = info->dims[0];
-                    part.resize(rows);
-                    // Column c of a column-major rows x cols matrix: linear [c rows, (c+1) rows).
-                    if (Mat_VarReadDataLinear(in.mat, info, part.data(), static_cast<int>(c * rows), 1,
-                                              static_cast<int>(rows)) != 0) {
-                        throw std::runtime_error(path_ + ": cannot read back " + std::string(info->name));
-                    }
-                    column.insert(column.end(), part.begin(), part.end());
-                }
-                size_t dims[2] = {column.size(), 1};
-                const std::string n = varName(columns_[c]);
-                write(out.mat, Mat_VarCreate(n.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, column.data(), 0), tmp,
-                      n.c_str());
-            }
+        try {
+            consolidate(tmp);
+        } catch (const std::runtime_error& e) {
+            std::remove(tmp.c_str());
+            throw std::runtime_error(std::string(e.what()) + "; the chunked recording " + path_ +
+                                     " is kept (replay reads it)");
         }
         std::error_code ec;
         std::filesystem::rename(tmp, path_, ec);
-        if (ec) throw std::runtime_error(path_ + ": cannot replace with the consolidated file: " + ec.message());
+        if (ec) {
+            std::remove(tmp.c_str());
+            throw std::runtime_error(path_ + ": cannot replace with the consolidated file: " + ec.message() +
+                                     "; the chunked recording is kept");
+        }
     }
 
 private:
+    // After a failed write: no more writes, and the file cut back to the last verified flush
+    // (closed first, so matio's buffer cannot land behind the cut).
+    void restoreLastFlush() {
+        failed_ = true;
+        file_.close();
+        if (verified_ > kMatHeaderBytes) static_cast<void>(::truncate(path_.c_str(), static_cast<off_t>(verified_)));
+    }
+
+    void consolidate(const std::string& tmp) {
+        gFirstErrno = 0;
+        MatFile in, out;
+        in.mat = Mat_Open(path_.c_str(), MAT_ACC_RDONLY);
+        if (!in.mat) throw std::runtime_error(path_ + ": cannot reopen for consolidation");
+        out.mat = Mat_CreateVer(tmp.c_str(), "ehss-lab recording (MAT v5)", MAT_FT_MAT5);
+        if (!out.mat) throw std::runtime_error(tmp + ": cannot create (" + std::strerror(errno) + ")");
+        writeHeaderVars(out.mat, tmp, header_, columns_);
+        // The chunks' headers once (reading data moves the file position, so the scan
+        // must not interleave with the reads); each keeps its data position.
+        const auto chunks = chunkInfos(in.mat);
+        std::vector<double> column, part;
+        std::vector<std::uint64_t> minBytes = headerMinBytes(header_, columns_);
+        for (std::size_t c = 0; c < columns_.size(); ++c) {
+            column.clear();
+            for (const auto& owner : chunks) {
+                matvar_t* info = owner->v;
+                const std::size_t rows = info->dims[0];
+                part.resize(rows);
+                // Column c of a column-major rows x cols matrix: linear [c rows, (c+1) rows).
+                if (Mat_VarReadDataLinear(in.mat, info, part.data(), static_cast<int>(c * rows), 1,
+                                          static_cast<int>(rows)) != 0) {
+                    throw std::runtime_error(path_ + ": cannot read back " + std::string(info->name));
+                }
+                column.insert(column.end(), part.begin(), part.end());
+            }
+            size_t dims[2] = {column.size(), 1};
+            minBytes.push_back(matrixMinBytes(column.size()));
+            const std::string n = varName(columns_[c]);
+            write(out.mat, Mat_VarCreate(n.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, column.data(), 0), tmp,
+                  n.c_str());
+        }
+        errno = 0;
+        const int rc = out.close();
+        noteErrno();
+        if (rc != 0) {
+            throw std::runtime_error(tmp + ": close failed (" + std::strerror(gFirstErrno ? gFirstErrno : EIO) + ")");
+        }
+        verifyElements(tmp, kMatHeaderBytes, minBytes);
+        const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
+        if (fd < 0 || ::fsync(fd) != 0) {
+            const int err = errno;
+            if (fd >= 0) ::close(fd);
+            throw std::runtime_error(tmp + ": fsync failed (" + std::strerror(err) + ")");
+        }
+        ::close(fd);
+    }
+
     std::string path_;
     nlohmann::json header_;
     std::vector<std::string> columns_;
     MatFile file_;
     std::vector<double> colMajor_;
     std::size_t chunks_ = 0;
+    std::vector<std::uint64_t> pending_;      // smallest sizes of the variables written since the last verified flush
+    std::uint64_t verified_ = kMatHeaderBytes;  // the file is whole up to here
+    bool failed_ = false;
 };
 
 }  // namespace
@@ -196,8 +362,8 @@ std::unique_ptr<RecordFormat> makeMatFormat(const std::string& path, const nlohm
     return std::make_unique<MatFormat>(path, header, columns);
 }
 
-nlohmann::json readMatRecording(const std::string& path, std::vector<std::string>& columns, bool& complete,
-                                const RowCallback& onRow) {
+void readMatRecording(const std::string& path, bool& complete, const HeaderCallback& onHeader,
+                      const RowCallback& onRow) {
     MatFile f;
     f.mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
     if (!f.mat) throw std::invalid_argument(path + ": not a readable MAT file");
@@ -207,17 +373,19 @@ nlohmann::json readMatRecording(const std::string& path, std::vector<std::string
     } catch (const std::exception&) {
         throw std::invalid_argument(path + ": no valid 'header_json' variable (not an ehss-lab recording)");
     }
-    columns.clear();
+    std::vector<std::string> columns;
     {
         const std::string names = readChar(f.mat, "signal_names");
+        if (names.empty()) throw std::invalid_argument(path + ": no 'signal_names' variable");
         std::size_t s = 0;
-        while (s <= names.size() && !names.empty()) {
+        for (;;) {
             const auto p = names.find(',', s);
             columns.push_back(names.substr(s, p == std::string::npos ? std::string::npos : p - s));
             if (p == std::string::npos) break;
             s = p + 1;
         }
     }
+    onHeader(header, columns);
     const std::size_t cols = columns.size();
     std::vector<double> row(cols);
     // Chunked (a run that did not close): rows chunk by chunk.
@@ -226,13 +394,18 @@ nlohmann::json readMatRecording(const std::string& path, std::vector<std::string
     const bool chunked = !chunks.empty();
     for (const auto& owner : chunks) {
         matvar_t* info = owner->v;
-        if (info->dims[1] != cols) throw std::invalid_argument(path + ": " + info->name + " has the wrong width");
+        checkRealDouble(info, path, info->name);
+        if (info->dims[1] != cols) {
+            throw std::invalid_argument(path + ": '" + clipForMessage(info->name) + "' has " +
+                                        std::to_string(info->dims[1]) + " columns, the header " +
+                                        std::to_string(cols));
+        }
         const std::size_t rows = info->dims[0];
         std::vector<double> data(rows * cols);
         int start[2] = {0, 0}, stride[2] = {1, 1};
         int edge[2] = {static_cast<int>(rows), static_cast<int>(cols)};
         if (Mat_VarReadData(f.mat, info, data.data(), start, stride, edge) != 0) {
-            throw std::invalid_argument(path + ": cannot read " + std::string(info->name));
+            throw std::invalid_argument(path + ": cannot read '" + clipForMessage(info->name) + "'");
         }
         for (std::size_t r = 0; r < rows; ++r) {
             for (std::size_t c = 0; c < cols; ++c) row[c] = data[c * rows + r];
@@ -241,26 +414,29 @@ nlohmann::json readMatRecording(const std::string& path, std::vector<std::string
     }
     if (chunked) {
         complete = false;
-        return header;
+        return;
     }
     // Final: one column per signal, read in blocks of rows.
-    std::vector<MatVar*> vars;
     std::vector<std::unique_ptr<MatVar>> owners;
     std::size_t rows = 0;
     {
         // Neither chunks nor signals yet: a run that has only written its header.
-        MatVar first(Mat_VarReadInfo(f.mat, cols ? varName(columns[0]).c_str() : "t_s"));
+        MatVar first(Mat_VarReadInfo(f.mat, varName(columns[0]).c_str()));
         if (!first.v) {
             complete = false;
-            return header;
+            return;
         }
     }
     for (std::size_t c = 0; c < cols; ++c) {
         owners.push_back(std::make_unique<MatVar>(Mat_VarReadInfo(f.mat, varName(columns[c]).c_str())));
-        if (!owners.back()->v) throw std::invalid_argument(path + ": signal '" + columns[c] + "' is missing");
-        const std::size_t n = owners.back()->v->dims[0];
+        const matvar_t* v = owners.back()->v;
+        const std::string name = "signal '" + clipForMessage(columns[c]) + "'";
+        if (!v) throw std::invalid_argument(path + ": " + name + " is missing");
+        checkRealDouble(v, path, varName(columns[c]));
+        if (v->dims[1] != 1) throw std::invalid_argument(path + ": " + name + " is not a column vector");
+        const std::size_t n = v->dims[0];
         if (c == 0) rows = n;
-        else if (n != rows) throw std::invalid_argument(path + ": signal '" + columns[c] + "' has a different length");
+        else if (n != rows) throw std::invalid_argument(path + ": " + name + " has a different length");
     }
     constexpr std::size_t kBlock = 4096;
     std::vector<double> block(kBlock * cols);
@@ -269,7 +445,7 @@ nlohmann::json readMatRecording(const std::string& path, std::vector<std::string
         for (std::size_t c = 0; c < cols; ++c) {
             if (Mat_VarReadDataLinear(f.mat, owners[c]->v, &block[c * kBlock], static_cast<int>(r0), 1,
                                       static_cast<int>(n)) != 0) {
-                throw std::invalid_argument(path + ": cannot read signal '" + columns[c] + "'");
+                throw std::invalid_argument(path + ": cannot read signal '" + clipForMessage(columns[c]) + "'");
             }
         }
         for (std::size_t r = 0; r < n; ++r) {
@@ -277,7 +453,6 @@ nlohmann::json readMatRecording(const std::string& path, std::vector<std::string
             onRow(columns, row.data());
         }
     }
-    return header;
 }
 
 }  // namespace ehss::io

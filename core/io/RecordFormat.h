@@ -25,10 +25,17 @@ std::unique_ptr<RecordFormat> makeMatFormat(const std::string& path, const nlohm
                                             const std::vector<std::string>& columns);
 
 using RowCallback = std::function<void(const std::vector<std::string>& columns, const double* row)>;
-// Return the header JSON; fill columns; complete = false for a chunked MAT file.
-nlohmann::json readCsvRecording(const std::string& path, std::vector<std::string>& columns,
-                                const RowCallback& onRow);
-nlohmann::json readMatRecording(const std::string& path, std::vector<std::string>& columns,
-                                bool& complete, const RowCallback& onRow);
+// Called with the header JSON and the column names before any row: it validates them (throws
+// std::invalid_argument), so a row is only ever handed out with the columns the header promises.
+using HeaderCallback = std::function<void(const nlohmann::json& header, const std::vector<std::string>& columns)>;
+// complete = false for a CSV without its "# end: N rows" trailer or a chunked MAT file (a run
+// that did not finish: crash, full disk). Throw std::invalid_argument naming the file.
+void readCsvRecording(const std::string& path, bool& complete, const HeaderCallback& onHeader,
+                      const RowCallback& onRow);
+void readMatRecording(const std::string& path, bool& complete, const HeaderCallback& onHeader,
+                      const RowCallback& onRow);
+
+// text, or its first max characters and "..." (file contents quoted in error messages).
+std::string clipForMessage(const std::string& text, std::size_t max = 80);
 
 }  // namespace ehss::io

@@ -119,7 +119,7 @@ void Recorder::close() {
     closed_ = true;
     stop_.store(true, std::memory_order_release);
     if (writer_.joinable()) writer_.join();
-    if (!error_.empty()) throw std::runtime_error(path_ + ": recording failed: " + error_);
+    if (!error_.empty()) throw std::runtime_error(error_);  // names the file and the reason (errno)
     format_->finish();
 }
 

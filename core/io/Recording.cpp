@@ -1,5 +1,7 @@
 #include "io/Recording.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "io/RecordFormat.h"
@@ -61,8 +63,35 @@ nlohmann::json headerJson(const RecordingInfo& info) {
     return j;
 }
 
+std::string clipForMessage(const std::string& text, std::size_t max) {
+    return text.size() <= max ? text : text.substr(0, max) + "...";
+}
+
+namespace {
+
+// Every '...'-quoted part of an error message (a value from the file, as the JSON parser and
+// the parameter checks quote it) cut to 80 characters, the whole message to 600.
+std::string clipQuoted(const std::string& msg) {
+    std::string out;
+    std::size_t pos = 0;
+    while (pos < msg.size()) {
+        const auto open = msg.find('\'', pos);
+        const auto close = open == std::string::npos ? std::string::npos : msg.find('\'', open + 1);
+        if (close == std::string::npos) {
+            out += msg.substr(pos);
+            break;
+        }
+        out += msg.substr(pos, open + 1 - pos) + clipForMessage(msg.substr(open + 1, close - open - 1)) + "'";
+        pos = close + 1;
+    }
+    return clipForMessage(out, 600);
+}
+
+}  // namespace
+
 RecordingInfo infoFromHeader(const nlohmann::json& h, const std::string& src) {
-    if (!h.is_object() || h.value("format", "") != "ehss-lab recording 1") {
+    const auto format = h.is_object() ? h.find("format") : h.end();
+    if (!h.is_object() || format == h.end() || !format->is_string() || *format != "ehss-lab recording 1") {
         throw std::invalid_argument(src + ": not an ehss-lab recording (header 'format' missing)");
     }
     RecordingInfo info;
@@ -71,9 +100,25 @@ RecordingInfo infoFromHeader(const nlohmann::json& h, const std::string& src) {
         info.controller = h.value("controller", "");
         info.profile = h.value("profile", "");
         info.sampleTime_s = h.at("sample_time_s").get<double>();
-        for (const auto& s : h.at("supplies")) info.supplies.push_back(model::parseSupplyKind(s.get<std::string>()));
+        if (!(info.sampleTime_s > 0.0) || !std::isfinite(info.sampleTime_s)) {
+            throw std::invalid_argument("'sample_time_s' must be a positive number of seconds");
+        }
+        const auto& supplies = h.at("supplies");
+        if (!supplies.is_array() || supplies.empty()) {
+            throw std::invalid_argument("'supplies' lists no supply (a recording has at least one lane)");
+        }
+        for (const auto& s : supplies) {
+            const auto k = model::parseSupplyKind(s.get<std::string>());
+            if (std::find(info.supplies.begin(), info.supplies.end(), k) != info.supplies.end()) {
+                throw std::invalid_argument("supply '" + s.get<std::string>() + "' listed twice");
+            }
+            info.supplies.push_back(k);
+        }
+        if (!h.contains("parameters") || !h.at("parameters").is_object()) {
+            throw std::invalid_argument("'parameters' is not an object");
+        }
     } catch (const std::exception& e) {
-        throw std::invalid_argument(src + ": bad recording header (" + std::string(e.what()) + ")");
+        throw std::invalid_argument(src + ": bad recording header (" + clipQuoted(e.what()) + ")");
     }
     info.params.mergeJson(h.at("parameters"), src + ": header parameters");
     return info;
@@ -84,13 +129,24 @@ RecordingReader readRecording(const std::string& path,
     if (!std::filesystem::exists(path)) throw std::invalid_argument(path + ": no such recording");
     RecordingReader r;
     const auto ext = std::filesystem::path(path).extension().string();
-    nlohmann::json h;
-    if (ext == ".csv") h = readCsvRecording(path, r.columns, onRow);
-    else if (ext == ".mat") h = readMatRecording(path, r.columns, r.complete, onRow);
-    else throw std::invalid_argument(path + ": recording must end in .csv or .mat");
-    r.info = infoFromHeader(h, path);
-    if (r.columns != recordingColumns(r.info)) {
-        throw std::invalid_argument(path + ": the columns do not match the header's supplies");
+    // The header and the columns are checked before the first row reaches onRow.
+    auto onHeader = [&](const nlohmann::json& h, const std::vector<std::string>& columns) {
+        r.info = infoFromHeader(h, path);
+        r.columns = columns;
+        if (columns != recordingColumns(r.info)) {
+            throw std::invalid_argument(path + ": the columns do not match the header's supplies (" +
+                                        std::to_string(columns.size()) + " columns, " +
+                                        std::to_string(recordingColumns(r.info).size()) + " expected)");
+        }
+    };
+    try {
+        if (ext == ".csv") readCsvRecording(path, r.complete, onHeader, onRow);
+        else if (ext == ".mat") readMatRecording(path, r.complete, onHeader, onRow);
+        else throw std::invalid_argument(path + ": recording must end in .csv or .mat");
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(clipQuoted(e.what()));
+    } catch (const nlohmann::json::exception& e) {
+        throw std::invalid_argument(path + ": " + clipQuoted(e.what()));
     }
     return r;
 }

@@ -45,9 +45,10 @@ RecordingInfo infoFromHeader(const nlohmann::json& header, const std::string& so
 struct RecordingReader {
     RecordingInfo info;
     std::vector<std::string> columns;
-    bool complete = true;  // MAT: finalised; false for a chunked file left by a crash
+    bool complete = true;  // false: a chunked MAT file or a CSV without its trailer (crash, full disk)
 };
-// Throws std::invalid_argument naming the file on a missing file, bad format or bad header.
+// Throws std::invalid_argument naming the file on a missing file, bad format or bad header;
+// the header and the columns are checked before onRow sees the first row.
 RecordingReader readRecording(const std::string& path,
                               const std::function<void(const std::vector<std::string>& columns,
                                                        const double* row)>& onRow);

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "experiment/Sample.h"
+#include "io/RecordFormat.h"
 
 namespace ehss::io {
 
@@ -39,14 +40,25 @@ ReplayResult replayRecording(const std::string& path) {
                 a.q = find(cols, s + ".pump_flow_m3_s");
                 a.e = find(cols, s + ".supply_J");
                 a.x = find(cols, s + ".x_m");
+                if (a.q < 0 || a.e < 0 || a.x < 0) {  // readRecording checks the columns; kept as a guard
+                    throw std::invalid_argument(path + ": lane '" + clipForMessage(s) + "' has incomplete columns");
+                }
                 if (iflags < 0) iflags = find(cols, s + ".flags");
                 acc.push_back(a);
             }
             if (it < 0 || ixd < 0) throw std::invalid_argument(path + ": no t_s / xd_m columns");
+            if (acc.empty()) throw std::invalid_argument(path + ": the recording has no supply lane");
         }
         // The approach to x_d(0) and paused holds of a hardware run are recorded but are not the
         // experiment's (experiment::kSampleNotExperiment); the phases are common to all lanes.
-        if (iflags >= 0 && (static_cast<std::uint32_t>(row[iflags]) & experiment::kSampleNotExperiment) != 0) return;
+        // A flags value that is no 32-bit pattern (NaN, negative) is taken as an experiment row.
+        if (iflags >= 0) {
+            const double f = row[iflags];
+            if (f >= 0.0 && f <= 4294967295.0 &&
+                (static_cast<std::uint32_t>(f) & experiment::kSampleNotExperiment) != 0) {
+                return;
+            }
+        }
         if (!started) {
             started = true;
             t0 = row[it];
@@ -70,6 +82,7 @@ ReplayResult replayRecording(const std::string& path) {
     res.info = r.info;
     res.complete = r.complete;
     if (res.rows == 0) throw std::invalid_argument(path + ": the recording has no data rows");
+    if (acc.empty()) throw std::invalid_argument(path + ": the recording has no supply lane");
     // The last tick's commands hold for one more sample period (the run ends at N Ts).
     const double ts = res.info.sampleTime_s;
     for (auto& a : acc) {
@@ -118,7 +131,7 @@ std::string formatReplay(const ReplayResult& r) {
     char line[256];
     std::snprintf(line, sizeof line, "recording: experiment %s, controller %s, profile %s, %zu rows, %.3f s%s\n",
                   r.info.experiment.c_str(), r.info.controller.c_str(), r.info.profile.c_str(), r.rows,
-                  r.duration_s, r.complete ? "" : " (chunked: the run did not finish)");
+                  r.duration_s, r.complete ? "" : " (incomplete: the run did not finish)");
     out += line;
     std::snprintf(line, sizeof line, "paper-style energies from the %s lane's ps trace:\n", r.source.c_str());
     out += line;

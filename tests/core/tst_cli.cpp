@@ -4,7 +4,10 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <QFile>
+
 #include "CliProcess.h"
+#include "ScopedTmpfs.h"
 
 #include <nlohmann/json.hpp>
 
@@ -92,6 +95,70 @@ private slots:
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("run failed") && r.err.contains("CV_TOO_MUCH_WORK") && r.err.contains("t = "),
                  r.err.constData());
+    }
+
+
+    // A recording on a full disk (a real one: a small tmpfs, ScopedTmpfs.h) fails the run: exit
+    // 1, the run's JSON still printed with the reason from errno in "recording.error", and a
+    // MAT file that fills the disk while consolidating keeps its complete chunked form.
+    void recordOnFullDisk_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<QString>("size");
+        QTest::newRow("mat, 200 kB: chunks fail") << "x.mat" << "200k";
+        QTest::newRow("csv, 200 kB: rows fail") << "x.csv" << "200k";
+        QTest::newRow("mat, 12 MB: consolidation fails") << "x.mat" << "12m";
+    }
+    void recordOnFullDisk() {
+        QFETCH(QString, file);
+        QFETCH(QString, size);
+        QTemporaryDir dir;
+        const ehss::test::ScopedTmpfs disk(dir.path().toStdString(), size.toStdString());
+        QVERIFY2(disk.mounted(), disk.error().c_str());
+        const QString path = dir.filePath(file);
+        const Result r = cli({"run", "harmonic", "--record", path, "--json"});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains("No space left on device") && r.err.contains(path.toUtf8()), r.err.constData());
+        const auto j = nlohmann::json::parse(r.out.toStdString());
+        const std::string error = j["recording"]["error"].get<std::string>();
+        QVERIFY2(error.find("No space left on device") != std::string::npos, error.c_str());
+        QCOMPARE(j["experiment"].get<std::string>(), std::string("harmonic"));
+        QVERIFY(!QFile::exists(path + ".tmp"));
+        if (size == "12m") {
+            // Never replaced by a truncated consolidation: the chunked file replays whole.
+            QVERIFY2(error.find("chunked recording") != std::string::npos, error.c_str());
+            const Result rep = cli({"replay", path, "--json"});
+            QCOMPARE(rep.exitCode, 0);
+            const auto rj = nlohmann::json::parse(rep.out.toStdString());
+            QCOMPARE(rj["complete"].get<bool>(), false);
+            QCOMPARE(rj["rows"].get<int>(), 15000);
+        } else if (file.endsWith(".csv")) {
+            // The rows that fitted, without the "# end" trailer: incomplete, not "complete".
+            const Result rep = cli({"replay", path, "--json"});
+            QCOMPARE(rep.exitCode, 0);
+            const auto rj = nlohmann::json::parse(rep.out.toStdString());
+            QCOMPARE(rj["complete"].get<bool>(), false);
+            QVERIFY(rj["rows"].get<int>() > 0 && rj["rows"].get<int>() < 15000);
+        } else {
+            // Cut back to what was written whole: the header, no rows (not a 0-byte file).
+            const Result rep = cli({"replay", path});
+            QCOMPARE(rep.exitCode, 2);
+            QVERIFY2(rep.err.contains(path.toUtf8()), rep.err.constData());
+        }
+    }
+
+    // A recording whose header lists no supplies: a clear error (exit 2), not SIGSEGV.
+    void replayHeaderWithoutSupplies() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("none.csv");
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("# {\"format\": \"ehss-lab recording 1\", \"sample_time_s\": 0.001, \"supplies\": [],\n"
+                    "#  \"parameters\": {}}\nt_s,xd_m,xd_dot_m_s\n0,0,0\n0.001,0,0\n# end: 2 rows\n");
+        }
+        const Result r = cli({"replay", path});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(path.toUtf8()) && r.err.contains("lists no supply"), r.err.constData());
     }
 
     void versionAndHelp() {

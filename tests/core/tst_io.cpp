@@ -6,7 +6,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <thread>
+
+#include <matio.h>
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +40,73 @@ io::RecordingInfo infoFor(const experiment::RunnerConfig& cfg) {
     info.supplies = cfg.supplies;
     info.params = cfg.params;
     return info;
+}
+
+// A hand-made recording: header JSON, column names, rows (row-major).
+void writeCsv(const std::string& path, const nlohmann::json& header, const std::vector<std::string>& cols,
+              const std::vector<std::vector<double>>& rows, bool trailer = true) {
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    std::fprintf(f, "# %s\n", header.dump().c_str());
+    for (std::size_t i = 0; i < cols.size(); ++i) std::fprintf(f, "%s%s", i ? "," : "", cols[i].c_str());
+    std::fputc('\n', f);
+    for (const auto& r : rows) {
+        for (std::size_t i = 0; i < r.size(); ++i) std::fprintf(f, "%s%.9g", i ? "," : "", r[i]);
+        std::fputc('\n', f);
+    }
+    if (trailer) std::fprintf(f, "# end: %zu rows\n", rows.size());
+    std::fclose(f);
+}
+
+// A final-form MAT recording (one column variable per signal), written with matio;
+// `complexVar` is written as a complex variable (imaginary part 1) and `chunked` stores the
+// rows as one chunk_000001 matrix instead.
+void writeMat(const std::string& path, const nlohmann::json& header, const std::vector<std::string>& cols,
+              std::size_t rows, const std::string& complexVar = {}, bool chunked = false) {
+    mat_t* mat = Mat_CreateVer(path.c_str(), nullptr, MAT_FT_MAT5);
+    QVERIFY(mat);
+    auto charVar = [&](const char* name, const std::string& text) {
+        size_t dims[2] = {1, text.size()};
+        matvar_t* v = Mat_VarCreate(name, MAT_C_CHAR, MAT_T_UTF8, 2, dims, const_cast<char*>(text.data()), 0);
+        Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE);
+        Mat_VarFree(v);
+    };
+    std::string names;
+    for (std::size_t i = 0; i < cols.size(); ++i) names += (i ? "," : "") + cols[i];
+    charVar("header_json", header.dump());
+    charVar("signal_names", names);
+    std::vector<double> re(rows * (chunked ? cols.size() : 1), 1.5), im(re.size(), 1.0);
+    auto write = [&](const std::string& name, size_t r, size_t c) {
+        size_t dims[2] = {r, c};
+        mat_complex_split_t z{re.data(), im.data()};
+        const bool cx = name == complexVar;
+        matvar_t* v = Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+                                    cx ? static_cast<void*>(&z) : re.data(), cx ? MAT_F_COMPLEX : 0);
+        Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE);
+        Mat_VarFree(v);
+    };
+    if (chunked) {
+        write("chunk_000001", rows, cols.size());
+    } else {
+        for (auto c : cols) {
+            for (char& ch : c) {
+                if (ch == '.') ch = '_';
+            }
+            write(c, rows, 1);
+        }
+    }
+    Mat_Close(mat);
+}
+
+nlohmann::json headerWith(const std::vector<model::SupplyKind>& supplies) {
+    auto cfg = shortRun(1.0);
+    cfg.supplies = supplies;
+    return io::headerJson(infoFor(cfg));
+}
+
+std::vector<std::string> columnsFor(const std::vector<model::SupplyKind>& supplies) {
+    auto cfg = shortRun(1.0);
+    cfg.supplies = supplies;
+    return io::recordingColumns(infoFor(cfg));
 }
 
 sim::IntegratorConfig rk4() {
@@ -159,6 +230,98 @@ private slots:
         } catch (const std::invalid_argument& e) {
             QVERIFY2(QString(e.what()).contains(expected), e.what());
         }
+    }
+
+
+    // Recordings that are not what they claim: each is refused with the file and the problem
+    // (std::invalid_argument: exit 2 from ehss-cli replay), never a crash, never a row handed to
+    // the caller before the header and the columns are checked, never a value dumped whole.
+    void replayRejectsBadRecordings_data() {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("csv header lists no supplies") << "no-supplies.csv" << "lists no supply";
+        QTest::newRow("mat header lists no supplies") << "no-supplies.mat" << "lists no supply";
+        QTest::newRow("csv lane columns incomplete") << "short-lane.csv" << "columns do not match";
+        QTest::newRow("mat lane columns incomplete") << "short-lane.mat" << "columns do not match";
+        QTest::newRow("mat complex signal") << "complex.mat" << "'fixed_ps_Pa' is complex";
+        QTest::newRow("mat complex chunk") << "complex-chunk.mat" << "'chunk_000001' is complex";
+        QTest::newRow("csv 8 kB supply name") << "long-value.csv" << "unknown supply 'xxxxxxxx";
+        QTest::newRow("csv format not a string") << "format-number.csv" << "not an ehss-lab recording";
+        QTest::newRow("csv duplicate supply") << "twice.csv" << "listed twice";
+        QTest::newRow("csv trailer row count") << "trailer.csv" << "the trailer says 3 rows, the file holds 2";
+    }
+    void replayRejectsBadRecordings() {
+        QFETCH(QString, name);
+        QFETCH(QString, expected);
+        QTemporaryDir dir;
+        const std::string path = dir.filePath(name).toStdString();
+        using model::SupplyKind;
+        const std::vector<std::string> common = {"t_s", "xd_m", "xd_dot_m_s"};
+        const std::vector<double> commonRow = {0.0, 0.0, 0.0};
+        auto noSupplies = headerWith({SupplyKind::Fixed});
+        noSupplies["supplies"] = nlohmann::json::array();
+        noSupplies["signals"] = nlohmann::json::array();
+        // One lane's name and ps_Pa but none of its other columns.
+        const std::vector<std::string> shortLane = {"t_s", "xd_m", "xd_dot_m_s", "fixed.ps_Pa"};
+        const auto fixed = headerWith({SupplyKind::Fixed});
+        const auto fixedCols = columnsFor({SupplyKind::Fixed});
+        const std::vector<double> fixedRow(fixedCols.size(), 1.0);
+        if (name == "no-supplies.csv") writeCsv(path, noSupplies, common, {commonRow, commonRow});
+        else if (name == "no-supplies.mat") writeMat(path, noSupplies, common, 2);
+        else if (name == "short-lane.csv") writeCsv(path, fixed, shortLane, {{0, 0, 0, 1e6}, {1e-3, 0, 0, 1e6}});
+        else if (name == "short-lane.mat") writeMat(path, fixed, shortLane, 2);
+        else if (name == "complex.mat") writeMat(path, fixed, fixedCols, 2, "fixed_ps_Pa");
+        else if (name == "complex-chunk.mat") writeMat(path, fixed, fixedCols, 2, "chunk_000001", true);
+        else if (name == "long-value.csv") {
+            auto h = fixed;
+            h["supplies"] = {std::string(8192, 'x')};
+            writeCsv(path, h, fixedCols, {fixedRow});
+        } else if (name == "format-number.csv") {
+            auto h = fixed;
+            h["format"] = 1;
+            writeCsv(path, h, fixedCols, {fixedRow});
+        } else if (name == "twice.csv") {
+            auto h = fixed;
+            h["supplies"] = {"fixed", "fixed"};
+            writeCsv(path, h, fixedCols, {fixedRow});
+        } else if (name == "trailer.csv") {
+            writeCsv(path, fixed, fixedCols, {fixedRow, fixedRow}, false);
+            std::FILE* f = std::fopen(path.c_str(), "a");
+            std::fputs("# end: 3 rows\n", f);
+            std::fclose(f);
+        }
+        std::size_t rowsSeen = 0;
+        try {
+            io::readRecording(path, [&](const std::vector<std::string>&, const double*) { ++rowsSeen; });
+            io::replayRecording(path);
+            QFAIL("accepted");
+        } catch (const std::invalid_argument& e) {
+            const QString msg = e.what();
+            QVERIFY2(msg.contains(expected) && msg.contains(QString::fromStdString(path)), e.what());
+            QVERIFY2(msg.size() < 400, qPrintable(QString("message of %1 characters").arg(msg.size())));
+        }
+        if (name.startsWith("short-lane") || name.startsWith("no-supplies")) QCOMPARE(rowsSeen, std::size_t(0));
+    }
+
+    // A CSV recording cut short (crash, full disk) has no "# end" trailer: it replays as
+    // incomplete, up to its last whole row; the complete one replays as complete.
+    void truncatedCsvIsIncomplete() {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("cut.csv").toStdString();
+        const auto cfg = shortRun(0.5);
+        {
+            io::Recorder rec(path, infoFor(cfg));
+            experiment::runSimulation(cfg, rk4(), {&rec});
+            rec.close();
+        }
+        QVERIFY(io::replayRecording(path).complete);
+        QCOMPARE(io::replayRecording(path).rows, std::size_t(500));
+        const auto size = std::filesystem::file_size(path);
+        std::filesystem::resize_file(path, size - size / 3);  // mid-row, trailer gone
+        const auto rep = io::replayRecording(path);
+        QVERIFY(!rep.complete);
+        QVERIFY(rep.rows > 100 && rep.rows < 500);
+        QVERIFY(!io::toJson(rep)["complete"].get<bool>());
     }
 
     void replayRejectsOtherFiles() {
