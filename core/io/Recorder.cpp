@@ -63,7 +63,7 @@ void Recorder::writerLoop() {
     chunk.reserve(kChunkRows * cols);
     std::vector<experiment::Sample> batch(1024);
     auto lastFlush = std::chrono::steady_clock::now();
-    std::size_t pendingRows = 0;
+    std::size_t pendingRows = 0, unflushedRows = 0;
     try {
         for (;;) {
             const bool stopping = stop_.load(std::memory_order_acquire);
@@ -83,7 +83,7 @@ void Recorder::writerLoop() {
                     ++pendingRows;
                     if (pendingRows == kChunkRows) {
                         format_->writeRows(chunk.data(), pendingRows, cols);
-                        rows_ += pendingRows;
+                        unflushedRows += pendingRows;
                         chunk.clear();
                         pendingRows = 0;
                     }
@@ -93,11 +93,13 @@ void Recorder::writerLoop() {
             if ((now - lastFlush >= kFlushPeriod || (stopping && n == 0))) {
                 if (pendingRows) {
                     format_->writeRows(chunk.data(), pendingRows, cols);
-                    rows_ += pendingRows;
+                    unflushedRows += pendingRows;
                     chunk.clear();
                     pendingRows = 0;
                 }
                 format_->flush();
+                rows_ += unflushedRows;  // on disk (verified for MAT) from here on
+                unflushedRows = 0;
                 lastFlush = now;
             }
             if (stopping && n == 0 && ring_.size() == 0) break;

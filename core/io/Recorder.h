@@ -44,7 +44,7 @@ public:
     void close();
 
     std::uint64_t dropped() const noexcept { return ring_.dropped(); }
-    std::uint64_t rowsWritten() const noexcept { return rows_.load(); }
+    std::uint64_t rowsWritten() const noexcept { return rows_.load(); }  // flushed without error
     const std::string& path() const noexcept { return path_; }
 
 private:
