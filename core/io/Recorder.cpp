@@ -32,6 +32,9 @@ void validateRecordPath(const std::string& path) {
 Recorder::Recorder(const std::string& path, const RecordingInfo& info, RingFullPolicy policy)
     : path_(path), info_(info), policy_(policy), ring_(kRingCapacity) {
     validateRecordPath(path);
+    if (info_.supplies.empty()) {
+        throw std::invalid_argument("--record '" + path + "': no supply lane to record (replay needs at least one)");
+    }
     const auto header = headerJson(info_);
     const auto columns = recordingColumns(info_);
     if (std::filesystem::path(path).extension() == ".csv") format_ = makeCsvFormat(path, header, columns);

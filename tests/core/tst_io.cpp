@@ -324,6 +324,16 @@ private slots:
         QVERIFY(!io::toJson(rep)["complete"].get<bool>());
     }
 
+    // A recording without a lane could not be replayed: refused before the file is created.
+    void recorderRefusesNoSupplies() {
+        QTemporaryDir dir;
+        auto info = infoFor(shortRun(1.0));
+        info.supplies.clear();
+        const std::string path = dir.filePath("none.csv").toStdString();
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, io::Recorder(path, info));
+        QVERIFY(!std::filesystem::exists(path));
+    }
+
     void replayRejectsOtherFiles() {
         QTemporaryDir dir;
         const std::string path = dir.filePath("x.csv").toStdString();
