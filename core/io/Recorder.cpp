@@ -32,6 +32,9 @@ void validateRecordPath(const std::string& path) {
 Recorder::Recorder(const std::string& path, const RecordingInfo& info, RingFullPolicy policy)
     : path_(path), info_(info), policy_(policy), ring_(kRingCapacity) {
     validateRecordPath(path);
+    if (info_.supplies.empty()) {
+        throw std::invalid_argument("--record '" + path + "': no supply lane to record (replay needs at least one)");
+    }
     const auto header = headerJson(info_);
     const auto columns = recordingColumns(info_);
     if (std::filesystem::path(path).extension() == ".csv") format_ = makeCsvFormat(path, header, columns);
@@ -63,7 +66,7 @@ void Recorder::writerLoop() {
     chunk.reserve(kChunkRows * cols);
     std::vector<experiment::Sample> batch(1024);
     auto lastFlush = std::chrono::steady_clock::now();
-    std::size_t pendingRows = 0;
+    std::size_t pendingRows = 0, unflushedRows = 0;
     try {
         for (;;) {
             const bool stopping = stop_.load(std::memory_order_acquire);
@@ -83,7 +86,7 @@ void Recorder::writerLoop() {
                     ++pendingRows;
                     if (pendingRows == kChunkRows) {
                         format_->writeRows(chunk.data(), pendingRows, cols);
-                        rows_ += pendingRows;
+                        unflushedRows += pendingRows;
                         chunk.clear();
                         pendingRows = 0;
                     }
@@ -93,11 +96,13 @@ void Recorder::writerLoop() {
             if ((now - lastFlush >= kFlushPeriod || (stopping && n == 0))) {
                 if (pendingRows) {
                     format_->writeRows(chunk.data(), pendingRows, cols);
-                    rows_ += pendingRows;
+                    unflushedRows += pendingRows;
                     chunk.clear();
                     pendingRows = 0;
                 }
                 format_->flush();
+                rows_ += unflushedRows;  // on disk (verified for MAT) from here on
+                unflushedRows = 0;
                 lastFlush = now;
             }
             if (stopping && n == 0 && ring_.size() == 0) break;
@@ -119,7 +124,7 @@ void Recorder::close() {
     closed_ = true;
     stop_.store(true, std::memory_order_release);
     if (writer_.joinable()) writer_.join();
-    if (!error_.empty()) throw std::runtime_error(path_ + ": recording failed: " + error_);
+    if (!error_.empty()) throw std::runtime_error(error_);  // names the file and the reason (errno)
     format_->finish();
 }
 
