@@ -95,7 +95,23 @@ int runHardware(experiment::RunnerConfig cfg, const HardwareRunOptions& hw, bool
     gInterrupted.store(false);
     auto oldInt = std::signal(SIGINT, onInterrupt);
     auto oldTerm = std::signal(SIGTERM, onInterrupt);
-    live.start();  // connects and activates; throws with host, port and cause
+    try {
+        live.start();  // connects and activates; throws with host, port and cause
+    } catch (const std::exception& e) {
+        std::signal(SIGINT, oldInt);
+        std::signal(SIGTERM, oldTerm);
+        if (json) {  // --json promises exactly one object, also when the rig never started
+            nlohmann::json j;
+            j["ok"] = false;
+            j["error"] = std::string("activation failed: ") + e.what();
+            j["experiment"] = cfg.experiment.id;
+            j["backend"] = hw.url;
+            j["hardware"] = {{"url", hw.url}, {"activated", false}};
+            std::cout << j.dump(2) << '\n';
+        }
+        std::fprintf(stderr, "ehss-cli: run failed: activation failed: %s\n", e.what());
+        return 1;
+    }
     bool interrupted = false;
     while (!live.waitEnded(0.02)) {
         if (supervisor.tripped() || gInterrupted.load()) {

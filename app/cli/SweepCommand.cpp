@@ -15,6 +15,7 @@
 #include "Commands.h"
 #include "experiment/RunReport.h"
 #include "experiment/Sweep.h"
+#include "model/JsonFile.h"
 #include "model/PlantProfile.h"
 
 namespace ehss::cli {
@@ -262,13 +263,7 @@ int runMerge(Args& args) {
     if (!csvPath.empty()) checkWritable("--csv", csvPath);
     std::vector<nlohmann::json> docs;
     for (const auto& f : files) {
-        std::ifstream in(f);
-        if (!in) throw std::invalid_argument("merge: cannot open '" + f + "'");
-        try {
-            docs.push_back(nlohmann::json::parse(in));
-        } catch (const nlohmann::json::parse_error& e) {
-            throw std::invalid_argument("merge: '" + f + "' is not valid JSON (" + e.what() + ")");
-        }
+        docs.push_back(model::readJsonFile(f, "sweep document"));
     }
     const nlohmann::json merged = experiment::mergeSweepDocuments(docs, files);
     std::vector<std::string> keys;

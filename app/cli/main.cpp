@@ -9,6 +9,7 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "ehss/Version.h"
+#include "model/JsonFile.h"
 
 namespace {
 
@@ -29,6 +30,17 @@ const char* kHelp =
     "\n"
     "Run 'ehss-cli COMMAND --help' for the options of a command.\n";
 
+// The one table of commands: the dispatcher and the unknown-command message both read it.
+struct Command {
+    const char* name;
+    int (*run)(ehss::cli::Args&);
+};
+constexpr Command kCommands[] = {
+    {"list", ehss::cli::runList},        {"run", ehss::cli::runRun},       {"bench", ehss::cli::runBench},
+    {"sweep", ehss::cli::runSweepCommand}, {"merge", ehss::cli::runMerge}, {"replay", ehss::cli::runReplay},
+    {"paper", ehss::cli::runPaper},
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,14 +60,13 @@ int main(int argc, char** argv) {
             return 0;
         }
         Args args(argc, argv, 2);
-        if (cmd == "list") return runList(args);
-        if (cmd == "run") return runRun(args);
-        if (cmd == "bench") return runBench(args);
-        if (cmd == "sweep") return runSweepCommand(args);
-        if (cmd == "merge") return runMerge(args);
-        if (cmd == "replay") return runReplay(args);
-        if (cmd == "paper") return runPaper(args);
-        throw UsageError("unknown command '" + cmd + "'; allowed: list, run, bench (see --help)");
+        for (const Command& c : kCommands) {
+            if (cmd == c.name) return c.run(args);
+        }
+        std::string names;
+        for (const Command& c : kCommands) names += (names.empty() ? "" : ", ") + std::string(c.name);
+        throw UsageError("unknown command '" + ehss::model::quoteCapped(cmd) + "'; allowed: " + names +
+                         ", --help, --version");
     } catch (const UsageError& e) {
         std::fprintf(stderr, "ehss-cli: %s\n", e.what());
         return 2;

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -19,7 +20,7 @@ namespace ehss::experiment {
 namespace {
 
 constexpr std::size_t kMinRows = 4;
-constexpr std::size_t kMaxQuotedField = 40;  // characters of a bad field quoted in a message
+constexpr std::size_t kMaxQuotedField = 80;  // characters of a bad field quoted in a message
 
 std::string formatNumber(double value) {
     char buf[32];
@@ -207,6 +208,10 @@ std::unique_ptr<Reference> parseCsvReference(const std::string& text, const std:
 
 std::unique_ptr<Reference> loadCsvReference(const std::string& path, const CsvReferenceSpec& spec) {
     validate(spec, path);
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        throw std::invalid_argument(path + ": is a directory, not a CSV reference file");
+    }
     std::ifstream file(path, std::ios::binary);
     if (!file) throw std::invalid_argument(path + ": cannot open the CSV reference file");
     std::ostringstream content;

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/JsonFile.h"
+
 namespace ehss::experiment {
 
 namespace {
@@ -94,9 +96,19 @@ double number(const nlohmann::json& j, const char* key, double def, const std::s
     if (!j.contains(key)) return def;
     const auto& v = j.at(key);
     if (!v.is_number()) {
-        throw std::invalid_argument(where + ": '" + key + "' must be a number, got " + v.dump());
+        throw std::invalid_argument(where + ": '" + key + "' must be a number, got " + model::quoteJson(v));
     }
     return v.get<double>();
+}
+
+// Every experiment, from a file or a bare CSV reference, runs at most a day.
+constexpr double kMaxDuration_s = 24 * 3600.0;
+
+void checkDuration(double duration_s, const std::string& what) {
+    if (!(duration_s > 0.0 && duration_s <= kMaxDuration_s)) {
+        throw std::invalid_argument(what + " = " + model::formatValue(duration_s) +
+                                    " s is out of range (0, 86400] s");
+    }
 }
 
 }  // namespace
@@ -138,7 +150,7 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::string& src,
         bool known = false;
         for (const char* k : kKeys) known = known || it.key() == k;
         if (!known) {
-            throw std::invalid_argument(src + ": unknown key '" + it.key() +
+            throw std::invalid_argument(src + ": unknown key '" + model::quoteCapped(it.key()) +
                                         "'; allowed: id, title, duration_s, reference, parameters");
         }
     }
@@ -146,11 +158,11 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::string& src,
         throw std::invalid_argument(src + ": 'reference' object is required");
     }
     const auto& r = j["reference"];
-    const std::string type = r.value("type", "");
     const std::string where = src + ": reference";
+    const std::string type = model::optionalString(r, "type", "", where);
     Experiment e;
     if (type == "builtin") {
-        e = makeBuiltinExperiment(r.value("id", ""));
+        e = makeBuiltinExperiment(model::optionalString(r, "id", "", where));
     } else if (type == "harmonic") {
         HarmonicSpec h;
         h.offset_m = number(r, "offset_m", h.offset_m, where);
@@ -169,7 +181,7 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::string& src,
             if (!m.is_array() || m.size() != 3 || !m[0].is_number() || !m[1].is_number() ||
                 !m[2].is_number()) {
                 throw std::invalid_argument(where + ": moves[" + std::to_string(i) +
-                                            "] must be [start_s, duration_s, target_m], got " + m.dump());
+                                            "] must be [start_s, duration_s, target_m], got " + model::quoteJson(m));
             }
             s.moves.push_back({m[0].get<double>(), m[1].get<double>(), m[2].get<double>()});
             ++i;
@@ -184,11 +196,11 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::string& src,
         s.speed_m_s = number(r, "speed_m_s", s.speed_m_s, where);
         s.blend_s = number(r, "blend_s", s.blend_s, where);
         s.hold_s = number(r, "hold_s", s.hold_s, where);
-        if (r.contains("returning")) s.returning = r["returning"].get<bool>();
+        s.returning = model::optionalBool(r, "returning", s.returning, where);
         s.duration_s = number(j, "duration_s", 0.0, src);
         e.reference = makeRamp(s);
     } else if (type == "csv") {
-        const std::string file = r.value("file", "");
+        const std::string file = model::optionalString(r, "file", "", where);
         if (file.empty()) throw std::invalid_argument(where + ": 'file' is required for type csv");
         std::filesystem::path p(file);
         if (p.is_relative()) p = std::filesystem::path(baseDir) / p;
@@ -196,16 +208,13 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::string& src,
         c.smoothing = number(r, "smoothing", 0.0, where);
         e.reference = loadCsvReference(p.string(), c);
     } else {
-        throw std::invalid_argument(where + ": unknown type '" + type +
+        throw std::invalid_argument(where + ": unknown type '" + model::quoteCapped(type) +
                                     "'; allowed: harmonic, steps, ramp, csv, builtin");
     }
-    e.id = j.value("id", e.id.empty() ? std::filesystem::path(src).stem().string() : e.id);
-    e.title = j.value("title", e.title.empty() ? e.reference->describe() : e.title);
+    e.id = model::optionalString(j, "id", e.id.empty() ? std::filesystem::path(src).stem().string() : e.id, src);
+    e.title = model::optionalString(j, "title", e.title.empty() ? e.reference->describe() : e.title, src);
     e.duration_s = number(j, "duration_s", e.duration_s > 0 ? e.duration_s : e.reference->duration_s(), src);
-    if (!(e.duration_s > 0.0 && e.duration_s <= 24 * 3600.0)) {
-        throw std::invalid_argument(src + ": 'duration_s' = " + model::formatValue(e.duration_s) +
-                                    " s is out of range (0, 86400] s");
-    }
+    checkDuration(e.duration_s, src + ": 'duration_s'");
     if (j.contains("parameters")) {
         model::ParameterSet check;
         check.mergeJson(j["parameters"], src + ": parameters");  // validates every entry
@@ -224,15 +233,10 @@ Experiment experimentFromJson(const nlohmann::json& j, const std::string& src,
 }
 
 Experiment loadExperimentFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::invalid_argument(path + ": cannot open experiment file");
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw std::invalid_argument(path + ": not valid JSON (" + std::string(e.what()) + ")");
-    }
-    return experimentFromJson(j, path, std::filesystem::path(path).parent_path().string());
+    const nlohmann::json j = model::readJsonFile(path, "experiment file");
+    return model::withJsonErrors(path, [&] {
+        return experimentFromJson(j, path, std::filesystem::path(path).parent_path().string());
+    });
 }
 
 Experiment resolveExperiment(const std::string& nameOrPath) {
@@ -245,6 +249,7 @@ Experiment resolveExperiment(const std::string& nameOrPath) {
         e.reference = loadCsvReference(nameOrPath, {});
         e.title = "CSV reference " + p.filename().string();
         e.duration_s = e.reference->duration_s();
+        checkDuration(e.duration_s, nameOrPath + ": duration (the last sample time)");
         return e;
     }
     return makeBuiltinExperiment(nameOrPath);  // throws with the list

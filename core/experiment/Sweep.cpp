@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "experiment/RunReport.h"
+#include "model/JsonFile.h"
 #include "model/SensorModel.h"
 
 namespace ehss::experiment {
@@ -431,9 +432,55 @@ nlohmann::json sweepDocument(const SweepSpec& spec, const nlohmann::json& header
     return j;
 }
 
+namespace {
+
+// The keys merge reads from a shard, checked before any is used: errors name the file and the
+// JSON pointer of the key.
+void checkShard(const nlohmann::json& doc, const std::string& name) {
+    auto bad = [&](const std::string& pointer, const std::string& expected, const nlohmann::json& v) {
+        throw std::invalid_argument(name + ": " + pointer + " must be " + expected + ", got " +
+                                    std::string(v.type_name()) + " " + model::quoteJson(v));
+    };
+    if (!doc.is_object()) bad("the document", "a JSON object (a sweep document)", doc);
+    if (doc.contains("interrupted") && !doc["interrupted"].is_boolean()) {
+        bad("/interrupted", "true or false", doc["interrupted"]);
+    }
+    if (!doc.contains("points")) return;
+    if (!doc["points"].is_array()) bad("/points", "an array", doc["points"]);
+    for (std::size_t i = 0; i < doc["points"].size(); ++i) {
+        const auto& p = doc["points"][i];
+        const std::string at = "/points/" + std::to_string(i);
+        if (!p.is_object()) bad(at, "an object", p);
+        if (!p.contains("index") || !p["index"].is_number_unsigned()) {
+            bad(at + "/index", "a whole number >= 0", p.contains("index") ? p["index"] : nlohmann::json());
+        }
+        if (p.contains("ok") && !p["ok"].is_boolean()) bad(at + "/ok", "true or false", p["ok"]);
+        for (const char* k : {"supplies", "values", "saving_vs_fixed"}) {
+            if (p.contains(k) && !p[k].is_object()) bad(at + "/" + k, "an object", p[k]);
+        }
+    }
+    if (doc.contains("sweep")) {
+        const auto& sw = doc["sweep"];
+        if (!sw.is_object()) bad("/sweep", "an object", sw);
+        if (!sw.contains("total_points") || !sw["total_points"].is_number_unsigned()) {
+            bad("/sweep/total_points", "a whole number >= 0", sw.value("total_points", nlohmann::json()));
+        }
+        if (sw.contains("params") && !sw["params"].is_array()) bad("/sweep/params", "an array", sw["params"]);
+        for (std::size_t i = 0; sw.contains("params") && i < sw["params"].size(); ++i) {
+            const auto& k = sw["params"][i];
+            if (!k.is_object() || !k.contains("key") || !k["key"].is_string()) {
+                bad("/sweep/params/" + std::to_string(i), "an object with a string 'key'", k);
+            }
+        }
+    }
+}
+
+}  // namespace
+
 nlohmann::json mergeSweepDocuments(const std::vector<nlohmann::json>& docs,
                                    const std::vector<std::string>& names) {
     if (docs.empty()) throw std::invalid_argument("merge: no input files");
+    for (std::size_t f = 0; f < docs.size(); ++f) checkShard(docs[f], names[f]);
     auto identity = [](const nlohmann::json& d) {
         nlohmann::json id = d;
         for (const char* k : {"shard", "points", "pareto", "missing", "interrupted"}) id.erase(k);

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/JsonFile.h"
+
 namespace ehss::model {
 
 namespace {
@@ -220,7 +222,7 @@ std::size_t ParameterRegistry::indexOf(std::string_view key) const {
             break;
         }
     }
-    throw ParameterError("unknown parameter '" + std::string(key) + "'" + hint +
+    throw ParameterError("unknown parameter '" + quoteCapped(key) + "'" + hint +
                          "; 'ehss-cli list' prints every parameter");
 }
 
@@ -252,7 +254,7 @@ void ParameterSet::set(std::string_view key, double value) {
 void ParameterSet::assign(std::string_view assignment) {
     const auto eq = assignment.find('=');
     if (eq == std::string_view::npos || eq == 0) {
-        throw ParameterError("expected KEY=VALUE, got '" + std::string(assignment) + "'");
+        throw ParameterError("expected KEY=VALUE, got '" + quoteCapped(assignment) + "'");
     }
     const std::string key(assignment.substr(0, eq));
     const std::string text(assignment.substr(eq + 1));
@@ -269,7 +271,7 @@ void ParameterSet::assign(std::string_view assignment) {
             set(key, c);
             return;
         }
-        throw ParameterError("parameter '" + key + "' = '" + text + "' is not a number" +
+        throw ParameterError("parameter '" + key + "' = '" + quoteCapped(text) + "' is not a number" +
                              (s.choices.empty() ? "" : " or a choice name") + "; expected " + s.unit + " in " +
                              s.rangeText());
     }
@@ -315,13 +317,22 @@ nlohmann::json ParameterSet::toJson() const {
 }
 
 namespace {
-void flatten(const nlohmann::json& j, const std::string& prefix,
+// Parameter keys are "group.name": {"plant": {"mass": 15}} nests two levels. Deeper nesting is
+// refused before it is walked, so no file can exhaust the stack here.
+constexpr int kMaxParameterNesting = 4;
+
+void flatten(const nlohmann::json& j, const std::string& prefix, int depth,
              std::vector<std::pair<std::string, const nlohmann::json*>>& out,
              const std::string& sourceName) {
+    if (depth > kMaxParameterNesting) {
+        throw ParameterError(sourceName + ": parameter object '" + quoteCapped(prefix) + "' is nested " +
+                             std::to_string(depth) + " levels deep; at most " +
+                             std::to_string(kMaxParameterNesting) + " are allowed (keys are group.name)");
+    }
     for (auto it = j.begin(); it != j.end(); ++it) {
         const std::string key = prefix.empty() ? it.key() : prefix + "." + it.key();
         if (it->is_object()) {
-            flatten(*it, key, out, sourceName);
+            flatten(*it, key, depth + 1, out, sourceName);
         } else {
             out.emplace_back(key, &*it);
         }
@@ -335,7 +346,7 @@ void ParameterSet::mergeJson(const nlohmann::json& json, const std::string& sour
                              std::string(json.type_name()));
     }
     std::vector<std::pair<std::string, const nlohmann::json*>> entries;
-    flatten(json, "", entries, sourceName);
+    flatten(json, "", 1, entries, sourceName);
     ParameterSet next = *this;  // all-or-nothing
     for (const auto& [key, value] : entries) {
         const auto& reg = ParameterRegistry::instance();
@@ -357,7 +368,7 @@ void ParameterSet::mergeJson(const nlohmann::json& json, const std::string& sour
         } else {
             throw ParameterError(sourceName + ": parameter '" + key + "' must be a number in " +
                                  s.unit + ", got " + std::string(value->type_name()) + " " +
-                                 value->dump() + "; allowed range " + s.rangeText());
+                                 quoteJson(*value) + "; allowed range " + s.rangeText());
         }
         try {
             next.set(key, v);
@@ -374,13 +385,11 @@ void ParameterSet::mergeJson(const nlohmann::json& json, const std::string& sour
 }
 
 void ParameterSet::loadFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw ParameterError(path + ": cannot open parameter file for reading");
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw ParameterError(path + ": not valid JSON (" + std::string(e.what()) + ")");
+        j = readJsonFile(path, "parameter file");
+    } catch (const JsonError& e) {
+        throw ParameterError(e.what());
     }
     mergeJson(j, path);
 }

@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/JsonFile.h"
+
 #include "model/Parameters.h"
 
 namespace ehss::rig {
@@ -113,7 +115,7 @@ FormatRange formatRange(ValueFormat f) {
 
 double number(const json& v, const std::string& src, const std::string& field) {
     if (!v.is_number()) {
-        fail(src, "'" + field + "' must be a number, got " + std::string(v.type_name()) + " " + v.dump());
+        fail(src, "'" + field + "' must be a number, got " + std::string(v.type_name()) + " " + model::quoteJson(v));
     }
     const double d = v.get<double>();
     if (!std::isfinite(d)) fail(src, "'" + field + "' = " + fmt(d) + " is not finite");
@@ -122,7 +124,7 @@ double number(const json& v, const std::string& src, const std::string& field) {
 
 std::pair<double, double> range(const json& v, const std::string& src, const std::string& field) {
     if (!v.is_array() || v.size() != 2) {
-        fail(src, "'" + field + "' must be a two-element array [low, high], got " + v.dump());
+        fail(src, "'" + field + "' must be a two-element array [low, high], got " + model::quoteJson(v));
     }
     return {number(v[0], src, field + "[0]"), number(v[1], src, field + "[1]")};
 }
@@ -164,7 +166,7 @@ const char* allowedTypeText(SignalId id) {
 SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
     const std::string name = signalName(id);
     const std::string where = src + ": signal '" + name + "'";
-    if (!j.is_object()) throw RegisterMapError(where + ": expected an object, got " + j.dump());
+    if (!j.is_object()) throw RegisterMapError(where + ": expected an object, got " + model::quoteJson(j));
     const Kind kind = kindOf(id);
     const bool analog = kind != Kind::Bits && kind != Kind::Word;
     static const char* kAnalogFields[] = {"type", "address", "format", "word_order", "raw", "eng",
@@ -212,14 +214,14 @@ SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
     }
     s.address = static_cast<int>(addr);
     if (j.contains("format")) {
-        const std::string f = j["format"].is_string() ? j["format"].get<std::string>() : j["format"].dump();
+        const std::string f = j["format"].is_string() ? j["format"].get<std::string>() : model::quoteJson(j["format"]);
         if (f == "uint16") s.format = ValueFormat::Uint16;
         else if (f == "int16") s.format = ValueFormat::Int16;
         else if (f == "uint32") s.format = ValueFormat::Uint32;
         else if (f == "int32") s.format = ValueFormat::Int32;
         else if (f == "float32") s.format = ValueFormat::Float32;
         else {
-            throw RegisterMapError(where + ": unknown 'format' = '" + f +
+            throw RegisterMapError(where + ": unknown 'format' = '" + model::quoteCapped(f) +
                                    "'; allowed: uint16, int16, uint32, int32, float32");
         }
     }
@@ -231,7 +233,7 @@ SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
         if (w == "high_first") s.wordOrder = WordOrder::HighFirst;
         else if (w == "low_first") s.wordOrder = WordOrder::LowFirst;
         else {
-            throw RegisterMapError(where + ": unknown 'word_order' = " + j["word_order"].dump() +
+            throw RegisterMapError(where + ": unknown 'word_order' = " + model::quoteJson(j["word_order"]) +
                                    "; allowed: high_first, low_first");
         }
     }
@@ -265,13 +267,13 @@ SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
                                    ", " + fmt(fr.hi) + "]");
         }
     }
-    const std::string unit = j["unit"].is_string() ? j["unit"].get<std::string>() : j["unit"].dump();
+    const std::string unit = j["unit"].is_string() ? j["unit"].get<std::string>() : model::quoteJson(j["unit"]);
     double toSi = 0.0;
     for (const auto& u : kUnits) {
         if (u.kind == kind && unit == u.name) toSi = u.toSi;
     }
     if (toSi == 0.0) {
-        throw RegisterMapError(where + ": 'unit' = '" + unit + "' is not allowed for this signal; allowed: " +
+        throw RegisterMapError(where + ": 'unit' = '" + model::quoteCapped(unit) + "' is not allowed for this signal; allowed: " +
                                allowedUnits(kind));
     }
     s.unit = unit;
@@ -421,10 +423,10 @@ RegisterMap RegisterMap::fromJson(const json& j, const std::string& src) {
         }
     }
     if (j.contains("format") && j["format"] != "ehss-register-map") {
-        fail(src, "'format' = " + j["format"].dump() + "; expected \"ehss-register-map\"");
+        fail(src, "'format' = " + model::quoteJson(j["format"]) + "; expected \"ehss-register-map\"");
     }
     if (j.contains("version") && j["version"] != 1) {
-        fail(src, "'version' = " + j["version"].dump() + " is not supported; allowed: 1");
+        fail(src, "'version' = " + model::quoteJson(j["version"]) + " is not supported; allowed: 1");
     }
     RegisterMap m;
     m.sourceName = src;
@@ -511,15 +513,14 @@ RegisterMap RegisterMap::fromJson(const json& j, const std::string& src) {
 }
 
 RegisterMap RegisterMap::loadFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw RegisterMapError(path + ": cannot open register map for reading");
-    json j;
+    // Strict: content after the closing brace (a second object, a stray limit) is refused with
+    // its line and column, never silently dropped.
     try {
-        in >> j;
-    } catch (const json::exception& e) {
-        throw RegisterMapError(path + ": not valid JSON (" + std::string(e.what()) + ")");
+        const json j = model::readJsonFile(path, "register map");
+        return model::withJsonErrors(path, [&] { return fromJson(j, path); });
+    } catch (const model::JsonError& e) {
+        throw RegisterMapError(e.what());
     }
-    return fromJson(j, path);
 }
 
 RegisterMap RegisterMap::defaultMap() {

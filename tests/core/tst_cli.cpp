@@ -1,5 +1,7 @@
 // ehss-cli end to end: exit codes (0 ok, 2 bad usage or input, 1 run failure), the JSON
 // report, and error messages that name the field, value, unit and range.
+#include <QDir>
+#include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -83,6 +85,103 @@ private slots:
         QCOMPARE(r.exitCode, code);
         QVERIFY2(QString(r.err).contains(message), r.err.constData());
         QVERIFY(r.out.isEmpty() || args.isEmpty());
+    }
+
+    // Every file the CLI reads: a bad one exits 2 with the file, the key or position and the
+    // problem; never a raw library message, never a crash (50,000 levels of nesting).
+    void badFiles_data() {
+        QTest::addColumn<QString>("name");     // created in a temporary directory
+        QTest::addColumn<QByteArray>("text");  // "<dir>": name is a directory
+        QTest::addColumn<QStringList>("args");  // "%1": the path of name
+        QTest::addColumn<QString>("message");
+        const QByteArray deep = QByteArray("{\"a\":").repeated(50000) + "1" + QByteArray("}").repeated(50000);
+        const QByteArray shard = R"({"sweep": {"total_points": 1}, "points": [%1]})";
+        auto withPoint = [&](const char* p) { return QByteArray(shard).replace("%1", p); };
+        const QStringList run{"run", "%1"}, params{"run", "harmonic", "--params", "%1"}, merge{"merge", "%1"};
+        QTest::newRow("experiment number overflow") << "e.json" << QByteArray(R"({"reference": {"type": "harmonic", "offset_m": 1e999}})")
+                                                    << run << "line 1, column 48: number '1e999' does not fit a double";
+        QTest::newRow("experiment id not a string") << "e.json" << QByteArray(R"({"id": 5, "reference": {"type": "harmonic"}})")
+                                                    << run << "'id' must be a string, got number 5";
+        QTest::newRow("experiment title not a string") << "e.json" << QByteArray(R"({"title": [1], "reference": {"type": "harmonic"}})")
+                                                       << run << "'title' must be a string, got array [1]";
+        QTest::newRow("reference type not a string") << "e.json" << QByteArray(R"({"reference": {"type": 3}})")
+                                                     << run << "reference: 'type' must be a string, got number 3";
+        QTest::newRow("reference id not a string") << "e.json" << QByteArray(R"({"reference": {"type": "builtin", "id": 3}})")
+                                                   << run << "reference: 'id' must be a string, got number 3";
+        QTest::newRow("reference file not a string") << "e.json" << QByteArray(R"({"reference": {"type": "csv", "file": true}})")
+                                                     << run << "reference: 'file' must be a string, got boolean true";
+        QTest::newRow("returning a string") << "e.json" << QByteArray(R"({"reference": {"type": "ramp", "returning": "yes"}})")
+                                            << run << "reference: 'returning' must be true or false, got string \"yes\"";
+        QTest::newRow("experiment is a directory") << "d.json" << QByteArray("<dir>") << run
+                                                   << "cannot read the experiment file: it is a directory";
+        QTest::newRow("experiment 50000 deep") << "e.json" << deep << run << "line 1, column 321: nesting deeper than 64 levels";
+        QTest::newRow("experiment parameters too deep") << "e.json"
+            << QByteArray(R"({"reference": {"type": "harmonic"}, "parameters": {"a": {"b": {"c": {"d": {"e": 1}}}}}})")
+            << run << "parameters: parameter object 'a.b.c.d' is nested 5 levels deep";
+        QTest::newRow("experiment long value capped") << "e.json"
+            << QByteArray(R"({"reference": {"type": "harmonic", "offset_m": ")") + QByteArray(8000, 'x') + "\"}}" << run
+            << "'offset_m' must be a number, got \"" + QString(79, 'x') + "...";
+        QTest::newRow("csv past the duration cap") << "t.csv" << QByteArray("0,0\n1,0.1\n2,0.2\n1e9,0.3\n") << run
+                                                   << "duration (the last sample time) = 1e+09 s is out of range (0, 86400] s";
+        QTest::newRow("params number overflow") << "p.json" << QByteArray(R"({"vspc.alpha": 1e999})") << params
+                                                << "line 1, column 16: number '1e999' does not fit a double";
+        QTest::newRow("params is a directory") << "p.json" << QByteArray("<dir>") << params
+                                               << "cannot read the parameter file: it is a directory";
+        QTest::newRow("params 50000 deep") << "p.json" << deep << params << "nesting deeper than 64 levels";
+        QTest::newRow("shard number overflow") << "s.json" << withPoint(R"({"index": 0, "x": -1e400})") << merge
+                                               << "number '-1e400' does not fit a double";
+        QTest::newRow("shard point not an object") << "s.json" << withPoint("5") << merge
+                                                   << "/points/0 must be an object, got number 5";
+        QTest::newRow("shard ok not a boolean") << "s.json" << withPoint(R"({"index": 0, "ok": "yes"})") << merge
+                                                << "/points/0/ok must be true or false, got string \"yes\"";
+        QTest::newRow("shard index not a number") << "s.json" << withPoint(R"({"index": "0"})") << merge
+                                                  << "/points/0/index must be a whole number >= 0, got string \"0\"";
+        QTest::newRow("shard interrupted not a boolean") << "s.json"
+            << QByteArray(R"({"sweep": {"total_points": 1}, "points": [], "interrupted": 1})") << merge
+            << "/interrupted must be true or false, got number 1";
+        QTest::newRow("shard is a directory") << "s.json" << QByteArray("<dir>") << merge
+                                              << "cannot read the sweep document: it is a directory";
+    }
+    void badFiles() {
+        QFETCH(QString, name);
+        QFETCH(QByteArray, text);
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(name);
+        if (text == "<dir>") {
+            QVERIFY(QDir().mkdir(path));
+        } else {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        }
+        args.replaceInStrings("%1", path);
+        const Result r = cli(args);
+        QCOMPARE(r.exitCode, 2);
+        const QString err = QString::fromUtf8(r.err);
+        QVERIFY2(err.contains(path + ": ") && err.contains(message), r.err.constData());
+        QVERIFY2(!err.contains("json.exception") && err.size() < 600, r.err.constData());
+    }
+
+    void unknownCommandListsEveryCommand() {
+        const Result r = cli({"fly"});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains("unknown command 'fly'; allowed: list, run, bench, sweep, merge, replay, paper, "
+                                "--help, --version"),
+                 r.err.constData());
+    }
+
+    // --json prints exactly one object also when the rig cannot be activated (nothing listens
+    // on port 1): ok = false with the error, exit 1.
+    void hardwareActivationFailureJson() {
+        const Result r = cli({"run", "harmonic", "--backend", "modbus://127.0.0.1:1", "--json", "--no-rt"});
+        QCOMPARE(r.exitCode, 1);
+        const auto j = nlohmann::json::parse(r.out.toStdString());  // throws unless exactly one object
+        QVERIFY(j.is_object());
+        QCOMPARE(j["ok"].get<bool>(), false);
+        QVERIFY2(j["error"].get<std::string>().find("127.0.0.1") != std::string::npos, r.out.constData());
+        QVERIFY(r.err.contains("run failed"));
     }
 
     void runFailureExitsOne() {

@@ -1,5 +1,7 @@
 // Parameter metadata, validation and JSON files: each class of bad input gives an error that
 // names the key, the value, the unit and the allowed range, and leaves the set unchanged.
+#include <QDir>
+#include <QFile>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -171,6 +173,64 @@ private slots:
             QVERIFY2(QString(e.what()).startsWith("setup.json"), e.what());
         }
         QVERIFY(p == before);  // all or nothing
+    }
+
+    // Bad parameter files: the message names the file, the position or key and the problem
+    // (never a raw library message), and nothing deeper than a few levels is walked.
+    void badFiles_data() {
+        QTest::addColumn<QString>("text");  // "<dir>": the path is a directory
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("number overflows a double") << R"({"vspc.alpha": 1e999})"
+                                                   << "line 1, column 16: number '1e999' does not fit a double";
+        QTest::newRow("negative overflow") << "{\n \"plant.load_force\": -2e400}"
+                                           << "line 2, column 22: number '-2e400' does not fit a double";
+        QTest::newRow("directory") << "<dir>" << "cannot read the parameter file: it is a directory";
+        QTest::newRow("object 50000 deep") << QString("{\"a\":").repeated(50000) + "1" + QString("}").repeated(50000)
+                                           << "nesting deeper than 64 levels";
+        QTest::newRow("array 50000 deep") << QString("[").repeated(50000) + QString("]").repeated(50000)
+                                          << "line 1, column 65: nesting deeper than 64 levels";
+        QTest::newRow("parameters nested 6 deep") << R"({"a": {"b": {"c": {"d": {"e": {"f": 1}}}}}})"
+                                                  << "parameter object 'a.b.c.d' is nested 5 levels deep; at most 4";
+        QTest::newRow("long value capped") << "{\"vspc.alpha\": \"" + QString("x").repeated(8000) + "\"}"
+                                           << "got string \"" + QString("x").repeated(79) + "...;";
+        QTest::newRow("trailing content") << R"({"vspc.alpha": 0.8} {"vspc.alpha": 0.9})"
+                                          << "line 1, column 21: syntax error while parsing value - unexpected";
+    }
+    void badFiles() {
+        QFETCH(QString, text);
+        QFETCH(QString, expected);
+        QTemporaryDir dir;
+        const QString path = dir.filePath("p.json");
+        if (text == "<dir>") {
+            QVERIFY(QDir().mkdir(path));
+        } else {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text.toUtf8());
+        }
+        ParameterSet p;
+        try {
+            p.loadFile(path.toStdString());
+            QFAIL("no error");
+        } catch (const ParameterError& e) {
+            const QString m = e.what();
+            QVERIFY2(m.startsWith(path + ": ") && m.contains(expected), e.what());
+            QVERIFY2(!m.contains("json.exception") && m.size() < 400, e.what());
+        }
+    }
+
+    // A parameter object nested 50,000 levels (built, not parsed) is refused before it is walked.
+    void deepObjectRefused() {
+        nlohmann::json j = nlohmann::json::object();
+        nlohmann::json* leaf = &j;
+        for (int i = 0; i < 50000; ++i) leaf = &((*leaf)["plant"] = nlohmann::json::object());
+        ParameterSet p;
+        try {
+            p.mergeJson(j, "deep.json");
+            QFAIL("no error");
+        } catch (const ParameterError& e) {
+            QVERIFY2(QString(e.what()).startsWith("deep.json: parameter object 'plant.plant.plant.plant"), e.what());
+        }
     }
 
     void unreadableFiles() {

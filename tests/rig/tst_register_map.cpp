@@ -1,5 +1,8 @@
 // Register map files: the default map, value encodings, and bad maps rejected with messages
 // that name the signal, the field, the value and the allowed range.
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
 #include <QtTest>
 
 #include <cmath>
@@ -224,6 +227,41 @@ private slots:
         // Plausibility band: the eng range widened by 1 % of its span.
         QVERIFY(std::fabs(l.validMax[2] - 252.5e5) < 1.0);
         QVERIFY(std::fabs(l.validMin[0] - -0.004) < 1e-12);
+    }
+
+    // The map carries the safety limits: a file that is not exactly one JSON value is refused
+    // with its path and the position, never half-read, never a crash.
+    void badFiles_data() {
+        QTest::addColumn<QByteArray>("text");  // "<dir>": the path is a directory
+        QTest::addColumn<QString>("expected");
+        const QByteArray map = QByteArray::fromStdString(defaultJson().dump(2));
+        QTest::newRow("trailing object") << map + "\n{\"safety\": {}}\n"
+                                         << "line " + QString::number(map.count('\n') + 2) + ", column 1: syntax error";
+        QTest::newRow("trailing garbage") << map + " x" << "syntax error while parsing value - invalid literal";
+        QTest::newRow("number overflow") << QByteArray(R"({"unit_id": 1e999})")
+                                         << "line 1, column 13: number '1e999' does not fit a double";
+        QTest::newRow("50000 deep") << QByteArray("[").repeated(50000) << "nesting deeper than 64 levels";
+        QTest::newRow("directory") << QByteArray("<dir>") << "cannot read the register map: it is a directory";
+    }
+    void badFiles() {
+        QFETCH(QByteArray, text);
+        QFETCH(QString, expected);
+        QTemporaryDir dir;
+        const QString path = dir.filePath("map.json");
+        if (text == "<dir>") {
+            QVERIFY(QDir().mkdir(path));
+        } else {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        }
+        try {
+            RegisterMap::loadFile(path.toStdString());
+            QFAIL("accepted");
+        } catch (const rig::RegisterMapError& e) {
+            QVERIFY2(QString(e.what()).startsWith(path + ": ") && QString(e.what()).contains(expected), e.what());
+            QVERIFY2(!QString(e.what()).contains("json.exception"), e.what());
+        }
     }
 
     void missingFileNamesThePath() {

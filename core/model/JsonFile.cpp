@@ -1,0 +1,132 @@
+#include "model/JsonFile.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <system_error>
+
+namespace ehss::model {
+
+namespace {
+
+std::string position(std::size_t line, std::size_t column) {
+    return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+// One pass over the text outside strings: nesting depth and numbers that overflow a double.
+// Anything else malformed is left to the parser, which reports it with its position.
+void scan(std::string_view text, const std::string& src) {
+    std::size_t depth = 0, line = 1, column = 1;
+    bool inString = false;
+    for (std::size_t i = 0; i < text.size(); ++i, ++column) {
+        const char c = text[i];
+        if (c == '\n') {
+            ++line;
+            column = 0;
+            inString = false;  // the parser refuses a raw newline in a string anyway
+            continue;
+        }
+        if (inString) {
+            if (c == '\\') {
+                ++i;
+                ++column;
+            } else if (c == '"') {
+                inString = false;
+            }
+            continue;
+        }
+        if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxJsonDepth) {
+                throw JsonError(src + ": " + position(line, column) + ": nesting deeper than " +
+                                std::to_string(kMaxJsonDepth) + " levels of arrays and objects");
+            }
+        } else if (c == ']' || c == '}') {
+            if (depth > 0) --depth;
+        } else if (c == '-' || (c >= '0' && c <= '9')) {
+            std::size_t end = i;
+            while (end < text.size() && (std::string_view("+-.eE").find(text[end]) != std::string_view::npos ||
+                                         (text[end] >= '0' && text[end] <= '9'))) {
+                ++end;
+            }
+            const std::string token(text.substr(i, end - i));
+            errno = 0;
+            const double v = std::strtod(token.c_str(), nullptr);
+            if (!std::isfinite(v)) {
+                throw JsonError(src + ": " + position(line, column) + ": number '" + quoteCapped(token) + "'" +
+                                " does not fit a double (largest magnitude 1.8e308)");
+            }
+            column += end - i - 1;
+            i = end - 1;
+        }
+    }
+}
+
+}  // namespace
+
+std::string quoteCapped(std::string_view text) {
+    if (text.size() <= kMaxQuotedChars) return std::string(text);
+    return std::string(text.substr(0, kMaxQuotedChars)) + "...";
+}
+
+std::string quoteJson(const nlohmann::json& value) {
+    return quoteCapped(value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+}
+
+nlohmann::json parseJsonText(std::string_view text, const std::string& sourceName) {
+    scan(text, sourceName);
+    try {
+        return nlohmann::json::parse(text);  // strict: content after the value is an error
+    } catch (const nlohmann::json::parse_error& e) {
+        // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..."
+        std::string m = e.what();
+        if (const auto at = m.find(" at line "); at != std::string::npos) m.erase(0, at + 4);
+        throw JsonError(sourceName + ": not valid JSON: " + quoteCapped(m));
+    } catch (const nlohmann::json::exception& e) {
+        throw JsonError(sourceName + ": not valid JSON: " + quoteCapped(e.what()));
+    }
+}
+
+nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        throw JsonError(path + ": cannot read the " + what + ": it is a directory");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw JsonError(path + ": cannot open " + what + " for reading");
+    std::ostringstream content;
+    try {
+        content << in.rdbuf();
+    } catch (const std::exception& e) {
+        throw JsonError(path + ": cannot read " + what + " (" + quoteCapped(e.what()) + ")");
+    }
+    if (in.bad()) throw JsonError(path + ": cannot read " + what);
+    return parseJsonText(content.str(), path);
+}
+
+std::string optionalString(const nlohmann::json& obj, const char* key, const std::string& def,
+                           const std::string& where) {
+    if (!obj.contains(key)) return def;
+    const auto& v = obj.at(key);
+    if (!v.is_string()) {
+        throw JsonError(where + ": '" + key + "' must be a string, got " + std::string(v.type_name()) + " " +
+                        quoteJson(v));
+    }
+    return v.get<std::string>();
+}
+
+bool optionalBool(const nlohmann::json& obj, const char* key, bool def, const std::string& where) {
+    if (!obj.contains(key)) return def;
+    const auto& v = obj.at(key);
+    if (!v.is_boolean()) {
+        throw JsonError(where + ": '" + key + "' must be true or false, got " + std::string(v.type_name()) + " " +
+                        quoteJson(v));
+    }
+    return v.get<bool>();
+}
+
+}  // namespace ehss::model
