@@ -1,5 +1,6 @@
 // ehss-cli: the headless front end (scripts, studies, CI). Exit codes: 0 success, 2 bad usage
 // or input (message on stderr), 1 run failure.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -13,46 +14,53 @@
 
 namespace {
 
-const char* kHelp =
-    "ehss-cli " EHSS_VERSION " - energy-saving electro-hydraulic servo simulator (headless)\n"
-    "\n"
-    "usage: ehss-cli COMMAND [options]\n"
-    "\n"
-    "commands:\n"
-    "  list [--json]                 experiments, controllers, supplies and every parameter\n"
-    "  run EXPERIMENT [options]      run an experiment (built-in id, .json setup or .csv reference)\n"
-    "  bench [options]               integrator benchmark and convergence study on 'harmonic'\n"
-    "  sweep EXPERIMENT --param K=S  parameter study (grid, Monte Carlo, shards), parallel\n"
-    "  merge FILES...                merge the JSON of sharded sweeps\n"
-    "  replay FILE                   paper-style energies from a 'run --record' file\n"
-    "  paper [--json]                the paper's figures beside simulated ones (both profiles)\n"
-    "  --help, --version\n"
-    "\n"
-    "Run 'ehss-cli COMMAND --help' for the options of a command.\n";
-
-// The one table of commands: the dispatcher and the unknown-command message both read it.
+// The one table of commands: the dispatcher, --help and the unknown-command message read it.
 struct Command {
     const char* name;
+    const char* synopsis;  // the name with its arguments, as --help shows it
+    const char* summary;
     int (*run)(ehss::cli::Args&);
 };
 constexpr Command kCommands[] = {
-    {"list", ehss::cli::runList},        {"run", ehss::cli::runRun},       {"bench", ehss::cli::runBench},
-    {"sweep", ehss::cli::runSweepCommand}, {"merge", ehss::cli::runMerge}, {"replay", ehss::cli::runReplay},
-    {"paper", ehss::cli::runPaper},
+    {"list", "list [--json]", "experiments, controllers, supplies and every parameter", ehss::cli::runList},
+    {"run", "run EXPERIMENT [options]", "run an experiment (built-in id, .json setup or .csv reference)",
+     ehss::cli::runRun},
+    {"bench", "bench [options]", "integrator benchmark and convergence study on 'harmonic'", ehss::cli::runBench},
+    {"sweep", "sweep EXPERIMENT --param K=S", "parameter study (grid, Monte Carlo, shards), parallel",
+     ehss::cli::runSweepCommand},
+    {"merge", "merge FILES...", "merge the JSON of sharded sweeps", ehss::cli::runMerge},
+    {"replay", "replay FILE", "paper-style energies from a 'run --record' file", ehss::cli::runReplay},
+    {"paper", "paper [--json]", "the paper's figures beside simulated ones (both profiles)", ehss::cli::runPaper},
 };
+
+std::string helpText() {
+    std::string t = "ehss-cli " EHSS_VERSION " - energy-saving electro-hydraulic servo simulator (headless)\n"
+                    "\n"
+                    "usage: ehss-cli COMMAND [options]\n"
+                    "\n"
+                    "commands:\n";
+    for (const Command& c : kCommands) {
+        std::string line = std::string("  ") + c.synopsis;
+        line.resize(std::max<std::size_t>(line.size() + 1, 32), ' ');
+        t += line + c.summary + "\n";
+    }
+    return t + "  --help, --version\n"
+               "\n"
+               "Run 'ehss-cli COMMAND --help' for the options of a command.\n";
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
     using namespace ehss::cli;
     if (argc < 2) {
-        std::fputs(kHelp, stderr);
+        std::fputs(helpText().c_str(), stderr);
         return 2;
     }
     const std::string cmd = argv[1];
     try {
         if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-            std::fputs(kHelp, stdout);
+            std::fputs(helpText().c_str(), stdout);
             return 0;
         }
         if (cmd == "--version") {

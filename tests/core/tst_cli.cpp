@@ -170,6 +170,10 @@ private slots:
         QVERIFY2(r.err.contains("unknown command 'fly'; allowed: list, run, bench, sweep, merge, replay, paper, "
                                 "--help, --version"),
                  r.err.constData());
+        const Result h = cli({"--help"});  // the same table
+        for (const char* c : {"list", "run", "bench", "sweep", "merge", "replay", "paper"}) {
+            QVERIFY2(h.out.contains(QByteArray("\n  ") + c + " "), c);
+        }
     }
 
     // --json prints exactly one object also when the rig cannot be activated (nothing listens
