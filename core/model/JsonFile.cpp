@@ -85,7 +85,9 @@ nlohmann::json parseJsonText(std::string_view text, const std::string& sourceNam
         // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..."
         std::string m = e.what();
         if (const auto at = m.find(" at line "); at != std::string::npos) m.erase(0, at + 4);
-        throw JsonError(sourceName + ": not valid JSON: " + quoteCapped(m));
+        // The library's sentence is kept whole; only a long "last read" token makes it long.
+        if (m.size() > 3 * kMaxQuotedChars) m = m.substr(0, 3 * kMaxQuotedChars) + "...";
+        throw JsonError(sourceName + ": not valid JSON: " + m);
     } catch (const nlohmann::json::exception& e) {
         throw JsonError(sourceName + ": not valid JSON: " + quoteCapped(e.what()));
     }
