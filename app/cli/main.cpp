@@ -1,5 +1,6 @@
 // ehss-cli: the headless front end (scripts, studies, CI). Exit codes: 0 success, 2 bad usage
 // or input (message on stderr), 1 run failure.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -9,38 +10,57 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "ehss/Version.h"
+#include "model/JsonFile.h"
 
 namespace {
 
-const char* kHelp =
-    "ehss-cli " EHSS_VERSION " - energy-saving electro-hydraulic servo simulator (headless)\n"
-    "\n"
-    "usage: ehss-cli COMMAND [options]\n"
-    "\n"
-    "commands:\n"
-    "  list [--json]                 experiments, controllers, supplies and every parameter\n"
-    "  run EXPERIMENT [options]      run an experiment (built-in id, .json setup or .csv reference)\n"
-    "  bench [options]               integrator benchmark and convergence study on 'harmonic'\n"
-    "  sweep EXPERIMENT --param K=S  parameter study (grid, Monte Carlo, shards), parallel\n"
-    "  merge FILES...                merge the JSON of sharded sweeps\n"
-    "  replay FILE                   paper-style energies from a 'run --record' file\n"
-    "  paper [--json]                the paper's figures beside simulated ones (both profiles)\n"
-    "  --help, --version\n"
-    "\n"
-    "Run 'ehss-cli COMMAND --help' for the options of a command.\n";
+// The one table of commands: the dispatcher, --help and the unknown-command message read it.
+struct Command {
+    const char* name;
+    const char* synopsis;  // the name with its arguments, as --help shows it
+    const char* summary;
+    int (*run)(ehss::cli::Args&);
+};
+constexpr Command kCommands[] = {
+    {"list", "list [--json]", "experiments, controllers, supplies and every parameter", ehss::cli::runList},
+    {"run", "run EXPERIMENT [options]", "run an experiment (built-in id, .json setup or .csv reference)",
+     ehss::cli::runRun},
+    {"bench", "bench [options]", "integrator benchmark and convergence study on 'harmonic'", ehss::cli::runBench},
+    {"sweep", "sweep EXPERIMENT --param K=S", "parameter study (grid, Monte Carlo, shards), parallel",
+     ehss::cli::runSweepCommand},
+    {"merge", "merge FILES...", "merge the JSON of sharded sweeps", ehss::cli::runMerge},
+    {"replay", "replay FILE", "paper-style energies from a 'run --record' file", ehss::cli::runReplay},
+    {"paper", "paper [--json]", "the paper's figures beside simulated ones (both profiles)", ehss::cli::runPaper},
+};
+
+std::string helpText() {
+    std::string t = "ehss-cli " EHSS_VERSION " - energy-saving electro-hydraulic servo simulator (headless)\n"
+                    "\n"
+                    "usage: ehss-cli COMMAND [options]\n"
+                    "\n"
+                    "commands:\n";
+    for (const Command& c : kCommands) {
+        std::string line = std::string("  ") + c.synopsis;
+        line.resize(std::max<std::size_t>(line.size() + 1, 32), ' ');
+        t += line + c.summary + "\n";
+    }
+    return t + "  --help, --version\n"
+               "\n"
+               "Run 'ehss-cli COMMAND --help' for the options of a command.\n";
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
     using namespace ehss::cli;
     if (argc < 2) {
-        std::fputs(kHelp, stderr);
+        std::fputs(helpText().c_str(), stderr);
         return 2;
     }
     const std::string cmd = argv[1];
     try {
         if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-            std::fputs(kHelp, stdout);
+            std::fputs(helpText().c_str(), stdout);
             return 0;
         }
         if (cmd == "--version") {
@@ -48,14 +68,13 @@ int main(int argc, char** argv) {
             return 0;
         }
         Args args(argc, argv, 2);
-        if (cmd == "list") return runList(args);
-        if (cmd == "run") return runRun(args);
-        if (cmd == "bench") return runBench(args);
-        if (cmd == "sweep") return runSweepCommand(args);
-        if (cmd == "merge") return runMerge(args);
-        if (cmd == "replay") return runReplay(args);
-        if (cmd == "paper") return runPaper(args);
-        throw UsageError("unknown command '" + cmd + "'; allowed: list, run, bench (see --help)");
+        for (const Command& c : kCommands) {
+            if (cmd == c.name) return c.run(args);
+        }
+        std::string names;
+        for (const Command& c : kCommands) names += (names.empty() ? "" : ", ") + std::string(c.name);
+        throw UsageError("unknown command '" + ehss::model::quoteCapped(cmd) + "'; allowed: " + names +
+                         ", --help, --version");
     } catch (const UsageError& e) {
         std::fprintf(stderr, "ehss-cli: %s\n", e.what());
         return 2;
