@@ -349,9 +349,21 @@ QList<PlotBand> ChartsPanel::bands() const {
     if (!scan) return out;
     for (const LaneScan::Interval& iv : scan->intervals()) {
         if (iv.flag == experiment::kSampleApproach) out.append({iv.t0_s, iv.t1_s, kApproachBand, tr("approach")});
-        else if (iv.flag == experiment::kSampleTripped) out.append({iv.t0_s, iv.t1_s, kTrippedBand, tr("tripped")});
+        else if (iv.flag == experiment::kSampleTripped && trips_.empty())
+            out.append({iv.t0_s, iv.t1_s, kTrippedBand, tr("tripped")});
     }
+    // A trip not re-armed yet reaches the right edge of the view (a communication loss may
+    // have left no sample after it).
+    double lo = 0.0, hi = 0.0;
+    xRange(lo, hi);
+    for (const auto& [t0, t1] : trips_) out.append({t0, std::isinf(t1) ? std::max(hi, t0) : t1, kTrippedBand, tr("tripped")});
     return out;
+}
+
+void ChartsPanel::setTripIntervals(const std::vector<std::pair<double, double>>& trips) {
+    if (trips == trips_) return;
+    trips_ = trips;
+    redraw();
 }
 
 void ChartsPanel::redraw() {

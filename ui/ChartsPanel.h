@@ -10,6 +10,7 @@
 #include <QList>
 #include <QPointF>
 #include <QWidget>
+#include <utility>
 #include <vector>
 
 #include "Channels.h"
@@ -34,6 +35,9 @@ public:
     explicit ChartsPanel(QWidget* parent = nullptr);
 
     void setStore(const SampleStore* store);
+    // Trip intervals of the shown run (experiment clock; t1 = +inf while tripped), shaded in
+    // place of the tripped samples' intervals: a communication loss trips without samples.
+    void setTripIntervals(const std::vector<std::pair<double, double>>& trips);
     // A second run drawn over the first (grey dash-dot, its legend entries named with the
     // label; nullptr removes it).
     void setOverlay(const SampleStore* overlay, const QString& label);
@@ -85,6 +89,7 @@ private:
     QString traceLabel(const Trace& t) const;
 
     const SampleStore* store_ = nullptr;
+    std::vector<std::pair<double, double>> trips_;
     const SampleStore* overlay_ = nullptr;
     std::vector<Plot*> plots_;
     std::vector<Trace> traces_;

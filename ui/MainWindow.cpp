@@ -22,6 +22,7 @@
 #include <QTabWidget>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -58,6 +59,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     explorer_ = new AlphaExplorer;
     buildDocks();
     buildActions();
+    connect(banner_, &RunBanner::rearmRequested, rearmAct_, &QAction::trigger);
     buildStatusBar();
 
     connect(bridge_, &LoopBridge::batchArrived, this, [this](int) { onBatch(); });
@@ -67,6 +69,10 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     connect(bridge_, &LoopBridge::runEnded, this, &MainWindow::onRunEnded);
     connect(bridge_, &LoopBridge::tripped, this, &MainWindow::onTripped);
     connect(bridge_, &LoopBridge::rearmed, this, [this](double t_s) {
+        if (RunRecord* rec = recordingRun(); rec && !rec->trips.empty() && std::isinf(rec->trips.back().second)) {
+            rec->trips.back().second = t_s;
+            if (rec->id == shownId_) charts_->setTripIntervals(rec->trips);
+        }
         banner_->clearTrip();
         logEvent(QStringLiteral("rearm"), tr("re-armed: control resumes from where the actuator stands"), t_s);
         updateStatus();
@@ -162,7 +168,6 @@ void MainWindow::buildDocks() {
     centralTabs_->addTab(runsPanel_, tr("Runs"));
     // The banner above the pages: a trip nobody can miss, and the approach / hold of a rig.
     banner_ = new RunBanner;
-    connect(banner_, &RunBanner::rearmRequested, rearmAct_, &QAction::trigger);
     auto* centre = new QWidget;
     auto* centreLayout = new QVBoxLayout(centre);
     centreLayout->setContentsMargins(0, 0, 0, 0);
@@ -178,6 +183,14 @@ void MainWindow::buildDocks() {
 
     splitDockWidget(dTune, dLog, Qt::Vertical);
     tabifyDockWidget(dTune, dAll);
+    // QMainWindow elides dock tab titles when their column is narrower than the tabs (the
+    // German ones at the first-start size): keep the column as wide as both tab titles.
+    const int tabFrame = style()->pixelMetric(QStyle::PM_TabBarTabHSpace);
+    int tabsWidth = 0;
+    for (const QDockWidget* d : {dTune, dAll}) {
+        tabsWidth += fontMetrics().size(Qt::TextShowMnemonic, d->windowTitle()).width() + tabFrame;
+    }
+    dTune->setMinimumWidth(std::max(dTune->minimumSizeHint().width(), tabsWidth));
     dTune->raise();
     // The energy comparison spans under the setup column; the right column runs full height.
     setCorner(Qt::BottomLeftCorner, Qt::BottomDockWidgetArea);

@@ -230,6 +230,7 @@ private:
     QTabWidget* centralTabs_ = nullptr;
     RunBanner* banner_ = nullptr;
     bool hardwareConfirmed_ = false;
+    bool starting_ = false;  // inside bridge_->begin(): phase changes wait for the start's log line
     QComboBox* backendBox_ = nullptr;
     QComboBox* speedBox_ = nullptr;
     ElidedLabel* backendLabel_ = nullptr;

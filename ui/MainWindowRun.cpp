@@ -11,6 +11,7 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <cmath>
+#include <limits>
 
 #include "AlphaExplorer.h"
 #include "ChartsPanel.h"
@@ -85,9 +86,14 @@ bool MainWindow::startRun() {
     req.rig = rig_;
     req.speed = speed_;
     req.pauseAt_s = breakpoint_s_;
+    // A new run starts untripped; its first drain (inside begin) may already show its approach.
+    banner_->clearTrip();
+    banner_->showPhase({});
+    starting_ = true;  // its phase is shown once the start is logged
     try {
         bridge_->begin(req, run->store);
     } catch (const std::exception& e) {
+        starting_ = false;
         // Nothing changed: the previous run stays shown and exportable.
         const QString msg = QString::fromStdString(e.what());
         logEvent(QStringLiteral("failure"), tr("start refused (%1): %2").arg(backendUrl_, msg));
@@ -101,8 +107,6 @@ bool MainWindow::startRun() {
     submitted_ = 0;
     lastLiveState_ = static_cast<int>(LiveState::Running);
     RunRecord& rec = addRun(std::move(run));
-    banner_->clearTrip();
-    banner_->showPhase({});
     recordingId_ = rec.id;
     lastLiveId_ = rec.id;
     overlayId_ = 0;
@@ -114,7 +118,9 @@ bool MainWindow::startRun() {
                                                QString::fromStdString(rec.controller), backendUrl_)
                                           .arg(rec.store.laneCount())
                                           .arg(speed_ == 0.0 ? tr("as fast as possible") : QString("%1x").arg(speed_)),
-             0.0);
+             -bridge_->status().approach_s);
+    starting_ = false;
+    onPhaseChanged(static_cast<int>(bridge_->status().phase));
     refreshRuns();
     updateActions();
     return true;
@@ -154,6 +160,10 @@ bool MainWindow::askHardwareStart() {
 }
 
 void MainWindow::onTripped(const QString& cause, double t_s) {
+    if (RunRecord* rec = recordingRun()) {
+        rec->trips.emplace_back(t_s, std::numeric_limits<double>::infinity());
+        if (rec->id == shownId_) charts_->setTripIntervals(rec->trips);
+    }
     banner_->showTrip(cause, t_s);
     logEvent(QStringLiteral("trip"), cause, t_s);
     statusBar()->showMessage(tr("SAFETY TRIP: %1").arg(cause), 15000);
@@ -161,6 +171,7 @@ void MainWindow::onTripped(const QString& cause, double t_s) {
 }
 
 void MainWindow::onPhaseChanged(int phase) {
+    if (starting_) return;
     const auto st = bridge_->status();
     switch (static_cast<experiment::RunPhase>(phase)) {
         case experiment::RunPhase::Approach: {
@@ -239,6 +250,7 @@ void MainWindow::displayRun(RunRecord* run) {
     if (!runs_.find(overlayId_)) overlayId_ = 0;
     const RunRecord* overlay = runs_.find(overlayId_);
     charts_->setStore(run ? &run->store : &idleStore_);
+    charts_->setTripIntervals(run ? run->trips : std::vector<std::pair<double, double>>{});
     charts_->setOverlay(overlay ? &overlay->store : nullptr, overlay ? QString::fromStdString(overlay->label) : QString());
     energy_->clear();
     if (run) {

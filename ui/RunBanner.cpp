@@ -14,7 +14,7 @@ RunBanner::RunBanner(QWidget* parent) : QFrame(parent) {
     title_->setObjectName("runBannerTitle");
     QFont f = title_->font();
     f.setBold(true);
-    f.setPointSizeF(f.pointSizeF() * 1.25);
+    f.setPointSizeF(f.pointSizeF() * 1.1);
     title_->setFont(f);
     title_->setWordWrap(true);
     detail_ = new QLabel;
@@ -38,9 +38,8 @@ RunBanner::RunBanner(QWidget* parent) : QFrame(parent) {
 
 void RunBanner::showTrip(const QString& cause, double t_s) {
     tripped_ = true;
-    tripTitle_ = tr("SAFETY TRIP at t = %1 s").arg(t_s, 0, 'f', 3);
-    tripDetail_ = cause + "\n" +
-                  tr("Safe output latched: valve centred, PRV at its minimum, enable off. Clear the cause, "
+    tripTitle_ = tr("SAFETY TRIP at t = %1 s: %2").arg(t_s, 0, 'f', 3).arg(cause);
+    tripDetail_ = tr("Safe output latched: valve centred, PRV at its minimum, enable off. Clear the cause, "
                      "then Re-arm: the actuator resumes from where it stands.");
     refresh();
 }

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "SampleStore.h"
@@ -38,6 +39,9 @@ struct RunRecord {
     std::vector<ParameterEvent> edits;  // submitted during this run (applied time once known)
     std::vector<RunEvent> events;
     std::optional<experiment::RunResult> result;
+    // Safety trips on the experiment clock, from the trip to its re-arm (+inf: not re-armed):
+    // shaded on the charts even where a communication loss left no samples.
+    std::vector<std::pair<double, double>> trips;
     bool exported = false;
 
     bool hardware() const { return backend != "sim"; }

@@ -7,18 +7,23 @@
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 #include "LoopBridge.h"
 #include "MainWindow.h"
 #include "RigConnectionDialog.h"
 #include "RigTestSupport.h"
+#include "RunBanner.h"
+#include "ChartsPanel.h"
+#include "plot/Plot.h"
 
 using namespace ehss;
 using namespace ehss::rigtest;
@@ -68,8 +73,18 @@ private slots:
         QVERIFY(w.findChild<QLabel*>("statusBackend")->text().contains(QString::fromStdString(rigProc.url())));
         QVERIFY(w.findChild<QLabel*>("statusBackend")->toolTip().contains("virtual-rig.json"));
 
-        // A live run over Modbus: one load-sensing lane at 1x.
-        QVERIFY2(w.startRun(), qPrintable(w.lastError()));
+        // The first hardware start of the session asks, naming the rig; Start on the rig starts.
+        QVERIFY(!w.startRun());
+        QTRY_VERIFY(w.findChild<QMessageBox*>("hardwareStartDialog") != nullptr);
+        auto* ask = w.findChild<QMessageBox*>("hardwareStartDialog");
+        QVERIFY2(ask->text().contains(QString::fromStdString(rigProc.url())) && ask->text().contains("x_d(0) = 50.0 mm"),
+                 qPrintable(ask->text()));
+        QVERIFY(!w.bridge()->isActive());
+        ask->findChild<QPushButton*>("hardwareStartButton")->click();
+        QTRY_VERIFY(w.bridge()->isActive());
+        QVERIFY(w.startRun());  // already running: no second question
+        QVERIFY(w.findChild<QMessageBox*>("hardwareStartDialog") == nullptr ||
+                !w.findChild<QMessageBox*>("hardwareStartDialog")->isVisible());
         QElapsedTimer t;
         t.start();
         while (w.bridge()->samplesDrained() < 1500 && t.elapsed() < 15000) QTest::qWait(50);
@@ -97,6 +112,58 @@ private slots:
               maxErr * 1e3, static_cast<unsigned long long>(link.transactions), link.roundTripP99_s * 1e3);
         QVERIFY(n >= 1500);
         QVERIFY2(maxErr < 5e-3, qPrintable(QString::number(maxErr)));
+    }
+
+    // A rig resting at 300 mm: the run approaches x_d(0) = 50 mm first (banner, state, shaded
+    // on the charts, in the event log); the rig dies during the approach: the trip banner names
+    // the communication loss with its time, the state says TRIPPED, the charts shade it and the
+    // event log has it. EHSS_SHOT_DIR saves both moments.
+    void approachThenTripBannerOnALostRig() {
+        auto rigProc = startRig({"--supply", "load_sensing", "--initial-position-mm", "300"});
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+        ui::MainWindow w(&settings);
+        w.setDiscardOnClose(true);
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(w.setBackendUrl(QString::fromStdString(rigProc.url())));
+        w.confirmHardwareStart();
+        QVERIFY2(w.startRun(), qPrintable(w.lastError()));
+        auto* banner = w.banner();
+        QTRY_VERIFY_WITH_TIMEOUT(banner->text().contains("Approach: moving to x_d(0) = 50.0 mm"), 5000);
+        QVERIFY(!banner->tripShown());
+        QTRY_VERIFY_WITH_TIMEOUT(w.findChild<QLabel*>("statusState")->toolTip().contains("approach") ||
+                                     w.findChild<QLabel*>("statusState")->text().contains("approach"),
+                                 3000);
+        QTest::qWait(1500);  // 1.5 s of the 9.7 s approach
+        w.redrawNow();
+        const auto approachBands = w.charts()->bands();
+        QVERIFY(std::any_of(approachBands.begin(), approachBands.end(),
+                            [](const ui::PlotBand& b) { return b.label == "approach"; }));
+        const QString shots = qEnvironmentVariable("EHSS_SHOT_DIR");
+        if (!shots.isEmpty()) QVERIFY(w.grab().save(shots + "/rig-approach.png"));
+        QVERIFY(w.eventLogLines().join("\n").contains("Approach: moving to x_d(0)"));
+        const double movedTo = w.store().lane(0).back().x_m;
+        QVERIFY2(movedTo < 0.297, qPrintable(QString::number(movedTo)));  // on its way down (quintic: ~8 mm by 1.5 s)
+        rigProc.kill();
+        QTRY_VERIFY_WITH_TIMEOUT(banner->tripShown(), 5000);
+        QVERIFY2(banner->text().contains("SAFETY TRIP at t = -") && banner->text().contains(": communication loss: 3") &&
+                     banner->text().contains("Re-arm"),
+                 qPrintable(banner->text()));
+        QVERIFY(banner->findChild<QPushButton*>("runBannerRearm")->isVisible());
+        QTRY_VERIFY(w.findChild<QLabel*>("statusState")->toolTip().contains("TRIPPED"));
+        const QString log = w.eventLogLines().join("\n");
+        QVERIFY2(log.contains("communication loss: 3 consecutive failed transactions"), qPrintable(log));
+        QTest::qWait(300);
+        w.redrawNow();
+        // Shaded from the trip on, though the lost rig sent no sample after it.
+        const auto tripBands = w.charts()->bands();
+        QVERIFY(std::any_of(tripBands.begin(), tripBands.end(),
+                            [](const ui::PlotBand& b) { return b.label == "tripped" && b.x1 >= b.x0; }));
+        if (!shots.isEmpty()) QVERIFY(w.grab().save(shots + "/rig-trip-banner.png"));
+        w.stopRun();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 5000);
+        QVERIFY(banner->tripShown());  // stays until re-armed or a new run starts
     }
 
     void badConnectionRefused() {

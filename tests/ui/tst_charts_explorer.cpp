@@ -173,8 +173,11 @@ private slots:
         hover(errorPlot, at + QPoint(40, 40));
         QTRY_VERIFY(errorPlot->cursorText().isEmpty() || !errorPlot->cursorText().contains("alpha"));
 
-        // A click loads and marks; Shift+click marks the overlay.
+        // A click asks to load, Shift+click to load as the overlay; the window marks a point
+        // once its run has loaded (here at once, as MainWindow::loadSweepRun does on success).
         QSignalSpy load(ex_.get(), &AlphaExplorer::loadRequested);
+        connect(ex_.get(), &AlphaExplorer::loadRequested, ex_.get(),
+                [this](double alpha, bool asOverlay) { ex_->markLoaded(alpha, asOverlay); });
         QTest::mouseClick(errorPlot->mouseTarget(), Qt::LeftButton, {}, errorPlot->pointPosition(0, 0));
         QCOMPARE(load.count(), 1);
         QCOMPARE(ex_->loadedAlpha(), std::optional<double>(ex_->points()[0].alpha));

@@ -200,10 +200,8 @@ private slots:
         int tabs = 0;
         const QStringList elided = elidedDockTabs(w, &tabs);
         QVERIFY(tabs >= 2);  // the tuning and all-parameters docks are tabified
-        // Until MainWindow::buildDocks gives the tabified docks' column the width of their tabs,
-        // that column is 167 px at the first-start size, and both languages elide.
-        QEXPECT_FAIL("de-first-start", "needs the MainWindow::buildDocks change (dock column width)", Abort);
-        QEXPECT_FAIL("en-first-start", "needs the MainWindow::buildDocks change (dock column width)", Abort);
+        // MainWindow::buildDocks gives the tabified docks' column the width of their tabs (it
+        // was 167 px at the first-start size, and both languages elided).
         QVERIFY2(elided.isEmpty(), qPrintable(elided.join(", ")));
     }
 

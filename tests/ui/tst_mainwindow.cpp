@@ -415,6 +415,7 @@ private slots:
         MainWindow& w = window();
         const auto docks = w.findChildren<QDockWidget*>().size();
         QVERIFY(w.setBackendUrl("modbus://127.0.0.1:9"));
+        w.confirmHardwareStart();  // the first-start question is tst_ui_rig's
         QVERIFY(!w.startRun());
         auto dialog = [&] {
             auto* a = w.findChild<QMessageBox*>("backendUnavailableDialog");

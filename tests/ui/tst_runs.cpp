@@ -110,6 +110,7 @@ private slots:
         const auto samples = w.store().totalSamples();
         QCOMPARE(samples, std::uint64_t{3 * 15000});
         QVERIFY(w.setBackendUrl("modbus://127.0.0.1:1"));
+        w.confirmHardwareStart();  // the first-start question is tst_ui_rig's
         QVERIFY(!w.startRun());
         closeDialogs(w, "backendUnavailableDialog");
         closeDialogs(w, "errorDialog");
