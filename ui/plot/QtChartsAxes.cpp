@@ -16,11 +16,36 @@ namespace ehss::ui {
 
 namespace {
 
-// About one tick per 80 px of time axis and per 24 px of value axis, three at least (8 pt
-// labels do not crowd; a small chart still has a scale to read).
-int tickTarget(const QRectF& area, Qt::Orientation o) {
-    return o == Qt::Horizontal ? std::clamp(static_cast<int>(area.width() / 80.0), 2, 10)
-                               : std::clamp(static_cast<int>(area.height() / 24.0), 3, 8);
+// About one tick per 80 px of time axis. On the value axis Qt Charts gives each of the n + 1
+// category bounds (the ticks and the start below the first) height / (n + 1) less twice its
+// 4 px label padding, and writes "..." for a label taller than that: as many ticks as fit (one
+// at least, eight at most), so a small chart shows fewer numbers, never ellipses.
+constexpr double kQtLabelPadding = 4.0;
+
+int maxValueLabels(const QRectF& area, const QFont& labels) {
+    const double perLabel = QFontMetricsF(labels).height() + 2.0 * kQtLabelPadding + 1.0;
+    return std::max(1, static_cast<int>(area.height() / perLabel) - 1);
+}
+
+int tickTarget(const QRectF& area, Qt::Orientation o, const QFont& labels) {
+    if (o == Qt::Horizontal) return std::clamp(static_cast<int>(area.width() / 80.0), 2, 10);
+    return std::clamp(maxValueLabels(area, labels) - 1, 1, 8);
+}
+
+// The round ticks of the range for `target`, with fewer asked for until at most `most` remain
+// (a 1-2-5 step still); if even two do not fit, the tick nearest zero alone.
+NiceTicks fittingTicks(double lo, double hi, int target, int most) {
+    NiceTicks t = niceTicks(lo, hi, target);
+    while (t.values.size() > most && target > 1) t = niceTicks(lo, hi, --target);
+    if (t.values.size() > most && !t.values.isEmpty()) {
+        qsizetype best = 0;
+        for (qsizetype k = 1; k < t.values.size(); ++k) {
+            if (std::fabs(t.values[k]) < std::fabs(t.values[best])) best = k;
+        }
+        t.values = {t.values[best]};
+        t.labels = {t.labels[best]};
+    }
+    return t;
 }
 
 }  // namespace
@@ -40,7 +65,9 @@ void QtChartsPlot::applyXRange(double lo, double hi) { axisX_->setRange(lo, hi);
 
 void QtChartsPlot::updateTicks(QCategoryAxis* axis) {
     const Qt::Orientation o = axis == axisX_ ? Qt::Horizontal : Qt::Vertical;
-    const NiceTicks t = niceTicks(axis->min(), axis->max(), tickTarget(chart_->plotArea(), o));
+    const QRectF area = chart_->plotArea();
+    const NiceTicks t = fittingTicks(axis->min(), axis->max(), tickTarget(area, o, axis->labelsFont()),
+                                     o == Qt::Vertical ? maxValueLabels(area, axis->labelsFont()) : 1000);
     QList<double>& now = o == Qt::Horizontal ? ticksX_ : ticksY_;
     if (t.values == now) return;
     now = t.values;
