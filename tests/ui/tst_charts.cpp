@@ -6,15 +6,21 @@
 // chart export with both axis titles and a resolution factor.
 // EHSS_SHOT_DIR=<dir> saves the grabbed panels there (to look at them).
 #include <QDir>
+#include <QGraphicsTextItem>
+#include <QGraphicsWidget>
+#include <QGraphicsView>
 #include <QFile>
 #include <QMouseEvent>
 #include <QTemporaryDir>
+#include <QSettings>
 #include <QtTest>
 
 #include <cmath>
 #include <functional>
 
 #include "ChartsPanel.h"
+#include "MainWindow.h"
+#include "LoopBridge.h"
 #include "tst_charts_ticks.h"
 #include "SampleStore.h"
 #include "plot/NiceTicks.h"
@@ -330,6 +336,58 @@ private slots:
         QVERIFY2(p.contains("0"), qPrintable(p.join(' ')));
         const QStringList x = panel().plot(ChartsPanel::kPosition)->tickLabels(Qt::Vertical);
         QVERIFY2(!x.contains("8.649") && x.contains("20"), qPrintable(x.join(' ')));
+    }
+
+    // What Qt Charts draws, not only the categories asked for: in the main window at 1024x700
+    // and at the default size, no axis label of a chart is "..." (Qt elides a label taller than
+    // height / (n + 1) less its padding; the small charts used to show only ellipses).
+    void noElidedAxisLabels_data() {
+        QTest::addColumn<QSize>("size");
+        QTest::newRow("1024x700") << QSize(1024, 700);
+        QTest::newRow("1066x774") << QSize(1066, 774);
+        QTest::newRow("1280x800") << QSize(1280, 800);
+    }
+    // The legend's own entries (QLegend, a graphics widget above them) are not axis labels.
+    static bool inLegend(const QGraphicsItem* item) {
+        for (const QGraphicsItem* p = item->parentItem(); p; p = p->parentItem()) {
+            if (p->isWidget() && QString(static_cast<const QGraphicsWidget*>(p)->metaObject()->className()).contains("Legend")) {
+                return true;
+            }
+        }
+        return false;
+    }
+    void noElidedAxisLabels() {
+        QFETCH(QSize, size);
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+        ui::MainWindow w(&settings);
+        w.setDiscardOnClose(true);
+        w.resize(size);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        for (int pass = 0; pass < 2; ++pass) {  // the empty charts before a run, then a whole run
+            if (pass == 1) {
+                w.setSpeed(0.0);
+                QVERIFY(w.startRun());
+                QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 20000);
+            }
+            w.redrawNow();
+            QCoreApplication::processEvents();
+            for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
+                auto* view = qobject_cast<QGraphicsView*>(w.charts()->plot(c)->widget());
+                QVERIFY(view && view->scene());
+                int labels = 0;
+                for (QGraphicsItem* item : view->scene()->items()) {
+                    auto* text = dynamic_cast<QGraphicsTextItem*>(item);
+                    if (!text || !text->isVisible() || inLegend(text)) continue;
+                    const QString t = text->toPlainText();
+                    QVERIFY2(!t.contains("...") && !t.contains(QChar(0x2026)),
+                             qPrintable(QString("chart %1 at %2: '%3'").arg(c).arg(size.height()).arg(t)));
+                    ++labels;
+                }
+                QVERIFY(labels >= 2);  // a value and a time label at least
+            }
+        }
     }
 
     // The overlay is drawn in a colour and dash no channel of any chart has, and its legend
