@@ -15,6 +15,10 @@
         <source>shown in %1</source>
         <translation>angezeigt in %1</translation>
     </message>
+    <message>
+        <source>%1 is structural: it is read when a run starts and cannot change during the run; stop the run to change it</source>
+        <translation>%1 ist strukturell: wird beim Start eines Laufs gelesen und kann sich während des Laufs nicht ändern; zum Ändern den Lauf beenden</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::AboutDialog</name>
@@ -78,20 +82,8 @@
         <translation>Schritt</translation>
     </message>
     <message>
-        <source>Energy vs mean tracking error</source>
-        <translation>Energie über mittlerem Folgefehler</translation>
-    </message>
-    <message>
         <source>mean |e| [mm]</source>
         <translation>mittleres |e| [mm]</translation>
-    </message>
-    <message>
-        <source>kJ</source>
-        <translation>kJ</translation>
-    </message>
-    <message>
-        <source>Energy vs max pressure margin</source>
-        <translation>Energie über maximaler Druckreserve</translation>
     </message>
     <message>
         <source>max margin [bar]</source>
@@ -132,6 +124,86 @@
     <message>
         <source>done: %1 points; click one to load its traces</source>
         <translation>fertig: %1 Punkte; einen anklicken, um seine Verläufe zu laden</translation>
+    </message>
+    <message>
+        <source>Supply energy E vs mean tracking error</source>
+        <translation>Versorgungsenergie E über mittlerem Schleppfehler</translation>
+    </message>
+    <message>
+        <source>E [kJ]</source>
+        <translation>E [kJ]</translation>
+    </message>
+    <message>
+        <source>Supply energy E vs max pressure margin</source>
+        <translation>Versorgungsenergie E über max. Druckreserve</translation>
+    </message>
+    <message>
+        <source>loaded</source>
+        <translation>geladen</translation>
+    </message>
+    <message>
+        <source>overlay</source>
+        <translation>Überlagerung</translation>
+    </message>
+    <message>
+        <source>%1 front</source>
+        <translation>%1-Front</translation>
+    </message>
+    <message>
+        <source>alpha = %1, %2</source>
+        <translation>alpha = %1, %2</translation>
+    </message>
+    <message>
+        <source>energy %1 kJ</source>
+        <translation>Energie %1 kJ</translation>
+    </message>
+    <message>
+        <source>mean |e| %1 mm, max |e| %2 mm</source>
+        <translation>mittleres |e| %1 mm, max. |e| %2 mm</translation>
+    </message>
+    <message>
+        <source>max margin %1 bar</source>
+        <translation>max. Reserve %1 bar</translation>
+    </message>
+    <message>
+        <source>experiment: %1</source>
+        <translation>Experiment: %1</translation>
+    </message>
+    <message>
+        <source>controller: %1</source>
+        <translation>Regler: %1</translation>
+    </message>
+    <message>
+        <source>plant: %1</source>
+        <translation>Strecke: %1</translation>
+    </message>
+    <message>
+        <source>loaded in the charts</source>
+        <translation>in die Diagramme geladen</translation>
+    </message>
+    <message>
+        <source>overlay in the charts</source>
+        <translation>in den Diagrammen überlagert</translation>
+    </message>
+    <message>
+        <source>loaded: alpha = %1</source>
+        <translation>geladen: alpha = %1</translation>
+    </message>
+    <message>
+        <source>overlay: alpha = %1</source>
+        <translation>Überlagerung: alpha = %1</translation>
+    </message>
+    <message>
+        <source>loaded %1</source>
+        <translation>%1 geladen</translation>
+    </message>
+    <message>
+        <source>overlay %1</source>
+        <translation>Überlagerung %1</translation>
+    </message>
+    <message>
+        <source>Charts: alpha = %1</source>
+        <translation>Diagramme: alpha = %1</translation>
     </message>
 </context>
 <context>
@@ -200,10 +272,6 @@
         <translation>Position</translation>
     </message>
     <message>
-        <source>Tracking error x_d - x</source>
-        <translation>Folgefehler x_d - x</translation>
-    </message>
-    <message>
         <source>Pressures</source>
         <translation>Drücke</translation>
     </message>
@@ -224,16 +292,8 @@
         <translation>x</translation>
     </message>
     <message>
-        <source>x (overlay)</source>
-        <translation>x (Überlagerung)</translation>
-    </message>
-    <message>
         <source>e</source>
         <translation>e</translation>
-    </message>
-    <message>
-        <source>e (overlay)</source>
-        <translation>e (Überlagerung)</translation>
     </message>
     <message>
         <source>p1</source>
@@ -256,10 +316,6 @@
         <translation>Reserve</translation>
     </message>
     <message>
-        <source>ps (overlay)</source>
-        <translation>ps (Überlagerung)</translation>
-    </message>
-    <message>
         <source>u_d</source>
         <translation>u_d</translation>
     </message>
@@ -268,12 +324,52 @@
         <translation>u_rv</translation>
     </message>
     <message>
-        <source>u_d (overlay)</source>
-        <translation>u_d (Überlagerung)</translation>
-    </message>
-    <message>
         <source>overlay: %1</source>
         <translation>Überlagerung: %1</translation>
+    </message>
+    <message>
+        <source>position [mm]</source>
+        <translation>Position [mm]</translation>
+    </message>
+    <message>
+        <source>e = x - x_d [mm]</source>
+        <translation>e = x - x_d [mm]</translation>
+    </message>
+    <message>
+        <source>pressure [bar]</source>
+        <translation>Druck [bar]</translation>
+    </message>
+    <message>
+        <source>command [V]</source>
+        <translation>Stellgröße [V]</translation>
+    </message>
+    <message>
+        <source>pump flow [L/min]</source>
+        <translation>Förderstrom [L/min]</translation>
+    </message>
+    <message>
+        <source>Tracking error e = x - x_d</source>
+        <translation>Schleppfehler e = x - x_d</translation>
+    </message>
+    <message>
+        <source>overlay</source>
+        <translation>Überlagerung</translation>
+    </message>
+    <message>
+        <source>approach</source>
+        <translation>Anfahren</translation>
+    </message>
+    <message>
+        <source>tripped</source>
+        <translation>ausgelöst</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation>Halten</translation>
+    </message>
+    <message>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
     </message>
 </context>
 <context>
@@ -318,6 +414,10 @@
         <source>  (%1 % saved)</source>
         <translation>  (%1 % gespart)</translation>
     </message>
+    <message>
+        <source>≈ %1 paper-style estimate</source>
+        <translation>≈ %1 Schätzung nach Artikel</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::EnergyPanel</name>
@@ -332,6 +432,10 @@
     <message>
         <source>&lt;tr&gt;&lt;td&gt;Load sensing&lt;/td&gt;&lt;td&gt;&lt;b&gt;%1&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</source>
         <translation>&lt;tr&gt;&lt;td&gt;Load Sensing&lt;/td&gt;&lt;td&gt;&lt;b&gt;%1&lt;/b&gt;&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;/tr&gt;&lt;/table&gt;</translation>
+    </message>
+    <message>
+        <source> (paper-style)</source>
+        <translation> (nach Artikel)</translation>
     </message>
 </context>
 <context>
@@ -508,10 +612,6 @@
         <translation> Backend </translation>
     </message>
     <message>
-        <source>sim (simulated rig) or modbus://HOST:PORT (hardware rig)</source>
-        <translation>sim (simulierter Prüfstand) oder modbus://HOST:PORT (realer Prüfstand)</translation>
-    </message>
-    <message>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
     </message>
@@ -550,10 +650,6 @@
     <message>
         <source>CSV reference</source>
         <translation>CSV-Sollwertverlauf</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv)</source>
-        <translation>CSV (*.csv)</translation>
     </message>
     <message>
         <source>&amp;Export run (CSV)…</source>
@@ -632,20 +728,8 @@
         <translation> als Überlagerung</translation>
     </message>
     <message>
-        <source>  (applied at t = %1 s)</source>
-        <translation>  (übernommen bei t = %1 s)</translation>
-    </message>
-    <message>
-        <source>  (pending)</source>
-        <translation>  (ausstehend)</translation>
-    </message>
-    <message>
         <source>&amp;Resume</source>
         <translation>&amp;Fortsetzen</translation>
-    </message>
-    <message>
-        <source>backend: &lt;b&gt;%1&lt;/b&gt;</source>
-        <translation>Backend: &lt;b&gt;%1&lt;/b&gt;</translation>
     </message>
     <message>
         <source>ready</source>
@@ -654,10 +738,6 @@
     <message>
         <source>review %1</source>
         <translation>Ansicht %1</translation>
-    </message>
-    <message>
-        <source>state: &lt;b&gt;%1&lt;/b&gt;</source>
-        <translation>Zustand: &lt;b&gt;%1&lt;/b&gt;</translation>
     </message>
     <message>
         <source>t = %1 / %2 s</source>
@@ -682,14 +762,6 @@
     <message>
         <source> · FIFO refused (errno %1)</source>
         <translation> · FIFO verweigert (errno %1)</translation>
-    </message>
-    <message>
-        <source>Unsaved recording</source>
-        <translation>Ungespeicherte Aufzeichnung</translation>
-    </message>
-    <message>
-        <source>The current run has not been exported. Export it before quitting?</source>
-        <translation>Der aktuelle Lauf wurde nicht exportiert. Vor dem Beenden exportieren?</translation>
     </message>
     <message>
         <source>&amp;Help</source>
@@ -752,20 +824,8 @@
         <translation>%1 gespeichert</translation>
     </message>
     <message>
-        <source>exported %1 ticks to %2 (MAT)</source>
-        <translation>%1 Takte nach %2 exportiert (MAT)</translation>
-    </message>
-    <message>
-        <source>exported %1 rows to %2 (CSV)</source>
-        <translation>%1 Zeilen nach %2 exportiert (CSV)</translation>
-    </message>
-    <message>
         <source>Export failed</source>
         <translation>Export fehlgeschlagen</translation>
-    </message>
-    <message>
-        <source>%1: cannot write the chart image</source>
-        <translation>%1: das Diagrammbild kann nicht geschrieben werden</translation>
     </message>
     <message>
         <source>ticks %1 · skipped %2 · slips %3 · overruns %4</source>
@@ -790,10 +850,6 @@
     <message>
         <source>EMERGENCY STOP: safe output latched, press Re-arm to resume</source>
         <translation>NOT-HALT: sicherer Ausgang verriegelt, zum Fortsetzen Entriegeln drücken</translation>
-    </message>
-    <message>
-        <source>&lt;span style=&apos;color:#c0392b&apos;&gt;TRIPPED: %1&lt;/span&gt;</source>
-        <translation>&lt;span style=&apos;color:#c0392b&apos;&gt;AUSGELÖST: %1&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Connection…</source>
@@ -822,6 +878,241 @@
     <message>
         <source> · modbus %1 transactions, %2 failed, %3 re-read, round trip p50 %4 p99 %5 max %6</source>
         <translation> · Modbus %1 Transaktionen, %2 fehlgeschlagen, %3 neu gelesen, Umlaufzeit p50 %4 p99 %5 max %6</translation>
+    </message>
+    <message>
+        <source>re-armed: control resumes from where the actuator stands</source>
+        <translation>entriegelt: die Regelung setzt an der aktuellen Lage des Antriebs fort</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Läufe</translation>
+    </message>
+    <message>
+        <source>emergency stop by the operator</source>
+        <translation>Not-Halt durch den Bediener</translation>
+    </message>
+    <message>
+        <source>re-arm requested by the operator</source>
+        <translation>Entriegeln durch den Bediener angefordert</translation>
+    </message>
+    <message>
+        <source>sim (simulated rig) or modbus://HOST:PORT (hardware rig); the list offers the recent rig connections. The window always opens on sim.</source>
+        <translation>sim (simulierter Prüfstand) oder modbus://HOST:PORT (realer Prüfstand); die Liste bietet die letzten Prüfstandsverbindungen. Das Fenster öffnet immer mit sim.</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;All files (*)</source>
+        <translation>CSV (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Export %1</source>
+        <translation>%1 exportieren</translation>
+    </message>
+    <message>
+        <source>%1x resolution</source>
+        <translation>%1-fache Auflösung</translation>
+    </message>
+    <message>
+        <source>backend: %1</source>
+        <translation>Backend: %1</translation>
+    </message>
+    <message>
+        <source>approach to x_d(0)</source>
+        <translation>Anfahren auf x_d(0)</translation>
+    </message>
+    <message>
+        <source>paused, holding the rig</source>
+        <translation>angehalten, Prüfstand wird gehalten</translation>
+    </message>
+    <message>
+        <source>TRIPPED: %1</source>
+        <translation>AUSGELÖST: %1</translation>
+    </message>
+    <message>
+        <source>state: %1</source>
+        <translation>Zustand: %1</translation>
+    </message>
+    <message>
+        <source>last run</source>
+        <translation>letzter Lauf</translation>
+    </message>
+    <message>
+        <source>%1: %2, %3, %4 (%5)</source>
+        <translation>%1: %2, %3, %4 (%5)</translation>
+    </message>
+    <message>
+        <source>resumed</source>
+        <translation>fortgesetzt</translation>
+    </message>
+    <message>
+        <source>start refused (%1): %2</source>
+        <translation>Start verweigert (%1): %2</translation>
+    </message>
+    <message>
+        <source>%1: %2, %3, %4, %5 lane(s), speed %6</source>
+        <translation>%1: %2, %3, %4, %5 Versorgung(en), Geschwindigkeit %6</translation>
+    </message>
+    <message>
+        <source>as fast as possible</source>
+        <translation>so schnell wie möglich</translation>
+    </message>
+    <message>
+        <source>the built-in register map</source>
+        <translation>die eingebaute Registerkarte</translation>
+    </message>
+    <message>
+        <source>Start on the rig</source>
+        <translation>Start auf dem Prüfstand</translation>
+    </message>
+    <message>
+        <source>Start %1 on the rig at %2 (%3, unit id %4)?
+
+The actuator will move: first to x_d(0) = %5 mm at up to %6 mm/s if it rests elsewhere, then through the experiment. Esc is the emergency stop.</source>
+        <translation>%1 auf dem Prüfstand unter %2 starten (%3, Unit-ID %4)?
+
+Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, falls er woanders steht, dann durch das Experiment. Esc ist der Not-Halt.</translation>
+    </message>
+    <message>
+        <source>from the map</source>
+        <translation>aus der Karte</translation>
+    </message>
+    <message>
+        <source>hardware start on %1 cancelled by the operator</source>
+        <translation>Hardware-Start auf %1 durch den Bediener abgebrochen</translation>
+    </message>
+    <message>
+        <source>hardware start on %1 confirmed by the operator</source>
+        <translation>Hardware-Start auf %1 durch den Bediener bestätigt</translation>
+    </message>
+    <message>
+        <source>SAFETY TRIP: %1</source>
+        <translation>SICHERHEITSAUSLÖSUNG: %1</translation>
+    </message>
+    <message>
+        <source>Approach: moving to x_d(0) = %1 mm at up to %2 mm/s; the experiment clock starts at t = 0, in %3 s</source>
+        <translation>Anfahren: Fahrt auf x_d(0) = %1 mm mit bis zu %2 mm/s; die Experimentuhr startet bei t = 0, in %3 s</translation>
+    </message>
+    <message>
+        <source>Paused on the rig: the loop keeps running and holds the actuator where the reference stopped. Resume (F5) continues the experiment.</source>
+        <translation>Auf dem Prüfstand angehalten: der Regelkreis läuft weiter und hält den Antrieb dort, wo der Sollwert stehen blieb. Fortsetzen (F5) setzt das Experiment fort.</translation>
+    </message>
+    <message>
+        <source>at x_d(0): the experiment clock starts</source>
+        <translation>bei x_d(0): die Experimentuhr startet</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>angehalten</translation>
+    </message>
+    <message>
+        <source>paused at the breakpoint</source>
+        <translation>am Haltepunkt angehalten</translation>
+    </message>
+    <message>
+        <source>stopped by the operator</source>
+        <translation>durch den Bediener beendet</translation>
+    </message>
+    <message>
+        <source>finished</source>
+        <translation>beendet</translation>
+    </message>
+    <message>
+        <source>run failed: %1</source>
+        <translation>Lauf fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>no run yet: %1 (the paper&apos;s figures for it)</source>
+        <translation>noch kein Lauf: %1 (die Werte des Artikels dazu)</translation>
+    </message>
+    <message>
+        <source>run %1 is no longer kept (the last %2 runs are)</source>
+        <translation>Lauf %1 wird nicht mehr aufbewahrt (nur die letzten %2 Läufe)</translation>
+    </message>
+    <message>
+        <source>Stop the live run before showing another one.</source>
+        <translation>Den laufenden Lauf beenden, bevor ein anderer angezeigt wird.</translation>
+    </message>
+    <message>
+        <source>showing %1</source>
+        <translation>zeige %1</translation>
+    </message>
+    <message>
+        <source>Discard the run?</source>
+        <translation>Lauf verwerfen?</translation>
+    </message>
+    <message>
+        <source>%1 has not been exported. Reset discards it.</source>
+        <translation>%1 wurde nicht exportiert. Zurücksetzen verwirft ihn.</translation>
+    </message>
+    <message>
+        <source>%1 discarded</source>
+        <translation>%1 verworfen</translation>
+    </message>
+    <message>
+        <source>Nothing to export</source>
+        <translation>Nichts zu exportieren</translation>
+    </message>
+    <message>
+        <source>There is no run with samples to export (start a run, or show one in the Runs panel).</source>
+        <translation>Es gibt keinen Lauf mit Messwerten zum Exportieren (einen Lauf starten oder einen im Bereich Läufe anzeigen).</translation>
+    </message>
+    <message>
+        <source>exported %1 ticks of %2 to %3 (MAT)</source>
+        <translation>%1 Takte von %2 nach %3 exportiert (MAT)</translation>
+    </message>
+    <message>
+        <source>exported %1 rows of %2 to %3 (CSV)</source>
+        <translation>%1 Zeilen von %2 nach %3 exportiert (CSV)</translation>
+    </message>
+    <message>
+        <source>t %1 s</source>
+        <translation>t %1 s</translation>
+    </message>
+    <message>
+        <source> (applied at t = %1 s)</source>
+        <translation> (übernommen bei t = %1 s)</translation>
+    </message>
+    <message>
+        <source> (pending)</source>
+        <translation> (ausstehend)</translation>
+    </message>
+    <message>
+        <source>Unexported runs</source>
+        <translation>Nicht exportierte Läufe</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n run(s) of this session have not been exported. Export the shown run before quitting?</source>
+        <translation>
+            <numerusform>%n Lauf dieser Sitzung wurde nicht exportiert. Den angezeigten Lauf vor dem Beenden exportieren?</numerusform>
+            <numerusform>%n Läufe dieser Sitzung wurden nicht exportiert. Den angezeigten Lauf vor dem Beenden exportieren?</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>experiment %1: every parameter at its defaults</source>
+        <translation>Experiment %1: alle Parameter auf Voreinstellung</translation>
+    </message>
+    <message>
+        <source>experiment %1: carried over (differ from its defaults): %2</source>
+        <translation>Experiment %1: übernommen (abweichend von der Voreinstellung): %2</translation>
+    </message>
+    <message>
+        <source>recent rig connection</source>
+        <translation>letzte Prüfstandsverbindung</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the chart image at %2x</source>
+        <translation>%1: Diagrammbild in %2-facher Auflösung kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>chart exported to %1 (%2x)</source>
+        <translation>Diagramm nach %1 exportiert (%2x)</translation>
+    </message>
+    <message>
+        <source>opened on the simulation; the last rig connection %1 is in the backend list (not connected)</source>
+        <translation>mit der Simulation geöffnet; die letzte Prüfstandsverbindung %1 steht in der Backend-Liste (nicht verbunden)</translation>
+    </message>
+    <message>
+        <source>restored from the last session (differ from the defaults): %1</source>
+        <translation>aus der letzten Sitzung wiederhergestellt (abweichend von der Voreinstellung): %1</translation>
     </message>
 </context>
 <context>
@@ -912,6 +1203,120 @@
     </message>
 </context>
 <context>
+    <name>ehss::ui::RunBanner</name>
+    <message>
+        <source>Re-arm</source>
+        <translation>Entriegeln</translation>
+    </message>
+    <message>
+        <source>Reset the interlock once its cause is cleared; the actuator resumes from where it stands</source>
+        <translation>Verriegelung zurücksetzen, sobald die Ursache behoben ist; der Antrieb fährt von seiner aktuellen Lage weiter</translation>
+    </message>
+    <message>
+        <source>SAFETY TRIP at t = %1 s: %2</source>
+        <translation>SICHERHEITSAUSLÖSUNG bei t = %1 s: %2</translation>
+    </message>
+    <message>
+        <source>Safe output latched: valve centred, PRV at its minimum, enable off. Clear the cause, then Re-arm: the actuator resumes from where it stands.</source>
+        <translation>Sicherer Ausgang verriegelt: Ventil in Mittelstellung, DBV auf Minimum, Freigabe aus. Ursache beheben, dann Entriegeln: der Antrieb fährt von seiner aktuellen Lage weiter.</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::RunsPanel</name>
+    <message>
+        <source>Run</source>
+        <translation>Lauf</translation>
+    </message>
+    <message>
+        <source>Experiment</source>
+        <translation>Experiment</translation>
+    </message>
+    <message>
+        <source>Controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>Backend</source>
+        <translation>Backend</translation>
+    </message>
+    <message>
+        <source>Supply</source>
+        <translation>Versorgung</translation>
+    </message>
+    <message>
+        <source>Energy [kJ]</source>
+        <translation>Energie [kJ]</translation>
+    </message>
+    <message>
+        <source>Saved vs fixed</source>
+        <translation>Einsparung ggü. Konstantpumpe</translation>
+    </message>
+    <message>
+        <source>max |e| [mm]</source>
+        <translation>max. |e| [mm]</translation>
+    </message>
+    <message>
+        <source>mean |e| [mm]</source>
+        <translation>mittleres |e| [mm]</translation>
+    </message>
+    <message>
+        <source>rms e [mm]</source>
+        <translation>Effektivwert e [mm]</translation>
+    </message>
+    <message>
+        <source>max margin [bar]</source>
+        <translation>max. Reserve [bar]</translation>
+    </message>
+    <message>
+        <source>peak flow [L/min]</source>
+        <translation>max. Förderstrom [L/min]</translation>
+    </message>
+    <message>
+        <source>Show</source>
+        <translation>Anzeigen</translation>
+    </message>
+    <message>
+        <source>Show the selected run in the charts and the energy panel</source>
+        <translation>Den gewählten Lauf in den Diagrammen und im Energievergleich anzeigen</translation>
+    </message>
+    <message>
+        <source>Overlay</source>
+        <translation>Überlagern</translation>
+    </message>
+    <message>
+        <source>Draw the selected run over the one shown</source>
+        <translation>Den gewählten Lauf über den angezeigten zeichnen</translation>
+    </message>
+    <message>
+        <source>Clear overlay</source>
+        <translation>Überlagerung entfernen</translation>
+    </message>
+    <message>
+        <source>The last %1 runs are kept (samples, parameters, events).</source>
+        <translation>Die letzten %1 Läufe werden aufbewahrt (Messwerte, Parameter, Ereignisse).</translation>
+    </message>
+    <message>
+        <source>Paper-style estimate from the driven lane&apos;s ps trace (not run)</source>
+        <translation>Schätzung nach Artikel aus dem ps-Verlauf der betriebenen Versorgung (nicht gefahren)</translation>
+    </message>
+    <message>
+        <source> (shown)</source>
+        <translation> (angezeigt)</translation>
+    </message>
+    <message>
+        <source> (overlay)</source>
+        <translation> (Überlagerung)</translation>
+    </message>
+    <message>
+        <source>(running or stopped before the end)</source>
+        <translation>(läuft oder vor dem Ende beendet)</translation>
+    </message>
+    <message>
+        <source> (paper-style)</source>
+        <translation> (nach Artikel)</translation>
+    </message>
+</context>
+<context>
     <name>ehss::ui::SetupPanel</name>
     <message>
         <source>Ramp (custom)</source>
@@ -966,14 +1371,6 @@
         <translation>Durchsuchen…</translation>
     </message>
     <message>
-        <source>CSV reference</source>
-        <translation>CSV-Sollwertverlauf</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv);;All files (*)</source>
-        <translation>CSV (*.csv);;Alle Dateien (*)</translation>
-    </message>
-    <message>
         <source>ABSMC</source>
         <translation>ABSMC</translation>
     </message>
@@ -1013,12 +1410,28 @@
         <source>Speed</source>
         <translation>Geschwindigkeit</translation>
     </message>
+    <message>
+        <source>A rig drives the load-sensing supply only: the fixed pump and VSPC are paper-style estimates from its ps trace, not runs.</source>
+        <translation>Ein Prüfstand betreibt nur die Load-Sensing-Versorgung: Konstantpumpe und VSPC sind Schätzungen nach Artikel aus ihrem ps-Verlauf, keine Läufe.</translation>
+    </message>
+    <message>
+        <source>≈ %1</source>
+        <translation>≈ %1</translation>
+    </message>
+    <message>
+        <source>The rig drives the load-sensing supply only; this one is estimated from its ps trace (paper-style), not run</source>
+        <translation>Der Prüfstand betreibt nur die Load-Sensing-Versorgung; diese wird aus deren ps-Verlauf geschätzt (nach Artikel), nicht gefahren</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::Translations</name>
     <message>
         <source>no translation for language &apos;%1&apos; (available: %2); using English</source>
         <translation>keine Übersetzung für die Sprache &apos;%1&apos; (verfügbar: %2); Englisch wird verwendet</translation>
+    </message>
+    <message>
+        <source>Qt&apos;s own translation qtbase_%1.qm is not in &apos;%2&apos;; Qt&apos;s standard buttons and dialogs stay in English</source>
+        <translation>Qts eigene Übersetzung qtbase_%1.qm liegt nicht in &apos;%2&apos;; Qts Standardschaltflächen und -dialoge bleiben auf Englisch (English)</translation>
     </message>
 </context>
 <context>
@@ -1064,6 +1477,30 @@ Schieberegler: logarithmisch</translation>
     <message>
         <source> (shown in %1: %2 x SI)</source>
         <translation> (angezeigt in %1: %2 x SI)</translation>
+    </message>
+    <message>
+        <source>Restore default</source>
+        <translation>Auf Voreinstellung</translation>
+    </message>
+    <message>
+        <source>Restore all defaults</source>
+        <translation>Alle auf Voreinstellung</translation>
+    </message>
+    <message>
+        <source>Every parameter back to the experiment&apos;s default (logged as edits; structural parameters stay during a run)</source>
+        <translation>Alle Parameter zurück auf die Voreinstellung des Experiments (als Änderungen protokolliert; strukturelle Parameter bleiben während eines Laufs)</translation>
+    </message>
+    <message>
+        <source>Restore default (%1 %2)</source>
+        <translation>Voreinstellung wiederherstellen (%1 %2)</translation>
+    </message>
+    <message>
+        <source>Restore default of %1 (%2 %3)</source>
+        <translation>Voreinstellung von %1 wiederherstellen (%2 %3)</translation>
+    </message>
+    <message>
+        <source>defaults not restored: %1</source>
+        <translation>Voreinstellungen nicht wiederhergestellt: %1</translation>
     </message>
 </context>
 </TS>
