@@ -5,10 +5,7 @@
 #include <mutex>
 
 #include "rig/SimulatedBackend.h"
-#if __has_include("rig/BackendFactory.h")
 #include "rig/BackendFactory.h"
-#define EHSS_HAVE_RIG_FACTORY 1
-#endif
 
 namespace ehss::ui {
 
@@ -27,7 +24,6 @@ std::vector<std::unique_ptr<rig::Backend>> makeSimulated(const BackendRequest& r
     return out;
 }
 
-#ifdef EHSS_HAVE_RIG_FACTORY
 // The hardware rig (core/rig ModbusBackend): one backend for the one real supply.
 std::vector<std::unique_ptr<rig::Backend>> makeModbus(const BackendRequest& r) {
     rig::BackendOptions o;
@@ -40,15 +36,12 @@ std::vector<std::unique_ptr<rig::Backend>> makeModbus(const BackendRequest& r) {
     o.unitId = r.rig.unitId;
     return rig::makeBackends(r.url.text, o);
 }
-#endif
 
 struct Registry {
     std::mutex mutex;
     std::map<std::string, BackendListFactory> factories{
         {"sim", makeSimulated},
-#ifdef EHSS_HAVE_RIG_FACTORY
         {"modbus", makeModbus},
-#endif
     };
 };
 
@@ -111,7 +104,6 @@ std::string checkRigConnection(const RigConnection& c) {
                       c.unitId);
         return buf;
     }
-#ifdef EHSS_HAVE_RIG_FACTORY
     if (!c.registerMapFile.empty()) {
         try {
             rig::BackendOptions o;
@@ -121,7 +113,6 @@ std::string checkRigConnection(const RigConnection& c) {
             return e.what();
         }
     }
-#endif
     return {};
 }
 

@@ -1,11 +1,10 @@
 #pragma once
 // Backend URL -> the list of backends for a run (one per supply lane, in lane order). Qt-free.
 //   "sim"                  simulated plant + supply + integrator per lane (always available)
-//   "modbus://HOST:PORT"   hardware rig, provided by whoever registers the "modbus" scheme
-// The hardware backend lives in core/rig (rig::makeBackends); when its header is present the
-// "modbus" scheme is registered with it at build time, otherwise starting a modbus run says the
-// hardware backend is not available. registerBackendScheme() replaces (or, with an empty
-// factory, removes) a scheme at run time; nothing else in the GUI changes. A hardware rig has
+//   "modbus://HOST:PORT"   hardware rig: core/rig's Modbus backend (rig::makeBackends)
+// registerBackendScheme() replaces (or, with an empty factory, removes) a scheme at run time
+// (a scheme without a factory says the hardware backend is not available); nothing else in
+// the GUI changes. A hardware rig has
 // one real supply: LoopBridge runs a hardware backend with one lane at 1x.
 #include <functional>
 #include <memory>

@@ -6,10 +6,7 @@
 #include <stdexcept>
 
 #include "model/PlantParams.h"
-#if __has_include("io/Recorder.h")
 #include "io/Recorder.h"
-#define EHSS_HAVE_IO_RECORDER 1
-#endif
 
 namespace ehss::ui {
 
@@ -68,17 +65,8 @@ std::size_t exportRunCsv(const std::string& path, const RunRecord& run) {
     return rows;
 }
 
-bool matExportAvailable() {
-#ifdef EHSS_HAVE_IO_RECORDER
-    return true;
-#else
-    return false;
-#endif
-}
-
 std::size_t exportRunMat(const std::string& path, const RunRecord& run) {
     requireSamples(path, run);
-#ifdef EHSS_HAVE_IO_RECORDER
     const SampleStore& store = run.store;
     io::RecordingInfo ri;
     ri.experiment = run.experiment.id;
@@ -95,9 +83,6 @@ std::size_t exportRunMat(const std::string& path, const RunRecord& run) {
     }
     rec.close();
     return n;
-#else
-    throw std::runtime_error(path + ": MAT export needs core/io (not in this build); use .csv");
-#endif
 }
 
 }  // namespace ehss::ui

@@ -17,6 +17,5 @@ namespace ehss::ui {
 // has no samples. Returns the rows written (CSV: lanes x ticks; MAT: ticks).
 std::size_t exportRunCsv(const std::string& path, const RunRecord& run);
 std::size_t exportRunMat(const std::string& path, const RunRecord& run);
-bool matExportAvailable();
 
 }  // namespace ehss::ui

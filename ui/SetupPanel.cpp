@@ -14,10 +14,7 @@
 
 #include "Channels.h"
 #include "experiment/Experiment.h"
-#if __has_include("model/PlantProfile.h")
 #include "model/PlantProfile.h"
-#define EHSS_HAVE_PLANT_PROFILES 1
-#endif
 
 namespace ehss::ui {
 
@@ -27,20 +24,11 @@ const double kSpeeds[] = {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 0.0};
 }  // namespace
 
 std::vector<std::string> availableProfiles() {
-#ifdef EHSS_HAVE_PLANT_PROFILES
     return {model::profileName(model::PlantProfile::Reference), model::profileName(model::PlantProfile::Nonideal)};
-#else
-    return {"reference"};  // core without plant profiles: MODEL.md's reference plant only
-#endif
 }
 
 void applyPlantProfile(model::ParameterSet& params, const std::string& profile) {
-#ifdef EHSS_HAVE_PLANT_PROFILES
     model::applyProfile(params, model::parsePlantProfile(profile));
-#else
-    if (profile != "reference") throw std::invalid_argument("profile '" + profile + "' is not available; allowed: reference");
-    (void)params;
-#endif
 }
 
 SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {

@@ -131,14 +131,7 @@ int runHardware(experiment::RunnerConfig cfg, const HardwareRunOptions& hw, bool
             if (recorder) recorder->onSample(s);
         }
     }
-    std::string recordError;
-    if (recorder) {
-        try {
-            recorder->close();
-        } catch (const std::exception& e) {
-            recordError = e.what();
-        }
-    }
+    const std::string recordError = recorder ? recorder->closeReportingError() : std::string();
     std::signal(SIGINT, oldInt);
     std::signal(SIGTERM, oldTerm);
     experiment::RunResult res = live.result();

@@ -160,14 +160,7 @@ int runRun(Args& args) {
     const experiment::RunResult res = experiment::runSimulation(cfg, integ, sinks);
     // A failed recording (full disk, I/O error) fails the run: exit 1, the report still
     // printed with the error in it (as a hardware run does).
-    std::string recordError;
-    if (recorder) {
-        try {
-            recorder->close();
-        } catch (const std::exception& e) {
-            recordError = e.what();
-        }
-    }
+    const std::string recordError = recorder ? recorder->closeReportingError() : std::string();
     if (json) {
         auto j = experiment::toJson(res, &cfg.experiment);
         j["integrator"] = sim::integratorName(integ.kind);

@@ -119,6 +119,15 @@ void Recorder::writerLoop() {
     }
 }
 
+std::string Recorder::closeReportingError() noexcept {
+    try {
+        close();
+        return {};
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+}
+
 void Recorder::close() {
     if (closed_) return;
     closed_ = true;

@@ -42,6 +42,9 @@ public:
     void onSample(const experiment::Sample& s) noexcept override;
     // Drains, writes, finalises and joins the writer. Throws std::runtime_error on I/O errors.
     void close();
+    // close(), its error (e.g. "x.mat: No space left on device") returned instead of thrown;
+    // empty when the recording is complete.
+    std::string closeReportingError() noexcept;
 
     std::uint64_t dropped() const noexcept { return ring_.dropped(); }
     std::uint64_t rowsWritten() const noexcept { return rows_.load(); }  // flushed without error
