@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "model/JsonFile.h"
+#include "model/Number.h"
 #include "model/Parameters.h"
 #include "model/PlantProfile.h"
 
@@ -35,25 +37,13 @@ std::string Args::value(const std::string& option) {
 
 double parseNumber(const std::string& option, const std::string& text, double lo, double hi,
                    const std::string& unit) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-        v = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (text.empty() || used != text.size() || !std::isfinite(v) || v < lo || v > hi) {
-        const std::string u = unit.empty() ? "" : " " + unit;
-        throw UsageError(option + " = '" + text + "'" + u + ": expected a number in [" + model::formatValue(lo) +
-                         ", " + model::formatValue(hi) + "]" + u);
-    }
-    return v;
+    return model::parseNumber<UsageError>(text, option, unit, lo, hi);
 }
 
 int parseInt(const std::string& option, const std::string& text, int lo, int hi) {
     const double v = parseNumber(option, text, lo, hi, "");
     if (std::floor(v) != v) {
-        throw UsageError(option + " = '" + text + "': expected a whole number in [" +
+        throw UsageError(option + " = '" + model::quoteCapped(text) + "' is not a whole number; allowed [" +
                          std::to_string(lo) + ", " + std::to_string(hi) + "]");
     }
     return static_cast<int>(v);

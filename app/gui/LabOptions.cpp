@@ -5,6 +5,7 @@
 
 #include "BackendFactory.h"
 #include "control/Controller.h"
+#include "model/Number.h"
 
 namespace ehss::lab {
 
@@ -27,18 +28,7 @@ const char* kLabHelp =
 namespace {
 
 double number(const std::string& opt, const std::string& v, double lo, double hi, const std::string& unit) {
-    std::size_t used = 0;
-    double x = 0.0;
-    try {
-        x = std::stod(v, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != v.size() || v.empty() || !std::isfinite(x) || x < lo || x > hi) {
-        throw LabUsageError(opt + " '" + v + "' is not valid; allowed [" + std::to_string(lo).substr(0, 5) + ", " +
-                            std::to_string(hi).substr(0, std::to_string(hi).find('.') + 2) + "] " + unit);
-    }
-    return x;
+    return model::parseNumber<LabUsageError>(v, opt, unit, lo, hi);
 }
 
 }  // namespace
@@ -109,19 +99,14 @@ LabOptions parseLabOptions(int argc, char** argv) {
         } else if (opt == "--size") {
             const std::string v = value();
             const auto x = v.find('x');
-            int w = 0, h = 0;
-            try {
-                if (x == std::string::npos) throw std::invalid_argument(v);
-                w = std::stoi(v.substr(0, x));
-                h = std::stoi(v.substr(x + 1));
-            } catch (const std::exception&) {
-                w = 0;
-            }
-            if (w < 640 || w > 7680 || h < 480 || h > 4320) {
+            double w = 0.0, h = 0.0;
+            if (x == std::string::npos || model::toNumber(v.substr(0, x), w) != model::NumberStatus::Ok ||
+                model::toNumber(v.substr(x + 1), h) != model::NumberStatus::Ok || std::floor(w) != w ||
+                std::floor(h) != h || w < 640 || w > 7680 || h < 480 || h > 4320) {
                 throw LabUsageError("--size '" + v + "' is not valid; allowed WxH with W in [640, 7680], H in [480, 4320]");
             }
-            o.width = w;
-            o.height = h;
+            o.width = static_cast<int>(w);
+            o.height = static_cast<int>(h);
             o.sizeGiven = true;
         } else if (opt == "--lang") {
             o.lang = value();

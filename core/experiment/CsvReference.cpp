@@ -1,6 +1,5 @@
 // CSV position references: parser and the spline-backed Reference (MODEL.md section 5).
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +14,7 @@
 
 #include "experiment/QuinticSmoothingSpline.h"
 #include "experiment/Reference.h"
+#include "model/Number.h"
 
 namespace ehss::experiment {
 namespace {
@@ -67,17 +67,7 @@ std::vector<std::string> splitFields(std::string_view line) {
     return fields;
 }
 
-enum class ParseStatus { kOk, kNotNumber, kOutOfRange };
-
-ParseStatus parseNumber(std::string_view field, double& value) {
-    if (!field.empty() && field.front() == '+') field.remove_prefix(1);
-    if (field.empty()) return ParseStatus::kNotNumber;
-    const char* end = field.data() + field.size();
-    const auto [ptr, ec] = std::from_chars(field.data(), end, value);
-    if (ec == std::errc::result_out_of_range) return ParseStatus::kOutOfRange;
-    if (ec != std::errc() || ptr != end) return ParseStatus::kNotNumber;
-    return ParseStatus::kOk;
-}
+using model::NumberStatus;
 
 struct CsvData {
     std::vector<double> time_s;
@@ -106,11 +96,11 @@ CsvData parseRows(std::string_view text, const std::string& source) {
         const std::string where = source + ":" + std::to_string(lineNo) + ": ";
         const std::vector<std::string> fields = splitFields(line);
         double values[2] = {0.0, 0.0};
-        ParseStatus status[2] = {ParseStatus::kNotNumber, ParseStatus::kNotNumber};
+        NumberStatus status[2] = {NumberStatus::NotANumber, NumberStatus::NotANumber};
         bool anyNumber = false;
         for (std::size_t k = 0; k < fields.size() && k < 2; ++k) {
-            status[k] = parseNumber(fields[k], values[k]);
-            anyNumber = anyNumber || status[k] != ParseStatus::kNotNumber;
+            status[k] = model::toNumber(fields[k], values[k]);
+            anyNumber = anyNumber || status[k] != NumberStatus::NotANumber;
         }
         const bool firstContent = !seenContent;
         seenContent = true;
@@ -121,12 +111,12 @@ CsvData parseRows(std::string_view text, const std::string& source) {
                                         std::to_string(fields.size()));
         }
         for (std::size_t k = 0; k < 2; ++k) {
-            if (status[k] == ParseStatus::kNotNumber) {
+            if (status[k] == NumberStatus::NotANumber) {
                 throw std::invalid_argument(where + "column " + std::to_string(k + 1) + " (" +
                                             kColumnName[k] + " in " + kColumnUnit[k] + ") " +
                                             quote(fields[k]) + " is not a number");
             }
-            if (status[k] == ParseStatus::kOutOfRange || !std::isfinite(values[k])) {
+            if (status[k] == NumberStatus::OutOfRange) {
                 throw std::invalid_argument(where + kColumnName[k] + " " + quote(fields[k]) + " " +
                                             kColumnUnit[k] +
                                             " is not finite (NaN and Inf are not allowed)");

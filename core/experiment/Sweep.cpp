@@ -10,6 +10,7 @@
 
 #include "experiment/RunReport.h"
 #include "model/JsonFile.h"
+#include "model/Number.h"
 #include "model/SensorModel.h"
 
 namespace ehss::experiment {
@@ -32,18 +33,7 @@ std::string trim(const std::string& s) {
 }
 
 double number(const std::string& what, const std::string& text) {
-    const std::string t = trim(text);
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-        v = std::stod(t, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (t.empty() || used != t.size() || !std::isfinite(v)) {
-        throw ParameterError(what + ": '" + text + "' is not a number");
-    }
-    return v;
+    return model::parseNumber<ParameterError>(text, what);
 }
 
 std::vector<std::string> split(const std::string& s, char sep) {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/RecordFormat.h"
+#include "model/Number.h"
 
 namespace ehss::io {
 
@@ -128,9 +129,10 @@ void readCsvRecording(const std::string& path, bool& complete, const HeaderCallb
         std::size_t c = 0;
         bool ok = true;
         for (; c < row.size(); ++c) {
-            char* end = nullptr;
-            row[c] = std::strtod(p, &end);
-            if (end == p) {
+            const char* end = std::strchr(p, ',');
+            if (!end) end = p + std::strlen(p);
+            if (model::toNumber(std::string_view(p, static_cast<std::size_t>(end - p)), row[c],
+                                model::NonFinite::Accept) != model::NumberStatus::Ok) {
                 ok = false;
                 break;
             }

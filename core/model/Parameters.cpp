@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/JsonFile.h"
+#include "model/Number.h"
 
 namespace ehss::model {
 
@@ -259,14 +260,8 @@ void ParameterSet::assign(std::string_view assignment) {
     const std::string key(assignment.substr(0, eq));
     const std::string text(assignment.substr(eq + 1));
     const auto& s = ParameterRegistry::instance().spec(key);
-    std::size_t used = 0;
     double value = 0.0;
-    try {
-        value = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (text.empty() || used != text.size()) {
+    if (toNumber(text, value) != NumberStatus::Ok) {
         if (const int c = s.choiceIndex(text); c >= 0) {
             set(key, c);
             return;

@@ -74,9 +74,15 @@ private slots:
         QTest::newRow("missing value") << QStringList{"run", "harmonic", "--set"} << 2 << "needs a value";
         QTest::newRow("unknown option") << QStringList{"run", "harmonic", "--fast"} << 2 << "unknown option '--fast'";
         QTest::newRow("bad unit id") << QStringList{"run", "harmonic", "--backend", "modbus://127.0.0.1:1", "--unit-id", "256"}
-                                     << 2 << "--unit-id = '256': expected a number in [0, 255]";
+                                     << 2 << "--unit-id = '256' is out of range; allowed [0, 255]";
         QTest::newRow("fractional unit id") << QStringList{"run", "harmonic", "--unit-id", "1.5"} << 2
-                                            << "--unit-id = '1.5': expected a whole number in [0, 255]";
+                                            << "--unit-id = '1.5' is not a whole number; allowed [0, 255]";
+        QTest::newRow("overflowing number") << QStringList{"run", "harmonic", "--unit-id", "1e999"} << 2
+                                            << "--unit-id = '1e999' is out of range; allowed [0, 255]";
+        QTest::newRow("nan number") << QStringList{"run", "harmonic", "--unit-id", "nan"} << 2
+                                    << "--unit-id = 'nan' is out of range; allowed [0, 255]";
+        QTest::newRow("trailing garbage") << QStringList{"run", "harmonic", "--unit-id", "7x"} << 2
+                                          << "--unit-id = '7x' is not a number";
         QTest::newRow("missing params file") << QStringList{"run", "harmonic", "--params", "/nonexistent/p.json"} << 2
                                              << "cannot open parameter file";
     }

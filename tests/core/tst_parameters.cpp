@@ -5,8 +5,11 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
+#include "model/Number.h"
 #include "model/Parameters.h"
 
 using ehss::model::ParameterError;
@@ -90,6 +93,58 @@ private slots:
 
     // A switch with named values takes the name on --set and in JSON; a wrong name is refused
     // with the list of names, and nothing changes.
+    // The one strict number parser: what it accepts, and the one message for what it does not.
+    void strictNumber_data() {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<double>("value");    // when accepted
+        QTest::addColumn<QString>("message");  // empty: accepted
+        QTest::newRow("integer") << "42" << 42.0 << "";
+        QTest::newRow("plus sign") << "+0.5" << 0.5 << "";
+        QTest::newRow("leading point") << "-.25" << -0.25 << "";
+        QTest::newRow("exponent") << "1e-3" << 1e-3 << "";
+        QTest::newRow("spaces around") << " 7\t" << 7.0 << "";
+        QTest::newRow("at the upper bound") << "100" << 100.0 << "";
+        QTest::newRow("empty") << "" << 0.0 << "gain = '' is not a number";
+        QTest::newRow("blank") << "  " << 0.0 << "gain = '  ' is not a number";
+        QTest::newRow("trailing unit") << "15kg" << 0.0 << "gain = '15kg' is not a number";
+        QTest::newRow("decimal comma") << "1,5" << 0.0 << "gain = '1,5' is not a number";
+        QTest::newRow("hexadecimal") << "0x10" << 0.0 << "gain = '0x10' is not a number";
+        QTest::newRow("two signs") << "+-1" << 0.0 << "gain = '+-1' is not a number";
+        QTest::newRow("exponent only") << "1e" << 0.0 << "gain = '1e' is not a number";
+        QTest::newRow("inf") << "inf" << 0.0 << "gain = 'inf' is out of range; allowed [-1, 100] V";
+        QTest::newRow("nan") << "nan" << 0.0 << "gain = 'nan' is out of range; allowed [-1, 100] V";
+        QTest::newRow("overflow") << "1e999" << 0.0 << "gain = '1e999' is out of range; allowed [-1, 100] V";
+        QTest::newRow("above") << "100.5" << 0.0 << "gain = '100.5' is out of range; allowed [-1, 100] V";
+        QTest::newRow("below") << "-2" << 0.0 << "gain = '-2' is out of range; allowed [-1, 100] V";
+        QTest::newRow("long value capped") << QString(5000, QLatin1Char('9')) + "x" << 0.0
+                                           << "gain = '" + QString(80, QLatin1Char('9')) + "...' is not a number";
+    }
+    void strictNumber() {
+        QFETCH(QString, text);
+        QFETCH(double, value);
+        QFETCH(QString, message);
+        const std::string t = text.toStdString();
+        try {
+            const double v = ehss::model::parseNumber(t, "gain", "V", -1.0, 100.0);
+            QVERIFY2(message.isEmpty(), "accepted a bad number");
+            QCOMPARE(v, value);
+        } catch (const std::invalid_argument& e) {
+            QCOMPARE(QString(e.what()), message);
+        }
+    }
+    void strictNumberNonFiniteForRecordings() {
+        double v = 0.0;
+        using ehss::model::NonFinite;
+        using ehss::model::NumberStatus;
+        QCOMPARE(ehss::model::toNumber("nan", v), NumberStatus::OutOfRange);
+        QCOMPARE(ehss::model::toNumber("-inf", v, NonFinite::Accept), NumberStatus::Ok);
+        QVERIFY(std::isinf(v) && v < 0);
+        QCOMPARE(ehss::model::toNumber("nan", v, NonFinite::Accept), NumberStatus::Ok);
+        QVERIFY(std::isnan(v));
+        QCOMPARE(ehss::model::toNumber("1e999", v, NonFinite::Accept), NumberStatus::OutOfRange);
+        QCOMPARE(ehss::model::toNumber("nanx", v, NonFinite::Accept), NumberStatus::NotANumber);
+    }
+
     void choiceNames() {
         ParameterSet p;
         p.assign("supply.model=physical");
