@@ -15,6 +15,7 @@
 
 #include "Channels.h"
 #include "control/Controller.h"
+#include "experiment/WorkerPool.h"
 #include "model/PlantProfile.h"
 #include "plot/Plot.h"
 
@@ -201,30 +202,45 @@ bool AlphaExplorer::startSweep() {
     progress_->setValue(0);
     message_->setText(tr("sweeping %1 points...").arg(alphas.size()));
     const sim::IntegratorConfig integ = integrator_;
-    worker_ = std::thread([this, base, alphas, integ] {
+    // The sweep runs on the core worker pool, from a background thread so the GUI never
+    // waits; points are posted in alpha order (the finished prefix), whatever finishes first.
+    const int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    worker_ = std::thread([this, base, alphas, integ, jobs] {
         const int total = static_cast<int>(alphas.size());
-        bool cancelled = false;
-        for (double a : alphas) {
-            if (cancel_.load()) {
-                cancelled = true;
-                break;
+        std::vector<SweepPoint> pts(alphas.size());
+        std::vector<char> ended(alphas.size(), 0);
+        std::size_t posted = 0;
+        experiment::WorkerPoolOptions pool;
+        pool.jobs = jobs;
+        pool.stop = &cancel_;
+        pool.onJobDone = [&](std::size_t i, const experiment::JobOutcome& outcome, std::size_t) {
+            if (outcome.state == experiment::JobState::Failed) {
+                pts[i].alpha = alphas[i];
+                pts[i].lanes.clear();
+                pts[i].ok = false;
+                pts[i].error = outcome.error;
             }
-            SweepPoint p;
-            p.alpha = a;
-            try {
-                const auto res = experiment::runSimulation(withAlpha(base, a), integ);
+            ended[i] = 1;
+            for (; posted < pts.size() && ended[posted]; ++posted) {
+                QMetaObject::invokeMethod(this, [this, p = pts[posted], total] { onPoint(p, total); },
+                                          Qt::QueuedConnection);
+            }
+        };
+        experiment::runJobs(
+            alphas.size(),
+            [&](std::size_t i) {
+                SweepPoint& p = pts[i];
+                p.alpha = alphas[i];
+                const auto res = experiment::runSimulation(withAlpha(base, alphas[i]), integ);
                 p.ok = res.ok;
                 p.error = res.error;
                 for (const auto& l : res.lanes) {
                     p.lanes.push_back({static_cast<int>(l.supply), l.energy_J, l.metrics.meanAbsError_m(),
                                        l.metrics.maxAbsError_m, l.metrics.maxMargin_Pa});
                 }
-            } catch (const std::exception& e) {
-                p.ok = false;
-                p.error = e.what();
-            }
-            QMetaObject::invokeMethod(this, [this, p, total] { onPoint(p, total); }, Qt::QueuedConnection);
-        }
+            },
+            pool);
+        const bool cancelled = posted < pts.size();
         QMetaObject::invokeMethod(this, [this, cancelled] { onDone(cancelled); }, Qt::QueuedConnection);
     });
     return true;

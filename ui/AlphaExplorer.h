@@ -1,6 +1,6 @@
 #pragma once
-// Alpha explorer: sweeps the VSPC opening alpha over a user range in the background (one
-// std::thread, runSimulation per point, cancellable between points through an atomic flag),
+// Alpha explorer: sweeps the VSPC opening alpha over a user range in the background (the core
+// worker pool on one background thread, runSimulation per point, cancellable between points),
 // and plots supply energy against tracking error and against the pressure margin, per
 // supply. Clicking a point asks the main window to load that run's traces (Shift+click, or
 // the overlay box, loads it as the overlay for comparison); the loaded point and the overlay

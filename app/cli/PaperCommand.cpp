@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
 #include "experiment/RunReport.h"
+#include "experiment/WorkerPool.h"
 #include "model/PlantProfile.h"
 
 namespace ehss::cli {
@@ -100,17 +100,12 @@ int runPaper(Args& args) {
         cases.push_back({"multistep", C::Absmc, prof, {}, NAN});
     }
     const sim::IntegratorConfig integ = defaultIntegrator();
-    {
-        std::atomic<std::size_t> next{0};
-        auto worker = [&]() {
-            for (std::size_t i; (i = next.fetch_add(1)) < cases.size();) runCase(cases[i], integ);
-        };
-        std::vector<std::thread> threads;
-        for (int t = 1; t < jobs; ++t) threads.emplace_back(worker);
-        worker();
-        for (auto& t : threads) t.join();
-    }
-    for (const auto& c : cases) {
+    experiment::WorkerPoolOptions pool;
+    pool.jobs = jobs;
+    const auto outcomes = experiment::runJobs(cases.size(), [&](std::size_t i) { runCase(cases[i], integ); }, pool);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        const Case& c = cases[i];
+        if (outcomes[i].state == experiment::JobState::Failed) throw std::runtime_error(c.experiment + ": " + outcomes[i].error);
         if (!c.result.ok) throw std::runtime_error(c.experiment + ": " + c.result.error);
     }
     auto get = [&](const std::string& e, C ctl, P prof) -> const Case& {

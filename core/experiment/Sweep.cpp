@@ -4,11 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <mutex>
 #include <set>
-#include <thread>
 
 #include "experiment/RunReport.h"
+#include "experiment/WorkerPool.h"
 #include "model/JsonFile.h"
 #include "model/Number.h"
 #include "model/SensorModel.h"
@@ -306,43 +305,40 @@ std::vector<nlohmann::json> runSweep(const SweepSpec& spec, const RunnerConfig& 
                                      const SweepOptions& options) {
     const std::vector<SweepPoint> pts = shardPoints(spec, base.params);
     std::vector<nlohmann::json> results(pts.size());
-    std::vector<char> done(pts.size(), 0);
-    std::atomic<std::size_t> next{0};
-    std::mutex mutex;
-    std::size_t finished = 0;
-    std::string failure;
-    auto worker = [&]() {
-        for (;;) {
-            if (options.stop && options.stop->load()) return;
-            const std::size_t i = next.fetch_add(1);
-            if (i >= pts.size()) return;
+    // A point whose run throws is a failed point (ok false, the message), never a lost process.
+    auto failedPoint = [&](std::size_t i, const std::string& message) {
+        RunResult r;
+        r.experiment = base.experiment.id;
+        r.ok = false;
+        r.error = message;
+        return sweepPointJson(spec, pts[i], r);
+    };
+    WorkerPoolOptions pool;
+    pool.jobs = options.jobs;
+    pool.stop = options.stop;
+    std::string callbackError;  // onPointDone failed (e.g. a full disk under --csv)
+    pool.onJobDone = [&](std::size_t i, const JobOutcome& outcome, std::size_t ended) {
+        if (outcome.state == JobState::Failed) results[i] = failedPoint(i, outcome.error);
+        try {
+            if (options.onPointDone) options.onPointDone(pts[i], results[i], ended, pts.size());
+        } catch (...) {
+            callbackError = "sweep point " + std::to_string(pts[i].index) + ": " + currentExceptionMessage();
+            throw;  // the pool starts no new point
+        }
+    };
+    const std::vector<JobOutcome> outcomes = runJobs(
+        pts.size(),
+        [&](std::size_t i) {
             RunnerConfig cfg = base;
             for (std::size_t k = 0; k < spec.axes.size(); ++k) cfg.params.set(spec.axes[k].key, pts[i].values[k]);
             cfg.experiment.overrides.clear();  // the base set already holds the experiment's values
-            nlohmann::json pj;
-            try {
-                pj = sweepPointJson(spec, pts[i], runSimulation(cfg, integrator));
-            } catch (const std::exception& e) {
-                std::lock_guard<std::mutex> lock(mutex);
-                if (failure.empty()) failure = "sweep point " + std::to_string(pts[i].index) + ": " + e.what();
-                return;
-            }
-            std::lock_guard<std::mutex> lock(mutex);
-            results[i] = std::move(pj);
-            done[i] = 1;
-            ++finished;
-            if (options.onPointDone) options.onPointDone(pts[i], results[i], finished, pts.size());
-        }
-    };
-    const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(pts.size())));
-    std::vector<std::thread> threads;
-    for (int t = 1; t < jobs; ++t) threads.emplace_back(worker);
-    worker();
-    for (auto& t : threads) t.join();
-    if (!failure.empty()) throw std::runtime_error(failure);
+            results[i] = sweepPointJson(spec, pts[i], runSimulation(cfg, integrator));
+        },
+        pool);
+    if (!callbackError.empty()) throw std::runtime_error(callbackError);
     std::vector<nlohmann::json> out;
     for (std::size_t i = 0; i < pts.size(); ++i) {
-        if (done[i]) out.push_back(std::move(results[i]));
+        if (outcomes[i].state != JobState::NotRun) out.push_back(std::move(results[i]));
     }
     return out;
 }

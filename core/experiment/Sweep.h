@@ -1,7 +1,7 @@
 #pragma once
 // Parameter studies on the batch runner: a grid of one or two parameters (LIST or
 // START:STOP:STEP) or a Monte Carlo sample (normal(MEAN,SD), uniform(LO,HI)), run in parallel
-// on std::thread, deterministic regardless of the number of jobs (every point has a fixed
+// on the WorkerPool, deterministic regardless of the number of jobs (every point has a fixed
 // index and its own seed), split into shards I/N for a cluster and merged back.
 //
 //   KEY=0.5,0.6,0.7          list
@@ -69,7 +69,8 @@ struct SweepOptions {
 
 // Runs the shard's points; base.params is the full parameter set (experiment values applied),
 // each point sets its values on top. Returns the point objects in index order (finished ones
-// only if stopped).
+// only if stopped). A point whose run throws is returned with "ok": false and the message; an
+// exception from onPointDone stops the sweep and is rethrown as std::runtime_error.
 std::vector<nlohmann::json> runSweep(const SweepSpec& spec, const RunnerConfig& base,
                                      const sim::IntegratorConfig& integrator,
                                      const SweepOptions& options);

@@ -1,11 +1,15 @@
 // Parameter sweeps (experiment/Sweep.h): spec validation before any work, grid order, results
 // independent of the number of jobs, shards that merge back to the full study, seeded Monte
-// Carlo inside the parameter's range, and the Pareto summary.
+// Carlo inside the parameter's range, the Pareto summary, and the one worker pool (results
+// independent of the thread count, a throwing job reported, never std::terminate).
 #include <QtTest>
 
 #include <nlohmann/json.hpp>
 
+#include <stdexcept>
+
 #include "experiment/Sweep.h"
+#include "experiment/WorkerPool.h"
 
 using namespace ehss;
 using experiment::SweepSpec;
@@ -188,6 +192,83 @@ private slots:
         front.clear();
         for (const auto& f : p["energy_vs_pressure_margin"]) front.push_back(f["index"]);
         QCOMPARE(front, (std::vector<std::size_t>{3, 1, 2, 0}));  // more energy buys more margin
+    }
+
+    void workerPoolCapturesExceptions_data() {
+        QTest::addColumn<int>("jobs");
+        QTest::newRow("1 thread") << 1;
+        QTest::newRow("3 threads") << 3;
+        QTest::newRow("more threads than jobs") << 64;
+    }
+    void workerPoolCapturesExceptions() {
+        QFETCH(int, jobs);
+        std::vector<int> slot(20, -1);
+        std::vector<std::size_t> order;
+        experiment::WorkerPoolOptions o;
+        o.jobs = jobs;
+        o.onJobDone = [&](std::size_t i, const experiment::JobOutcome&, std::size_t ended) {
+            order.push_back(i);
+            QCOMPARE(ended, order.size());
+        };
+        const auto outcomes = experiment::runJobs(
+            slot.size(),
+            [&](std::size_t i) {
+                if (i == 7) throw std::runtime_error("point 7 diverged");
+                if (i == 11) throw 42;  // not a std::exception
+                slot[i] = static_cast<int>(i * i);
+            },
+            o);
+        QCOMPARE(outcomes.size(), slot.size());
+        QCOMPARE(order.size(), slot.size());  // every job ended once, none lost
+        for (std::size_t i = 0; i < slot.size(); ++i) {
+            if (i == 7 || i == 11) {
+                QCOMPARE(outcomes[i].state, experiment::JobState::Failed);
+                QCOMPARE(slot[i], -1);
+            } else {
+                QCOMPARE(outcomes[i].state, experiment::JobState::Done);
+                QCOMPARE(slot[i], static_cast<int>(i * i));  // the same whatever the thread count
+            }
+        }
+        QCOMPARE(QString::fromStdString(outcomes[7].error), QString("point 7 diverged"));
+        QCOMPARE(QString::fromStdString(outcomes[11].error), QString("unknown exception"));
+    }
+
+    void workerPoolStopsOnCallbackErrorAndStopFlag() {
+        experiment::WorkerPoolOptions o;
+        o.jobs = 1;  // one thread: the order is the index order
+        o.onJobDone = [](std::size_t i, const experiment::JobOutcome&, std::size_t) {
+            if (i == 2) throw std::runtime_error("disk full");
+        };
+        auto outcomes = experiment::runJobs(6, [](std::size_t) {}, o);
+        QCOMPARE(outcomes[1].state, experiment::JobState::Done);
+        QCOMPARE(outcomes[2].state, experiment::JobState::Failed);
+        QCOMPARE(QString::fromStdString(outcomes[2].error), QString("disk full"));
+        QCOMPARE(outcomes[3].state, experiment::JobState::NotRun);  // no new job after the failure
+        std::atomic<bool> stop{true};
+        experiment::WorkerPoolOptions s;
+        s.jobs = 4;
+        s.stop = &stop;
+        for (const auto& r : experiment::runJobs(5, [](std::size_t) {}, s)) QCOMPARE(r.state, experiment::JobState::NotRun);
+        QCOMPARE(experiment::runJobs(0, [](std::size_t) {}, s).size(), std::size_t{0});
+    }
+
+    // A failing onPointDone (the CLI writes a CSV row there) on a worker thread ended in
+    // std::terminate; now the sweep stops and throws the message on the calling thread.
+    void failingCallbackStopsTheSweepCleanly() {
+        SweepSpec spec;
+        spec.axes.push_back(experiment::parseSweepAxis("vspc.alpha=0.6,0.7,0.8,0.9"));
+        experiment::SweepOptions o;
+        o.jobs = 2;
+        o.onPointDone = [](const experiment::SweepPoint&, const nlohmann::json&, std::size_t, std::size_t) {
+            throw std::runtime_error("--csv: No space left on device");
+        };
+        try {
+            experiment::runSweep(spec, shortRun(), rk4(), o);
+            QFAIL("the failure was not reported");
+        } catch (const std::runtime_error& e) {
+            QVERIFY2(QString(e.what()).contains("No space left on device") && QString(e.what()).startsWith("sweep point "),
+                     e.what());
+        }
     }
 };
 
