@@ -44,59 +44,6 @@ const char* liveStateName(LiveState state) {
     return "?";
 }
 
-// ---- LatencyHistogram ----------------------------------------------------------------------
-
-void LatencyHistogram::record(std::int64_t lateness_ns) noexcept {
-    if (lateness_ns < 0) lateness_ns = 0;
-    const std::int64_t us = lateness_ns / 1000;
-    int bin = 0;
-    if (us < kFineBins) {
-        bin = static_cast<int>(us);
-    } else if (us < 100000) {
-        bin = kFineBins + static_cast<int>((us - 1000) / 100);
-    } else {
-        bin = kBins - 1;
-    }
-    bins_[static_cast<std::size_t>(bin)].fetch_add(1, std::memory_order_relaxed);
-    count_.fetch_add(1, std::memory_order_relaxed);
-    std::int64_t prev = max_ns_.load(std::memory_order_relaxed);
-    while (lateness_ns > prev &&
-           !max_ns_.compare_exchange_weak(prev, lateness_ns, std::memory_order_relaxed)) {
-    }
-}
-
-double LatencyHistogram::binUpper_s(int bin) noexcept {
-    if (bin < kFineBins) return (bin + 1) * 1e-6;
-    if (bin < kFineBins + kCoarseBins) return 1e-3 + (bin - kFineBins + 1) * 1e-4;
-    return std::numeric_limits<double>::infinity();
-}
-
-LatencyHistogram::Stats LatencyHistogram::stats() const noexcept {
-    Stats st;
-    st.count = count_.load(std::memory_order_relaxed);
-    st.max_s = static_cast<double>(max_ns_.load(std::memory_order_relaxed)) * 1e-9;
-    if (st.count == 0) return st;
-    const double targets[3] = {0.5, 0.99, 0.999};
-    double* outs[3] = {&st.p50_s, &st.p99_s, &st.p999_s};
-    std::uint64_t cumulative = 0;
-    int next = 0;
-    for (int b = 0; b < kBins && next < 3; ++b) {
-        cumulative += bins_[static_cast<std::size_t>(b)].load(std::memory_order_relaxed);
-        while (next < 3 && static_cast<double>(cumulative) >= targets[next] * static_cast<double>(st.count)) {
-            *outs[next] = std::min(binUpper_s(b), st.max_s);
-            ++next;
-        }
-    }
-    for (; next < 3; ++next) *outs[next] = st.max_s;  // counts raced ahead of the bins
-    return st;
-}
-
-void LatencyHistogram::reset() noexcept {
-    for (auto& b : bins_) b.store(0, std::memory_order_relaxed);
-    count_.store(0, std::memory_order_relaxed);
-    max_ns_.store(0, std::memory_order_relaxed);
-}
-
 // ---- LiveRun -------------------------------------------------------------------------------
 
 void LiveRun::validateSpeed(double speed) {
@@ -145,14 +92,22 @@ void LiveRun::resume() {
     {
         std::lock_guard<std::mutex> lock(controlMutex_);
         pauseRequested_.store(false, std::memory_order_release);
+        stepRequests_.store(0, std::memory_order_release);  // a step belongs to its pause
     }
     controlCv_.notify_all();
 }
 
 void LiveRun::step() {
+    if (config_.holdWhilePaused) return;  // hardware: the loop never stands still
     {
         std::lock_guard<std::mutex> lock(controlMutex_);
-        stepRequests_.fetch_add(1, std::memory_order_acq_rel);
+        if (pauseRequested_.load(std::memory_order_acquire)) {
+            stepRequests_.fetch_add(1, std::memory_order_acq_rel);
+        } else {
+            // Running: a step is "pause now", never a tick saved up for a later pause (that
+            // made a breakpoint at 0.2 s followed by steps end at 205 ticks, not 200).
+            pauseRequested_.store(true, std::memory_order_release);
+        }
     }
     controlCv_.notify_all();
 }

@@ -42,6 +42,7 @@
 
 #include "experiment/ExperimentRunner.h"
 #include "experiment/SampleRing.h"
+#include "rig/DurationHistogram.h"
 
 namespace ehss::experiment {
 
@@ -76,27 +77,6 @@ inline bool isTerminal(LiveState s) {
     return s == LiveState::Finished || s == LiveState::Stopped || s == LiveState::Failed;
 }
 
-// Wake-up lateness: 1 us bins up to 1 ms, 100 us bins up to 100 ms, then one overflow bin.
-class LatencyHistogram {
-public:
-    struct Stats {
-        std::uint64_t count = 0;
-        double p50_s = 0.0, p99_s = 0.0, p999_s = 0.0, max_s = 0.0;
-    };
-    void record(std::int64_t lateness_ns) noexcept;
-    Stats stats() const noexcept;  // any thread; bin upper edges (max is exact)
-    void reset() noexcept;
-
-private:
-    static constexpr int kFineBins = 1000;    // [0, 1 ms) by 1 us
-    static constexpr int kCoarseBins = 990;   // [1 ms, 100 ms) by 100 us
-    static constexpr int kBins = kFineBins + kCoarseBins + 1;
-    static double binUpper_s(int bin) noexcept;
-    std::array<std::atomic<std::uint64_t>, kBins> bins_{};
-    std::atomic<std::uint64_t> count_{0};
-    std::atomic<std::int64_t> max_ns_{0};
-};
-
 struct LiveStatus {
     LiveState state = LiveState::Idle;
     double speed = 1.0;                  // kAsFastAsPossible = 0
@@ -109,7 +89,7 @@ struct LiveStatus {
     std::uint64_t ticksSkipped = 0;      // deadlines missed by more than a period
     std::uint64_t overruns = 0;          // ticks that ended after the next deadline
     std::uint64_t clockSlips = 0;        // nominalTicks: re-anchors after a late wake-up
-    LatencyHistogram::Stats lateness;    // wake-up lateness (paced mode only)
+    rig::DurationHistogram::Stats lateness;  // wake-up lateness (paced mode only)
     RunPhase phase = RunPhase::Experiment;
     double experimentTime_s = 0.0;       // the experiment clock (negative during the approach)
     double approach_s = 0.0;             // the approach planned at start (0: none)
@@ -135,7 +115,10 @@ public:
     void start();
     void pause();
     void resume();
-    // While paused: one tick at the next nominal time (no pacing). Ignored otherwise.
+    // Paused (or a pause requested): one tick at the next nominal time, no pacing; n calls
+    // run exactly n ticks. Running: the same as pause() (the loop stops at the next tick
+    // boundary, no tick is queued). resume() drops steps not yet run. Ignored with
+    // holdWhilePaused (hardware).
     void step();
     // Ends the loop at the next iteration (within one period); the result is the partial run.
     void stop();
@@ -195,7 +178,7 @@ private:
     std::array<std::uint64_t, kLoadBuckets> bucketScheduled_{}, bucketSkipped_{};
     std::uint64_t bucketTicks_ = 100;
     void countLoad(std::uint64_t k, std::uint64_t skipped, double t_s) noexcept;
-    LatencyHistogram lateness_;
+    rig::DurationHistogram lateness_;
     std::atomic<bool> fifoGranted_{false}, mlockGranted_{false};
     std::atomic<int> fifoErrno_{0}, mlockErrno_{0};
     RunResult result_;

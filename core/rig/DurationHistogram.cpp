@@ -41,6 +41,7 @@ DurationHistogram::Stats DurationHistogram::stats() const noexcept {
             ++t;
         }
     }
+    for (; t < 3; ++t) *outs[t] = s.max_s;  // read while a record() was between count and bin
     return s;
 }
 

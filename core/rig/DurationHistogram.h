@@ -1,7 +1,9 @@
 #pragma once
-// A fixed-bin histogram of durations (round-trip times of the fieldbus transactions):
-// 1 us bins up to 1 ms, 100 us bins up to 100 ms, one overflow bin. record() is lock-free and
-// allocation-free (one writer); stats() may be called from any thread.
+// The one latency histogram of the project: a fixed-bin histogram of durations (round-trip
+// times of the fieldbus transactions in ModbusBackend, wake-up lateness of the live loop in
+// experiment::LiveRun): 1 us bins up to 1 ms, 100 us bins up to 100 ms, one overflow bin.
+// record() is lock-free and allocation-free (one writer); stats() may be called from any
+// thread. A negative duration counts as 0.
 #include <array>
 #include <atomic>
 #include <cstdint>

@@ -3,6 +3,7 @@
 // assertions: pacing quality is measured by the GUI benchmark, not asserted here.
 #include <QtTest>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -133,13 +134,23 @@ private slots:
         }
     }
 
+    // step() while running pauses at once and queues nothing: before, the step was saved up
+    // and run at the next pause (a breakpoint at 0.2 s and five steps ended at 205 ticks),
+    // and a step while running did not stop the run at all.
+    void pauseStepResumeStop_data() {
+        QTest::addColumn<bool>("pauseByStep");
+        QTest::newRow("pause()") << false;
+        QTest::newRow("step() while running") << true;
+    }
     void pauseStepResumeStop() {
+        QFETCH(bool, pauseByStep);
         LiveRunConfig cfg;
         cfg.speed = 1.0;
         LiveRun live(makeRunner(30.0), cfg);
         live.start();
         QTRY_VERIFY(live.status().ticksDone > 10);
-        live.pause();
+        if (pauseByStep) live.step();
+        else live.pause();
         QTRY_COMPARE(live.state(), LiveState::Paused);
         const std::uint64_t atPause = live.status().ticksDone;
         QTest::qWait(50);
@@ -149,6 +160,8 @@ private slots:
         live.step();
         live.step();
         QTRY_COMPARE(live.status().ticksDone, atPause + 3);
+        QTest::qWait(50);
+        QCOMPARE(live.status().ticksDone, atPause + 3);  // exactly one tick a step
         QCOMPARE(live.state(), LiveState::Paused);
         live.resume();
         QTRY_COMPARE(live.state(), LiveState::Running);
@@ -181,6 +194,28 @@ private slots:
         live.resume();
         QVERIFY(live.waitEnded(30.0));
         QCOMPARE(live.status().ticksDone + live.status().ticksSkipped, std::uint64_t{2000});
+    }
+
+    void breakpointThenStepsIsExact() {
+        LiveRunConfig cfg;
+        cfg.speed = experiment::kAsFastAsPossible;
+        LiveRun live(makeRunner(2.0), cfg);
+        live.pauseAt(0.2);
+        live.start();
+        QTRY_COMPARE_WITH_TIMEOUT(live.state(), LiveState::Paused, 20000);
+        QCOMPARE(live.status().ticksDone, std::uint64_t{200});
+        for (int i = 0; i < 5; ++i) live.step();
+        QTRY_COMPARE(live.status().ticksDone, std::uint64_t{205});
+        QCOMPARE(live.status().simTime_s, 0.204);  // the last step ran at 204 Ts
+        live.pauseAt(0.3);
+        live.resume();
+        QTRY_COMPARE_WITH_TIMEOUT(live.status().ticksDone, std::uint64_t{300}, 20000);
+        QTest::qWait(50);
+        QCOMPARE(live.state(), LiveState::Paused);
+        QCOMPARE(live.status().ticksDone, std::uint64_t{300});
+        live.resume();
+        QVERIFY(live.waitEnded(30.0));
+        QCOMPARE(live.status().ticksDone, std::uint64_t{2000});
     }
 
     void stopWhilePausedAndAtSlowSpeed_data() {
@@ -251,7 +286,7 @@ private slots:
     }
 
     void histogramPercentiles() {
-        experiment::LatencyHistogram h;
+        rig::DurationHistogram h;  // the one histogram: LiveRun lateness and Modbus round trips
         for (int i = 0; i < 1000; ++i) h.record(i < 990 ? 10000 : 5000000);  // 10 us, 5 ms
         const auto st = h.stats();
         QCOMPARE(st.count, std::uint64_t{1000});
@@ -260,6 +295,14 @@ private slots:
         QCOMPARE(st.p99_s, 11e-6);
         QCOMPARE(st.p999_s, st.max_s);  // the 5.1 ms bin edge is clamped to the exact max
         QCOMPARE(st.max_s, 5e-3);
+        // Exact mean: (990 * 10 us + 10 * 5 ms) / 1000 = 59.9 us (rounding of the sum only).
+        QVERIFY(std::abs(st.mean_s - 59.9e-6) < 1e-12);
+        h.record(-5);  // a clock step backwards counts as 0, never as a huge duration
+        QCOMPARE(h.stats().count, std::uint64_t{1001});
+        QCOMPARE(h.stats().max_s, 5e-3);
+        h.reset();
+        QCOMPARE(h.stats().count, std::uint64_t{0});
+        QCOMPARE(h.stats().p99_s, 0.0);
     }
 };
 
