@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "Channels.h"
+#include "experiment/RunReport.h"
 
 namespace ehss::ui {
 
@@ -102,8 +103,8 @@ void EnergyBars::paintEvent(QPaintEvent*) {
             p.drawRect(bar);
             p.setPen(palette().text().color());
             QString value = tr("≈ %1 paper-style estimate").arg(kJ(est));
-            if (i > 0 && std::isfinite(fixedJ) && fixedJ > 0) {
-                value += tr("  (%1 % saved)").arg(100.0 * (1.0 - est / fixedJ), 0, 'f', 1);
+            if (const double s = experiment::saving(est, fixedJ); i > 0 && std::isfinite(s)) {
+                value += tr("  (%1 % saved)").arg(100.0 * s, 0, 'f', 1);
             }
             p.drawText(QRect(barX + 6, by, barW + valueW, barH), Qt::AlignVCenter, value);
             paperMarker(i, by, barH);
@@ -132,8 +133,8 @@ void EnergyBars::paintEvent(QPaintEvent*) {
         p.drawRect(QRectF(barX, by, e.supply_J / scaleMax_ * barW, barH));
         paperMarker(i, by, barH);
         QString value = kJ(e.supply_J);
-        if (i > 0 && std::isfinite(fixedJ) && fixedJ > 0) {
-            value += tr("  (%1 % saved)").arg(100.0 * (1.0 - e.supply_J / fixedJ), 0, 'f', 1);
+        if (const double s = experiment::saving(e.supply_J, fixedJ); i > 0 && std::isfinite(s)) {
+            value += tr("  (%1 % saved)").arg(100.0 * s, 0, 'f', 1);
         }
         p.setPen(palette().text().color());
         p.drawText(QRect(barX + barW + 8, y, valueW, rowH), Qt::AlignVCenter | Qt::AlignLeft, value);
@@ -241,10 +242,7 @@ void EnergyPanel::update(const std::array<const experiment::Sample*, 3>& last) {
     auto pct = [](double v) { return std::isfinite(v) ? QString::number(100 * v, 'f', 1) + " %" : QString("–"); };
     // A supply the run did not drive counts with its paper-style estimate, marked as such.
     auto energyOf = [&](std::size_t i) { return lanes[i].present ? lanes[i].supply_J : estimate_[i]; };
-    auto saved = [&](std::size_t i) {
-        const double f = energyOf(0), e = energyOf(i);
-        return std::isfinite(f) && std::isfinite(e) && f > 0 ? 1.0 - e / f : std::nan("");
-    };
+    auto saved = [&](std::size_t i) { return experiment::saving(energyOf(i), energyOf(0)); };
     auto estimated = [&](std::size_t i) { return !lanes[i].present && std::isfinite(estimate_[i]); };
     auto mark = [&](std::size_t i) { return estimated(i) || estimated(0) ? tr(" (paper-style)") : QString(); };
     QString html = tr("<b>Saved vs fixed pump</b><table cellspacing=3>"

@@ -140,7 +140,7 @@ void RunsPanel::setRuns(const RunHistory& runs, int shownId, int overlayId) {
         }
         if (run.hardware() && !r.lane(model::SupplyKind::Vspc) && r.paperFixed_J > 0) {
             addRow(run, supplyTitle(1) + tr(" (paper-style)"),
-                   {num(r.paperVspc_J, 1e-3, 2), num(1.0 - r.paperVspc_J / r.paperFixed_J, 100, 1) + " %"}, true, mark);
+                   {num(r.paperVspc_J, 1e-3, 2), num(experiment::saving(r.paperVspc_J, r.paperFixed_J), 100, 1) + " %"}, true, mark);
         }
     }
     if (selected) selectRun(selected);

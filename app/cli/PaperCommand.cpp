@@ -142,7 +142,7 @@ int runPaper(Args& args) {
     add({"harmonic: load-sensing saving vs VSPC", "%", 49.0, NAN, NAN, "",
          "both simulated supplies sit near 14 bar, so the saving is the overflow of Q_fix the pump does not deliver"},
         both("harmonic", C::Absmc, [&](const Case& c) {
-            return 100 * (1 - energy(c.result, SupplyKind::LoadSensing) / energy(c.result, SupplyKind::Vspc));
+            return 100 * experiment::saving(energy(c.result, SupplyKind::LoadSensing), energy(c.result, SupplyKind::Vspc));
         }));
     add({"harmonic: max pressure margin (load-sensing)", "bar", h.maxMargin_Pa / 1e5, NAN, NAN, "",
          "the margin is p_s - p1 with p_s >= 14 bar; the rig's margin depends on its unstated load and pump dynamics"},

@@ -20,11 +20,14 @@ double fixedEnergy(const RunResult& r) {
 
 }  // namespace
 
+double saving(double energy_J, double reference_J) {
+    if (!std::isfinite(energy_J) || !std::isfinite(reference_J) || !(reference_J > 0.0)) return std::nan("");
+    return 1.0 - energy_J / reference_J;
+}
+
 double savingVsFixed(const RunResult& r, model::SupplyKind kind) {
     const LaneResult* l = r.lane(kind);
-    const double ef = fixedEnergy(r);
-    if (!l || !(ef > 0.0)) return std::nan("");
-    return 1.0 - l->energy_J / ef;
+    return l ? saving(l->energy_J, fixedEnergy(r)) : std::nan("");
 }
 
 nlohmann::json toJson(const RunResult& r, const Experiment* e) {
@@ -79,7 +82,7 @@ nlohmann::json toJson(const RunResult& r, const Experiment* e) {
     const LaneResult* v = r.lane(model::SupplyKind::Vspc);
     const LaneResult* ls = r.lane(model::SupplyKind::LoadSensing);
     j["saving_load_sensing_vs_vspc"] =
-        (v && ls && v->energy_J > 0) ? nlohmann::json(1.0 - ls->energy_J / v->energy_J) : nlohmann::json(nullptr);
+        (v && ls) ? numberOrNull(saving(ls->energy_J, v->energy_J)) : nlohmann::json(nullptr);
     const double ticks = static_cast<double>(r.ticks) * std::max<std::size_t>(r.lanes.size(), 1);
     j["solver"] = {{"steps", steps},
                    {"rhs_evals", rhs},

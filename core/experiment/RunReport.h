@@ -16,7 +16,12 @@ nlohmann::json toJson(const RunResult& result, const Experiment* experiment = nu
 
 std::string formatTable(const RunResult& result, const Experiment* experiment = nullptr);
 
-// 1 - E_arch / E_fixed, with E_fixed from the fixed lane (or paper-style when not run).
+// The one "saving" of the project: the fraction of reference_J that energy_J saves,
+// 1 - energy_J / reference_J (negative when more is used). NaN when either energy is not
+// finite or reference_J <= 0 (nothing to compare against); JSON writes that as null.
+double saving(double energy_J, double reference_J);
+// saving(E_arch, E_fixed), with E_fixed from the fixed lane (or paper-style when not run);
+// NaN when the run has no lane of that supply.
 double savingVsFixed(const RunResult& result, model::SupplyKind kind);
 
 }  // namespace ehss::experiment

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "experiment/RunReport.h"
 #include "experiment/Sample.h"
 #include "io/RecordFormat.h"
 
@@ -115,8 +116,8 @@ nlohmann::json toJson(const ReplayResult& r) {
                         {"fixed_J", r.fixed_J},
                         {"vspc_J", r.vspc_J},
                         {"load_sensing_J", r.loadSensing_J},
-                        {"saving_vs_fixed_vspc", 1.0 - r.vspc_J / r.fixed_J},
-                        {"saving_vs_fixed_load_sensing", 1.0 - r.loadSensing_J / r.fixed_J}};
+                        {"saving_vs_fixed_vspc", experiment::saving(r.vspc_J, r.fixed_J)},
+                        {"saving_vs_fixed_load_sensing", experiment::saving(r.loadSensing_J, r.fixed_J)}};
     for (const auto& l : r.lanes) {
         j["lanes"][model::supplyName(l.supply)] = {{"ps_integral_Pa_s", l.psIntegral_Pa_s},
                                                    {"integral_ps_q_pump_J", l.hydraulicEnergy_J},
@@ -138,10 +139,10 @@ std::string formatReplay(const ReplayResult& r) {
     std::snprintf(line, sizeof line, "  fixed         %10.3f kJ   p_fix Q_fix T\n", r.fixed_J / 1e3);
     out += line;
     std::snprintf(line, sizeof line, "  vspc          %10.3f kJ   Q_fix integral(ps dt)   saved %5.1f %%\n",
-                  r.vspc_J / 1e3, 100.0 * (1.0 - r.vspc_J / r.fixed_J));
+                  r.vspc_J / 1e3, 100.0 * experiment::saving(r.vspc_J, r.fixed_J));
     out += line;
     std::snprintf(line, sizeof line, "  load_sensing  %10.3f kJ   integral(ps Q_pump dt)  saved %5.1f %%\n",
-                  r.loadSensing_J / 1e3, 100.0 * (1.0 - r.loadSensing_J / r.fixed_J));
+                  r.loadSensing_J / 1e3, 100.0 * experiment::saving(r.loadSensing_J, r.fixed_J));
     out += line;
     out += "per lane:        int(ps Q) kJ  recorded ledger kJ  max|e| mm\n";
     for (const auto& l : r.lanes) {
