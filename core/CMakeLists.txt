@@ -18,6 +18,20 @@ target_link_libraries(ehss_sim PRIVATE SUNDIALS::cvodes SUNDIALS::nvecserial
 
 ehss_core_library(ehss_model model)
 target_link_libraries(ehss_model PUBLIC ehss_sim nlohmann_json::nlohmann_json)
+# The shipped resource files the core reads as built-ins (model/EmbeddedFiles.h).
+set(_embedded experiments/harmonic.json experiments/harmonic-alpha-0.7.json
+    experiments/multistep.json experiments/alpha-study.json register-maps/virtual-rig.json)
+set(_embedded_paths ${_embedded})
+list(TRANSFORM _embedded_paths PREPEND ${EHSS_RESOURCE_DIR}/)
+list(JOIN _embedded "|" _embedded_arg)
+set(_embedded_cpp ${CMAKE_CURRENT_BINARY_DIR}/generated/EmbeddedFiles.cpp)
+add_custom_command(OUTPUT ${_embedded_cpp}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${EHSS_RESOURCE_DIR} -DFILES=${_embedded_arg} -DOUT=${_embedded_cpp}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/EmbedFiles.cmake
+  DEPENDS ${_embedded_paths} ${CMAKE_CURRENT_SOURCE_DIR}/EmbedFiles.cmake
+  COMMENT "Embedding the built-in experiments and the default register map"
+  VERBATIM)
+target_sources(ehss_model PRIVATE ${_embedded_cpp})
 
 ehss_core_library(ehss_control control)
 target_link_libraries(ehss_control PUBLIC ehss_model)

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/EmbeddedFiles.h"
 #include "model/JsonFile.h"
 
 namespace ehss::experiment {
@@ -14,16 +15,11 @@ namespace {
 
 constexpr double kBar = 1e5;
 
-Experiment harmonic(const std::string& id, double alpha) {
-    Experiment e;
-    e.id = id;
-    e.title = "Harmonic 0.20 - 0.15 cos(2 pi 0.2 t) m, alpha " + model::formatValue(alpha);
-    HarmonicSpec spec;
-    e.reference = makeHarmonic(spec);
-    e.duration_s = spec.duration_s;
-    e.overrides = {{"vspc.alpha", alpha}, {"supply.p_fix", 50 * kBar}};
+// What the paper reports for a built-in experiment (not part of the experiment file format:
+// the files describe a run, these are the published figures it is compared against).
+std::optional<PaperFigures> paperFigures(const std::string& id) {
     PaperFigures p;
-    if (alpha == 0.86) {
+    if (id == "harmonic") {
         p.fixed_J = 20e3;
         p.vspc_J = 14.8e3;
         p.loadSensing_J = 7.5e3;
@@ -35,61 +31,20 @@ Experiment harmonic(const std::string& id, double alpha) {
         p.smcMeanError_m = 0.9e-3;
         p.smcPeakError_m = 3e-3;
         p.notes = "Figs 4-7, 9: measured on the rig (sensor noise, valve deadband, unstated load).";
-    } else {
+    } else if (id == "harmonic-alpha-0.7") {
         p.notes = "Fig 8: slightly smaller tracking error than alpha 0.86, more energy; no figures given.";
+    } else if (id == "multistep") {
+        p.fixed_J = 28e3;
+        p.savingVsFixed_vspc = 0.62;
+        p.savingVsFixed_loadSensing = 0.90;
+        p.vspc_J = 28e3 * (1.0 - 0.62);
+        p.loadSensing_J = 28e3 * (1.0 - 0.90);
+        p.maxMargin_Pa = 10 * kBar;
+        p.notes = "Figs 10-12: savings 'about' 62 % and 90 %; energies derived from them.";
+    } else {
+        return std::nullopt;  // alpha-study: a study of this project, not a figure of the paper
     }
-    e.paper = p;
-    return e;
-}
-
-Experiment multistep() {
-    Experiment e;
-    e.id = "multistep";
-    e.title = "Multi-step quintic moves 0.05-0.35 m, alpha 0.82";
-    StepListSpec spec;
-    spec.start_m = 0.05;
-    spec.moves = {{1, 1, 0.15}, {4, 1, 0.25}, {7, 1, 0.35}, {10, 1, 0.25},
-                  {13, 1, 0.15}, {16, 1, 0.05}, {19, 1.5, 0.20}};
-    spec.duration_s = 70.0 / 3.0;
-    e.reference = makeStepList(spec);
-    e.duration_s = spec.duration_s;
-    e.overrides = {{"vspc.alpha", 0.82}, {"supply.p_fix", 45 * kBar}};
-    PaperFigures p;
-    p.fixed_J = 28e3;
-    p.savingVsFixed_vspc = 0.62;
-    p.savingVsFixed_loadSensing = 0.90;
-    p.vspc_J = 28e3 * (1.0 - 0.62);
-    p.loadSensing_J = 28e3 * (1.0 - 0.90);
-    p.maxMargin_Pa = 10 * kBar;
-    p.notes = "Figs 10-12: savings 'about' 62 % and 90 %; energies derived from them.";
-    e.paper = p;
-    return e;
-}
-
-// A study where the alpha trade-off is visible: twice the paper's frequency (peak speed
-// 0.38 m/s, 28 L/min, so the fixed pump gets 32 L/min at 80 bar) on the non-ideal plant of
-// MODEL.md section 7 (kq kx 5 % low, 4 ms spool lag, ...). The VSPC sizes p_s so the valve
-// opens to alpha u_max with the controller's model; as alpha -> 1 the reserve for the model
-// mismatch vanishes, the valve saturates and tracking degrades while the energy falls.
-Experiment alphaStudy() {
-    Experiment e;
-    e.id = "alpha-study";
-    e.title = "Alpha trade-off study: 0.20 - 0.15 cos(2 pi 0.4 t) m on the non-ideal plant";
-    HarmonicSpec spec;
-    spec.frequency_Hz = 0.4;
-    spec.duration_s = 10.0;
-    e.reference = makeHarmonic(spec);
-    e.duration_s = spec.duration_s;
-    e.overrides = {{"vspc.alpha", 0.86},
-                   {"supply.p_fix", 80 * kBar},
-                   {"supply.q_fix", 32e-3 / 60.0},
-                   {"profile.bulk_modulus_factor", 0.8},
-                   {"profile.flow_gain_factor", 0.95},
-                   {"profile.coulomb_friction_factor", 3.0},
-                   {"profile.spool_time_constant", 4e-3},
-                   {"sensor.velocity_from_position", 1.0},
-                   {"sensor.velocity_filter_tau", 2e-3}};
-    return e;
+    return p;
 }
 
 double number(const nlohmann::json& j, const char* key, double def, const std::string& where) {
@@ -132,10 +87,18 @@ bool isBuiltinExperiment(const std::string& id) {
 }
 
 Experiment makeBuiltinExperiment(const std::string& id) {
-    if (id == "harmonic") return harmonic(id, 0.86);
-    if (id == "harmonic-alpha-0.7") return harmonic(id, 0.70);
-    if (id == "multistep") return multistep();
-    if (id == "alpha-study") return alphaStudy();
+    if (isBuiltinExperiment(id)) {
+        // The shipped file itself, compiled in (model/EmbeddedFiles.h).
+        const std::string name = "experiments/" + id + ".json";
+        const std::string_view text = model::embeddedFile(name);
+        if (text.empty()) throw std::logic_error("built-in experiment '" + id + "' is not embedded");
+        const std::string src = "built-in experiment " + name;
+        Experiment e = model::withJsonErrors(src, [&] {
+            return experimentFromJson(model::parseJsonText(text, src), src, "");
+        });
+        e.paper = paperFigures(id);
+        return e;
+    }
     std::string list;
     for (const auto& b : builtinExperimentIds()) list += (list.empty() ? "" : ", ") + b;
     throw std::invalid_argument("unknown experiment '" + id + "'; built-in: " + list +

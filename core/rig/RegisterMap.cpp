@@ -10,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/EmbeddedFiles.h"
 #include "model/JsonFile.h"
-
 #include "model/Parameters.h"
 
 namespace ehss::rig {
@@ -19,37 +19,6 @@ namespace ehss::rig {
 namespace {
 
 using nlohmann::json;
-
-// The default map, identical to resources/register-maps/virtual-rig.json (a test checks).
-// All per-cycle sensors sit in holding registers 0..5 and the commands in 16..18, so one
-// function-23 transaction reads and writes everything (the way a WAGO 750-352 mirrors its
-// input process image into the holding-register space).
-const char* kDefaultMapJson = R"({
-  "format": "ehss-register-map",
-  "version": 1,
-  "device": "EHSS virtual rig",
-  "unit_id": 1,
-  "signals": {
-    "position": {"type": "holding", "address": 0, "format": "uint16", "raw": [0, 40000], "eng": [0, 400], "unit": "mm"},
-    "velocity": {"type": "holding", "address": 1, "format": "int16", "raw": [-32000, 32000], "eng": [-1000, 1000], "unit": "mm/s"},
-    "p1": {"type": "holding", "address": 2, "format": "uint16", "raw": [0, 32760], "eng": [0, 250], "unit": "bar"},
-    "p2": {"type": "holding", "address": 3, "format": "uint16", "raw": [0, 32760], "eng": [0, 250], "unit": "bar"},
-    "ps": {"type": "holding", "address": 4, "format": "uint16", "raw": [0, 32760], "eng": [0, 250], "unit": "bar"},
-    "status": {"type": "holding", "address": 5, "enabled_mask": 1, "fault_mask": 6},
-    "valve": {"type": "holding", "address": 16, "format": "int16", "raw": [-32000, 32000], "eng": [-10, 10], "unit": "V"},
-    "prv": {"type": "holding", "address": 17, "format": "uint16", "raw": [0, 32000], "eng": [0, 10], "unit": "V"},
-    "heartbeat": {"type": "holding", "address": 18},
-    "enable": {"type": "coil", "address": 0},
-    "fault_injection": {"type": "holding", "address": 32},
-    "fault_latency_ms": {"type": "holding", "address": 33}
-  },
-  "safety": {
-    "position_min_mm": 5, "position_max_mm": 395,
-    "p12_max_bar": 200, "ps_max_bar": 200,
-    "valve_rate_max_V_per_s": 10000,
-    "frozen_cycles": 200, "comm_loss_transactions": 3
-  }
-})";
 
 constexpr const char* kNames[kSignalCount] = {
     "position", "velocity", "p1", "p2", "ps", "valve", "prv",
@@ -523,8 +492,13 @@ RegisterMap RegisterMap::loadFile(const std::string& path) {
     }
 }
 
+// The default map is resources/register-maps/virtual-rig.json itself, compiled in. All
+// per-cycle sensors sit in holding registers 0..5 and the commands in 16..18, so one
+// function-23 transaction reads and writes everything (the way a WAGO 750-352 mirrors its
+// input process image into the holding-register space).
 RegisterMap RegisterMap::defaultMap() {
-    return fromJson(json::parse(kDefaultMapJson), "built-in virtual-rig register map");
+    const std::string src = "built-in register map register-maps/virtual-rig.json";
+    return fromJson(model::parseJsonText(model::embeddedFile("register-maps/virtual-rig.json"), src), src);
 }
 
 json RegisterMap::toJson() const {

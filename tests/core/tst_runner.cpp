@@ -3,12 +3,17 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "experiment/ExperimentRunner.h"
 #include "experiment/RunReport.h"
+#include "model/EmbeddedFiles.h"
 #include "rig/SimulatedBackend.h"
 
 using namespace ehss;
@@ -261,25 +266,49 @@ private slots:
         QCOMPARE(j["alpha"].get<double>(), 0.86);
     }
 
-    // The shipped experiment files restate the built-ins; a run from either is identical.
-    void shippedExperimentFilesMatchBuiltins_data() {
-        QTest::addColumn<QString>("id");
-        for (const auto& id : experiment::builtinExperimentIds()) QTest::newRow(id.c_str()) << QString::fromStdString(id);
+    // The built-ins are the shipped files, compiled in byte for byte (no copy in code).
+    void builtinsAreTheShippedFiles() {
+        const auto names = model::embeddedFileNames();
+        QVERIFY(!model::embeddedFile("register-maps/virtual-rig.json").empty());
+        for (const auto& id : experiment::builtinExperimentIds()) {
+            const std::string name = "experiments/" + id + ".json";
+            QVERIFY2(std::find(names.begin(), names.end(), name) != names.end(), name.c_str());
+            QCOMPARE(experiment::makeBuiltinExperiment(id).id, id);
+        }
+        for (const auto& name : names) {
+            std::ifstream in(std::string(EHSS_SOURCE_DIR) + "/resources/" + std::string(name), std::ios::binary);
+            QVERIFY2(in, std::string(name).c_str());
+            std::ostringstream text;
+            text << in.rdbuf();
+            QVERIFY2(text.str() == model::embeddedFile(name), std::string(name).c_str());
+        }
+        QVERIFY(model::embeddedFile("experiments/none.json").empty());
+        // The paper's figures stay with the built-ins that reproduce a figure.
+        QVERIFY(experiment::makeBuiltinExperiment("harmonic").paper.has_value());
+        QVERIFY(!experiment::makeBuiltinExperiment("alpha-study").paper.has_value());
     }
-    void shippedExperimentFilesMatchBuiltins() {
-        QFETCH(QString, id);
-        auto fromFile = configFor(id.toStdString());
-        fromFile.experiment = experiment::loadExperimentFile(
-            std::string(EHSS_SOURCE_DIR) + "/resources/experiments/" + id.toStdString() + ".json");
-        fromFile.supplies = {SupplyKind::LoadSensing};
-        auto builtin = configFor(id.toStdString());
-        builtin.supplies = {SupplyKind::LoadSensing};
-        const auto a = experiment::runSimulation(fromFile, rk4());
-        const auto b = experiment::runSimulation(builtin, rk4());
-        QCOMPARE(a.ticks, b.ticks);
-        QCOMPARE(a.lanes[0].energy_J, b.lanes[0].energy_J);
-        QCOMPARE(a.lanes[0].metrics.maxAbsError_m, b.lanes[0].metrics.maxAbsError_m);
-        QCOMPARE(a.alpha, b.alpha);
+
+    // The one saving rule: 1 - E / E_ref; NaN without a positive, finite reference.
+    void savingRule_data() {
+        QTest::addColumn<double>("energy");
+        QTest::addColumn<double>("reference");
+        QTest::addColumn<double>("expected");  // NaN: no saving defined
+        const double nan = std::nan("");
+        QTest::newRow("a quarter saved") << 15.0 << 20.0 << 0.25;
+        QTest::newRow("more used") << 30.0 << 20.0 << -0.5;
+        QTest::newRow("nothing used") << 0.0 << 20.0 << 1.0;
+        QTest::newRow("zero reference") << 5.0 << 0.0 << nan;
+        QTest::newRow("negative reference") << 5.0 << -1.0 << nan;
+        QTest::newRow("nan energy") << nan << 20.0 << nan;
+        QTest::newRow("infinite reference") << 5.0 << std::numeric_limits<double>::infinity() << nan;
+    }
+    void savingRule() {
+        QFETCH(double, energy);
+        QFETCH(double, reference);
+        QFETCH(double, expected);
+        const double s = experiment::saving(energy, reference);
+        if (std::isnan(expected)) QVERIFY2(std::isnan(s), std::to_string(s).c_str());
+        else QCOMPARE(s, expected);
     }
 
     void experimentFiles_data() {

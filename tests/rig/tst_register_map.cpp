@@ -57,10 +57,9 @@ private slots:
         }
     }
 
-    void resourceFileIsTheBuiltInMap() {
-        const RegisterMap file = RegisterMap::loadFile(EHSS_SOURCE_DIR "/resources/register-maps/virtual-rig.json");
-        QCOMPARE(QString::fromStdString(file.toJson().dump()),
-                 QString::fromStdString(RegisterMap::defaultMap().toJson().dump()));
+    void builtInMapLayout() {
+        // defaultMap() is the shipped file compiled in (tst_runner checks the bytes).
+        const RegisterMap file = RegisterMap::defaultMap();
         QVERIFY(file.supportsReadWrite());  // one function-23 transaction per cycle
         QCOMPARE(file.readBlock(rig::RegisterType::Holding).count, 6);
         QCOMPARE(file.writeBlock().start, 16);
