@@ -1,6 +1,6 @@
 # core/: the Qt-free engine. One static library per layer so each test links the smallest
 # target that holds its code. Dependencies point one way:
-# experiment -> {control, rig} -> model -> sim; io -> experiment.
+# experiment -> {control, rig} -> model -> sim; io -> experiment (checked by ehss_check_layer).
 function(ehss_core_library name dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_library(${name} STATIC ${_src})
@@ -8,6 +8,27 @@ function(ehss_core_library name dir)
   target_link_libraries(${name} PRIVATE ehss_warnings)
   set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
+
+# The one-way dependencies, enforced: a layer's sources may include only the layers it links
+# (every library shares the include root core/, so the compiler alone would not notice).
+function(ehss_check_layer dir)
+  file(GLOB _files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.h ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  foreach(_f ${_files})
+    file(STRINGS ${_f} _includes REGEX "^#include \"[a-z]+/")
+    foreach(_line ${_includes})
+      string(REGEX REPLACE "^#include \"([a-z]+)/.*" "\\1" _layer "${_line}")
+      if(NOT _layer STREQUAL dir AND NOT _layer IN_LIST ARGN)
+        message(FATAL_ERROR "${_f}: '${_line}': core/${dir} may include only ${ARGN}")
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+ehss_check_layer(sim)
+ehss_check_layer(model sim)
+ehss_check_layer(control model sim)
+ehss_check_layer(rig model sim)
+ehss_check_layer(experiment control rig model sim)
+ehss_check_layer(io experiment control rig model sim)
 
 configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ehss/Version.h @ONLY)
 

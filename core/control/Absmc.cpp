@@ -34,7 +34,7 @@ void Absmc::setParameters(const model::ParameterSet& s) {
     theta2_ = std::clamp(theta2_, g_.th2Min, g_.th2Max);
 }
 
-void Absmc::reset(const Measurement& y, const experiment::ReferenceSample&) {
+void Absmc::reset(const Measurement& y, const model::ReferenceSample&) {
     const auto& p = model_.plant;
     // Bumpless start: theta1 = (A1 (p1 - a p2) - Bc v) / m balances the measured state.
     theta1_ = std::clamp((p.A1 * (y.p1_Pa - p.a * y.p2_Pa) - p.Bc * y.velocity_m_s) / p.mass,
@@ -42,7 +42,7 @@ void Absmc::reset(const Measurement& y, const experiment::ReferenceSample&) {
     theta2_ = g_.th2Init;
 }
 
-ControllerOutput Absmc::step(const Measurement& y, const experiment::ReferenceSample& r,
+ControllerOutput Absmc::step(const Measurement& y, const model::ReferenceSample& r,
                              double dt) noexcept {
     const auto& p = model_.plant;
     model_.update(y);

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "experiment/Reference.h"
+#include "model/ReferenceSample.h"
 #include "model/Parameters.h"
 #include "model/PlantParams.h"
 #include "model/Signals.h"
@@ -35,8 +35,8 @@ public:
     // Picks up a new parameter snapshot (gains, model) without resetting its internal state.
     virtual void setParameters(const model::ParameterSet& params) = 0;
     // Bumpless start from the first measurement.
-    virtual void reset(const Measurement& y, const experiment::ReferenceSample& r) = 0;
-    virtual ControllerOutput step(const Measurement& y, const experiment::ReferenceSample& r,
+    virtual void reset(const Measurement& y, const model::ReferenceSample& r) = 0;
+    virtual ControllerOutput step(const Measurement& y, const model::ReferenceSample& r,
                                   double dt_s) noexcept = 0;
 };
 

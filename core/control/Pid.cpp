@@ -14,9 +14,9 @@ void Pid::setParameters(const model::ParameterSet& s) {
     uMax_ = s.get("valve.u_max");
 }
 
-void Pid::reset(const Measurement&, const experiment::ReferenceSample&) { integral_ = 0.0; }
+void Pid::reset(const Measurement&, const model::ReferenceSample&) { integral_ = 0.0; }
 
-ControllerOutput Pid::step(const Measurement& y, const experiment::ReferenceSample& r,
+ControllerOutput Pid::step(const Measurement& y, const model::ReferenceSample& r,
                            double dt) noexcept {
     const double err = r.position_m - y.position_m;
     const double u = kp_ * err + ki_ * integral_ + kd_ * (r.velocity_m_s - y.velocity_m_s);

@@ -15,9 +15,9 @@ void Smc::setParameters(const model::ParameterSet& s) {
     phi_ = s.get("smc.phi");
 }
 
-void Smc::reset(const Measurement&, const experiment::ReferenceSample&) { integral_ = 0.0; }
+void Smc::reset(const Measurement&, const model::ReferenceSample&) { integral_ = 0.0; }
 
-ControllerOutput Smc::step(const Measurement& y, const experiment::ReferenceSample& r,
+ControllerOutput Smc::step(const Measurement& y, const model::ReferenceSample& r,
                            double dt) noexcept {
     model_.update(y);
     const double e = y.position_m - r.position_m;

@@ -13,8 +13,8 @@ public:
     explicit Smc(const model::ParameterSet& params);
     ControllerKind kind() const override { return ControllerKind::Smc; }
     void setParameters(const model::ParameterSet& params) override;
-    void reset(const Measurement& y, const experiment::ReferenceSample& r) override;
-    ControllerOutput step(const Measurement& y, const experiment::ReferenceSample& r,
+    void reset(const Measurement& y, const model::ReferenceSample& r) override;
+    ControllerOutput step(const Measurement& y, const model::ReferenceSample& r,
                           double dt_s) noexcept override;
 
 private:

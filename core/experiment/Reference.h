@@ -5,14 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "model/ReferenceSample.h"
+
 namespace ehss::experiment {
 
-struct ReferenceSample {
-    double position_m = 0.0;     // x_d
-    double velocity_m_s = 0.0;   // x_d'
-    double accel_m_s2 = 0.0;     // x_d''
-    double jerk_m_s3 = 0.0;      // x_d'''
-};
+using ReferenceSample = model::ReferenceSample;  // the controllers' view (control/ needs no experiment/)
 
 class Reference {
 public:

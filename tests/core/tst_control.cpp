@@ -10,7 +10,7 @@
 
 using namespace ehss;
 using control::Measurement;
-using experiment::ReferenceSample;
+using model::ReferenceSample;
 using model::SupplyKind;
 
 class TestControl : public QObject {
