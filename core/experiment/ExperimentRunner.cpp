@@ -360,9 +360,7 @@ RunResult ExperimentRunner::finish() {
             lr.energy = *e;
             lr.energy_J = e->supply_J;
         }
-        if (auto* sim = dynamic_cast<rig::SimulatedBackend*>(lane.backend.get())) {
-            lr.solver = sim->integratorStats();
-        }
+        if (const sim::IntegratorStats* solver = lane.backend->solverStats()) lr.solver = *solver;
         res.lanes.push_back(lr);
     }
     writeSafeOutput();

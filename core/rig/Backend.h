@@ -12,6 +12,7 @@
 
 #include "model/Parameters.h"
 #include "model/Signals.h"
+#include "sim/Integrator.h"
 
 namespace ehss::rig {
 
@@ -77,6 +78,9 @@ public:
 
     // Exact energies where the backend knows them; nullptr otherwise.
     virtual const EnergyTruth* truth() const noexcept { return nullptr; }
+
+    // Integrator statistics of a simulated plant; nullptr for hardware.
+    virtual const sim::IntegratorStats* solverStats() const noexcept { return nullptr; }
 };
 
 }  // namespace ehss::rig

@@ -44,6 +44,7 @@ public:
     const model::HydraulicSystem& system() const { return *system_; }
     std::span<const double> plantState() const { return integrator_->state(); }
     const sim::IntegratorStats& integratorStats() const { return integrator_->stats(); }
+    const sim::IntegratorStats* solverStats() const noexcept override { return &integrator_->stats(); }
     double time() const { return integrator_->time(); }
     model::SupplyKind supplyKind() const { return config_.supply; }
     // The exact plant signals at the last read (the controllers see read()'s measured ones).
