@@ -35,9 +35,7 @@
 #include "TuningPanel.h"
 #include "WindowFixture.h"
 #include "plot/Plot.h"
-#if __has_include("io/Recording.h")
 #include "io/Recording.h"
-#endif
 
 using namespace ehss;
 using experiment::LiveState;
@@ -452,7 +450,6 @@ private slots:
         }
         QCOMPARE(rows, 1 + 3 * 15000);  // header + every sample of every lane
         QVERIFY(comments >= 6);         // run info + the event
-#if __has_include("io/Recording.h")
         // MAT through core/io's recorder: one row per tick, read back by the replay reader.
         QVERIFY(w.exportCsv(tmp("run.mat")));
         std::size_t matRows = 0;
@@ -460,7 +457,6 @@ private slots:
                                            [&](const std::vector<std::string>&, const double*) { ++matRows; });
         QCOMPARE(matRows, std::size_t{15000});
         QCOMPARE(rec.info.supplies.size(), std::size_t{3});
-#endif
         for (const char* ext : {"png", "svg"}) {
             const QString p = tmp(QString("pressures.%1").arg(ext));
             QVERIFY(w.exportChart(ui::ChartsPanel::kPressure, p));

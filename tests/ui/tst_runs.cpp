@@ -20,9 +20,7 @@
 #include "TuningPanel.h"
 #include "WindowFixture.h"
 #include "experiment/Experiment.h"
-#if __has_include("io/Recording.h")
 #include "io/Recording.h"
-#endif
 
 using namespace ehss;
 using ui::MainWindow;
@@ -89,11 +87,9 @@ private slots:
         QVERIFY(c.runEvents.join("\n").contains("kind=finish"));
         QVERIFY(c.header.join("\n").contains("# backend: sim"));
         QCOMPARE(c.rows, 1 + 3 * 15000);
-#if __has_include("io/Recording.h")
         QVERIFY(w.exportCsv(tmp("run2.mat")));
         const auto rec = io::readRecording(tmp("run2.mat").toStdString(), [](const std::vector<std::string>&, const double*) {});
         QCOMPARE(rec.info.params.get("vspc.alpha"), 0.8);
-#endif
         QVERIFY(w.showRun(firstRun));
         QVERIFY(w.exportCsv(tmp("run1.csv")));
         const CsvExport c1 = readCsv(tmp("run1.csv"));
