@@ -1,6 +1,6 @@
 # core/: the Qt-free engine. One static library per layer so each test links the smallest
 # target that holds its code. Dependencies point one way:
-# experiment -> {control, rig} -> model -> sim; io -> experiment.
+# experiment -> {control, rig} -> model -> sim; io -> experiment; session -> {io, experiment}.
 function(ehss_core_library name dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_library(${name} STATIC ${_src})
@@ -36,3 +36,9 @@ if(_io_src)
   target_link_libraries(ehss_io PUBLIC ehss_experiment PRIVATE PkgConfig::MATIO)
   target_link_libraries(ehss_core INTERFACE ehss_io)
 endif()
+
+# The run session (setup files, backend URL and factory, the lanes, recording, the result
+# JSON) that ehss-cli, ehss-lab and later the Python package share.
+ehss_core_library(ehss_session session)
+target_link_libraries(ehss_session PUBLIC ehss_io ehss_experiment)
+target_link_libraries(ehss_core INTERFACE ehss_session)

@@ -1,76 +1,76 @@
 #include "LoopBridge.h"
 
-#include <algorithm>
 #include <stdexcept>
-
-#include "rig/BackendFactory.h"
 
 namespace ehss::ui {
 
 LoopBridge::LoopBridge(QObject* parent) : QObject(parent) {
-    buffer_.resize(8192);
     timer_.setInterval(33);
     timer_.setTimerType(Qt::PreciseTimer);
     connect(&timer_, &QTimer::timeout, this, &LoopBridge::drain);
 }
 
 LoopBridge::~LoopBridge() {
-    if (live_) live_->stop();
+    if (starter_.joinable()) starter_.join();
+    if (session_ && session_->started()) session_->live().stop();
 }
 
-void LoopBridge::begin(const LiveRequest& request, SampleStore& store) {
-    if (isActive()) throw std::logic_error("a run is active: stop it before starting another");
-    experiment::LiveRun::validateSpeed(request.speed);
-    LiveRequest req = request;
-    BackendRequest br;
-    br.url = BackendUrl::parse(request.backendUrl);
-    br.rig = request.rig;
-    if (br.url.scheme != "sim") {
-        // A rig has one real supply and runs in real time: the load-sensing lane if selected.
-        auto& sup = req.runner.supplies;
-        const bool ls = std::find(sup.begin(), sup.end(), model::SupplyKind::LoadSensing) != sup.end();
-        if (sup.size() > 1) sup = {ls ? model::SupplyKind::LoadSensing : sup.front()};
-        req.speed = 1.0;
+bool LoopBridge::begin(const session::RunRequest& request, SampleStore& store) {
+    if (isActive() || isStarting()) throw std::logic_error("a run is active: stop it before starting another");
+    auto session = std::make_unique<session::Session>(request);  // validates; no rig I/O yet
+    if (!session->hardware()) {
+        session->start();  // a simulation activates at once
+        commit(std::move(session), &store);
+        return true;
     }
-    br.params = req.runner.experiment.applyTo(req.runner.params);
-    br.supplies = req.runner.supplies;
-    br.integrator = req.integrator;
-    br.integrator.nominalInterval_s = br.params.get("control.sample_time");
-    br.initialPosition_m = req.runner.experiment.reference->evaluate(0.0).position_m;
-    auto backends = makeBackends(br);
-    auto runner = std::make_unique<experiment::ExperimentRunner>(req.runner, std::move(backends));
-    // The safety supervisor sits in the one tick path for every backend (issue 5): limits
-    // from the register map for a rig, from the stroke for the simulation.
-    rig::BackendOptions limitsFor;
-    limitsFor.supplies = br.supplies;
-    limitsFor.params = br.params;
-    auto supervisor = std::make_unique<rig::SafetySupervisor>(rig::safetyLimitsFor(br.url.text, limitsFor));
-    runner->setTickGuard(supervisor.get());
-    const rig::Backend* backend = &runner->backend(0);
-    experiment::LiveRunConfig lc;
-    lc.speed = req.speed;
-    lc.realtimePriority = req.realtimePriority;
-    lc.lockMemory = req.lockMemory;
-    lc.nominalTicks = br.url.scheme == "sim";  // a simulation keeps its own clock
-    lc.holdWhilePaused = !lc.nominalTicks;     // a rig is held, never left on its last command
-    auto live = std::make_unique<experiment::LiveRun>(std::move(runner), lc);
-    live->pauseAt(req.pauseAt_s);
-    live->start();  // may throw (backend activation): nothing of the previous run touched yet
+    // A rig connects (up to its timeout and retries) off the GUI thread.
+    if (starter_.joinable()) starter_.join();
+    pending_ = std::move(session);
+    pendingStore_ = &store;
+    session::Session* s = pending_.get();
+    starter_ = std::thread([this, s] {
+        bool ok = true;
+        QString message;
+        try {
+            s->start();
+        } catch (const std::exception& e) {
+            ok = false;
+            message = QString::fromStdString(e.what());
+        }
+        QMetaObject::invokeMethod(this, [this, ok, message] { onStartDone(ok, message); }, Qt::QueuedConnection);
+    });
+    return false;
+}
 
+void LoopBridge::onStartDone(bool ok, const QString& message) {
+    if (starter_.joinable()) starter_.join();
+    auto session = std::move(pending_);
+    SampleStore* store = pendingStore_;
+    pendingStore_ = nullptr;
+    if (!ok) {
+        emit startFailed(message);  // session (never started) discarded; the previous run kept
+        return;
+    }
+    commit(std::move(session), store);
+    emit started();
+}
+
+void LoopBridge::commit(std::unique_ptr<session::Session> session, SampleStore* store) {
     // Started: the samples wait in the ring until the first drain (this thread).
-    std::vector<int> lanes;
-    for (auto s : req.runner.supplies) lanes.push_back(static_cast<int>(s));
-    store.setLanes(lanes);
-    const double ts = br.params.get("control.sample_time");
-    store.reserve(static_cast<std::size_t>(req.runner.experiment.duration_s / ts) + 16);
-    store_ = &store;
+    const auto& req = session->request();
+    if (store) {
+        std::vector<int> lanes;
+        for (auto s : req.runner.supplies) lanes.push_back(static_cast<int>(s));
+        store->setLanes(lanes);
+        const double ts = session->params().get("control.sample_time");
+        store->reserve(static_cast<std::size_t>(req.runner.experiment.duration_s / ts) + 16);
+    }
+    store_ = store;
     frameTimes_.clear();
     frameTimes_.reserve(1 << 14);
     drained_ = 0;
     ended_ = false;
-    live_ = std::move(live);  // the previous (ended) run's loop is joined here
-    supervisor_ = std::move(supervisor);
-    backend_ = backend;
+    session_ = std::move(session);  // the previous (ended) run's loop is joined here
     lastState_ = -1;
     lastPhase_ = -1;
     tripsSeen_ = rearmsSeen_ = 0;
@@ -79,79 +79,79 @@ void LoopBridge::begin(const LiveRequest& request, SampleStore& store) {
 }
 
 experiment::LiveState LoopBridge::state() const {
-    return live_ ? live_->state() : experiment::LiveState::Idle;
+    return session_ ? session_->live().state() : experiment::LiveState::Idle;
 }
 
 experiment::LiveStatus LoopBridge::status() const {
-    return live_ ? live_->status() : experiment::LiveStatus{};
+    return session_ ? session_->live().status() : experiment::LiveStatus{};
 }
 
 void LoopBridge::pause() {
-    if (isActive()) live_->pause();
+    if (isActive()) session_->live().pause();
 }
 void LoopBridge::resume() {
-    if (isActive()) live_->resume();
+    if (isActive()) session_->live().resume();
 }
 void LoopBridge::step() {
-    if (isActive()) live_->step();
+    if (isActive()) session_->live().step();
 }
 void LoopBridge::stop() {
-    if (isActive()) live_->stop();
+    if (isActive()) session_->live().stop();
 }
 void LoopBridge::setSpeed(double speed) {
     experiment::LiveRun::validateSpeed(speed);
-    if (isActive()) live_->setSpeed(speed);
+    if (isActive()) session_->live().setSpeed(speed);
 }
 
 void LoopBridge::pauseAt(double t_s) {
-    if (isActive()) live_->pauseAt(t_s);
+    if (isActive()) session_->live().pauseAt(t_s);
 }
 
 bool LoopBridge::submitParameters(const model::ParameterSet& params) {
     if (!isActive()) return false;
-    live_->runner().submitParameters(params);
+    session_->live().runner().submitParameters(params);
     return true;
 }
 
+void LoopBridge::appendToStore(const experiment::Sample* samples, std::size_t count) {
+    if (!store_) return;
+    for (std::size_t i = 0; i < count; ++i) store_->append(samples[i]);
+}
+
 void LoopBridge::drain() {
-    if (!live_) return;
+    if (!session_) return;
     QElapsedTimer frame;
     frame.start();
+    auto& live = session_->live();
     // Read "ended" before draining: everything pushed before the end is then in the ring.
-    const bool endedNow = live_->isEnded();
-    int n = 0;
-    auto& ring = live_->samples();
-    for (;;) {
-        const std::size_t got = ring.popBulk(buffer_.data(), buffer_.size());
-        if (store_) {
-            for (std::size_t i = 0; i < got; ++i) store_->append(buffer_[i]);
-        }
-        n += static_cast<int>(got);
-        if (got < buffer_.size()) break;
+    const bool endedNow = live.isEnded();
+    const auto toStore = [this](const experiment::Sample* s, std::size_t n) { appendToStore(s, n); };
+    int n = static_cast<int>(session_->drain(toStore));
+    if (endedNow && !ended_) {
+        n += static_cast<int>(session_->finish(toStore));  // joins the ended loop; closes a recording
     }
     drained_ += static_cast<std::uint64_t>(n);
     experiment::ParameterAppliedEvent ev;
-    while (live_->parameterEvents().pop(ev)) emit parametersApplied(ev.version, ev.tick, ev.t_s);
+    while (live.parameterEvents().pop(ev)) emit parametersApplied(ev.version, ev.tick, ev.t_s);
     // Trips and re-arms after the samples that led to them, so a chart shows them in place.
-    const experiment::LiveStatus ls = live_->status();
-    if (supervisor_) {
-        const std::uint64_t trips = supervisor_->tripCount(), rearms = supervisor_->rearmCount();
-        if (trips != tripsSeen_) {
-            tripsSeen_ = trips;
-            const rig::TripInfo info = supervisor_->tripInfo();
-            emit tripped(QString::fromStdString(info.describe()), info.experimentTime_s);
-        }
-        if (rearms != rearmsSeen_) {
-            rearmsSeen_ = rearms;
-            emit rearmed(ls.experimentTime_s);
-        }
+    const experiment::LiveStatus ls = live.status();
+    const rig::SafetySupervisor& sup = session_->supervisor();
+    const std::uint64_t trips = sup.tripCount(), rearms = sup.rearmCount();
+    if (trips != tripsSeen_) {
+        tripsSeen_ = trips;
+        const rig::TripInfo info = sup.tripInfo();
+        emit tripped(QString::fromStdString(info.describe()), info.experimentTime_s);
+    }
+    if (rearms != rearmsSeen_) {
+        rearmsSeen_ = rearms;
+        emit rearmed(ls.experimentTime_s);
     }
     const int phase = static_cast<int>(ls.phase);
     if (phase != lastPhase_) {
         lastPhase_ = phase;
         emit phaseChanged(phase);
     }
-    const int st = static_cast<int>(live_->state());
+    const int st = static_cast<int>(live.state());
     if (st != lastState_) {
         lastState_ = st;
         emit stateChanged(st);
@@ -164,24 +164,24 @@ void LoopBridge::drain() {
     if (endedNow && !ended_) {
         ended_ = true;
         timer_.stop();
-        const auto& res = live_->result();
+        const auto& res = session_->result();
         emit runEnded(res.ok, QString::fromStdString(res.ok ? std::string() : res.error));
     }
 }
 
 void LoopBridge::emergencyStop() {
-    if (supervisor_) supervisor_->requestEmergencyStop();
+    if (session_) session_->supervisor().requestEmergencyStop();
     emit statusUpdated();
 }
 
 void LoopBridge::resetInterlock() {
-    if (supervisor_) supervisor_->requestReset();
+    if (session_) session_->supervisor().requestReset();
     emit statusUpdated();
 }
 
 QString LoopBridge::interlockCause() const {
-    if (!supervisor_ || !supervisor_->tripped()) return {};
-    return QString::fromStdString(supervisor_->tripInfo().describe());
+    if (!session_ || !session_->supervisor().tripped()) return {};
+    return QString::fromStdString(session_->supervisor().tripInfo().describe());
 }
 
 }  // namespace ehss::ui

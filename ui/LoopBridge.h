@@ -1,54 +1,47 @@
 #pragma once
-// The bridge between the GUI thread and the loop thread (PlotJuggler's streamer, with the
-// race fixed): a LiveRun ticks the runner on its own thread and pushes samples into a
-// lock-free ring; here a QTimer (~30 Hz) drains the ring into the full-resolution store and
-// emits one batchArrived() per drain, so the charts redraw once per batch. Parameter changes
-// go the other way as snapshots (ExperimentRunner::submitParameters), picked up at the next
-// tick. Nothing here ever waits for the loop.
+// The Qt adapter over a run session (core/session/Session): the session assembles the run
+// (backends, supervisor, LiveRun, recording); here a QTimer (~30 Hz) drains its ring into the
+// store and emits one batchArrived() per drain, so the charts redraw once per batch
+// (PlotJuggler's streamer, with the race fixed). Parameter changes go the other way as
+// snapshots (ExperimentRunner::submitParameters), picked up at the next tick. Nothing here
+// ever waits for the loop, nor for a rig: a hardware start connects on a worker thread
+// (started() / startFailed()), so the GUI thread stays responsive up to the connect timeout.
 #include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
-#include <limits>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
-#include "BackendFactory.h"
 #include "SampleStore.h"
 #include "experiment/LiveRun.h"
 #include "rig/SafetySupervisor.h"
+#include "session/Session.h"
 
 namespace ehss::ui {
-
-struct LiveRequest {
-    experiment::RunnerConfig runner;  // params = effective set; the experiment overrides are
-                                      // applied on top by the runner (keep them consistent)
-    std::string backendUrl = "sim";
-    RigConnection rig;                // register map, reply timeout, unit id (modbus)
-    double speed = 1.0;               // experiment::kAsFastAsPossible or [0.1, 10]
-    sim::IntegratorConfig integrator = sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4);
-    bool realtimePriority = false;
-    bool lockMemory = false;
-    double pauseAt_s = std::numeric_limits<double>::infinity();  // breakpoint (LiveRun::pauseAt)
-};
 
 class LoopBridge : public QObject {
     Q_OBJECT
 public:
     explicit LoopBridge(QObject* parent = nullptr);
-    ~LoopBridge() override;
+    ~LoopBridge() override;  // stops the loop; waits for a connect still under way
 
-    // Builds the backends and starts the loop, draining into store (set to the lanes driven);
-    // throws (BackendUnavailable, invalid_argument, runtime_error) with a message for the
-    // operator. A start that throws changes nothing: the previous run (its result, its store)
-    // stays as it was. Refused (logic_error) while a run is active.
-    void begin(const LiveRequest& request, SampleStore& store);
-    // The store of the current run is going away: drain no more into it.
+    // Starts a run that drains into store (set to the lanes driven). Throws (BackendUnavailable,
+    // invalid_argument) with a message for the operator when the request is refused; a
+    // simulation then starts here (returns true), a rig connects on a worker thread (returns
+    // false, isStarting() until started() or startFailed()). A refused or failed start changes
+    // nothing: the previous run (its result, its store) stays as it was. Refused (logic_error)
+    // while a run is active or starting.
+    bool begin(const session::RunRequest& request, SampleStore& store);
+    // The store of the current (or starting) run is going away: drain no more into it.
     void forgetStore(const SampleStore* store) {
         if (store_ == store) store_ = nullptr;
+        if (pendingStore_ == store) pendingStore_ = nullptr;
     }
-    bool isActive() const { return live_ && !ended_; }
-    bool hasRun() const { return live_ != nullptr; }
+    bool isStarting() const { return pending_ != nullptr; }
+    bool isActive() const { return session_ && !ended_; }
+    bool hasRun() const { return session_ != nullptr; }
     experiment::LiveState state() const;
     experiment::LiveStatus status() const;
 
@@ -63,8 +56,8 @@ public:
     void emergencyStop();
     void resetInterlock();
     // Fieldbus figures of the current run's backend (thread-safe); false for the simulation.
-    bool linkStats(rig::LinkStats& out) const { return backend_ && backend_->linkStats(out); }
-    bool interlockTripped() const { return supervisor_ && supervisor_->tripped(); }
+    bool linkStats(rig::LinkStats& out) const { return session_ && session_->backend().linkStats(out); }
+    bool interlockTripped() const { return session_ && session_->supervisor().tripped(); }
     QString interlockCause() const;
     void pauseAt(double t_s);     // the loop pauses itself at this simulated time
     // Thread-safe snapshot for the next tick; returns false if no run is active.
@@ -74,12 +67,14 @@ public:
     // Drain now (also called by the timer).
     void drain();
 
-    const experiment::RunResult* result() const { return ended_ && live_ ? &live_->result() : nullptr; }
+    const experiment::RunResult* result() const { return ended_ && session_ ? &session_->result() : nullptr; }
     // Frame statistics of the current run: wall time of each drain + redraw (s).
     const std::vector<double>& frameTimes() const { return frameTimes_; }
     std::uint64_t samplesDrained() const { return drained_; }
 
 signals:
+    void started();                           // a rig's start completed (begin() returned false)
+    void startFailed(const QString& message); // a rig's start failed; nothing changed
     void batchArrived(int samples);
     void parametersApplied(quint64 version, quint64 tick, double t_s);
     void stateChanged(int state);  // experiment::LiveState as int
@@ -92,13 +87,17 @@ signals:
     void phaseChanged(int phase);
 
 private:
+    void commit(std::unique_ptr<session::Session> session, SampleStore* store);
+    void onStartDone(bool ok, const QString& message);
+    void appendToStore(const experiment::Sample* samples, std::size_t count);
+
     SampleStore* store_ = nullptr;
-    // Declared before live_: the loop thread uses the supervisor until live_ is destroyed.
-    std::unique_ptr<rig::SafetySupervisor> supervisor_;
-    std::unique_ptr<experiment::LiveRun> live_;
-    const rig::Backend* backend_ = nullptr;  // lane 0's, owned by live_'s runner
+    std::unique_ptr<session::Session> session_;
+    // A rig's start under way on starter_: the session and the store it will drain into.
+    std::unique_ptr<session::Session> pending_;
+    SampleStore* pendingStore_ = nullptr;
+    std::thread starter_;
     QTimer timer_;
-    std::vector<experiment::Sample> buffer_;
     std::vector<double> frameTimes_;
     std::uint64_t drained_ = 0;
     int lastState_ = -1;

@@ -78,6 +78,8 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
         updateStatus();
     });
     connect(bridge_, &LoopBridge::phaseChanged, this, &MainWindow::onPhaseChanged);
+    connect(bridge_, &LoopBridge::started, this, &MainWindow::onRigStarted);
+    connect(bridge_, &LoopBridge::startFailed, this, &MainWindow::onRigStartFailed);
     connect(runsPanel_, &RunsPanel::showRequested, this, &MainWindow::showRun);
     connect(runsPanel_, &RunsPanel::overlayRequested, this, &MainWindow::overlayRun);
     connect(runsPanel_, &RunsPanel::overlayCleared, this, [this] { overlayRun(0); });
@@ -100,7 +102,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     explorer_->setConfigProvider([this] { return runnerConfig(); });
 
     // Ready to run: harmonic, ABSMC, all three supplies, simulated backend.
-    Setup defaults;
+    session::Setup defaults;
     applySetup(defaults, tr("defaults"));
     restoreSettings();
     displayRun(nullptr);
@@ -382,8 +384,8 @@ void MainWindow::setSpeed(double speed) {
     setup_->setSpeed(speed);
 }
 
-bool MainWindow::setRigConnection(const RigConnection& c) {
-    const std::string bad = checkRigConnection(c);
+bool MainWindow::setRigConnection(const session::RigConnection& c) {
+    const std::string bad = session::checkRigConnection(c);
     if (!bad.empty()) {
         showError(tr("Rig connection"), QString::fromStdString(bad));
         return false;
@@ -397,7 +399,7 @@ RigConnectionDialog* MainWindow::openRigConnectionDialog() {
     QString host = QStringLiteral("127.0.0.1");
     int port = 1502;
     try {
-        const auto u = BackendUrl::parse(backendUrl_.toStdString());
+        const auto u = session::BackendUrl::parse(backendUrl_.toStdString());
         if (u.scheme == "modbus") {
             host = QString::fromStdString(u.host);
             port = u.port;
@@ -416,7 +418,7 @@ RigConnectionDialog* MainWindow::openRigConnectionDialog() {
 
 bool MainWindow::setBackendUrl(const QString& url) {
     try {
-        BackendUrl::parse(url.trimmed().toStdString());
+        session::BackendUrl::parse(url.trimmed().toStdString());
     } catch (const std::exception& e) {
         showError(tr("Backend"), QString::fromStdString(e.what()));
         backendBox_->setCurrentText(backendUrl_);
@@ -424,8 +426,8 @@ bool MainWindow::setBackendUrl(const QString& url) {
     }
     backendUrl_ = url.trimmed();
     onBackendChanged();
-    const auto parsed = BackendUrl::parse(backendUrl_.toStdString());
-    if (!isBackendSchemeAvailable(parsed.scheme)) {
+    const auto parsed = session::BackendUrl::parse(backendUrl_.toStdString());
+    if (!session::isBackendSchemeAvailable(parsed.scheme)) {
         statusBar()->showMessage(tr("hardware backend '%1' is not available in this build; runs will refuse to start")
                                      .arg(QString::fromStdString(parsed.scheme)),
                                  8000);
@@ -438,7 +440,7 @@ void MainWindow::updateActions() {
     using experiment::LiveState;
     const LiveState st = bridge_->state();
     const bool active = bridge_->isActive();
-    startAct_->setEnabled(!active || st == LiveState::Paused);
+    startAct_->setEnabled((!active && !bridge_->isStarting()) || st == LiveState::Paused);
     startAct_->setText(active && st == LiveState::Paused ? tr("&Resume") : tr("&Start"));
     pauseAct_->setEnabled(active && st == LiveState::Running);
     // Single ticks are for the simulation: a paused rig is held by the running loop.

@@ -16,7 +16,7 @@
 
 #include "RunHistory.h"
 #include "SampleStore.h"
-#include "SetupFile.h"
+#include "session/SetupFile.h"
 #include "experiment/ExperimentRunner.h"
 
 class QAction;
@@ -25,6 +25,7 @@ class QFileDialog;
 class QLabel;
 class QListWidget;
 class QMenu;
+class QProgressBar;
 class QSettings;
 class QTabWidget;
 
@@ -76,8 +77,8 @@ public:
     QString backendUrl() const { return backendUrl_; }
     // Register map, reply timeout and unit id of a modbus backend; false (error dialog, the
     // previous settings kept) if a field is out of range or the map does not load.
-    bool setRigConnection(const RigConnection& connection);
-    const RigConnection& rigConnection() const { return rig_; }
+    bool setRigConnection(const session::RigConnection& connection);
+    const session::RigConnection& rigConnection() const { return rig_; }
     // Opens the rig connection dialog (window-modal, returns at once); OK applies it.
     RigConnectionDialog* openRigConnectionDialog();
 
@@ -86,8 +87,8 @@ public:
     bool selectController(const QString& name);
     bool loadSetupFile(const QString& path);
     bool saveSetupFile(const QString& path);
-    Setup currentSetup() const;
-    bool applySetup(const Setup& s, const QString& source);
+    session::Setup currentSetup() const;
+    bool applySetup(const session::Setup& s, const QString& source);
     const experiment::Experiment& experiment() const { return experiment_; }
     const model::ParameterSet& parameters() const { return params_; }
 
@@ -123,7 +124,7 @@ public:
     bool hasUnsavedRecording() const { return runs_.unexportedCount() > 0; }
     void setDiscardOnClose(bool discard) { discardOnClose_ = discard; }
     QString lastError() const { return lastError_; }
-    const std::vector<ParameterEvent>& events() const { return events_; }
+    const std::vector<session::ParameterEvent>& events() const { return events_; }
 
     ChartsPanel* charts() const { return charts_; }
     EnergyPanel* energy() const { return energy_; }
@@ -230,6 +231,14 @@ private:
     QTabWidget* centralTabs_ = nullptr;
     RunBanner* banner_ = nullptr;
     bool hardwareConfirmed_ = false;
+    // A rig's start under way (LoopBridge::isStarting): its record, the busy indicator.
+    std::unique_ptr<RunRecord> pendingRun_;
+    QProgressBar* connectingBar_ = nullptr;
+    void showConnecting(bool on);
+    void onRigStarted();
+    void onRigStartFailed(const QString& message);
+    void refuseStart(const QString& message, bool unavailable);
+    void finishStart(std::unique_ptr<RunRecord> run);
     bool starting_ = false;  // inside bridge_->begin(): phase changes wait for the start's log line
     QComboBox* backendBox_ = nullptr;
     QComboBox* speedBox_ = nullptr;
@@ -256,10 +265,10 @@ private:
     model::ParameterSet params_;
     control::ControllerKind controller_ = control::ControllerKind::Absmc;
     QString backendUrl_ = "sim";
-    RigConnection rig_;
+    session::RigConnection rig_;
     double speed_ = 1.0;
     double breakpoint_s_ = std::numeric_limits<double>::infinity();
-    std::vector<ParameterEvent> events_;
+    std::vector<session::ParameterEvent> events_;
     std::uint64_t submitted_ = 0;  // snapshot versions submitted to the current run
     bool discardOnClose_ = false;
     QString lastError_;

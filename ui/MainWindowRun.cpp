@@ -7,6 +7,7 @@
 #include <QFileDialog>
 #include <QListWidget>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -66,7 +67,7 @@ bool MainWindow::startRun() {
         logEvent(QStringLiteral("resume"), tr("resumed"));
         return true;
     }
-    if (bridge_->isActive()) return true;
+    if (bridge_->isActive() || bridge_->isStarting()) return true;
     if (backendUrl_ != QLatin1String("sim") && !hardwareConfirmed_) return askHardwareStart();
     const auto cfg = runnerConfig();
     if (cfg.supplies.empty()) {
@@ -80,7 +81,7 @@ bool MainWindow::startRun() {
     run->backend = backendUrl_.toStdString();
     run->profile = setup_->profile();
     run->params = cfg.params;
-    LiveRequest req;
+    session::RunRequest req;
     req.runner = cfg;
     req.backendUrl = run->backend;
     req.rig = rig_;
@@ -90,19 +91,61 @@ bool MainWindow::startRun() {
     banner_->clearTrip();
     banner_->showPhase({});
     starting_ = true;  // its phase is shown once the start is logged
+    bool startedNow = false;
     try {
-        bridge_->begin(req, run->store);
+        startedNow = bridge_->begin(req, run->store);
     } catch (const std::exception& e) {
-        starting_ = false;
-        // Nothing changed: the previous run stays shown and exportable.
-        const QString msg = QString::fromStdString(e.what());
-        logEvent(QStringLiteral("failure"), tr("start refused (%1): %2").arg(backendUrl_, msg));
-        const bool unavailable = dynamic_cast<const BackendUnavailable*>(&e) != nullptr;
-        showError(unavailable ? tr("Hardware backend not available") : tr("Cannot start the run"), msg,
-                  unavailable ? "backendUnavailableDialog" : "errorDialog");
+        const bool unavailable = dynamic_cast<const session::BackendUnavailable*>(&e) != nullptr;
+        refuseStart(QString::fromStdString(e.what()), unavailable);
         return false;
     }
-    events_.erase(std::remove_if(events_.begin(), events_.end(), [](const ParameterEvent& e) { return e.version != 0; }),
+    if (!startedNow) {  // a rig: connecting on the bridge's worker thread, the GUI stays live
+        pendingRun_ = std::move(run);
+        showConnecting(true);
+        updateActions();
+        return true;
+    }
+    finishStart(std::move(run));
+    return true;
+}
+
+void MainWindow::showConnecting(bool on) {
+    if (!connectingBar_) {
+        connectingBar_ = new QProgressBar(this);
+        connectingBar_->setObjectName("connectingProgress");
+        connectingBar_->setRange(0, 0);  // busy
+        connectingBar_->setMaximumWidth(120);
+        connectingBar_->setTextVisible(false);
+        statusBar()->addPermanentWidget(connectingBar_);
+    }
+    connectingBar_->setVisible(on);
+    if (on) statusBar()->showMessage(tr("Connecting to %1 ...").arg(backendUrl_));
+    else statusBar()->clearMessage();
+}
+
+void MainWindow::onRigStarted() {
+    showConnecting(false);
+    if (pendingRun_) finishStart(std::move(pendingRun_));
+}
+
+void MainWindow::onRigStartFailed(const QString& message) {
+    showConnecting(false);
+    pendingRun_.reset();
+    refuseStart(message, false);
+    updateActions();
+}
+
+void MainWindow::refuseStart(const QString& msg, bool unavailable) {
+    starting_ = false;
+    // Nothing changed: the previous run stays shown and exportable.
+    logEvent(QStringLiteral("failure"), tr("start refused (%1): %2").arg(backendUrl_, msg));
+    showError(unavailable ? tr("Hardware backend not available") : tr("Cannot start the run"), msg,
+              unavailable ? "backendUnavailableDialog" : "errorDialog");
+}
+
+void MainWindow::finishStart(std::unique_ptr<RunRecord> run) {
+    using experiment::LiveState;
+    events_.erase(std::remove_if(events_.begin(), events_.end(), [](const session::ParameterEvent& e) { return e.version != 0; }),
                   events_.end());
     submitted_ = 0;
     lastLiveState_ = static_cast<int>(LiveState::Running);
@@ -123,7 +166,6 @@ bool MainWindow::startRun() {
     onPhaseChanged(static_cast<int>(bridge_->status().phase));
     refreshRuns();
     updateActions();
-    return true;
 }
 
 bool MainWindow::askHardwareStart() {
@@ -476,7 +518,7 @@ void MainWindow::logEvent(const QString& kind, const QString& text, double t_s) 
 
 void MainWindow::onParameterEdited(const QString& key, double oldValue, double newValue) {
     params_ = tuning_->parameters();
-    ParameterEvent e;
+    session::ParameterEvent e;
     e.wallTime = isoNow();
     e.key = key.toStdString();
     e.oldValue = oldValue;
@@ -509,7 +551,7 @@ void MainWindow::onParameterEdited(const QString& key, double oldValue, double n
 }
 
 void MainWindow::onApplied(quint64 version, quint64 tick, double t_s) {
-    auto mark = [&](std::vector<ParameterEvent>& list) {
+    auto mark = [&](std::vector<session::ParameterEvent>& list) {
         for (auto& e : list) {
             if (e.version == version) {
                 e.appliedAt_s = t_s;

@@ -66,20 +66,20 @@ bool MainWindow::selectExperiment(const QString& nameOrPath) {
             if (p.is_relative()) f = (std::filesystem::path(s).parent_path() / p).string();
         }
     }
-    Setup next = currentSetup();
+    session::Setup next = currentSetup();
     next.experiment = spec;
     next.params = params_;
     return applySetup(next, nameOrPath);
 }
 
 bool MainWindow::selectController(const QString& name) {
-    Setup next = currentSetup();
+    session::Setup next = currentSetup();
     next.controller = name.toStdString();
     return applySetup(next, tr("controller"));
 }
 
-Setup MainWindow::currentSetup() const {
-    Setup s;
+session::Setup MainWindow::currentSetup() const {
+    session::Setup s;
     s.experiment = experimentSpec_;
     s.controller = control::controllerName(controller_);
     s.supplies = setup_->chosenSupplies();  // a rig's single lane is not the setup's choice
@@ -92,14 +92,14 @@ Setup MainWindow::currentSetup() const {
     return s;
 }
 
-bool MainWindow::applySetup(const Setup& s, const QString& source) {
+bool MainWindow::applySetup(const session::Setup& s, const QString& source) {
     experiment::Experiment e;
     control::ControllerKind kind;
     try {
         e = experiment::experimentFromJson(s.experiment, source.toStdString() + ": experiment", ".");
         kind = control::parseControllerKind(s.controller);
-        BackendUrl::parse(s.backend);
-        if (const std::string bad = checkRigConnection(s.rig); !bad.empty()) throw std::invalid_argument("rig: " + bad);
+        session::BackendUrl::parse(s.backend);
+        if (const std::string bad = session::checkRigConnection(s.rig); !bad.empty()) throw std::invalid_argument("rig: " + bad);
         experiment::LiveRun::validateSpeed(s.speed);
     } catch (const std::exception& ex) {
         showError(tr("Setup not applied"), QString::fromStdString(ex.what()));
@@ -173,7 +173,7 @@ QStringList MainWindow::differingFromDefaults() const {
 void MainWindow::onBackendChanged() {
     bool hardware = false;
     try {
-        hardware = BackendUrl::parse(backendUrl_.toStdString()).scheme != "sim";
+        hardware = session::BackendUrl::parse(backendUrl_.toStdString()).scheme != "sim";
     } catch (const std::exception&) {
         // validated where it was set
     }
@@ -241,21 +241,21 @@ void MainWindow::onExperimentChanged() {
         setup_->apply(currentSetup());
         return;
     }
-    Setup next = currentSetup();
+    session::Setup next = currentSetup();
     next.experiment = spec;
     if (!applySetup(next, tr("setup"))) setup_->apply(currentSetup());
 }
 
 void MainWindow::onControllerChanged() {
-    Setup next = currentSetup();
+    session::Setup next = currentSetup();
     next.controller = setup_->controller();
     applySetup(next, tr("setup"));
 }
 
 bool MainWindow::loadSetupFile(const QString& path) {
-    Setup s;
+    session::Setup s;
     try {
-        s = loadSetup(path.toStdString());
+        s = session::loadSetup(path.toStdString());
     } catch (const std::exception& e) {
         showError(tr("Cannot load setup"), QString::fromStdString(e.what()));
         return false;  // the current setup stays untouched
@@ -269,7 +269,7 @@ bool MainWindow::loadSetupFile(const QString& path) {
 
 bool MainWindow::saveSetupFile(const QString& path) {
     try {
-        saveSetup(currentSetup(), path.toStdString());
+        session::saveSetup(currentSetup(), path.toStdString());
     } catch (const std::exception& e) {
         showError(tr("Cannot save setup"), QString::fromStdString(e.what()));
         return false;
@@ -306,9 +306,9 @@ void MainWindow::rebuildRecentMenu() {
 void MainWindow::saveSettings() {
     settings_->setValue(keys::kGeometry, saveGeometry());
     settings_->setValue(keys::kState, saveState());
-    Setup s = currentSetup();
+    session::Setup s = currentSetup();
     s.events.clear();
-    settings_->setValue(keys::kLastSetup, QString::fromStdString(setupToJson(s).dump()));
+    settings_->setValue(keys::kLastSetup, QString::fromStdString(session::setupToJson(s).dump()));
     settings_->setValue(keys::kChartWindow, charts_->window());
     settings_->sync();
 }
@@ -324,9 +324,9 @@ void MainWindow::restoreSettings() {
     charts_->setWindow(settings_->value(keys::kChartWindow, 20.0).toDouble());
     const QString last = settings_->value(keys::kLastSetup).toString();
     if (last.isEmpty()) return;
-    Setup s;
+    session::Setup s;
     try {
-        s = parseSetup(last.toStdString(), "last setup", ".");
+        s = session::parseSetup(last.toStdString(), "last setup", ".");
     } catch (const std::exception&) {
         return;  // a stale or damaged stored setup is ignored: the defaults stay
     }

@@ -14,7 +14,7 @@
 
 namespace ehss::ui {
 
-RigConnectionDialog::RigConnectionDialog(const QString& host, int port, const RigConnection& c, QWidget* parent)
+RigConnectionDialog::RigConnectionDialog(const QString& host, int port, const session::RigConnection& c, QWidget* parent)
     : QDialog(parent) {
     setObjectName("rigConnectionDialog");
     setWindowTitle(tr("Rig connection"));
@@ -84,8 +84,8 @@ QString RigConnectionDialog::host() const { return host_->text().trimmed(); }
 int RigConnectionDialog::port() const { return port_->value(); }
 QString RigConnectionDialog::backendUrl() const { return QStringLiteral("modbus://%1:%2").arg(host()).arg(port()); }
 
-RigConnection RigConnectionDialog::connection() const {
-    RigConnection c;
+session::RigConnection RigConnectionDialog::connection() const {
+    session::RigConnection c;
     c.registerMapFile = map_->text().trimmed().toStdString();
     c.replyTimeout_s = timeout_->value() * 1e-3;
     c.unitId = unitId_->value();
@@ -98,8 +98,8 @@ QString RigConnectionDialog::check() {
         error = tr("host is empty; give an IPv4 address or a host name");
     } else {
         try {
-            BackendUrl::parse(backendUrl().toStdString());
-            error = QString::fromStdString(checkRigConnection(connection()));
+            session::BackendUrl::parse(backendUrl().toStdString());
+            error = QString::fromStdString(session::checkRigConnection(connection()));
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());
         }

@@ -4,7 +4,7 @@
 // invalid settings and names the field, value, unit and allowed range.
 #include <QDialog>
 
-#include "BackendFactory.h"
+#include "session/BackendFactory.h"
 
 class QLabel;
 class QLineEdit;
@@ -15,12 +15,12 @@ namespace ehss::ui {
 class RigConnectionDialog : public QDialog {
     Q_OBJECT
 public:
-    RigConnectionDialog(const QString& host, int port, const RigConnection& connection, QWidget* parent = nullptr);
+    RigConnectionDialog(const QString& host, int port, const session::RigConnection& connection, QWidget* parent = nullptr);
 
     QString host() const;
     int port() const;
     QString backendUrl() const;  // modbus://HOST:PORT
-    RigConnection connection() const;
+    session::RigConnection connection() const;
     // Empty if the settings are usable, else the message (also shown in the dialog).
     QString check();
 

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "SampleStore.h"
-#include "SetupFile.h"
+#include "session/SetupFile.h"
 #include "experiment/ExperimentRunner.h"
 
 namespace ehss::ui {
@@ -36,7 +36,7 @@ struct RunRecord {
     std::string profile;
     model::ParameterSet params;  // effective at the start (experiment overrides and edits applied)
     SampleStore store;           // the lanes it drove, full resolution
-    std::vector<ParameterEvent> edits;  // submitted during this run (applied time once known)
+    std::vector<session::ParameterEvent> edits;  // submitted during this run (applied time once known)
     std::vector<RunEvent> events;
     std::optional<experiment::RunResult> result;
     // Safety trips on the experiment clock, from the trip to its re-arm (+inf: not re-armed):

@@ -235,17 +235,17 @@ nlohmann::json SetupPanel::experimentSpec() const {
                 bool ok0 = false, ok1 = false, ok2 = false;
                 const double t0 = f.value(0).toDouble(&ok0), d = f.value(1).toDouble(&ok1), x = f.value(2).toDouble(&ok2);
                 if (f.size() != 3 || !ok0 || !ok1 || !ok2) {
-                    throw SetupError("step list: move " + std::to_string(i + 1) + " '" + part.trimmed().toStdString() +
+                    throw session::SetupError("step list: move " + std::to_string(i + 1) + " '" + part.trimmed().toStdString() +
                                      "' must be 'start_s duration_s target_mm'");
                 }
                 moves.push_back({t0, d, x / 1e3});
                 ++i;
             }
-            if (moves.empty()) throw SetupError("step list: at least one move 'start_s duration_s target_mm' is required");
+            if (moves.empty()) throw session::SetupError("step list: at least one move 'start_s duration_s target_mm' is required");
             return {{"id", "steps"}, {"reference", {{"type", "steps"}, {"start_m", stepsStart_->value() / 1e3}, {"moves", moves}}}};
         }
         case kCsv:
-            if (csvPath_->text().trimmed().isEmpty()) throw SetupError("CSV reference: choose a file (time s, position m)");
+            if (csvPath_->text().trimmed().isEmpty()) throw session::SetupError("CSV reference: choose a file (time s, position m)");
             return {{"reference", {{"type", "csv"}, {"file", csvPath_->text().trimmed().toStdString()}}}};
     }
     return {};
@@ -311,7 +311,7 @@ void SetupPanel::selectSpec(const nlohmann::json& spec) {
     custom_->setCurrentIndex(experimentBox_->currentData().toInt());
 }
 
-void SetupPanel::apply(const Setup& s) {
+void SetupPanel::apply(const session::Setup& s) {
     filling_ = true;
     selectSpec(s.experiment);
     controllerBox_->setCurrentIndex(std::max(0, controllerBox_->findData(QString::fromStdString(s.controller))));

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "SetupFile.h"
+#include "session/SetupFile.h"
 
 class QComboBox;
 class QCheckBox;
@@ -27,7 +27,7 @@ class SetupPanel : public QWidget {
 public:
     explicit SetupPanel(QWidget* parent = nullptr);
 
-    // The experiment object for experimentFromJson(); throws SetupError naming the field.
+    // The experiment object for experimentFromJson(); throws session::SetupError naming the field.
     nlohmann::json experimentSpec() const;
     std::string controller() const;
     // The supplies a run drives now (hardware: load sensing only).
@@ -37,7 +37,7 @@ public:
     std::string profile() const;
     double speed() const;  // 0 = as fast as possible
     // Fills the widgets (no signal).
-    void apply(const Setup& s);
+    void apply(const session::Setup& s);
     void setCsvFile(const QString& path);
     void setRunning(bool running);
     // A hardware backend drives one supply (load sensing): the others are shown unticked as

@@ -1,15 +1,18 @@
 // ehss-cli list / run.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "Commands.h"
-#include "HardwareRun.h"
+#include "SessionRun.h"
 #include "experiment/ExperimentRunner.h"
 #include "experiment/RunReport.h"
 #include "io/Recorder.h"
+#include "model/JsonFile.h"
 #include "model/PlantProfile.h"
+#include "session/SetupFile.h"
 
 namespace ehss::cli {
 
@@ -17,8 +20,14 @@ namespace {
 
 const char* kRunHelp =
     "usage: ehss-cli run EXPERIMENT [options]\n"
+    "       ehss-cli run --setup FILE.json [options]\n"
     "  EXPERIMENT               harmonic | harmonic-alpha-0.7 | multistep | alpha-study\n"
-    "                           | FILE.json (setup) | FILE.csv (reference: t [s], x [m])\n"
+    "                           | FILE.json (experiment) | FILE.csv (reference: t [s], x [m])\n"
+    "  --setup FILE.json        run a setup saved by ehss-lab (experiment, controller, supplies,\n"
+    "                           profile, backend + rig connection, parameters); the options\n"
+    "                           given below override it: --controller, --supply, --backend and\n"
+    "                           the rig options replace its values, then --profile, --params\n"
+    "                           and each --set apply on top of its parameters, in that order\n"
     "  --controller absmc|smc|pid            (default absmc)\n"
     "  --supply fixed|vspc|load_sensing|all  (default all: the three in lockstep)\n"
     "  --set KEY=VALUE          set a parameter in SI units (repeatable; 'ehss-cli list')\n"
@@ -80,14 +89,16 @@ int runList(Args& args) {
 }
 
 int runRun(Args& args) {
-    experiment::RunnerConfig cfg;
+    // Each given option, or empty: with --setup the setup's value stands unless one is given.
+    std::optional<control::ControllerKind> controller;
+    std::optional<std::vector<model::SupplyKind>> supplies;
+    std::optional<std::string> url, registerMap;
+    std::optional<double> replyTimeout_s;
+    std::optional<int> unitId;
     sim::IntegratorConfig integ = defaultIntegrator();
-    std::string experimentName;
-    bool json = false;
+    std::string experimentName, setupFile, paramsFile, profileText, recordPath;
     std::vector<std::string> sets;
-    std::string paramsFile;
-    HardwareRunOptions hw;
-    std::string profileText, recordPath;
+    bool json = false, realtime = true;
     while (!args.empty()) {
         const std::string opt = args.take();
         if (opt == "--help") {
@@ -96,31 +107,30 @@ int runRun(Args& args) {
             return 0;
         } else if (opt == "--json") {
             json = true;
+        } else if (opt == "--setup") {
+            setupFile = args.value(opt);
         } else if (opt == "--controller") {
-            cfg.controller = control::parseControllerKind(args.value(opt));
+            controller = control::parseControllerKind(args.value(opt));
         } else if (opt == "--supply") {
             const std::string v = args.value(opt);
-            hw.supplyGiven = true;
-            if (v == "all") {
-                cfg.supplies = {model::SupplyKind::Fixed, model::SupplyKind::Vspc,
-                                model::SupplyKind::LoadSensing};
-            } else {
-                cfg.supplies = {model::parseSupplyKind(v)};
-            }
+            supplies = v == "all" ? std::vector<model::SupplyKind>{model::SupplyKind::Fixed, model::SupplyKind::Vspc,
+                                                                   model::SupplyKind::LoadSensing}
+                                  : std::vector<model::SupplyKind>{model::parseSupplyKind(v)};
         } else if (opt == "--set") {
             sets.push_back(args.value(opt));
         } else if (opt == "--params") {
             paramsFile = args.value(opt);
         } else if (opt == "--backend") {
-            hw.url = args.value(opt);
+            url = args.value(opt);
+            session::BackendUrl::parse(*url);  // validate now
         } else if (opt == "--register-map") {
-            hw.registerMapFile = args.value(opt);
+            registerMap = args.value(opt);
         } else if (opt == "--reply-timeout-ms") {
-            hw.replyTimeout_s = 1e-3 * parseNumber(opt, args.value(opt), 1.0, 1000.0, "ms");
+            replyTimeout_s = 1e-3 * parseNumber(opt, args.value(opt), 1.0, 1000.0, "ms");
         } else if (opt == "--unit-id") {
-            hw.unitId = parseInt(opt, args.value(opt), 0, 255);
+            unitId = parseInt(opt, args.value(opt), 0, 255);
         } else if (opt == "--no-rt") {
-            hw.realtime = false;
+            realtime = false;
         } else if (opt == "--profile") {
             profileText = args.value(opt);
             model::parsePlantProfile(profileText);  // validate now
@@ -129,60 +139,42 @@ int runRun(Args& args) {
             io::validateRecordPath(recordPath);
         } else if (parseIntegratorOption(opt, args, integ)) {
         } else if (!opt.empty() && opt[0] == '-') {
-            throw UsageError("run: unknown option '" + opt + "' (see ehss-cli run --help)");
+            throw UsageError("run: unknown option '" + model::quoteCapped(opt) + "' (see ehss-cli run --help)");
         } else if (experimentName.empty()) {
             experimentName = opt;
         } else {
-            throw UsageError("run: more than one experiment given ('" + experimentName + "', '" + opt + "')");
+            throw UsageError("run: more than one experiment given ('" + model::quoteCapped(experimentName) + "', '" +
+                             model::quoteCapped(opt) + "')");
         }
     }
-    if (experimentName.empty()) throw UsageError("run: EXPERIMENT is required (see ehss-cli run --help)");
-    resolveRunInputs(cfg, experimentName, profileText, paramsFile, sets);
-    const model::ParameterSet& params = cfg.params;
-
-    if (!hw.url.empty() && hw.url != "sim") {
-        hw.recordPath = recordPath;
-        return runHardware(cfg, hw, json);
-    }
-    std::unique_ptr<io::Recorder> recorder;
-    std::vector<experiment::SampleSink*> sinks;
-    if (!recordPath.empty()) {
-        io::RecordingInfo info;
-        info.experiment = cfg.experiment.id;
-        info.controller = control::controllerName(cfg.controller);
-        info.profile = model::describeProfile(params);
-        info.sampleTime_s = params.get("control.sample_time");
-        info.supplies = cfg.supplies;
-        info.params = params;
-        recorder = std::make_unique<io::Recorder>(recordPath, info);
-        sinks.push_back(recorder.get());
-    }
-    const experiment::RunResult res = experiment::runSimulation(cfg, integ, sinks);
-    // A failed recording (full disk, I/O error) fails the run: exit 1, the report still
-    // printed with the error in it (as a hardware run does).
-    const std::string recordError = recorder ? recorder->closeReportingError() : std::string();
-    if (json) {
-        auto j = experiment::toJson(res, &cfg.experiment);
-        j["integrator"] = sim::integratorName(integ.kind);
-        j["profile"] = model::describeProfile(params);
-        if (recorder) {
-            j["recording"] = {{"path", recordPath},
-                              {"rows", recorder->rowsWritten()},
-                              {"error", recordError.empty() ? nlohmann::json(nullptr) : nlohmann::json(recordError)}};
+    session::RunRequest req;
+    if (!setupFile.empty()) {
+        if (!experimentName.empty()) {
+            throw UsageError("run: give EXPERIMENT or --setup FILE.json, not both (the setup names its experiment)");
         }
-        std::cout << j.dump(2) << '\n';
+        req = session::loadRunRequest(setupFile);  // SetupError (exit 2) names the file and key
+        // The options given override the setup: profile, then --params, then each --set.
+        if (!profileText.empty()) model::applyProfile(req.runner.params, model::parsePlantProfile(profileText));
+        if (!paramsFile.empty()) req.runner.params.loadFile(paramsFile);
+        for (const auto& a : sets) req.runner.params.assign(a);
+        req.runner.params.validate();
     } else {
-        std::fputs(experiment::formatTable(res, &cfg.experiment).c_str(), stdout);
+        if (experimentName.empty()) throw UsageError("run: EXPERIMENT or --setup FILE.json is required (see ehss-cli run --help)");
+        resolveRunInputs(req.runner, experimentName, profileText, paramsFile, sets);
+        req.backendUrl = "sim";
     }
-    if (!recordError.empty()) {
-        std::fprintf(stderr, "ehss-cli: recording %s failed: %s\n", recordPath.c_str(), recordError.c_str());
-        return 1;
-    }
-    if (!res.ok) {
-        std::fprintf(stderr, "ehss-cli: run failed: %s\n", res.error.c_str());
-        return 1;
-    }
-    return 0;
+    if (controller) req.runner.controller = *controller;
+    if (supplies) req.runner.supplies = *supplies;
+    req.suppliesChosen = supplies.has_value();
+    if (url) req.backendUrl = *url;
+    if (registerMap) req.rig.registerMapFile = *registerMap;
+    if (replyTimeout_s) req.rig.replyTimeout_s = *replyTimeout_s;
+    if (unitId) req.rig.unitId = *unitId;
+    req.integrator = integ;
+    req.speed = 1.0;  // a simulation runs batch, as fast as possible; a rig at 1x
+    req.realtimePriority = req.lockMemory = realtime;  // the rig's loop thread only
+    req.recordPath = recordPath;
+    return runSession(req, json);
 }
 
 }  // namespace ehss::cli

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "BackendFactory.h"
+#include "session/BackendFactory.h"
 #include "control/Controller.h"
 
 namespace ehss::lab {
@@ -46,7 +46,7 @@ double number(const std::string& opt, const std::string& v, double lo, double hi
 LabOptions parseLabOptions(int argc, char** argv) {
     LabOptions o;
     std::vector<std::string> a(argv + 1, argv + argc);
-    auto rig = [&o]() -> ui::RigConnection& { return o.rig ? *o.rig : o.rig.emplace(); };
+    auto rig = [&o]() -> session::RigConnection& { return o.rig ? *o.rig : o.rig.emplace(); };
     for (std::size_t i = 0; i < a.size(); ++i) {
         std::string opt = a[i], val;
         bool hasVal = false;
@@ -77,7 +77,7 @@ LabOptions parseLabOptions(int argc, char** argv) {
         } else if (opt == "--backend") {
             const std::string v = value();
             try {
-                ui::BackendUrl::parse(v);
+                session::BackendUrl::parse(v);
             } catch (const std::exception& e) {
                 throw LabUsageError(std::string("--backend: ") + e.what());
             }
@@ -133,7 +133,7 @@ LabOptions parseLabOptions(int argc, char** argv) {
     }
     if (o.afterGiven && !o.screenshot) throw LabUsageError("--after needs --screenshot FILE.png");
     if (o.rig) {
-        if (const std::string bad = ui::checkRigConnection(*o.rig); !bad.empty()) throw LabUsageError("rig connection: " + bad);
+        if (const std::string bad = session::checkRigConnection(*o.rig); !bad.empty()) throw LabUsageError("rig connection: " + bad);
     }
     return o;
 }

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "BackendFactory.h"
+#include "session/BackendFactory.h"
 
 namespace ehss::lab {
 
@@ -18,7 +18,7 @@ struct LabOptions {
     std::optional<std::string> experiment;  // built-in id, experiment .json, reference .csv
     std::optional<std::string> controller;  // absmc | smc | pid
     std::optional<std::string> backend;     // sim | modbus://HOST:PORT
-    std::optional<ui::RigConnection> rig;   // --register-map, --reply-timeout-ms, --unit-id
+    std::optional<session::RigConnection> rig;   // --register-map, --reply-timeout-ms, --unit-id
     std::optional<std::string> setup;       // setup .json
     std::optional<double> speed;            // 0.1..10, or 0 ("max")
     bool autostart = false;

@@ -2,11 +2,26 @@
 // One interface for the simulated plant and the hardware rig (ros2_control's split). The
 // experiment runner, the controllers and the GUI never ask which one they drive.
 //
-// Lifecycle:   Unconfigured --configure()--> Inactive --activate()--> Active
-//              Active --deactivate()--> Inactive;  any --(fault)--> Error --reset()--> Inactive
-// configure/activate/deactivate may allocate and throw (bad configuration, no connection);
-// read()/write() are the fast path: they return a status, never throw, never allocate.
-// A failed read or write forces the safe output where the backend can still reach it.
+// Lifecycle, as the backends implement it (ros2_control's states, without a separate
+// configure step: construction is the configuration):
+//
+//   constructor ---------------> Inactive   validates the configuration, no I/O; throws on a
+//                                           bad one (a backend never exists unconfigured)
+//   Inactive --activate()------> Active     simulation: the plant at rest at the configured
+//                                           position; rig: connect, safe output with the enable
+//                                           off, wait for a clean status word. Throws (no
+//                                           connection, device fault) and is then in Error.
+//   Active --deactivate()------> Inactive   safe output, enable off, disconnect
+//   Active --(fault)-----------> Error      solver failure (simulation); a rig stays Active
+//                                           through link errors, which read()/write() report
+//   Error --activate()---------> Active     the reset: activate() again from Error re-arms
+//                                           from rest (there is no separate reset())
+//
+// The runner activates every lane at its start() and never deactivates; the destructor of a
+// rig backend deactivates it. Unconfigured is in the enum for a future two-step backend only.
+// activate()/deactivate() may allocate and throw; read()/write() are the fast path: they
+// return a status, never throw, never allocate. A failed read or write forces the safe output
+// where the backend can still reach it.
 #include <cstdint>
 #include <string>
 
@@ -42,10 +57,17 @@ struct EnergyTruth {
 
 // Fieldbus figures of a hardware backend, for status displays (any thread).
 struct LinkStats {
-    std::uint64_t transactions = 0;
-    std::uint64_t failures = 0;
-    std::uint64_t sampleRereads = 0;
-    double roundTripP50_s = 0.0, roundTripP99_s = 0.0, roundTripMax_s = 0.0;
+    std::uint64_t transactions = 0;   // requests sent
+    std::uint64_t failures = 0;       // timeouts + comm errors + bad replies
+    std::uint64_t timeouts = 0;
+    std::uint64_t commErrors = 0;
+    std::uint64_t badReplies = 0;
+    std::uint64_t staleReplies = 0;   // late replies skipped
+    std::uint64_t sampleRereads = 0;  // reads repeated: reply older than the sample age limit
+    std::uint64_t reconnects = 0;
+    std::uint64_t deviceFaults = 0;   // cycles with a fault bit in the status word
+    double roundTripP50_s = 0.0, roundTripP99_s = 0.0, roundTripP999_s = 0.0, roundTripMax_s = 0.0;
+    double roundTripMean_s = 0.0;
 };
 
 class Backend {

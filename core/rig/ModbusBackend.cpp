@@ -508,10 +508,18 @@ bool ModbusBackend::linkStats(LinkStats& out) const noexcept {
     const ModbusStats s = stats();
     out.transactions = s.transactions;
     out.failures = s.failures;
+    out.timeouts = s.timeouts;
+    out.commErrors = s.commErrors;
+    out.badReplies = s.badReplies;
+    out.staleReplies = s.staleReplies;
     out.sampleRereads = s.sampleRereads;
+    out.reconnects = s.reconnects;
+    out.deviceFaults = s.deviceFaults;
     out.roundTripP50_s = s.roundTrip.p50_s;
     out.roundTripP99_s = s.roundTrip.p99_s;
+    out.roundTripP999_s = s.roundTrip.p999_s;
     out.roundTripMax_s = s.roundTrip.max_s;
+    out.roundTripMean_s = s.roundTrip.mean_s;
     return true;
 }
 

@@ -13,7 +13,7 @@ endif()
 # Registered as a 2 s smoke run; the full run is by hand:
 #   build/<dir>/tests/bench/bench_modbus_latency --duration 60
 add_executable(bench_modbus_latency bench_modbus_latency.cpp)
-target_link_libraries(bench_modbus_latency PRIVATE ehss_experiment PkgConfig::MODBUS Threads::Threads ehss_warnings)
+target_link_libraries(bench_modbus_latency PRIVATE ehss_session PkgConfig::MODBUS Threads::Threads ehss_warnings)
 target_compile_definitions(bench_modbus_latency PRIVATE EHSS_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(bench_modbus_latency ehss-virtual-rig)
 add_test(NAME bench_modbus_latency_smoke COMMAND bench_modbus_latency --duration 2 --no-rt)

@@ -60,7 +60,7 @@ struct RunSpec {
 
 bool runOne(ehss::ui::MainWindow& w, const RunSpec& spec) {
     using namespace ehss;
-    ui::Setup s = w.currentSetup();
+    session::Setup s = w.currentSetup();
     s.experiment = {{"reference", {{"type", "builtin"}, {"id", "harmonic"}}}, {"duration_s", spec.seconds}};
     s.speed = spec.speed;
     s.events.clear();

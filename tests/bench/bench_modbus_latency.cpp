@@ -34,7 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include "experiment/LiveRun.h"
-#include "rig/BackendFactory.h"
+#include "session/BackendFactory.h"
 #include "rig/DurationHistogram.h"
 #include "rig/ModbusBackend.h"
 #include "rig/SafetySupervisor.h"
@@ -109,12 +109,13 @@ LoopFigures runAppLoop(const std::string& url, double duration_s, bool rt) {
     cfg.experiment = experiment::makeBuiltinExperiment("harmonic");
     cfg.experiment.duration_s = duration_s;
     cfg.supplies = {model::SupplyKind::LoadSensing};
-    rig::BackendOptions bo;
+    session::BackendRequest bo;
+    bo.url = session::BackendUrl::parse(url);
     bo.supplies = cfg.supplies;
     bo.params = cfg.experiment.applyTo(cfg.params);
-    auto backends = rig::makeBackends(url, bo);
+    auto backends = session::makeBackends(bo);
     auto* modbus = dynamic_cast<rig::ModbusBackend*>(backends.front().get());
-    rig::SafetySupervisor supervisor(rig::safetyLimitsFor(url, bo));
+    rig::SafetySupervisor supervisor(session::safetyLimitsFor(bo));
     auto runner = std::make_unique<experiment::ExperimentRunner>(cfg, std::move(backends));
     runner->setTickGuard(&supervisor);
     experiment::LiveRunConfig lc;
@@ -252,7 +253,7 @@ int main(int argc, char** argv) {
             port = rig->port;
             url = "modbus://127.0.0.1:" + std::to_string(port);
         } else {
-            port = rig::parseBackendUrl(url).port;
+            port = session::BackendUrl::parse(url).port;
         }
         std::fprintf(stderr, "bench: %s, %.1f s per loop, real-time %s\n", url.c_str(), duration, rt ? "requested" : "off");
         const LoopFigures minimal = runMinimalLoop(port, duration, rt);

@@ -142,6 +142,20 @@ private slots:
         QTest::newRow("shard interrupted not a boolean") << "s.json"
             << QByteArray(R"({"sweep": {"total_points": 1}, "points": [], "interrupted": 1})") << merge
             << "/interrupted must be true or false, got number 1";
+        const QStringList setup{"run", "--setup", "%1"};
+        QTest::newRow("setup unknown key") << "s.json" << QByteArray(R"({"controler": "pid"})") << setup
+                                           << "unknown key 'controler'";
+        QTest::newRow("setup is a directory") << "s.json" << QByteArray("<dir>") << setup
+                                              << "cannot read the setup file: it is a directory";
+        QTest::newRow("setup 50000 deep") << "s.json" << deep << setup << "nesting deeper than 64 levels";
+        QTest::newRow("setup number overflow") << "s.json" << QByteArray(R"({"speed": 1e999})") << setup
+                                               << "line 1, column 11: number '1e999' does not fit a double";
+        QTest::newRow("setup speed not a number") << "s.json" << QByteArray(R"({"speed": "fast"})") << setup
+                                                  << "key 'speed' must be a number, got \"fast\"";
+        QTest::newRow("setup bad backend") << "s.json" << QByteArray(R"({"backend": "tcp://rig:502"})") << setup
+                                           << "backend 'tcp://rig:502': unknown scheme 'tcp'";
+        QTest::newRow("setup bad parameter") << "s.json" << QByteArray(R"({"parameters": {"vspc.alpha": 7}})") << setup
+                                             << "vspc.alpha";
         QTest::newRow("shard is a directory") << "s.json" << QByteArray("<dir>") << merge
                                               << "cannot read the sweep document: it is a directory";
     }
@@ -165,6 +179,45 @@ private slots:
         const QString err = QString::fromUtf8(r.err);
         QVERIFY2(err.contains(path + ": ") && err.contains(message), r.err.constData());
         QVERIFY2(!err.contains("json.exception") && err.size() < 600, r.err.constData());
+    }
+
+    // A setup saved by ehss-lab runs the run it describes: the same figures as the equivalent
+    // plain run; options given with it override it.
+    void runSetupMatchesPlainRun() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("setup.json");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"format": "ehss-lab-setup", "version": 1,
+                    "experiment": {"reference": {"type": "builtin", "id": "multistep"}},
+                    "controller": "pid", "supplies": ["load_sensing", "vspc"], "profile": "reference",
+                    "backend": "sim", "rig": {"register_map": "", "reply_timeout_ms": 20, "unit_id": -1},
+                    "speed": 1, "parameters": {"vspc.alpha": 0.7, "supply.p_fix": 4500000}, "events": []})");
+        f.close();
+        const Result s = cli({"run", "--setup", path, "--json"});
+        QCOMPARE(s.exitCode, 0);
+        const Result p = cli({"run", "multistep", "--controller", "pid", "--supply", "load_sensing", "--json",
+                              "--set", "vspc.alpha=0.7"});
+        QCOMPARE(p.exitCode, 0);
+        auto js = nlohmann::json::parse(s.out.toStdString()), jp = nlohmann::json::parse(p.out.toStdString());
+        QCOMPARE(js["supplies"].size(), std::size_t{2});
+        QCOMPARE(js["supplies"]["load_sensing"].dump(), jp["supplies"]["load_sensing"].dump());
+        QCOMPARE(js["alpha"].get<double>(), 0.7);
+        QCOMPARE(js["controller"].get<std::string>(), std::string("pid"));
+        QCOMPARE(js["duration_s"].get<double>(), jp["duration_s"].get<double>());
+        // Options override the setup: the controller, the supplies, then each --set on its parameters.
+        const Result o = cli({"run", "--setup", path, "--json", "--controller", "absmc", "--supply", "fixed",
+                              "--set", "vspc.alpha=0.5"});
+        QCOMPARE(o.exitCode, 0);
+        const auto jo = nlohmann::json::parse(o.out.toStdString());
+        QCOMPARE(jo["controller"].get<std::string>(), std::string("absmc"));
+        QCOMPARE(jo["supplies"].size(), std::size_t{1});
+        QVERIFY(jo["supplies"].contains("fixed"));
+        QCOMPARE(jo["alpha"].get<double>(), 0.5);
+        // An experiment and a setup together are refused.
+        const Result both = cli({"run", "harmonic", "--setup", path});
+        QCOMPARE(both.exitCode, 2);
+        QVERIFY2(both.err.contains("not both"), both.err.constData());
     }
 
     void unknownCommandListsEveryCommand() {

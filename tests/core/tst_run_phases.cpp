@@ -9,7 +9,7 @@
 
 #include "experiment/ExperimentRunner.h"
 #include "experiment/LiveRun.h"
-#include "rig/BackendFactory.h"
+#include "session/BackendFactory.h"
 #include "rig/SafetySupervisor.h"
 #include "rig/SimulatedBackend.h"
 
@@ -234,10 +234,11 @@ private slots:
         cfg.controller = static_cast<control::ControllerKind>(controller);
         cfg.supplies = {model::SupplyKind::LoadSensing};
         auto runner = runnerAt(cfg, cfg.experiment.reference->evaluate(0.0).position_m);
-        rig::BackendOptions bo;
+        session::BackendRequest bo;
+        bo.url = session::BackendUrl::parse("sim");
         bo.params = cfg.experiment.applyTo(cfg.params);
         bo.supplies = cfg.supplies;
-        rig::SafetySupervisor sup(rig::safetyLimitsFor("sim", bo));  // as the GUI runs a simulation
+        rig::SafetySupervisor sup(session::safetyLimitsFor(bo));  // as the GUI runs a simulation
         runner->setTickGuard(&sup);
         runner->start();
         experiment::TickStatus st = experiment::TickStatus::Running;

@@ -1,15 +1,15 @@
 # Rig tests (label rig): register maps and the safety supervisor without network; the Modbus
 # path against ehss-virtual-rig, mbpoll, a pymodbus server and a junk server on 127.0.0.1 only.
-ehss_add_test(NAME tst_register_map SOURCES tst_register_map.cpp LIBS ehss_rig LABELS rig TIMEOUT 60)
+ehss_add_test(NAME tst_register_map SOURCES tst_register_map.cpp LIBS ehss_session LABELS rig TIMEOUT 60)
 ehss_add_test(NAME tst_supervisor SOURCES tst_supervisor.cpp LIBS ehss_experiment LABELS rig TIMEOUT 120)
 ehss_add_test(NAME tst_modbus_interop SOURCES tst_modbus_interop.cpp RigTestSupport.h
               LIBS ehss_rig PkgConfig::MODBUS LABELS rig TIMEOUT 180)
 add_dependencies(tst_modbus_interop ehss-virtual-rig)
 ehss_add_test(NAME tst_modbus_rig SOURCES tst_modbus_rig.cpp RigTestSupport.h HardwareRunSupport.h
-              LIBS ehss_experiment PkgConfig::MODBUS LABELS rig TIMEOUT 300)
+              LIBS ehss_session PkgConfig::MODBUS LABELS rig TIMEOUT 300)
 add_dependencies(tst_modbus_rig ehss-virtual-rig ehss-cli)
 ehss_add_test(NAME tst_rig_safety SOURCES tst_rig_safety.cpp RigTestSupport.h HardwareRunSupport.h
-              LIBS ehss_experiment PkgConfig::MODBUS LABELS rig TIMEOUT 300)
+              LIBS ehss_session PkgConfig::MODBUS LABELS rig TIMEOUT 300)
 add_dependencies(tst_rig_safety ehss-virtual-rig)
 # Real-time runs against a real-time child process: not beside other CPU-heavy tests on 2 vCPUs.
 set_tests_properties(tst_modbus_rig tst_rig_safety PROPERTIES RUN_SERIAL TRUE)

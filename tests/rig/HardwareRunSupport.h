@@ -6,9 +6,9 @@
 #include <string>
 
 #include "experiment/LiveRun.h"
-#include "rig/BackendFactory.h"
 #include "rig/ModbusBackend.h"
 #include "rig/SafetySupervisor.h"
+#include "session/BackendFactory.h"
 
 namespace ehss::rigtest {
 
@@ -35,21 +35,22 @@ struct HardwareRun {
     HardwareRun(const std::string& url, const experiment::RunnerConfig& cfg,
                 const experiment::LiveRunConfig& loop = hardwareLoop())
         : supervisor(limitsFor(url, cfg)) {
-        auto backends = rig::makeBackends(url, options(cfg));
+        auto backends = session::makeBackends(request(url, cfg));
         modbus = dynamic_cast<rig::ModbusBackend*>(backends.front().get());
         auto runner = std::make_unique<experiment::ExperimentRunner>(cfg, std::move(backends));
         runner->setTickGuard(&supervisor);
         live = std::make_unique<experiment::LiveRun>(std::move(runner), loop);
         live->start();
     }
-    static rig::BackendOptions options(const experiment::RunnerConfig& cfg) {
-        rig::BackendOptions o;
+    static session::BackendRequest request(const std::string& url, const experiment::RunnerConfig& cfg) {
+        session::BackendRequest o;
+        o.url = session::BackendUrl::parse(url);
         o.supplies = cfg.supplies;
         o.params = cfg.experiment.applyTo(cfg.params);
         return o;
     }
     static rig::SafetyLimits limitsFor(const std::string& url, const experiment::RunnerConfig& cfg) {
-        return rig::safetyLimitsFor(url, options(cfg));
+        return session::safetyLimitsFor(request(url, cfg));
     }
 };
 

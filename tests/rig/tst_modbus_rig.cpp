@@ -15,7 +15,7 @@
 #include "RigTestSupport.h"
 #include "experiment/LiveRun.h"
 #include "experiment/RunReport.h"
-#include "rig/BackendFactory.h"
+#include "session/BackendFactory.h"
 #include "rig/ModbusBackend.h"
 #include "rig/SafetySupervisor.h"
 

@@ -12,9 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "model/Parameters.h"
-#include "rig/BackendFactory.h"
 #include "rig/ModbusBackend.h"
 #include "rig/RegisterMap.h"
+#include "session/BackendFactory.h"
 #include "rig/SafetySupervisor.h"
 
 using namespace ehss;
@@ -36,10 +36,11 @@ class TestRegisterMap : public QObject {
 private slots:
     void unitIdOverridesTheMaps() {
         // --unit-id / the GUI's unit id replace the map's unit id in every request (no I/O here).
-        rig::BackendOptions o;
+        session::BackendRequest o;
+        o.url = session::BackendUrl::parse("modbus://127.0.0.1:1502");
         auto unitOf = [&](int id) {
-            o.unitId = id;
-            auto b = rig::makeBackends("modbus://127.0.0.1:1502", o);
+            o.rig.unitId = id;
+            auto b = session::makeBackends(o);
             return dynamic_cast<rig::ModbusBackend&>(*b.front()).config().map.unitId;
         };
         QCOMPARE(unitOf(-1), rig::RegisterMap::defaultMap().unitId);

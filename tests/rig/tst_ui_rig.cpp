@@ -14,8 +14,17 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <QProgressBar>
+#include <QStatusBar>
+#include <QTimer>
+
 #include <algorithm>
 #include <cmath>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include "LoopBridge.h"
 #include "MainWindow.h"
@@ -31,6 +40,52 @@ using namespace ehss::rigtest;
 class TestUiRig : public QObject {
     Q_OBJECT
 private slots:
+    // A rig that accepts the connection and never answers (a listening socket nobody reads):
+    // the start connects on a worker thread, so a timer on the GUI thread keeps firing while
+    // it is under way; the busy indicator shows, Start is disabled, and when the activation
+    // gives up (its 1 s connect timeout) the start is refused with a message, nothing changed.
+    void blackholedRigLeavesTheGuiResponsive() {
+        const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+        QVERIFY(fd >= 0);
+        sockaddr_in a{};
+        a.sin_family = AF_INET;
+        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        socklen_t len = sizeof a;
+        QVERIFY(::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 && ::listen(fd, 4) == 0);
+        QVERIFY(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) == 0);
+        const QString url = QString("modbus://127.0.0.1:%1").arg(ntohs(a.sin_port));
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+        ui::MainWindow w(&settings);
+        w.setDiscardOnClose(true);
+        w.show();
+        QVERIFY(w.setBackendUrl(url));
+        w.confirmHardwareStart();
+        int beatsWhileConnecting = 0;
+        QTimer beat;
+        beat.setInterval(10);
+        connect(&beat, &QTimer::timeout, this, [&] { beatsWhileConnecting += w.bridge()->isStarting() ? 1 : 0; });
+        beat.start();
+        QVERIFY(w.startRun());  // under way, not blocking
+        QVERIFY(w.bridge()->isStarting());
+        QVERIFY(!w.bridge()->isActive());
+        QVERIFY(!w.findChild<QAction*>("actionStart")->isEnabled());
+        auto* busy = w.findChild<QProgressBar*>("connectingProgress");
+        QVERIFY(busy && busy->isVisible());
+        QVERIFY2(w.statusBar()->currentMessage().contains("Connecting to " + url), qPrintable(w.statusBar()->currentMessage()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.findChild<QMessageBox*>("errorDialog") != nullptr, 20000);
+        QVERIFY(!w.bridge()->isStarting());
+        QVERIFY(!w.bridge()->isActive());
+        QVERIFY(!w.bridge()->hasRun());  // nothing of a run was kept
+        // A GUI thread blocked in the connect would never see the start under way.
+        QVERIFY2(beatsWhileConnecting >= 5, qPrintable(QString::number(beatsWhileConnecting)));
+        QVERIFY(!busy->isVisible());
+        QVERIFY(w.findChild<QAction*>("actionStart")->isEnabled());
+        QVERIFY(w.findChild<QMessageBox*>("errorDialog")->text().contains("activation failed"));
+        QVERIFY(w.eventLogLines().join("\n").contains("start refused"));
+        ::close(fd);
+    }
+
     void connectionDialogThenLiveRunOverModbus() {
         auto rigProc = startRig({"--supply", "load_sensing"});
         QTemporaryDir dir;
@@ -171,7 +226,7 @@ private slots:
         QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
         ui::MainWindow w(&settings);
         w.setDiscardOnClose(true);
-        ui::RigConnection c;
+        session::RigConnection c;
         c.unitId = 256;
         QVERIFY(!w.setRigConnection(c));
         QVERIFY2(w.lastError().contains("unit id = 256") && w.lastError().contains("[0, 255]"),
@@ -181,7 +236,7 @@ private slots:
         QVERIFY(!w.setRigConnection(c));
         QVERIFY2(w.lastError().contains("reply timeout = 0 ms") && w.lastError().contains("[1, 1000] ms"),
                  qPrintable(w.lastError()));
-        QVERIFY(w.rigConnection() == ui::RigConnection{});  // nothing applied
+        QVERIFY(w.rigConnection() == session::RigConnection{});  // nothing applied
     }
 };
 

@@ -26,7 +26,7 @@
 #include <memory>
 
 #include "AlphaExplorer.h"
-#include "BackendFactory.h"
+#include "session/BackendFactory.h"
 #include "ChartsPanel.h"
 #include "EnergyPanel.h"
 #include "LoopBridge.h"
@@ -305,12 +305,12 @@ private slots:
         w.findChild<QCheckBox*>("supply-fixed")->setChecked(false);
         QVERIFY(w.selectExperiment("multistep"));
         QVERIFY(w.tuning()->enter("vspc.alpha", "0.75"));  // after the experiment's own 0.82
-        const std::string saved = ui::setupToJson(w.currentSetup()).dump();
+        const std::string saved = session::setupToJson(w.currentSetup()).dump();
         QVERIFY(w.saveSetupFile(tmp("setup.json")));
         MainWindow& w2 = fresh();
-        QVERIFY(ui::setupToJson(w2.currentSetup()).dump() != saved);
+        QVERIFY(session::setupToJson(w2.currentSetup()).dump() != saved);
         QVERIFY(w2.loadSetupFile(tmp("setup.json")));
-        QCOMPARE(ui::setupToJson(w2.currentSetup()).dump(), saved);
+        QCOMPARE(session::setupToJson(w2.currentSetup()).dump(), saved);
         QCOMPARE(w2.parameters().get("vspc.alpha"), 0.75);
         QCOMPARE(w2.experiment().id, std::string("multistep"));
         QCOMPARE(w2.currentSetup().supplies.size(), std::size_t{2});
@@ -334,7 +334,7 @@ private slots:
         QFETCH(QString, mustMention);
         MainWindow& w = window();
         QVERIFY(w.tuning()->enter("vspc.alpha", "0.8"));
-        const std::string before = ui::setupToJson(w.currentSetup()).dump();
+        const std::string before = session::setupToJson(w.currentSetup()).dump();
         std::ofstream(tmp(file).toStdString()) << text.toStdString();
         const bool ok = file.endsWith(".csv") ? w.selectExperiment(tmp(file)) : w.loadSetupFile(tmp(file));
         QVERIFY(!ok);
@@ -342,7 +342,7 @@ private slots:
         auto* box = w.findChild<QMessageBox*>("errorDialog");
         QVERIFY(box->isVisible());
         QVERIFY2(box->text().contains(mustMention), qPrintable(box->text()));
-        QCOMPARE(ui::setupToJson(w.currentSetup()).dump(), before);
+        QCOMPARE(session::setupToJson(w.currentSetup()).dump(), before);
         box->close();
     }
 
@@ -411,12 +411,14 @@ private slots:
     }
     void hardwareBackendFailureKeepsPanels() {
         QFETCH(bool, unregister);
-        if (unregister) ui::registerBackendScheme("modbus", {});
+        if (unregister) session::registerBackendScheme("modbus", {});
         MainWindow& w = window();
         const auto docks = w.findChildren<QDockWidget*>().size();
         QVERIFY(w.setBackendUrl("modbus://127.0.0.1:9"));
         w.confirmHardwareStart();  // the first-start question is tst_ui_rig's
-        QVERIFY(!w.startRun());
+        // A rig connects off the GUI thread (the refusal arrives later); a backend not built
+        // in is refused at once.
+        QCOMPARE(w.startRun(), !unregister);
         auto dialog = [&] {
             auto* a = w.findChild<QMessageBox*>("backendUnavailableDialog");
             return a ? a : w.findChild<QMessageBox*>("errorDialog");

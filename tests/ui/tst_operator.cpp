@@ -27,7 +27,7 @@
 #include "ElidedLabel.h"
 #include "EnergyPanel.h"
 #include "RunsPanel.h"
-#include "SetupFile.h"
+#include "session/SetupFile.h"
 #include "TuningPanel.h"
 #include "WindowFixture.h"
 

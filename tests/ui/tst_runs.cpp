@@ -111,7 +111,9 @@ private slots:
         QCOMPARE(samples, std::uint64_t{3 * 15000});
         QVERIFY(w.setBackendUrl("modbus://127.0.0.1:1"));
         w.confirmHardwareStart();  // the first-start question is tst_ui_rig's
-        QVERIFY(!w.startRun());
+        QVERIFY(w.startRun());  // connecting off the GUI thread; refused when it fails
+        QTRY_VERIFY(!w.bridge()->isStarting());
+        QTRY_VERIFY(w.findChild<QMessageBox*>("errorDialog") != nullptr);
         closeDialogs(w, "backendUnavailableDialog");
         closeDialogs(w, "errorDialog");
         QCOMPARE(w.store().totalSamples(), samples);

@@ -1,23 +1,18 @@
-#include "SetupFile.h"
+#include "session/SetupFile.h"
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "control/Controller.h"
 #include "experiment/Experiment.h"
+#include "model/JsonFile.h"
+#include "session/Session.h"
 
-namespace ehss::ui {
+namespace ehss::session {
 
 namespace {
 constexpr const char* kFormat = "ehss-lab-setup";
 constexpr int kVersion = 1;
-
-int lineOf(const std::string& text, std::size_t byte) {
-    int line = 1;
-    for (std::size_t i = 0; i < byte && i < text.size(); ++i) line += text[i] == '\n' ? 1 : 0;
-    return line;
-}
 }  // namespace
 
 nlohmann::json setupToJson(const Setup& s) {
@@ -62,13 +57,13 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
                              "rig, speed, parameters, events");
         }
     }
-    if (j.value("format", std::string(kFormat)) != kFormat) {
-        throw SetupError(src + ": key 'format' = " + j["format"].dump() + "; expected \"" + kFormat + "\"");
+    if (j.contains("format") && (!j["format"].is_string() || j["format"].get<std::string>() != kFormat)) {
+        throw SetupError(src + ": key 'format' = " + model::quoteJson(j["format"]) + "; expected \"" + kFormat + "\"");
     }
     Setup s;
     auto str = [&](const char* key, std::string& out) {
         if (!j.contains(key)) return;
-        if (!j[key].is_string()) throw SetupError(src + ": key '" + key + "' must be a string, got " + j[key].dump());
+        if (!j[key].is_string()) throw SetupError(src + ": key '" + key + "' must be a string, got " + model::quoteJson(j[key]));
         out = j[key].get<std::string>();
     };
     try {
@@ -80,6 +75,11 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
         control::parseControllerKind(s.controller);
         str("profile", s.profile);
         str("backend", s.backend);
+        try {
+            BackendUrl::parse(s.backend);
+        } catch (const std::invalid_argument& e) {
+            throw SetupError(src + ": key 'backend': " + e.what());
+        }
         if (j.contains("rig")) {
             const auto& r = j["rig"];
             const std::string where = src + ": key 'rig";
@@ -109,10 +109,10 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
             if (!bad.empty()) throw SetupError(where + "': " + bad);
         }
         if (j.contains("speed")) {
-            if (!j["speed"].is_number()) throw SetupError(src + ": key 'speed' must be a number, got " + j["speed"].dump());
+            if (!j["speed"].is_number()) throw SetupError(src + ": key 'speed' must be a number, got " + model::quoteJson(j["speed"]));
             s.speed = j["speed"].get<double>();
             if (!(s.speed == 0.0 || (s.speed >= 0.1 && s.speed <= 10.0))) {
-                throw SetupError(src + ": key 'speed' = " + j["speed"].dump() + " x is out of range; allowed [0.1, 10] or 0");
+                throw SetupError(src + ": key 'speed' = " + model::quoteJson(j["speed"]) + " x is out of range; allowed [0.1, 10] or 0");
             }
         }
         if (j.contains("supplies")) {
@@ -121,7 +121,7 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
             }
             s.supplies.clear();
             for (const auto& v : j["supplies"]) {
-                if (!v.is_string()) throw SetupError(src + ": key 'supplies' holds " + v.dump() + "; allowed fixed, vspc, load_sensing");
+                if (!v.is_string()) throw SetupError(src + ": key 'supplies' holds " + model::quoteJson(v) + "; allowed fixed, vspc, load_sensing");
                 s.supplies.push_back(model::parseSupplyKind(v.get<std::string>()));
             }
         }
@@ -155,7 +155,11 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
     } catch (const SetupError&) {
         throw;
     } catch (const nlohmann::json::exception& e) {
-        throw SetupError(src + ": " + e.what());
+        std::string m = e.what();  // without the library's "[json.exception.type_error.302] "
+        if (const auto close = m.find("] "); m.rfind("[json.exception.", 0) == 0 && close != std::string::npos) {
+            m.erase(0, close + 2);
+        }
+        throw SetupError(src + ": " + model::quoteCapped(m));
     } catch (const std::exception& e) {
         const std::string m = e.what();
         throw SetupError(m.rfind(src, 0) == 0 ? m : src + ": " + m);
@@ -166,12 +170,33 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
 Setup parseSetup(const std::string& text, const std::string& src, const std::string& baseDir) {
     nlohmann::json j;
     try {
-        j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw SetupError(src + ":" + std::to_string(lineOf(text, e.byte > 0 ? e.byte - 1 : 0)) +
-                         ": not valid JSON (" + e.what() + ")");
+        j = model::parseJsonText(text, src);
+    } catch (const model::JsonError& e) {
+        throw SetupError(e.what());
     }
     return setupFromJson(j, src, baseDir);
+}
+
+RunRequest requestFromSetup(const Setup& s, const std::string& src, const std::string& baseDir) {
+    RunRequest r;
+    try {
+        r.runner.experiment = experiment::experimentFromJson(s.experiment, src + ": key 'experiment'", baseDir);
+        r.runner.controller = control::parseControllerKind(s.controller);
+    } catch (const std::exception& e) {
+        const std::string m = e.what();
+        throw SetupError(m.rfind(src, 0) == 0 ? m : src + ": " + m);
+    }
+    r.runner.experiment.overrides.clear();  // already in the setup's effective parameters
+    r.runner.params = s.params;
+    r.runner.supplies = s.supplies;
+    r.backendUrl = s.backend;
+    r.rig = s.rig;
+    r.speed = s.speed;
+    return r;
+}
+
+RunRequest loadRunRequest(const std::string& path) {
+    return requestFromSetup(loadSetup(path), path, std::filesystem::path(path).parent_path().string());
 }
 
 void saveSetup(const Setup& s, const std::string& path) {
@@ -182,11 +207,13 @@ void saveSetup(const Setup& s, const std::string& path) {
 }
 
 Setup loadSetup(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw SetupError(path + ": cannot open the setup file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return parseSetup(ss.str(), path, std::filesystem::path(path).parent_path().string());
+    nlohmann::json j;
+    try {
+        j = model::readJsonFile(path, "setup file");
+    } catch (const model::JsonError& e) {
+        throw SetupError(e.what());
+    }
+    return setupFromJson(j, path, std::filesystem::path(path).parent_path().string());
 }
 
-}  // namespace ehss::ui
+}  // namespace ehss::session

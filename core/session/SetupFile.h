@@ -1,8 +1,10 @@
 #pragma once
 // A setup: everything needed to repeat a session (parameters, experiment, controller, supplies,
 // profile, backend, speed) and the time-stamped parameter-change log of the run. Saved as
-// JSON; Qt-free. Loading validates everything into a new Setup before anything is replaced;
-// errors name the file, the line (for JSON syntax) and the key.
+// JSON by ehss-lab and run by ehss-cli (`run --setup FILE.json`); Qt-free. Files are read
+// through model/JsonFile (the one JSON boundary: depth and number pre-scan, line and column).
+// Loading validates everything into a new Setup before anything is replaced; errors
+// (SetupError, exit code 2 in the CLI) name the file, the line and column or the key.
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -10,12 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "BackendFactory.h"
-
 #include "model/Parameters.h"
 #include "model/PlantParams.h"
+#include "session/BackendFactory.h"
 
-namespace ehss::ui {
+namespace ehss::session {
 
 struct ParameterEvent {
     std::string wallTime;   // ISO 8601, local time of the change
@@ -53,7 +54,15 @@ nlohmann::json setupToJson(const Setup& s);
 Setup setupFromJson(const nlohmann::json& j, const std::string& sourceName, const std::string& baseDir);
 void saveSetup(const Setup& s, const std::string& path);  // throws SetupError
 Setup loadSetup(const std::string& path);                  // throws SetupError
-// Setup text (as in a file); errors carry "file:line:" for JSON syntax errors.
+// Setup text (as in a file); JSON syntax errors carry "SOURCE: not valid JSON: line L, column C".
 Setup parseSetup(const std::string& text, const std::string& sourceName, const std::string& baseDir);
 
-}  // namespace ehss::ui
+struct RunRequest;  // session/Session.h
+// The run a setup describes, as ehss-lab would start it: its experiment (a CSV reference
+// relative to baseDir), controller, supplies, backend and rig connection, speed and its
+// effective parameters (the experiment's overrides are in them already). Throws SetupError.
+RunRequest requestFromSetup(const Setup& s, const std::string& sourceName, const std::string& baseDir);
+// loadSetup(path), then requestFromSetup (`ehss-cli run --setup FILE.json`).
+RunRequest loadRunRequest(const std::string& path);
+
+}  // namespace ehss::session

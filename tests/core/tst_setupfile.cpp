@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "SetupFile.h"
+#include "session/SetupFile.h"
 
 using namespace ehss;
 
@@ -12,7 +12,7 @@ class TestSetupFile : public QObject {
     Q_OBJECT
 private slots:
     void roundTrip() {
-        ui::Setup s;
+        session::Setup s;
         s.experiment = {{"id", "ramp"}, {"reference", {{"type", "ramp"}, {"start_m", 0.1}, {"end_m", 0.3}}}};
         s.controller = "pid";
         s.supplies = {model::SupplyKind::Vspc, model::SupplyKind::LoadSensing};
@@ -23,7 +23,7 @@ private slots:
         s.speed = 2.0;
         s.params.set("vspc.alpha", 0.7);
         s.params.set("pid.kp", 4000);
-        ui::ParameterEvent e;
+        session::ParameterEvent e;
         e.wallTime = "2026-01-01T10:00:00.000";
         e.t_s = 1.5;
         e.key = "vspc.alpha";
@@ -35,9 +35,9 @@ private slots:
         s.events.push_back(e);
         QTemporaryDir dir;
         const std::string path = dir.filePath("s.json").toStdString();
-        ui::saveSetup(s, path);
-        const ui::Setup r = ui::loadSetup(path);
-        QCOMPARE(ui::setupToJson(r).dump(), ui::setupToJson(s).dump());
+        session::saveSetup(s, path);
+        const session::Setup r = session::loadSetup(path);
+        QCOMPARE(session::setupToJson(r).dump(), session::setupToJson(s).dump());
         QVERIFY(r.params == s.params);
         QCOMPARE(r.events.size(), std::size_t{1});
         QCOMPARE(r.events[0].appliedTick, std::uint64_t{1501});
@@ -47,7 +47,7 @@ private slots:
     void malformedRefused_data() {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("mustMention");
-        QTest::newRow("syntax-line-3") << "{\n \"controller\": \"pid\",\n \"speed\": ,\n}" << "s.json:3";
+        QTest::newRow("syntax-line-3") << "{\n \"controller\": \"pid\",\n \"speed\": ,\n}" << "s.json: not valid JSON: line 3";
         QTest::newRow("unknown-key") << R"({"controler": "pid"})" << "controler";
         QTest::newRow("bad-controller") << R"({"controller": "lqr"})" << "lqr";
         QTest::newRow("bad-parameter") << R"({"parameters": {"vspc.alpha": 7}})" << "vspc.alpha";
@@ -69,9 +69,9 @@ private slots:
         const std::string path = dir.filePath("s.json").toStdString();
         std::ofstream(path) << text.toStdString();
         try {
-            ui::loadSetup(path);
+            session::loadSetup(path);
             QFAIL("a malformed setup was accepted");
-        } catch (const ui::SetupError& e) {
+        } catch (const session::SetupError& e) {
             const QString msg = QString::fromUtf8(e.what());
             QVERIFY2(msg.contains("s.json"), qPrintable(msg));
             QVERIFY2(msg.contains(mustMention), qPrintable(msg));

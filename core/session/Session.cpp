@@ -1,0 +1,267 @@
+#include "session/Session.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "experiment/RunReport.h"
+#include "io/Recorder.h"
+#include "model/PlantProfile.h"
+
+namespace ehss::session {
+
+namespace {
+
+std::string supplyList(const std::vector<model::SupplyKind>& supplies) {
+    std::string s;
+    for (const auto k : supplies) s += (s.empty() ? "" : ", ") + std::string(model::supplyName(k));
+    return s;
+}
+
+// The supplies a hardware run did not drive get the same keys as in a simulated run, with
+// paper-style energies from the driven lane's ps trace (MODEL.md section 2) and no tracking
+// figures (null): E_fixed = p_fix Q_fix T, E_vspc = Q_fix integral(ps dt).
+void addPaperStyleSupplies(nlohmann::json& j, const experiment::RunResult& r) {
+    const double ef = r.paperFixed_J;
+    for (const auto kind : {model::SupplyKind::Fixed, model::SupplyKind::Vspc}) {
+        const char* name = model::supplyName(kind);
+        if (j["supplies"].contains(name)) continue;
+        nlohmann::json s;
+        s["backend"] = "paper-style from the driven lane's ps trace";
+        s["energy_J"] = kind == model::SupplyKind::Fixed ? r.paperFixed_J : r.paperVspc_J;
+        s["energy_exact"] = false;
+        s["paper_style"] = true;
+        for (const char* k : {"max_abs_error_m", "mean_abs_error_m", "rms_error_m", "max_pressure_margin_Pa",
+                              "peak_pump_flow_m3_per_s", "valve_saturation_fraction"}) {
+            s[k] = nullptr;
+        }
+        s["solver"] = {{"steps", 0}, {"rhs_evals", 0}, {"jac_evals", 0}};
+        j["supplies"][name] = s;
+    }
+    // (load sensing needs its own pump: not derivable from another lane's trace)
+    if (ef > 0.0) {
+        j["saving_vs_fixed"]["vspc"] = 1.0 - r.paperVspc_J / ef;
+        if (const auto* ls = r.lane(model::SupplyKind::LoadSensing)) {
+            j["saving_vs_fixed"]["load_sensing"] = 1.0 - ls->energy_J / ef;
+            if (r.paperVspc_J > 0.0) j["saving_load_sensing_vs_vspc"] = 1.0 - ls->energy_J / r.paperVspc_J;
+        }
+    }
+}
+
+nlohmann::json nullIfEmpty(const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); }
+
+}  // namespace
+
+std::vector<model::SupplyKind> hardwareSupplies(const std::vector<model::SupplyKind>& requested, bool chosen) {
+    if (requested.empty()) throw std::invalid_argument("a hardware run drives one supply; none requested");
+    if (requested.size() == 1) return requested;
+    if (chosen) {
+        throw std::invalid_argument("a hardware run drives one supply, " + std::to_string(requested.size()) +
+                                    " requested (" + supplyList(requested) +
+                                    "); choose one of fixed, vspc, load_sensing");
+    }
+    const bool ls = std::find(requested.begin(), requested.end(), model::SupplyKind::LoadSensing) != requested.end();
+    return {ls ? model::SupplyKind::LoadSensing : requested.front()};
+}
+
+Session::Session(RunRequest request) : request_(std::move(request)), url_(BackendUrl::parse(request_.backendUrl)) {
+    if (!isBackendSchemeAvailable(url_.scheme)) {
+        throw BackendUnavailable("the hardware backend '" + url_.scheme + "' is not available in this build (" +
+                                 url_.text + "); use the simulated backend 'sim'");
+    }
+    if (hardware()) {
+        request_.runner.supplies = hardwareSupplies(request_.runner.supplies, request_.suppliesChosen);
+        request_.speed = 1.0;  // a rig runs in real time
+        if (const std::string bad = checkRigConnection(request_.rig); !bad.empty()) {
+            throw std::invalid_argument("rig connection: " + bad);
+        }
+    } else if (request_.runner.supplies.empty()) {
+        throw std::invalid_argument("a run needs at least one supply; allowed fixed, vspc, load_sensing");
+    }
+    experiment::LiveRun::validateSpeed(request_.speed);
+    if (!request_.runner.experiment.reference) throw std::invalid_argument("a run needs an experiment (none given)");
+    params_ = request_.runner.experiment.applyTo(request_.runner.params);
+    if (!request_.recordPath.empty()) {
+        io::RecordingInfo info;
+        info.experiment = request_.runner.experiment.id;
+        info.controller = control::controllerName(request_.runner.controller);
+        info.profile = hardware() ? "hardware " + url_.text : model::describeProfile(params_);
+        info.sampleTime_s = params_.get("control.sample_time");
+        info.supplies = request_.runner.supplies;
+        info.params = params_;
+        recorder_ = std::make_unique<io::Recorder>(request_.recordPath, info);
+    }
+}
+
+Session::~Session() {
+    if (live_) live_->stop();
+    live_.reset();  // joins the loop before the supervisor goes
+    if (recorder_) recorder_->closeReportingError();
+}
+
+const rig::Backend& Session::backend() const {
+    if (!backend_) throw std::logic_error("session: no backend before start()");
+    return *backend_;
+}
+
+std::uint64_t Session::recordedRows() const { return recorder_ ? recorder_->rowsWritten() : 0; }
+
+void Session::start() {
+    if (live_) throw std::logic_error("session: start() called twice");
+    BackendRequest br;
+    br.url = url_;
+    br.rig = request_.rig;
+    br.params = params_;
+    br.supplies = request_.runner.supplies;
+    br.integrator = request_.integrator;
+    br.integrator.nominalInterval_s = params_.get("control.sample_time");
+    br.initialPosition_m = request_.runner.experiment.reference->evaluate(0.0).position_m;
+    auto runner = std::make_unique<experiment::ExperimentRunner>(request_.runner, makeBackends(br));
+    // The safety supervisor sits in the one tick path for every backend: limits from the
+    // register map for a rig, from the stroke for the simulation.
+    auto supervisor = std::make_unique<rig::SafetySupervisor>(safetyLimitsFor(br));
+    runner->setTickGuard(supervisor.get());
+    const rig::Backend* backend = &runner->backend(0);
+    experiment::LiveRunConfig lc;
+    lc.speed = request_.speed;
+    lc.realtimePriority = request_.realtimePriority;
+    lc.lockMemory = request_.lockMemory;
+    lc.nominalTicks = !hardware();        // a simulation keeps its own clock
+    lc.holdWhilePaused = hardware();      // a rig is held, never left on its last command
+    auto live = std::make_unique<experiment::LiveRun>(std::move(runner), lc);
+    live->pauseAt(request_.pauseAt_s);
+    live->start();  // may throw (activation): the session stays unstarted
+    supervisor_ = std::move(supervisor);
+    live_ = std::move(live);
+    backend_ = backend;
+    buffer_.resize(8192);
+}
+
+std::size_t Session::drain(const SampleConsumer& consumer) {
+    if (!live_) return 0;
+    auto& ring = live_->samples();
+    std::size_t n = 0;
+    for (;;) {
+        const std::size_t got = ring.popBulk(buffer_.data(), buffer_.size());
+        if (recorder_) {
+            for (std::size_t i = 0; i < got; ++i) recorder_->onSample(buffer_[i]);
+        }
+        if (consumer && got > 0) consumer(buffer_.data(), got);
+        n += got;
+        if (got < buffer_.size()) break;
+    }
+    return n;
+}
+
+std::size_t Session::finish(const SampleConsumer& consumer) {
+    if (finished_) return 0;
+    if (!live_) throw std::logic_error("session: finish() before start()");
+    live_->join();
+    const std::size_t n = drain(consumer);  // what the loop pushed after the last drain
+    finished_ = true;
+    if (recorder_) recordError_ = recorder_->closeReportingError();
+    result_ = live_->result();
+    finalStatus_ = live_->status();
+    if (hardware()) result_.wallTime_s = finalStatus_.wallRunning_s;  // the approach included
+    return n;
+}
+
+void Session::runToEnd(const std::atomic<bool>* interrupt) {
+    if (!hardware()) {
+        std::vector<experiment::SampleSink*> sinks;
+        if (recorder_) sinks.push_back(recorder_.get());
+        result_ = experiment::runSimulation(request_.runner, request_.integrator, sinks);
+        finished_ = true;
+        // A failed recording (full disk, I/O error) fails the run for the caller.
+        if (recorder_) recordError_ = recorder_->closeReportingError();
+        return;
+    }
+    start();
+    while (!live_->waitEnded(0.02)) {
+        const bool stopNow = interrupt && interrupt->load();
+        if (supervisor_->tripped() || stopNow) {
+            interrupted_ = interrupted_ || stopNow;
+            live_->stop();
+        }
+        drain();  // into the recording (or nowhere): nobody else consumes it
+    }
+    finish();
+    if (supervisor_->tripped()) {
+        result_.ok = false;
+        result_.error = "safety trip: " + supervisor_->tripInfo().describe();
+    } else if (interrupted_) {
+        result_.ok = false;
+        result_.error = "interrupted by the operator";
+    }
+}
+
+nlohmann::json Session::hardwareJson() const {
+    const experiment::LiveStatus& st = finalStatus_;
+    const rig::TripInfo trip = supervisor_->tripInfo();
+    nlohmann::json hwj;
+    hwj["url"] = url_.text;
+    hwj["supply"] = model::supplyName(request_.runner.supplies.front());
+    hwj["approach_s"] = st.approach_s;  // the move to x_d(0) before the experiment clock started
+    hwj["ticks_done"] = st.ticksDone;
+    hwj["ticks_skipped"] = st.ticksSkipped;
+    hwj["overruns"] = st.overruns;
+    hwj["lateness_s"] = {{"p50", st.lateness.p50_s}, {"p99", st.lateness.p99_s},
+                         {"p999", st.lateness.p999_s}, {"max", st.lateness.max_s}};
+    hwj["realtime"] = {{"fifo_granted", st.fifoGranted}, {"mlock_granted", st.mlockGranted}};
+    hwj["safety"] = {{"tripped", supervisor_->tripped()},
+                     {"cause", rig::tripCauseName(trip.cause)},
+                     {"detail", trip.describe()},
+                     {"trips", supervisor_->tripCount()},
+                     {"held_ticks", supervisor_->heldTicks()},
+                     {"max_consecutive_failures", supervisor_->maxConsecutiveFailures()}};
+    if (recorder_) {
+        hwj["recording"] = {{"path", request_.recordPath},
+                            {"rows", recorder_->rowsWritten()},
+                            {"samples_dropped_by_loop_ring", st.samplesDropped},
+                            {"error", nullIfEmpty(recordError_)}};
+    }
+    rig::LinkStats ls;
+    if (backend_ && backend_->linkStats(ls)) {
+        hwj["modbus"] = {{"transactions", ls.transactions}, {"failures", ls.failures},
+                         {"timeouts", ls.timeouts},         {"comm_errors", ls.commErrors},
+                         {"bad_replies", ls.badReplies},    {"stale_replies", ls.staleReplies},
+                         {"sample_rereads", ls.sampleRereads},
+                         {"reconnects", ls.reconnects},     {"device_faults", ls.deviceFaults},
+                         {"round_trip_s", {{"p50", ls.roundTripP50_s}, {"p99", ls.roundTripP99_s},
+                                           {"p999", ls.roundTripP999_s}, {"max", ls.roundTripMax_s},
+                                           {"mean", ls.roundTripMean_s}}}};
+    }
+    return hwj;
+}
+
+nlohmann::json Session::resultJson() const {
+    if (!finished_) throw std::logic_error("session: resultJson() before the run finished");
+    auto j = experiment::toJson(result_, &request_.runner.experiment);
+    if (hardware()) {
+        addPaperStyleSupplies(j, result_);
+        j["integrator"] = nullptr;
+        j["profile"] = "hardware";  // the plant is the rig's own, not a simulated profile
+        j["backend"] = url_.text;
+        j["hardware"] = hardwareJson();
+        return j;
+    }
+    j["integrator"] = sim::integratorName(request_.integrator.kind);
+    j["profile"] = model::describeProfile(params_);
+    if (recorder_) {
+        j["recording"] = {{"path", request_.recordPath},
+                          {"rows", recorder_->rowsWritten()},
+                          {"error", nullIfEmpty(recordError_)}};
+    }
+    return j;
+}
+
+nlohmann::json Session::activationFailedJson(const std::string& why) const {
+    nlohmann::json j;
+    j["ok"] = false;
+    j["error"] = "activation failed: " + why;
+    j["experiment"] = request_.runner.experiment.id;
+    j["backend"] = url_.text;
+    j["hardware"] = {{"url", url_.text}, {"activated", false}};
+    return j;
+}
+
+}  // namespace ehss::session

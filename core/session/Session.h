@@ -1,0 +1,124 @@
+#pragma once
+// A run session: the one Qt-free place that assembles a run from a request, for ehss-cli,
+// ehss-lab (ui/LoopBridge is a Qt adapter over it) and later the Python package, a calibration
+// fit and a shadow-twin lane; they add only their presentation.
+//
+//   request -> backends (session/BackendFactory) -> ExperimentRunner + SafetySupervisor
+//           -> LiveRun (paced loop thread) or the batch runner (simulation, this thread)
+//           -> samples: ring -> drain() -> recorder (optional) -> consumer (GUI store)
+//           -> result JSON (experiment::toJson + integrator/profile/recording, and for a rig
+//              the paper-style supplies and the "hardware" section: link and safety figures)
+//
+// The one-supply rule of a hardware run (a rig has one pump): hardwareSupplies().
+// Threads: construct, start() and the rest from one controlling thread at a time; start() may
+// block up to the rig's connect timeout, so a GUI calls it on a worker thread and touches the
+// session again only after it returned. drain() and finish() on the controlling thread.
+#include <atomic>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "experiment/ExperimentRunner.h"
+#include "experiment/LiveRun.h"
+#include "rig/SafetySupervisor.h"
+#include "session/BackendFactory.h"
+#include "sim/Integrator.h"
+
+namespace ehss::io {
+class Recorder;
+}
+
+namespace ehss::session {
+
+struct RunRequest {
+    experiment::RunnerConfig runner;  // experiment, controller, supplies, the user's params
+    std::string backendUrl = "sim";   // BackendUrl forms
+    RigConnection rig;                // register map, reply timeout, unit id (modbus)
+    double speed = 1.0;               // experiment::kAsFastAsPossible or [0.1, 10]; a rig runs at 1x
+    sim::IntegratorConfig integrator = sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4);
+    bool realtimePriority = false;    // SCHED_FIFO for the loop thread (reported if refused)
+    bool lockMemory = false;          // mlockall
+    double pauseAt_s = std::numeric_limits<double>::infinity();  // breakpoint (LiveRun::pauseAt)
+    std::string recordPath;           // FILE.csv | FILE.mat, or empty: no recording
+    // Several supplies for a rig: true = the user named them (refused), false = the rule picks.
+    bool suppliesChosen = false;
+};
+
+// The one supply a hardware run drives: the only one requested; of several, the load-sensing
+// lane if requested, else the first, unless chosen is set (the user named several supplies
+// explicitly), which throws std::invalid_argument naming the supplies and the allowed choice.
+std::vector<model::SupplyKind> hardwareSupplies(const std::vector<model::SupplyKind>& requested, bool chosen);
+
+class Session {
+public:
+    // Validates the request (URL, speed, rig connection, supplies by the one-supply rule) and
+    // opens the recording, if any, so a bad path costs nothing. No rig I/O. Throws
+    // std::invalid_argument (bad input), BackendUnavailable (scheme not built in).
+    explicit Session(RunRequest request);
+    ~Session();  // stops and joins the loop; closes a recording still open
+    Session(const Session&) = delete;
+    Session& operator=(const Session&) = delete;
+
+    const RunRequest& request() const { return request_; }  // effective (supplies, speed)
+    const BackendUrl& url() const { return url_; }
+    bool hardware() const { return !url_.simulated(); }
+    const model::ParameterSet& params() const { return params_; }  // experiment overrides applied
+
+    // --- Live run (loop thread; the GUI, and ehss-cli for a rig) ---
+    // Builds the backends, the supervisor and the LiveRun and starts it: activates (connects to)
+    // the rig, so it may block up to the connect timeout; throws with host, port and cause.
+    void start();
+    bool started() const { return live_ != nullptr; }
+    experiment::LiveRun& live() { return *live_; }
+    const experiment::LiveRun& live() const { return *live_; }
+    rig::SafetySupervisor& supervisor() { return *supervisor_; }
+    const rig::Backend& backend() const;  // lane 0's
+    // Pops what the loop pushed: every sample goes to the recording, then to consumer in
+    // batches. Returns the number of samples drained.
+    using SampleConsumer = std::function<void(const experiment::Sample* samples, std::size_t count)>;
+    std::size_t drain(const SampleConsumer& consumer = {});
+    // After the loop ended: joins it, drains the rest (to consumer too), closes the recording
+    // and takes the result. Returns the samples drained here.
+    std::size_t finish(const SampleConsumer& consumer = {});
+
+    // --- Unattended run to the end (ehss-cli) ---
+    // Simulation: the batch runner in this thread (lanes in lockstep, recording as a sink).
+    // Rig: start(), then drain every 20 ms; a safety trip or interrupt (set by a signal
+    // handler) stops the run, which then fails with the trip's cause or "interrupted by the
+    // operator". Throws what start() throws (activation failed).
+    void runToEnd(const std::atomic<bool>* interrupt = nullptr);
+
+    // --- Results (after finish() or runToEnd()) ---
+    const experiment::RunResult& result() const { return result_; }
+    const std::string& recordError() const { return recordError_; }  // empty: complete or none
+    std::uint64_t recordedRows() const;
+    // The run's JSON object (the keys of `ehss-cli run --json`).
+    nlohmann::json resultJson() const;
+    // The one JSON object of a run whose rig never started.
+    nlohmann::json activationFailedJson(const std::string& why) const;
+
+private:
+    nlohmann::json hardwareJson() const;
+
+    RunRequest request_;
+    BackendUrl url_;
+    model::ParameterSet params_;
+    std::unique_ptr<io::Recorder> recorder_;
+    // Declared before live_: the loop thread uses the supervisor until live_ is destroyed.
+    std::unique_ptr<rig::SafetySupervisor> supervisor_;
+    std::unique_ptr<experiment::LiveRun> live_;
+    const rig::Backend* backend_ = nullptr;
+    std::vector<experiment::Sample> buffer_;
+    experiment::RunResult result_;
+    experiment::LiveStatus finalStatus_;
+    std::string recordError_;
+    bool finished_ = false;
+    bool interrupted_ = false;
+};
+
+}  // namespace ehss::session

@@ -1,0 +1,260 @@
+// The run session (core/session): the one backend URL parser, the one-supply rule of a rig,
+// a simulated session end to end (every sample of every lane drained once), recordings made
+// by a session replay whole, and a setup file runs the run it describes.
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <limits>
+
+#include "io/Replay.h"
+#include "session/Session.h"
+#include "session/SetupFile.h"
+
+using namespace ehss;
+using model::SupplyKind;
+
+Q_DECLARE_METATYPE(std::vector<ehss::model::SupplyKind>)
+
+namespace {
+
+session::RunRequest harmonic(double duration_s) {
+    session::RunRequest r;
+    r.runner.experiment = experiment::makeBuiltinExperiment("harmonic");
+    r.runner.experiment.duration_s = duration_s;
+    r.speed = experiment::kAsFastAsPossible;
+    return r;
+}
+
+}  // namespace
+
+class TestSession : public QObject {
+    Q_OBJECT
+private slots:
+    void urlAccepted_data() {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<QString>("scheme");
+        QTest::addColumn<QString>("host");
+        QTest::addColumn<int>("port");
+        QTest::newRow("sim") << "sim" << "sim" << "" << 0;
+        QTest::newRow("sim-url") << "sim://" << "sim" << "" << 0;
+        QTest::newRow("modbus-ip") << "modbus://127.0.0.1:1502" << "modbus" << "127.0.0.1" << 1502;
+        QTest::newRow("modbus-name-port-1") << "modbus://rig.local:1" << "modbus" << "rig.local" << 1;
+        QTest::newRow("modbus-port-65535") << "modbus://10.0.0.5:65535" << "modbus" << "10.0.0.5" << 65535;
+    }
+    void urlAccepted() {
+        QFETCH(QString, text);
+        QFETCH(QString, scheme);
+        QFETCH(QString, host);
+        QFETCH(int, port);
+        const auto u = session::BackendUrl::parse(text.toStdString());
+        QCOMPARE(QString::fromStdString(u.scheme), scheme);
+        QCOMPARE(QString::fromStdString(u.host), host);
+        QCOMPARE(u.port, port);
+        QCOMPARE(u.simulated(), scheme == "sim");
+        QCOMPARE(QString::fromStdString(u.text), text);
+    }
+
+    void urlRefused_data() {
+        QTest::addColumn<QString>("text");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("empty") << "" << "not a URL";
+        QTest::newRow("word") << "simulation" << "not a URL";
+        QTest::newRow("scheme") << "tcp://nowhere:502" << "unknown scheme 'tcp'";
+        QTest::newRow("no-port") << "modbus://rig" << "missing HOST:PORT";
+        QTest::newRow("no-host") << "modbus://:502" << "missing HOST:PORT";
+        QTest::newRow("port-0") << "modbus://rig:0" << "port '0' is out of range";
+        QTest::newRow("port-65536") << "modbus://rig:65536" << "port '65536' is out of range";
+        QTest::newRow("port-text") << "modbus://rig:50x" << "port '50x' is out of range";
+        QTest::newRow("host-slash") << "modbus://a/b:502" << "host 'a/b' is not valid";
+    }
+    void urlRefused() {
+        QFETCH(QString, text);
+        QFETCH(QString, reason);
+        try {
+            session::BackendUrl::parse(text.toStdString());
+            QFAIL("a bad backend URL was accepted");
+        } catch (const std::invalid_argument& e) {
+            const QString m = QString::fromUtf8(e.what());
+            QVERIFY2(m.startsWith("backend '" + text + "': "), qPrintable(m));
+            QVERIFY2(m.contains(reason), qPrintable(m));
+            QVERIFY2(m.endsWith("; allowed: sim, modbus://HOST:PORT (PORT 1..65535)"), qPrintable(m));
+        }
+    }
+
+    void oneSupplyRule_data() {
+        using V = std::vector<SupplyKind>;
+        QTest::addColumn<V>("requested");
+        QTest::addColumn<bool>("chosen");
+        QTest::addColumn<int>("expected");  // -1: refused
+        const V all{SupplyKind::Fixed, SupplyKind::Vspc, SupplyKind::LoadSensing};
+        QTest::newRow("one") << V{SupplyKind::Vspc} << true << int(SupplyKind::Vspc);
+        QTest::newRow("all-default-load-sensing") << all << false << int(SupplyKind::LoadSensing);
+        QTest::newRow("two-without-ls-first") << V{SupplyKind::Vspc, SupplyKind::Fixed} << false << int(SupplyKind::Vspc);
+        QTest::newRow("ls-second") << V{SupplyKind::Fixed, SupplyKind::LoadSensing} << false << int(SupplyKind::LoadSensing);
+        QTest::newRow("all-chosen-refused") << all << true << -1;
+        QTest::newRow("none-refused") << V{} << false << -1;
+    }
+    void oneSupplyRule() {
+        QFETCH(std::vector<SupplyKind>, requested);
+        QFETCH(bool, chosen);
+        QFETCH(int, expected);
+        try {
+            const auto got = session::hardwareSupplies(requested, chosen);
+            QVERIFY2(expected >= 0, "several supplies chosen for a rig were accepted");
+            QCOMPARE(got.size(), std::size_t{1});
+            QCOMPARE(int(got.front()), expected);
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(expected < 0, e.what());
+            QVERIFY2(QString(e.what()).contains("a hardware run drives one supply"), e.what());
+        }
+        // The session applies the rule when it is built (no rig I/O before start()).
+        session::RunRequest r = harmonic(0.1);
+        r.backendUrl = "modbus://127.0.0.1:1";
+        r.runner.supplies = requested;
+        r.suppliesChosen = chosen;
+        if (expected < 0) {
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, session::Session{r});
+        } else {
+            session::Session s(r);
+            QCOMPARE(s.request().runner.supplies.size(), std::size_t{1});
+            QCOMPARE(int(s.request().runner.supplies.front()), expected);
+            QCOMPARE(s.request().speed, 1.0);  // a rig runs at 1x
+            QVERIFY(s.hardware());
+        }
+    }
+
+    void badRequestsRefused_data() {
+        QTest::addColumn<QString>("backend");
+        QTest::addColumn<double>("speed");
+        QTest::addColumn<double>("replyTimeout_s");
+        QTest::addColumn<QString>("mustMention");
+        QTest::newRow("speed") << "sim" << 50.0 << 0.02 << "50";
+        QTest::newRow("url") << "sim:" << 1.0 << 0.02 << "backend 'sim:'";
+        QTest::newRow("reply-timeout") << "modbus://127.0.0.1:1" << 1.0 << 5.0 << "reply timeout = 5000 ms";
+    }
+    void badRequestsRefused() {
+        QFETCH(QString, backend);
+        QFETCH(double, speed);
+        QFETCH(double, replyTimeout_s);
+        QFETCH(QString, mustMention);
+        session::RunRequest r = harmonic(0.1);
+        r.backendUrl = backend.toStdString();
+        r.speed = speed;
+        r.rig.replyTimeout_s = replyTimeout_s;
+        try {
+            session::Session s(r);
+            QFAIL("a bad request was accepted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).contains(mustMention), e.what());
+        }
+    }
+
+    // Every sample of every lane reaches the consumer exactly once, in lane-interleaved tick
+    // order, and the result is the runner's.
+    void simulatedSessionEndToEnd() {
+        session::RunRequest r = harmonic(0.2);
+        session::Session s(r);
+        QVERIFY(!s.hardware());
+        s.start();
+        std::uint64_t drained = 0;
+        std::vector<std::uint64_t> perLane(3, 0);
+        const auto consumer = [&](const experiment::Sample* samples, std::size_t n) {
+            drained += n;
+            for (std::size_t i = 0; i < n; ++i) ++perLane.at(static_cast<std::size_t>(samples[i].lane));
+        };
+        while (!s.live().waitEnded(0.01)) s.drain(consumer);
+        s.finish(consumer);
+        const experiment::LiveStatus st = s.live().status();
+        QVERIFY(s.result().ok);
+        QCOMPARE(st.ticksDone, st.ticksExpected);
+        QVERIFY(st.ticksDone >= 200);  // 0.2 s at 1 kHz
+        QCOMPARE(drained, 3 * st.ticksDone);
+        for (auto c : perLane) QCOMPARE(c, st.ticksDone);
+        const auto j = s.resultJson();
+        QCOMPARE(j["ok"].get<bool>(), true);
+        QCOMPARE(j["integrator"].get<std::string>(), std::string("rk4"));
+        for (const char* k : {"fixed", "vspc", "load_sensing"}) QVERIFY2(j["supplies"].contains(k), k);
+        QVERIFY(!j.contains("hardware"));
+        QCOMPARE(s.finish(consumer), std::size_t{0});  // finishing twice drains nothing more
+    }
+
+    // A recording made through the session (batch and live) replays complete, one row per tick.
+    void recordingReplays_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<bool>("live");
+        QTest::newRow("batch-csv") << "run.csv" << false;
+        QTest::newRow("batch-mat") << "run.mat" << false;
+        QTest::newRow("live-csv") << "live.csv" << true;
+        QTest::newRow("live-mat") << "live.mat" << true;
+    }
+    void recordingReplays() {
+        QFETCH(QString, file);
+        QFETCH(bool, live);
+        QTemporaryDir dir;
+        session::RunRequest r = harmonic(0.25);
+        r.recordPath = dir.filePath(file).toStdString();
+        session::Session s(r);
+        std::uint64_t ticks = 0;
+        if (live) {
+            s.start();
+            while (!s.live().waitEnded(0.01)) s.drain();
+            s.finish();
+            ticks = s.live().status().ticksDone;
+        } else {
+            s.runToEnd();
+            ticks = s.result().lanes.front().metrics.samples;
+        }
+        QVERIFY2(s.recordError().empty(), s.recordError().c_str());
+        QVERIFY(s.result().ok);
+        QVERIFY(ticks >= 250);
+        QCOMPARE(s.recordedRows(), ticks);
+        const auto j = s.resultJson();
+        QCOMPARE(j["recording"]["rows"].get<std::uint64_t>(), ticks);
+        QVERIFY(j["recording"]["error"].is_null());
+        const io::ReplayResult rep = io::replayRecording(r.recordPath);
+        QVERIFY(rep.complete);
+        QCOMPARE(rep.rows, static_cast<std::size_t>(ticks));
+        QCOMPARE(rep.lanes.size(), std::size_t{3});
+        // The replayed tracking error is the run's (same samples; %.9g in CSV: 1e-9 m).
+        for (const auto& lane : rep.lanes) {
+            const auto* res = s.result().lane(lane.supply);
+            QVERIFY(res);
+            QVERIFY2(std::fabs(lane.maxAbsError_m - res->metrics.maxAbsError_m) < 1e-9,
+                     qPrintable(QString("%1 vs %2").arg(lane.maxAbsError_m).arg(res->metrics.maxAbsError_m)));
+        }
+    }
+
+    // A setup file (as ehss-lab saves it) gives the run it describes: the same metrics as
+    // the equivalent request built directly.
+    void setupRunsItsRun() {
+        QTemporaryDir dir;
+        session::Setup setup;
+        setup.experiment = {{"reference", {{"type", "builtin"}, {"id", "multistep"}}}};
+        setup.controller = "pid";
+        setup.supplies = {SupplyKind::Vspc};
+        setup.params = experiment::makeBuiltinExperiment("multistep").applyTo(model::ParameterSet{});
+        setup.params.set("vspc.alpha", 0.7);
+        const std::string path = dir.filePath("setup.json").toStdString();
+        session::saveSetup(setup, path);
+        session::RunRequest fromFile = session::loadRunRequest(path);
+        QCOMPARE(int(fromFile.runner.controller), int(control::ControllerKind::Pid));
+        QCOMPARE(fromFile.runner.params.get("vspc.alpha"), 0.7);
+
+        session::RunRequest direct;
+        direct.runner.experiment = experiment::makeBuiltinExperiment("multistep");
+        direct.runner.params = direct.runner.experiment.applyTo(model::ParameterSet{});
+        direct.runner.params.set("vspc.alpha", 0.7);
+        direct.runner.experiment.overrides.clear();
+        direct.runner.controller = control::ControllerKind::Pid;
+        direct.runner.supplies = {SupplyKind::Vspc};
+        session::Session a(fromFile), b(direct);
+        a.runToEnd();
+        b.runToEnd();
+        QVERIFY(a.result().ok && b.result().ok);
+        QCOMPARE(a.resultJson()["supplies"].dump(), b.resultJson()["supplies"].dump());
+        QCOMPARE(a.resultJson()["alpha"].get<double>(), 0.7);
+    }
+};
+
+QTEST_APPLESS_MAIN(TestSession)
+#include "tst_session.moc"
