@@ -152,7 +152,7 @@ private slots:
                                                << "line 1, column 11: number '1e999' does not fit a double";
         QTest::newRow("setup speed not a number") << "s.json" << QByteArray(R"({"speed": "fast"})") << setup
                                                   << "key 'speed' must be a number, got \"fast\"";
-        QTest::newRow("setup bad backend") << "s.json" << QByteArray(R"({"backend": "tcp://rig:502"})") << setup
+        QTest::newRow("setup bad backend") << "s.json" << QByteArray("{\"backend\": \"tcp://rig:502\"}") << setup
                                            << "backend 'tcp://rig:502': unknown scheme 'tcp'";
         QTest::newRow("setup bad parameter") << "s.json" << QByteArray(R"({"parameters": {"vspc.alpha": 7}})") << setup
                                              << "vspc.alpha";
@@ -188,11 +188,11 @@ private slots:
         const QString path = dir.filePath("setup.json");
         QFile f(path);
         QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(R"({"format": "ehss-lab-setup", "version": 1,
-                    "experiment": {"reference": {"type": "builtin", "id": "multistep"}},
-                    "controller": "pid", "supplies": ["load_sensing", "vspc"], "profile": "reference",
-                    "backend": "sim", "rig": {"register_map": "", "reply_timeout_ms": 20, "unit_id": -1},
-                    "speed": 1, "parameters": {"vspc.alpha": 0.7, "supply.p_fix": 4500000}, "events": []})");
+        f.write(R"({"format": "ehss-lab-setup", "version": 1,)"
+                R"("experiment": {"reference": {"type": "builtin", "id": "multistep"}},)"
+                R"("controller": "pid", "supplies": ["load_sensing", "vspc"], "profile": "reference",)"
+                R"("backend": "sim", "rig": {"register_map": "", "reply_timeout_ms": 20, "unit_id": -1},)"
+                R"("speed": 1, "parameters": {"vspc.alpha": 0.7, "supply.p_fix": 4500000}, "events": []})");
         f.close();
         const Result s = cli({"run", "--setup", path, "--json"});
         QCOMPARE(s.exitCode, 0);

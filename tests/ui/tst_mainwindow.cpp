@@ -323,7 +323,7 @@ private slots:
         QTest::addColumn<QString>("file");
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("mustMention");
-        QTest::newRow("setup-json-syntax") << "bad.json" << "{\n  \"controller\": \"pid\"\n  \"speed\": 2\n}" << "bad.json:3";
+        QTest::newRow("setup-json-syntax") << "bad.json" << "{\n  \"controller\": \"pid\"\n  \"speed\": 2\n}" << "bad.json: not valid JSON: line 3";
         QTest::newRow("setup-unknown-key") << "bad.json" << R"({"controler": "pid"})" << "controler";
         QTest::newRow("setup-bad-value") << "bad.json" << R"({"parameters": {"absmc.k1": -1}})" << "absmc.k1";
         QTest::newRow("reference-csv-row") << "bad.csv" << "t,x\n0,0.05\n0.1,0.06\n0.2,abc\n" << "bad.csv";
