@@ -61,6 +61,11 @@ private slots:
         QTest::newRow("rig-unit-type") << R"({"rig": {"unit_id": "one"}})" << "rig.unit_id";
         QTest::newRow("rig-map-missing") << R"({"rig": {"register_map": "nowhere.json"}})" << "nowhere.json";
         QTest::newRow("rig-unknown") << R"({"rig": {"baud": 9600}})" << "rig.baud";
+        QTest::newRow("bad-backend") << R"({"backend": "serial"})" << "key 'backend': backend 'serial': not a URL";
+        QTest::newRow("number-overflow") << R"({"speed": 1e999})" << "line 1, column 11: number '1e999' does not fit a double";
+        QTest::newRow("50000-deep") << QString("{\"a\":").repeated(50000) + "1" + QString("}").repeated(50000)
+                                    << "nesting deeper than 64 levels";
+        QTest::newRow("format-not-a-string") << R"({"format": 7})" << "key 'format' = 7";
     }
     void malformedRefused() {
         QFETCH(QString, text);
