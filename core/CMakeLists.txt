@@ -1,6 +1,6 @@
 # core/: the Qt-free engine. One static library per layer so each test links the smallest
 # target that holds its code. Dependencies point one way:
-# experiment -> {control, rig} -> model -> sim; io -> experiment (checked by ehss_check_layer).
+# experiment -> {control, rig} -> model -> sim; io -> experiment; session -> {io, experiment} (checked by ehss_check_layer).
 function(ehss_core_library name dir)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_library(${name} STATIC ${_src})
@@ -29,6 +29,7 @@ ehss_check_layer(control model sim)
 ehss_check_layer(rig model sim)
 ehss_check_layer(experiment control rig model sim)
 ehss_check_layer(io experiment control rig model sim)
+ehss_check_layer(session io experiment control rig model sim)
 
 configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ehss/Version.h @ONLY)
 
@@ -71,3 +72,9 @@ if(_io_src)
   target_link_libraries(ehss_io PUBLIC ehss_experiment PRIVATE PkgConfig::MATIO)
   target_link_libraries(ehss_core INTERFACE ehss_io)
 endif()
+
+# The run session (setup files, backend URL and factory, the lanes, recording, the result
+# JSON) that ehss-cli, ehss-lab and later the Python package share.
+ehss_core_library(ehss_session session)
+target_link_libraries(ehss_session PUBLIC ehss_io ehss_experiment)
+target_link_libraries(ehss_core INTERFACE ehss_session)
