@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "experiment/SignalCatalogue.h"
 #include "io/RecordFormat.h"
 
 namespace ehss::io {
@@ -60,8 +61,8 @@ void Recorder::onSample(const experiment::Sample& s) noexcept {
 
 void Recorder::writerLoop() {
     const std::size_t lanes = info_.supplies.size();
-    const std::size_t per = static_cast<std::size_t>(perLaneSignalCount());
-    const std::size_t cols = 3 + lanes * per;
+    const std::size_t per = experiment::kLaneSignals.size();
+    const std::size_t cols = recordingRowWidth(lanes);
     std::vector<double> row(cols, 0.0), chunk;
     chunk.reserve(kChunkRows * cols);
     std::vector<experiment::Sample> batch(1024);
@@ -75,12 +76,8 @@ void Recorder::writerLoop() {
                 const auto& s = batch[i];
                 const std::size_t lane = static_cast<std::size_t>(s.lane);
                 if (lane >= lanes) continue;
-                if (lane == 0) {
-                    row[0] = s.t_s;
-                    row[1] = s.xd_m;
-                    row[2] = s.xdDot_m_s;
-                }
-                laneValues(s, &row[3 + lane * per]);
+                if (lane == 0) experiment::runValues(s, row.data());
+                experiment::laneValues(s, &row[experiment::kRunSignals.size() + lane * per]);
                 if (lane + 1 == lanes) {
                     chunk.insert(chunk.end(), row.begin(), row.end());
                     ++pendingRows;

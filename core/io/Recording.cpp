@@ -2,53 +2,58 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <memory>
 
+#include "experiment/SignalCatalogue.h"
 #include "io/RecordFormat.h"
 
 namespace ehss::io {
 
-namespace {
+using experiment::kLaneSignals;
+using experiment::kRunSignals;
 
-constexpr SignalSpec kCommon[] = {{"t_s", "s"}, {"xd_m", "m"}, {"xd_dot_m_s", "m/s"}};
-constexpr SignalSpec kLane[] = {
-    {"x_m", "m"},          {"v_m_s", "m/s"},       {"p1_Pa", "Pa"},          {"p2_Pa", "Pa"},
-    {"ps_Pa", "Pa"},       {"psd_Pa", "Pa"},       {"ps_cmd_Pa", "Pa"},      {"u_V", "V"},
-    {"u_rv_V", "V"},       {"pump_flow_m3_s", "m^3/s"}, {"margin_Pa", "Pa"}, {"supply_J", "J"},
-    {"useful_J", "J"},     {"metering_J", "J"},    {"relief_J", "J"},        {"leakage_J", "J"},
-    {"friction_J", "J"},   {"pilot_J", "J"},       {"stored_J", "J"},        {"theta1_m_s2", "m/s^2"},
-    {"theta2_1_s", "1/s"}, {"flags", "1"},
-};
+int perLaneSignalCount() { return static_cast<int>(kLaneSignals.size()); }
 
-}  // namespace
+std::size_t recordingRowWidth(std::size_t lanes) noexcept { return kRunSignals.size() + lanes * kLaneSignals.size(); }
 
-int perLaneSignalCount() { return static_cast<int>(std::size(kLane)); }
+void rowValues(const experiment::Sample* const* lanes, std::size_t laneCount, double* row) noexcept {
+    if (laneCount == 0) return;
+    experiment::runValues(*lanes[0], row);
+    for (std::size_t l = 0; l < laneCount; ++l) {
+        experiment::laneValues(*lanes[l], row + kRunSignals.size() + l * kLaneSignals.size());
+    }
+}
 
-void laneValues(const experiment::Sample& s, double* o) noexcept {
-    const double v[] = {s.x_m,      s.v_m_s,     s.p1_Pa,      s.p2_Pa,     s.ps_Pa,     s.psd_Pa,
-                        s.psCmd_Pa, s.u_V,       s.urv_V,      s.pumpFlow_m3_s, s.margin_Pa, s.supply_J,
-                        s.useful_J, s.metering_J, s.relief_J,  s.leakage_J, s.friction_J, s.pilot_J,
-                        s.stored_J, s.theta1,    s.theta2,     static_cast<double>(s.flags)};
-    static_assert(std::size(v) == std::size(kLane));
-    for (std::size_t i = 0; i < std::size(v); ++i) o[i] = v[i];
+void samplesFromRow(const RecordingInfo& info, const double* row, experiment::Sample* out) noexcept {
+    for (std::size_t l = 0; l < info.supplies.size(); ++l) {
+        experiment::Sample& s = out[l];
+        s = experiment::Sample{};
+        s.lane = static_cast<std::int32_t>(l);
+        s.supply = static_cast<std::int32_t>(info.supplies[l]);
+        experiment::setRunValues(row, s);
+        experiment::setLaneValues(row + kRunSignals.size() + l * kLaneSignals.size(), s);
+    }
 }
 
 std::vector<std::string> recordingColumns(const RecordingInfo& info, std::vector<std::string>* units) {
     std::vector<std::string> c;
-    for (const auto& s : kCommon) {
-        c.push_back(s.name);
-        if (units) units->push_back(s.unit);
+    c.reserve(recordingRowWidth(info.supplies.size()));
+    for (const auto* s : kRunSignals) {
+        c.emplace_back(s->name);
+        if (units) units->emplace_back(s->unit);
     }
     for (const auto k : info.supplies) {
-        for (const auto& s : kLane) {
-            c.push_back(std::string(model::supplyName(k)) + "." + s.name);
-            if (units) units->push_back(s.unit);
+        for (const auto* s : kLaneSignals) {
+            c.push_back(std::string(model::supplyName(k)) + "." + std::string(s->name));
+            if (units) units->emplace_back(s->unit);
         }
     }
     return c;
 }
 
-nlohmann::json headerJson(const RecordingInfo& info) {
+nlohmann::json headerJson(const RecordingInfo& info, const nlohmann::json& extra) {
     nlohmann::json j;
     j["format"] = "ehss-lab recording 1";
     j["experiment"] = info.experiment;
@@ -60,6 +65,15 @@ nlohmann::json headerJson(const RecordingInfo& info) {
     const auto cols = recordingColumns(info, &units);
     for (std::size_t i = 0; i < cols.size(); ++i) j["signals"].push_back({{"name", cols[i]}, {"unit", units[i]}});
     j["parameters"] = info.params.toJson();
+    if (!extra.is_null()) {
+        if (!extra.is_object()) throw std::invalid_argument("recording header: the extra header is not a JSON object");
+        for (const auto& [key, value] : extra.items()) {
+            if (j.contains(key)) {
+                throw std::invalid_argument("recording header: the extra header redefines '" + key + "'");
+            }
+            j[key] = value;
+        }
+    }
     return j;
 }
 
@@ -124,20 +138,26 @@ RecordingInfo infoFromHeader(const nlohmann::json& h, const std::string& src) {
     return info;
 }
 
-RecordingReader readRecording(const std::string& path,
-                              const std::function<void(const std::vector<std::string>&, const double*)>& onRow) {
+namespace {
+
+// readRecording; onChecked sees the reader's info and columns once they are checked, before the
+// first row.
+RecordingReader readChecked(const std::string& path, const std::function<void(const RecordingReader&)>& onChecked,
+                            const RowCallback& onRow) {
     if (!std::filesystem::exists(path)) throw std::invalid_argument(path + ": no such recording");
     RecordingReader r;
     const auto ext = std::filesystem::path(path).extension().string();
     // The header and the columns are checked before the first row reaches onRow.
     auto onHeader = [&](const nlohmann::json& h, const std::vector<std::string>& columns) {
         r.info = infoFromHeader(h, path);
+        r.header = h;
         r.columns = columns;
         if (columns != recordingColumns(r.info)) {
             throw std::invalid_argument(path + ": the columns do not match the header's supplies (" +
                                         std::to_string(columns.size()) + " columns, " +
                                         std::to_string(recordingColumns(r.info).size()) + " expected)");
         }
+        if (onChecked) onChecked(r);
     };
     try {
         if (ext == ".csv") readCsvRecording(path, r.complete, onHeader, onRow);
@@ -149,6 +169,67 @@ RecordingReader readRecording(const std::string& path,
         throw std::invalid_argument(path + ": " + clipQuoted(e.what()));
     }
     return r;
+}
+
+}  // namespace
+
+RecordingReader readRecording(const std::string& path,
+                              const std::function<void(const std::vector<std::string>&, const double*)>& onRow) {
+    return readChecked(path, nullptr, onRow);
+}
+
+RecordingReader readRecordingSamples(const std::string& path,
+                                     const std::function<void(std::span<const experiment::Sample>)>& onTick) {
+    RecordingInfo info;
+    std::vector<experiment::Sample> lanes;
+    std::uint64_t tick = 0;
+    return readChecked(
+        path,
+        [&](const RecordingReader& r) {
+            info = r.info;
+            lanes.resize(info.supplies.size());
+        },
+        [&](const std::vector<std::string>&, const double* row) {
+            samplesFromRow(info, row, lanes.data());
+            for (auto& s : lanes) s.tick = tick;
+            ++tick;
+            onTick(lanes);
+        });
+}
+
+std::size_t writeRecording(const std::string& path, const RecordingInfo& info,
+                           std::span<const std::span<const experiment::Sample>> lanes,
+                           const nlohmann::json& extraHeader) {
+    const auto ext = std::filesystem::path(path).extension().string();
+    if (ext != ".csv" && ext != ".mat") throw std::invalid_argument(path + ": the file must end in .csv or .mat");
+    if (info.supplies.empty()) throw std::invalid_argument(path + ": no supply lane to write");
+    if (lanes.size() != info.supplies.size()) {
+        throw std::invalid_argument(path + ": " + std::to_string(lanes.size()) + " lanes of samples for " +
+                                    std::to_string(info.supplies.size()) + " supplies");
+    }
+    std::size_t ticks = lanes[0].size();
+    for (const auto& l : lanes) ticks = std::min(ticks, l.size());
+    const auto header = headerJson(info, extraHeader);
+    const auto columns = recordingColumns(info);
+    std::unique_ptr<RecordFormat> format =
+        ext == ".csv" ? makeCsvFormat(path, header, columns) : makeMatFormat(path, header, columns);
+    constexpr std::size_t kChunkRows = 4096;
+    const std::size_t width = recordingRowWidth(lanes.size());
+    std::vector<double> chunk(kChunkRows * width);
+    std::vector<const experiment::Sample*> tick(lanes.size());
+    // Flushed (for MAT: verified on disk) after every chunk, so a full disk stops the export
+    // at the chunk that hit it; the file is then left as a recording cut short.
+    for (std::size_t first = 0; first < ticks; first += kChunkRows) {
+        const std::size_t n = std::min(kChunkRows, ticks - first);
+        for (std::size_t i = 0; i < n; ++i) {
+            for (std::size_t l = 0; l < lanes.size(); ++l) tick[l] = &lanes[l][first + i];
+            rowValues(tick.data(), tick.size(), &chunk[i * width]);
+        }
+        format->writeRows(chunk.data(), n, width);
+        format->flush();
+    }
+    format->finish();
+    return ticks;
 }
 
 }  // namespace ehss::io

@@ -1,13 +1,14 @@
 #pragma once
-// Recordings of a run (ehss-cli run --record FILE.csv|FILE.mat, replay): every signal of every
-// lane at the control rate, one row per tick:
-//   t_s, xd_m, xd_dot_m_s, then per supply lane "<supply>.<signal>": x_m, v_m_s, p1_Pa, p2_Pa,
-//   ps_Pa, psd_Pa, ps_cmd_Pa, u_V, u_rv_V, pump_flow_m3_s, margin_Pa, cumulative energies
-//   supply_J, useful_J, metering_J, relief_J, leakage_J, friction_J, pilot_J, stored_J, and the
-//   controller estimates theta1_m_s2, theta2_1_s, flags.
+// Recordings of a run (ehss-cli run --record FILE.csv|FILE.mat, replay, the GUI's exports):
+// every recorded signal of every lane at the control rate, one row per tick: the run's
+// signals (t_s, xd_m, xd_dot_m_s), then per supply lane "<supply>.<signal>" for each per-lane
+// signal of experiment::kSignals (SignalCatalogue.h), in that order.
 // The header (experiment, controller, profile, sample time, supplies, the full parameter set,
-// names and units) is JSON: a '#' comment block in CSV, the char variable header_json in MAT.
+// names and units, and what the writer adds: e.g. the GUI's run label, backend, parameter edits
+// and run events under "run") is JSON: a '#' comment block in CSV, the char variable
+// header_json in MAT.
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,24 +27,26 @@ struct RecordingInfo {
     model::ParameterSet params;
 };
 
-struct SignalSpec {
-    const char* name;  // per-lane signals get "<supply>." prepended
-    const char* unit;
-};
-
 // Column names and units in row order for the lanes of info.
 std::vector<std::string> recordingColumns(const RecordingInfo& info, std::vector<std::string>* units = nullptr);
 int perLaneSignalCount();
-// Writes one lane's part of the row (perLaneSignalCount() values).
-void laneValues(const experiment::Sample& s, double* out) noexcept;
+// Values in a row of that many lanes.
+std::size_t recordingRowWidth(std::size_t lanes) noexcept;
+// One row from one sample per lane (lanes[0] gives the run's signals).
+void rowValues(const experiment::Sample* const* lanes, std::size_t laneCount, double* row) noexcept;
+// The samples of one row: out[i] is lane i (lane, supply and the recorded signals set; tick 0).
+void samplesFromRow(const RecordingInfo& info, const double* row, experiment::Sample* out) noexcept;
 
-nlohmann::json headerJson(const RecordingInfo& info);
+// extra: an object whose keys are added to the header (nullptr: none; the header is then the
+// recorder's). Throws std::invalid_argument if extra is no object or redefines a key of its own.
+nlohmann::json headerJson(const RecordingInfo& info, const nlohmann::json& extra = nullptr);
 RecordingInfo infoFromHeader(const nlohmann::json& header, const std::string& source);
 
 // A recording read back (replay). Streaming: rows are handed to the callback one at a time,
 // so a one-hour recording does not have to fit in memory.
 struct RecordingReader {
     RecordingInfo info;
+    nlohmann::json header;  // as read, with what the writer added (headerJson's extra)
     std::vector<std::string> columns;
     bool complete = true;  // false: a chunked MAT file or a CSV without its trailer (crash, full disk)
 };
@@ -52,5 +55,21 @@ struct RecordingReader {
 RecordingReader readRecording(const std::string& path,
                               const std::function<void(const std::vector<std::string>& columns,
                                                        const double* row)>& onRow);
+
+// readRecording with each row handed out as one sample per lane (lanes.size() = supplies);
+// sample.tick counts the rows from 0.
+RecordingReader readRecordingSamples(const std::string& path,
+                                     const std::function<void(std::span<const experiment::Sample> lanes)>& onTick);
+
+// A whole run written at once (the GUI's exports), CSV or MAT by the extension, in the format
+// the recorder writes, so io::readRecording and ehss-cli replay read it: one row per tick for
+// the ticks all lanes have (lanes[i] is the lane of info.supplies[i]). Every write, the flush and
+// the close are checked. Throws std::invalid_argument on a bad path or lanes that do not match
+// info, std::runtime_error naming the file and errno's reason on an I/O error (full disk); the
+// file is then left as the recorder leaves one cut short (what was flushed; readRecording says
+// complete = false). Returns the rows (ticks) written.
+std::size_t writeRecording(const std::string& path, const RecordingInfo& info,
+                           std::span<const std::span<const experiment::Sample>> lanes,
+                           const nlohmann::json& extraHeader = nullptr);
 
 }  // namespace ehss::io

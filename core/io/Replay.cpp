@@ -1,10 +1,11 @@
 #include "io/Replay.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 
-#include "experiment/Sample.h"
+#include "experiment/SignalCatalogue.h"
 #include "io/RecordFormat.h"
 
 namespace ehss::io {
@@ -12,73 +13,50 @@ namespace ehss::io {
 ReplayResult replayRecording(const std::string& path) {
     ReplayResult res;
     struct Acc {
-        int ps = -1, q = -1, e = -1, x = -1;
         double lastPs = 0, lastQ = 0;
         ReplayLane lane;
     };
     std::vector<Acc> acc;
-    int it = -1, ixd = -1, iflags = -1;
     bool started = false;
     double t0 = 0, lastT = 0;
-    auto find = [](const std::vector<std::string>& cols, const std::string& name) {
-        for (std::size_t i = 0; i < cols.size(); ++i) {
-            if (cols[i] == name) return static_cast<int>(i);
-        }
-        return -1;
-    };
-    auto onRow = [&](const std::vector<std::string>& cols, const double* row) {
-        if (it < 0) {  // first row: resolve the columns of every lane
-            it = find(cols, "t_s");
-            ixd = find(cols, "xd_m");
-            for (const auto& c : cols) {
-                const auto dot = c.find('.');
-                if (dot == std::string::npos || c.substr(dot + 1) != "ps_Pa") continue;
-                const std::string s = c.substr(0, dot);
+    // readRecordingSamples has checked the header and every column against the supplies it
+    // lists (at least one) before the first row: one sample per lane, the recorded signals set.
+    auto onTick = [&](std::span<const experiment::Sample> lanes) {
+        if (acc.empty()) {
+            for (const auto& s : lanes) {
                 Acc a;
-                a.lane.supply = model::parseSupplyKind(s);
-                a.ps = find(cols, s + ".ps_Pa");
-                a.q = find(cols, s + ".pump_flow_m3_s");
-                a.e = find(cols, s + ".supply_J");
-                a.x = find(cols, s + ".x_m");
-                if (a.q < 0 || a.e < 0 || a.x < 0) {  // readRecording checks the columns; kept as a guard
-                    throw std::invalid_argument(path + ": lane '" + clipForMessage(s) + "' has incomplete columns");
-                }
-                if (iflags < 0) iflags = find(cols, s + ".flags");
+                a.lane.supply = static_cast<model::SupplyKind>(s.supply);
                 acc.push_back(a);
             }
-            if (it < 0 || ixd < 0) throw std::invalid_argument(path + ": no t_s / xd_m columns");
-            if (acc.empty()) throw std::invalid_argument(path + ": the recording has no supply lane");
         }
+        const experiment::Sample& first = lanes.front();
         // The approach to x_d(0) and paused holds of a hardware run are recorded but are not the
         // experiment's (experiment::kSampleNotExperiment); the phases are common to all lanes.
-        // A flags value that is no 32-bit pattern (NaN, negative) is taken as an experiment row.
-        if (iflags >= 0) {
-            const double f = row[iflags];
-            if (f >= 0.0 && f <= 4294967295.0 &&
-                (static_cast<std::uint32_t>(f) & experiment::kSampleNotExperiment) != 0) {
-                return;
-            }
-        }
+        // The flags of the first lane decide (a value that is no 32-bit pattern reads as none).
+        if ((first.flags & experiment::kSampleNotExperiment) != 0) return;
         if (!started) {
             started = true;
-            t0 = row[it];
+            t0 = first.t_s;
         } else {
-            const double dt = row[it] - lastT;
-            for (auto& a : acc) {
-                a.lane.psIntegral_Pa_s += 0.5 * (row[a.ps] + a.lastPs) * dt;
-                a.lane.hydraulicEnergy_J += 0.5 * (row[a.ps] * row[a.q] + a.lastPs * a.lastQ) * dt;
+            const double dt = first.t_s - lastT;
+            for (std::size_t l = 0; l < acc.size(); ++l) {
+                auto& a = acc[l];
+                a.lane.psIntegral_Pa_s += 0.5 * (lanes[l].ps_Pa + a.lastPs) * dt;
+                a.lane.hydraulicEnergy_J += 0.5 * (lanes[l].ps_Pa * lanes[l].pumpFlow_m3_s + a.lastPs * a.lastQ) * dt;
             }
         }
-        for (auto& a : acc) {
-            a.lastPs = row[a.ps];
-            a.lastQ = row[a.q];
-            a.lane.recordedSupply_J = row[a.e];
-            a.lane.maxAbsError_m = std::max(a.lane.maxAbsError_m, std::abs(row[a.x] - row[ixd]));
+        for (std::size_t l = 0; l < acc.size(); ++l) {
+            auto& a = acc[l];
+            const auto& s = lanes[l];
+            a.lastPs = s.ps_Pa;
+            a.lastQ = s.pumpFlow_m3_s;
+            a.lane.recordedSupply_J = s.supply_J;
+            a.lane.maxAbsError_m = std::max(a.lane.maxAbsError_m, std::abs(experiment::signal(experiment::SignalId::TrackingError).get(s)));
         }
-        lastT = row[it];
+        lastT = first.t_s;
         ++res.rows;
     };
-    RecordingReader r = readRecording(path, onRow);
+    RecordingReader r = readRecordingSamples(path, onTick);
     res.info = r.info;
     res.complete = r.complete;
     if (res.rows == 0) throw std::invalid_argument(path + ": the recording has no data rows");
