@@ -6,6 +6,13 @@
 
 namespace ehss::ui {
 
+Channel chartChannel(experiment::SignalId signal, const QString& legend, const QColor& color, Qt::PenStyle style) {
+    const auto& d = experiment::signal(signal);
+    const auto u = displayUnit(d.unit);
+    return {signal, legend, QString::fromUtf8(u.unit.data(), static_cast<qsizetype>(u.unit.size())),
+            displayGetter(signal), color, style};
+}
+
 QColor supplyColor(int supply) {
     switch (static_cast<model::SupplyKind>(supply)) {
         case model::SupplyKind::Fixed: return QColor(0xc0, 0x39, 0x2b);        // brick red

@@ -1,40 +1,70 @@
 #pragma once
-// The signals the charts show, with the display unit (this file speaks bar, mm, L/min, V).
+// The signals the charts show: a signal of the core catalogue (experiment/SignalCatalogue.h,
+// which names it, gives its SI unit and reads it from a sample) with what the GUI adds: the
+// display unit (this file speaks mm, bar, L/min, V), the legend text, colour and pen style.
 #include <QColor>
 #include <QString>
+#include <array>
+#include <cstddef>
+#include <string_view>
+#include <utility>
 
-#include "experiment/Sample.h"
+#include "experiment/SignalCatalogue.h"
 
 namespace ehss::ui {
 
 using SampleGetter = double (*)(const experiment::Sample&);
 
-struct Channel {
-    QString name;    // legend text
-    QString unit;    // display unit
-    SampleGetter get;  // display value of a sample
-    QColor color;
-    Qt::PenStyle style = Qt::SolidLine;
-};
-
 inline constexpr double kMm = 1e3;        // m -> mm
 inline constexpr double kBarPerPa = 1e-5;  // Pa -> bar
 inline constexpr double kLpmPerM3s = 60000.0;  // m^3/s -> L/min
 
-namespace ch {
-inline double xd(const experiment::Sample& s) { return s.xd_m * kMm; }
-inline double x(const experiment::Sample& s) { return s.x_m * kMm; }
-// Tracking error e = x - x_d (MODEL.md, as the metrics): positive where x is above x_d.
-inline double error(const experiment::Sample& s) { return (s.x_m - s.xd_m) * kMm; }
-inline double p1(const experiment::Sample& s) { return s.p1_Pa * kBarPerPa; }
-inline double p2(const experiment::Sample& s) { return s.p2_Pa * kBarPerPa; }
-inline double ps(const experiment::Sample& s) { return s.ps_Pa * kBarPerPa; }
-inline double psd(const experiment::Sample& s) { return s.psd_Pa * kBarPerPa; }
-inline double margin(const experiment::Sample& s) { return s.margin_Pa * kBarPerPa; }
-inline double u(const experiment::Sample& s) { return s.u_V; }
-inline double urv(const experiment::Sample& s) { return s.urv_V; }
-inline double flow(const experiment::Sample& s) { return s.pumpFlow_m3_s * kLpmPerM3s; }
-}  // namespace ch
+// Display unit and factor of an SI unit: m -> mm, m/s -> mm/s, Pa -> bar, m^3/s -> L/min; any
+// other unit is shown as it is.
+struct DisplayUnit {
+    std::string_view unit;
+    double scale;
+};
+constexpr DisplayUnit displayUnit(std::string_view si) noexcept {
+    if (si == "m") return {"mm", kMm};
+    if (si == "m/s") return {"mm/s", kMm};
+    if (si == "Pa") return {"bar", kBarPerPa};
+    if (si == "m^3/s") return {"L/min", kLpmPerM3s};
+    return {si, 1.0};
+}
+
+namespace detail {
+template <std::size_t I>
+double displayValue(const experiment::Sample& s) {
+    constexpr const experiment::SignalDef& d = experiment::kSignals[I];
+    return d.get(s) * displayUnit(d.unit).scale;
+}
+template <std::size_t... I>
+constexpr std::array<SampleGetter, sizeof...(I)> displayGetters(std::index_sequence<I...>) noexcept {
+    return {&displayValue<I>...};
+}
+inline constexpr auto kDisplayGetters = displayGetters(std::make_index_sequence<experiment::kSignals.size()>());
+}  // namespace detail
+
+// The display value of a catalogue signal as a plain function (the decimators group traces by
+// it): e.g. x in mm, ps in bar, e = x - x_d in mm.
+constexpr SampleGetter displayGetter(experiment::SignalId id) noexcept {
+    return detail::kDisplayGetters[experiment::signalIndex(id)];
+}
+
+struct Channel {
+    experiment::SignalId signal = experiment::SignalId::Position;
+    QString name;      // legend text
+    QString unit;      // display unit
+    SampleGetter get = nullptr;  // display value of a sample
+    QColor color;
+    Qt::PenStyle style = Qt::SolidLine;
+};
+
+// A chart channel of a catalogue signal: unit and getter from the catalogue, legend, colour and
+// pen from the caller.
+Channel chartChannel(experiment::SignalId signal, const QString& legend, const QColor& color,
+                     Qt::PenStyle style = Qt::SolidLine);
 
 // Per supply kind (fixed, vspc, load_sensing): one colour everywhere in the application.
 QColor supplyColor(int supply);

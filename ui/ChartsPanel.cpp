@@ -142,23 +142,26 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     grid->setRowStretch(1, 1);
     grid->setRowStretch(2, 1);
 
-    addTrace(kPosition, {tr("x_d"), "mm", ch::xd, kDark, Qt::DashLine});
-    addTrace(kPosition, {tr("x"), "mm", ch::x, kBlue});
-    addTrace(kPosition, {tr("x"), "mm", ch::x, kOverlay, kOverlayStyle}, -1, true);
-    addTrace(kError, {tr("e"), "mm", ch::error, kRed});
-    addTrace(kError, {tr("e"), "mm", ch::error, kOverlay, kOverlayStyle}, -1, true);
-    addTrace(kPressure, {tr("p1"), "bar", ch::p1, kBlue});
-    addTrace(kPressure, {tr("p2"), "bar", ch::p2, kTeal});
-    addTrace(kPressure, {tr("ps"), "bar", ch::ps, kRed});
-    addTrace(kPressure, {tr("p_sd"), "bar", ch::psd, kDark, Qt::DashLine});
-    addTrace(kPressure, {tr("margin"), "bar", ch::margin, kPurple, Qt::DotLine});
-    addTrace(kPressure, {tr("ps"), "bar", ch::ps, kOverlay, kOverlayStyle}, -1, true);
-    addTrace(kCommand, {tr("u_d"), "V", ch::u, kBlue});
-    addTrace(kCommand, {tr("u_rv"), "V", ch::urv, kRed});
-    addTrace(kCommand, {tr("u_d"), "V", ch::u, kOverlay, kOverlayStyle}, -1, true);
+    // The channels: signals of the core catalogue (experiment/SignalCatalogue.h) with legend,
+    // colour and pen; the catalogue gives the unit and the value.
+    using experiment::SignalId;
+    addTrace(kPosition, chartChannel(SignalId::Reference, tr("x_d"), kDark, Qt::DashLine));
+    addTrace(kPosition, chartChannel(SignalId::Position, tr("x"), kBlue));
+    addTrace(kPosition, chartChannel(SignalId::Position, tr("x"), kOverlay, kOverlayStyle), -1, true);
+    addTrace(kError, chartChannel(SignalId::TrackingError, tr("e"), kRed));
+    addTrace(kError, chartChannel(SignalId::TrackingError, tr("e"), kOverlay, kOverlayStyle), -1, true);
+    addTrace(kPressure, chartChannel(SignalId::P1, tr("p1"), kBlue));
+    addTrace(kPressure, chartChannel(SignalId::P2, tr("p2"), kTeal));
+    addTrace(kPressure, chartChannel(SignalId::Ps, tr("ps"), kRed));
+    addTrace(kPressure, chartChannel(SignalId::Psd, tr("p_sd"), kDark, Qt::DashLine));
+    addTrace(kPressure, chartChannel(SignalId::Margin, tr("margin"), kPurple, Qt::DotLine));
+    addTrace(kPressure, chartChannel(SignalId::Ps, tr("ps"), kOverlay, kOverlayStyle), -1, true);
+    addTrace(kCommand, chartChannel(SignalId::Valve, tr("u_d"), kBlue));
+    addTrace(kCommand, chartChannel(SignalId::Prv, tr("u_rv"), kRed));
+    addTrace(kCommand, chartChannel(SignalId::Valve, tr("u_d"), kOverlay, kOverlayStyle), -1, true);
     // Fixed and VSPC pumps deliver the same Q_fix: the VSPC line is dashed over the fixed one.
     for (int s = 0; s < model::kSupplyCount; ++s) {
-        addTrace(kFlow, {supplyTitle(s), "L/min", ch::flow, supplyColor(s), s == 1 ? Qt::DashLine : Qt::SolidLine}, s);
+        addTrace(kFlow, chartChannel(SignalId::PumpFlow, supplyTitle(s), supplyColor(s), s == 1 ? Qt::DashLine : Qt::SolidLine), s);
     }
 
     auto* v = new QVBoxLayout(this);
@@ -182,6 +185,14 @@ void ChartsPanel::addTrace(int chart, const Channel& c, int supply, bool overlay
     TraceStyle st{c.name, c.color, c.style, overlay ? 1.5 : (supply == 0 ? 3.0 : 1.6), false};
     const int idx = plots_[static_cast<std::size_t>(chart)]->addTrace(st);
     traces_.push_back({chart, idx, c, supply, overlay});
+}
+
+QList<Channel> ChartsPanel::channels(int chart, bool overlay) const {
+    QList<Channel> out;
+    for (const Trace& t : traces_) {
+        if (t.chart == chart && t.overlay == overlay) out.push_back(t.channel);
+    }
+    return out;
 }
 
 // Legend and read-out name: the channel, and for an overlay trace the overlay's label.

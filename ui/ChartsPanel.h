@@ -54,6 +54,8 @@ public:
     void redraw();
     Plot* plot(int chart) const { return plots_[static_cast<std::size_t>(chart)]; }
     int pointCount(int chart, int trace) const;
+    // The channels a chart draws, in trace order (overlay: those drawn for the overlay run).
+    QList<Channel> channels(int chart, bool overlay = false) const;
     // PNG or SVG by the suffix, with both axis titles ("t [s]" and the quantity with its unit)
     // though the charts on screen leave the time title out. scale: device pixels per pixel of
     // a PNG (1, 2, 4 for print); an SVG is vector and ignores it.

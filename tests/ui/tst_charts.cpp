@@ -297,7 +297,7 @@ private slots:
             s.x_m = 0.1 + 0.2;
             s.xd_m = 0.3;
         });
-        QVERIFY(ehss::ui::ch::error(*store_.last(2)) != 0.0);  // the case in point
+        QVERIFY(ui::displayGetter(experiment::SignalId::TrackingError)(*store_.last(2)) != 0.0);  // the case in point
         panel().setStore(&store_);
         panel().setViewMode(ChartsPanel::ViewMode::WholeRun);
         settle();
