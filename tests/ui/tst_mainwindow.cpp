@@ -35,9 +35,7 @@
 #include "TuningPanel.h"
 #include "WindowFixture.h"
 #include "plot/Plot.h"
-#if __has_include("io/Recording.h")
 #include "io/Recording.h"
-#endif
 
 using namespace ehss;
 using experiment::LiveState;
@@ -443,24 +441,18 @@ private slots:
         QVERIFY(w.tuning()->enter("vspc.alpha", "0.8"));
         QVERIFY(w.exportCsv(tmp("run.csv")));
         QVERIFY(!w.hasUnsavedRecording());
-        QFile f(tmp("run.csv"));
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        int rows = 0, comments = 0;
-        while (!f.atEnd()) {
-            const QByteArray line = f.readLine();
-            (line.startsWith('#') ? comments : rows)++;
+        // Both exports are recordings in core/io's format: one row per tick, every lane in it,
+        // read back by the replay reader; the edit after the run is no event of the run.
+        for (const char* name : {"run.csv", "run.mat"}) {
+            if (std::string(name) == "run.mat") QVERIFY(w.exportCsv(tmp(name)));
+            std::size_t rows = 0;
+            const auto rec = io::readRecording(tmp(name).toStdString(),
+                                               [&](const std::vector<std::string>&, const double*) { ++rows; });
+            QCOMPARE(rows, std::size_t{15000});
+            QCOMPARE(rec.info.supplies.size(), std::size_t{3});
+            QVERIFY(rec.complete);
+            QVERIFY(rec.header.at("run").at("edits").empty());
         }
-        QCOMPARE(rows, 1 + 3 * 15000);  // header + every sample of every lane
-        QVERIFY(comments >= 6);         // run info + the event
-#if __has_include("io/Recording.h")
-        // MAT through core/io's recorder: one row per tick, read back by the replay reader.
-        QVERIFY(w.exportCsv(tmp("run.mat")));
-        std::size_t matRows = 0;
-        const auto rec = io::readRecording(tmp("run.mat").toStdString(),
-                                           [&](const std::vector<std::string>&, const double*) { ++matRows; });
-        QCOMPARE(matRows, std::size_t{15000});
-        QCOMPARE(rec.info.supplies.size(), std::size_t{3});
-#endif
         for (const char* ext : {"png", "svg"}) {
             const QString p = tmp(QString("pressures.%1").arg(ext));
             QVERIFY(w.exportChart(ui::ChartsPanel::kPressure, p));

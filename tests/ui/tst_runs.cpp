@@ -4,6 +4,7 @@
 // and the runs table summarises the last 10 runs, shows one and overlays another.
 // Offscreen, a fresh window and a temporary settings file per test.
 #include <QAction>
+#include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
@@ -11,6 +12,7 @@
 #include <QTableWidget>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -20,38 +22,35 @@
 #include "TuningPanel.h"
 #include "WindowFixture.h"
 #include "experiment/Experiment.h"
-#if __has_include("io/Recording.h")
+#include "../core/ScopedTmpfs.h"
+#include "experiment/SignalCatalogue.h"
 #include "io/Recording.h"
-#endif
+#include "io/Replay.h"
 
 using namespace ehss;
 using ui::MainWindow;
 
 namespace {
-struct CsvExport {
-    QStringList params, events, runEvents, header;
-    int rows = 0;
+// An export read back by core/io's recording reader (what ehss-cli replay reads).
+struct Export {
+    io::RecordingReader rec;
+    std::size_t rows = 0;
+    std::string error;  // empty: read
+    const nlohmann::json& run() const { return rec.header.at("run"); }
+    QStringList eventKinds() const {
+        QStringList k;
+        for (const auto& e : run().at("events")) k << QString::fromStdString(e.at("kind").get<std::string>());
+        return k;
+    }
 };
-CsvExport readCsv(const QString& path) {
-    CsvExport out;
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) return out;
-    while (!f.atEnd()) {
-        const QString line = QString::fromUtf8(f.readLine()).trimmed();
-        if (line.startsWith("# param ")) out.params << line.mid(8);
-        else if (line.startsWith("# event ")) out.events << line.mid(8);
-        else if (line.startsWith("# run_event ")) out.runEvents << line.mid(12);
-        else if (line.startsWith('#')) out.header << line;
-        else ++out.rows;
+Export readExport(const QString& path) {
+    Export out;
+    try {
+        out.rec = io::readRecording(path.toStdString(), [&](const std::vector<std::string>&, const double*) { ++out.rows; });
+    } catch (const std::exception& e) {
+        out.error = e.what();
     }
     return out;
-}
-// Value of "key=value unit" in the parameter block (NaN if absent).
-double paramOf(const CsvExport& c, const QString& key) {
-    for (const QString& p : c.params) {
-        if (p.startsWith(key + "=")) return p.mid(key.size() + 1).section(' ', 0, 0).toDouble();
-    }
-    return std::nan("");
 }
 }  // namespace
 
@@ -78,27 +77,35 @@ private slots:
         QCOMPARE(w.parameters().get("vspc.alpha"), 0.77);
 
         QVERIFY(w.exportCsv(tmp("run2.csv")));
-        const CsvExport c = readCsv(tmp("run2.csv"));
-        QCOMPARE(c.params.size(), static_cast<qsizetype>(model::ParameterRegistry::instance().size()));
-        QCOMPARE(paramOf(c, "vspc.alpha"), 0.8);
-        QVERIFY(std::abs(paramOf(c, "vspc.sigma1") - w.runs().find(firstRun)->params.get("vspc.sigma1")) < 1e-12);
-        QCOMPARE(c.events.size(), qsizetype{1});  // only the edit applied during this run
-        QVERIFY2(c.events[0].contains("key=vspc.sigma1"), qPrintable(c.events[0]));
-        QVERIFY2(!c.events[0].contains("applied_t_s=nan"), qPrintable(c.events[0]));
-        QVERIFY(c.runEvents.join("\n").contains("kind=start"));
-        QVERIFY(c.runEvents.join("\n").contains("kind=finish"));
-        QVERIFY(c.header.join("\n").contains("# backend: sim"));
-        QCOMPARE(c.rows, 1 + 3 * 15000);
-#if __has_include("io/Recording.h")
+        const Export c = readExport(tmp("run2.csv"));
+        QVERIFY2(c.error.empty(), c.error.c_str());
+        QVERIFY(c.rec.complete);
+        QCOMPARE(c.rec.info.params.get("vspc.alpha"), 0.8);
+        QVERIFY(std::abs(c.rec.info.params.get("vspc.sigma1") - w.runs().find(firstRun)->params.get("vspc.sigma1")) < 1e-12);
+        const auto& edits = c.run().at("edits");
+        QCOMPARE(edits.size(), std::size_t{1});  // only the edit applied during this run
+        QCOMPARE(edits[0].at("key").get<std::string>(), std::string("vspc.sigma1"));
+        QCOMPARE(edits[0].at("new").get<double>(), 0.9);
+        QVERIFY2(edits[0].at("applied_t_s").is_number(), edits[0].dump().c_str());  // applied, not NaN (null)
+        QVERIFY(c.eventKinds().contains("start"));
+        QVERIFY(c.eventKinds().contains("finish"));
+        QCOMPARE(c.run().at("backend").get<std::string>(), std::string("sim"));
+        QCOMPARE(c.rows, std::size_t{15000});  // one row per tick, every lane in it
+        QCOMPARE(c.rec.info.supplies.size(), std::size_t{3});
         QVERIFY(w.exportCsv(tmp("run2.mat")));
-        const auto rec = io::readRecording(tmp("run2.mat").toStdString(), [](const std::vector<std::string>&, const double*) {});
-        QCOMPARE(rec.info.params.get("vspc.alpha"), 0.8);
-#endif
+        const Export m = readExport(tmp("run2.mat"));
+        QVERIFY2(m.error.empty(), m.error.c_str());
+        QCOMPARE(m.rec.info.params.get("vspc.alpha"), 0.8);
+        // The same edits; the events gained the CSV export (a run event of its own).
+        QCOMPARE(m.run().at("edits"), c.run().at("edits"));
+        QCOMPARE(m.run().at("events").size(), c.run().at("events").size() + 1);
+        QCOMPARE(m.eventKinds().last(), QString("export"));
         QVERIFY(w.showRun(firstRun));
         QVERIFY(w.exportCsv(tmp("run1.csv")));
-        const CsvExport c1 = readCsv(tmp("run1.csv"));
-        QCOMPARE(paramOf(c1, "vspc.alpha"), alpha0);
-        QVERIFY(c1.events.isEmpty());
+        const Export c1 = readExport(tmp("run1.csv"));
+        QVERIFY2(c1.error.empty(), c1.error.c_str());
+        QCOMPARE(c1.rec.info.params.get("vspc.alpha"), alpha0);
+        QVERIFY(c1.run().at("edits").empty());
     }
 
     // Item 10: after a finished run, a start on a Modbus URL with no rig fails; the run stays
@@ -124,9 +131,10 @@ private slots:
         QVERIFY(w.eventLogLines().join("\n").contains("start refused"));
 
         QVERIFY(w.exportCsv(tmp("kept.csv")));
-        const CsvExport c = readCsv(tmp("kept.csv"));
-        QCOMPARE(c.rows, 1 + 3 * 15000);
-        QVERIFY(c.header.join("\n").contains("# backend: sim"));
+        const Export c = readExport(tmp("kept.csv"));
+        QVERIFY2(c.error.empty(), c.error.c_str());
+        QCOMPARE(c.rows, std::size_t{15000});
+        QCOMPARE(c.run().at("backend").get<std::string>(), std::string("sim"));
         QVERIFY(!w.hasUnsavedRecording());
 
         // Exported: Reset discards without asking; then there is nothing to export.
@@ -137,6 +145,119 @@ private slots:
         QTRY_VERIFY(w.findChild<QMessageBox*>("errorDialog") != nullptr);
         QVERIFY(w.lastError().contains("no run with samples"));
         QVERIFY(!QFile::exists(tmp("empty.csv")));
+    }
+
+    // Both exports go through core/io's recording writer: read back by the replay reader,
+    // every lane and every recorded signal of the catalogue equals the run's stored samples
+    // (MAT exactly, CSV to its %.9g), and ehss-cli's replay takes the file (pilot_J included).
+    void exportReadsBackAsTheStoredSamples_data() {
+        QTest::addColumn<QString>("file");
+        QTest::addColumn<double>("tolerance");  // relative; %.9g keeps 9 significant digits
+        QTest::newRow("csv") << "back.csv" << 5e-9;
+        QTest::newRow("mat") << "back.mat" << 0.0;
+    }
+    void exportReadsBackAsTheStoredSamples() {
+        QFETCH(QString, file);
+        QFETCH(double, tolerance);
+        MainWindow& w = window();
+        QVERIFY(runToEnd(w));
+        const ui::SampleStore& store = w.shownRun()->store;
+        QCOMPARE(store.laneCount(), 3);
+        QVERIFY(w.exportCsv(tmp(file)));
+        std::size_t tick = 0;
+        std::string diff;
+        std::vector<std::string> columns;
+        const auto rec = io::readRecordingSamples(tmp(file).toStdString(), [&](std::span<const experiment::Sample> got) {
+            if (got.size() != 3) diff = "lanes: " + std::to_string(got.size());
+            for (std::size_t l = 0; l < got.size() && diff.empty(); ++l) {
+                const auto& want = store.lane(static_cast<int>(l))[tick];
+                if (got[l].supply != want.supply) diff = "supply of lane " + std::to_string(l);
+                for (const auto& d : experiment::kSignals) {
+                    if (!d.recorded) continue;
+                    const double a = d.get(got[l]), b = d.get(want);
+                    const bool same = (std::isnan(a) && std::isnan(b)) ||
+                                      std::abs(a - b) <= tolerance * std::max(1.0, std::abs(b));
+                    if (!same && diff.empty()) {
+                        diff = std::string(d.name) + " of lane " + std::to_string(l) + " at tick " + std::to_string(tick) +
+                               ": " + std::to_string(a) + " read, " + std::to_string(b) + " stored";
+                    }
+                }
+            }
+            ++tick;
+        });
+        QVERIFY2(diff.empty(), diff.c_str());
+        QCOMPARE(tick, store.lane(0).size());
+        QVERIFY(rec.complete);
+        for (const auto& d : experiment::kSignals) {
+            if (!d.recorded || d.scope != experiment::SignalScope::Lane) continue;
+            const std::string col = "load_sensing." + std::string(d.name);
+            QVERIFY2(std::find(rec.columns.begin(), rec.columns.end(), col) != rec.columns.end(), col.c_str());
+        }
+        const auto replay = io::replayRecording(tmp(file).toStdString());
+        QCOMPARE(replay.rows, store.lane(0).size());
+        QVERIFY(replay.complete);
+    }
+
+    // An export to a full disk (a real one: a 200 kB tmpfs) fails with the file and errno's
+    // reason in the error dialog, the run stays unexported, and what was written reads as an
+    // incomplete recording.
+    void exportToAFullDiskReportsIt_data() {
+        QTest::addColumn<QString>("file");
+        QTest::newRow("csv") << "full/x.csv";
+        QTest::newRow("mat") << "full/x.mat";
+    }
+    void exportToAFullDiskReportsIt() {
+        QFETCH(QString, file);
+        MainWindow& w = window();
+        QVERIFY(runToEnd(w));
+        QVERIFY(QDir(tmp("")).mkpath("full"));
+        const test::ScopedTmpfs disk(tmp("full").toStdString(), "200k");
+        QVERIFY2(disk.mounted(), disk.error().c_str());
+        QVERIFY(!w.exportCsv(tmp(file)));
+        QTRY_VERIFY(w.findChild<QMessageBox*>("errorDialog") != nullptr);
+        closeDialogs(w, "errorDialog");
+        QVERIFY2(w.lastError().contains("No space left on device"), qPrintable(w.lastError()));
+        QVERIFY2(w.lastError().contains(tmp(file)), qPrintable(w.lastError()));
+        QVERIFY(w.hasUnsavedRecording());
+        // The part written before the disk filled does not pass for a whole export.
+        const Export part = readExport(tmp(file));
+        QVERIFY2(part.error.empty(), part.error.c_str());
+        QVERIFY(!part.rec.complete);
+    }
+
+    // The charts' channels are catalogue signals: each shows its catalogue value in the chart's
+    // display unit; the set is what the GUI has always drawn (e = x - x_d on the error chart).
+    void chartChannelsComeFromTheCatalogue() {
+        using experiment::SignalId;
+        MainWindow& w = window();
+        const ui::ChartsPanel* charts = w.charts();
+        const std::vector<std::vector<SignalId>> expected = {
+            {SignalId::Reference, SignalId::Position},
+            {SignalId::TrackingError},
+            {SignalId::P1, SignalId::P2, SignalId::Ps, SignalId::Psd, SignalId::Margin},
+            {SignalId::Valve, SignalId::Prv},
+            {SignalId::PumpFlow, SignalId::PumpFlow, SignalId::PumpFlow},
+        };
+        experiment::Sample s;
+        s.x_m = 0.125;
+        s.xd_m = 0.1;
+        s.p1_Pa = 3e6;
+        s.pumpFlow_m3_s = 1e-4;
+        for (int c = 0; c < ui::ChartsPanel::kChartCount; ++c) {
+            const auto channels = charts->channels(c);
+            QCOMPARE(static_cast<std::size_t>(channels.size()), expected[static_cast<std::size_t>(c)].size());
+            for (qsizetype i = 0; i < channels.size(); ++i) {
+                const ui::Channel& ch = channels[i];
+                QCOMPARE(ch.signal, expected[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)]);
+                QCOMPARE(ch.unit, ui::ChartsPanel::unitOf(c));
+                const auto& d = experiment::signal(ch.signal);
+                QCOMPARE(ch.get(s), d.get(s) * ui::displayUnit(d.unit).scale);
+            }
+        }
+        QCOMPARE(charts->channels(ui::ChartsPanel::kError)[0].get(s), 25.0);  // (x - x_d) in mm
+        QCOMPARE(charts->channels(ui::ChartsPanel::kPressure)[0].get(s), 30.0);  // bar
+        QCOMPARE(charts->channels(ui::ChartsPanel::kFlow)[0].get(s), 6.0);       // L/min
+        QCOMPARE(charts->channels(ui::ChartsPanel::kError, true).size(), qsizetype{1});  // overlay
     }
 
     // Item 11: the energy panel keeps the run's own experiment's paper figures and names the
