@@ -1,6 +1,7 @@
 #include "session/Session.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "experiment/RunReport.h"
@@ -38,12 +39,12 @@ void addPaperStyleSupplies(nlohmann::json& j, const experiment::RunResult& r) {
         j["supplies"][name] = s;
     }
     // (load sensing needs its own pump: not derivable from another lane's trace)
-    if (ef > 0.0) {
-        j["saving_vs_fixed"]["vspc"] = 1.0 - r.paperVspc_J / ef;
-        if (const auto* ls = r.lane(model::SupplyKind::LoadSensing)) {
-            j["saving_vs_fixed"]["load_sensing"] = 1.0 - ls->energy_J / ef;
-            if (r.paperVspc_J > 0.0) j["saving_load_sensing_vs_vspc"] = 1.0 - ls->energy_J / r.paperVspc_J;
-        }
+    // experiment::saving: null (NaN) unless both energies are finite and the reference > 0.
+    const auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    j["saving_vs_fixed"]["vspc"] = num(experiment::saving(r.paperVspc_J, ef));
+    if (const auto* ls = r.lane(model::SupplyKind::LoadSensing)) {
+        j["saving_vs_fixed"]["load_sensing"] = num(experiment::saving(ls->energy_J, ef));
+        j["saving_load_sensing_vs_vspc"] = num(experiment::saving(ls->energy_J, r.paperVspc_J));
     }
 }
 
