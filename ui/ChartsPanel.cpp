@@ -331,7 +331,7 @@ void ChartsPanel::scanLanes() {
                 it = scans_.end() - 1;
             }
             const auto& samples = src->lane(lane);
-            it->scan.update({src, src->generation(), lane}, samples.data(), samples.size());
+            it->scan.update({src, src->generation(), lane}, samples.data(), samples.size(), src->historyCount(lane));
         }
     }
 }
@@ -414,8 +414,15 @@ void ChartsPanel::redraw() {
         it->used = true;
         const auto& samples = src->lane(lane);
         const LaneScan* scan = scanOf(src, lane);
+        double gap = scan ? scan->gap_s() : kNoGap;
+        // In the decimated history consecutive kept samples are up to a bucket apart: a gap
+        // there is one longer than 3 buckets (the view reaching into it).
+        const std::size_t bucket = src->historyBucketSamples(lane);
+        if (bucket > 0 && lo < src->fullResolutionFrom_s(lane) && scan && scan->period_s() > 0.0) {
+            gap = std::max(gap, 3.0 * static_cast<double>(bucket) * scan->period_s());
+        }
         it->decimator.run({src, src->generation(), lane}, samples.data(), samples.size(), gets.data(), gets.size(), lo,
-                          hi, columns, outs.data(), scan ? scan->gap_s() : kNoGap);
+                          hi, columns, outs.data(), gap);
     }
     decimators_.erase(std::remove_if(decimators_.begin(), decimators_.end(), [](const GroupDecimator& g) { return !g.used; }),
                       decimators_.end());

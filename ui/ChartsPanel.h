@@ -3,7 +3,8 @@
 // commands (u_d, u_rv) and pump flow, in mm / bar / V / L/min. One lane (supply) is shown at a
 // time except for the pump flow, which compares all lanes. The time axes are linked: a rolling
 // window (default 20 s) or the whole run, and the user's zoom/pan (which stops following the
-// live edge until Follow or a double click). redraw() decimates from the full-resolution store.
+// live edge until Follow or a double click). redraw() decimates from the store (SampleStore.h:
+// full resolution in its recent window, a min/max bucket history before it).
 // Run phases of the shown lane (approach before the experiment clock, t < 0; tripped by the
 // safety supervisor) are shaded on every chart; a gap in a lane's samples (more than 3 sample
 // periods without one) breaks its lines instead of bridging it.

@@ -257,7 +257,8 @@ void IncrementalDecimator::run(const Source& source, const experiment::Sample* s
     }
 }
 
-void LaneScan::update(const IncrementalDecimator::Source& source, const experiment::Sample* samples, std::size_t n) {
+void LaneScan::update(const IncrementalDecimator::Source& source, const experiment::Sample* samples, std::size_t n,
+                      std::size_t fullFrom) {
     if (!started_ || !(source == source_) || n < next_) {
         source_ = source;
         started_ = true;
@@ -271,7 +272,7 @@ void LaneScan::update(const IncrementalDecimator::Source& source, const experime
     constexpr std::size_t kSteps = 15;
     for (std::size_t i = next_; i < n; ++i) {
         const experiment::Sample& s = samples[i];
-        if (period_ == 0.0 && i > 0 && s.t_s > samples[i - 1].t_s) {
+        if (period_ == 0.0 && i > fullFrom && s.t_s > samples[i - 1].t_s) {
             steps_.push_back(s.t_s - samples[i - 1].t_s);
             if (steps_.size() == kSteps) {
                 std::nth_element(steps_.begin(), steps_.begin() + kSteps / 2, steps_.end());

@@ -104,8 +104,9 @@ void simplifyPolyline(QList<QPointF>& pts, double tolX, double tolY);
 //  - the intervals of the run phases in `flags` (approach, tripped: Sample.h), each from its
 //    first flagged sample to the first sample after it without the flag, or to its last
 //    sample while the phase lasts;
-//  - the sample period: the median spacing of the first 15 increasing steps of t (a hold
-//    repeats t: those steps are left out), and from it the gap threshold, 3 periods.
+//  - the sample period: the median spacing of the first 15 increasing steps of t from
+//    samples[fullFrom] on (a hold repeats t: those steps are left out; before fullFrom the
+//    samples are a decimated history, SampleStore.h), and from it the gap threshold, 3 periods.
 class LaneScan {
 public:
     struct Interval {
@@ -115,7 +116,8 @@ public:
     };
     explicit LaneScan(std::uint32_t flags = experiment::kSampleApproach | experiment::kSampleTripped)
         : flags_(flags) {}
-    void update(const IncrementalDecimator::Source& source, const experiment::Sample* samples, std::size_t n);
+    void update(const IncrementalDecimator::Source& source, const experiment::Sample* samples, std::size_t n,
+                std::size_t fullFrom = 0);
     const std::vector<Interval>& intervals() const { return intervals_; }
     double period_s() const { return period_; }  // 0 until known
     double gap_s() const { return period_ > 0.0 ? 3.0 * period_ : kNoGap; }

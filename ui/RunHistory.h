@@ -35,7 +35,7 @@ struct RunRecord {
     std::string backend;   // URL, "sim" for the simulation
     std::string profile;
     model::ParameterSet params;  // effective at the start (experiment overrides and edits applied)
-    SampleStore store;           // the lanes it drove, full resolution
+    SampleStore store;           // the lanes it drove (bounded: SampleStore.h)
     std::vector<ParameterEvent> edits;  // submitted during this run (applied time once known)
     std::vector<RunEvent> events;
     std::optional<experiment::RunResult> result;
