@@ -125,6 +125,90 @@ std::uint64_t verifyElements(const std::string& path, std::uint64_t from, const 
 // name and data tag take at least 48 bytes besides the data.
 std::uint64_t matrixMinBytes(std::size_t n) { return 48 + 8 * static_cast<std::uint64_t>(n); }
 
+// A real double matrix (rows x cols, column-major data) as one MAT v5 miMATRIX element in
+// native byte order, as matio writes and reads it: array flags (mxDOUBLE_CLASS), dimensions,
+// name (padded to 8 bytes), data. The chunks are written with this instead of Mat_VarWrite:
+// matio keeps the name of every variable it writes (a strdup and a pointer in mat_t's
+// directory, about 40 bytes) and compares each new name with all of them, so a recording's
+// one chunk per 50 ms flush grew the process by about 3 MB and its writes by O(chunks) per
+// hour (tests/bench/bench_mat_recording).
+// The element's tag, array flags, dimensions, name and data tag: its data (8 rows cols bytes)
+// follows. Throws if it does not fit a MAT v5 element.
+void appendMatrixHeader(std::vector<unsigned char>& out, const char* name, std::size_t rows, std::size_t cols) {
+    constexpr std::uint32_t kMiInt8 = 1, kMiInt32 = 5, kMiUint32 = 6, kMiDouble = 9, kMiMatrix = 14;
+    constexpr std::uint32_t kDoubleClass = 6;
+    const std::size_t nameLen = std::strlen(name);
+    const std::size_t namePadded = (nameLen + 7) / 8 * 8;
+    const std::uint64_t dataBytes = 8 * static_cast<std::uint64_t>(rows) * cols;
+    const std::uint64_t body = 16 + 16 + 8 + namePadded + 8 + dataBytes;
+    if (body > UINT32_MAX || rows > INT32_MAX || cols > INT32_MAX) {
+        throw std::runtime_error(std::string("'") + name + "': " + std::to_string(rows) + " x " +
+                                 std::to_string(cols) + " values do not fit one MAT v5 element (4 GiB)");
+    }
+    const auto u32 = [&out](std::uint32_t v) {
+        const auto* b = reinterpret_cast<const unsigned char*>(&v);
+        out.insert(out.end(), b, b + 4);
+    };
+    u32(kMiMatrix), u32(static_cast<std::uint32_t>(body));
+    u32(kMiUint32), u32(8), u32(kDoubleClass), u32(0);
+    u32(kMiInt32), u32(8), u32(static_cast<std::uint32_t>(rows)), u32(static_cast<std::uint32_t>(cols));
+    u32(kMiInt8), u32(static_cast<std::uint32_t>(nameLen));
+    out.insert(out.end(), name, name + nameLen);
+    out.insert(out.end(), namePadded - nameLen, 0);
+    u32(kMiDouble), u32(static_cast<std::uint32_t>(dataBytes));
+}
+
+void appendMatrixElement(std::vector<unsigned char>& out, const char* name, const double* data, std::size_t rows,
+                         std::size_t cols) {
+    out.reserve(out.size() + 64 + std::strlen(name) + 8 * rows * cols);
+    appendMatrixHeader(out, name, rows, cols);
+    const auto* d = reinterpret_cast<const unsigned char*>(data);
+    out.insert(out.end(), d, d + 8 * rows * cols);
+}
+
+// write(2) all of it or throw naming the file, the variable and errno (first one kept).
+void writeAll(int fd, const unsigned char* p, std::size_t n, const std::string& path, const char* what) {
+    while (n > 0) {
+        const ssize_t w = ::write(fd, p, n);
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) {
+            const int err = w < 0 ? errno : ENOSPC;
+            if (gFirstErrno == 0) gFirstErrno = err;
+            throw std::runtime_error(path + ": cannot write '" + what + "' (" + std::strerror(err) + ")");
+        }
+        p += w;
+        n -= static_cast<std::size_t>(w);
+    }
+}
+
+// The chunks this writer appended from byte `from` to `end` (appendMatrixElement's layout):
+// where each one's column-major data starts, and its rows.
+struct ChunkPlace {
+    std::uint64_t data;
+    std::uint64_t rows;
+};
+std::vector<ChunkPlace> chunkPlaces(const std::string& path, std::uint64_t from, std::uint64_t end, std::size_t cols) {
+    std::vector<ChunkPlace> out;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw std::runtime_error(path + ": cannot reopen for consolidation (" + std::strerror(errno) + ")");
+    std::uint64_t at = from;
+    while (at < end) {
+        // tag [0, 1], array flags [2, 5], dimensions [6, 9] (rows, cols at 8, 9), name tag [10, 11]
+        std::uint32_t h[12];
+        if (::pread(fd, h, sizeof h, static_cast<off_t>(at)) != static_cast<ssize_t>(sizeof h) || h[0] != 14 ||
+            h[9] != static_cast<std::uint32_t>(cols) || h[8] == 0) {
+            ::close(fd);
+            throw std::runtime_error(path + ": chunk at byte " + std::to_string(at) + " is not a " +
+                                     std::to_string(cols) + "-column double matrix");
+        }
+        const std::uint64_t namePadded = (std::uint64_t{h[11]} + 7) / 8 * 8;
+        out.push_back({at + 56 + namePadded, h[8]});
+        at += 8 + std::uint64_t{h[1]};
+    }
+    ::close(fd);
+    return out;
+}
+
 // The header variables' smallest byte counts: their text, and one double per parameter.
 std::vector<std::uint64_t> headerMinBytes(const nlohmann::json& header, const std::vector<std::string>& columns) {
     std::uint64_t names = 0;
@@ -217,11 +301,22 @@ public:
         try {
             writeHeaderVars(file_.mat, path_, header_, columns_);
             pending_ = headerMinBytes(header_, columns_);
-            flush();
+            errno = 0;
+            const int rc = file_.close();
+            noteErrno();
+            if (rc != 0) throw std::runtime_error(path_ + ": close failed (" + std::strerror(gFirstErrno ? gFirstErrno : EIO) + ")");
+            verified_ = verifyElements(path_, verified_, pending_);
+            headerEnd_ = verified_;
+            pending_.clear();
+            // The chunks go straight to the file (appendMatrixElement), one write(2) each.
+            fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+            if (fd_ < 0) throw std::runtime_error(path_ + ": cannot reopen to append (" + std::strerror(errno) + ")");
         } catch (const std::runtime_error& e) {
             throw std::invalid_argument("--record '" + path + "': cannot write the file: " + e.what());
         }
     }
+
+    ~MatFormat() override { closeFd(); }
 
     void writeRows(const double* v, std::size_t rows, std::size_t cols) override {
         if (failed_) throw std::runtime_error(path_ + ": writing after a failed write");
@@ -232,25 +327,22 @@ public:
         }
         char name[32];
         std::snprintf(name, sizeof name, "chunk_%06zu", ++chunks_);
-        size_t dims[2] = {rows, cols};
         pending_.push_back(matrixMinBytes(rows * cols));
         try {
-            write(file_.mat, Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, colMajor_.data(), 0), path_,
-                  name);
+            element_.clear();
+            appendMatrixElement(element_, name, colMajor_.data(), rows, cols);
+            writeAll(fd_, element_.data(), element_.size(), path_, name);
         } catch (const std::runtime_error&) {
             restoreLastFlush();
             throw;
         }
     }
 
-    // matio writes through a stdio FILE it does not expose: flush every output stream, then
-    // verify that every variable written since the last flush is whole on disk. On a failure
-    // the file is cut back to the last verified flush, so it stays a valid chunked recording.
+    // The chunks are written unbuffered (write(2), every short write reported); still verify
+    // that every variable written since the last flush is whole on disk. On a failure the file
+    // is cut back to the last verified flush, so it stays a valid chunked recording.
     void flush() override {
         if (failed_) throw std::runtime_error(path_ + ": writing after a failed write");
-        errno = 0;
-        std::fflush(nullptr);
-        noteErrno();
         try {
             verified_ = verifyElements(path_, verified_, pending_);
             pending_.clear();
@@ -266,10 +358,7 @@ public:
     // synced. On any failure the temp file is removed and the chunked FILE kept.
     void finish() override {
         flush();
-        errno = 0;
-        if (file_.close() != 0) {
-            throw std::runtime_error(path_ + ": close failed (" + std::strerror(errno ? errno : EIO) + ")");
-        }
+        if (!closeFd()) throw std::runtime_error(path_ + ": close failed (" + std::strerror(gFirstErrno) + ")");
         const std::string tmp = path_ + ".tmp";
         try {
             consolidate(tmp);
@@ -292,48 +381,79 @@ private:
     // (closed first, so matio's buffer cannot land behind the cut).
     void restoreLastFlush() {
         failed_ = true;
-        file_.close();
+        closeFd();
         if (verified_ > kMatHeaderBytes) static_cast<void>(::truncate(path_.c_str(), static_cast<off_t>(verified_)));
     }
 
+    // false (errno noted) if close(2) reports an error.
+    bool closeFd() {
+        if (fd_ < 0) return true;
+        const int rc = ::close(fd_);
+        fd_ = -1;
+        if (rc != 0) {
+            if (gFirstErrno == 0) gFirstErrno = errno ? errno : EIO;
+            return false;
+        }
+        return true;
+    }
+
+    // Streams each column from the chunks into its variable (a MiB at a time: an 8-hour
+    // recording's column is 230 MB), the header variables written by matio first.
     void consolidate(const std::string& tmp) {
         gFirstErrno = 0;
-        MatFile in, out;
-        in.mat = Mat_Open(path_.c_str(), MAT_ACC_RDONLY);
-        if (!in.mat) throw std::runtime_error(path_ + ": cannot reopen for consolidation");
-        out.mat = Mat_CreateVer(tmp.c_str(), "ehss-lab recording (MAT v5)", MAT_FT_MAT5);
-        if (!out.mat) throw std::runtime_error(tmp + ": cannot create (" + std::strerror(errno) + ")");
-        writeHeaderVars(out.mat, tmp, header_, columns_);
-        // The chunks' headers once (reading data moves the file position, so the scan
-        // must not interleave with the reads); each keeps its data position.
-        const auto chunks = chunkInfos(in.mat);
-        std::vector<double> column, part;
+        const auto chunks = chunkPlaces(path_, headerEnd_, verified_, columns_.size());
+        std::uint64_t total = 0;
+        for (const ChunkPlace& c : chunks) total += c.rows;
+        {
+            MatFile out;
+            out.mat = Mat_CreateVer(tmp.c_str(), "ehss-lab recording (MAT v5)", MAT_FT_MAT5);
+            if (!out.mat) throw std::runtime_error(tmp + ": cannot create (" + std::strerror(errno) + ")");
+            writeHeaderVars(out.mat, tmp, header_, columns_);
+            errno = 0;
+            const int rc = out.close();
+            noteErrno();
+            if (rc != 0) throw std::runtime_error(tmp + ": close failed (" + std::strerror(gFirstErrno ? gFirstErrno : EIO) + ")");
+        }
         std::vector<std::uint64_t> minBytes = headerMinBytes(header_, columns_);
-        for (std::size_t c = 0; c < columns_.size(); ++c) {
-            column.clear();
-            for (const auto& owner : chunks) {
-                matvar_t* info = owner->v;
-                const std::size_t rows = info->dims[0];
-                part.resize(rows);
-                // Column c of a column-major rows x cols matrix: linear [c rows, (c+1) rows).
-                if (Mat_VarReadDataLinear(in.mat, info, part.data(), static_cast<int>(c * rows), 1,
-                                          static_cast<int>(rows)) != 0) {
-                    throw std::runtime_error(path_ + ": cannot read back " + std::string(info->name));
+        const int in = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+        const int out = ::open(tmp.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+        const auto closeBoth = [&] {
+            const bool inOk = in < 0 || ::close(in) == 0;
+            const bool outOk = out < 0 || ::close(out) == 0;
+            const bool ok = inOk && outOk;
+            if (!ok && gFirstErrno == 0) gFirstErrno = errno ? errno : EIO;
+            return ok;
+        };
+        try {
+            if (in < 0 || out < 0) throw std::runtime_error((in < 0 ? path_ : tmp) + ": cannot open (" + std::strerror(errno) + ")");
+            std::vector<unsigned char> buf;
+            constexpr std::size_t kBuffer = 1 << 20;
+            for (std::size_t c = 0; c < columns_.size(); ++c) {
+                const std::string n = varName(columns_[c]);
+                buf.clear();
+                appendMatrixHeader(buf, n.c_str(), total, 1);
+                minBytes.push_back(matrixMinBytes(total));
+                for (const ChunkPlace& ch : chunks) {
+                    // Column c of a column-major rows x cols chunk: bytes [8 c rows, 8 (c+1) rows).
+                    const std::size_t bytes = 8 * ch.rows;
+                    const std::size_t at = buf.size();
+                    buf.resize(at + bytes);
+                    if (::pread(in, buf.data() + at, bytes, static_cast<off_t>(ch.data + 8 * c * ch.rows)) !=
+                        static_cast<ssize_t>(bytes)) {
+                        throw std::runtime_error(path_ + ": cannot read back the chunk at byte " + std::to_string(ch.data));
+                    }
+                    if (buf.size() >= kBuffer) {
+                        writeAll(out, buf.data(), buf.size(), tmp, n.c_str());
+                        buf.clear();
+                    }
                 }
-                column.insert(column.end(), part.begin(), part.end());
+                writeAll(out, buf.data(), buf.size(), tmp, n.c_str());
             }
-            size_t dims[2] = {column.size(), 1};
-            minBytes.push_back(matrixMinBytes(column.size()));
-            const std::string n = varName(columns_[c]);
-            write(out.mat, Mat_VarCreate(n.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, column.data(), 0), tmp,
-                  n.c_str());
+        } catch (const std::runtime_error&) {
+            closeBoth();
+            throw;
         }
-        errno = 0;
-        const int rc = out.close();
-        noteErrno();
-        if (rc != 0) {
-            throw std::runtime_error(tmp + ": close failed (" + std::strerror(gFirstErrno ? gFirstErrno : EIO) + ")");
-        }
+        if (!closeBoth()) throw std::runtime_error(tmp + ": close failed (" + std::strerror(gFirstErrno) + ")");
         verifyElements(tmp, kMatHeaderBytes, minBytes);
         const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
         if (fd < 0 || ::fsync(fd) != 0) {
@@ -347,11 +467,14 @@ private:
     std::string path_;
     nlohmann::json header_;
     std::vector<std::string> columns_;
-    MatFile file_;
+    MatFile file_;  // the header only: closed once it is written
+    int fd_ = -1;   // the chunked file, appended to
     std::vector<double> colMajor_;
+    std::vector<unsigned char> element_;  // one chunk's element, reused
     std::size_t chunks_ = 0;
     std::vector<std::uint64_t> pending_;      // smallest sizes of the variables written since the last verified flush
     std::uint64_t verified_ = kMatHeaderBytes;  // the file is whole up to here
+    std::uint64_t headerEnd_ = kMatHeaderBytes;  // where the chunks begin
     bool failed_ = false;
 };
 

@@ -7,13 +7,15 @@
 //
 // CSV: '#' JSON header block, a row of column names, rows of numbers (%.9g), and at close()
 // the trailer "# end: N rows" (a file without it was cut short: replay says incomplete).
-// MAT v5 (matio): while running, header_json, signal_names, params (struct) and one
-// double matrix chunk_NNNNNN (rows x columns) per flush; close() consolidates into one
-// column variable per signal (name with '.' -> '_') plus params and header_json, written to
-// FILE.tmp and renamed over FILE only once FILE.tmp is verified whole and synced, so the file
-// is valid at every moment. Every write is checked (matio ignores short writes: each flush
-// verifies on disk what it wrote); the first error (e.g. a full disk, with errno's reason)
-// stops the recording, leaves the file as it was at the last good flush, and close() throws.
+// MAT v5: while running, header_json, signal_names, params (struct; written by matio) and one
+// double matrix chunk_NNNNNN (rows x columns) per flush (appended with write(2): no state per
+// chunk stays in memory); close() consolidates into one column variable per signal (name
+// with '.' -> '_') plus params and header_json, streamed column by column (a MiB in memory at
+// a time) to FILE.tmp and renamed over FILE only once FILE.tmp is verified whole and synced,
+// so the file is valid at every moment. Every write is checked (matio ignores short writes:
+// each flush verifies on disk what was written); the first error (e.g. a full disk, with
+// errno's reason) stops the recording, leaves the file as it was at the last good flush, and
+// close() throws.
 #include <atomic>
 #include <memory>
 #include <string>
