@@ -16,6 +16,8 @@ ehss_add_test(NAME tst_physical_pump SOURCES tst_physical_pump.cpp LIBS ehss_rig
 ehss_add_test(NAME tst_profile SOURCES tst_profile.cpp LIBS ehss_rig LABELS core)
 ehss_add_test(NAME tst_sweep SOURCES tst_sweep.cpp LIBS ehss_experiment LABELS core)
 ehss_add_test(NAME tst_io SOURCES tst_io.cpp LIBS ehss_io PkgConfig::MATIO LABELS core)
+# The MAT writer keeps no state per chunk (long hardware runs) and reads back whole.
+ehss_add_test(NAME tst_mat_writer SOURCES tst_mat_writer.cpp LIBS ehss_io LABELS core)
 ehss_add_test(NAME tst_study_cli SOURCES tst_study_cli.cpp LIBS nlohmann_json::nlohmann_json LABELS core TIMEOUT 600)
 target_compile_definitions(tst_study_cli PRIVATE EHSS_CLI_PATH="$<TARGET_FILE:ehss-cli>")
 add_dependencies(tst_study_cli ehss-cli)
