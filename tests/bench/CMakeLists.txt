@@ -7,7 +7,18 @@ if(EHSS_BUILD_GUI)
   add_test(NAME bench_gui_frames COMMAND bench_gui_frames)
   set_tests_properties(bench_gui_frames PROPERTIES LABELS bench TIMEOUT 120
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;XDG_RUNTIME_DIR=${EHSS_TEST_RUNTIME_DIR}")
+  # Long-run memory: RSS every 30 min of an 8-hour run at maximum speed, redraw times at its
+  # end (minutes of wall time; by hand, not registered):
+  #   build/<dir>/tests/bench/bench_long_run [--duration 28800] [--every 1800]
+  add_executable(bench_long_run bench_long_run.cpp)
+  target_link_libraries(bench_long_run PRIVATE ehss_ui Qt6::Test ehss_warnings)
 endif()
+
+# MAT recording memory: chunk writes as a 1 kHz hardware run makes them (one per 50 ms
+# flush), RSS and write time per simulated hour (by hand, not registered):
+#   build/<dir>/tests/bench/bench_mat_recording [--hours 2]
+add_executable(bench_mat_recording bench_mat_recording.cpp)
+target_link_libraries(bench_mat_recording PRIVATE ehss_io ehss_warnings)
 
 # Modbus loop benchmark against ehss-virtual-rig (60 s per loop by default; --duration S).
 # Registered as a 2 s smoke run; the full run is by hand:
