@@ -12,7 +12,7 @@
 #include <limits>
 
 #include "Decimate.h"
-#include "SampleStore.h"
+#include "session/SampleStore.h"
 #include "model/PlantParams.h"
 #include "plot/NiceTicks.h"
 #include "plot/Plot.h"
@@ -201,12 +201,12 @@ QString ChartsPanel::traceLabel(const Trace& t) const {
     return QStringLiteral("%1 (%2)").arg(t.channel.name, overlayName_.isEmpty() ? tr("overlay") : overlayName_);
 }
 
-void ChartsPanel::setStore(const SampleStore* store) {
+void ChartsPanel::setStore(const session::SampleStore* store) {
     store_ = store;
     redraw();
 }
 
-void ChartsPanel::setOverlay(const SampleStore* overlay, const QString& label) {
+void ChartsPanel::setOverlay(const session::SampleStore* overlay, const QString& label) {
     overlay_ = overlay;
     overlayName_ = overlay ? label : QString();
     for (const auto& t : traces_) {
@@ -266,7 +266,7 @@ void ChartsPanel::onUserRange(int chart, double lo, double hi) {
 
 bool ChartsPanel::timeSpan(double& first, double& last) const {
     bool any = false;
-    for (const SampleStore* s : {store_, overlay_}) {
+    for (const session::SampleStore* s : {store_, overlay_}) {
         if (!s) continue;
         for (int l = 0; l < s->laneCount(); ++l) {
             const auto& v = s->lane(l);
@@ -332,7 +332,7 @@ void ChartsPanel::scanLanes() {
     scans_.erase(std::remove_if(scans_.begin(), scans_.end(),
                                 [this](const Scan& s) { return s.store != store_ && s.store != overlay_; }),
                  scans_.end());
-    for (const SampleStore* src : {store_, overlay_}) {
+    for (const session::SampleStore* src : {store_, overlay_}) {
         if (!src) continue;
         for (int lane = 0; lane < src->laneCount(); ++lane) {
             auto it = std::find_if(scans_.begin(), scans_.end(),
@@ -347,7 +347,7 @@ void ChartsPanel::scanLanes() {
     }
 }
 
-const LaneScan* ChartsPanel::scanOf(const SampleStore* store, int lane) const {
+const LaneScan* ChartsPanel::scanOf(const session::SampleStore* store, int lane) const {
     for (const Scan& s : scans_) {
         if (s.store == store && s.lane == lane) return &s.scan;
     }
@@ -398,7 +398,7 @@ void ChartsPanel::redraw() {
     std::vector<QList<QPointF>*> outs;
     for (std::size_t i = 0; i < nt; ++i) {
         const Trace& t = traces_[i];
-        const SampleStore* src = t.overlay ? overlay_ : store_;
+        const session::SampleStore* src = t.overlay ? overlay_ : store_;
         const int lane = src ? src->laneOfSupply(t.supply >= 0 ? t.supply : supply_) : -1;
         if (done[i] || lane < 0) continue;
         const int columns = plots_[static_cast<std::size_t>(t.chart)]->plotWidthPx();
@@ -406,7 +406,7 @@ void ChartsPanel::redraw() {
         outs.clear();
         for (std::size_t k = i; k < nt; ++k) {
             const Trace& u = traces_[k];
-            const SampleStore* usrc = u.overlay ? overlay_ : store_;
+            const session::SampleStore* usrc = u.overlay ? overlay_ : store_;
             if (done[k] || usrc != src || usrc->laneOfSupply(u.supply >= 0 ? u.supply : supply_) != lane ||
                 plots_[static_cast<std::size_t>(u.chart)]->plotWidthPx() != columns) {
                 continue;
@@ -459,7 +459,7 @@ QString ChartsPanel::cursorText(int chart, double t) const {
     bool any = false;
     for (const auto& tr : traces_) {
         if (tr.chart != chart) continue;
-        const SampleStore* src = tr.overlay ? overlay_ : store_;
+        const session::SampleStore* src = tr.overlay ? overlay_ : store_;
         if (!src) continue;
         const int lane = src->laneOfSupply(tr.supply >= 0 ? tr.supply : supply_);
         const experiment::Sample* s = src->nearest(lane, t);

@@ -23,9 +23,11 @@ class QDoubleSpinBox;
 class QPushButton;
 class QLabel;
 
-namespace ehss::ui {
-
+namespace ehss::session {
 class SampleStore;
+}
+
+namespace ehss::ui {
 
 class ChartsPanel : public QWidget {
     Q_OBJECT
@@ -35,13 +37,13 @@ public:
 
     explicit ChartsPanel(QWidget* parent = nullptr);
 
-    void setStore(const SampleStore* store);
+    void setStore(const session::SampleStore* store);
     // Trip intervals of the shown run (experiment clock; t1 = +inf while tripped), shaded in
     // place of the tripped samples' intervals: a communication loss trips without samples.
     void setTripIntervals(const std::vector<std::pair<double, double>>& trips);
     // A second run drawn over the first (grey dash-dot, its legend entries named with the
     // label; nullptr removes it).
-    void setOverlay(const SampleStore* overlay, const QString& label);
+    void setOverlay(const session::SampleStore* overlay, const QString& label);
     void setDuration(double duration_s) { duration_ = duration_s; }
     void setWindow(double seconds);
     double window() const { return window_; }
@@ -86,19 +88,19 @@ private:
     QString cursorText(int chart, double t) const;
     // Brings the phase and period scan of every lane of the store and the overlay up to date.
     void scanLanes();
-    const LaneScan* scanOf(const SampleStore* store, int lane) const;
+    const LaneScan* scanOf(const session::SampleStore* store, int lane) const;
     // Earliest and latest sample time over the lanes of the store and the overlay.
     bool timeSpan(double& first, double& last) const;
     QString traceLabel(const Trace& t) const;
 
-    const SampleStore* store_ = nullptr;
+    const session::SampleStore* store_ = nullptr;
     std::vector<std::pair<double, double>> trips_;
-    const SampleStore* overlay_ = nullptr;
+    const session::SampleStore* overlay_ = nullptr;
     std::vector<Plot*> plots_;
     std::vector<Trace> traces_;
     std::vector<QList<QPointF>> tracePoints_;  // per trace, reused across redraws
     struct GroupDecimator {
-        const SampleStore* store;
+        const session::SampleStore* store;
         int lane;
         int columns;
         std::vector<SampleGetter> gets;
@@ -107,7 +109,7 @@ private:
     };
     std::vector<GroupDecimator> decimators_;
     struct Scan {
-        const SampleStore* store;
+        const session::SampleStore* store;
         int lane;
         LaneScan scan;
     };

@@ -15,7 +15,7 @@ LoopBridge::~LoopBridge() {
     if (session_ && session_->started()) session_->live().stop();
 }
 
-bool LoopBridge::begin(const session::RunRequest& request, SampleStore& store) {
+bool LoopBridge::begin(const session::RunRequest& request, session::SampleStore& store) {
     if (isActive() || isStarting()) throw std::logic_error("a run is active: stop it before starting another");
     auto session = std::make_unique<session::Session>(request);  // validates; no rig I/O yet
     if (!session->hardware()) {
@@ -45,7 +45,7 @@ bool LoopBridge::begin(const session::RunRequest& request, SampleStore& store) {
 void LoopBridge::onStartDone(bool ok, const QString& message) {
     if (starter_.joinable()) starter_.join();
     auto session = std::move(pending_);
-    SampleStore* store = pendingStore_;
+    session::SampleStore* store = pendingStore_;
     pendingStore_ = nullptr;
     if (!ok) {
         emit startFailed(message);  // session (never started) discarded; the previous run kept
@@ -55,7 +55,7 @@ void LoopBridge::onStartDone(bool ok, const QString& message) {
     emit started();
 }
 
-void LoopBridge::commit(std::unique_ptr<session::Session> session, SampleStore* store) {
+void LoopBridge::commit(std::unique_ptr<session::Session> session, session::SampleStore* store) {
     // Started: the samples wait in the ring until the first drain (this thread).
     const auto& req = session->request();
     if (store) {

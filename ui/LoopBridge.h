@@ -14,7 +14,7 @@
 #include <thread>
 #include <vector>
 
-#include "SampleStore.h"
+#include "session/SampleStore.h"
 #include "experiment/LiveRun.h"
 #include "rig/SafetySupervisor.h"
 #include "session/Session.h"
@@ -33,9 +33,9 @@ public:
     // false, isStarting() until started() or startFailed()). A refused or failed start changes
     // nothing: the previous run (its result, its store) stays as it was. Refused (logic_error)
     // while a run is active or starting.
-    bool begin(const session::RunRequest& request, SampleStore& store);
+    bool begin(const session::RunRequest& request, session::SampleStore& store);
     // The store of the current (or starting) run is going away: drain no more into it.
-    void forgetStore(const SampleStore* store) {
+    void forgetStore(const session::SampleStore* store) {
         if (store_ == store) store_ = nullptr;
         if (pendingStore_ == store) pendingStore_ = nullptr;
     }
@@ -87,15 +87,15 @@ signals:
     void phaseChanged(int phase);
 
 private:
-    void commit(std::unique_ptr<session::Session> session, SampleStore* store);
+    void commit(std::unique_ptr<session::Session> session, session::SampleStore* store);
     void onStartDone(bool ok, const QString& message);
     void appendToStore(const experiment::Sample* samples, std::size_t count);
 
-    SampleStore* store_ = nullptr;
+    session::SampleStore* store_ = nullptr;
     std::unique_ptr<session::Session> session_;
     // A rig's start under way on starter_: the session and the store it will drain into.
     std::unique_ptr<session::Session> pending_;
-    SampleStore* pendingStore_ = nullptr;
+    session::SampleStore* pendingStore_ = nullptr;
     std::thread starter_;
     QTimer timer_;
     std::vector<double> frameTimes_;

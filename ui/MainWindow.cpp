@@ -69,7 +69,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     connect(bridge_, &LoopBridge::runEnded, this, &MainWindow::onRunEnded);
     connect(bridge_, &LoopBridge::tripped, this, &MainWindow::onTripped);
     connect(bridge_, &LoopBridge::rearmed, this, [this](double t_s) {
-        if (RunRecord* rec = recordingRun(); rec && !rec->trips.empty() && std::isinf(rec->trips.back().second)) {
+        if (session::RunRecord* rec = recordingRun(); rec && !rec->trips.empty() && std::isinf(rec->trips.back().second)) {
             rec->trips.back().second = t_s;
             if (rec->id == shownId_) charts_->setTripIntervals(rec->trips);
         }
@@ -112,7 +112,10 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     qApp->installEventFilter(this);
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // A sweep point still loading: its worker owns its run; wait for it (one batch run).
+    if (sweepLoad_.joinable()) sweepLoad_.join();
+}
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
     // A QLineEdit claims Ctrl+E (end of line, emacs style) through ShortcutOverride, so the
@@ -311,7 +314,7 @@ void MainWindow::buildActions() {
     file->addAction(tr("Import CSV reference…"), this, browseReference);
     connect(setup_, &SetupPanel::browseReferenceRequested, this, browseReference);
     exportAct_ = file->addAction(tr("&Export run (CSV)…"), this, [this] {
-        const RunRecord* r = shownRun();
+        const session::RunRecord* r = shownRun();
         if (!r || !r->hasSamples()) {
             exportCsv({});  // refused with its message
             return;
@@ -440,11 +443,11 @@ void MainWindow::updateActions() {
     using experiment::LiveState;
     const LiveState st = bridge_->state();
     const bool active = bridge_->isActive();
-    startAct_->setEnabled((!active && !bridge_->isStarting()) || st == LiveState::Paused);
+    startAct_->setEnabled((!active && !bridge_->isStarting() && !isLoadingSweepRun()) || st == LiveState::Paused);
     startAct_->setText(active && st == LiveState::Paused ? tr("&Resume") : tr("&Start"));
     pauseAct_->setEnabled(active && st == LiveState::Running);
     // Single ticks are for the simulation: a paused rig is held by the running loop.
-    const RunRecord* live = recordingRun();
+    const session::RunRecord* live = recordingRun();
     stepAct_->setEnabled(active && st == LiveState::Paused && live && live->backend == "sim");
     stopAct_->setEnabled(active);
     resetAct_->setEnabled(true);
@@ -465,7 +468,7 @@ void MainWindow::updateStatus() {
                        .arg(rig_.unitId < 0 ? tr("from map") : QString::number(rig_.unitId));
     }
     backendLabel_->setFullText(tr("backend: %1").arg(backendUrl_), details);
-    const RunRecord* shown = shownRun();
+    const session::RunRecord* shown = shownRun();
     QString state = bridge_->hasRun() ? QString(experiment::liveStateName(st.state)) : tr("ready");
     if (!bridge_->isActive() && shown && shown->id != lastLiveId_) {
         state = tr("review %1").arg(QString::fromStdString(shown->label));

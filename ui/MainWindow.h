@@ -13,9 +13,10 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <thread>
 
-#include "RunHistory.h"
-#include "SampleStore.h"
+#include "session/RunHistory.h"
+#include "session/SampleStore.h"
 #include "session/SetupFile.h"
 #include "experiment/ExperimentRunner.h"
 
@@ -101,8 +102,8 @@ public:
     static std::vector<double> chartExportScales();
 
     // The runs of the session; one is shown (charts, energy), another may be overlaid.
-    const RunHistory& runs() const { return runs_; }
-    const RunRecord* shownRun() const { return runs_.find(shownId_); }
+    const session::RunHistory& runs() const { return runs_; }
+    const session::RunRecord* shownRun() const { return runs_.find(shownId_); }
     bool showRun(int runId);     // refused while a live run is active
     bool overlayRun(int runId);  // 0: no overlay
     RunsPanel* runsPanel() const { return runsPanel_; }
@@ -118,8 +119,12 @@ public:
     QFileDialog* askForFile(const QString& kind, const QString& title, const QString& name, const QString& filter,
                             bool save, std::function<void(const QString&)> done);
     QString dialogFolder(const QString& kind) const;
-    // Re-runs the sweep point alpha (batch, with a recorder) and shows it (or as the overlay).
+    // Re-runs the sweep point alpha (a batch run into a new run's store) on a worker thread,
+    // with a busy bar in the status bar, and shows it (or as the overlay) when it is done:
+    // sweepRunLoaded(ok) then. Returns false if refused (a live run is active or starting, or
+    // another point is loading); the GUI thread never waits for the simulation.
     bool loadSweepRun(double alpha, bool asOverlay);
+    bool isLoadingSweepRun() const { return sweepLoad_.joinable(); }
 
     bool hasUnsavedRecording() const { return runs_.unexportedCount() > 0; }
     void setDiscardOnClose(bool discard) { discardOnClose_ = discard; }
@@ -133,7 +138,7 @@ public:
     SetupPanel* setupPanel() const { return setup_; }
     LoopBridge* bridge() const { return bridge_; }
     // The shown run's samples (an empty store with the setup's lanes before any run).
-    const SampleStore& store() const;
+    const session::SampleStore& store() const;
     // Redraw charts and energy now (normally once per drained batch).
     void redrawNow();
 
@@ -148,6 +153,7 @@ signals:
     void parameterApplied(quint64 version, quint64 tick, double t_s);
     void runStateChanged(int state);
     void errorShown(const QString& text);
+    void sweepRunLoaded(bool ok);
 
 protected:
     void closeEvent(QCloseEvent* e) override;
@@ -175,14 +181,14 @@ private:
     bool askHardwareStart();
     void onRunEnded(bool ok, const QString& message);
     void discardShownRun();
-    void displayRun(RunRecord* run);  // charts, energy panel, caption (nullptr: no run)
+    void displayRun(session::RunRecord* run);  // charts, energy panel, caption (nullptr: no run)
     void refreshRuns();
     // Adds to the history; the run dropped to keep the last 10 is let go of safely first.
-    RunRecord& addRun(std::unique_ptr<RunRecord> run);
-    RunRecord* recordingRun() { return runs_.find(recordingId_); }
+    session::RunRecord& addRun(std::unique_ptr<session::RunRecord> run);
+    session::RunRecord* recordingRun() { return runs_.find(recordingId_); }
     void askDiscard(const QString& objectName, const QString& title, const QString& text,
                     std::function<void()> discard, std::function<void()> save = {});
-    QString runCaption(const RunRecord& run) const;
+    QString runCaption(const session::RunRecord& run) const;
     // Setup internals (MainWindowSetup.cpp).
     model::ParameterSet experimentDefaults() const;
     QStringList differingFromDefaults() const;
@@ -212,8 +218,8 @@ private:
     QString logText(const LogLine& l) const;
 
     QSettings* settings_;
-    RunHistory runs_;
-    SampleStore idleStore_;  // shown before any run: the setup's lanes, no samples
+    session::RunHistory runs_;
+    session::SampleStore idleStore_;  // shown before any run: the setup's lanes, no samples
     int shownId_ = 0;
     int overlayId_ = 0;
     int recordingId_ = 0;  // the live run receiving samples and events (0: none)
@@ -232,13 +238,18 @@ private:
     RunBanner* banner_ = nullptr;
     bool hardwareConfirmed_ = false;
     // A rig's start under way (LoopBridge::isStarting): its record, the busy indicator.
-    std::unique_ptr<RunRecord> pendingRun_;
-    QProgressBar* connectingBar_ = nullptr;
+    std::unique_ptr<session::RunRecord> pendingRun_;
+    QProgressBar* connectingBar_ = nullptr;  // busy: a rig connecting, a sweep point loading
     void showConnecting(bool on);
+    void showBusy(const QString& text);  // empty: hide
+    // The sweep point being re-run (loadSweepRun): its worker, joined when its result is taken
+    // on the GUI thread (finishSweepLoad) or by the destructor.
+    std::thread sweepLoad_;
+    void finishSweepLoad(std::shared_ptr<session::RunRecord> run, double alpha, bool asOverlay, QString error);
     void onRigStarted();
     void onRigStartFailed(const QString& message);
     void refuseStart(const QString& message, bool unavailable);
-    void finishStart(std::unique_ptr<RunRecord> run);
+    void finishStart(std::unique_ptr<session::RunRecord> run);
     bool starting_ = false;  // inside bridge_->begin(): phase changes wait for the start's log line
     QComboBox* backendBox_ = nullptr;
     QComboBox* speedBox_ = nullptr;

@@ -20,7 +20,7 @@
 #include "LoopBridge.h"
 #include "MainWindow.h"
 #include "RunBanner.h"
-#include "RunExport.h"
+#include "session/RunExport.h"
 #include "RunsPanel.h"
 #include "SetupPanel.h"
 #include "TuningPanel.h"
@@ -32,11 +32,11 @@ namespace {
 // Records a batch run into a store (alpha explorer point re-runs).
 class StoreSink final : public experiment::SampleSink {
 public:
-    explicit StoreSink(SampleStore& s) : store_(s) {}
+    explicit StoreSink(session::SampleStore& s) : store_(s) {}
     void onSample(const experiment::Sample& s) noexcept override { store_.append(s); }
 
 private:
-    SampleStore& store_;
+    session::SampleStore& store_;
 };
 
 constexpr int kMaxLogLines = 2000;
@@ -45,13 +45,13 @@ std::string isoNow() { return QDateTime::currentDateTime().toString(Qt::ISODateW
 
 }  // namespace
 
-const SampleStore& MainWindow::store() const {
-    const RunRecord* r = shownRun();
+const session::SampleStore& MainWindow::store() const {
+    const session::RunRecord* r = shownRun();
     return r ? r->store : idleStore_;
 }
 
-QString MainWindow::runCaption(const RunRecord& run) const {
-    const RunRecord* latest = runs_.empty() ? nullptr : &runs_.at(runs_.size() - 1);
+QString MainWindow::runCaption(const session::RunRecord& run) const {
+    const session::RunRecord* latest = runs_.empty() ? nullptr : &runs_.at(runs_.size() - 1);
     const QString who = latest == &run ? tr("last run") : QString::fromStdString(run.label);
     return tr("%1: %2, %3, %4 (%5)")
         .arg(who, QString::fromStdString(run.experiment.id), QString::fromStdString(run.controller).toUpper(),
@@ -68,6 +68,10 @@ bool MainWindow::startRun() {
         return true;
     }
     if (bridge_->isActive() || bridge_->isStarting()) return true;
+    if (isLoadingSweepRun()) {
+        showError(tr("Cannot start"), tr("A sweep point is loading; start when it is shown."));
+        return false;
+    }
     if (backendUrl_ != QLatin1String("sim") && !hardwareConfirmed_) return askHardwareStart();
     const auto cfg = runnerConfig();
     if (cfg.supplies.empty()) {
@@ -75,7 +79,7 @@ bool MainWindow::startRun() {
         return false;
     }
     // What this run runs with, kept with it whatever the setup becomes.
-    auto run = std::make_unique<RunRecord>();
+    auto run = std::make_unique<session::RunRecord>();
     run->experiment = experiment_;
     run->controller = control::controllerName(controller_);
     run->backend = backendUrl_.toStdString();
@@ -109,7 +113,7 @@ bool MainWindow::startRun() {
     return true;
 }
 
-void MainWindow::showConnecting(bool on) {
+void MainWindow::showBusy(const QString& text) {
     if (!connectingBar_) {
         connectingBar_ = new QProgressBar(this);
         connectingBar_->setObjectName("connectingProgress");
@@ -118,10 +122,12 @@ void MainWindow::showConnecting(bool on) {
         connectingBar_->setTextVisible(false);
         statusBar()->addPermanentWidget(connectingBar_);
     }
-    connectingBar_->setVisible(on);
-    if (on) statusBar()->showMessage(tr("Connecting to %1 ...").arg(backendUrl_));
+    connectingBar_->setVisible(!text.isEmpty());
+    if (!text.isEmpty()) statusBar()->showMessage(text);
     else statusBar()->clearMessage();
 }
+
+void MainWindow::showConnecting(bool on) { showBusy(on ? tr("Connecting to %1 ...").arg(backendUrl_) : QString()); }
 
 void MainWindow::onRigStarted() {
     showConnecting(false);
@@ -143,13 +149,13 @@ void MainWindow::refuseStart(const QString& msg, bool unavailable) {
               unavailable ? "backendUnavailableDialog" : "errorDialog");
 }
 
-void MainWindow::finishStart(std::unique_ptr<RunRecord> run) {
+void MainWindow::finishStart(std::unique_ptr<session::RunRecord> run) {
     using experiment::LiveState;
     events_.erase(std::remove_if(events_.begin(), events_.end(), [](const session::ParameterEvent& e) { return e.version != 0; }),
                   events_.end());
     submitted_ = 0;
     lastLiveState_ = static_cast<int>(LiveState::Running);
-    RunRecord& rec = addRun(std::move(run));
+    session::RunRecord& rec = addRun(std::move(run));
     recordingId_ = rec.id;
     lastLiveId_ = rec.id;
     overlayId_ = 0;
@@ -202,7 +208,7 @@ bool MainWindow::askHardwareStart() {
 }
 
 void MainWindow::onTripped(const QString& cause, double t_s) {
-    if (RunRecord* rec = recordingRun()) {
+    if (session::RunRecord* rec = recordingRun()) {
         rec->trips.emplace_back(t_s, std::numeric_limits<double>::infinity());
         if (rec->id == shownId_) charts_->setTripIntervals(rec->trips);
     }
@@ -272,7 +278,7 @@ void MainWindow::onRunStateChanged(int state) {
 }
 
 void MainWindow::onRunEnded(bool ok, const QString& message) {
-    RunRecord* rec = recordingRun();
+    session::RunRecord* rec = recordingRun();
     if (rec && bridge_->result()) {
         rec->result = *bridge_->result();
         if (!ok) logEvent(QStringLiteral("failure"), tr("run failed: %1").arg(message));
@@ -287,10 +293,10 @@ void MainWindow::onRunEnded(bool ok, const QString& message) {
     else statusBar()->showMessage(tr("run finished"), 5000);
 }
 
-void MainWindow::displayRun(RunRecord* run) {
+void MainWindow::displayRun(session::RunRecord* run) {
     shownId_ = run ? run->id : 0;
     if (!runs_.find(overlayId_)) overlayId_ = 0;
-    const RunRecord* overlay = runs_.find(overlayId_);
+    const session::RunRecord* overlay = runs_.find(overlayId_);
     charts_->setStore(run ? &run->store : &idleStore_);
     charts_->setTripIntervals(run ? run->trips : std::vector<std::pair<double, double>>{});
     charts_->setOverlay(overlay ? &overlay->store : nullptr, overlay ? QString::fromStdString(overlay->label) : QString());
@@ -315,10 +321,10 @@ void MainWindow::displayRun(RunRecord* run) {
     updateStatus();
 }
 
-RunRecord& MainWindow::addRun(std::unique_ptr<RunRecord> run) {
-    if (runs_.size() >= RunHistory::kMaxRuns) {
+session::RunRecord& MainWindow::addRun(std::unique_ptr<session::RunRecord> run) {
+    if (runs_.size() >= session::RunHistory::kMaxRuns) {
         // The oldest run goes: nothing may point at its store when it does.
-        const RunRecord& oldest = runs_.at(0);
+        const session::RunRecord& oldest = runs_.at(0);
         if (overlayId_ == oldest.id) {
             overlayId_ = 0;
             charts_->setOverlay(nullptr, {});
@@ -335,9 +341,9 @@ RunRecord& MainWindow::addRun(std::unique_ptr<RunRecord> run) {
 void MainWindow::refreshRuns() { runsPanel_->setRuns(runs_, shownId_, overlayId_); }
 
 bool MainWindow::showRun(int runId) {
-    RunRecord* r = runs_.find(runId);
+    session::RunRecord* r = runs_.find(runId);
     if (!r) {
-        showError(tr("Runs"), tr("run %1 is no longer kept (the last %2 runs are)").arg(runId).arg(RunHistory::kMaxRuns));
+        showError(tr("Runs"), tr("run %1 is no longer kept (the last %2 runs are)").arg(runId).arg(session::RunHistory::kMaxRuns));
         return false;
     }
     if (bridge_->isActive()) {
@@ -354,7 +360,7 @@ bool MainWindow::showRun(int runId) {
 }
 
 bool MainWindow::overlayRun(int runId) {
-    const RunRecord* r = runs_.find(runId);
+    const session::RunRecord* r = runs_.find(runId);
     if (runId != 0 && !r) return false;
     overlayId_ = runId;
     charts_->setOverlay(r ? &r->store : nullptr, r ? QString::fromStdString(r->label) : QString());
@@ -381,7 +387,7 @@ void MainWindow::askDiscard(const QString& objectName, const QString& title, con
 }
 
 void MainWindow::resetRun() {
-    const RunRecord* r = shownRun();
+    const session::RunRecord* r = shownRun();
     if (r && r->hasSamples() && !r->exported && !discardOnClose_) {
         askDiscard(QStringLiteral("discardRunDialog"), tr("Discard the run?"),
                    tr("%1 has not been exported. Reset discards it.").arg(QString::fromStdString(r->describe())),
@@ -400,7 +406,7 @@ void MainWindow::discardShownRun() {
             QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents, 5);
         }
     }
-    if (RunRecord* r = runs_.find(shownId_)) {
+    if (session::RunRecord* r = runs_.find(shownId_)) {
         logEvent(QStringLiteral("reset"), tr("%1 discarded").arg(QString::fromStdString(r->label)));
         bridge_->forgetStore(&r->store);
         if (recordingId_ == r->id) recordingId_ = 0;
@@ -419,12 +425,16 @@ void MainWindow::discardShownRun() {
 }
 
 bool MainWindow::loadSweepRun(double alpha, bool asOverlay) {
-    if (bridge_->isActive()) {
+    if (bridge_->isActive() || bridge_->isStarting()) {
         showError(tr("Run in progress"), tr("Stop the live run before loading a sweep point."));
         return false;
     }
+    if (isLoadingSweepRun()) {
+        statusBar()->showMessage(tr("a sweep point is loading; try again when it is shown"), 5000);
+        return false;
+    }
     auto cfg = AlphaExplorer::withAlpha(runnerConfig(), alpha);
-    auto run = std::make_unique<RunRecord>();
+    auto run = std::make_shared<session::RunRecord>();
     run->label = QStringLiteral("alpha = %1").arg(alpha, 0, 'g', 3).toStdString();
     run->experiment = experiment_;
     run->controller = control::controllerName(controller_);
@@ -434,18 +444,38 @@ bool MainWindow::loadSweepRun(double alpha, bool asOverlay) {
     std::vector<int> lanes;
     for (auto s : cfg.supplies) lanes.push_back(static_cast<int>(s));
     run->store.setLanes(lanes);
-    StoreSink sink(run->store);
-    try {
-        run->result = experiment::runSimulation(cfg, sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4), {&sink});
-    } catch (const std::exception& e) {
-        showError(tr("Sweep point"), QString::fromStdString(e.what()));
-        return false;
+    showBusy(tr("Loading sweep point %1 ...").arg(QString::fromStdString(run->label)));
+    // The worker owns the run until its result is posted back; nothing else touches it.
+    sweepLoad_ = std::thread([this, cfg = std::move(cfg), run, alpha, asOverlay]() mutable {
+        QString error;
+        try {
+            StoreSink sink(run->store);
+            run->result = experiment::runSimulation(cfg, sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4), {&sink});
+        } catch (const std::exception& e) {
+            error = QString::fromStdString(e.what());
+        }
+        QMetaObject::invokeMethod(this, [this, run, alpha, asOverlay, error] { finishSweepLoad(run, alpha, asOverlay, error); },
+                                  Qt::QueuedConnection);
+    });
+    updateActions();
+    return true;
+}
+
+void MainWindow::finishSweepLoad(std::shared_ptr<session::RunRecord> loaded, double alpha, bool asOverlay, QString error) {
+    if (sweepLoad_.joinable()) sweepLoad_.join();  // it has posted its last words
+    showBusy({});
+    updateActions();
+    if (!error.isEmpty()) {
+        showError(tr("Sweep point"), error);
+        emit sweepRunLoaded(false);
+        return;
     }
+    auto run = std::make_unique<session::RunRecord>(std::move(*loaded));
     // A sweep point is re-run on demand: only one shown as the run asks before it is discarded.
     run->exported = asOverlay;
     const QString label = QString::fromStdString(run->label);
     const int keepShown = shownId_;
-    RunRecord& rec = addRun(std::move(run));
+    session::RunRecord& rec = addRun(std::move(run));
     logEvent(QStringLiteral("sweep"), tr("loaded sweep run %1%2").arg(label, asOverlay ? tr(" as overlay") : QString()));
     if (asOverlay) {
         overlayId_ = rec.id;
@@ -458,13 +488,13 @@ bool MainWindow::loadSweepRun(double alpha, bool asOverlay) {
     explorer_->markLoaded(alpha, asOverlay);
     refreshRuns();
     statusBar()->showMessage(tr("loaded sweep run %1%2").arg(label, asOverlay ? tr(" as overlay") : QString()), 5000);
-    return true;
+    emit sweepRunLoaded(true);
 }
 
 bool MainWindow::exportCsv(const QString& path) { return exportRun(shownId_, path); }
 
 bool MainWindow::exportRun(int runId, const QString& path) {
-    RunRecord* run = runs_.find(runId);
+    session::RunRecord* run = runs_.find(runId);
     if (!run || !run->hasSamples()) {
         showError(tr("Nothing to export"), tr("There is no run with samples to export (start a run, or show one in "
                                               "the Runs panel)."));
@@ -472,7 +502,7 @@ bool MainWindow::exportRun(int runId, const QString& path) {
     }
     const bool mat = path.endsWith(".mat", Qt::CaseInsensitive);
     try {
-        const auto rows = mat ? exportRunMat(path.toStdString(), *run) : exportRunCsv(path.toStdString(), *run);
+        const auto rows = mat ? session::exportRunMat(path.toStdString(), *run) : session::exportRunCsv(path.toStdString(), *run);
         const QString what = mat ? tr("exported %1 ticks of %2 to %3 (MAT)") : tr("exported %1 rows of %2 to %3 (CSV)");
         const QString text = what.arg(rows).arg(QString::fromStdString(run->label), path);
         statusBar()->showMessage(text, 8000);
@@ -491,7 +521,7 @@ bool MainWindow::exportRun(int runId, const QString& path) {
 
 void MainWindow::redrawFrame() {
     charts_->redraw();
-    const SampleStore& s = store();
+    const session::SampleStore& s = store();
     std::array<const experiment::Sample*, 3> last{};
     for (int k = 0; k < 3; ++k) last[static_cast<std::size_t>(k)] = s.last(s.laneOfSupply(k));
     energy_->update(last);
@@ -505,7 +535,7 @@ void MainWindow::redrawNow() {
 void MainWindow::onBatch() { redrawFrame(); }
 
 void MainWindow::logEvent(const QString& kind, const QString& text, double t_s) {
-    RunRecord* rec = recordingRun();
+    session::RunRecord* rec = recordingRun();
     if (!std::isfinite(t_s) && rec) t_s = bridge_->status().simTime_s;
     LogLine l{QTime::currentTime().toString("hh:mm:ss.zzz"), t_s, kind, text};
     if (rec) {
@@ -524,7 +554,7 @@ void MainWindow::onParameterEdited(const QString& key, double oldValue, double n
     e.oldValue = oldValue;
     e.newValue = newValue;
     e.t_s = std::nan("");
-    RunRecord* rec = recordingRun();
+    session::RunRecord* rec = recordingRun();
     if (rec && bridge_->submitParameters(params_)) {
         e.version = ++submitted_;
         const auto st = bridge_->status();
@@ -560,7 +590,7 @@ void MainWindow::onApplied(quint64 version, quint64 tick, double t_s) {
         }
     };
     mark(events_);
-    if (RunRecord* rec = recordingRun()) {
+    if (session::RunRecord* rec = recordingRun()) {
         mark(rec->edits);
         for (auto& l : log_) {
             if (l.runId == rec->id && l.version == version) l.appliedAt_s = t_s;
@@ -608,7 +638,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     const std::size_t unexported = runs_.unexportedCount();
     if (unexported > 0 && !discardOnClose_) {
         e->ignore();
-        const RunRecord* shown = shownRun();
+        const session::RunRecord* shown = shownRun();
         askDiscard(QStringLiteral("unsavedDialog"), tr("Unexported runs"),
                    tr("%n run(s) of this session have not been exported. Export the shown run before quitting?", "",
                       static_cast<int>(unexported)),

@@ -46,7 +46,7 @@ RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
     note_->setStyleSheet("color: #7f8c8d;");
     note_->setWordWrap(true);
     table_->setMinimumWidth(200);
-    note_->setText(tr("The last %1 runs are kept (samples, parameters, events).").arg(RunHistory::kMaxRuns));
+    note_->setText(tr("The last %1 runs are kept (samples, parameters, events).").arg(session::RunHistory::kMaxRuns));
     connect(show_, &QPushButton::clicked, this, [this] {
         if (const int id = selectedRun()) emit showRequested(id);
     });
@@ -92,10 +92,10 @@ void RunsPanel::updateButtons() {
     overlay_->setEnabled(any);
 }
 
-void RunsPanel::setRuns(const RunHistory& runs, int shownId, int overlayId) {
+void RunsPanel::setRuns(const session::RunHistory& runs, int shownId, int overlayId) {
     const int selected = selectedRun();
     table_->setRowCount(0);
-    auto addRow = [this](const RunRecord& run, const QString& supply, const QStringList& values, bool estimate,
+    auto addRow = [this](const session::RunRecord& run, const QString& supply, const QStringList& values, bool estimate,
                          const QString& mark) {
         const int row = table_->rowCount();
         table_->insertRow(row);
@@ -117,7 +117,7 @@ void RunsPanel::setRuns(const RunHistory& runs, int shownId, int overlayId) {
     };
     // Newest first.
     for (std::size_t i = runs.size(); i-- > 0;) {
-        const RunRecord& run = runs.at(i);
+        const session::RunRecord& run = runs.at(i);
         const QString mark = run.id == shownId ? tr(" (shown)") : run.id == overlayId ? tr(" (overlay)") : QString();
         if (!run.result) {
             addRow(run, tr("(running or stopped before the end)"), {}, false, mark);

@@ -5,7 +5,7 @@
 // buttons to show a run or overlay it on the one shown.
 #include <QWidget>
 
-#include "RunHistory.h"
+#include "session/RunHistory.h"
 
 class QLabel;
 class QPushButton;
@@ -18,7 +18,7 @@ class RunsPanel : public QWidget {
 public:
     explicit RunsPanel(QWidget* parent = nullptr);
     // Rebuilds the table; shownId / overlayId are marked (0: none).
-    void setRuns(const RunHistory& runs, int shownId, int overlayId);
+    void setRuns(const session::RunHistory& runs, int shownId, int overlayId);
     QTableWidget* table() const { return table_; }
     // Run id of a table row (0: none).
     int runAt(int row) const;

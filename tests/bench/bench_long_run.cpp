@@ -87,7 +87,7 @@ int main(int argc, char** argv) {
     double next = every;
     const auto report = [&](double t) {
         bench::processMemory_MB(rss, hwm);
-        const ui::SampleStore& st = w.store();
+        const session::SampleStore& st = w.store();
         std::printf("%10.0f %10.1f %10.1f %10.1f %14zu %12zu\n", t, static_cast<double>(wall.elapsed()) * 1e-3, rss,
                     hwm, st.keptSamples(), st.laneCount() ? st.historyCount(0) : 0);
         std::fflush(stdout);
@@ -102,7 +102,7 @@ int main(int argc, char** argv) {
     }
     report(w.store().endTime_s());
     const auto st = w.bridge()->status();
-    const ui::SampleStore& store = w.store();
+    const session::SampleStore& store = w.store();
     bool bounded = true;
     for (int l = 0; l < store.laneCount(); ++l) bounded = bounded && store.lane(l).size() <= store.maxKeptPerLane();
     std::printf("run: %.0f s simulated in %.1f s wall, %llu samples appended, %zu kept (bound %zu per lane), "

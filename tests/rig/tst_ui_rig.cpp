@@ -156,7 +156,7 @@ private slots:
         w.stopRun();
         QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 5000);
         // The recorded samples track the harmonic (the rig's own plant, 16-bit sensors).
-        const ui::SampleStore& store = w.store();
+        const session::SampleStore& store = w.store();
         QCOMPARE(store.laneCount(), 1);
         QCOMPARE(store.laneSupply(0), int(model::SupplyKind::LoadSensing));
         double maxErr = 0.0;

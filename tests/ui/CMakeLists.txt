@@ -1,8 +1,6 @@
 # GUI tests: offscreen (set on the test by the GUI flag), temporary settings, label ui.
 ehss_add_test(NAME tst_ui_mainwindow SOURCES tst_mainwindow.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
 ehss_add_test(NAME tst_ui_decimate SOURCES tst_decimate.cpp LIBS ehss_ui LABELS ui GUI)
-# The bounded sample store (long runs): window, min/max history, lockstep lanes.
-ehss_add_test(NAME tst_ui_sample_store SOURCES tst_sample_store.cpp LIBS ehss_ui LABELS ui)
 ehss_add_test(NAME tst_ui_screenshot SOURCES tst_screenshot.cpp LIBS Qt6::Gui LABELS ui GUI TIMEOUT 120)
 target_compile_definitions(tst_ui_screenshot PRIVATE EHSS_LAB_EXE="$<TARGET_FILE:ehss-lab>")
 add_dependencies(tst_ui_screenshot ehss-lab)

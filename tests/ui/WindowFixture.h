@@ -61,6 +61,18 @@ public:
         QTest::qWait(10);
         return w.bridge()->result()->ok;
     }
+    // Loads a sweep point as a run (MainWindow::loadSweepRun, on its worker thread) and waits
+    // for it to be shown; false if refused, failed or not done within the timeout.
+    static bool loadSweepRun(ui::MainWindow& w, double alpha, bool asOverlay, int timeoutMs = 60000) {
+        bool done = false, ok = false;
+        const auto c = QObject::connect(&w, &ui::MainWindow::sweepRunLoaded, [&](bool r) { done = true; ok = r; });
+        const bool started = w.loadSweepRun(alpha, asOverlay);
+        QElapsedTimer t;
+        t.start();
+        while (started && !done && t.elapsed() < timeoutMs) QTest::qWait(10);
+        QObject::disconnect(c);
+        return started && ok;
+    }
     // Clicks button of the message box named name once it is there; false if it never shows.
     static bool answer(ui::MainWindow& w, const char* name, QMessageBox::StandardButton button, int timeoutMs = 5000) {
         QElapsedTimer t;

@@ -22,7 +22,7 @@
 #include "MainWindow.h"
 #include "LoopBridge.h"
 #include "tst_charts_ticks.h"
-#include "SampleStore.h"
+#include "session/SampleStore.h"
 #include "plot/NiceTicks.h"
 #include "plot/Plot.h"
 
@@ -32,7 +32,7 @@ using ui::ChartsPanel;
 namespace {
 
 // Appends samples of every lane at 1 kHz for t in [t0, t1), x and the flags from f.
-void fill(ui::SampleStore& store, double t0, double t1, const std::function<void(experiment::Sample&)>& f) {
+void fill(session::SampleStore& store, double t0, double t1, const std::function<void(experiment::Sample&)>& f) {
     for (std::int64_t k = std::llround(t0 * 1e3); k < std::llround(t1 * 1e3); ++k) {
         for (int lane = 0; lane < store.laneCount(); ++lane) {
             experiment::Sample s;
@@ -58,7 +58,7 @@ QColor pixelAt(const QImage& img, QPoint p) { return img.pixelColor(p.x(), p.y()
 class TestCharts : public QObject {
     Q_OBJECT
     std::unique_ptr<ChartsPanel> panel_;
-    ui::SampleStore store_;
+    session::SampleStore store_;
 
     ChartsPanel& panel() { return *panel_; }
     void settle() {
@@ -394,7 +394,7 @@ private slots:
     // entries carry the overlay's label (as does the read-out).
     void overlayStyleIsItsOwn() {
         fill(store_, 0.0, 3.0, plain);
-        ui::SampleStore other;
+        session::SampleStore other;
         other.setLanes({0, 1, 2});
         fill(other, 0.0, 3.0, [](experiment::Sample& s) { s.x_m += 2e-3; });
         panel().setStore(&store_);

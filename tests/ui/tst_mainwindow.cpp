@@ -8,7 +8,9 @@
 #include <QCheckBox>
 #include <QDockWidget>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QTimer>
 #include <QFile>
 #include <QImage>
 #include <QLineEdit>
@@ -358,9 +360,26 @@ private slots:
         // Higher alpha, lower load-sensing energy (the paper's trade-off).
         const auto energyLs = [&](std::size_t i) { return ex->points()[i].lanes[2].energy_J; };
         QVERIFY(energyLs(0) > energyLs(3));
+        // The point is re-run on a worker thread: loadSweepRun returns at once, a busy bar shows
+        // and the GUI thread keeps serving its timers until the run is shown.
+        int ticks = 0, ticksWhenLoaded = -1;
+        QTimer gui;
+        connect(&gui, &QTimer::timeout, [&] { ++ticks; });
+        gui.start(5);
+        const auto c = connect(&w, &MainWindow::sweepRunLoaded, [&](bool) { ticksWhenLoaded = ticks; });
         QVERIFY(w.loadSweepRun(ex->points()[0].alpha, false));
+        QVERIFY(w.isLoadingSweepRun());
+        QVERIFY(!w.loadSweepRun(ex->points()[1].alpha, false));  // one at a time
+        QVERIFY(w.findChild<QProgressBar*>("connectingProgress")->isVisible());
+        QVERIFY(!w.startRun());  // no live run while a point loads
+        closeDialogs(w, "errorDialog");
+        QTRY_VERIFY_WITH_TIMEOUT(ticksWhenLoaded >= 0, 60000);
+        disconnect(c);
+        QVERIFY2(ticksWhenLoaded > 0, "the GUI thread was blocked by the sweep point's run");
+        QVERIFY(!w.isLoadingSweepRun());
+        QVERIFY(!w.findChild<QProgressBar*>("connectingProgress")->isVisible());
         QCOMPARE(w.store().totalSamples(), std::uint64_t{3 * 15000});
-        QVERIFY(w.loadSweepRun(ex->points()[3].alpha, true));
+        QVERIFY(loadSweepRun(w, ex->points()[3].alpha, true));
         QVERIFY(w.findChild<QLabel*>("overlayLabel")->text().contains("0.9"));
         QVERIFY(totalPoints(w.charts()) > 0);
 

@@ -247,7 +247,7 @@ private slots:
         QVERIFY(log.contains(QRegularExpression("\\d\\d:\\d\\d:\\d\\d\\.\\d{3} · t 1\\.500 s · trip: following error")));
         QVERIFY(log.contains(QRegularExpression("· t \\d+\\.\\d{3} s · pause: paused")));
         const auto& ev = w.shownRun()->events;
-        QVERIFY(std::any_of(ev.begin(), ev.end(), [](const ui::RunEvent& e) { return e.kind == "trip"; }));
+        QVERIFY(std::any_of(ev.begin(), ev.end(), [](const session::RunEvent& e) { return e.kind == "trip"; }));
         auto* list = w.findChild<QListWidget*>("eventLog");
         QVERIFY(list->wordWrap());
         QCOMPARE(list->item(list->count() - 1)->toolTip(), list->item(list->count() - 1)->text());
@@ -318,8 +318,8 @@ private slots:
         QVERIFY(!w.findChild<QLabel*>("hardwareSupplyNote")->isVisibleTo(&w));
 
         // A hardware run's record as the bridge leaves it: one lane, paper-style figures.
-        ui::RunHistory history;
-        auto run = std::make_unique<ui::RunRecord>();
+        session::RunHistory history;
+        auto run = std::make_unique<session::RunRecord>();
         run->experiment = w.experiment();
         run->controller = "absmc";
         run->backend = "modbus://127.0.0.1:1502";

@@ -163,7 +163,7 @@ private slots:
         QFETCH(double, tolerance);
         MainWindow& w = window();
         QVERIFY(runToEnd(w));
-        const ui::SampleStore& store = w.shownRun()->store;
+        const session::SampleStore& store = w.shownRun()->store;
         QCOMPARE(store.laneCount(), 3);
         QVERIFY(w.exportCsv(tmp(file)));
         std::size_t tick = 0;
@@ -322,7 +322,7 @@ private slots:
         std::ofstream(shortExp.toStdString())
             << R"({"id": "short", "duration_s": 0.3, "reference": {"type": "steps", "start_m": 0.05, "moves": [[0.05, 0.1, 0.06]]}})";
         QVERIFY(w.selectExperiment(shortExp));
-        for (int i = 0; i < 10; ++i) QVERIFY(w.loadSweepRun(0.6 + 0.02 * i, false));
+        for (int i = 0; i < 10; ++i) QVERIFY(loadSweepRun(w, 0.6 + 0.02 * i, false));
         QCOMPARE(w.runs().size(), std::size_t{10});
         QVERIFY(w.runs().find(first) == nullptr && w.runs().find(second) == nullptr);
         QCOMPARE(t->rowCount(), 30);

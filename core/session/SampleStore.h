@@ -36,7 +36,7 @@
 
 #include "experiment/Sample.h"
 
-namespace ehss::ui {
+namespace ehss::session {
 
 class SampleStore {
 public:
@@ -114,4 +114,4 @@ private:
     std::uint64_t generation_;
 };
 
-}  // namespace ehss::ui
+}  // namespace ehss::session

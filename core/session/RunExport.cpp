@@ -1,4 +1,4 @@
-#include "RunExport.h"
+#include "session/RunExport.h"
 
 #include <filesystem>
 #include <span>
@@ -7,7 +7,7 @@
 
 #include "io/Recording.h"
 
-namespace ehss::ui {
+namespace ehss::session {
 
 nlohmann::json runExportHeader(const RunRecord& run) {
     nlohmann::json edits = nlohmann::json::array();
@@ -58,4 +58,4 @@ std::size_t exportRun(const std::string& path, const RunRecord& run, const char*
 std::size_t exportRunCsv(const std::string& path, const RunRecord& run) { return exportRun(path, run, ".csv"); }
 std::size_t exportRunMat(const std::string& path, const RunRecord& run) { return exportRun(path, run, ".mat"); }
 
-}  // namespace ehss::ui
+}  // namespace ehss::session

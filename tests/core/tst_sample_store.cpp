@@ -13,7 +13,7 @@
 #include <random>
 #include <vector>
 
-#include "SampleStore.h"
+#include "session/SampleStore.h"
 
 using namespace ehss;
 using experiment::Sample;
@@ -95,7 +95,7 @@ private slots:
         QFETCH(int, history);
         QFETCH(int, bucket);
         QFETCH(int, windows);
-        ui::SampleStore store;
+        session::SampleStore store;
         std::vector<int> supplies;
         for (int l = 0; l < lanes; ++l) supplies.push_back(l);
         store.setLanes(supplies);
@@ -149,7 +149,7 @@ private slots:
     // consecutive kept ones lie in one bucket (the first and last of each are kept), whose
     // maximum is kept and at most a bucket (historyBucketSamples ticks) away.
     void zoomedPastKeepsLocalPeaks() {
-        ui::SampleStore store;
+        session::SampleStore store;
         store.setLanes({0});
         store.setLimits({1000, 800, 10});
         std::mt19937 rng(7);
@@ -189,7 +189,7 @@ private slots:
     // back: each lane is bounded on its own, and one with fewer samples than its window keeps
     // them all at full resolution.
     void stalledLaneDoesNotUnbound() {
-        ui::SampleStore store;
+        session::SampleStore store;
         store.setLanes({0, 1, 2, 3});
         store.setLimits({500, 300, 8});
         std::mt19937 rng(3);
@@ -216,7 +216,7 @@ private slots:
 
     // The default limits bound an 8-hour run at 1 kHz to a fixed size whatever its length.
     void defaultBoundIsSmall() {
-        ui::SampleStore store;
+        session::SampleStore store;
         store.setLanes({0, 1, 2});
         const std::size_t perLane = store.maxKeptPerLane();
         QVERIFY(perLane < 8 * 3600 * 1000 / 100);  // under 1 % of an 8-hour run at 1 kHz
@@ -226,12 +226,12 @@ private slots:
     }
 
     void windowFromRunTime() {
-        QCOMPARE(ui::SampleStore::samplesFor(120.0, 1e-3), std::size_t{120000});
-        QCOMPARE(ui::SampleStore::samplesFor(1e-6, 1e-3), std::size_t{1});
+        QCOMPARE(session::SampleStore::samplesFor(120.0, 1e-3), std::size_t{120000});
+        QCOMPARE(session::SampleStore::samplesFor(1e-6, 1e-3), std::size_t{1});
         for (const auto& [w, ts] : {std::pair{0.0, 1e-3}, std::pair{-1.0, 1e-3}, std::pair{1e6, 1e-3},
                                     std::pair{10.0, 0.0}, std::pair{10.0, std::numeric_limits<double>::quiet_NaN()}}) {
             try {
-                ui::SampleStore::samplesFor(w, ts);
+                session::SampleStore::samplesFor(w, ts);
                 QFAIL("accepted");
             } catch (const std::invalid_argument& e) {
                 const QString m = QString::fromUtf8(e.what());
@@ -239,7 +239,7 @@ private slots:
                          e.what());
             }
         }
-        ui::SampleStore store;
+        session::SampleStore store;
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, store.setLimits({0, 10, 10}));
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, store.setLimits({10, 10, 0}));
     }

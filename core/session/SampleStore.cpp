@@ -1,4 +1,4 @@
-#include "SampleStore.h"
+#include "session/SampleStore.h"
 
 #include <algorithm>
 #include <atomic>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ehss::ui {
+namespace ehss::session {
 
 namespace {
 std::uint64_t nextGeneration() {
@@ -268,4 +268,4 @@ const experiment::Sample* SampleStore::nearest(int lane, double t_s) const {
     return &*it;
 }
 
-}  // namespace ehss::ui
+}  // namespace ehss::session

@@ -1,8 +1,8 @@
-#include "RunHistory.h"
+#include "session/RunHistory.h"
 
 #include <algorithm>
 
-namespace ehss::ui {
+namespace ehss::session {
 
 std::string RunRecord::describe() const {
     return label + ": " + experiment.id + ", " + controller + ", " + backend;
@@ -37,4 +37,4 @@ std::size_t RunHistory::unexportedCount() const {
         std::count_if(runs_.begin(), runs_.end(), [](const auto& r) { return r->hasSamples() && !r->exported; }));
 }
 
-}  // namespace ehss::ui
+}  // namespace ehss::session

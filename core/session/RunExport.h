@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "RunHistory.h"
+#include "session/RunHistory.h"
 
-namespace ehss::ui {
+namespace ehss::session {
 
 // The header's "run" object of an export of run.
 nlohmann::json runExportHeader(const RunRecord& run);
@@ -25,4 +25,4 @@ nlohmann::json runExportHeader(const RunRecord& run);
 std::size_t exportRunCsv(const std::string& path, const RunRecord& run);
 std::size_t exportRunMat(const std::string& path, const RunRecord& run);
 
-}  // namespace ehss::ui
+}  // namespace ehss::session

@@ -13,11 +13,11 @@
 #include <utility>
 #include <vector>
 
-#include "SampleStore.h"
+#include "session/SampleStore.h"
 #include "session/SetupFile.h"
 #include "experiment/ExperimentRunner.h"
 
-namespace ehss::ui {
+namespace ehss::session {
 
 // A run's own event: start, pause, resume, stop, finish, failure, export, trip, re-arm, ...
 struct RunEvent {
@@ -36,7 +36,7 @@ struct RunRecord {
     std::string profile;
     model::ParameterSet params;  // effective at the start (experiment overrides and edits applied)
     SampleStore store;           // the lanes it drove (bounded: SampleStore.h)
-    std::vector<session::ParameterEvent> edits;  // submitted during this run (applied time once known)
+    std::vector<ParameterEvent> edits;  // submitted during this run (applied time once known)
     std::vector<RunEvent> events;
     std::optional<experiment::RunResult> result;
     // Safety trips on the experiment clock, from the trip to its re-arm (+inf: not re-armed):
@@ -74,4 +74,4 @@ private:
     int nextId_ = 1;
 };
 
-}  // namespace ehss::ui
+}  // namespace ehss::session
