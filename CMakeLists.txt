@@ -15,12 +15,23 @@ option(EHSS_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(EHSS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(EHSS_BUILD_GUI "Build the Qt GUI (ui/ and ehss-lab)" ON)
 option(EHSS_BUILD_TESTS "Build the tests" ON)
+option(EHSS_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; the fuzz preset)" OFF)
 
 add_library(ehss_warnings INTERFACE)
 target_compile_options(ehss_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${EHSS_WERROR}>:-Werror>)
 if(EHSS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(EHSS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "EHSS_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  # Every library gets coverage instrumentation and the sanitizers; only the harnesses link
+  # libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -46,8 +57,13 @@ add_subdirectory(core)
 if(EHSS_BUILD_GUI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
-add_subdirectory(app)
-add_subdirectory(packaging)
+if(EHSS_FUZZ)
+  # The harnesses need the core libraries only: no executables, no package.
+  add_subdirectory(tests/fuzz)
+else()
+  add_subdirectory(app)
+  add_subdirectory(packaging)
+endif()
 
 if(EHSS_BUILD_TESTS)
   enable_testing()

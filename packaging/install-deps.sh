@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
   # toolchain
   build-essential cmake ninja-build pkg-config git file dpkg-dev
+  # fuzz preset: clang with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev
   # Qt 6 (Widgets, Charts, SerialBus, Test, translations); Charts needs the OpenGL dev package;
   # qt6-translations-l10n has Qt's own qtbase_de.qm (German standard buttons with --lang de)
   qt6-base-dev qt6-charts-dev qt6-serialbus-dev libqt6opengl6-dev qt6-tools-dev

@@ -462,8 +462,12 @@ void checkShard(const nlohmann::json& doc, const std::string& name) {
     if (doc.contains("sweep")) {
         const auto& sw = doc["sweep"];
         if (!sw.is_object()) bad("/sweep", "an object", sw);
-        if (!sw.contains("total_points") || !sw["total_points"].is_number_unsigned()) {
-            bad("/sweep/total_points", "a whole number >= 0", sw.value("total_points", nlohmann::json()));
+        // A study has at most kMaxPoints points: a larger count would make merge list missing
+        // indices practically forever.
+        if (!sw.contains("total_points") || !sw["total_points"].is_number_unsigned() ||
+            sw["total_points"].get<std::size_t>() > kMaxPoints) {
+            bad("/sweep/total_points", "a whole number in [0, " + std::to_string(kMaxPoints) + "]",
+                sw.value("total_points", nlohmann::json()));
         }
         if (sw.contains("params") && !sw["params"].is_array()) bad("/sweep/params", "an array", sw["params"]);
         for (std::size_t i = 0; sw.contains("params") && i < sw["params"].size(); ++i) {
@@ -545,16 +549,21 @@ std::string sweepCsvRow(const std::vector<std::string>& keys, const nlohmann::js
         std::snprintf(b, sizeof b, "%.9g", v.get<double>());
         return b;
     };
+    // A point read by merge may lack any member (checkShard checks only the types of those it
+    // has): a missing one, or a member of a non-object, is an empty cell.
+    auto at = [](const nlohmann::json& obj, const std::string& key) -> const nlohmann::json& {
+        static const nlohmann::json kNone;
+        if (!obj.is_object()) return kNone;
+        const auto it = obj.find(key);
+        return it == obj.end() ? kNone : *it;
+    };
     std::string r = std::to_string(p["index"].get<std::size_t>());
-    for (const auto& k : keys) r += "," + num(p["values"].value(k, nlohmann::json()));
+    for (const auto& k : keys) r += "," + num(at(at(p, "values"), k));
     for (const char* s : kSupplies) {
-        const bool has = p["supplies"].contains(s);
-        for (const char* m : kMetrics) {
-            r += "," + (has ? num(p["supplies"][s].value(m, nlohmann::json())) : std::string());
-        }
+        for (const char* m : kMetrics) r += "," + num(at(at(at(p, "supplies"), s), m));
     }
-    r += "," + num(p["saving_vs_fixed"].value("vspc", nlohmann::json()));
-    r += "," + num(p["saving_vs_fixed"].value("load_sensing", nlohmann::json()));
+    r += "," + num(at(at(p, "saving_vs_fixed"), "vspc"));
+    r += "," + num(at(at(p, "saving_vs_fixed"), "load_sensing"));
     r += std::string(",") + (p.value("ok", false) ? "1" : "0") + "\n";
     return r;
 }

@@ -1,5 +1,7 @@
 #include "rig/ModbusBackend.h"
 
+#include "rig/ModbusReply.h"
+
 #include <arpa/inet.h>
 #include <netdb.h>
 #include <sys/socket.h>
@@ -210,46 +212,39 @@ IoStatus ModbusBackend::transact(std::uint8_t fc, const std::uint8_t* pdu, int p
             drain();
             return fail(IoStatus::BadReply);
         }
-        if (rc < 8) {
-            setError("modbus://%s:%d: short reply (%d bytes) to function %u", config_.host.c_str(),
-                     config_.port, rc, fc);
-            drain();
-            return fail(IoStatus::BadReply);
-        }
-        const std::uint16_t tid = static_cast<std::uint16_t>((rsp_[0] << 8) | rsp_[1]);
-        const auto behind = static_cast<std::uint16_t>(tid_ - tid);
-        if (tid != tid_ && behind < 1024 && rsp_[2] == 0 && rsp_[3] == 0) {
-            staleReplies_.fetch_add(1, std::memory_order_relaxed);  // a late answer to an old request
-            continue;
-        }
-        if (tid != tid_ || rsp_[2] != 0 || rsp_[3] != 0 || rsp_[6] != req_[6]) {
-            setError("modbus://%s:%d: foreign reply (transaction %u, protocol %u, unit %u; expected %u, 0, %u)",
-                     config_.host.c_str(), config_.port, tid, (rsp_[2] << 8) | rsp_[3], rsp_[6], tid_, req_[6]);
-            drain();
-            return fail(IoStatus::BadReply);
-        }
-        if (rsp_[7] == (fc | 0x80)) {
-            const int code = rc > 8 ? rsp_[8] : 0;
-            setError("modbus://%s:%d: function %u answered with exception %d (%s)", config_.host.c_str(),
-                     config_.port, fc, code, exceptionName(code));
-            return fail(IoStatus::BadReply);
-        }
-        if (rsp_[7] != fc) {
-            setError("modbus://%s:%d: reply has function %u, expected %u", config_.host.c_str(), config_.port,
-                     rsp_[7], fc);
-            drain();
-            return fail(IoStatus::BadReply);
-        }
-        if (expectData >= 0) {
-            if (rc < 9 || rsp_[8] != expectData || rc < 9 + expectData) {
+        const ReplyVerdict v = checkReply(rsp_.data(), rc, req_.data(), expectData);
+        switch (v.check) {
+            case ReplyCheck::Ok:
+                break;
+            case ReplyCheck::Stale:
+                staleReplies_.fetch_add(1, std::memory_order_relaxed);
+                continue;
+            case ReplyCheck::Short:
+                setError("modbus://%s:%d: short reply (%d bytes) to function %u", config_.host.c_str(),
+                         config_.port, rc, fc);
+                break;
+            case ReplyCheck::Foreign:
+                setError("modbus://%s:%d: foreign reply (transaction %u, protocol %d, unit %d; expected %u, 0, %u)",
+                         config_.host.c_str(), config_.port, v.transaction, v.protocol, v.unit, tid_, req_[6]);
+                break;
+            case ReplyCheck::Exception:
+                setError("modbus://%s:%d: function %u answered with exception %d (%s)", config_.host.c_str(),
+                         config_.port, fc, v.exceptionCode, exceptionName(v.exceptionCode));
+                return fail(IoStatus::BadReply);  // a well-formed answer: nothing to drain
+            case ReplyCheck::WrongFunction:
+                setError("modbus://%s:%d: reply has function %d, expected %u", config_.host.c_str(), config_.port,
+                         v.function, fc);
+                break;
+            case ReplyCheck::WrongLength:
                 setError("modbus://%s:%d: reply to function %u carries %d data bytes (%d received), expected %d",
-                         config_.host.c_str(), config_.port, fc, rc >= 9 ? rsp_[8] : -1, rc - 9, expectData);
-                drain();
-                return fail(IoStatus::BadReply);
-            }
-        } else if (rc < 12 || std::memcmp(rsp_.data() + 8, pdu, 4) != 0) {
-            setError("modbus://%s:%d: reply to function %u does not echo the request", config_.host.c_str(),
-                     config_.port, fc);
+                         config_.host.c_str(), config_.port, fc, v.dataBytes, rc - 9, expectData);
+                break;
+            case ReplyCheck::NoEcho:
+                setError("modbus://%s:%d: reply to function %u does not echo the request", config_.host.c_str(),
+                         config_.port, fc);
+                break;
+        }
+        if (v.check != ReplyCheck::Ok) {
             drain();
             return fail(IoStatus::BadReply);
         }
@@ -271,9 +266,7 @@ IoStatus ModbusBackend::readBlock(RegisterType table) noexcept {
     const IoStatus st = transact(fc, pdu, 4, 2 * b.count);
     if (st != IoStatus::Ok) return st;
     auto& image = table == RegisterType::Holding ? holding_ : input_;
-    for (int i = 0; i < b.count; ++i) {
-        image[static_cast<std::size_t>(i)] = static_cast<std::uint16_t>((rsp_[9 + 2 * i] << 8) | rsp_[10 + 2 * i]);
-    }
+    decodeRegisters(rsp_.data(), b.count, image.data());
     return st;
 }
 
@@ -323,12 +316,7 @@ IoStatus ModbusBackend::cycle(bool withWrite) noexcept {
             pdu[10 + 2 * i] = static_cast<std::uint8_t>(outputs_[static_cast<std::size_t>(i)] & 0xFF);
         }
         st = transact(static_cast<std::uint8_t>(Fc::ReadWrite), pdu, 9 + 2 * w.count, 2 * r.count);
-        if (st == IoStatus::Ok) {
-            for (int i = 0; i < r.count; ++i) {
-                holding_[static_cast<std::size_t>(i)] =
-                    static_cast<std::uint16_t>((rsp_[9 + 2 * i] << 8) | rsp_[10 + 2 * i]);
-            }
-        }
+        if (st == IoStatus::Ok) decodeRegisters(rsp_.data(), r.count, holding_.data());
     } else {
         if (withWrite) {
             std::uint8_t pdu[5 + 2 * 128];

@@ -3,6 +3,8 @@
 // Carlo inside the parameter's range, and the Pareto summary.
 #include <QtTest>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "experiment/Sweep.h"
@@ -147,6 +149,36 @@ private slots:
         other["sweep"]["total_points"] = 7;
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
                                  experiment::mergeSweepDocuments({shards[0], other}, {"1", "x"}));
+    }
+
+    // A shard claiming more points than a study can have is refused, not listed as 1e15
+    // missing indices (found by fuzz_merge: merge ran until it ran out of memory).
+    void mergeRefusesAnImpossiblePointCount() {
+        const auto doc = nlohmann::json::parse(R"({"sweep": {"total_points": 1000000000000000}, "points": []})");
+        try {
+            experiment::mergeSweepDocuments({doc}, {"shard.json"});
+            QFAIL("accepted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).startsWith("shard.json: /sweep/total_points must be a whole number in [0, 100000]"),
+                     e.what());
+        }
+        auto ok = doc;
+        ok["sweep"]["total_points"] = 2;
+        QCOMPARE(experiment::mergeSweepDocuments({ok}, {"shard.json"})["missing"], nlohmann::json({0, 1}));
+    }
+
+    // A merged point without values, supplies or savings (or with a supply that is no object)
+    // gives empty CSV cells (found by fuzz_merge: the const operator[] of a missing key
+    // failed its assertion, undefined behaviour in a release build).
+    void csvRowOfAPointWithMissingMembers() {
+        const auto bare = nlohmann::json::parse(R"({"index": 3})");
+        const std::string row = experiment::sweepCsvRow({"vspc.alpha"}, bare);
+        QVERIFY2(row.rfind("3,,", 0) == 0 && row.size() >= 3 && row.substr(row.size() - 3) == ",0\n", row.c_str());
+        const std::string header = experiment::sweepCsvHeader({"vspc.alpha"});
+        QCOMPARE(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
+        const auto odd = nlohmann::json::parse(R"({"index": 1, "ok": true, "supplies": {"vspc": 5}, "values": {}})");
+        const std::string oddRow = experiment::sweepCsvRow({"vspc.alpha"}, odd);
+        QVERIFY2(oddRow.rfind("1,,", 0) == 0 && oddRow.substr(oddRow.size() - 3) == ",1\n", oddRow.c_str());
     }
 
     void monteCarloSeededAndInRange() {

@@ -14,6 +14,7 @@
 #include "model/Parameters.h"
 #include "rig/BackendFactory.h"
 #include "rig/ModbusBackend.h"
+#include "rig/ModbusReply.h"
 #include "rig/RegisterMap.h"
 #include "rig/SafetySupervisor.h"
 
@@ -261,6 +262,47 @@ private slots:
         } catch (const rig::RegisterMapError& e) {
             QVERIFY2(QString(e.what()).startsWith(path + ": ") && QString(e.what()).contains(expected), e.what());
             QVERIFY2(!QString(e.what()).contains("json.exception"), e.what());
+        }
+    }
+
+    // The reply checks of the Modbus backend (rig/ModbusReply.h), on frames built by hand: the
+    // request is transaction 0x0102, unit 1, FC3 reading 2 registers from address 0.
+    void modbusReplyChecks_data() {
+        QTest::addColumn<QByteArray>("reply");
+        QTest::addColumn<int>("expectData");
+        QTest::addColumn<int>("check");
+        using C = rig::ReplyCheck;
+        const QByteArray ok("\x01\x02\x00\x00\x00\x07\x01\x03\x04\x12\x34\xAB\xCD", 13);
+        QTest::newRow("ok") << ok << 4 << int(C::Ok);
+        QTest::newRow("short") << ok.left(7) << 4 << int(C::Short);
+        QTest::newRow("one byte missing") << ok.left(12) << 4 << int(C::WrongLength);
+        QTest::newRow("byte count 6") << QByteArray(ok).replace(8, 1, "\x06", 1) << 4 << int(C::WrongLength);
+        QTest::newRow("stale") << QByteArray(ok).replace(1, 1, "\x01", 1) << 4 << int(C::Stale);
+        QTest::newRow("future transaction") << QByteArray(ok).replace(1, 1, "\x03", 1) << 4 << int(C::Foreign);
+        QTest::newRow("protocol 1") << QByteArray(ok).replace(3, 1, "\x01", 1) << 4 << int(C::Foreign);
+        QTest::newRow("unit 2") << QByteArray(ok).replace(6, 1, "\x02", 1) << 4 << int(C::Foreign);
+        QTest::newRow("function 4") << QByteArray(ok).replace(7, 1, "\x04", 1) << 4 << int(C::WrongFunction);
+        QTest::newRow("exception") << QByteArray("\x01\x02\x00\x00\x00\x03\x01\x83\x02", 9) << 4
+                                   << int(C::Exception);
+        QTest::newRow("write echoed") << QByteArray("\x01\x02\x00\x00\x00\x06\x01\x03\x00\x00\x00\x02", 12)
+                                      << -1 << int(C::Ok);
+        QTest::newRow("write not echoed") << QByteArray("\x01\x02\x00\x00\x00\x06\x01\x03\x00\x00\x00\x03", 12)
+                                          << -1 << int(C::NoEcho);
+    }
+    void modbusReplyChecks() {
+        QFETCH(QByteArray, reply);
+        QFETCH(int, expectData);
+        QFETCH(int, check);
+        const std::uint8_t request[12] = {0x01, 0x02, 0, 0, 0, 6, 1, 3, 0, 0, 0, 2};
+        const auto v = rig::checkReply(reinterpret_cast<const std::uint8_t*>(reply.constData()),
+                                       static_cast<int>(reply.size()), request, expectData);
+        QCOMPARE(int(v.check), check);
+        if (v.check == rig::ReplyCheck::Exception) QCOMPARE(v.exceptionCode, 2);
+        if (v.check == rig::ReplyCheck::Ok && expectData > 0) {
+            std::uint16_t regs[2] = {};
+            rig::decodeRegisters(reinterpret_cast<const std::uint8_t*>(reply.constData()), 2, regs);
+            QCOMPARE(regs[0], std::uint16_t(0x1234));
+            QCOMPARE(regs[1], std::uint16_t(0xABCD));
         }
     }
 
