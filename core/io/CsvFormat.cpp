@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/RecordFormat.h"
+#include "model/JsonFile.h"
 
 namespace ehss::io {
 
@@ -90,12 +91,9 @@ void readCsvRecording(const std::string& path, bool& complete, const HeaderCallb
     if (!in) throw std::invalid_argument(path + ": cannot open recording");
     std::string line, headerText;
     while (std::getline(in, line) && line.rfind("#", 0) == 0) headerText += line.substr(line.size() > 1 ? 2 : 1) + "\n";
-    nlohmann::json header;
-    try {
-        header = nlohmann::json::parse(headerText);
-    } catch (const std::exception& e) {
-        throw std::invalid_argument(path + ": bad JSON header block (" + std::string(e.what()) + ")");
-    }
+    // The model's JSON boundary: nesting depth and numbers checked, the position named, no raw
+    // library message (lines count from the file's first, columns from after "# ").
+    const nlohmann::json header = model::parseJsonText(headerText, path + ": JSON header block");
     std::vector<std::string> columns;
     {
         std::stringstream ss(line);

@@ -16,6 +16,7 @@
 #include <matio.h>
 
 #include "io/RecordFormat.h"
+#include "model/JsonFile.h"
 
 namespace ehss::io {
 
@@ -367,12 +368,11 @@ void readMatRecording(const std::string& path, bool& complete, const HeaderCallb
     MatFile f;
     f.mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
     if (!f.mat) throw std::invalid_argument(path + ": not a readable MAT file");
-    nlohmann::json header;
-    try {
-        header = nlohmann::json::parse(readChar(f.mat, "header_json"));
-    } catch (const std::exception&) {
+    const std::string headerText = readChar(f.mat, "header_json");
+    if (headerText.empty()) {
         throw std::invalid_argument(path + ": no valid 'header_json' variable (not an ehss-lab recording)");
     }
+    const nlohmann::json header = model::parseJsonText(headerText, path + ": header_json");
     std::vector<std::string> columns;
     {
         const std::string names = readChar(f.mat, "signal_names");

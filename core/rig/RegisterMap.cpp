@@ -186,7 +186,7 @@ SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
         else if (id == SignalId::Status) check(kStatusFields, std::size(kStatusFields));
         else check(kPlainFields, std::size(kPlainFields));
         if (!known) {
-            throw RegisterMapError(where + ": unknown field '" + it.key() + "'; allowed: " + allowed);
+            throw RegisterMapError(where + ": unknown field '" + model::quoteCapped(it.key()) + "'; allowed: " + allowed);
         }
     }
     SignalMap s;
@@ -418,7 +418,7 @@ RegisterMap RegisterMap::fromJson(const json& j, const std::string& src) {
     for (auto it = j.begin(); it != j.end(); ++it) {
         static const char* kTop[] = {"format", "version", "device", "unit_id", "signals", "safety", "description"};
         if (std::find(std::begin(kTop), std::end(kTop), it.key()) == std::end(kTop)) {
-            fail(src, "unknown top-level key '" + it.key() +
+            fail(src, "unknown top-level key '" + model::quoteCapped(it.key()) +
                           "'; allowed: format, version, device, unit_id, signals, safety, description");
         }
     }
@@ -450,7 +450,7 @@ RegisterMap RegisterMap::fromJson(const json& j, const std::string& src) {
         if (idx < 0) {
             std::string all;
             for (int i = 0; i < kSignalCount; ++i) all += (i ? ", " : "") + std::string(kNames[i]);
-            fail(src, "unknown signal '" + it.key() + "'; allowed: " + all);
+            fail(src, "unknown signal '" + model::quoteCapped(it.key()) + "'; allowed: " + all);
         }
         m.entries[idx] = parseSignal(static_cast<SignalId>(idx), it.value(), src);
     }

@@ -249,6 +249,9 @@ private slots:
         QTest::newRow("csv format not a string") << "format-number.csv" << "not an ehss-lab recording";
         QTest::newRow("csv duplicate supply") << "twice.csv" << "listed twice";
         QTest::newRow("csv trailer row count") << "trailer.csv" << "the trailer says 3 rows, the file holds 2";
+        // Through the model's JSON boundary (model/JsonFile.h), not a raw library message.
+        QTest::newRow("csv header number overflows") << "overflow.csv" << "number '1e400' does not fit a double";
+        QTest::newRow("csv header nested 50000 deep") << "deep.csv" << "nesting deeper than 64 levels";
     }
     void replayRejectsBadRecordings() {
         QFETCH(QString, name);
@@ -284,6 +287,12 @@ private slots:
             auto h = fixed;
             h["supplies"] = {"fixed", "fixed"};
             writeCsv(path, h, fixedCols, {fixedRow});
+        } else if (name == "overflow.csv" || name == "deep.csv") {
+            std::FILE* f = std::fopen(path.c_str(), "w");
+            if (name == "overflow.csv") std::fputs("# {\"format\": \"ehss-lab recording 1\", \"sample_time_s\": 1e400}\n", f);
+            else std::fputs(("# " + std::string(50000, '[') + "\n").c_str(), f);
+            std::fputs("t_s,xd_m\n0,0\n", f);
+            std::fclose(f);
         } else if (name == "trailer.csv") {
             writeCsv(path, fixed, fixedCols, {fixedRow, fixedRow}, false);
             std::FILE* f = std::fopen(path.c_str(), "a");

@@ -163,7 +163,7 @@ private slots:
                      e.what());
         }
         auto ok = doc;
-        ok["sweep"]["total_points"] = 2;
+        ok["sweep"]["total_points"] = 2u;  // unsigned, as parsed from a file
         QCOMPARE(experiment::mergeSweepDocuments({ok}, {"shard.json"})["missing"], nlohmann::json({0, 1}));
     }
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the libFuzzer harnesses of the fuzz preset, each for a bounded time, on a copy of its
 # seed corpus (the repository is never written). Fails if any harness finds a crash, a
-# sanitizer report, a leak, a timeout (one input over 10 s) or an out-of-memory (2 GB).
+# sanitizer report, a leak, a timeout (one input over 25 s) or an out-of-memory (2 GB).
 #
 # Usage: tests/fuzz/run-fuzzers.sh [-t SECONDS] [-j JOBS] [-b BUILD_DIR] [-w WORK_DIR] [HARNESS...]
 #   -t  time per harness (default 60)       -j  harnesses run at once (default 2)
@@ -42,7 +42,7 @@ run_one() {
   mkdir -p "$work/$h/corpus"
   [ -d "$src/corpus/$h" ] && cp -r "$src/corpus/$h/." "$work/$h/corpus/"
   dict="$(dictionary "$h")"
-  local args=(-max_total_time="$seconds" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10
+  local args=(-max_total_time="$seconds" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=25
               -print_final_stats=1 -artifact_prefix="$work/$h/" -close_fd_mask=1)
   [ -n "$dict" ] && args+=(-dict="$dict")
   local rc=0

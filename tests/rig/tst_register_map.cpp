@@ -175,6 +175,12 @@ private slots:
         QTest::newRow("wrong format tag") << "/format" << "\"modbus\"" << "'format'|ehss-register-map";
         QTest::newRow("raw not a pair") << "/signals/p1/raw" << "[0]" << "signal 'p1'|two-element array";
         QTest::newRow("valid band inverted") << "/signals/p1/valid" << "[10, 0]" << "signal 'p1'|'valid'|low < high";
+        // Names of 8 kB are quoted capped at 80 characters (found by fuzz_register_map).
+        const QString longName(8192, 'x');
+        const QString capped = QString(80, 'x') + "...'";
+        QTest::newRow("8 kB signal name") << "/signals/" + longName << "{}" << "unknown signal '" + capped;
+        QTest::newRow("8 kB field name") << "/signals/p1/" + longName << "1" << "signal 'p1'|unknown field '" + capped;
+        QTest::newRow("8 kB top-level key") << "/" + longName << "1" << "unknown top-level key '" + capped;
     }
     void badMaps() {
         QFETCH(QString, path);
@@ -190,7 +196,8 @@ private slots:
         } catch (const rig::RegisterMapError& e) {
             const QString msg = QString::fromUtf8(e.what());
             QVERIFY2(msg.startsWith("bad.json"), qPrintable(msg));
-            for (const QString& part : expect.split('|')) QVERIFY2(msg.contains(part), qPrintable(msg + "  [missing: " + part + "]"));
+            QVERIFY2(msg.size() < 1024, qPrintable(msg.left(300)));
+            for (const QString& part : expect.split('|')) QVERIFY2(msg.contains(part), qPrintable(msg.left(300) + "  [missing: " + part + "]"));
         }
     }
 
