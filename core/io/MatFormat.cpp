@@ -158,12 +158,29 @@ matvar_t* paramsStruct(const nlohmann::json& params) {
     return top;
 }
 
-// A real char variable's text; empty if it is missing or of another kind.
-std::string readChar(mat_t* mat, const char* name) {
+// Characters a char variable of a recording may hold (header_json and signal_names take a few kB).
+constexpr std::size_t kMaxCharVariable = std::size_t{16} << 20;
+
+// A real char variable's text; empty if it is missing or of another kind. Its size is checked
+// from the variable's info before matio reads (and allocates) its data: a few kB of compressed
+// file can declare gigabytes (found by fuzz_recording_mat: out of memory).
+std::string readChar(mat_t* mat, const char* name, const std::string& path) {
+    {
+        MatVar info(Mat_VarReadInfo(mat, name));
+        if (!info.v || info.v->class_type != MAT_C_CHAR || info.v->rank != 2) return {};
+        const std::size_t rows = info.v->dims[0], cols = info.v->dims[1];
+        if (rows != 0 && cols > kMaxCharVariable / rows) {
+            throw std::invalid_argument(path + ": '" + name + "' declares " + std::to_string(rows) + " x " +
+                                        std::to_string(cols) + " characters; at most " +
+                                        std::to_string(kMaxCharVariable) + " are allowed");
+        }
+    }
     MatVar v(Mat_VarRead(mat, name));
     if (!v.v || v.v->class_type != MAT_C_CHAR || v.v->isComplex || !v.v->data) return {};
     if (v.v->data_size != 1 && v.v->data_size != 2) return {};
-    const std::size_t n = v.v->nbytes / static_cast<std::size_t>(v.v->data_size);
+    // The characters the dimensions declare (checked above), never more than the data holds.
+    const std::size_t n = std::min(v.v->nbytes / static_cast<std::size_t>(v.v->data_size),
+                                   v.v->rank == 2 ? v.v->dims[0] * v.v->dims[1] : std::size_t{0});
     std::string s;
     if (v.v->data_size == 1) {
         s.assign(static_cast<const char*>(v.v->data), n);
@@ -368,14 +385,14 @@ void readMatRecording(const std::string& path, bool& complete, const HeaderCallb
     MatFile f;
     f.mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
     if (!f.mat) throw std::invalid_argument(path + ": not a readable MAT file");
-    const std::string headerText = readChar(f.mat, "header_json");
+    const std::string headerText = readChar(f.mat, "header_json", path);
     if (headerText.empty()) {
         throw std::invalid_argument(path + ": no valid 'header_json' variable (not an ehss-lab recording)");
     }
     const nlohmann::json header = model::parseJsonText(headerText, path + ": header_json");
     std::vector<std::string> columns;
     {
-        const std::string names = readChar(f.mat, "signal_names");
+        const std::string names = readChar(f.mat, "signal_names", path);
         if (names.empty()) throw std::invalid_argument(path + ": no 'signal_names' variable");
         std::size_t s = 0;
         for (;;) {
