@@ -88,6 +88,7 @@ struct CsvData {
 CsvData parseRows(std::string_view text, const std::string& source) {
     static constexpr const char* kColumnName[2] = {"time", "position"};
     static constexpr const char* kColumnUnit[2] = {"s", "m"};
+    static constexpr double kLimit[2] = {1e9, 100.0};
     constexpr std::string_view kBom = "\xEF\xBB\xBF";
     if (text.substr(0, kBom.size()) == kBom) text.remove_prefix(kBom.size());
 
@@ -130,6 +131,14 @@ CsvData parseRows(std::string_view text, const std::string& source) {
                 throw std::invalid_argument(where + kColumnName[k] + " " + quote(fields[k]) + " " +
                                             kColumnUnit[k] +
                                             " is not finite (NaN and Inf are not allowed)");
+            }
+            // Beyond these the spline's arithmetic overflows (found by fuzz_csv_reference: samples
+            // 1e105 s apart gave NaN positions); no cylinder is 100 m long, and the experiment's
+            // duration cap (86400 s) judges the last time.
+            if (std::abs(values[k]) > kLimit[k]) {
+                throw std::invalid_argument(where + kColumnName[k] + " " + quote(fields[k]) + " " +
+                                            kColumnUnit[k] + " is outside [-" + formatNumber(kLimit[k]) + ", " +
+                                            formatNumber(kLimit[k]) + "] " + kColumnUnit[k]);
             }
         }
         if (!data.time_s.empty() && !(values[0] > data.time_s.back())) {

@@ -442,6 +442,12 @@ void TestReference::csvBadInput_data() {
     QTest::newRow("non-numeric position") << "t,x\n0,0\n1,abc\n2,0\n3,0\n"
                                           << "bad.csv:3:"
                                           << "not a number";
+    QTest::newRow("time beyond a day") << "0,0\n0.5,0.2\n0.75,0.22\n8e105,0.2\n"
+                                       << "bad.csv:4:"
+                                       << "time '8e105' s is outside [-1e+09, 1e+09] s";
+    QTest::newRow("position beyond 100 m") << "0,0\n1,0\n2,1e5\n3,0\n"
+                                           << "bad.csv:3:"
+                                           << "position '1e5' m is outside [-100, 100] m";
     QTest::newRow("non-numeric time") << "0,0\n1,0\n\n2s,0\n3,0\n"
                                       << "bad.csv:4:"
                                       << "not a number";

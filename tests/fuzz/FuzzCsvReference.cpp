@@ -1,6 +1,7 @@
 // fuzz_csv_reference: a reference CSV (time s, position m) as an experiment's "csv" reference
 // and ehss-cli run FILE.csv read it; the first input byte picks the smoothing (0 or a cutoff).
 // An accepted reference must evaluate to finite values at its ends and between samples.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string text(fuzz::asText(data + 1, size - 1));
     fuzz::expectSuccessOrBadInput([&] {
         const auto ref = experiment::parseCsvReference(text, "reference.csv", spec);
-        const double T = ref->duration_s();
+        // A run evaluates the reference at most over one day (the experiments' duration cap).
+        const double T = std::min(ref->duration_s(), 86400.0);
         for (double t : {-1.0, 0.0, 0.37 * T, T, T + 1.0}) {
             const auto s = ref->evaluate(t);
             if (!std::isfinite(s.position_m) || !std::isfinite(s.velocity_m_s) || !std::isfinite(s.accel_m_s2) ||
