@@ -67,6 +67,9 @@ public:
     // Drain now (also called by the timer).
     void drain();
 
+    // The current (or last) run's session: its request (recording path) and, once ended, its
+    // recording's outcome (recordError, recordedRows). nullptr before the first run.
+    const session::Session* session() const { return session_.get(); }
     const experiment::RunResult* result() const { return ended_ && session_ ? &session_->result() : nullptr; }
     // Frame statistics of the current run: wall time of each drain + redraw (s).
     const std::vector<double>& frameTimes() const { return frameTimes_; }

@@ -124,6 +124,7 @@ public:
     // sweepRunLoaded(ok) then. Returns false if refused (a live run is active or starting, or
     // another point is loading); the GUI thread never waits for the simulation.
     bool loadSweepRun(double alpha, bool asOverlay);
+    QString recordingsFolder() const;  // where rig runs are recorded (hardwareRecordingPath)
     bool isLoadingSweepRun() const { return sweepLoad_.joinable(); }
 
     bool hasUnsavedRecording() const { return runs_.unexportedCount() > 0; }
@@ -242,6 +243,10 @@ private:
     QProgressBar* connectingBar_ = nullptr;  // busy: a rig connecting, a sweep point loading
     void showConnecting(bool on);
     void showBusy(const QString& text);  // empty: hide
+    // Where every rig run is recorded at full rate: the setting recordings/folder, by default
+    // the application's data folder + /recordings; a new rig-run-DATE-TIME.mat in it, or empty
+    // (after the error dialog) when the folder cannot be made.
+    QString hardwareRecordingPath();
     // The sweep point being re-run (loadSweepRun): its worker, joined when its result is taken
     // on the GUI thread (finishSweepLoad) or by the destructor.
     std::thread sweepLoad_;

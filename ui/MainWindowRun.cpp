@@ -4,11 +4,15 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDateTime>
+#include <QDir>
+#include <QFileInfo>
 #include <QFileDialog>
 #include <QListWidget>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <cmath>
@@ -91,6 +95,12 @@ bool MainWindow::startRun() {
     req.rig = rig_;
     req.speed = speed_;
     req.pauseAt_s = breakpoint_s_;
+    if (run->hardware()) {
+        // Every rig run is recorded at full rate (the store keeps a bounded window and history).
+        const QString path = hardwareRecordingPath();
+        if (path.isEmpty()) return false;  // refused, the folder named
+        req.recordPath = run->recordingPath = path.toStdString();
+    }
     // A new run starts untripped; its first drain (inside begin) may already show its approach.
     banner_->clearTrip();
     banner_->showPhase({});
@@ -168,10 +178,32 @@ void MainWindow::finishStart(std::unique_ptr<session::RunRecord> run) {
                                           .arg(rec.store.laneCount())
                                           .arg(speed_ == 0.0 ? tr("as fast as possible") : QString("%1x").arg(speed_)),
              -bridge_->status().approach_s);
+    if (!rec.recordingPath.empty()) {
+        logEvent(QStringLiteral("record"), tr("recording the run at full rate to %1").arg(QString::fromStdString(rec.recordingPath)));
+    }
     starting_ = false;
     onPhaseChanged(static_cast<int>(bridge_->status().phase));
     refreshRuns();
     updateActions();
+}
+
+QString MainWindow::recordingsFolder() const {
+    const QString fallback = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + "/recordings";
+    return settings_->value("recordings/folder", fallback).toString();
+}
+
+QString MainWindow::hardwareRecordingPath() {
+    const QString dir = recordingsFolder();
+    if (!QDir().mkpath(dir)) {
+        showError(tr("Cannot start the run"),
+                  tr("The recordings folder %1 cannot be created; every rig run is recorded there (setting "
+                     "recordings/folder).").arg(dir));
+        return {};
+    }
+    const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss");
+    QString path = QDir(dir).filePath(QStringLiteral("rig-run-%1.mat").arg(stamp));
+    for (int i = 2; QFileInfo::exists(path); ++i) path = QDir(dir).filePath(QStringLiteral("rig-run-%1-%2.mat").arg(stamp).arg(i));
+    return path;
 }
 
 bool MainWindow::askHardwareStart() {
@@ -283,6 +315,21 @@ void MainWindow::onRunEnded(bool ok, const QString& message) {
         rec->result = *bridge_->result();
         if (!ok) logEvent(QStringLiteral("failure"), tr("run failed: %1").arg(message));
     }
+    QString recordingFailure;
+    if (rec && !rec->recordingPath.empty() && bridge_->session()) {
+        const session::Session& se = *bridge_->session();
+        const QString path = QString::fromStdString(rec->recordingPath);
+        if (se.recordError().empty()) {
+            rec->exported = true;  // the full-rate record is on disk: nothing to lose on close
+            logEvent(QStringLiteral("record"), tr("recorded %1 rows to %2 (%3 samples dropped)")
+                                                  .arg(se.recordedRows()).arg(path).arg(se.recordDropped()));
+        } else {
+            recordingFailure = tr("The recording %1 is incomplete: %2 (%3 rows are on disk).")
+                                   .arg(path, QString::fromStdString(se.recordError()))
+                                   .arg(se.recordedRows());
+            logEvent(QStringLiteral("failure"), recordingFailure);
+        }
+    }
     recordingId_ = 0;
     tuning_->setRunning(false);
     if (rec && shownId_ == rec->id) displayRun(rec);  // the paper-style estimates are known now
@@ -290,6 +337,7 @@ void MainWindow::onRunEnded(bool ok, const QString& message) {
     redrawNow();
     updateActions();
     if (!ok) showError(tr("Run failed"), message);
+    else if (!recordingFailure.isEmpty()) showError(tr("Recording failed"), recordingFailure, "recordingErrorDialog");
     else statusBar()->showMessage(tr("run finished"), 5000);
 }
 

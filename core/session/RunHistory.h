@@ -43,6 +43,9 @@ struct RunRecord {
     // shaded on the charts even where a communication loss left no samples.
     std::vector<std::pair<double, double>> trips;
     bool exported = false;
+    // The full-rate recording on disk of a hardware run (ehss-lab records every rig run), or
+    // empty; the store above keeps a bounded window and history only (SampleStore.h).
+    std::string recordingPath;
 
     bool hardware() const { return backend != "sim"; }
     bool hasSamples() const { return store.totalSamples() > 0; }

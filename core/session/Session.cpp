@@ -89,7 +89,10 @@ Session::Session(RunRequest request) : request_(std::move(request)), url_(Backen
         info.sampleTime_s = params_.get("control.sample_time");
         info.supplies = request_.runner.supplies;
         info.params = params_;
-        recorder_ = std::make_unique<io::Recorder>(request_.recordPath, info);
+        // A rig's recording is fed from the drain (the GUI thread, or the CLI's): it drops and
+        // counts rather than hold that thread up; a batch run waits for its writer instead.
+        recorder_ = std::make_unique<io::Recorder>(request_.recordPath, info,
+                                                   hardware() ? io::RingFullPolicy::Drop : io::RingFullPolicy::Wait);
     }
 }
 
@@ -105,6 +108,7 @@ const rig::Backend& Session::backend() const {
 }
 
 std::uint64_t Session::recordedRows() const { return recorder_ ? recorder_->rowsWritten() : 0; }
+std::uint64_t Session::recordDropped() const { return recorder_ ? recorder_->dropped() : 0; }
 
 void Session::start() {
     if (live_) throw std::logic_error("session: start() called twice");
@@ -218,6 +222,7 @@ nlohmann::json Session::hardwareJson() const {
         hwj["recording"] = {{"path", request_.recordPath},
                             {"rows", recorder_->rowsWritten()},
                             {"samples_dropped_by_loop_ring", st.samplesDropped},
+                            {"samples_dropped_by_recorder", recorder_->dropped()},
                             {"error", nullIfEmpty(recordError_)}};
     }
     rig::LinkStats ls;

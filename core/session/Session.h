@@ -97,6 +97,7 @@ public:
     const experiment::RunResult& result() const { return result_; }
     const std::string& recordError() const { return recordError_; }  // empty: complete or none
     std::uint64_t recordedRows() const;
+    std::uint64_t recordDropped() const;  // samples the recording's ring had no room for
     // The run's JSON object (the keys of `ehss-cli run --json`).
     nlohmann::json resultJson() const;
     // The one JSON object of a run whose rig never started.

@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     w.resize(1280, 800);
     w.show();
     QTest::qWait(50);
-    ui::Setup s = w.currentSetup();
+    session::Setup s = w.currentSetup();
     s.experiment = {{"reference", {{"type", "builtin"}, {"id", "harmonic"}}}, {"duration_s", duration}};
     s.speed = 0.0;  // as fast as possible
     if (lanes == 1.0) s.supplies = {model::SupplyKind::LoadSensing};

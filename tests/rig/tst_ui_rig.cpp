@@ -28,6 +28,7 @@
 
 #include "LoopBridge.h"
 #include "MainWindow.h"
+#include "io/Recording.h"
 #include "RigConnectionDialog.h"
 #include "RigTestSupport.h"
 #include "RunBanner.h"
@@ -90,6 +91,7 @@ private slots:
         auto rigProc = startRig({"--supply", "load_sensing"});
         QTemporaryDir dir;
         QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+        settings.setValue("recordings/folder", dir.filePath("recordings"));  // made by the start
         ui::MainWindow w(&settings);
         w.setDiscardOnClose(true);
         w.show();
@@ -167,6 +169,28 @@ private slots:
               maxErr * 1e3, static_cast<unsigned long long>(link.transactions), link.roundTripP99_s * 1e3);
         QVERIFY(n >= 1500);
         QVERIFY2(maxErr < 5e-3, qPrintable(QString::number(maxErr)));
+
+        // Every rig run is recorded at full rate on disk: a complete recording of every tick
+        // the store saw, named in the event log, and the run counts as saved.
+        QVERIFY(!w.runs().empty());
+        const session::RunRecord* run = &w.runs().at(w.runs().size() - 1);
+        QVERIFY(!run->recordingPath.empty());
+        QVERIFY2(QString::fromStdString(run->recordingPath).startsWith(dir.filePath("recordings")),
+                 run->recordingPath.c_str());
+        std::size_t rows = 0;
+        double lastT = -1e9;
+        const auto rec = io::readRecording(run->recordingPath, [&](const std::vector<std::string>&, const double* row) {
+            ++rows;
+            lastT = row[0];
+        });
+        QVERIFY(rec.complete);
+        QCOMPARE(rec.info.supplies.size(), std::size_t{1});
+        QCOMPARE(rec.info.supplies[0], model::SupplyKind::LoadSensing);
+        QCOMPARE(rows, n);  // the short run fits the store's full-resolution window
+        QCOMPARE(lastT, samples.back().t_s);
+        QVERIFY(!w.hasUnsavedRecording());
+        QVERIFY2(w.eventLogLines().join("\n").contains("recorded " + QString::number(rows) + " rows"),
+                 qPrintable(w.eventLogLines().join("\n")));
     }
 
     // A rig resting at 300 mm: the run approaches x_d(0) = 50 mm first (banner, state, shaded
