@@ -1114,6 +1114,42 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>restored from the last session (differ from the defaults): %1</source>
         <translation>aus der letzten Sitzung wiederhergestellt (abweichend von der Voreinstellung): %1</translation>
     </message>
+    <message>
+        <source>A sweep point is loading; start when it is shown.</source>
+        <translation>Ein Studienpunkt wird geladen; starten Sie, sobald er angezeigt wird.</translation>
+    </message>
+    <message>
+        <source>Connecting to %1 ...</source>
+        <translation>Verbinde mit %1 ...</translation>
+    </message>
+    <message>
+        <source>recording the run at full rate to %1</source>
+        <translation>Lauf wird mit voller Rate aufgezeichnet nach %1</translation>
+    </message>
+    <message>
+        <source>The recordings folder %1 cannot be created; every rig run is recorded there (setting recordings/folder).</source>
+        <translation>Der Aufzeichnungsordner %1 kann nicht angelegt werden; jeder Prüfstandslauf wird dort aufgezeichnet (Einstellung recordings/folder).</translation>
+    </message>
+    <message>
+        <source>recorded %1 rows to %2 (%3 samples dropped)</source>
+        <translation>%1 Zeilen nach %2 aufgezeichnet (%3 Abtastwerte verworfen)</translation>
+    </message>
+    <message>
+        <source>The recording %1 is incomplete: %2 (%3 rows are on disk).</source>
+        <translation>Die Aufzeichnung %1 ist unvollständig: %2 (%3 Zeilen sind auf der Festplatte).</translation>
+    </message>
+    <message>
+        <source>Recording failed</source>
+        <translation>Aufzeichnung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>a sweep point is loading; try again when it is shown</source>
+        <translation>ein Studienpunkt wird geladen; erneut versuchen, sobald er angezeigt wird</translation>
+    </message>
+    <message>
+        <source>Loading sweep point %1 ...</source>
+        <translation>Lade Studienpunkt %1 ...</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::RigConnectionDialog</name>
