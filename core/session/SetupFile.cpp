@@ -1,5 +1,6 @@
 #include "session/SetupFile.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -27,7 +28,7 @@ nlohmann::json setupToJson(const Setup& s) {
     j["profile"] = s.profile;
     j["backend"] = s.backend;
     j["rig"] = {{"register_map", s.rig.registerMapFile},
-                {"reply_timeout_ms", s.rig.replyTimeout_s * 1e3},
+                {"reply_timeout_ms", std::round(s.rig.replyTimeout_s * 1e6) / 1e3},  // whole us: reads back as saved
                 {"unit_id", s.rig.unitId}};
     j["speed"] = s.speed;
     j["parameters"] = s.params.toJson();
@@ -52,7 +53,7 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
         bool known = false;
         for (const char* k : kKeys) known = known || it.key() == k;
         if (!known) {
-            throw SetupError(src + ": unknown key '" + it.key() +
+            throw SetupError(src + ": unknown key '" + model::quoteCapped(it.key()) +
                              "'; allowed: format, version, experiment, controller, supplies, profile, backend, "
                              "rig, speed, parameters, events");
         }
@@ -86,7 +87,7 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
             if (!r.is_object()) throw SetupError(where + "' must be an object with register_map, reply_timeout_ms, unit_id");
             for (auto it = r.begin(); it != r.end(); ++it) {
                 if (it.key() != "register_map" && it.key() != "reply_timeout_ms" && it.key() != "unit_id") {
-                    throw SetupError(where + "." + it.key() + "' is unknown; allowed: register_map, reply_timeout_ms, unit_id");
+                    throw SetupError(where + "." + model::quoteCapped(it.key()) + "' is unknown; allowed: register_map, reply_timeout_ms, unit_id");
                 }
             }
             if (r.contains("register_map")) {
@@ -137,6 +138,15 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
                 if (!e.is_object() || !e.contains("key") || !e["key"].is_string() || !e.contains("new") ||
                     !e["new"].is_number()) {
                     throw SetupError(where + " must be an object with 'key' (string) and 'new' (number)");
+                }
+                for (auto it = e.begin(); it != e.end(); ++it) {
+                    static const char* kEventKeys[] = {"wall_time", "key", "old", "new", "version",
+                                                       "t_s", "applied_t_s", "applied_tick"};
+                    if (std::find(std::begin(kEventKeys), std::end(kEventKeys), it.key()) == std::end(kEventKeys)) {
+                        throw SetupError(src + ": key 'events[" + std::to_string(i - 1) + "]." + model::quoteCapped(it.key()) +
+                                         "' is unknown; allowed: wall_time, key, old, new, version, t_s, "
+                                         "applied_t_s, applied_tick");
+                    }
                 }
                 ParameterEvent pe;
                 pe.key = e["key"].get<std::string>();

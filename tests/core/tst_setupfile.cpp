@@ -44,6 +44,19 @@ private slots:
         QVERIFY(r.rig == s.rig);
     }
 
+    // fuzz_setup found it: a reply timeout of 26 ms saved as 26.000000000000004 ms after a
+    // load, so every save of an unchanged setup changed the file. Saved in whole microseconds.
+    void saveOfALoadedSetupIsIdempotent() {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("s.json").toStdString();
+        std::ofstream(path) << R"({"rig": {"reply_timeout_ms": 26}, "speed": 1})";
+        const session::Setup a = session::loadSetup(path);
+        const nlohmann::json saved = session::setupToJson(a);
+        QCOMPARE(saved["rig"]["reply_timeout_ms"].get<double>(), 26.0);
+        const session::Setup b = session::setupFromJson(saved, "again", dir.path().toStdString());
+        QCOMPARE(session::setupToJson(b).dump(), saved.dump());
+    }
+
     void malformedRefused_data() {
         QTest::addColumn<QString>("text");
         QTest::addColumn<QString>("mustMention");
@@ -66,6 +79,10 @@ private slots:
         QTest::newRow("50000-deep") << QString("{\"a\":").repeated(50000) + "1" + QString("}").repeated(50000)
                                     << "nesting deeper than 64 levels";
         QTest::newRow("format-not-a-string") << R"({"format": 7})" << "key 'format' = 7";
+        // fuzz_setup: an event's misspelt key was ignored; an 8 kB unknown key is quoted capped.
+        QTest::newRow("event-unknown-key") << R"({"events": [{"key": "vspc.alpha", "new": 0.7, "appliid_tick": 2501}]})"
+                                           << "events[0].appliid_tick' is unknown; allowed: wall_time";
+        QTest::newRow("8kB-key") << "{\"" + QString(8192, 'k') + "\": 1}" << QString(80, 'k') + "...";
     }
     void malformedRefused() {
         QFETCH(QString, text);

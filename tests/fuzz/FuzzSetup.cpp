@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "FuzzSupport.h"
+#include "session/Session.h"
 #include "session/SetupFile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
