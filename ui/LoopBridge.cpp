@@ -48,7 +48,8 @@ void LoopBridge::onStartDone(bool ok, const QString& message) {
     session::SampleStore* store = pendingStore_;
     pendingStore_ = nullptr;
     if (!ok) {
-        emit startFailed(message);  // session (never started) discarded; the previous run kept
+        session.reset();  // never started: discarded (its recording closed) before anyone hears
+        emit startFailed(message);  // the previous run kept
         return;
     }
     commit(std::move(session), store);

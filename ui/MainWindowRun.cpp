@@ -5,6 +5,7 @@
 #include <QCloseEvent>
 #include <QDateTime>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QFileDialog>
 #include <QListWidget>
@@ -146,6 +147,8 @@ void MainWindow::onRigStarted() {
 
 void MainWindow::onRigStartFailed(const QString& message) {
     showConnecting(false);
+    // The rig never ran: its recording (opened before the connect) holds no row; remove it.
+    if (pendingRun_ && !pendingRun_->recordingPath.empty()) QFile::remove(QString::fromStdString(pendingRun_->recordingPath));
     pendingRun_.reset();
     refuseStart(message, false);
     updateActions();

@@ -4,6 +4,7 @@
 // fieldbus figures. Offscreen; every wait bounded. EHSS_SHOT_DIR=DIR saves the dialog and the
 // window during the run as PNGs.
 #include <QAction>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
@@ -57,6 +58,7 @@ private slots:
         const QString url = QString("modbus://127.0.0.1:%1").arg(ntohs(a.sin_port));
         QTemporaryDir dir;
         QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+        settings.setValue("recordings/folder", dir.filePath("recordings"));
         ui::MainWindow w(&settings);
         w.setDiscardOnClose(true);
         w.show();
@@ -84,6 +86,10 @@ private slots:
         QVERIFY(w.findChild<QAction*>("actionStart")->isEnabled());
         QVERIFY(w.findChild<QMessageBox*>("errorDialog")->text().contains("activation failed"));
         QVERIFY(w.eventLogLines().join("\n").contains("start refused"));
+        // The recording opened before the connect held nothing: it is not left behind.
+        QVERIFY(QDir(dir.filePath("recordings")).exists());
+        QVERIFY2(QDir(dir.filePath("recordings")).entryList(QDir::Files).isEmpty(),
+                 qPrintable(QDir(dir.filePath("recordings")).entryList(QDir::Files).join(", ")));
         ::close(fd);
     }
 
