@@ -228,8 +228,9 @@ constexpr bool catalogueWellFormed() noexcept {
     for (std::size_t i = 0; i < kSignals.size(); ++i) {
         const auto& s = kSignals[i];
         if (static_cast<std::size_t>(s.id) != i) return false;  // kSignals[i].id == i
-        if (s.name.empty() || s.unit.empty() || s.description.empty() || !s.get) return false;
-        if (s.recorded != (s.set != nullptr)) return false;  // recorded signals replay
+        // (getters and setters are checked by tst_signals: GCC's -fsanitize=undefined makes a
+        // function pointer's null test no constant expression)
+        if (s.name.empty() || s.unit.empty() || s.description.empty()) return false;
         for (std::size_t j = 0; j < i; ++j) {
             if (kSignals[j].name == s.name) return false;  // names are unique
         }

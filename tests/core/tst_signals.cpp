@@ -66,6 +66,15 @@ class TestSignals : public QObject {
 private slots:
     // The columns are the catalogue's recorded signals: the run's once, then every per-lane
     // one per supply as "<supply>.<name>", with the catalogue's unit; nothing else.
+    // What the header's static_assert cannot check under every compiler: each signal has a
+    // getter, and exactly the recorded ones a setter (replay writes them back).
+    void everySignalReadsAndRecordedOnesReplay() {
+        for (const auto& d : experiment::kSignals) {
+            QVERIFY2(d.get != nullptr, std::string(d.name).c_str());
+            QVERIFY2(d.recorded == (d.set != nullptr), std::string(d.name).c_str());
+        }
+    }
+
     void columnsAreTheCatalogues() {
         const auto info = infoFor({model::SupplyKind::Fixed, model::SupplyKind::LoadSensing});
         std::vector<std::string> units;
