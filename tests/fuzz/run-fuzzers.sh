@@ -4,7 +4,7 @@
 # sanitizer report, a leak, a timeout (one input over 25 s) or an out-of-memory (2 GB).
 #
 # Usage: tests/fuzz/run-fuzzers.sh [-t SECONDS] [-j JOBS] [-b BUILD_DIR] [-w WORK_DIR] [HARNESS...]
-#   -t  time per harness (default 60)       -j  harnesses run at once (default 2)
+#   -t  time per harness (default 60; 0: each corpus input once)       -j  harnesses run at once (default 2)
 #   -b  build dir of the preset (build/fuzz) -w  keep corpora and crash inputs there (default: a temp dir)
 #   HARNESS: experiment, merge, ... (default: every fuzz_* executable in BUILD_DIR/tests/fuzz)
 # Each harness prints libFuzzer's final stats; its log is WORK_DIR/<harness>.log, a crashing
@@ -42,7 +42,10 @@ run_one() {
   mkdir -p "$work/$h/corpus"
   [ -d "$src/corpus/$h" ] && cp -r "$src/corpus/$h/." "$work/$h/corpus/"
   dict="$(dictionary "$h")"
-  local args=(-max_total_time="$seconds" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=25
+  # -t 0: regression only, every corpus input once (no mutation: deterministic).
+  local limit=(-max_total_time="$seconds")
+  [ "$seconds" = 0 ] && limit=(-runs=0)
+  local args=("${limit[@]}" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=25
               -print_final_stats=1 -artifact_prefix="$work/$h/" -close_fd_mask=1)
   [ -n "$dict" ] && args+=(-dict="$dict")
   local rc=0
