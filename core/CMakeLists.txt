@@ -69,7 +69,7 @@ add_library(ehss_core INTERFACE)
 target_link_libraries(ehss_core INTERFACE ehss_experiment)
 if(_io_src)
   ehss_core_library(ehss_io io)
-  target_link_libraries(ehss_io PUBLIC ehss_experiment PRIVATE PkgConfig::MATIO)
+  target_link_libraries(ehss_io PUBLIC ehss_experiment PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
   target_link_libraries(ehss_core INTERFACE ehss_io)
 endif()
 

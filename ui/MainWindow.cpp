@@ -8,6 +8,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QKeyEvent>
 #include <QLineEdit>
 #include <QLabel>
@@ -206,6 +207,17 @@ void MainWindow::buildDocks() {
     resizeDocks({dTune, dLog}, {520, 200}, Qt::Vertical);
     viewMenu_ = new QMenu(tr("&View"), this);
     for (auto* d : {dSetup, dTune, dAll, dLog, dEnergy}) viewMenu_->addAction(d->toggleViewAction());
+    viewMenu_->addSeparator();
+    auto* fullRes = viewMenu_->addAction(tr("Full-resolution &history…"), this, [this] {
+        bool ok = false;
+        const double s = QInputDialog::getDouble(
+            this, tr("Full-resolution history"),
+            tr("Run time the charts keep at full resolution (older samples as a min/max history; the full "
+               "rate of a rig run is in its recording). From the next run:"),
+            fullResolutionWindow_s(), kFullResolutionMin_s, kFullResolutionMax_s, 0, &ok);
+        if (ok) setFullResolutionWindow_s(s);
+    });
+    fullRes->setObjectName("actionFullResolution");
 }
 
 void MainWindow::buildActions() {

@@ -125,6 +125,14 @@ public:
     // another point is loading); the GUI thread never waits for the simulation.
     bool loadSweepRun(double alpha, bool asOverlay);
     QString recordingsFolder() const;  // where rig runs are recorded (hardwareRecordingPath)
+    // Run time each run keeps at full resolution for the charts (View > Full-resolution
+    // history; setting charts/full_resolution_s, kFullResolutionMin_s..Max_s, default 120 s);
+    // older samples are kept as a min/max history, the full rate only in a recording. Applies
+    // from the next run; a value outside the range is refused (false).
+    static constexpr double kFullResolutionMin_s = 10.0;
+    static constexpr double kFullResolutionMax_s = 3600.0;
+    double fullResolutionWindow_s() const;
+    bool setFullResolutionWindow_s(double seconds);
     bool isLoadingSweepRun() const { return sweepLoad_.joinable(); }
 
     bool hasUnsavedRecording() const { return runs_.unexportedCount() > 0; }

@@ -16,6 +16,7 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -105,6 +106,10 @@ bool MainWindow::startRun() {
     // A new run starts untripped; its first drain (inside begin) may already show its approach.
     banner_->clearTrip();
     banner_->showPhase({});
+    session::SampleStore::Limits limits = run->store.limits();
+    limits.recentSamples =
+        session::SampleStore::samplesFor(fullResolutionWindow_s(), cfg.params.get("control.sample_time"));
+    run->store.setLimits(limits);
     starting_ = true;  // its phase is shown once the start is logged
     bool startedNow = false;
     try {
@@ -193,6 +198,19 @@ void MainWindow::finishStart(std::unique_ptr<session::RunRecord> run) {
 QString MainWindow::recordingsFolder() const {
     const QString fallback = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation) + "/recordings";
     return settings_->value("recordings/folder", fallback).toString();
+}
+
+double MainWindow::fullResolutionWindow_s() const {
+    const double v = settings_->value("charts/full_resolution_s", 120.0).toDouble();
+    return std::isfinite(v) ? std::clamp(v, kFullResolutionMin_s, kFullResolutionMax_s) : 120.0;
+}
+
+bool MainWindow::setFullResolutionWindow_s(double seconds) {
+    if (!(seconds >= kFullResolutionMin_s && seconds <= kFullResolutionMax_s)) return false;
+    settings_->setValue("charts/full_resolution_s", seconds);
+    logEvent(QStringLiteral("preference"),
+             tr("charts keep %1 s at full resolution from the next run").arg(seconds));
+    return true;
 }
 
 QString MainWindow::hardwareRecordingPath() {

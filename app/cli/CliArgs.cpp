@@ -41,12 +41,7 @@ double parseNumber(const std::string& option, const std::string& text, double lo
 }
 
 int parseInt(const std::string& option, const std::string& text, int lo, int hi) {
-    const double v = parseNumber(option, text, lo, hi, "");
-    if (std::floor(v) != v) {
-        throw UsageError(option + " = '" + model::quoteCapped(text) + "' is not a whole number; allowed [" +
-                         std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    }
-    return static_cast<int>(v);
+    return static_cast<int>(model::parseWholeNumber<UsageError>(text, option, "", lo, hi));
 }
 
 sim::IntegratorConfig defaultIntegrator() {

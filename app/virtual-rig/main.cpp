@@ -8,6 +8,7 @@
 
 #include "VirtualRig.h"
 #include "ehss/Version.h"
+#include "model/Number.h"
 #include "model/PlantProfile.h"
 
 namespace {
@@ -41,13 +42,7 @@ struct Usage : std::runtime_error {
 };
 
 long parseLong(const std::string& opt, const std::string& v, long lo, long hi, const char* unit) {
-    char* end = nullptr;
-    const long n = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || *end != '\0' || n < lo || n > hi) {
-        throw Usage(opt + " = '" + v + "' is not a whole number in [" + std::to_string(lo) + ", " +
-                    std::to_string(hi) + "] " + unit);
-    }
-    return n;
+    return static_cast<long>(ehss::model::parseWholeNumber<Usage>(v, opt, unit, lo, hi));
 }
 
 }  // namespace

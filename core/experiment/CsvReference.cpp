@@ -2,18 +2,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <system_error>
 #include <vector>
 
 #include "experiment/QuinticSmoothingSpline.h"
 #include "experiment/Reference.h"
+#include "model/JsonFile.h"
 #include "model/Number.h"
 
 namespace ehss::experiment {
@@ -207,17 +205,7 @@ std::unique_ptr<Reference> parseCsvReference(const std::string& text, const std:
 
 std::unique_ptr<Reference> loadCsvReference(const std::string& path, const CsvReferenceSpec& spec) {
     validate(spec, path);
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        throw std::invalid_argument(path + ": is a directory, not a CSV reference file");
-    }
-    std::ifstream file(path, std::ios::binary);
-    if (!file) throw std::invalid_argument(path + ": cannot open the CSV reference file");
-    std::ostringstream content;
-    content << file.rdbuf();
-    if (file.bad())
-        throw std::invalid_argument(path + ": error while reading the CSV reference file");
-    const CsvData data = parseRows(content.str(), path);
+    const CsvData data = parseRows(model::readTextFile(path, "CSV reference file"), path);
     return std::make_unique<CsvReference>(data, path, spec.smoothing);
 }
 

@@ -431,7 +431,11 @@ void checkShard(const nlohmann::json& doc, const std::string& name) {
     if (doc.contains("interrupted") && !doc["interrupted"].is_boolean()) {
         bad("/interrupted", "true or false", doc["interrupted"]);
     }
-    if (!doc.contains("points")) return;
+    // Every sweep document has its points (an empty array for a shard that holds none).
+    if (!doc.contains("points")) {
+        throw std::invalid_argument(name + ": /points is missing (a sweep document holds its points in an array, "
+                                           "empty for a shard without any)");
+    }
     if (!doc["points"].is_array()) bad("/points", "an array", doc["points"]);
     for (std::size_t i = 0; i < doc["points"].size(); ++i) {
         const auto& p = doc["points"][i];

@@ -86,12 +86,42 @@ std::unique_ptr<RecordFormat> makeCsvFormat(const std::string& path, const nlohm
     return std::make_unique<CsvFormat>(path, header, columns);
 }
 
+namespace {
+
+// A line of at most kMaxLine bytes ('\n' removed); false at the end of the file. A file without
+// line breaks (/dev/zero, a binary file) is refused at the cap instead of read into one string.
+constexpr std::size_t kMaxLine = std::size_t{16} << 20;
+bool boundedLine(std::istream& in, std::string& line, const std::string& path) {
+    line.clear();
+    std::streambuf* sb = in.rdbuf();
+    for (;;) {
+        const int ch = sb->sbumpc();
+        if (ch == std::char_traits<char>::eof()) {
+            in.setstate(line.empty() ? std::ios::eofbit | std::ios::failbit : std::ios::eofbit);
+            return !line.empty();
+        }
+        if (ch == '\n') return true;
+        line.push_back(static_cast<char>(ch));
+        if (line.size() > kMaxLine) {
+            throw std::invalid_argument(path + ": a line longer than " + std::to_string(kMaxLine >> 20) +
+                                        " MB (not a CSV recording)");
+        }
+    }
+}
+
+}  // namespace
+
 void readCsvRecording(const std::string& path, bool& complete, const HeaderCallback& onHeader,
                       const RowCallback& onRow) {
     std::ifstream in(path);
     if (!in) throw std::invalid_argument(path + ": cannot open recording");
     std::string line, headerText;
-    while (std::getline(in, line) && line.rfind("#", 0) == 0) headerText += line.substr(line.size() > 1 ? 2 : 1) + "\n";
+    while (boundedLine(in, line, path) && line.rfind("#", 0) == 0) {
+        headerText += line.substr(line.size() > 1 ? 2 : 1) + "\n";
+        if (headerText.size() > kMaxLine) {
+            throw std::invalid_argument(path + ": a header block longer than " + std::to_string(kMaxLine >> 20) + " MB");
+        }
+    }
     // The model's JSON boundary: nesting depth and numbers checked, the position named, no raw
     // library message (lines count from the file's first, columns from after "# ").
     const nlohmann::json header = model::parseJsonText(headerText, path + ": JSON header block");
@@ -106,7 +136,7 @@ void readCsvRecording(const std::string& path, bool& complete, const HeaderCallb
     std::vector<double> row(columns.size());
     std::size_t lineNo = 0, rows = 0;
     complete = false;
-    while (std::getline(in, line)) {
+    while (boundedLine(in, line, path)) {
         ++lineNo;
         if (line.empty()) continue;
         if (complete) throw std::invalid_argument(path + ": data after the '# end' trailer (line " + std::to_string(lineNo) + ")");

@@ -15,6 +15,7 @@
 
 #include <matio.h>
 
+#include "io/MatStructure.h"
 #include "io/RecordFormat.h"
 #include "model/JsonFile.h"
 
@@ -505,6 +506,7 @@ std::unique_ptr<RecordFormat> makeMatFormat(const std::string& path, const nlohm
 
 void readMatRecording(const std::string& path, bool& complete, const HeaderCallback& onHeader,
                       const RowCallback& onRow) {
+    checkMatStructure(path);  // before matio trusts any size the file declares
     MatFile f;
     f.mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
     if (!f.mat) throw std::invalid_argument(path + ": not a readable MAT file");

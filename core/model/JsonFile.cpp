@@ -3,10 +3,14 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <system_error>
+#include <vector>
+
+#include "model/Number.h"
 
 namespace ehss::model {
 
@@ -53,12 +57,11 @@ void scan(std::string_view text, const std::string& src) {
                                          (text[end] >= '0' && text[end] <= '9'))) {
                 ++end;
             }
-            const std::string token(text.substr(i, end - i));
-            errno = 0;
-            const double v = std::strtod(token.c_str(), nullptr);
-            if (!std::isfinite(v)) {
+            const std::string_view token = text.substr(i, end - i);
+            double v = 0.0;
+            if (toNumber(token, v) == NumberStatus::OutOfRange) {  // JSON's syntax is nlohmann's to check
                 throw JsonError(src + ": " + position(line, column) + ": number '" + quoteCapped(token) + "'" +
-                                " does not fit a double (largest magnitude 1.8e308)");
+                                " does not fit a double (magnitudes 2.2e-308 to 1.8e308, or 0)");
             }
             column += end - i - 1;
             i = end - 1;
@@ -93,21 +96,35 @@ nlohmann::json parseJsonText(std::string_view text, const std::string& sourceNam
     }
 }
 
-nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
+std::string readTextFile(const std::string& path, const std::string& what, std::size_t maxBytes) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) {
         throw JsonError(path + ": cannot read the " + what + ": it is a directory");
     }
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw JsonError(path + ": cannot open " + what + " for reading");
-    std::ostringstream content;
+    if (!in) throw JsonError(path + ": cannot open the " + what + " for reading: " + std::strerror(errno));
+    std::string text;
+    std::vector<char> buf(1 << 16);
     try {
-        content << in.rdbuf();
+        while (in.read(buf.data(), static_cast<std::streamsize>(buf.size())) || in.gcount() > 0) {
+            const auto n = static_cast<std::size_t>(in.gcount());
+            if (text.size() + n > maxBytes) {
+                throw JsonError(path + ": the " + what + " is larger than " + std::to_string(maxBytes >> 20) +
+                                " MB, the most that is read");
+            }
+            text.append(buf.data(), n);
+        }
+    } catch (const JsonError&) {
+        throw;
     } catch (const std::exception& e) {
-        throw JsonError(path + ": cannot read " + what + " (" + quoteCapped(e.what()) + ")");
+        throw JsonError(path + ": cannot read the " + what + " (" + quoteCapped(e.what()) + ")");
     }
-    if (in.bad()) throw JsonError(path + ": cannot read " + what);
-    return parseJsonText(content.str(), path);
+    if (in.bad()) throw JsonError(path + ": cannot read the " + what);
+    return text;
+}
+
+nlohmann::json readJsonFile(const std::string& path, const std::string& what) {
+    return parseJsonText(readTextFile(path, what), path);
 }
 
 std::string optionalString(const nlohmann::json& obj, const char* key, const std::string& def,

@@ -32,6 +32,15 @@ std::string quoteCapped(std::string_view text);
 // A JSON value for a message: its compact dump, capped.
 std::string quoteJson(const nlohmann::json& value);
 
+// The most a text file this program reads whole may hold (experiments, parameter files, setups,
+// register maps, shards, reference CSV): a path such as /dev/zero or a wrong file of gigabytes
+// is refused at this size instead of filling memory.
+constexpr std::size_t kMaxTextFileBytes = std::size_t{256} << 20;
+
+// A whole file as text; what names the kind of file. JsonError "PATH: ..." (std::invalid_argument)
+// when it is missing, a directory, unreadable (the reason from errno) or larger than maxBytes.
+std::string readTextFile(const std::string& path, const std::string& what, std::size_t maxBytes = kMaxTextFileBytes);
+
 // Reads and parses a whole file; what names the kind of file ("parameter file"). Throws
 // JsonError "PATH: ..." when the path cannot be read (missing, a directory, an I/O error) or
 // the text is not JSON (with line and column), too deep, has a number that overflows a double

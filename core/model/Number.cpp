@@ -49,4 +49,10 @@ std::string numberProblem(std::string_view text, std::string_view field, std::st
            (unit.empty() ? "" : " " + std::string(unit));
 }
 
+std::string notWholeProblem(std::string_view text, std::string_view field, std::string_view unit, double lo,
+                            double hi) {
+    return std::string(field) + " = '" + quoteCapped(text) + "' is not a whole number; allowed [" + formatValue(lo) +
+           ", " + formatValue(hi) + "]" + (unit.empty() ? "" : " " + std::string(unit));
+}
+
 }  // namespace ehss::model

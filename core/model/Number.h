@@ -43,4 +43,19 @@ double parseNumber(std::string_view text, std::string_view field, std::string_vi
     return value;
 }
 
+// "FIELD = 'TEXT' is not a whole number; allowed [LO, HI] UNIT".
+std::string notWholeProblem(std::string_view text, std::string_view field, std::string_view unit, double lo,
+                            double hi);
+
+// parseNumber for counts, ports, milliseconds: also refuses a fraction ("2.5").
+template <class Error = std::invalid_argument>
+long long parseWholeNumber(std::string_view text, std::string_view field, std::string_view unit, long long lo,
+                           long long hi) {
+    const double v = parseNumber<Error>(text, field, unit, static_cast<double>(lo), static_cast<double>(hi));
+    if (static_cast<double>(static_cast<long long>(v)) != v) {
+        throw Error(notWholeProblem(text, field, unit, static_cast<double>(lo), static_cast<double>(hi)));
+    }
+    return static_cast<long long>(v);
+}
+
 }  // namespace ehss::model

@@ -261,14 +261,18 @@ void ParameterSet::assign(std::string_view assignment) {
     const std::string text(assignment.substr(eq + 1));
     const auto& s = ParameterRegistry::instance().spec(key);
     double value = 0.0;
-    if (toNumber(text, value) != NumberStatus::Ok) {
+    const NumberStatus st = toNumber(text, value);
+    if (st != NumberStatus::Ok) {
         if (const int c = s.choiceIndex(text); c >= 0) {
             set(key, c);
             return;
         }
-        throw ParameterError("parameter '" + key + "' = '" + quoteCapped(text) + "' is not a number" +
-                             (s.choices.empty() ? "" : " or a choice name") + "; expected " + s.unit + " in " +
-                             s.rangeText());
+        // "1e999" and "inf" are numbers, just not finite doubles: out of range, like 2 for alpha.
+        throw ParameterError("parameter '" + key + "' = '" + quoteCapped(text) + "' " +
+                             (st == NumberStatus::OutOfRange ? std::string("is out of range")
+                                                             : std::string("is not a number") +
+                                                                   (s.choices.empty() ? "" : " or a choice name")) +
+                             "; expected " + s.unit + " in " + s.rangeText());
     }
     set(key, value);
 }

@@ -65,6 +65,8 @@ private slots:
         QTest::newRow("unknown experiment") << QStringList{"run", "sine"} << 2 << "unknown experiment 'sine'";
         QTest::newRow("out of range") << QStringList{"run", "harmonic", "--set", "vspc.alpha=2"} << 2
                                       << "'vspc.alpha' = 2 1 is out of range; allowed range [0.05, 1] 1";
+        QTest::newRow("overflowing parameter") << QStringList{"run", "harmonic", "--set", "vspc.alpha=1e999"} << 2
+                                               << "parameter 'vspc.alpha' = '1e999' is out of range; expected 1 in [0.05, 1]";
         QTest::newRow("unknown parameter") << QStringList{"run", "harmonic", "--set", "alpha=0.5"} << 2
                                            << "unknown parameter 'alpha' (did you mean 'vspc.alpha'?)";
         QTest::newRow("unknown controller") << QStringList{"run", "harmonic", "--controller", "lqr"} << 2
@@ -84,7 +86,7 @@ private slots:
         QTest::newRow("trailing garbage") << QStringList{"run", "harmonic", "--unit-id", "7x"} << 2
                                           << "--unit-id = '7x' is not a number";
         QTest::newRow("missing params file") << QStringList{"run", "harmonic", "--params", "/nonexistent/p.json"} << 2
-                                             << "cannot open parameter file";
+                                             << "cannot open the parameter file for reading: No such file or directory";
     }
     void badInput() {
         QFETCH(QStringList, args);
@@ -100,7 +102,7 @@ private slots:
     // problem; never a raw library message, never a crash (50,000 levels of nesting).
     void badFiles_data() {
         QTest::addColumn<QString>("name");     // created in a temporary directory
-        QTest::addColumn<QByteArray>("text");  // "<dir>": name is a directory
+        QTest::addColumn<QByteArray>("text");  // "<dir>": name is a directory; "<zero>": a link to /dev/zero
         QTest::addColumn<QStringList>("args");  // "%1": the path of name
         QTest::addColumn<QString>("message");
         const QByteArray deep = QByteArray("{\"a\":").repeated(50000) + "1" + QByteArray("}").repeated(50000);
@@ -164,6 +166,13 @@ private slots:
                                              << "vspc.alpha";
         QTest::newRow("shard is a directory") << "s.json" << QByteArray("<dir>") << merge
                                               << "cannot read the sweep document: it is a directory";
+        // A file without end: read up to the cap, then refused (not read until memory runs out).
+        QTest::newRow("params is /dev/zero") << "z.json" << QByteArray("<zero>") << params
+                                             << "the parameter file is larger than 256 MB, the most that is read";
+        QTest::newRow("csv recording is /dev/zero") << "z.csv" << QByteArray("<zero>") << QStringList{"replay", "%1"}
+                                                    << "a line longer than 16 MB (not a CSV recording)";
+        QTest::newRow("mat recording is /dev/zero") << "z.mat" << QByteArray("<zero>") << QStringList{"replay", "%1"}
+                                                    << "no MAT v5 endian indicator at byte 126";
     }
     void badFiles() {
         QFETCH(QString, name);
@@ -174,6 +183,8 @@ private slots:
         const QString path = dir.filePath(name);
         if (text == "<dir>") {
             QVERIFY(QDir().mkdir(path));
+        } else if (text == "<zero>") {
+            QVERIFY(QFile::link("/dev/zero", path));
         } else {
             QFile f(path);
             QVERIFY(f.open(QIODevice::WriteOnly));

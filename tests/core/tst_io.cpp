@@ -97,6 +97,13 @@ void writeMat(const std::string& path, const nlohmann::json& header, const std::
     Mat_Close(mat);
 }
 
+// Raw MAT v5 words appended to a file (a hostile variable after a valid recording).
+void appendWords(const std::string& path, const std::vector<std::uint32_t>& words) {
+    std::FILE* f = std::fopen(path.c_str(), "ab");
+    std::fwrite(words.data(), 4, words.size(), f);
+    std::fclose(f);
+}
+
 nlohmann::json headerWith(const std::vector<model::SupplyKind>& supplies) {
     auto cfg = shortRun(1.0);
     cfg.supplies = supplies;
@@ -245,6 +252,11 @@ private slots:
         QTest::newRow("mat lane columns incomplete") << "short-lane.mat" << "columns do not match";
         QTest::newRow("mat complex signal") << "complex.mat" << "'fixed_ps_Pa' is complex";
         QTest::newRow("mat complex chunk") << "complex-chunk.mat" << "'chunk_000001' is complex";
+        // Declared sizes that do not fit the bytes holding them, refused before matio allocates
+        // (io/MatStructure.h; fuzz_recording_mat: 8 GB for a struct field's dimensions).
+        QTest::newRow("mat struct field dims 4 GB") << "struct-dims.mat" << "dimensions of 4294967288 bytes";
+        QTest::newRow("mat cell of 1e9 members") << "cell.mat" << "a cell declares 1000000000 members";
+        QTest::newRow("mat array larger than its data") << "array.mat" << "an array of 1000000 elements whose data holds 1";
         QTest::newRow("csv 8 kB supply name") << "long-value.csv" << "unknown supply 'xxxxxxxx";
         QTest::newRow("csv format not a string") << "format-number.csv" << "not an ehss-lab recording";
         QTest::newRow("csv duplicate supply") << "twice.csv" << "listed twice";
@@ -275,6 +287,18 @@ private slots:
         else if (name == "short-lane.mat") writeMat(path, fixed, shortLane, 2);
         else if (name == "complex.mat") writeMat(path, fixed, fixedCols, 2, "fixed_ps_Pa");
         else if (name == "complex-chunk.mat") writeMat(path, fixed, fixedCols, 2, "chunk_000001", true);
+        else if (name == "struct-dims.mat" || name == "cell.mat" || name == "array.mat") {
+            writeMat(path, fixed, fixedCols, 2);
+            const std::uint32_t flags = 6, dims = 5, small = 1u << 16;
+            if (name == "struct-dims.mat") {  // struct p with field a, whose dimensions claim 4 GB
+                appendWords(path, {14, 96, flags, 8, 2, 0, dims, 8, 1, 1, small | 1, 'p', (4u << 16) | 5, 8, 1, 8, 'a', 0,
+                                   14, 24, flags, 8, 6, 0, dims, 0xFFFFFFF8u});
+            } else if (name == "cell.mat") {
+                appendWords(path, {14, 40, flags, 8, 1, 0, dims, 8, 1000000000, 1, small | 1, 'c'});
+            } else {
+                appendWords(path, {14, 56, flags, 8, 6, 0, dims, 8, 1000000, 1, small | 1, 'd', 9, 8, 0, 0});
+            }
+        }
         else if (name == "long-value.csv") {
             auto h = fixed;
             h["supplies"] = {std::string(8192, 'x')};
@@ -310,6 +334,46 @@ private slots:
             QVERIFY2(msg.size() < 400, qPrintable(QString("message of %1 characters").arg(msg.size())));
         }
         if (name.startsWith("short-lane") || name.startsWith("no-supplies")) QCOMPARE(rowsSeen, std::size_t(0));
+    }
+
+    // A recording re-saved compressed (as MATLAB's save -v7 does) passes the structure check
+    // (io/MatStructure.h inflates each variable: the params struct whole, the signals' headers)
+    // and reads back the same rows.
+    void compressedMatRecordingReads() {
+        QTemporaryDir dir;
+        const std::string plain = dir.filePath("plain.mat").toStdString();
+        const std::string packed = dir.filePath("packed.mat").toStdString();
+        const auto cfg = shortRun(0.5);
+        {
+            io::Recorder rec(plain, infoFor(cfg));
+            QVERIFY(experiment::runSimulation(cfg, rk4(), {&rec}).ok);
+            rec.close();
+        }
+        mat_t* in = Mat_Open(plain.c_str(), MAT_ACC_RDONLY);
+        mat_t* out = Mat_CreateVer(packed.c_str(), nullptr, MAT_FT_MAT5);
+        QVERIFY(in && out);
+        int vars = 0;
+        bool sawStruct = false;
+        while (matvar_t* v = Mat_VarReadNext(in)) {
+            sawStruct = sawStruct || v->class_type == MAT_C_STRUCT;
+            QCOMPARE(Mat_VarWrite(out, v, MAT_COMPRESSION_ZLIB), 0);
+            Mat_VarFree(v);
+            ++vars;
+        }
+        Mat_Close(in);
+        Mat_Close(out);
+        QVERIFY(vars > 10 && sawStruct);
+        auto rowsOf = [](const std::string& path) {
+            std::vector<double> all;
+            const auto r = io::readRecording(path, [&](const std::vector<std::string>& cols, const double* row) {
+                all.insert(all.end(), row, row + cols.size());
+            });
+            return std::make_pair(r.complete, all);
+        };
+        const auto a = rowsOf(plain), b = rowsOf(packed);
+        QVERIFY(a.first && b.first);
+        QCOMPARE(b.second.size(), std::size_t(500) * (3 + 3 * io::perLaneSignalCount()));
+        QVERIFY(a.second == b.second);
     }
 
     // A CSV recording cut short (crash, full disk) has no "# end" trailer: it replays as

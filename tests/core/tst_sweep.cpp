@@ -171,6 +171,18 @@ private slots:
         QCOMPARE(experiment::mergeSweepDocuments({ok}, {"shard.json"})["missing"], nlohmann::json({0, 1}));
     }
 
+    // A document without its points array (found by fuzz_merge, tests/fuzz/corpus/merge/
+    // crash-no-points: the const operator[] of the missing key aborted on its assertion).
+    void mergeRefusesADocumentWithoutPoints() {
+        const auto doc = nlohmann::json::parse(R"({"sweep":{"tntasupply.p_marl_points":1},"po?ints":[{"index":0}]})");
+        try {
+            experiment::mergeSweepDocuments({doc}, {"shard.json"});
+            QFAIL("accepted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(QString(e.what()).startsWith("shard.json: /points is missing"), e.what());
+        }
+    }
+
     // A merged point without values, supplies or savings (or with a supply that is no object)
     // gives empty CSV cells (found by fuzz_merge: the const operator[] of a missing key
     // failed its assertion, undefined behaviour in a release build).

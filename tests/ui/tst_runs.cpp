@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "ChartsPanel.h"
 #include "EnergyPanel.h"
@@ -111,6 +112,26 @@ private slots:
     // Item 10: after a finished run, a start on a Modbus URL with no rig fails; the run stays
     // shown and exportable with its own backend, Quit and Reset still ask, and once it is
     // discarded an export is refused with a message.
+    // View > Full-resolution history: the next run keeps that much run time at full
+    // resolution and the rest as its min/max history; values outside [10, 3600] s are refused.
+    void fullResolutionWindowIsAPreference() {
+        MainWindow& w = window();
+        QCOMPARE(w.fullResolutionWindow_s(), 120.0);
+        for (double bad : {5.0, 5000.0, std::numeric_limits<double>::quiet_NaN()}) QVERIFY(!w.setFullResolutionWindow_s(bad));
+        QVERIFY(w.setFullResolutionWindow_s(10.0));
+        QVERIFY(w.eventLogLines().join("\n").contains("charts keep 10 s at full resolution"));
+        QVERIFY(runToEnd(w));
+        const auto& store = w.store();
+        QCOMPARE(store.limits().recentSamples, std::size_t{10000});
+        QCOMPARE(store.totalSamples(), std::uint64_t{3 * 15000});
+        for (int l = 0; l < store.laneCount(); ++l) {
+            QVERIFY(store.historyCount(l) > 0);  // the first 5 s as min/max buckets
+            QVERIFY(store.lane(l).size() - store.historyCount(l) >= 10000);
+            QVERIFY(store.lane(l).back().t_s > 14.99);  // the newest samples are the run's last
+        }
+        QVERIFY(w.setFullResolutionWindow_s(120.0));
+    }
+
     void failedStartKeepsTheLastRun() {
         MainWindow& w = window();
         QVERIFY(runToEnd(w));
