@@ -41,6 +41,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+find_package(NLopt 2.7 REQUIRED)  # rig calibration (core/calibrate)
 find_package(ZLIB REQUIRED)  # MAT files are checked (compressed variables inflated) before matio reads them
 pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus)
 

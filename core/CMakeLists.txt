@@ -30,6 +30,7 @@ ehss_check_layer(rig model sim)
 ehss_check_layer(experiment control rig model sim)
 ehss_check_layer(io experiment control rig model sim)
 ehss_check_layer(session io experiment control rig model sim)
+ehss_check_layer(calibrate io experiment control rig model sim)
 
 configure_file(Version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/ehss/Version.h @ONLY)
 
@@ -78,3 +79,9 @@ endif()
 ehss_core_library(ehss_session session)
 target_link_libraries(ehss_session PUBLIC ehss_io ehss_experiment)
 target_link_libraries(ehss_core INTERFACE ehss_session)
+
+# Rig calibration: the plant parameters fitted to recordings (ehss-cli fit, the GUI's Calibrate
+# dialog), NLopt's bounded derivative-free optimisers.
+ehss_core_library(ehss_calibrate calibrate)
+target_link_libraries(ehss_calibrate PUBLIC ehss_io ehss_experiment PRIVATE NLopt::nlopt Eigen3::Eigen)
+target_link_libraries(ehss_core INTERFACE ehss_calibrate)

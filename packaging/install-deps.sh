@@ -14,7 +14,7 @@ packages=(
   qt6-base-dev qt6-charts-dev qt6-serialbus-dev libqt6opengl6-dev qt6-tools-dev
   qt6-tools-dev-tools qt6-l10n-tools libgl1-mesa-dev qt6-svg-dev qt6-translations-l10n
   # numerics and I/O
-  libeigen3-dev libsundials-dev nlohmann-json3-dev libmodbus-dev libmatio-dev zlib1g-dev
+  libeigen3-dev libsundials-dev nlohmann-json3-dev libmodbus-dev libmatio-dev zlib1g-dev libnlopt-cxx-dev
   # tests: interop peers, screenshots, desktop-file and AppStream validation, fonts
   mbpoll python3-pymodbus desktop-file-utils appstream fonts-dejavu-core
   # packaging: man pages from --help

@@ -9,4 +9,5 @@ int runSweepCommand(Args& args);  // SweepCommand.cpp
 int runMerge(Args& args);         // SweepCommand.cpp
 int runReplay(Args& args);        // ReplayCommand.cpp
 int runPaper(Args& args);         // PaperCommand.cpp
+int runFit(Args& args);           // FitCommand.cpp
 }  // namespace ehss::cli

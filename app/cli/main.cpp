@@ -30,6 +30,7 @@ constexpr Command kCommands[] = {
      ehss::cli::runSweepCommand},
     {"merge", "merge FILES...", "merge the JSON of sharded sweeps", ehss::cli::runMerge},
     {"replay", "replay FILE", "paper-style energies from a 'run --record' file", ehss::cli::runReplay},
+    {"fit", "fit RECORDING... --fit KEY", "fit plant parameters to recordings (rig calibration)", ehss::cli::runFit},
     {"paper", "paper [--json]", "the paper's figures beside simulated ones (both profiles)", ehss::cli::runPaper},
 };
 

@@ -21,7 +21,8 @@ const char* kHelp =
     "  --profile reference|nonideal   plant profile (default reference)\n"
     "  --supply fixed|vspc|load_sensing   supply architecture (default load_sensing)\n"
     "  --watchdog-ms N           heartbeat watchdog, 1..60000 ms (default 100)\n"
-    "  --set KEY=VALUE           plant/supply parameter in SI units (repeatable)\n"
+    "  --params FILE             plant/supply parameters from a JSON file (e.g. ehss-cli fit --out)\n"
+    "  --set KEY=VALUE           plant/supply parameter in SI units (repeatable, after --params)\n"
     "  --initial-position-mm X   rest position at start (default 50)\n"
     "  --noise-lsb N             sensor dither +-N LSB, 0..100 (default 1; 0 = noiseless)\n"
     "  --seed N                  noise seed (default 1)\n"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
         vrig::VirtualRigConfig cfg;
         std::string profile = "reference";
         std::vector<std::string> sets;
+        std::string paramsFile;
         for (int i = 1; i < argc; ++i) {
             std::string opt = argv[i];
             std::string val;
@@ -86,6 +88,8 @@ int main(int argc, char** argv) {
                 cfg.supply = model::parseSupplyKind(value());
             } else if (opt == "--watchdog-ms") {
                 cfg.watchdog_s = 1e-3 * static_cast<double>(parseLong(opt, value(), 1, 60000, "ms"));
+            } else if (opt == "--params") {
+                paramsFile = value();
             } else if (opt == "--set") {
                 sets.push_back(value());
             } else if (opt == "--initial-position-mm") {
@@ -119,6 +123,7 @@ int main(int argc, char** argv) {
         // The non-ideal profile (MODEL.md section 7) lives in SimulatedBackend's profile.*
         // parameters; the plant follows it, the Modbus client never sees it.
         model::applyProfile(cfg.params, model::parsePlantProfile(profile));
+        if (!paramsFile.empty()) cfg.params.loadFile(paramsFile);
         for (const auto& s : sets) cfg.params.assign(s);
         cfg.params.validate();
         vrig::VirtualRig rig(cfg);

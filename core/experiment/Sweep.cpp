@@ -345,13 +345,16 @@ std::vector<nlohmann::json> runSweep(const SweepSpec& spec, const RunnerConfig& 
 
 namespace {
 
+// A merged point may lack any member (checkShard checks only the types of those it has): the
+// const operator[] of a missing key is undefined behaviour (found by fuzz_merge: it aborted).
 double metric(const nlohmann::json& point, const char* supply, const char* key, bool& ok) {
-    const auto& s = point["supplies"];
-    if (!s.contains(supply) || !s[supply].contains(key) || !s[supply][key].is_number()) {
+    const auto s = point.find("supplies");
+    if (s == point.end() || !s->is_object() || !s->contains(supply) || !(*s)[supply].is_object() ||
+        !(*s)[supply].contains(key) || !(*s)[supply][key].is_number()) {
         ok = false;
         return 0.0;
     }
-    return s[supply][key].get<double>();
+    return (*s)[supply][key].get<double>();
 }
 
 // Indices of the non-dominated points, sorted by energy. sign = +1 minimise y, -1 maximise.

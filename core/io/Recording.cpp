@@ -60,6 +60,7 @@ nlohmann::json headerJson(const RecordingInfo& info, const nlohmann::json& extra
     j["controller"] = info.controller;
     j["profile"] = info.profile;
     j["sample_time_s"] = info.sampleTime_s;
+    if (info.experimentDuration_s > 0.0) j["experiment_duration_s"] = info.experimentDuration_s;
     for (const auto k : info.supplies) j["supplies"].push_back(model::supplyName(k));
     std::vector<std::string> units;
     const auto cols = recordingColumns(info, &units);
@@ -116,6 +117,13 @@ RecordingInfo infoFromHeader(const nlohmann::json& h, const std::string& src) {
         info.sampleTime_s = h.at("sample_time_s").get<double>();
         if (!(info.sampleTime_s > 0.0) || !std::isfinite(info.sampleTime_s)) {
             throw std::invalid_argument("'sample_time_s' must be a positive number of seconds");
+        }
+        if (h.contains("experiment_duration_s")) {
+            const auto& d = h.at("experiment_duration_s");
+            if (!d.is_number() || !(d.get<double>() > 0.0) || !std::isfinite(d.get<double>())) {
+                throw std::invalid_argument("'experiment_duration_s' must be a positive number of seconds");
+            }
+            info.experimentDuration_s = d.get<double>();
         }
         const auto& supplies = h.at("supplies");
         if (!supplies.is_array() || supplies.empty()) {

@@ -23,6 +23,9 @@ namespace ehss::io {
 struct RecordingInfo {
     std::string experiment, controller, profile;
     double sampleTime_s = 1e-3;
+    // The experiment's length without approach and hold (header experiment_duration_s; 0: not
+    // recorded, as in recordings of earlier versions): a fit checks the rows against it.
+    double experimentDuration_s = 0.0;
     std::vector<model::SupplyKind> supplies;
     model::ParameterSet params;
 };

@@ -44,6 +44,7 @@ std::size_t exportRun(const std::string& path, const RunRecord& run, const char*
     info.controller = run.controller;
     info.profile = run.profile;
     info.sampleTime_s = run.params.get("control.sample_time");
+    info.experimentDuration_s = run.experiment.duration_s;
     info.params = run.params;
     std::vector<std::span<const experiment::Sample>> lanes;
     for (int l = 0; l < store.laneCount(); ++l) {

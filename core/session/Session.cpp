@@ -87,6 +87,7 @@ Session::Session(RunRequest request) : request_(std::move(request)), url_(Backen
         info.controller = control::controllerName(request_.runner.controller);
         info.profile = hardware() ? "hardware " + url_.text : model::describeProfile(params_);
         info.sampleTime_s = params_.get("control.sample_time");
+        info.experimentDuration_s = request_.runner.experiment.duration_s;
         info.supplies = request_.runner.supplies;
         info.params = params_;
         // A rig's recording is fed from the drain (the GUI thread, or the CLI's): it drops and

@@ -240,7 +240,7 @@ private slots:
     void unknownCommandListsEveryCommand() {
         const Result r = cli({"fly"});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains("unknown command 'fly'; allowed: list, run, bench, sweep, merge, replay, paper, "
+        QVERIFY2(r.err.contains("unknown command 'fly'; allowed: list, run, bench, sweep, merge, replay, fit, paper, "
                                 "--help, --version"),
                  r.err.constData());
         const Result h = cli({"--help"});  // the same table

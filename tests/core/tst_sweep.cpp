@@ -183,6 +183,16 @@ private slots:
         }
     }
 
+    // An ok point without its supplies (found by fuzz_merge, corpus/merge/
+    // crash-ok-point-without-supplies.json): the Pareto summary skips it instead of aborting.
+    void paretoSkipsAnOkPointWithoutSupplies() {
+        const auto doc = nlohmann::json::parse(R"({"sweep": {"total_points": 2}, "points": [{"index": 0, "ok": true},
+            {"index": 1, "ok": true, "supplies": {"vspc": {"energy_J": 5.0, "rms_error_m": 1e-3}}}]})");
+        const auto merged = experiment::mergeSweepDocuments({doc}, {"shard.json"});
+        QCOMPARE(merged["pareto"]["vspc"]["energy_vs_tracking_error"].size(), std::size_t{1});
+        QCOMPARE(merged["pareto"]["vspc"]["energy_vs_tracking_error"][0]["index"].get<int>(), 1);
+    }
+
     // A merged point without values, supplies or savings (or with a supply that is no object)
     // gives empty CSV cells (found by fuzz_merge: the const operator[] of a missing key
     // failed its assertion, undefined behaviour in a release build).
