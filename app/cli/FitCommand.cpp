@@ -89,7 +89,7 @@ void printText(const calibrate::FitResult& r, const calibrate::FitOptions& o) {
     auto rms = [&](const std::vector<calibrate::LaneResidual>& rs, const char* title) {
         for (const auto& lr : rs) {
             std::printf("%s %s [%s]:", title, lr.recording.c_str(), model::supplyName(lr.supply));
-            for (const auto s : o.signals) {
+            for (const auto s : o.compared) {
                 const auto i = static_cast<std::size_t>(s);
                 std::printf("  %s %s -> %s %s", std::string(calibrate::fitSignalName(s)).c_str(),
                             formatSi(lr.before[i]).c_str(), formatSi(lr.after[i]).c_str(),
@@ -121,7 +121,7 @@ int runFit(Args& args) {
             lanes = parseLanes(args.value(opt));
         } else if (opt == "--signals") {
             try {
-                o.signals = calibrate::parseFitSignals(args.value(opt));
+                o.compared = calibrate::parseFitSignals(args.value(opt));
             } catch (const std::invalid_argument& e) {
                 throw UsageError(e.what());
             }
@@ -133,6 +133,8 @@ int runFit(Args& args) {
             }
         } else if (opt == "--window") {
             o.window_s = parseNumber(opt, args.value(opt), 0.01, 60.0, "s");
+        } else if (opt == "--command-delay") {
+            o.commandDelay_s = 1e-3 * parseNumber(opt, args.value(opt), 0.0, 10.0, "ms");
         } else if (opt == "--method") {
             const std::string m = args.value(opt);
             if (m == "local") o.method = calibrate::FitMethod::Local;

@@ -93,6 +93,14 @@ double spoolWarmup(const FitLane& lane, std::size_t begin, double ts, double tau
     return s;
 }
 
+// The delay from a row's measurement to its command acting on the plant. Automatic (NaN): one
+// sample time on a hardware lane, whose Modbus cycle sends a tick's command with the next tick's
+// read (function 23, ModbusBackend::cycle), none on a simulated lane.
+double commandDelay(const FitOptions& o, const FitLane& lane, double ts) {
+    if (std::isnan(o.commandDelay_s)) return lane.hardware ? ts : 0.0;
+    return o.commandDelay_s;
+}
+
 // Simulates rows [w.begin, w.end] of the lane at params. residuals (may be null): the compared
 // signals' normalised residuals, signal-major (for the Jacobian); trace (may be null): the model
 // values of every signal at rows begin+1..end.
@@ -106,8 +114,8 @@ void simulateWindow(const FitLane& lane, const Window& w, const model::Parameter
     auto fail = [&](std::size_t fromRow) {
         out.failed = true;
         for (std::size_t k = fromRow; k < rows; ++k) {
-            for (std::size_t si = 0; si < o.signals.size(); ++si) {
-                const auto s = static_cast<std::size_t>(o.signals[si]);
+            for (std::size_t si = 0; si < o.compared.size(); ++si) {
+                const auto s = static_cast<std::size_t>(o.compared[si]);
                 out.cost += o.weights[s] * kFailedResidual * kFailedResidual;
                 if (residuals) residuals[si * rows + k] = std::sqrt(o.weights[s]) * kFailedResidual;
             }
@@ -139,18 +147,40 @@ void simulateWindow(const FitLane& lane, const Window& w, const model::Parameter
     x0[model::kV] = m[1][b];
     x0[model::kP1] = std::max(m[2][b], 0.0);
     x0[model::kP2] = std::max(m[3][b], 0.0);
-    const double spool = spoolWarmup(lane, b, ts, sys->options().spoolTimeConstant_s, valve);
+    // The command of row j acts from t_j + delay: j is the one acting now (-1: none yet, the
+    // valve closed at the run's PRV command).
+    const double delay = commandDelay(o, lane, ts);
+    const double eps = 1e-9 * ts;
+    long j = static_cast<long>(b);
+    while (j >= 0 && lane.t[static_cast<std::size_t>(j)] + delay > lane.t[b] + eps) --j;
+    const double spool = spoolWarmup(lane, j < 0 ? 0 : static_cast<std::size_t>(j), ts,
+                                     sys->options().spoolTimeConstant_s, valve);
     if (sys->hasSpoolState()) x0[static_cast<std::size_t>(sys->spoolIndex())] = spool;
+    auto apply = [&](long idx) {
+        const auto i = static_cast<std::size_t>(std::max(idx, 0L));
+        const double cmd = idx < 0 ? 0.0 : lane.valve_V[i];
+        const double u = valve.active() ? valve.apply(cmd) : cmd;
+        sys->setInputs(std::isfinite(u) ? u : 0.0, std::isfinite(lane.prv_V[i]) ? lane.prv_V[i] : 0.0);
+    };
+    apply(j);
     sim::IntegratorConfig ic = o.integrator;
     ic.nominalInterval_s = ts;
     auto integ = sim::makeIntegrator(ic);
     integ->initialize(*sys, lane.t[b], x0, q0);
+    const std::size_t n = lane.t.size();
     for (std::size_t k = 0; k < rows; ++k) {
         const std::size_t row = b + k;
-        const double u = valve.active() ? valve.apply(lane.valve_V[row]) : lane.valve_V[row];
-        sys->setInputs(std::isfinite(u) ? u : 0.0, std::isfinite(lane.prv_V[row]) ? lane.prv_V[row] : 0.0);
-        integ->notifyInputJump();
-        if (!integ->advanceTo(lane.t[row + 1]).ok) {
+        const double tEnd = lane.t[row + 1];
+        bool ok = true;
+        // The commands that start acting inside this tick, each from its own time.
+        while (ok && static_cast<std::size_t>(j + 1) < n &&
+               lane.t[static_cast<std::size_t>(j + 1)] + delay < tEnd - eps) {
+            const double at = lane.t[static_cast<std::size_t>(j + 1)] + delay;
+            if (at > integ->time()) ok = integ->advanceTo(at).ok;
+            apply(++j);
+            integ->notifyInputJump();
+        }
+        if (!ok || !integ->advanceTo(tEnd).ok) {
             fail(k);
             return;
         }
@@ -166,8 +196,8 @@ void simulateWindow(const FitLane& lane, const Window& w, const model::Parameter
             out.sq[s] += r * r;
             if (trace) (*trace)[s].push_back(model[s]);
         }
-        for (std::size_t si = 0; si < o.signals.size(); ++si) {
-            const auto s = static_cast<std::size_t>(o.signals[si]);
+        for (std::size_t si = 0; si < o.compared.size(); ++si) {
+            const auto s = static_cast<std::size_t>(o.compared[si]);
             const double rn = std::sqrt(o.weights[s]) * (model[s] - m[s][row + 1]) / kInfo[s].scale;
             out.cost += rn * rn;
             if (residuals) residuals[si * rows + k] = rn;
@@ -199,7 +229,7 @@ public:
         jobs_ = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
         for (auto& w : windows_) {
             w.residualOffset = residualCount_;
-            residualCount_ += (w.end - w.begin) * o.signals.size();
+            residualCount_ += (w.end - w.begin) * o.compared.size();
         }
     }
     std::size_t residualCount() const { return residualCount_; }
@@ -286,6 +316,32 @@ private:
     double simulationSeconds_ = 0.0;
     double evaluationWall_ = 0.0;
 };
+
+// Windows of one lane whose start lies within this span form one cluster of the sandwich estimate.
+constexpr double kClusterSpan_s = 2.0;
+
+// The start time of the cluster window i belongs to: the first window of its lane not more than
+// kClusterSpan_s before it, counting clusters from the lane's first window.
+double clusterStart(const std::vector<Window>& ws, std::size_t i, const std::vector<FitRecording>& recs) {
+    std::size_t first = i;
+    while (first > 0 && ws[first - 1].recording == ws[i].recording && ws[first - 1].lane == ws[i].lane) --first;
+    const auto& t = recs[ws[i].recording].lanes[ws[i].lane].t;
+    double start = t[ws[first].begin];
+    for (std::size_t k = first; k <= i; ++k) {
+        if (t[ws[k].begin] - start >= kClusterSpan_s - 1e-9) start = t[ws[k].begin];
+    }
+    return start;
+}
+
+// Student's t 97.5 % quantile for dof degrees of freedom.
+double studentT975(std::size_t dof) {
+    static constexpr std::array<double, 30> kT{12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                               2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                               2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+    if (dof == 0) return kT[0];
+    if (dof <= kT.size()) return kT[dof - 1];
+    return 1.96 + 2.4 / static_cast<double>(dof);  // within 0.002 of the exact quantile beyond 30
+}
 
 const char* nloptResultText(nlopt::result r) {
     switch (r) {
@@ -422,6 +478,8 @@ FitRecording loadFitRecording(const std::string& path, const std::vector<model::
         const auto& run = r.header["run"];
         if (run.contains("backend") && run["backend"].is_string()) rec.backend = run["backend"].get<std::string>();
     }
+    // ehss-cli's rig recordings name the rig in their profile ("hardware modbus://HOST:PORT").
+    if (rec.backend.empty() && r.info.profile.rfind("hardware ", 0) == 0) rec.backend = r.info.profile.substr(9);
     const auto& sup = r.info.supplies;
     for (const auto want : lanes) {
         if (std::find(sup.begin(), sup.end(), want) == sup.end()) {
@@ -480,7 +538,7 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
               const std::function<void(const FitProgress&)>& progress, const std::vector<FitRecording>& validation) {
     const auto wall0 = Clock::now();
     if (recordings.empty()) throw std::invalid_argument("fit: no recording given");
-    if (options.signals.empty()) throw std::invalid_argument("fit: no signal to compare (--signals)");
+    if (options.compared.empty()) throw std::invalid_argument("fit: no signal to compare (--signals)");
     if (!(options.window_s >= 0.01 && options.window_s <= 60.0)) {
         throw std::invalid_argument("--window = " + model::formatValue(options.window_s) +
                                     " s is out of range; allowed [0.01, 60] s");
@@ -510,6 +568,7 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
     Problem problem(recordings, o);
     FitResult res;
     res.residualCount = problem.residualCount();
+    res.windowCount = problem.windowCount();
 
     std::vector<double> startValues(np), best(np);
     for (std::size_t i = 0; i < np; ++i) startValues[i] = o.base.get(o.parameters[i].key);
@@ -552,7 +611,7 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
         opt.set_upper_bounds(std::vector<double>(np, 1.0));
         opt.set_min_objective(thunk, &objective);
         opt.set_xtol_rel(o.xtolRel);
-        opt.set_ftol_rel(1e-10);
+        opt.set_ftol_rel(1e-9);
         opt.set_maxeval(maxEval);
         if (alg == nlopt::GN_CRS2_LM) opt.set_population(static_cast<unsigned>(10 * (np + 1)));
         else opt.set_initial_step(std::vector<double>(np, 0.05));
@@ -572,12 +631,12 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
         }
     };
     if (np > 0) {
+        const int local = static_cast<int>(100 * np + 100);
         const int budget = o.maxEvaluations > 0 ? o.maxEvaluations
-                                                : static_cast<int>(o.method == FitMethod::Global ? 400 * np + 60 * np + 40
-                                                                                                 : 60 * np + 40);
+                                                : (o.method == FitMethod::Global ? static_cast<int>(400 * np) + local : local);
         if (o.method == FitMethod::Global) {
             phase = "global";
-            runOpt(nlopt::GN_CRS2_LM, std::max(1, budget * 400 / 460), startValues);
+            runOpt(nlopt::GN_CRS2_LM, std::max(1, budget - local), startValues);
         }
         if (!stopped) {
             phase = "local";
@@ -617,7 +676,7 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
     double ssr = 0.0, lag = 0.0, lagBase = 0.0;
     for (const auto& w : problem.windows()) {
         const std::size_t rows = w.end - w.begin;
-        for (std::size_t si = 0; si < o.signals.size(); ++si) {
+        for (std::size_t si = 0; si < o.compared.size(); ++si) {
             const double* r = r0.data() + w.residualOffset + si * rows;
             for (std::size_t k = 0; k < rows; ++k) {
                 ssr += r[k] * r[k];
@@ -637,17 +696,52 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
         const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
         const auto& sv = svd.singularValues();
         const double smax = sv.size() ? sv(0) : 0.0;
+        Eigen::MatrixXd ainv = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(np), static_cast<Eigen::Index>(np));
         for (Eigen::Index i = 0; i < sv.size(); ++i) {
             const auto vi = svd.matrixV().col(i);
             if (sv(i) > 1e-9 * smax && sv(i) > 0.0) {
-                covZ += (vi * vi.transpose()) / (sv(i) * sv(i));
+                ainv += (vi * vi.transpose()) / (sv(i) * sv(i));
             } else {
                 for (std::size_t j = 0; j < np; ++j) {
                     if (std::abs(vi(static_cast<Eigen::Index>(j))) > 0.1) determined[j] = false;
                 }
             }
         }
-        covZ *= s2 * inflation;
+        // The clustered (sandwich) estimate: residuals inside a cluster of windows spanning
+        // kClusterSpan_s may be correlated in any way (start transients, a rig's timing drift,
+        // jitter), clusters are taken as independent; with few clusters the interval uses
+        // Student's t with C - P degrees of freedom instead of the normal 1.96.
+        Eigen::MatrixXd meat = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(np), static_cast<Eigen::Index>(np));
+        const auto& ws = problem.windows();
+        Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(np));
+        std::size_t clusters = 0;
+        for (std::size_t i = 0; i < ws.size(); ++i) {
+            const auto& w = ws[i];
+            const auto rows = static_cast<Eigen::Index>((w.end - w.begin) * o.compared.size());
+            const auto off = static_cast<Eigen::Index>(w.residualOffset);
+            const Eigen::Map<const Eigen::VectorXd> rw(r0.data() + w.residualOffset, rows);
+            g += J.middleRows(off, rows).transpose() * rw;
+            const bool last = i + 1 == ws.size() || ws[i + 1].recording != w.recording || ws[i + 1].lane != w.lane ||
+                              recordings[w.recording].lanes[w.lane].t[ws[i + 1].begin] - clusterStart(ws, i, recordings) >=
+                                  kClusterSpan_s - 1e-9;
+            if (last) {
+                meat += g * g.transpose();
+                g.setZero();
+                ++clusters;
+            }
+        }
+        const double small = clusters > np ? static_cast<double>(clusters) / static_cast<double>(clusters - np) : 1.0;
+        const double t = studentT975(clusters > np ? clusters - np : 1) / 1.96;
+        const Eigen::MatrixXd sandwich = small * t * t * ainv * meat * ainv;
+        const Eigen::MatrixXd ar1 = s2 * inflation * ainv;
+        // The larger of the two per parameter: neither alone is trusted to be conservative.
+        covZ = ar1;
+        for (Eigen::Index i = 0; i < covZ.rows(); ++i) {
+            if (sandwich(i, i) > covZ(i, i)) {
+                covZ.row(i) = sandwich.row(i);
+                covZ.col(i) = sandwich.col(i);
+            }
+        }
     }
     for (std::size_t j = 0; j < np; ++j) {
         const auto& spec = model::ParameterRegistry::instance().spec(o.parameters[j].key);
@@ -727,7 +821,7 @@ nlohmann::json residualsJson(const std::vector<LaneResidual>& rs, const FitOptio
     for (const auto& r : rs) {
         nlohmann::json j{{"recording", r.recording}, {"lane", model::supplyName(r.supply)}};
         for (std::size_t s = 0; s < kFitSignalCount; ++s) {
-            const bool compared = std::find(o.signals.begin(), o.signals.end(), static_cast<FitSignal>(s)) != o.signals.end();
+            const bool compared = std::find(o.compared.begin(), o.compared.end(), static_cast<FitSignal>(s)) != o.compared.end();
             j["rms_before"][std::string(kInfo[s].name)] = numberOrNull(r.before[s]);
             j["rms_after"][std::string(kInfo[s].name)] = numberOrNull(r.after[s]);
             if (compared) j["compared"].push_back(std::string(kInfo[s].name));
@@ -743,16 +837,21 @@ nlohmann::json fitResultJson(const FitResult& r, const FitOptions& o, const std:
     nlohmann::json j;
     j["formulation"] = "output error on windows re-initialised from the measured state";
     j["window_s"] = o.window_s;
+    j["command_delay"] = std::isnan(o.commandDelay_s) ? nlohmann::json("auto: one sample time on hardware lanes, 0 on simulated")
+                                                      : nlohmann::json(o.commandDelay_s);
     j["method"] = o.method == FitMethod::Global ? "global" : "local";
     j["algorithm"] = r.algorithm;
-    for (const auto s : o.signals) {
+    for (const auto s : o.compared) {
         j["signals"].push_back(std::string(fitSignalName(s)));
         j["weights"][std::string(fitSignalName(s))] = o.weights[static_cast<std::size_t>(s)];
     }
     for (const auto& rec : recordings) {
         nlohmann::json rj{{"file", rec.path}, {"experiment", rec.info.experiment}, {"duration_s", rec.duration_s},
                           {"complete", rec.complete}, {"backend", rec.backend}};
-        for (const auto& l : rec.lanes) rj["lanes"].push_back(model::supplyName(l.supply));
+        for (const auto& l : rec.lanes) {
+            rj["lanes"].push_back(model::supplyName(l.supply));
+            rj["command_delay_s"].push_back(commandDelay(o, l, rec.info.sampleTime_s));
+        }
         j["recordings"].push_back(rj);
     }
     j["parameters"] = nlohmann::json::array();
@@ -772,6 +871,7 @@ nlohmann::json fitResultJson(const FitResult& r, const FitOptions& o, const std:
     j["evaluations"] = r.evaluations;
     j["simulations"] = r.simulations;
     j["residual_count"] = r.residualCount;
+    j["windows"] = r.windowCount;
     j["wall_s"] = r.wall_s;
     j["simulation_thread_s"] = r.simulation_s;
     j["optimizer_s"] = r.optimizer_s;

@@ -22,15 +22,20 @@
 // (logarithmic where the bounds span more than a factor of 100): BOBYQA for Method::Local;
 // for Method::Global, CRS2 with local mutation over the whole box, then BOBYQA from its best.
 //
-// Confidence: the Jacobian of the normalised residuals at the optimum (forward differences),
-// covariance s^2 (J^T J)^-1 with s^2 = SSR / (N - P), inflated by (1 + rho) / (1 - rho) for the
-// lag-1 autocorrelation rho of the residuals (1 kHz residuals are far from independent); 95 %
-// interval = value +- 1.96 sigma. A parameter whose Jacobian column is flat (the data do not
+// Confidence: the Jacobian J of the normalised residuals r at the optimum (forward differences).
+// Two covariance estimates, the larger variance of the two taken per parameter: s^2 (J^T J)^-1
+// with s^2 = SSR / (N - P) inflated by (1 + rho) / (1 - rho) for the lag-1 autocorrelation rho
+// of the residuals (1 kHz residuals are far from independent), and the clustered sandwich
+// (J^T J)^-1 (sum over clusters c of J_c^T r_c r_c^T J_c) (J^T J)^-1 C / (C - P), clusters being
+// the windows of 2 s of one lane, which holds for any correlation inside a cluster (a rig's
+// timing jitter and drift), scaled so that the interval uses Student's t with C - P degrees of
+// freedom; 95 % interval = value +- 1.96 sigma with that sigma. A parameter whose Jacobian column is flat (the data do not
 // change with it) or whose interval is wider than its bounds is reported as not identifiable.
 #include <array>
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -90,13 +95,18 @@ enum class FitMethod { Local, Global };
 
 struct FitOptions {
     std::vector<FitParameter> parameters;
-    std::vector<FitSignal> signals{FitSignal::Position, FitSignal::P1, FitSignal::P2, FitSignal::Ps};
+    // The signals the cost compares (--signals; not named "signals": a Qt keyword).
+    std::vector<FitSignal> compared{FitSignal::Position, FitSignal::P1, FitSignal::P2, FitSignal::Ps};
     std::array<double, kFitSignalCount> weights{1.0, 1.0, 1.0, 1.0, 1.0};  // by FitSignal
     double window_s = 0.5;
+    // Time from a row's measurement to its command acting on the plant (the rig's transport
+    // delay). NaN: automatic, one sample time for a hardware lane (ehss-lab's Modbus cycle sends
+    // a tick's command with the next tick's read), 0 for a simulated one.
+    double commandDelay_s = std::numeric_limits<double>::quiet_NaN();
     FitMethod method = FitMethod::Local;
     int jobs = 0;             // threads; 0 = every core
-    int maxEvaluations = 0;   // 0: 60 per parameter + 40 (local), 400 per parameter (global)
-    double xtolRel = 1e-5;    // on the scaled coordinates
+    int maxEvaluations = 0;   // 0: 100 per parameter + 100 (local), 400 more per parameter (global)
+    double xtolRel = 1e-4;    // on the scaled coordinates
     sim::IntegratorConfig integrator;
     // The model: every parameter that is not fitted, and the start of those that are.
     model::ParameterSet base;
@@ -135,6 +145,7 @@ struct FitResult {
     std::size_t simulations = 0;           // window simulations
     std::size_t evaluations = 0;           // cost evaluations
     std::size_t residualCount = 0;         // compared values per evaluation
+    std::size_t windowCount = 0;           // windows (simulations) per evaluation
     double wall_s = 0.0, simulation_s = 0.0, optimizer_s = 0.0;  // simulation_s: thread time summed
     std::string algorithm;
     bool converged = false;

@@ -35,3 +35,9 @@ add_executable(bench_sweep bench_sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE ehss_experiment ehss_warnings)
 add_test(NAME bench_sweep COMMAND bench_sweep --repeat 2)
 set_tests_properties(bench_sweep PROPERTIES LABELS bench TIMEOUT 60 RUN_SERIAL TRUE)
+
+# Rig calibration: 4 parameters fitted to a 15 s harmonic recording with 1 and all jobs; wall
+# time, simulations per second and the simulation / optimiser split (by hand, ~30 s):
+#   build/<dir>/tests/bench/bench_fit [--jobs N]
+add_executable(bench_fit bench_fit.cpp)
+target_link_libraries(bench_fit PRIVATE ehss_calibrate ehss_warnings)

@@ -11,8 +11,12 @@ add_dependencies(tst_modbus_rig ehss-virtual-rig ehss-cli)
 ehss_add_test(NAME tst_rig_safety SOURCES tst_rig_safety.cpp RigTestSupport.h HardwareRunSupport.h
               LIBS ehss_session PkgConfig::MODBUS LABELS rig TIMEOUT 300)
 add_dependencies(tst_rig_safety ehss-virtual-rig)
+# Rig calibration against a known truth: two recordings over Modbus, then ehss-cli fit.
+ehss_add_test(NAME tst_fit_rig SOURCES tst_fit_rig.cpp RigTestSupport.h
+              LIBS nlohmann_json::nlohmann_json PkgConfig::MODBUS LABELS rig TIMEOUT 420)
+add_dependencies(tst_fit_rig ehss-virtual-rig ehss-cli)
 # Real-time runs against a real-time child process: not beside other CPU-heavy tests on 2 vCPUs.
-set_tests_properties(tst_modbus_rig tst_rig_safety PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(tst_modbus_rig tst_rig_safety tst_fit_rig PROPERTIES RUN_SERIAL TRUE)
 # The GUI on the hardware backend against ehss-virtual-rig (offscreen).
 if(EHSS_BUILD_GUI)
   ehss_add_test(NAME tst_ui_rig SOURCES tst_ui_rig.cpp RigTestSupport.h
