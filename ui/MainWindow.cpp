@@ -114,7 +114,8 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
 }
 
 MainWindow::~MainWindow() {
-    // A sweep point still loading: its worker owns its run; wait for it (one batch run).
+    // A sweep point still loading: its worker owns its run; stop it at its next tick and wait.
+    sweepLoadStop_ = true;
     if (sweepLoad_.joinable()) sweepLoad_.join();
 }
 

@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <atomic>
 #include <thread>
 
 #include "session/RunHistory.h"
@@ -258,6 +259,7 @@ private:
     // The sweep point being re-run (loadSweepRun): its worker, joined when its result is taken
     // on the GUI thread (finishSweepLoad) or by the destructor.
     std::thread sweepLoad_;
+    std::atomic<bool> sweepLoadStop_{false};  // the window closes: the loading point's run ends
     void finishSweepLoad(std::shared_ptr<session::RunRecord> run, double alpha, bool asOverlay, QString error);
     void onRigStarted();
     void onRigStartFailed(const QString& message);

@@ -519,7 +519,8 @@ bool MainWindow::loadSweepRun(double alpha, bool asOverlay) {
         QString error;
         try {
             StoreSink sink(run->store);
-            run->result = experiment::runSimulation(cfg, sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4), {&sink});
+            run->result = experiment::runSimulation(cfg, sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4), {&sink},
+                                                    &sweepLoadStop_);
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());
         }

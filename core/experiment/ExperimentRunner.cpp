@@ -385,7 +385,7 @@ RunResult ExperimentRunner::finish() {
 }
 
 RunResult runSimulation(const RunnerConfig& config, const sim::IntegratorConfig& integrator,
-                        std::vector<SampleSink*> sinks) {
+                        std::vector<SampleSink*> sinks, const std::atomic<bool>* stop) {
     const auto wall0 = std::chrono::steady_clock::now();
     const model::ParameterSet params = config.experiment.applyTo(config.params);
     const double x0 = config.experiment.reference->evaluate(0.0).position_m;
@@ -402,8 +402,19 @@ RunResult runSimulation(const RunnerConfig& config, const sim::IntegratorConfig&
     for (auto* s : sinks) runner.addSink(s);
     runner.start();
     TickStatus st = TickStatus::Running;
-    for (std::uint64_t k = 0; st == TickStatus::Running; ++k) st = runner.tick(runner.tickTime(k));
+    bool stopped = false;
+    for (std::uint64_t k = 0; st == TickStatus::Running; ++k) {
+        if (stop && stop->load(std::memory_order_relaxed)) {
+            stopped = true;
+            break;
+        }
+        st = runner.tick(runner.tickTime(k));
+    }
     RunResult res = runner.finish();
+    if (stopped) {
+        res.ok = false;
+        res.error = "stopped";
+    }
     res.wallTime_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return res;

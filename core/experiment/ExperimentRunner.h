@@ -181,8 +181,9 @@ private:
     std::atomic<std::uint64_t> appliedVersion_{0};
 };
 
-// A batch run on simulated backends, as fast as possible.
+// A batch run on simulated backends, as fast as possible. stop (may be null): set from another
+// thread, the run ends at the next tick (ok = false, error "stopped").
 RunResult runSimulation(const RunnerConfig& config, const sim::IntegratorConfig& integrator,
-                        std::vector<SampleSink*> sinks = {});
+                        std::vector<SampleSink*> sinks = {}, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace ehss::experiment

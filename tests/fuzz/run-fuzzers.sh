@@ -3,19 +3,21 @@
 # seed corpus (the repository is never written). Fails if any harness finds a crash, a
 # sanitizer report, a leak, a timeout (one input over 25 s) or an out-of-memory (2 GB).
 #
-# Usage: tests/fuzz/run-fuzzers.sh [-t SECONDS] [-j JOBS] [-b BUILD_DIR] [-w WORK_DIR] [HARNESS...]
+# Usage: tests/fuzz/run-fuzzers.sh [-t SECONDS] [-s SEED] [-j JOBS] [-b BUILD_DIR] [-w WORK_DIR] [HARNESS...]
 #   -t  time per harness (default 60; 0: each corpus input once)       -j  harnesses run at once (default 2)
+#   -s  libFuzzer's random seed (default: a new one each run; CI fixes it, so that its mutations
+#       are the ones a run here went through: a time-bounded run only cuts the same sequence short)
 #   -b  build dir of the preset (build/fuzz) -w  keep corpora and crash inputs there (default: a temp dir)
 #   HARNESS: experiment, merge, ... (default: every fuzz_* executable in BUILD_DIR/tests/fuzz)
 # Each harness prints libFuzzer's final stats; its log is WORK_DIR/<harness>.log, a crashing
 # input WORK_DIR/<harness>/crash-* (reproduce: build/fuzz/tests/fuzz/fuzz_<harness> FILE).
 set -euo pipefail
 src="$(cd "$(dirname "$0")" && pwd)"
-seconds=60 jobs=2 build="$src/../../build/fuzz" work=""
-while getopts "t:j:b:w:" opt; do
+seconds=60 seed=0 jobs=2 build="$src/../../build/fuzz" work=""
+while getopts "t:s:j:b:w:" opt; do
   case "$opt" in
-    t) seconds="$OPTARG" ;; j) jobs="$OPTARG" ;; b) build="$OPTARG" ;; w) work="$OPTARG" ;;
-    *) sed -n '2,12p' "$0" >&2; exit 2 ;;
+    t) seconds="$OPTARG" ;; s) seed="$OPTARG" ;; j) jobs="$OPTARG" ;; b) build="$OPTARG" ;; w) work="$OPTARG" ;;
+    *) sed -n '2,14p' "$0" >&2; exit 2 ;;
   esac
 done
 shift $((OPTIND - 1))
@@ -45,7 +47,7 @@ run_one() {
   # -t 0: regression only, every corpus input once (no mutation: deterministic).
   local limit=(-max_total_time="$seconds")
   [ "$seconds" = 0 ] && limit=(-runs=0)
-  local args=("${limit[@]}" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=25
+  local args=("${limit[@]}" -seed="$seed" -rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=25
               -print_final_stats=1 -artifact_prefix="$work/$h/" -close_fd_mask=1)
   [ -n "$dict" ] && args+=(-dict="$dict")
   local rc=0
