@@ -30,3 +30,6 @@ ehss_add_test(NAME tst_session SOURCES tst_session.cpp LIBS ehss_session LABELS 
 ehss_add_test(NAME tst_calibrate SOURCES tst_calibrate.cpp LIBS ehss_calibrate LABELS core TIMEOUT 300)
 target_compile_definitions(tst_calibrate PRIVATE EHSS_CLI_PATH="$<TARGET_FILE:ehss-cli>")
 add_dependencies(tst_calibrate ehss-cli)
+# The shadow twin and its residual monitor beside a simulated rig: no residual for a perfect
+# model, faults detected within 2 s and told apart.
+ehss_add_test(NAME tst_twin SOURCES tst_twin.cpp LIBS ehss_rig LABELS core TIMEOUT 120)

@@ -1,0 +1,105 @@
+#include "rig/ResidualMonitor.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ehss::rig {
+
+double ResidualStats::rms(std::size_t i) const {
+    return count ? std::sqrt(sumSquares[i] / static_cast<double>(count)) : 0.0;
+}
+
+ResidualMonitor::ResidualMonitor(const MonitorConfig& config) : config_(config) {}
+
+void ResidualMonitor::reset() noexcept {
+    meanSq_ = {};
+    mean_ = {};
+    rms_ = {};
+    raised_ = {};
+    pending_ = {};
+    pendingSince_ = {};
+    since_s_ = 0.0;
+    count_ = 0;
+    dropped_ = 0;
+    stats_ = {};
+}
+
+const char* ResidualMonitor::cause(std::size_t s) const noexcept {
+    const auto P1 = static_cast<std::size_t>(TwinSignal::P1), P2 = static_cast<std::size_t>(TwinSignal::P2),
+               PS = static_cast<std::size_t>(TwinSignal::Ps);
+    auto significant = [&](std::size_t i) { return std::abs(mean_[i]) > 0.5 * config_.threshold[i]; };
+    // One signal off by a steady amount (its mean carries its RMS), the others within their bands.
+    bool othersQuiet = true;
+    for (std::size_t i = 0; i < kTwinSignals; ++i) {
+        if (i != s && rms_[i] > 0.5 * config_.threshold[i]) othersQuiet = false;
+    }
+    if (othersQuiet && std::abs(mean_[s]) > 0.8 * rms_[s]) {
+        switch (static_cast<TwinSignal>(s)) {
+            case TwinSignal::Position: return "a steady offset on x alone: position transmitter drift";
+            case TwinSignal::Velocity: return "a steady offset on v alone: velocity transmitter drift";
+            case TwinSignal::P1: return "a steady offset on p1 alone: p1 transmitter drift";
+            case TwinSignal::P2: return "a steady offset on p2 alone: p2 transmitter drift";
+            case TwinSignal::Ps: return "a steady offset on ps alone: ps transmitter drift";
+        }
+    }
+    // The chambers are fed from ps: a supply below the twin pulls them down with it.
+    if (significant(PS) && mean_[PS] < 0.0) return "supply pressure below the twin at the same command: pump or PRV fault";
+    const bool chambers = significant(P1) && significant(P2);
+    if (chambers && mean_[P1] * mean_[P2] < 0.0) return "p1 and p2 closer to each other than the twin: internal leakage up";
+    if (chambers && mean_[P1] < 0.0 && mean_[P2] < 0.0) return "p1 and p2 both below the twin: external leakage up or a pressure loss";
+    if (s <= static_cast<std::size_t>(TwinSignal::Velocity)) {
+        return "motion differs from the twin at the same command: valve flow gain (worn spool) or friction";
+    }
+    if (s == PS) return "supply pressure differs from the twin: pump, PRV or ps transmitter";
+    return "chamber pressure differs from the twin: load, leakage or transmitter";
+}
+
+int ResidualMonitor::update(double t_s, const TwinSample& sample, double dt_s) noexcept {
+    if (!sample.valid) {
+        since_s_ = 0.0;
+        return 0;
+    }
+    since_s_ += dt_s;
+    const double a = std::min(1.0, dt_s / config_.window_s);
+    ++stats_.count;
+    for (std::size_t i = 0; i < kTwinSignals; ++i) {
+        const double r = sample.residual[i];
+        stats_.sumSquares[i] += r * r;
+        stats_.maxAbs[i] = std::max(stats_.maxAbs[i], std::abs(r));
+        meanSq_[i] += a * (r * r - meanSq_[i]);
+        mean_[i] += a * (r - mean_[i]);
+        rms_[i] = std::sqrt(meanSq_[i]);
+    }
+    int risen = 0;
+    if (since_s_ < config_.settle_s) return 0;
+    for (std::size_t i = 0; i < kTwinSignals; ++i) {
+        if (pending_[i] && t_s - pendingSince_[i] >= config_.classify_s - 1e-12) {
+            pending_[i] = false;
+            ++risen;
+            if (count_ == kMaxAlarms) {
+                ++dropped_;
+            } else {
+                alarms_[count_++] = {static_cast<TwinSignal>(i), pendingSince_[i], rms_[i], config_.threshold[i], mean_[i],
+                                     cause(i)};
+            }
+        }
+        if (raised_[i]) {
+            if (!pending_[i] && rms_[i] < 0.5 * config_.threshold[i]) raised_[i] = false;
+            continue;
+        }
+        if (rms_[i] <= config_.threshold[i]) continue;
+        raised_[i] = true;
+        pending_[i] = true;
+        pendingSince_[i] = t_s;
+    }
+    return risen;
+}
+
+std::array<double, kTwinSignals> baselineThresholds(const std::array<double, kTwinSignals>& largest, double factor,
+                                                    const std::array<double, kTwinSignals>& floor) {
+    std::array<double, kTwinSignals> t{};
+    for (std::size_t i = 0; i < kTwinSignals; ++i) t[i] = std::max(floor[i], factor * largest[i]);
+    return t;
+}
+
+}  // namespace ehss::rig

@@ -1,0 +1,118 @@
+#include "rig/ShadowTwin.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "model/PhysicalLoadSensingPump.h"
+#include "model/PlantProfile.h"
+
+namespace ehss::rig {
+
+const char* twinSignalName(TwinSignal s) {
+    static constexpr const char* kNames[kTwinSignals] = {"x", "v", "p1", "p2", "ps"};
+    return kNames[static_cast<std::size_t>(s)];
+}
+
+ShadowTwin::ShadowTwin(const TwinConfig& config) : config_(config) {
+    config_.params.validate();
+    if (!(config_.pressureCorrection_s > 0.0) || !std::isfinite(config_.pressureCorrection_s)) {
+        throw std::invalid_argument("twin pressure correction = " + model::formatValue(config_.pressureCorrection_s) +
+                                    " s is out of range; allowed (0, inf) s");
+    }
+    const double ts = config_.params.get("control.sample_time");
+    delay_ = std::isnan(config_.commandDelay_s) ? (config_.hardware ? ts : 0.0) : config_.commandDelay_s;
+    if (!(delay_ >= 0.0 && delay_ <= ts)) {
+        throw std::invalid_argument("twin command delay = " + model::formatValue(delay_) +
+                                    " s is out of range; allowed [0, " + model::formatValue(ts) + "] s (one tick)");
+    }
+    system_ = std::make_unique<model::HydraulicSystem>(
+        model::truePlantParams(config_.params),
+        model::makeSupply(config_.supply, model::SupplyParams::fromSet(config_.params)),
+        model::PlantOptions::fromSet(config_.params));
+    valve_.set(config_.params.get("profile.valve_deadband"), config_.params.get("profile.valve_hysteresis"));
+    sim::IntegratorConfig ic;
+    ic.kind = sim::IntegratorKind::Rk4;
+    ic.rk4Substeps = std::max(1, config_.rk4Substeps);
+    ic.nominalInterval_s = ts;
+    integrator_ = sim::makeIntegrator(ic);
+    state_.assign(static_cast<std::size_t>(system_->stateSize()), 0.0);
+    quad_.assign(static_cast<std::size_t>(system_->quadratureSize()), 0.0);
+    system_->restState(0.05, config_.params.get("supply.p_margin"), state_);
+    integrator_->initialize(*system_, 0.0, state_, quad_);
+}
+
+void ShadowTwin::setInputs(const model::ActuatorCommands& c) noexcept {
+    const double cmd = c.enable && std::isfinite(c.valve_V) ? c.valve_V : 0.0;
+    const double u = valve_.active() ? valve_.apply(cmd) : cmd;
+    const double urv = c.enable && std::isfinite(c.prv_V) ? c.prv_V : 0.0;
+    system_->setInputs(u, urv);
+    integrator_->notifyInputJump();
+}
+
+void ShadowTwin::reset(const model::Measurement& y) noexcept {
+    const double stroke = system_->plantParams().stroke;
+    system_->restState(std::clamp(y.position_m, 0.0, stroke), std::max(y.ps_Pa, 0.0), state_);
+    state_[model::kV] = y.velocity_m_s;
+    state_[model::kP1] = std::max(y.p1_Pa, 0.0);
+    state_[model::kP2] = std::max(y.p2_Pa, 0.0);
+    integrator_->resetState(state_);
+    valve_.reset();
+    inEffect_ = {0.0, 0.0, false};
+    setInputs(inEffect_);
+    anchored_ = true;
+    predicted_ = false;
+}
+
+TwinSample ShadowTwin::observe(const model::Measurement& y) noexcept {
+    TwinSample out;
+    const std::array<double, kTwinSignals> measured{y.position_m, y.velocity_m_s, y.p1_Pa, y.p2_Pa, y.ps_Pa};
+    if (!anchored_) {
+        reset(y);
+        return out;
+    }
+    if (predicted_) {
+        out.valid = true;
+        out.predicted = prediction_;
+        for (std::size_t i = 0; i < kTwinSignals; ++i) out.residual[i] = measured[i] - prediction_[i];
+    }
+    // Anchor: the mechanics from the rig, the pressures the twin's own, corrected slowly.
+    const auto x = integrator_->state();
+    std::copy(x.begin(), x.end(), state_.begin());
+    const double stroke = system_->plantParams().stroke;
+    state_[model::kX] = std::clamp(y.position_m, 0.0, stroke);
+    state_[model::kV] = y.velocity_m_s;
+    const double dt = config_.params.get("control.sample_time");
+    const double gain = std::min(1.0, dt / config_.pressureCorrection_s);
+    const auto ps = static_cast<std::size_t>(model::kSupplyStates + system_->supply().pressureIndex());
+    state_[model::kP1] += gain * (y.p1_Pa - state_[model::kP1]);
+    state_[model::kP2] += gain * (y.p2_Pa - state_[model::kP2]);
+    state_[ps] += gain * (y.ps_Pa - state_[ps]);
+    integrator_->resetState(state_);
+    predicted_ = false;
+    return out;
+}
+
+bool ShadowTwin::command(const model::ActuatorCommands& cmd, double dt_s) noexcept {
+    if (!anchored_) return false;
+    const double t0 = integrator_->time();
+    bool ok = true;
+    if (delay_ > 0.0) {  // the last command acts for the delay, then this one
+        ok = integrator_->advanceTo(t0 + std::min(delay_, dt_s)).ok;
+        inEffect_ = cmd;
+        setInputs(inEffect_);
+        if (ok && delay_ < dt_s) ok = integrator_->advanceTo(t0 + dt_s).ok;
+    } else {
+        inEffect_ = cmd;
+        setInputs(inEffect_);
+        ok = integrator_->advanceTo(t0 + dt_s).ok;
+    }
+    const auto x = integrator_->state();
+    prediction_ = {x[model::kX], x[model::kV], x[model::kP1], x[model::kP2], system_->supplyPressure(x)};
+    ok = ok && std::all_of(prediction_.begin(), prediction_.end(), [](double v) { return std::isfinite(v); });
+    predicted_ = ok;
+    if (!ok) anchored_ = false;  // start afresh from the next measurement
+    return ok;
+}
+
+}  // namespace ehss::rig

@@ -1,0 +1,133 @@
+// The shadow twin and its residual monitor (core/rig) beside a simulated rig: the twin of a
+// perfect model has (almost) no residual and raises no alarm; plant faults started at t = 5 s
+// (internal leakage, a transmitter offset, a supply deficit) raise their alarm within 2 s, on
+// the affected signal, with causes that tell them apart.
+#include <QtTest>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "rig/ResidualMonitor.h"
+#include "rig/ShadowTwin.h"
+#include "rig/SimulatedBackend.h"
+
+using namespace ehss;
+
+namespace {
+
+struct Outcome {
+    rig::ResidualStats stats;
+    std::vector<rig::TwinAlarm> alarms;
+};
+
+// 10 s of a proportional position loop on a simulated rig (the rig), the twin beside it.
+// fault(t, rigParams, measurement) may change the rig's parameters (returns true when it did)
+// and the measurement the twin sees.
+Outcome runWithTwin(model::SupplyKind supply,
+                    const std::function<bool(double, model::ParameterSet&, model::Measurement&)>& fault = {}) {
+    model::ParameterSet params;
+    rig::SimulatedBackendConfig bc;
+    bc.params = params;
+    bc.supply = supply;
+    rig::SimulatedBackend plant(bc);
+    plant.activate();
+    rig::TwinConfig tc;
+    tc.params = params;
+    tc.supply = supply;
+    tc.hardware = false;
+    rig::ShadowTwin twin(tc);
+    rig::ResidualMonitor monitor;
+    model::ParameterSet rigParams = params;
+    const double dt = params.get("control.sample_time");
+    for (int k = 0; k < 10000; ++k) {
+        const double t = k * dt;
+        model::Measurement y;
+        if (plant.read(t, y) != rig::IoStatus::Ok) break;
+        if (fault && fault(t, rigParams, y)) plant.setParameters(rigParams);
+        const auto s = twin.observe(y);
+        monitor.update(t, s, dt);
+        const double xd = 0.1 + 0.05 * std::sin(2.0 * std::numbers::pi * 0.5 * t);
+        const double u = std::clamp(400.0 * (xd - y.position_m), -10.0, 10.0);
+        const model::ActuatorCommands cmd{u, supply == model::SupplyKind::Fixed ? 0.0 : 5.0, true};
+        plant.write(cmd);
+        twin.command(cmd, dt);
+    }
+    Outcome o;
+    o.stats = monitor.stats();
+    for (std::size_t i = 0; i < monitor.alarmCount(); ++i) o.alarms.push_back(monitor.alarm(i));
+    return o;
+}
+
+const rig::TwinAlarm* firstAlarm(const Outcome& o, rig::TwinSignal s) {
+    for (const auto& a : o.alarms) {
+        if (a.signal == s) return &a;
+    }
+    return nullptr;
+}
+
+void report(const char* what, const Outcome& o) {
+    qInfo("%s: residual RMS x %.3g m, v %.3g m/s, p1 %.3g Pa, p2 %.3g Pa, ps %.3g Pa; %zu alarms", what,
+          o.stats.rms(0), o.stats.rms(1), o.stats.rms(2), o.stats.rms(3), o.stats.rms(4), o.alarms.size());
+    for (const auto& a : o.alarms) {
+        qInfo("  %s at %.3f s: %.3g against %.3g (%s)", rig::twinSignalName(a.signal), a.t_s, a.statistic, a.threshold,
+              a.cause);
+    }
+}
+
+}  // namespace
+
+class TestTwin : public QObject {
+    Q_OBJECT
+private slots:
+    void perfectModelHasNoResidual_data() {
+        QTest::addColumn<int>("supply");
+        QTest::newRow("fixed") << static_cast<int>(model::SupplyKind::Fixed);
+        QTest::newRow("vspc") << static_cast<int>(model::SupplyKind::Vspc);
+        QTest::newRow("load_sensing") << static_cast<int>(model::SupplyKind::LoadSensing);
+    }
+    void perfectModelHasNoResidual() {
+        QFETCH(int, supply);
+        const auto o = runWithTwin(static_cast<model::SupplyKind>(supply));
+        report("clean", o);
+        QVERIFY(o.alarms.empty());
+        for (std::size_t i = 2; i < rig::kTwinSignals; ++i) QVERIFY2(o.stats.maxAbs[i] < 1.0, qPrintable(QString::number(i)));
+        QVERIFY(o.stats.maxAbs[0] < 1e-9);
+    }
+
+    void faultsAreDetectedAndToldApart_data() {
+        QTest::addColumn<QString>("fault");
+        QTest::addColumn<int>("signal");
+        QTest::addColumn<QString>("cause");
+        QTest::newRow("leakage x20") << "leakage" << static_cast<int>(rig::TwinSignal::P1) << "internal leakage up";
+        QTest::newRow("p1 offset 3 bar") << "offset" << static_cast<int>(rig::TwinSignal::P1) << "p1 transmitter drift";
+        QTest::newRow("supply deficit 10 bar") << "deficit" << static_cast<int>(rig::TwinSignal::Ps) << "pump or PRV fault";
+    }
+    void faultsAreDetectedAndToldApart() {
+        QFETCH(QString, fault);
+        QFETCH(int, signal);
+        QFETCH(QString, cause);
+        bool applied = false;
+        const auto o = runWithTwin(model::SupplyKind::LoadSensing, [&](double t, model::ParameterSet& p, model::Measurement& y) {
+            if (t < 5.0) return false;
+            if (fault == "offset") {
+                y.p1_Pa += 3e5;
+                return false;
+            }
+            if (applied) return false;
+            applied = true;
+            if (fault == "leakage") p.set("plant.leakage_internal", 20.0 * p.get("plant.leakage_internal"));
+            else p.set("supply.p_margin", p.get("supply.p_margin") - 1e6);
+            return true;
+        });
+        report(qPrintable(fault), o);
+        const auto* a = firstAlarm(o, static_cast<rig::TwinSignal>(signal));
+        QVERIFY2(a, "no alarm on the affected signal");
+        QVERIFY2(a->t_s >= 5.0 && a->t_s < 7.0, qPrintable(QString::number(a->t_s)));
+        QVERIFY2(QString(a->cause).contains(cause), a->cause);
+        for (const auto& other : o.alarms) QVERIFY(other.t_s >= 5.0);  // nothing before the fault
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTwin)
+#include "tst_twin.moc"
