@@ -41,7 +41,12 @@ const char* kRunHelp =
     "  --no-rt                  do not request SCHED_FIFO / mlockall for the hardware loop\n"
     "  --profile reference|nonideal   plant profile (MODEL.md section 7; default: the experiment's)\n"
     "  --record FILE.csv|FILE.mat     record every signal at the control rate (any backend;\n"
-    "                           'ehss-cli replay FILE' evaluates it)\n";
+    "                           'ehss-cli replay FILE' evaluates it)\n"
+    "  --twin                   run the shadow twin beside each lane: the model driven by the same\n"
+    "                           commands, residuals measured - twin and mismatch alarms in the JSON\n"
+    "                           ('twin': residuals.{x,v,p1,p2,ps}.{rms,max}, alarms[]); warnings only\n"
+    "  --twin-params FILE.json  the twin's model (e.g. 'ehss-cli fit --out'; default: the run's)\n"
+    "  --twin-baseline FILE     alarm thresholds from a clean run ('ehss-cli twin-baseline')\n";
 
 }  // namespace
 
@@ -98,7 +103,8 @@ int runRun(Args& args) {
     sim::IntegratorConfig integ = defaultIntegrator();
     std::string experimentName, setupFile, paramsFile, profileText, recordPath;
     std::vector<std::string> sets;
-    bool json = false, realtime = true;
+    bool json = false, realtime = true, twin = false;
+    std::string twinParams, twinBaseline;
     while (!args.empty()) {
         const std::string opt = args.take();
         if (opt == "--help") {
@@ -131,6 +137,14 @@ int runRun(Args& args) {
             unitId = parseInt(opt, args.value(opt), 0, 255);
         } else if (opt == "--no-rt") {
             realtime = false;
+        } else if (opt == "--twin") {
+            twin = true;
+        } else if (opt == "--twin-params") {
+            twinParams = args.value(opt);
+            twin = true;
+        } else if (opt == "--twin-baseline") {
+            twinBaseline = args.value(opt);
+            twin = true;
         } else if (opt == "--profile") {
             profileText = args.value(opt);
             model::parsePlantProfile(profileText);  // validate now
@@ -174,6 +188,16 @@ int runRun(Args& args) {
     req.speed = 1.0;  // a simulation runs batch, as fast as possible; a rig at 1x
     req.realtimePriority = req.lockMemory = realtime;  // the rig's loop thread only
     req.recordPath = recordPath;
+    if (twin) {
+        req.runner.twin.enabled = true;
+        if (!twinParams.empty()) {
+            model::ParameterSet tp = req.runner.params;
+            tp.loadFile(twinParams);
+            tp.validate();
+            req.runner.twin.params = tp;
+        }
+        if (!twinBaseline.empty()) req.runner.twin.monitor = rig::loadTwinBaseline(twinBaseline);
+    }
     return runSession(req, json);
 }
 

@@ -75,6 +75,16 @@ void ExperimentRunner::start() {
                 throw std::runtime_error("cannot start on '" + lane.backend->name() + "': " + why);
             }
         }
+        if (config_.twin.enabled) {
+            rig::TwinConfig tc;
+            tc.params = config_.twin.params ? *config_.twin.params : active_;
+            tc.params.set("control.sample_time", active_.get("control.sample_time"));
+            tc.supply = lane.supply;
+            tc.hardware = !lane.backend->isSimulated();
+            lane.twin = std::make_unique<rig::ShadowTwin>(tc);
+            lane.monitor = std::make_unique<rig::ResidualMonitor>(config_.twin.monitor);
+            lane.twin->reset(y);
+        }
     }
     // The approach: every lane moves from where it rests to x_d(0) in the same time, set by the
     // farthest one; a quintic q(s) = 10 s^3 - 15 s^4 + 6 s^5 peaks at 1.875 d / T in speed and
@@ -214,6 +224,7 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
         ReferenceSample rl = referenceAt(lane, tel, rate_, rateDot);  // the reference this lane's controller sees
         const double dt = tick_ == 0 ? sampleTime_ : tl - lane.lastTime_s;
         lane.lastTime_s = tl;
+        if (lane.twin && st == rig::IoStatus::Ok) lane.monitor->update(tel, lane.twin->observe(y), dt);
         std::uint32_t flags = phaseFlags;
         model::ActuatorCommands cmd{0.0, 0.0, false};
         control::ControllerOutput out{};
@@ -228,6 +239,7 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
                 lane.lastCmd = v == rig::GuardVerdict::Safe ? guard_->safeOutput() : lane.lastCmd;
                 lane.lastValve_V = lane.lastCmd.valve_V;
                 lane.backend->write(lane.lastCmd);
+                if (lane.twin) lane.twin->command(lane.lastCmd);
                 // A held-over failure has no data (a gap); a trip with a clean reading is
                 // recorded with the safe output that was written.
                 if (v == rig::GuardVerdict::Hold || st != rig::IoStatus::Ok) continue;
@@ -262,6 +274,7 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
             }
             lane.backend->write(cmd);
             lane.lastCmd = cmd;
+            if (lane.twin) lane.twin->command(cmd);
         }
 
         Sample s;
@@ -361,6 +374,13 @@ RunResult ExperimentRunner::finish() {
             lr.energy_J = e->supply_J;
         }
         if (const sim::IntegratorStats* solver = lane.backend->solverStats()) lr.solver = *solver;
+        if (lane.twin) {
+            lr.twin = true;
+            lr.twinCommandDelay_s = lane.twin->commandDelay_s();
+            lr.twinStats = lane.monitor->stats();
+            for (std::size_t a = 0; a < lane.monitor->alarmCount(); ++a) lr.twinAlarms.push_back(lane.monitor->alarm(a));
+            lr.twinAlarmsDropped = lane.monitor->alarmsDropped();
+        }
         res.lanes.push_back(lr);
     }
     writeSafeOutput();

@@ -9,6 +9,7 @@
 // outputs). tick() never allocates, throws or blocks; parameter snapshots handed in from other
 // threads are picked up with try_lock at the start of the next tick.
 #include <atomic>
+#include <optional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -20,12 +21,23 @@
 #include "experiment/Metrics.h"
 #include "experiment/Sample.h"
 #include "rig/Backend.h"
+#include "rig/ResidualMonitor.h"
+#include "rig/ShadowTwin.h"
 #include "rig/TickGuard.h"
 #include "sim/Integrator.h"
 
 namespace ehss::experiment {
 
+// The shadow twin of each lane (rig/ShadowTwin.h): the model beside the backend, its residuals
+// watched by a ResidualMonitor (warnings, never trips).
+struct TwinOptions {
+    bool enabled = false;
+    std::optional<model::ParameterSet> params;  // the calibrated model; else the run's parameters
+    rig::MonitorConfig monitor;
+};
+
 struct RunnerConfig {
+    TwinOptions twin;
     Experiment experiment;
     model::ParameterSet params;  // the user's set; the experiment's overrides are applied on top
     control::ControllerKind controller = control::ControllerKind::Absmc;
@@ -41,6 +53,12 @@ struct LaneResult {
     rig::EnergyTruth energy;     // at the end of the run
     double energy_J = 0.0;       // supply energy (exact, or paper-style for hardware)
     sim::IntegratorStats solver;
+    // The shadow twin, when the run had one: residual figures (SI, x v p1 p2 ps) and alarms.
+    bool twin = false;
+    double twinCommandDelay_s = 0.0;
+    rig::ResidualStats twinStats;
+    std::vector<rig::TwinAlarm> twinAlarms;
+    std::uint64_t twinAlarmsDropped = 0;
 };
 
 struct RunResult {
@@ -143,6 +161,8 @@ private:
         double lastSampleTime_s = 0.0;   // the time of its last experiment sample (energy estimate)
         bool haveSample = false;
         double rest_m = 0.0;             // measured at start(): where the approach begins
+        std::unique_ptr<rig::ShadowTwin> twin;  // with its monitor, when config.twin.enabled
+        std::unique_ptr<rig::ResidualMonitor> monitor;
     };
     void applyPending() noexcept;
     // The reference of lane at experiment time te (the approach quintic before 0, then the

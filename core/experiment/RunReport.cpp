@@ -30,6 +30,28 @@ double savingVsFixed(const RunResult& r, model::SupplyKind kind) {
     return l ? saving(l->energy_J, fixedEnergy(r)) : std::nan("");
 }
 
+namespace {
+
+// The twin of one lane: residual RMS and max per signal, the alarms (run --json's "twin").
+nlohmann::json twinJson(const LaneResult& l) {
+    nlohmann::json t;
+    for (std::size_t i = 0; i < rig::kTwinSignals; ++i) {
+        const char* name = rig::twinSignalName(static_cast<rig::TwinSignal>(i));
+        t["residuals"][name] = {{"rms", l.twinStats.rms(i)}, {"max", l.twinStats.maxAbs[i]}};
+    }
+    t["alarms"] = nlohmann::json::array();
+    for (const auto& a : l.twinAlarms) {
+        t["alarms"].push_back({{"signal", rig::twinSignalName(a.signal)}, {"t_s", a.t_s}, {"statistic", a.statistic},
+                               {"threshold", a.threshold}, {"mean", a.mean}, {"cause", a.cause}});
+    }
+    t["alarms_dropped"] = l.twinAlarmsDropped;
+    t["ticks"] = l.twinStats.count;
+    t["command_delay_s"] = l.twinCommandDelay_s;
+    return t;
+}
+
+}  // namespace
+
 nlohmann::json toJson(const RunResult& r, const Experiment* e) {
     nlohmann::json j;
     j["experiment"] = r.experiment;
@@ -72,9 +94,18 @@ nlohmann::json toJson(const RunResult& r, const Experiment* e) {
         steps += l.solver.steps;
         rhs += l.solver.rhsEvals;
         jac += l.solver.jacEvals;
+        if (l.twin) s["twin"] = twinJson(l);
         supplies[model::supplyName(l.supply)] = s;
     }
     j["supplies"] = supplies;
+    // The run's twin: the first lane that had one (a rig run has one lane with hardware).
+    for (const auto& l : r.lanes) {
+        if (l.twin) {
+            j["twin"] = twinJson(l);
+            j["twin"]["lane"] = model::supplyName(l.supply);
+            break;
+        }
+    }
     j["paper_style"] = {{"fixed_J", r.paperFixed_J}, {"vspc_J", r.paperVspc_J}};
     j["saving_vs_fixed"] = {
         {"vspc", numberOrNull(savingVsFixed(r, model::SupplyKind::Vspc))},

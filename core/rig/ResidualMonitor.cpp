@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "model/JsonFile.h"
 
 namespace ehss::rig {
 
@@ -100,6 +103,38 @@ std::array<double, kTwinSignals> baselineThresholds(const std::array<double, kTw
     std::array<double, kTwinSignals> t{};
     for (std::size_t i = 0; i < kTwinSignals; ++i) t[i] = std::max(floor[i], factor * largest[i]);
     return t;
+}
+
+nlohmann::json twinBaselineJson(const MonitorConfig& config) {
+    nlohmann::json j{{"format", "ehss-lab twin baseline 1"}, {"window_s", config.window_s}};
+    for (std::size_t i = 0; i < kTwinSignals; ++i) {
+        j["thresholds"][twinSignalName(static_cast<TwinSignal>(i))] = config.threshold[i];
+    }
+    return j;
+}
+
+MonitorConfig loadTwinBaseline(const std::string& path) {
+    const nlohmann::json j = model::readJsonFile(path, "twin baseline");
+    MonitorConfig c;
+    auto positive = [&](const nlohmann::json& v, const std::string& key) {
+        if (!v.is_number() || !(v.get<double>() > 0.0) || !std::isfinite(v.get<double>())) {
+            throw std::invalid_argument(path + ": '" + key + "' must be a positive number, got " + model::quoteJson(v));
+        }
+        return v.get<double>();
+    };
+    if (!j.is_object() || j.value("format", std::string()) != "ehss-lab twin baseline 1") {
+        throw std::invalid_argument(path + ": not a twin baseline (format 'ehss-lab twin baseline 1' expected)");
+    }
+    if (j.contains("window_s")) c.window_s = positive(j["window_s"], "window_s");
+    if (!j.contains("thresholds") || !j["thresholds"].is_object()) {
+        throw std::invalid_argument(path + ": 'thresholds' must be an object {x, v, p1, p2, ps}");
+    }
+    for (std::size_t i = 0; i < kTwinSignals; ++i) {
+        const std::string name = twinSignalName(static_cast<TwinSignal>(i));
+        if (!j["thresholds"].contains(name)) throw std::invalid_argument(path + ": 'thresholds." + name + "' is missing");
+        c.threshold[i] = positive(j["thresholds"][name], "thresholds." + name);
+    }
+    return c;
 }
 
 }  // namespace ehss::rig

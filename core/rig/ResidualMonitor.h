@@ -20,6 +20,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "rig/ShadowTwin.h"
 
@@ -85,5 +88,11 @@ std::array<double, kTwinSignals> baselineThresholds(const std::array<double, kTw
                                                     double factor = 3.0,
                                                     const std::array<double, kTwinSignals>& floor = {5e-5, 2e-3, 3e4,
                                                                                                      3e4, 3e4});
+
+// A twin baseline file (ehss-cli twin-baseline --out): {"format": "ehss-lab twin baseline 1",
+// "window_s": W, "thresholds": {"x": m, "v": m/s, "p1": Pa, "p2": Pa, "ps": Pa}}. Reading checks
+// every value (positive, finite) and throws std::invalid_argument naming the file and the key.
+nlohmann::json twinBaselineJson(const MonitorConfig& config);
+MonitorConfig loadTwinBaseline(const std::string& path);
 
 }  // namespace ehss::rig

@@ -21,11 +21,6 @@ ShadowTwin::ShadowTwin(const TwinConfig& config) : config_(config) {
                                     " s is out of range; allowed (0, inf) s");
     }
     const double ts = config_.params.get("control.sample_time");
-    delay_ = std::isnan(config_.commandDelay_s) ? (config_.hardware ? ts : 0.0) : config_.commandDelay_s;
-    if (!(delay_ >= 0.0 && delay_ <= ts)) {
-        throw std::invalid_argument("twin command delay = " + model::formatValue(delay_) +
-                                    " s is out of range; allowed [0, " + model::formatValue(ts) + "] s (one tick)");
-    }
     system_ = std::make_unique<model::HydraulicSystem>(
         model::truePlantParams(config_.params),
         model::makeSupply(config_.supply, model::SupplyParams::fromSet(config_.params)),
@@ -56,28 +51,46 @@ void ShadowTwin::reset(const model::Measurement& y) noexcept {
     state_[model::kV] = y.velocity_m_s;
     state_[model::kP1] = std::max(y.p1_Pa, 0.0);
     state_[model::kP2] = std::max(y.p2_Pa, 0.0);
-    integrator_->resetState(state_);
+    std::fill(quad_.begin(), quad_.end(), 0.0);
+    integrator_->initialize(*system_, y.t_s, state_, quad_);  // same sizes: no allocation for RK4
     valve_.reset();
     inEffect_ = {0.0, 0.0, false};
+    havePending_ = false;
     setInputs(inEffect_);
     anchored_ = true;
-    predicted_ = false;
+}
+
+void ShadowTwin::command(const model::ActuatorCommands& cmd) noexcept {
+    if (config_.hardware) {  // acts from the next read
+        pending_ = cmd;
+        havePending_ = true;
+    } else {
+        inEffect_ = cmd;
+        setInputs(inEffect_);
+    }
 }
 
 TwinSample ShadowTwin::observe(const model::Measurement& y) noexcept {
     TwinSample out;
-    const std::array<double, kTwinSignals> measured{y.position_m, y.velocity_m_s, y.p1_Pa, y.p2_Pa, y.ps_Pa};
     if (!anchored_) {
         reset(y);
         return out;
     }
-    if (predicted_) {
-        out.valid = true;
-        out.predicted = prediction_;
-        for (std::size_t i = 0; i < kTwinSignals; ++i) out.residual[i] = measured[i] - prediction_[i];
-    }
-    // Anchor: the mechanics from the rig, the pressures the twin's own, corrected slowly.
+    bool ok = true;
+    if (y.t_s > integrator_->time()) ok = integrator_->advanceTo(y.t_s).ok;
     const auto x = integrator_->state();
+    const std::array<double, kTwinSignals> predicted{x[model::kX], x[model::kV], x[model::kP1], x[model::kP2],
+                                                     system_->supplyPressure(x)};
+    ok = ok && std::all_of(predicted.begin(), predicted.end(), [](double v) { return std::isfinite(v); });
+    if (!ok) {
+        reset(y);
+        return out;
+    }
+    const std::array<double, kTwinSignals> measured{y.position_m, y.velocity_m_s, y.p1_Pa, y.p2_Pa, y.ps_Pa};
+    out.valid = true;
+    out.predicted = predicted;
+    for (std::size_t i = 0; i < kTwinSignals; ++i) out.residual[i] = measured[i] - predicted[i];
+    // Anchor: the mechanics from the rig, the pressures the twin's own, corrected slowly.
     std::copy(x.begin(), x.end(), state_.begin());
     const double stroke = system_->plantParams().stroke;
     state_[model::kX] = std::clamp(y.position_m, 0.0, stroke);
@@ -89,30 +102,12 @@ TwinSample ShadowTwin::observe(const model::Measurement& y) noexcept {
     state_[model::kP2] += gain * (y.p2_Pa - state_[model::kP2]);
     state_[ps] += gain * (y.ps_Pa - state_[ps]);
     integrator_->resetState(state_);
-    predicted_ = false;
-    return out;
-}
-
-bool ShadowTwin::command(const model::ActuatorCommands& cmd, double dt_s) noexcept {
-    if (!anchored_) return false;
-    const double t0 = integrator_->time();
-    bool ok = true;
-    if (delay_ > 0.0) {  // the last command acts for the delay, then this one
-        ok = integrator_->advanceTo(t0 + std::min(delay_, dt_s)).ok;
-        inEffect_ = cmd;
+    if (havePending_) {  // the command sent with this read acts from now
+        inEffect_ = pending_;
+        havePending_ = false;
         setInputs(inEffect_);
-        if (ok && delay_ < dt_s) ok = integrator_->advanceTo(t0 + dt_s).ok;
-    } else {
-        inEffect_ = cmd;
-        setInputs(inEffect_);
-        ok = integrator_->advanceTo(t0 + dt_s).ok;
     }
-    const auto x = integrator_->state();
-    prediction_ = {x[model::kX], x[model::kV], x[model::kP1], x[model::kP2], system_->supplyPressure(x)};
-    ok = ok && std::all_of(prediction_.begin(), prediction_.end(), [](double v) { return std::isfinite(v); });
-    predicted_ = ok;
-    if (!ok) anchored_ = false;  // start afresh from the next measurement
-    return ok;
+    return out;
 }
 
 }  // namespace ehss::rig

@@ -9,12 +9,13 @@
 // correction of gain L = 1 / pressureCorrection_s (a Luenberger correction on the pressures
 // only: the twin neither drifts with the noise a closed valve integrates nor copies the
 // measurement; a fault faster than pressureCorrection_s shows in full). From that state it
-// integrates one tick with the command in effect, and the next tick's residuals are
+// integrates to the next measurement's time with the commands in effect, and the residuals are
 // r = measured - predicted for x, v, p1, p2 and ps.
 //
-// A rig lane's command acts one sample time after its measurement (ehss-lab's Modbus cycle sends
-// a tick's command with the next tick's read); commandDelay_s says so (NaN: that default for a
-// hardware lane, 0 for a simulated one).
+// On a rig lane a tick's command reaches the plant with the next tick's read (ehss-lab's Modbus
+// cycle sends it in the same function-23 transaction), whenever that read comes: the twin holds
+// the previous command until the next measurement's time. On a simulated lane the command acts
+// at once.
 //
 // Real time: construction allocates; reset(), observe() and command() do not (RK4 only: the
 // twin refuses CVODE, whose re-initialisation may allocate).
@@ -39,8 +40,7 @@ const char* twinSignalName(TwinSignal s);  // "x", "v", "p1", "p2", "ps"
 struct TwinConfig {
     model::ParameterSet params;  // the calibrated model (a parameter file), else the defaults
     model::SupplyKind supply = model::SupplyKind::LoadSensing;
-    bool hardware = true;
-    double commandDelay_s = std::numeric_limits<double>::quiet_NaN();
+    bool hardware = true;  // commands act from the next read (see above); false: at once
     double pressureCorrection_s = 2.0;  // time constant of the pressure correction
     int rk4Substeps = 5;
 };
@@ -56,29 +56,27 @@ public:
 
     // Anchors the twin at a measurement (the lane's first, or after a re-arm).
     void reset(const model::Measurement& y) noexcept;
-    // The measurement of this tick: its residuals against the prediction of the last tick, then
-    // the twin anchors at it.
+    // The measurement of this tick (at y.t_s): the twin integrates from its last anchor to y.t_s
+    // with the commands in effect, the residuals are taken, then it anchors at y. A solver
+    // failure re-anchors without residuals.
     TwinSample observe(const model::Measurement& y) noexcept;
-    // The command written this tick; the twin integrates to the next tick (dt) with the command
-    // in effect. False on a solver failure (the twin then re-anchors at the next observe()).
-    bool command(const model::ActuatorCommands& cmd, double dt_s) noexcept;
+    // The command written this tick.
+    void command(const model::ActuatorCommands& cmd) noexcept;
 
     const TwinConfig& config() const { return config_; }
-    double commandDelay_s() const { return delay_; }
+    // Nominal delay from a measurement to its command acting: one sample time on a rig lane.
+    double commandDelay_s() const { return config_.hardware ? config_.params.get("control.sample_time") : 0.0; }
 
 private:
     void setInputs(const model::ActuatorCommands& c) noexcept;
 
     TwinConfig config_;
-    double delay_ = 0.0;
     std::unique_ptr<model::HydraulicSystem> system_;
     std::unique_ptr<sim::Integrator> integrator_;
     model::ValveActuator valve_;
     std::vector<double> state_, quad_;
-    model::ActuatorCommands inEffect_{0.0, 0.0, false};
-    double t_ = 0.0;
-    bool anchored_ = false, predicted_ = false;
-    std::array<double, kTwinSignals> prediction_{};
+    model::ActuatorCommands inEffect_{0.0, 0.0, false}, pending_{0.0, 0.0, false};
+    bool anchored_ = false, havePending_ = false;
 };
 
 }  // namespace ehss::rig

@@ -51,7 +51,7 @@ Outcome runWithTwin(model::SupplyKind supply,
         const double u = std::clamp(400.0 * (xd - y.position_m), -10.0, 10.0);
         const model::ActuatorCommands cmd{u, supply == model::SupplyKind::Fixed ? 0.0 : 5.0, true};
         plant.write(cmd);
-        twin.command(cmd, dt);
+        twin.command(cmd);
     }
     Outcome o;
     o.stats = monitor.stats();
