@@ -29,6 +29,7 @@
 #include <fstream>
 
 #include "AlphaExplorer.h"
+#include "CalibrateDialog.h"
 #include "ChartsPanel.h"
 #include "EnergyPanel.h"
 #include "LoopBridge.h"
@@ -356,6 +357,10 @@ void MainWindow::buildActions() {
     run->addSeparator();
     run->addAction(estopAct_);
     run->addAction(rearmAct_);
+    run->addSeparator();
+    auto* calibrate = run->addAction(tr("&Calibrate…"), this, [this] { openCalibrateDialog(); });
+    calibrate->setObjectName("actionCalibrate");
+    calibrate->setToolTip(tr("Fit plant and supply parameters to recordings and apply them to the model"));
     menuBar()->addMenu(viewMenu_);
     buildHelpMenu();
     rebuildRecentMenu();
@@ -513,6 +518,16 @@ void MainWindow::updateStatus() {
                     .arg(us(link.roundTripP50_s), us(link.roundTripP99_s), us(link.roundTripMax_s));
     }
     loopLabel_->setFullText(loop);
+}
+
+CalibrateDialog* MainWindow::calibrateDialog() const { return calibrate_; }
+
+CalibrateDialog* MainWindow::openCalibrateDialog() {
+    if (!calibrate_) calibrate_ = new CalibrateDialog(this);
+    calibrate_->show();
+    calibrate_->raise();
+    calibrate_->activateWindow();
+    return calibrate_;
 }
 
 void MainWindow::showError(const QString& title, const QString& text, const char* objectName) {

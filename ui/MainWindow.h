@@ -13,7 +13,10 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "session/RunHistory.h"
 #include "session/SampleStore.h"
@@ -34,6 +37,7 @@ namespace ehss::ui {
 
 class AboutDialog;
 class AlphaExplorer;
+class CalibrateDialog;
 class ChartsPanel;
 class ElidedLabel;
 class EnergyPanel;
@@ -92,6 +96,13 @@ public:
     bool applySetup(const session::Setup& s, const QString& source);
     const experiment::Experiment& experiment() const { return experiment_; }
     const model::ParameterSet& parameters() const { return params_; }
+    // Sets values (SI) into the parameters as edits (the event log names each key old -> new,
+    // a live run picks them up), with one "calibrate" line naming source. Refused (error
+    // dialog, nothing changed) if one does not validate, or is structural while a run is active.
+    bool applyFittedParameters(const std::vector<std::pair<std::string, double>>& values, const QString& source);
+    // Run > Calibrate…: opens (or raises) the non-modal calibration dialog.
+    CalibrateDialog* openCalibrateDialog();
+    CalibrateDialog* calibrateDialog() const;  // nullptr until first opened
 
     // Exports the shown run (.csv or .mat) with its own parameters and events; refused with a
     // message if there is no run with samples.
@@ -283,6 +294,7 @@ private:
     QMenu* viewMenu_ = nullptr;
     HelpBrowser* help_ = nullptr;
     QPointer<AboutDialog> about_;
+    QPointer<CalibrateDialog> calibrate_;  // a child: destroyed (its fit stopped) with the window
 
     nlohmann::json experimentSpec_;
     experiment::Experiment experiment_;

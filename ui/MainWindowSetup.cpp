@@ -252,6 +252,46 @@ void MainWindow::onControllerChanged() {
     applySetup(next, tr("setup"));
 }
 
+bool MainWindow::applyFittedParameters(const std::vector<std::pair<std::string, double>>& values,
+                                       const QString& source) {
+    const auto& registry = model::ParameterRegistry::instance();
+    model::ParameterSet next = params_;
+    try {
+        for (const auto& [key, value] : values) {
+            const auto& spec = registry.spec(key);
+            if (bridge_->isActive() && !spec.liveTunable && value != params_.get(key)) {
+                throw std::invalid_argument(key + " is read when a run starts: stop the run to apply it");
+            }
+            next.set(key, value);
+        }
+        next.validate();
+    } catch (const std::exception& e) {
+        showError(tr("Parameters not applied"), QString::fromStdString(e.what()));
+        return false;
+    }
+    const model::ParameterSet old = params_;
+    tuning_->setParameters(next);
+    QStringList changes;
+    for (const auto& [key, value] : values) {
+        const double before = old.get(key);
+        if (before == value) continue;
+        // An edit like a typed one: in the setup's events, submitted to a live run.
+        onParameterEdited(QString::fromStdString(key), before, value);
+        const auto& spec = registry.spec(key);
+        changes << QStringLiteral("%1 %2 -> %3 %4")
+                       .arg(QString::fromStdString(key))
+                       .arg(before * spec.displayScale, 0, 'g', 6)
+                       .arg(value * spec.displayScale, 0, 'g', 6)
+                       .arg(QString::fromStdString(spec.displayUnit == "1" ? "" : spec.displayUnit))
+                       .trimmed();
+    }
+    const QString text = changes.isEmpty() ? tr("%1: every value already as fitted").arg(source)
+                                           : tr("%1 applied: %2").arg(source, changes.join(QStringLiteral("; ")));
+    logEvent(QStringLiteral("calibrate"), text);
+    statusBar()->showMessage(text, 10000);
+    return true;
+}
+
 bool MainWindow::loadSetupFile(const QString& path) {
     session::Setup s;
     try {

@@ -14,3 +14,5 @@ qt_add_resources(tst_ui_i18n tst_i18n_pages PREFIX /help BASE i18n FILES i18n/en
 # Operator-grade GUI: runs as records of their own, and the operator's details.
 ehss_add_test(NAME tst_ui_runs SOURCES tst_runs.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
 ehss_add_test(NAME tst_ui_operator SOURCES tst_operator.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
+# Run > Calibrate…: the fit on its worker thread, cancel, results, overlay, apply (issue 11).
+ehss_add_test(NAME tst_ui_calibrate SOURCES tst_calibrate.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 600)

@@ -1,0 +1,264 @@
+// Run > Calibrate… end to end (issue 11, GUI part): a short simulated recording whose plant has
+// its bulk modulus 25 % above the window's model; the dialog fits it on its worker thread
+// (one fit cancelled while the GUI keeps running, one to the end), shows the result and the
+// overlay, and Apply puts the value into the window's parameters, its event log and the saved
+// setup. Destroying the window in the middle of a fit stops and joins the worker.
+// Offscreen, a fresh window and a temporary settings file per test.
+#include <QAction>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QImage>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
+#include <QSet>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTimer>
+#include <QtTest>
+
+#include <cmath>
+#include <fstream>
+
+#include "CalibrateDialog.h"
+#include "WindowFixture.h"
+#include "experiment/Experiment.h"
+#include "experiment/ExperimentRunner.h"
+#include "io/Recorder.h"
+#include "session/SetupFile.h"
+
+using namespace ehss;
+using ui::CalibrateDialog;
+using ui::MainWindow;
+
+namespace {
+constexpr double kNominalBeta_Pa = 1e9;  // the window's model (the parameter's default)
+constexpr double kTrueBeta_Pa = 1.25e9;  // the "rig" that made the recording
+
+// A 3 s harmonic run of the load-sensing lane on a plant whose bulk modulus is kTrueBeta_Pa,
+// recorded as the rig's recorder would (io::Recorder, 1 kHz); everything else as the window's
+// default setup (the harmonic experiment's settings on the default parameters).
+QString recordTruth(const QString& path) {
+    experiment::RunnerConfig cfg;
+    cfg.experiment = experiment::makeBuiltinExperiment("harmonic");
+    cfg.experiment.duration_s = 3.0;
+    cfg.params = cfg.experiment.applyTo(model::ParameterSet{});
+    cfg.experiment.overrides.clear();
+    cfg.params.set("plant.bulk_modulus", kTrueBeta_Pa);
+    cfg.supplies = {model::SupplyKind::LoadSensing};
+    io::RecordingInfo info;
+    info.experiment = cfg.experiment.id;
+    info.controller = "absmc";
+    info.profile = "reference";
+    info.sampleTime_s = 1e-3;
+    info.supplies = cfg.supplies;
+    info.params = cfg.params;
+    io::Recorder rec(path.toStdString(), info);
+    const auto res = experiment::runSimulation(cfg, sim::IntegratorConfig{}, {&rec});
+    rec.close();
+    return res.ok && rec.rowsWritten() == 3000 ? path : QString();
+}
+
+CalibrateDialog* openDialog(MainWindow& w) {
+    auto* act = w.findChild<QAction*>("actionCalibrate");
+    if (!act || !act->isEnabled()) return nullptr;
+    act->trigger();
+    return w.calibrateDialog();
+}
+
+// Distinct colours in a grab: a blank (or unpainted) dialog has a handful.
+int colourCount(const QImage& img) {
+    QSet<QRgb> seen;
+    for (int y = 0; y < img.height(); y += 3) {
+        for (int x = 0; x < img.width(); x += 3) seen.insert(img.pixel(x, y));
+    }
+    return static_cast<int>(seen.size());
+}
+}  // namespace
+
+class TestCalibrate : public uitest::WindowFixture {
+    Q_OBJECT
+private slots:
+    void fitCancelFitAgainAndApply() {
+        MainWindow& w = window();
+        QCOMPARE(w.parameters().get("plant.bulk_modulus"), kNominalBeta_Pa);
+        const QString rec = recordTruth(tmp("truth.csv"));
+        QVERIFY(!rec.isEmpty());
+
+        CalibrateDialog* d = openDialog(w);
+        QVERIFY(d);
+        QCOMPARE(d->objectName(), QString("calibrateDialog"));
+        QVERIFY(d->isVisible());
+        // Usable at 1024x700: the content fits without scrolling, every button on screen.
+        d->resize(1024, 700);
+        QTest::qWait(20);
+        auto* scroll = d->findChild<QScrollArea*>("calibrateScroll");
+        QVERIFY(scroll);
+        QVERIFY(!scroll->horizontalScrollBar()->isVisible());
+        QVERIFY(!scroll->verticalScrollBar()->isVisible());
+        for (const char* name : {"calibrateStart", "calibrateCancel", "calibrateApply", "calibrateClose"}) {
+            auto* b = d->findChild<QPushButton*>(name);
+            QVERIFY2(b && b->isVisible(), name);
+            QVERIFY2(d->rect().contains(QRect(b->mapTo(d, QPoint(0, 0)), b->size())), name);
+        }
+
+        auto* start = d->findChild<QPushButton*>("calibrateStart");
+        auto* cancel = d->findChild<QPushButton*>("calibrateCancel");
+        auto* apply = d->findChild<QPushButton*>("calibrateApply");
+        auto* progress = d->findChild<QProgressBar*>("calibrateProgress");
+        auto* params = d->findChild<QTableWidget*>("calibrateParameters");
+        auto* results = d->findChild<QTableWidget*>("calibrateResults");
+        QVERIFY(start && cancel && apply && progress && params && results);
+        QVERIFY(!apply->isEnabled());  // no result yet
+        QVERIFY(!cancel->isEnabled());
+
+        // Nothing to fit yet, then the recordings: a wrong suffix and a missing file refused.
+        QVERIFY(!d->start());
+        QVERIFY(!d->addRecording(tmp("notes.txt")));
+        QVERIFY(!d->addRecording(tmp("missing.csv")));
+        QVERIFY(d->addRecording(rec));
+        QVERIFY(!d->addRecording(rec));  // once
+        QCOMPARE(d->recordings(), QStringList{QFileInfo(rec).absoluteFilePath()});
+        QVERIFY(!d->start());  // no parameter ticked
+
+        // The typical keys come first with the engine's default bounds (nominal / 3 .. x 3),
+        // shown in the display unit (bar).
+        QCOMPARE(params->item(0, 1)->text(), QString("plant.bulk_modulus"));
+        QCOMPARE(params->item(0, 2)->text(), QString("bar"));
+        QCOMPARE(params->item(0, 3)->text().toDouble(), 1e4);
+        const auto bounds = calibrate::parseFitParameter("plant.bulk_modulus", w.parameters());
+        QCOMPARE(params->item(0, 4)->text().toDouble(), bounds.lo * 1e-5);
+        QCOMPARE(params->item(0, 5)->text().toDouble(), bounds.hi * 1e-5);
+        // Bounds are validated: low above high is refused and marked.
+        QVERIFY(d->setParameterChecked("plant.bulk_modulus", true));
+        QVERIFY(!d->setBounds("plant.bulk_modulus", "20000", "5000"));
+        QVERIFY(!params->item(0, 4)->toolTip().isEmpty());
+        QVERIFY(!d->start());
+        QVERIFY(d->setBounds("plant.bulk_modulus", "5000", "20000"));  // 0.5 .. 2 GPa
+        QVERIFY(params->item(0, 4)->toolTip().isEmpty());
+        // A parameter from the full list gets a row of its own; unticked, it is not fitted.
+        QVERIFY(d->setParameterChecked("plant.mass", true));
+        QVERIFY(d->setParameterChecked("plant.mass", false));
+        QCOMPARE(d->checkedParameters(), std::vector<std::string>{"plant.bulk_modulus"});
+
+        // 1) Global (hundreds of evaluations): cancelled once it is under way. The GUI thread
+        // keeps its event loop running meanwhile: a 10 ms timer keeps firing.
+        d->setMethod(calibrate::FitMethod::Global);
+        start->click();
+        QVERIFY(d->isRunning());
+        QVERIFY(!start->isEnabled());
+        QVERIFY(cancel->isEnabled());
+        QTRY_VERIFY_WITH_TIMEOUT(progress->value() >= 3, 60000);
+        int ticks = 0;
+        QTimer beat;
+        connect(&beat, &QTimer::timeout, [&] { ++ticks; });
+        beat.start(10);
+        QElapsedTimer clock;
+        clock.start();
+        QTest::qWait(500);
+        // A blocked GUI thread would deliver none until the fit ended; 10 of ~50 leaves room
+        // for a loaded CI machine (the fit uses every core).
+        QVERIFY2(ticks >= 10, qPrintable(QString("%1 timer ticks in %2 ms").arg(ticks).arg(clock.elapsed())));
+        QVERIFY(d->isRunning());
+        QVERIFY(d->costPointCount() > 0);  // the live cost curve
+        cancel->click();
+        QTRY_VERIFY_WITH_TIMEOUT(!d->isRunning(), 30000);
+        QVERIFY(d->result().has_value());
+        QVERIFY(d->result()->interrupted);
+        QVERIFY2(d->statusText().contains("cancelled"), qPrintable(d->statusText()));
+        QVERIFY(apply->isEnabled());  // the best point so far may be applied
+        QVERIFY(start->isEnabled());
+
+        // 2) Local, to the end.
+        d->setMethod(calibrate::FitMethod::Local);
+        QSignalSpy finished(d, &CalibrateDialog::fitFinished);
+        QVERIFY(d->start());
+        QVERIFY(!apply->isEnabled());  // the cancelled result is gone
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 240000);
+        QCOMPARE(finished.at(0).at(0).toBool(), true);
+        QVERIFY(d->result().has_value());
+        const calibrate::FitResult& r = *d->result();
+        QVERIFY(!r.interrupted);
+        QCOMPARE(r.parameters.size(), std::size_t{1});
+        const double fitted = r.parameters[0].value;
+        // The same model made the recording: the fit lands close to the truth; a third of the
+        // 25 % start error is a loose bound that still fails a fit that did not move.
+        QVERIFY2(std::abs(fitted - kTrueBeta_Pa) < std::abs(kNominalBeta_Pa - kTrueBeta_Pa) / 3.0,
+                 qPrintable(QString("fitted %1 Pa, truth %2 Pa").arg(fitted).arg(kTrueBeta_Pa)));
+        QVERIFY(r.costAfter < r.costBefore);
+        QCOMPARE(results->rowCount(), 1);
+        QCOMPARE(results->item(0, 0)->text(), QString("plant.bulk_modulus"));
+        QCOMPARE(results->item(0, 1)->text(), QString("bar"));
+        QCOMPARE(results->item(0, 2)->text().toDouble(), 1e4);
+        QCOMPARE(results->item(0, 3)->text(), QString::number(fitted * 1e-5, 'g', 6));
+        QVERIFY(!results->item(0, 4)->text().isEmpty());
+        QVERIFY(!results->item(0, 5)->text().isEmpty());
+        QCOMPARE(progress->value(), progress->maximum());
+        // The overlay: measured, before and after, decimated (3000 rows -> at most 2000).
+        for (auto s : {calibrate::FitSignal::Position, calibrate::FitSignal::P1}) {
+            d->setOverlaySignal(s);
+            for (int n : d->overlayPointCounts()) {
+                QVERIFY(n > 100);
+                QVERIFY(n <= CalibrateDialog::kMaxPlotPoints);
+            }
+        }
+
+        // A look at it: results, cost curve and overlay drawn, nothing blank.
+        const QString dir = qEnvironmentVariable("EHSS_SCREENSHOT_DIR");
+        const QString shot = dir.isEmpty() ? QStringLiteral("/tmp/ehss-calibrate.png") : QDir(dir).filePath("ehss-calibrate.png");
+        QTest::qWait(50);
+        const QImage img = d->grab().toImage();
+        QCOMPARE(img.size(), d->size() * img.devicePixelRatio());
+        QVERIFY(colourCount(img) > 50);
+        QVERIFY(img.save(shot));
+
+        // Apply: the window's parameters, the event log, the saved setup.
+        QVERIFY(apply->isEnabled());
+        apply->click();
+        QCOMPARE(w.parameters().get("plant.bulk_modulus"), fitted);
+        QVERIFY(!apply->isEnabled());  // applied once
+        const QStringList log = w.eventLogLines();
+        bool named = false;
+        for (const QString& l : log) {
+            named = named || (l.contains("calibrate") && l.contains("plant.bulk_modulus") && l.contains("10000 ->"));
+        }
+        QVERIFY2(named, qPrintable(log.join('\n')));
+        QVERIFY(w.saveSetupFile(tmp("setup.json")));
+        QCOMPARE(session::loadSetup(tmp("setup.json").toStdString()).params.get("plant.bulk_modulus"), fitted);
+    }
+
+    // The shown run as a recording, and the window destroyed in the middle of a fit.
+    void shownRunAndDestroyWhileFitting() {
+        MainWindow& w = window();
+        CalibrateDialog* d = openDialog(w);
+        QVERIFY(d);
+        QVERIFY(!d->addShownRun());  // no run yet
+        const QString shortExp = tmp("short.json");
+        std::ofstream(shortExp.toStdString())
+            << R"({"id": "short", "duration_s": 1.5, "reference": {"type": "steps", "start_m": 0.05, "moves": [[0.2, 0.5, 0.1]]}})";
+        QVERIFY(w.selectExperiment(shortExp));
+        QVERIFY(runToEnd(w));
+        QVERIFY(d->addShownRun());
+        QCOMPARE(d->recordings().size(), 1);
+        QVERIFY(QFileInfo::exists(d->recordings().front()));
+        QVERIFY(!d->addShownRun());  // once
+        QVERIFY(d->setParameterChecked("valve.flow_gain", true));
+        d->setMethod(calibrate::FitMethod::Global);
+        QVERIFY(d->start());
+        auto* progress = d->findChild<QProgressBar*>("calibrateProgress");
+        QTRY_VERIFY_WITH_TIMEOUT(progress->value() >= 1, 60000);
+        QVERIFY(d->isRunning());
+        // The next window replaces this one: the dialog goes with it, its worker stopped and
+        // joined within about one evaluation (no crash, no thread left behind).
+        QElapsedTimer t;
+        t.start();
+        window().setDiscardOnClose(true);
+        fresh();
+        QVERIFY2(t.elapsed() < 20000, qPrintable(QString("%1 ms").arg(t.elapsed())));
+        QVERIFY(window().calibrateDialog() == nullptr);
+    }
+};
+
+QTEST_MAIN(TestCalibrate)
+#include "tst_calibrate.moc"

@@ -1,0 +1,669 @@
+// CalibrateDialog, first half: the layout, the inputs (recordings, parameters and bounds,
+// options) and the worker's start and stop. The outcome side (progress, results, overlay,
+// apply) is CalibrateResults.cpp.
+#include "CalibrateDialog.h"
+
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QLocale>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "CalibrateFormat.h"
+#include "LoopBridge.h"
+#include "MainWindow.h"
+#include "plot/Plot.h"
+#include "session/RunExport.h"
+
+namespace ehss::ui {
+
+namespace {
+// The parameters a rig calibration usually needs: what the engineers fit first.
+const std::vector<std::string>& typicalKeys() {
+    static const std::vector<std::string> keys{"plant.bulk_modulus",     "valve.flow_gain",  "plant.coulomb_friction",
+                                               "plant.viscous_damping",  "plant.leakage_internal",
+                                               "plant.load_force",       "supply.tau_pump"};
+    return keys;
+}
+
+enum Col { kColFit, kColKey, kColUnit, kColNominal, kColLo, kColHi, kColCount };
+constexpr int kPollMs = 40;  // 25 Hz: the charts redraw once per batch of evaluations
+}  // namespace
+
+CalibrateDialog::CalibrateDialog(MainWindow* window) : QDialog(window), window_(window) {
+    setObjectName("calibrateDialog");
+    setWindowTitle(tr("Calibrate the model to recordings"));
+    setSizeGripEnabled(true);
+
+    auto* splitter = new QSplitter(Qt::Horizontal);
+    splitter->setObjectName("calibrateSplitter");
+    splitter->setChildrenCollapsible(false);
+    splitter->addWidget(buildInputs());
+    splitter->addWidget(buildOutputs());
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+
+    // Below this the content scrolls instead of squeezing tables and charts to nothing.
+    auto* content = new QWidget;
+    auto* contentLayout = new QVBoxLayout(content);
+    contentLayout->setContentsMargins(0, 0, 0, 0);
+    contentLayout->addWidget(splitter);
+    content->setMinimumSize(960, 600);
+    auto* scroll = new QScrollArea;
+    scroll->setObjectName("calibrateScroll");
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+
+    start_ = new QPushButton(tr("&Start"));
+    start_->setObjectName("calibrateStart");
+    start_->setDefault(true);
+    cancel_ = new QPushButton(tr("Ca&ncel fit"));
+    cancel_->setObjectName("calibrateCancel");
+    cancel_->setToolTip(tr("Stop the fit at the next evaluation; its best point so far is kept"));
+    apply_ = new QPushButton(tr("&Apply to model"));
+    apply_->setObjectName("calibrateApply");
+    apply_->setToolTip(tr("Set the fitted values in the window's parameters (saved with File > Save setup)"));
+    auto* close = new QPushButton(tr("Close"));
+    close->setObjectName("calibrateClose");
+    connect(start_, &QPushButton::clicked, this, [this] { start(); });
+    connect(cancel_, &QPushButton::clicked, this, &CalibrateDialog::cancel);
+    connect(apply_, &QPushButton::clicked, this, [this] { applyToModel(); });
+    connect(close, &QPushButton::clicked, this, &QDialog::close);
+    status_ = new QLabel;
+    status_->setObjectName("calibrateStatus");
+    status_->setWordWrap(true);
+    status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(status_, 1);
+    buttons->addWidget(start_);
+    buttons->addWidget(cancel_);
+    buttons->addWidget(apply_);
+    buttons->addWidget(close);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 6, 6, 6);
+    layout->addWidget(scroll, 1);
+    layout->addLayout(buttons);
+
+    poll_ = new QTimer(this);
+    poll_->setInterval(kPollMs);
+    connect(poll_, &QTimer::timeout, this, &CalibrateDialog::poll);
+
+    setStatus(tr("Add recordings, tick the parameters to fit, then Start."));
+    updateButtons();
+    resize(1000, 680);
+}
+
+CalibrateDialog::~CalibrateDialog() {
+    abandon_ = true;
+    stopWorker();
+}
+
+void CalibrateDialog::stopWorker() {
+    stop_ = true;
+    if (worker_.joinable()) worker_.join();
+}
+
+void CalibrateDialog::closeEvent(QCloseEvent* e) {
+    // A hidden dialog's fit would go on unseen: closing cancels it (not waiting for it; the
+    // timer takes its end, shown when the dialog is opened again).
+    if (isRunning()) cancel();
+    QDialog::closeEvent(e);
+}
+
+QWidget* CalibrateDialog::buildInputs() {
+    auto* files = new QGroupBox(tr("Recordings"));
+    recordings_ = new QListWidget;
+    recordings_->setObjectName("calibrateRecordings");
+    recordings_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    recordings_->setMinimumHeight(70);
+    addFile_ = new QPushButton(tr("Add…"));
+    addFile_->setObjectName("calibrateAddFile");
+    addRun_ = new QPushButton(tr("Add shown run"));
+    addRun_->setObjectName("calibrateAddRun");
+    addRun_->setToolTip(tr("Fit the run the window shows (exported to a temporary file)"));
+    remove_ = new QPushButton(tr("Remove"));
+    remove_->setObjectName("calibrateRemove");
+    connect(addFile_, &QPushButton::clicked, this, [this] {
+        auto* d = window_->askForFile(QStringLiteral("calibrate"), tr("Add recordings"), {},
+                                      tr("Recordings (*.mat *.csv);;All files (*)"), false, [this](const QString& f) {
+                                          addRecording(f);
+                                      });
+        d->setFileMode(QFileDialog::ExistingFiles);
+        // QFileDialog emits fileSelected (done() above) only for a single file.
+        connect(d, &QFileDialog::filesSelected, this, [this](const QStringList& list) {
+            if (list.size() > 1) {
+                for (const QString& f : list) addRecording(f);
+            }
+        });
+    });
+    connect(addRun_, &QPushButton::clicked, this, [this] { addShownRun(); });
+    connect(remove_, &QPushButton::clicked, this, [this] {
+        const auto selected = recordings_->selectedItems();
+        for (auto* item : selected) delete item;
+        updateButtons();
+    });
+    connect(recordings_, &QListWidget::itemSelectionChanged, this, &CalibrateDialog::updateButtons);
+    auto* fileButtons = new QHBoxLayout;
+    fileButtons->addWidget(addFile_);
+    fileButtons->addWidget(addRun_);
+    fileButtons->addWidget(remove_);
+    fileButtons->addStretch(1);
+    auto* filesLayout = new QVBoxLayout(files);
+    filesLayout->addWidget(recordings_);
+    filesLayout->addLayout(fileButtons);
+
+    auto* fitted = new QGroupBox(tr("Parameters to fit"));
+    params_ = new QTableWidget(0, kColCount);
+    params_->setObjectName("calibrateParameters");
+    params_->setHorizontalHeaderLabels({tr("Fit"), tr("Parameter"), tr("Unit"), tr("Nominal"), tr("Low"), tr("High")});
+    params_->verticalHeader()->hide();
+    params_->setSelectionMode(QAbstractItemView::SingleSelection);
+    params_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    params_->horizontalHeader()->setSectionResizeMode(kColKey, QHeaderView::Stretch);
+    params_->setMinimumHeight(150);
+    connect(params_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (filling_) return;
+        if (item->column() == kColLo || item->column() == kColHi) validateRow(item->row());
+        if (item->column() == kColFit) updateButtons();
+    });
+    for (const auto& key : typicalKeys()) addParameterRow(key, false);
+    // Every other parameter that can be fitted (a number with a range, not a switch).
+    moreKeys_ = new QComboBox;
+    moreKeys_->setObjectName("calibrateMoreKeys");
+    for (const auto& s : model::ParameterRegistry::instance().specs()) {
+        if (parameterRow(s.key) >= 0 || s.integer || !s.choices.empty()) continue;
+        try {
+            (void)calibrate::parseFitParameter(s.key, window_->parameters());
+        } catch (const std::exception&) {
+            continue;
+        }
+        moreKeys_->addItem(QString::fromStdString(s.key));
+        moreKeys_->setItemData(moreKeys_->count() - 1, QString::fromStdString(s.description), Qt::ToolTipRole);
+    }
+    auto* addKey = new QPushButton(tr("Add parameter"));
+    addKey->setObjectName("calibrateAddParameter");
+    connect(addKey, &QPushButton::clicked, this, [this] {
+        if (moreKeys_->count() > 0) setParameterChecked(moreKeys_->currentText().toStdString(), true);
+    });
+    auto* more = new QHBoxLayout;
+    more->addWidget(moreKeys_, 1);
+    more->addWidget(addKey);
+    auto* fittedLayout = new QVBoxLayout(fitted);
+    fittedLayout->addWidget(params_, 1);
+    fittedLayout->addLayout(more);
+
+    auto* options = new QGroupBox(tr("Fit"));
+    method_ = new QComboBox;
+    method_->setObjectName("calibrateMethod");
+    method_->addItem(tr("local (BOBYQA from the nominal values)"), static_cast<int>(calibrate::FitMethod::Local));
+    method_->addItem(tr("global (CRS2 over the bounds, then BOBYQA)"), static_cast<int>(calibrate::FitMethod::Global));
+    window_s_ = new QDoubleSpinBox;
+    window_s_->setObjectName("calibrateWindow");
+    window_s_->setRange(0.05, 10.0);
+    window_s_->setDecimals(2);
+    window_s_->setSingleStep(0.1);
+    window_s_->setSuffix(tr(" s"));
+    window_s_->setValue(calibrate::FitOptions{}.window_s);
+    window_s_->setToolTip(tr("Each window starts from the measured state, so drift cannot build up for longer"));
+    maxEval_ = new QSpinBox;
+    maxEval_->setObjectName("calibrateMaxEvaluations");
+    maxEval_->setRange(0, 100000);
+    maxEval_->setSpecialValueText(tr("automatic"));
+    maxEval_->setToolTip(tr("Automatic: 60 per parameter + 40 (local), 400 per parameter (global)"));
+    auto* signalRow = new QHBoxLayout;
+    const calibrate::FitOptions defaults;
+    for (std::size_t i = 0; i < calibrate::kFitSignalCount; ++i) {
+        const auto s = static_cast<calibrate::FitSignal>(i);
+        auto* box = new QCheckBox(QString::fromUtf8(calibrate::fitSignalName(s).data(),
+                                                    static_cast<qsizetype>(calibrate::fitSignalName(s).size())));
+        box->setObjectName(QStringLiteral("calibrateSignal_%1").arg(box->text()));
+        box->setChecked(std::find(compared(defaults).begin(), compared(defaults).end(), s) != compared(defaults).end());
+        signalBoxes_[i] = box;
+        signalRow->addWidget(box);
+    }
+    signalRow->addStretch(1);
+    auto* form = new QFormLayout(options);
+    form->addRow(tr("Method"), method_);
+    form->addRow(tr("Window"), window_s_);
+    form->addRow(tr("Evaluations"), maxEval_);
+    form->addRow(tr("Compared"), signalRow);
+
+    auto* column = new QWidget;
+    auto* layout = new QVBoxLayout(column);
+    layout->setContentsMargins(0, 0, 4, 0);
+    layout->addWidget(files);
+    layout->addWidget(fitted, 1);
+    layout->addWidget(options);
+    column->setMinimumWidth(400);
+    return column;
+}
+
+QWidget* CalibrateDialog::buildOutputs() {
+    progress_ = new QProgressBar;
+    progress_->setObjectName("calibrateProgress");
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    progress_->setFormat(tr("%v of ~%m evaluations"));
+
+    costPlot_ = makePlot(this);
+    costPlot_->setTitle(tr("Best cost per evaluation"));
+    costPlot_->setAxisTitles(tr("evaluation"), tr("log10 cost"));
+    costTrace_ = costPlot_->addTrace({tr("best cost"), QColor(0x1f, 0x77, 0xb4), Qt::SolidLine, 1.6});
+    costPlot_->setYAutoscale(true);
+    costPlot_->widget()->setMinimumHeight(130);
+
+    summary_ = new QLabel;
+    summary_->setObjectName("calibrateSummary");
+    summary_->setWordWrap(true);
+    summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    results_ = new QTableWidget(0, 6);
+    results_->setObjectName("calibrateResults");
+    results_->setHorizontalHeaderLabels(
+        {tr("Parameter"), tr("Unit"), tr("Old value"), tr("Fitted"), tr("95 % interval"), tr("Identifiable")});
+    results_->verticalHeader()->hide();
+    results_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    results_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    results_->horizontalHeader()->setStretchLastSection(true);
+    results_->setMinimumHeight(90);
+
+    channel_ = new QComboBox;
+    channel_->setObjectName("calibrateChannel");
+    for (auto s : {calibrate::FitSignal::Position, calibrate::FitSignal::P1, calibrate::FitSignal::P2,
+                   calibrate::FitSignal::Ps}) {
+        channel_->addItem(signalTitle(s), static_cast<int>(s));
+    }
+    connect(channel_, &QComboBox::currentIndexChanged, this, [this] { drawOverlay(); });
+    overlayPlot_ = makePlot(this);
+    overlayPlot_->setTitle(tr("Measured and model, first recording's first lane"));
+    overlayTraces_[0] = overlayPlot_->addTrace({tr("measured"), QColor(0x33, 0x33, 0x33), Qt::SolidLine, 1.4});
+    overlayTraces_[1] = overlayPlot_->addTrace({tr("model before"), QColor(0xe6, 0x7e, 0x22), Qt::DashLine, 1.4});
+    overlayTraces_[2] = overlayPlot_->addTrace({tr("model fitted"), QColor(0x1f, 0x77, 0xb4), Qt::SolidLine, 1.6});
+    overlayPlot_->setYAutoscale(true);
+    overlayPlot_->widget()->setMinimumHeight(160);
+    auto* channelRow = new QHBoxLayout;
+    channelRow->addWidget(new QLabel(tr("Signal")));
+    channelRow->addWidget(channel_);
+    channelRow->addStretch(1);
+
+    auto* resultBox = new QWidget;
+    auto* resultLayout = new QVBoxLayout(resultBox);
+    resultLayout->setContentsMargins(0, 0, 0, 0);
+    resultLayout->addWidget(summary_);
+    resultLayout->addWidget(results_, 1);
+    auto* overlayBox = new QWidget;
+    auto* overlayLayout = new QVBoxLayout(overlayBox);
+    overlayLayout->setContentsMargins(0, 0, 0, 0);
+    overlayLayout->addLayout(channelRow);
+    overlayLayout->addWidget(overlayPlot_->widget(), 1);
+
+    auto* split = new QSplitter(Qt::Vertical);
+    split->setChildrenCollapsible(false);
+    split->addWidget(costPlot_->widget());
+    split->addWidget(resultBox);
+    split->addWidget(overlayBox);
+    split->setStretchFactor(0, 2);
+    split->setStretchFactor(1, 2);
+    split->setStretchFactor(2, 3);
+
+    auto* column = new QWidget;
+    auto* layout = new QVBoxLayout(column);
+    layout->setContentsMargins(4, 0, 0, 0);
+    layout->addWidget(progress_);
+    layout->addWidget(split, 1);
+    column->setMinimumWidth(480);
+    return column;
+}
+
+void CalibrateDialog::addParameterRow(const std::string& key, bool checked) {
+    const auto& spec = model::ParameterRegistry::instance().spec(key);
+    const calibrate::FitParameter p = calibrate::parseFitParameter(key, window_->parameters());
+    filling_ = true;
+    const int row = params_->rowCount();
+    params_->insertRow(row);
+    auto* fit = new QTableWidgetItem;
+    fit->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
+    fit->setCheckState(checked ? Qt::Checked : Qt::Unchecked);
+    params_->setItem(row, kColFit, fit);
+    auto fixed = [&](int col, const QString& text) {
+        auto* item = new QTableWidgetItem(text);
+        item->setFlags(Qt::ItemIsEnabled);
+        item->setToolTip(QString::fromStdString(spec.description + " " + spec.rangeText()));
+        params_->setItem(row, col, item);
+    };
+    fixed(kColKey, QString::fromStdString(key));
+    params_->item(row, kColKey)->setData(Qt::UserRole, QString::fromStdString(key));
+    fixed(kColUnit, displayUnit(spec));
+    fixed(kColNominal, displayValue(spec, window_->parameters().get(key)));
+    for (int col : {kColLo, kColHi}) {
+        auto* item = new QTableWidgetItem(displayValue(spec, col == kColLo ? p.lo : p.hi));
+        item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsEditable | Qt::ItemIsSelectable);
+        params_->setItem(row, col, item);
+    }
+    filling_ = false;
+}
+
+int CalibrateDialog::parameterRow(const std::string& key) const {
+    const QString k = QString::fromStdString(key);
+    for (int r = 0; r < params_->rowCount(); ++r) {
+        if (params_->item(r, kColKey)->data(Qt::UserRole).toString() == k) return r;
+    }
+    return -1;
+}
+
+calibrate::FitParameter CalibrateDialog::rowParameter(int row) const {
+    const std::string key = params_->item(row, kColKey)->data(Qt::UserRole).toString().toStdString();
+    const auto& spec = model::ParameterRegistry::instance().spec(key);
+    calibrate::FitParameter p;
+    p.key = key;
+    for (int col : {kColLo, kColHi}) {
+        const QString text = params_->item(row, col)->text();
+        const std::optional<double> v = parseDisplay(spec, text);
+        if (!v) {
+            throw std::invalid_argument(tr("%1: %2 bound '%3' is not a number (%4)")
+                                            .arg(QString::fromStdString(key), col == kColLo ? tr("low") : tr("high"),
+                                                 text, displayUnit(spec))
+                                            .toStdString());
+        }
+        (col == kColLo ? p.lo : p.hi) = *v;
+    }
+    calibrate::checkFitParameter(p);
+    return p;
+}
+
+void CalibrateDialog::validateRow(int row) {
+    QString error;
+    try {
+        (void)rowParameter(row);
+    } catch (const std::exception& e) {
+        error = QString::fromStdString(e.what());
+    }
+    filling_ = true;
+    for (int col : {kColLo, kColHi}) {
+        QTableWidgetItem* item = params_->item(row, col);
+        item->setBackground(error.isEmpty() ? QBrush() : QBrush(kRefusedBackground));
+        item->setToolTip(error);
+    }
+    filling_ = false;
+    if (!error.isEmpty()) setStatus(error, true);
+}
+
+bool CalibrateDialog::setParameterChecked(const std::string& key, bool checked) {
+    int row = parameterRow(key);
+    if (row < 0) {
+        try {
+            addParameterRow(key, checked);
+        } catch (const std::exception& e) {
+            setStatus(QString::fromStdString(e.what()), true);
+            return false;
+        }
+        const int i = moreKeys_->findText(QString::fromStdString(key));
+        if (i >= 0) moreKeys_->removeItem(i);
+        row = params_->rowCount() - 1;
+        params_->scrollToItem(params_->item(row, kColKey));
+    }
+    params_->item(row, kColFit)->setCheckState(checked ? Qt::Checked : Qt::Unchecked);
+    updateButtons();
+    return true;
+}
+
+bool CalibrateDialog::setBounds(const std::string& key, const QString& lo, const QString& hi) {
+    const int row = parameterRow(key);
+    if (row < 0 && !setParameterChecked(key, false)) return false;
+    const int r = row < 0 ? params_->rowCount() - 1 : row;
+    filling_ = true;
+    params_->item(r, kColLo)->setText(lo);
+    params_->item(r, kColHi)->setText(hi);
+    filling_ = false;
+    validateRow(r);
+    return params_->item(r, kColLo)->toolTip().isEmpty();
+}
+
+std::vector<std::string> CalibrateDialog::checkedParameters() const {
+    std::vector<std::string> out;
+    for (int r = 0; r < params_->rowCount(); ++r) {
+        if (params_->item(r, kColFit)->checkState() == Qt::Checked) {
+            out.push_back(params_->item(r, kColKey)->data(Qt::UserRole).toString().toStdString());
+        }
+    }
+    return out;
+}
+
+void CalibrateDialog::setMethod(calibrate::FitMethod method) {
+    method_->setCurrentIndex(method_->findData(static_cast<int>(method)));
+}
+void CalibrateDialog::setWindow_s(double seconds) { window_s_->setValue(seconds); }
+void CalibrateDialog::setMaxEvaluations(int n) { maxEval_->setValue(n); }
+
+bool CalibrateDialog::addRecording(const QString& path) {
+    const QFileInfo fi(path);
+    const QString suffix = fi.suffix().toLower();
+    if (suffix != "csv" && suffix != "mat") {
+        setStatus(tr("%1: a recording is a .csv or .mat file").arg(path), true);
+        return false;
+    }
+    if (!fi.isFile()) {
+        setStatus(tr("%1: no such file").arg(path), true);
+        return false;
+    }
+    const QString abs = fi.absoluteFilePath();
+    if (recordings().contains(abs)) {
+        setStatus(tr("%1 is already in the list").arg(fi.fileName()), true);
+        return false;
+    }
+    auto* item = new QListWidgetItem(fi.fileName());
+    item->setData(Qt::UserRole, abs);
+    item->setToolTip(abs);
+    recordings_->addItem(item);
+    setStatus(tr("added %1").arg(fi.fileName()));
+    updateButtons();
+    return true;
+}
+
+bool CalibrateDialog::addShownRun() {
+    const session::RunRecord* run = window_->shownRun();
+    if (!run || !run->hasSamples()) {
+        setStatus(tr("No run with samples is shown (run one, or show one in the Runs panel)."), true);
+        return false;
+    }
+    if (window_->bridge()->isActive()) {
+        setStatus(tr("A run is still recording: stop it first."), true);
+        return false;
+    }
+    const QString label = QString::fromStdString(run->label);
+    QString path;
+    if (!run->recordingPath.empty() && QFileInfo::exists(QString::fromStdString(run->recordingPath))) {
+        path = QString::fromStdString(run->recordingPath);  // a rig run: its full-rate recording
+    } else {
+        if (!tmp_.isValid()) {
+            setStatus(tr("No temporary folder for the export: %1").arg(tmp_.errorString()), true);
+            return false;
+        }
+        path = tmp_.filePath(QStringLiteral("run-%1.csv").arg(run->id));
+        try {
+            session::exportRunCsv(path.toStdString(), *run);
+        } catch (const std::exception& e) {
+            setStatus(tr("%1: cannot export it for the fit: %2").arg(label, QString::fromStdString(e.what())), true);
+            return false;
+        }
+    }
+    if (recordings().contains(QFileInfo(path).absoluteFilePath())) {
+        setStatus(tr("%1 is already in the list").arg(label), true);
+        return false;
+    }
+    auto* item = new QListWidgetItem(tr("%1 (shown run)").arg(label));
+    item->setData(Qt::UserRole, QFileInfo(path).absoluteFilePath());
+    item->setToolTip(QString::fromStdString(run->describe()));
+    recordings_->addItem(item);
+    setStatus(tr("added %1").arg(label));
+    updateButtons();
+    return true;
+}
+
+void CalibrateDialog::removeRecording(int row) {
+    delete recordings_->takeItem(row);
+    updateButtons();
+}
+
+QStringList CalibrateDialog::recordings() const {
+    QStringList out;
+    for (int i = 0; i < recordings_->count(); ++i) out << recordings_->item(i)->data(Qt::UserRole).toString();
+    return out;
+}
+
+int CalibrateDialog::estimatedEvaluations(const calibrate::FitOptions& o) const {
+    const int n = static_cast<int>(o.parameters.size());
+    const int budget = o.maxEvaluations > 0 ? o.maxEvaluations
+                       : o.method == calibrate::FitMethod::Local ? 60 * n + 40
+                                                                  : 400 * n;
+    return budget + n;  // + the confidence's forward differences, one per parameter
+}
+
+bool CalibrateDialog::start() {
+    if (isRunning()) {
+        setStatus(tr("A fit is running: cancel it first."), true);
+        return false;
+    }
+    calibrate::FitOptions o;
+    o.base = window_->parameters();
+    o.window_s = window_s_->value();
+    o.method = static_cast<calibrate::FitMethod>(method_->currentData().toInt());
+    o.maxEvaluations = maxEval_->value();
+    compared(o).clear();
+    for (std::size_t i = 0; i < calibrate::kFitSignalCount; ++i) {
+        if (signalBoxes_[i]->isChecked()) compared(o).push_back(static_cast<calibrate::FitSignal>(i));
+    }
+    try {
+        if (recordings_->count() == 0) throw std::invalid_argument(tr("Add a recording to fit first.").toStdString());
+        if (compared(o).empty()) throw std::invalid_argument(tr("Tick at least one signal to compare.").toStdString());
+        for (int r = 0; r < params_->rowCount(); ++r) {
+            // The nominal is the window's value now (it may have been edited since the dialog opened).
+            const std::string key = params_->item(r, kColKey)->data(Qt::UserRole).toString().toStdString();
+            const auto& spec = model::ParameterRegistry::instance().spec(key);
+            filling_ = true;
+            params_->item(r, kColNominal)->setText(displayValue(spec, o.base.get(key)));
+            filling_ = false;
+            if (params_->item(r, kColFit)->checkState() != Qt::Checked) continue;
+            calibrate::FitParameter p = rowParameter(r);
+            const double v = o.base.get(key);
+            if (v < p.lo || v > p.hi) {
+                throw std::invalid_argument(tr("%1: the model's value %2 %3 is outside the bounds [%4, %5]: widen them")
+                                                .arg(QString::fromStdString(key), displayValue(spec, v), displayUnit(spec),
+                                                     displayValue(spec, p.lo), displayValue(spec, p.hi))
+                                                .toStdString());
+            }
+            o.parameters.push_back(std::move(p));
+        }
+        if (o.parameters.empty()) throw std::invalid_argument(tr("Tick at least one parameter to fit.").toStdString());
+    } catch (const std::exception& e) {
+        filling_ = false;
+        setStatus(QString::fromStdString(e.what()), true);
+        return false;
+    }
+
+    running_ = o;
+    expected_ = estimatedEvaluations(o);
+    result_.reset();
+    trace_ = {};
+    applied_ = false;
+    cost_.clear();
+    drained_ = 0;
+    shared_ = {};
+    stop_ = false;
+    results_->setRowCount(0);
+    summary_->clear();
+    costPlot_->setTraceData(costTrace_, {});
+    for (int t : overlayTraces_) overlayPlot_->setTraceData(t, {});
+    progress_->setRange(0, expected_);
+    progress_->setValue(0);
+
+    std::vector<std::string> paths;
+    for (const QString& p : recordings()) paths.push_back(p.toStdString());
+    worker_ = std::thread([this, paths, o] {
+        Shared out;
+        try {
+            std::vector<calibrate::FitRecording> recs;
+            for (const auto& p : paths) {
+                if (stop_) break;
+                recs.push_back(calibrate::loadFitRecording(p, {}, o.window_s));
+            }
+            if (recs.size() == paths.size()) {
+                out.result = calibrate::fit(recs, o, &stop_, [this](const calibrate::FitProgress& p) {
+                    const std::lock_guard lock(mutex_);
+                    shared_.bestCost.push_back(p.bestCost);
+                    shared_.evaluation = p.evaluation;
+                    shared_.phase = p.phase;
+                });
+                // The overlay: two more passes over one lane, skipped when nobody will see them.
+                if (!abandon_ && !recs.front().lanes.empty()) {
+                    out.trace.before = calibrate::simulateLane(recs.front().lanes.front(), o.base, o);
+                    out.trace.after = calibrate::simulateLane(recs.front().lanes.front(), out.result->fitted, o);
+                    out.trace.valid = true;
+                }
+            }
+        } catch (const std::exception& e) {
+            out.error = e.what();
+        }
+        const std::lock_guard lock(mutex_);
+        shared_.result = std::move(out.result);
+        shared_.trace = std::move(out.trace);
+        shared_.error = std::move(out.error);
+        shared_.done = true;
+    });
+    poll_->start();
+    setStatus(tr("fitting %n parameter(s) to %1…", "", static_cast<int>(o.parameters.size()))
+                  .arg(tr("%n recording(s)", "", static_cast<int>(paths.size()))));
+    updateButtons();
+    return true;
+}
+
+void CalibrateDialog::cancel() {
+    if (!isRunning()) return;
+    stop_ = true;
+    setStatus(tr("cancelling: the fit stops at its next evaluation…"));
+    updateButtons();
+}
+
+QString CalibrateDialog::statusText() const { return status_->text(); }
+
+void CalibrateDialog::setStatus(const QString& text, bool error) {
+    status_->setText(text);
+    status_->setStyleSheet(error ? QStringLiteral("color: #c0392b;") : QString());
+}
+
+void CalibrateDialog::updateButtons() {
+    const bool running = isRunning();
+    start_->setEnabled(!running);
+    cancel_->setEnabled(running && !stop_);
+    apply_->setEnabled(!running && result_.has_value() && !applied_);
+    addFile_->setEnabled(!running);
+    remove_->setEnabled(!running && !recordings_->selectedItems().isEmpty());
+    const session::RunRecord* shown = window_->shownRun();
+    addRun_->setEnabled(!running && shown && shown->hasSamples());
+    params_->setEnabled(!running);
+    for (QWidget* w : {static_cast<QWidget*>(method_), static_cast<QWidget*>(window_s_), static_cast<QWidget*>(maxEval_),
+                       static_cast<QWidget*>(moreKeys_)}) {
+        w->setEnabled(!running);
+    }
+}
+
+}  // namespace ehss::ui

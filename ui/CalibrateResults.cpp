@@ -1,0 +1,249 @@
+// CalibrateDialog, second half: the worker's hand-over drained on the GUI thread (progress,
+// cost curve), the result table, the before/after overlay and Apply to model.
+#include <QBrush>
+#include <QComboBox>
+#include <QFont>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTimer>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "CalibrateDialog.h"
+#include "CalibrateFormat.h"
+#include "MainWindow.h"
+#include "plot/Plot.h"
+
+namespace ehss::ui {
+
+namespace {
+// At most maxPoints points of (x[i], y[i] * scale): the min and the max of each of maxPoints / 2
+// equal index slices, in time order (the rows are equally spaced in time, so index slices are
+// time slices). A line through them has the envelope of the raw trace; spikes stay.
+QList<QPointF> decimateSeries(const std::vector<double>& x, const std::vector<double>& y, double scale, int maxPoints) {
+    QList<QPointF> out;
+    const std::size_t n = std::min(x.size(), y.size());
+    if (n == 0) return out;
+    if (n <= static_cast<std::size_t>(maxPoints)) {
+        out.reserve(static_cast<qsizetype>(n));
+        for (std::size_t i = 0; i < n; ++i) out.append({x[i], y[i] * scale});
+        return out;
+    }
+    const std::size_t columns = static_cast<std::size_t>(maxPoints / 2);
+    out.reserve(static_cast<qsizetype>(2 * columns));
+    for (std::size_t c = 0; c < columns; ++c) {
+        const std::size_t a = c * n / columns, b = (c + 1) * n / columns;
+        std::size_t lo = a, hi = a;
+        for (std::size_t i = a; i < b; ++i) {
+            if (y[i] < y[lo]) lo = i;
+            if (y[i] > y[hi]) hi = i;
+        }
+        const std::size_t first = std::min(lo, hi), second = std::max(lo, hi);
+        out.append({x[first], y[first] * scale});
+        if (second != first) out.append({x[second], y[second] * scale});
+    }
+    return out;
+}
+
+QString signalList(const std::array<double, calibrate::kFitSignalCount>& rms,
+                   const std::array<double, calibrate::kFitSignalCount>& after) {
+    QStringList parts;
+    for (std::size_t i = 0; i < calibrate::kFitSignalCount; ++i) {
+        if (!std::isfinite(rms[i])) continue;
+        const auto s = static_cast<calibrate::FitSignal>(i);
+        const auto name = calibrate::fitSignalName(s);
+        parts << QStringLiteral("%1 %2 → %3 %4")
+                     .arg(QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size())))
+                     .arg(rms[i] * signalScale(s), 0, 'g', 3)
+                     .arg(after[i] * signalScale(s), 0, 'g', 3)
+                     .arg(signalUnit(s));
+    }
+    return parts.join(QStringLiteral(", "));
+}
+}  // namespace
+
+void CalibrateDialog::poll() {
+    std::vector<double> fresh;
+    std::size_t evaluation = 0;
+    std::string phase;
+    bool done = false;
+    {
+        const std::lock_guard lock(mutex_);
+        fresh.assign(shared_.bestCost.begin() + static_cast<std::ptrdiff_t>(drained_), shared_.bestCost.end());
+        drained_ = shared_.bestCost.size();
+        evaluation = shared_.evaluation;
+        phase = shared_.phase;
+        done = shared_.done;
+    }
+    if (!fresh.empty()) {
+        cost_.insert(cost_.end(), fresh.begin(), fresh.end());
+        std::vector<double> xs(cost_.size()), ys(cost_.size());
+        for (std::size_t i = 0; i < cost_.size(); ++i) {
+            xs[i] = static_cast<double>(i + 1);
+            // log10 of 0 (a perfect fit) would be -inf: no point then.
+            ys[i] = cost_[i] > 0.0 ? std::log10(cost_[i]) : std::numeric_limits<double>::quiet_NaN();
+        }
+        costPlot_->setXRange(1.0, std::max(2.0, static_cast<double>(cost_.size())));
+        costPlot_->setTraceData(costTrace_, decimateSeries(xs, ys, 1.0, kMaxPlotPoints));
+        if (evaluation > static_cast<std::size_t>(expected_)) {
+            expected_ = static_cast<int>(evaluation);
+            progress_->setMaximum(expected_);
+        }
+        progress_->setValue(static_cast<int>(evaluation));
+        if (!stop_) {
+            setStatus(tr("evaluation %1 (%2), best cost %3")
+                          .arg(evaluation)
+                          .arg(QString::fromStdString(phase))
+                          .arg(cost_.back(), 0, 'g', 5));
+        }
+    }
+    if (done) finish();
+}
+
+void CalibrateDialog::finish() {
+    poll_->stop();
+    worker_.join();
+    std::optional<calibrate::FitResult> result;
+    std::string error;
+    {
+        const std::lock_guard lock(mutex_);
+        result = std::move(shared_.result);
+        trace_ = std::move(shared_.trace);
+        error = std::move(shared_.error);
+        shared_ = {};
+    }
+    drained_ = 0;
+    if (!error.empty()) {
+        setStatus(tr("The fit failed: %1").arg(QString::fromStdString(error)), true);
+        updateButtons();
+        emit fitFinished(false);
+        return;
+    }
+    if (!result) {
+        setStatus(tr("Cancelled before the fit started (while reading the recordings)."));
+        updateButtons();
+        emit fitFinished(false);
+        return;
+    }
+    result_ = std::move(result);
+    progress_->setMaximum(std::max(expected_, static_cast<int>(result_->evaluations)));
+    progress_->setValue(result_->interrupted ? static_cast<int>(result_->evaluations) : progress_->maximum());
+    showResult();
+    drawOverlay();
+    updateButtons();
+    emit fitFinished(true);
+}
+
+void CalibrateDialog::showResult() {
+    const calibrate::FitResult& r = *result_;
+    const QString costs = tr("cost %1 → %2 after %3 evaluations in %4 s")
+                              .arg(r.costBefore, 0, 'g', 4)
+                              .arg(r.costAfter, 0, 'g', 4)
+                              .arg(r.evaluations)
+                              .arg(r.wall_s, 0, 'f', 1);
+    QString head;
+    if (r.interrupted) {
+        head = tr("Cancelled, best so far: %1.").arg(costs);
+    } else {
+        head = tr("Done (%1, %2): %3.")
+                   .arg(QString::fromStdString(r.algorithm),
+                        r.converged ? tr("converged") : QString::fromStdString(r.reason), costs);
+    }
+    QStringList lines{head};
+    for (const auto& lane : r.residuals) {
+        lines << tr("RMS %1: %2").arg(QString::fromStdString(lane.recording), signalList(lane.before, lane.after));
+    }
+    summary_->setText(lines.join('\n'));
+    setStatus(r.interrupted ? tr("cancelled, best so far") : tr("fit done"));
+
+    results_->setRowCount(static_cast<int>(r.parameters.size()));
+    int notIdentifiable = 0;
+    for (std::size_t i = 0; i < r.parameters.size(); ++i) {
+        const calibrate::FittedParameter& p = r.parameters[i];
+        const auto& spec = model::ParameterRegistry::instance().spec(p.key);
+        const int row = static_cast<int>(i);
+        const QString interval = std::isfinite(p.stderr_)
+                                     ? QStringLiteral("[%1, %2]").arg(displayValue(spec, p.ci95Lo), displayValue(spec, p.ci95Hi))
+                                     : tr("not determined");
+        QString identifiable = p.identifiable ? tr("yes") : tr("NO");
+        if (p.atBound) identifiable += tr(", at a bound");
+        if (!p.note.empty()) identifiable += QStringLiteral(": ") + QString::fromStdString(p.note);
+        const QStringList cells{QString::fromStdString(p.key), displayUnit(spec), displayValue(spec, p.start),
+                                displayValue(spec, p.value), interval, identifiable};
+        for (int c = 0; c < cells.size(); ++c) {
+            auto* item = new QTableWidgetItem(cells[c]);
+            item->setToolTip(cells[c]);
+            if (!p.identifiable) {
+                item->setBackground(QBrush(kRefusedBackground));
+                if (c == 5) {
+                    QFont f = item->font();
+                    f.setBold(true);
+                    item->setFont(f);
+                }
+            }
+            results_->setItem(row, c, item);
+        }
+        if (!p.identifiable) ++notIdentifiable;
+    }
+    if (notIdentifiable > 0) {
+        summary_->setText(summary_->text() + '\n' +
+                          tr("%n parameter(s) not identifiable from these recordings (highlighted): their fitted "
+                             "values are not supported by the data.",
+                             "", notIdentifiable));
+    }
+}
+
+void CalibrateDialog::setOverlaySignal(calibrate::FitSignal signal) {
+    const int i = channel_->findData(static_cast<int>(signal));
+    if (i >= 0) channel_->setCurrentIndex(i);
+}
+
+void CalibrateDialog::drawOverlay() {
+    if (!trace_.valid) {
+        for (int t : overlayTraces_) overlayPlot_->setTraceData(t, {});
+        return;
+    }
+    const auto s = static_cast<calibrate::FitSignal>(channel_->currentData().toInt());
+    const auto k = static_cast<std::size_t>(s);
+    const double scale = signalScale(s);
+    const calibrate::LaneTrace& b = trace_.before;
+    const calibrate::LaneTrace& a = trace_.after;
+    overlayPlot_->setAxisTitles(tr("t [s]"), signalTitle(s));
+    overlayPlot_->beginUpdate();
+    if (!b.t.empty()) overlayPlot_->setXRange(b.t.front(), b.t.back());
+    overlayPlot_->setTraceData(overlayTraces_[0], decimateSeries(b.t, b.measured[k], scale, kMaxPlotPoints));
+    overlayPlot_->setTraceData(overlayTraces_[1], decimateSeries(b.t, b.model[k], scale, kMaxPlotPoints));
+    overlayPlot_->setTraceData(overlayTraces_[2], decimateSeries(a.t, a.model[k], scale, kMaxPlotPoints));
+    overlayPlot_->endUpdate();
+}
+
+std::vector<int> CalibrateDialog::overlayPointCounts() const {
+    std::vector<int> out;
+    for (int t : overlayTraces_) out.push_back(overlayPlot_->pointCount(t));
+    return out;
+}
+
+int CalibrateDialog::costPointCount() const { return costPlot_->pointCount(costTrace_); }
+
+bool CalibrateDialog::applyToModel() {
+    if (!result_ || isRunning()) {
+        setStatus(tr("No fit result to apply yet."), true);
+        return false;
+    }
+    std::vector<std::pair<std::string, double>> values;
+    for (const auto& p : result_->parameters) values.emplace_back(p.key, p.value);
+    const QString source = result_->interrupted ? tr("calibration (cancelled, best so far)") : tr("calibration");
+    if (!window_->applyFittedParameters(values, source)) {
+        setStatus(tr("Not applied: %1").arg(window_->lastError()), true);
+        return false;
+    }
+    applied_ = true;
+    setStatus(tr("applied %n fitted value(s) to the model", "", static_cast<int>(values.size())));
+    updateButtons();
+    return true;
+}
+
+}  // namespace ehss::ui
