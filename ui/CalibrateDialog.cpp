@@ -135,7 +135,8 @@ QWidget* CalibrateDialog::buildInputs() {
     recordings_ = new QListWidget;
     recordings_->setObjectName("calibrateRecordings");
     recordings_->setSelectionMode(QAbstractItemView::ExtendedSelection);
-    recordings_->setMinimumHeight(70);
+    recordings_->setMinimumHeight(60);
+    recordings_->setMaximumHeight(110);  // the parameter table needs the height more
     addFile_ = new QPushButton(tr("Add…"));
     addFile_->setObjectName("calibrateAddFile");
     addRun_ = new QPushButton(tr("Add shown run"));
@@ -177,9 +178,13 @@ QWidget* CalibrateDialog::buildInputs() {
     params_->setObjectName("calibrateParameters");
     params_->setHorizontalHeaderLabels({tr("Fit"), tr("Parameter"), tr("Unit"), tr("Nominal"), tr("Low"), tr("High")});
     params_->verticalHeader()->hide();
+    params_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
+    params_->setWordWrap(false);
     params_->setSelectionMode(QAbstractItemView::SingleSelection);
+    // The key and unit as wide as their text; the numbers share the rest.
     params_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    params_->horizontalHeader()->setSectionResizeMode(kColKey, QHeaderView::Stretch);
+    for (int c : {kColNominal, kColLo, kColHi}) params_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::Stretch);
+    params_->horizontalHeader()->setMinimumSectionSize(24);
     params_->setMinimumHeight(150);
     connect(params_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
         if (filling_) return;
@@ -229,7 +234,7 @@ QWidget* CalibrateDialog::buildInputs() {
     maxEval_->setObjectName("calibrateMaxEvaluations");
     maxEval_->setRange(0, 100000);
     maxEval_->setSpecialValueText(tr("automatic"));
-    maxEval_->setToolTip(tr("Automatic: 60 per parameter + 40 (local), 400 per parameter (global)"));
+    maxEval_->setToolTip(tr("Automatic: 60 per parameter + 40 (local), 460 per parameter + 40 (global)"));
     auto* signalRow = new QHBoxLayout;
     const calibrate::FitOptions defaults;
     for (std::size_t i = 0; i < calibrate::kFitSignalCount; ++i) {
@@ -254,7 +259,7 @@ QWidget* CalibrateDialog::buildInputs() {
     layout->addWidget(files);
     layout->addWidget(fitted, 1);
     layout->addWidget(options);
-    column->setMinimumWidth(400);
+    column->setMinimumWidth(470);
     return column;
 }
 
@@ -267,10 +272,12 @@ QWidget* CalibrateDialog::buildOutputs() {
 
     costPlot_ = makePlot(this);
     costPlot_->setTitle(tr("Best cost per evaluation"));
-    costPlot_->setAxisTitles(tr("evaluation"), tr("log10 cost"));
-    costTrace_ = costPlot_->addTrace({tr("best cost"), QColor(0x1f, 0x77, 0xb4), Qt::SolidLine, 1.6});
+    costPlot_->setAxisTitles(tr("evaluation"), tr("log10"));  // the rotated title must fit a short plot
+    TraceStyle cost{tr("best cost"), QColor(0x1f, 0x77, 0xb4), Qt::SolidLine, 1.6};
+    cost.inLegend = false;  // one trace: the title says what it is
+    costTrace_ = costPlot_->addTrace(cost);
     costPlot_->setYAutoscale(true);
-    costPlot_->widget()->setMinimumHeight(130);
+    costPlot_->widget()->setMinimumHeight(160);
 
     summary_ = new QLabel;
     summary_->setObjectName("calibrateSummary");
@@ -281,10 +288,12 @@ QWidget* CalibrateDialog::buildOutputs() {
     results_->setHorizontalHeaderLabels(
         {tr("Parameter"), tr("Unit"), tr("Old value"), tr("Fitted"), tr("95 % interval"), tr("Identifiable")});
     results_->verticalHeader()->hide();
+    results_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
+    results_->setWordWrap(false);
     results_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     results_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     results_->horizontalHeader()->setStretchLastSection(true);
-    results_->setMinimumHeight(90);
+    results_->setMinimumHeight(70);
 
     channel_ = new QComboBox;
     channel_->setObjectName("calibrateChannel");
@@ -321,16 +330,16 @@ QWidget* CalibrateDialog::buildOutputs() {
     split->addWidget(costPlot_->widget());
     split->addWidget(resultBox);
     split->addWidget(overlayBox);
-    split->setStretchFactor(0, 2);
+    split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 2);
-    split->setStretchFactor(2, 3);
+    split->setStretchFactor(2, 4);
 
     auto* column = new QWidget;
     auto* layout = new QVBoxLayout(column);
     layout->setContentsMargins(4, 0, 0, 0);
     layout->addWidget(progress_);
     layout->addWidget(split, 1);
-    column->setMinimumWidth(480);
+    column->setMinimumWidth(470);
     return column;
 }
 
@@ -532,9 +541,10 @@ QStringList CalibrateDialog::recordings() const {
 
 int CalibrateDialog::estimatedEvaluations(const calibrate::FitOptions& o) const {
     const int n = static_cast<int>(o.parameters.size());
+    // The engine's budget (Calibration.cpp: the global phase takes 400 per parameter of it).
     const int budget = o.maxEvaluations > 0 ? o.maxEvaluations
                        : o.method == calibrate::FitMethod::Local ? 60 * n + 40
-                                                                  : 400 * n;
+                                                                  : 460 * n + 40;
     return budget + n;  // + the confidence's forward differences, one per parameter
 }
 
@@ -595,6 +605,7 @@ bool CalibrateDialog::start() {
     for (int t : overlayTraces_) overlayPlot_->setTraceData(t, {});
     progress_->setRange(0, expected_);
     progress_->setValue(0);
+    progress_->setFormat(tr("%v of ~%m evaluations"));
 
     std::vector<std::string> paths;
     for (const QString& p : recordings()) paths.push_back(p.toStdString());

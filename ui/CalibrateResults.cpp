@@ -2,6 +2,7 @@
 // cost curve), the result table, the before/after overlay and Apply to model.
 #include <QBrush>
 #include <QComboBox>
+#include <QFileInfo>
 #include <QFont>
 #include <QLabel>
 #include <QProgressBar>
@@ -15,6 +16,7 @@
 #include "CalibrateDialog.h"
 #include "CalibrateFormat.h"
 #include "MainWindow.h"
+#include "model/PlantParams.h"
 #include "plot/Plot.h"
 
 namespace ehss::ui {
@@ -129,8 +131,15 @@ void CalibrateDialog::finish() {
         return;
     }
     result_ = std::move(result);
-    progress_->setMaximum(std::max(expected_, static_cast<int>(result_->evaluations)));
-    progress_->setValue(result_->interrupted ? static_cast<int>(result_->evaluations) : progress_->maximum());
+    // The estimate was an upper bound: the bar ends on what the fit took.
+    const int evaluations = static_cast<int>(result_->evaluations);
+    if (result_->interrupted) {
+        progress_->setMaximum(std::max(expected_, evaluations));
+    } else {
+        progress_->setMaximum(evaluations);
+        progress_->setFormat(tr("%v evaluations"));
+    }
+    progress_->setValue(evaluations);
     showResult();
     drawOverlay();
     updateButtons();
@@ -154,7 +163,10 @@ void CalibrateDialog::showResult() {
     }
     QStringList lines{head};
     for (const auto& lane : r.residuals) {
-        lines << tr("RMS %1: %2").arg(QString::fromStdString(lane.recording), signalList(lane.before, lane.after));
+        lines << tr("RMS %1 (%2): %3")
+                     .arg(QFileInfo(QString::fromStdString(lane.recording)).fileName(),
+                          QString::fromUtf8(model::supplyName(lane.supply)),
+                          signalList(lane.before, lane.after));
     }
     summary_->setText(lines.join('\n'));
     setStatus(r.interrupted ? tr("cancelled, best so far") : tr("fit done"));

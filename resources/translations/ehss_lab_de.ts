@@ -207,6 +207,377 @@
     </message>
 </context>
 <context>
+    <name>ehss::ui::CalibrateDialog</name>
+    <message>
+        <source>Calibrate the model to recordings</source>
+        <translation>Modell an Aufzeichnungen kalibrieren</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Start</translation>
+    </message>
+    <message>
+        <source>Ca&amp;ncel fit</source>
+        <translation>Anpassung ab&amp;brechen</translation>
+    </message>
+    <message>
+        <source>Stop the fit at the next evaluation; its best point so far is kept</source>
+        <translation>Die Anpassung bei der nächsten Auswertung beenden; ihr bisher bester Punkt bleibt erhalten</translation>
+    </message>
+    <message>
+        <source>&amp;Apply to model</source>
+        <translation>Ins &amp;Modell übernehmen</translation>
+    </message>
+    <message>
+        <source>Set the fitted values in the window&apos;s parameters (saved with File &gt; Save setup)</source>
+        <translation>Die angepassten Werte in die Parameter des Fensters setzen (gespeichert mit Datei &gt; Setup speichern)</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>Add recordings, tick the parameters to fit, then Start.</source>
+        <translation>Aufzeichnungen hinzufügen, die anzupassenden Parameter ankreuzen, dann Start.</translation>
+    </message>
+    <message>
+        <source>Recordings</source>
+        <translation>Aufzeichnungen</translation>
+    </message>
+    <message>
+        <source>Add…</source>
+        <translation>Hinzufügen…</translation>
+    </message>
+    <message>
+        <source>Add shown run</source>
+        <translation>Angezeigten Lauf hinzufügen</translation>
+    </message>
+    <message>
+        <source>Fit the run the window shows (exported to a temporary file)</source>
+        <translation>An den im Fenster angezeigten Lauf anpassen (in eine temporäre Datei exportiert)</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Add recordings</source>
+        <translation>Aufzeichnungen hinzufügen</translation>
+    </message>
+    <message>
+        <source>Recordings (*.mat *.csv);;All files (*)</source>
+        <translation>Aufzeichnungen (*.mat *.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Parameters to fit</source>
+        <translation>Anzupassende Parameter</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Anpassen</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Nominal</source>
+        <translation>Nominal</translation>
+    </message>
+    <message>
+        <source>Low</source>
+        <translation>Unten</translation>
+    </message>
+    <message>
+        <source>High</source>
+        <translation>Oben</translation>
+    </message>
+    <message>
+        <source>Add parameter</source>
+        <translation>Parameter hinzufügen</translation>
+    </message>
+    <message>
+        <source>local (BOBYQA from the nominal values)</source>
+        <translation>lokal (BOBYQA ab den Nominalwerten)</translation>
+    </message>
+    <message>
+        <source>global (CRS2 over the bounds, then BOBYQA)</source>
+        <translation>global (CRS2 über die Grenzen, dann BOBYQA)</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Each window starts from the measured state, so drift cannot build up for longer</source>
+        <translation>Jedes Fenster beginnt im gemessenen Zustand, so kann sich Drift nicht länger aufbauen</translation>
+    </message>
+    <message>
+        <source>automatic</source>
+        <translation>automatisch</translation>
+    </message>
+    <message>
+        <source>Automatic: 60 per parameter + 40 (local), 460 per parameter + 40 (global)</source>
+        <translation>Automatisch: 60 je Parameter + 40 (lokal), 460 je Parameter + 40 (global)</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Verfahren</translation>
+    </message>
+    <message>
+        <source>Window</source>
+        <translation>Fenster</translation>
+    </message>
+    <message>
+        <source>Evaluations</source>
+        <translation>Auswertungen</translation>
+    </message>
+    <message>
+        <source>Compared</source>
+        <translation>Verglichen</translation>
+    </message>
+    <message>
+        <source>%v of ~%m evaluations</source>
+        <translation>%v von ~%m Auswertungen</translation>
+    </message>
+    <message>
+        <source>Best cost per evaluation</source>
+        <translation>Beste Kosten je Auswertung</translation>
+    </message>
+    <message>
+        <source>evaluation</source>
+        <translation>Auswertung</translation>
+    </message>
+    <message>
+        <source>log10</source>
+        <translation>log10</translation>
+    </message>
+    <message>
+        <source>best cost</source>
+        <translation>beste Kosten</translation>
+    </message>
+    <message>
+        <source>Old value</source>
+        <translation>Alter Wert</translation>
+    </message>
+    <message>
+        <source>Fitted</source>
+        <translation>Angepasst</translation>
+    </message>
+    <message>
+        <source>95 % interval</source>
+        <translation>95-%-Intervall</translation>
+    </message>
+    <message>
+        <source>Identifiable</source>
+        <translation>Identifizierbar</translation>
+    </message>
+    <message>
+        <source>Measured and model, first recording&apos;s first lane</source>
+        <translation>Gemessen und Modell, erste Spur der ersten Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>measured</source>
+        <translation>gemessen</translation>
+    </message>
+    <message>
+        <source>model before</source>
+        <translation>Modell vorher</translation>
+    </message>
+    <message>
+        <source>model fitted</source>
+        <translation>Modell angepasst</translation>
+    </message>
+    <message>
+        <source>Signal</source>
+        <translation>Signal</translation>
+    </message>
+    <message>
+        <source>%1: %2 bound &apos;%3&apos; is not a number (%4)</source>
+        <translation>%1: %2 Grenze '%3' ist keine Zahl (%4)</translation>
+    </message>
+    <message>
+        <source>low</source>
+        <translation>untere</translation>
+    </message>
+    <message>
+        <source>high</source>
+        <translation>obere</translation>
+    </message>
+    <message>
+        <source>%1: a recording is a .csv or .mat file</source>
+        <translation>%1: eine Aufzeichnung ist eine .csv- oder .mat-Datei</translation>
+    </message>
+    <message>
+        <source>%1: no such file</source>
+        <translation>%1: Datei nicht vorhanden</translation>
+    </message>
+    <message>
+        <source>%1 is already in the list</source>
+        <translation>%1 ist schon in der Liste</translation>
+    </message>
+    <message>
+        <source>added %1</source>
+        <translation>%1 hinzugefügt</translation>
+    </message>
+    <message>
+        <source>No run with samples is shown (run one, or show one in the Runs panel).</source>
+        <translation>Kein Lauf mit Messwerten angezeigt (einen Lauf fahren oder einen in der Läufe-Ansicht anzeigen).</translation>
+    </message>
+    <message>
+        <source>A run is still recording: stop it first.</source>
+        <translation>Ein Lauf zeichnet noch auf: zuerst beenden.</translation>
+    </message>
+    <message>
+        <source>No temporary folder for the export: %1</source>
+        <translation>Kein temporärer Ordner für den Export: %1</translation>
+    </message>
+    <message>
+        <source>%1: cannot export it for the fit: %2</source>
+        <translation>%1: kann für die Anpassung nicht exportiert werden: %2</translation>
+    </message>
+    <message>
+        <source>%1 (shown run)</source>
+        <translation>%1 (angezeigter Lauf)</translation>
+    </message>
+    <message>
+        <source>A fit is running: cancel it first.</source>
+        <translation>Eine Anpassung läuft: zuerst abbrechen.</translation>
+    </message>
+    <message>
+        <source>Add a recording to fit first.</source>
+        <translation>Zuerst eine Aufzeichnung hinzufügen.</translation>
+    </message>
+    <message>
+        <source>Tick at least one signal to compare.</source>
+        <translation>Mindestens ein zu vergleichendes Signal ankreuzen.</translation>
+    </message>
+    <message>
+        <source>%1: the model&apos;s value %2 %3 is outside the bounds [%4, %5]: widen them</source>
+        <translation>%1: der Modellwert %2 %3 liegt außerhalb der Grenzen [%4, %5]: Grenzen erweitern</translation>
+    </message>
+    <message>
+        <source>Tick at least one parameter to fit.</source>
+        <translation>Mindestens einen anzupassenden Parameter ankreuzen.</translation>
+    </message>
+    <message numerus="yes">
+        <source>fitting %n parameter(s) to %1…</source>
+        <translation>
+            <numerusform>passe %n Parameter an %1 an…</numerusform>
+            <numerusform>passe %n Parameter an %1 an…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n recording(s)</source>
+        <translation>
+            <numerusform>%n Aufzeichnung</numerusform>
+            <numerusform>%n Aufzeichnungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>cancelling: the fit stops at its next evaluation…</source>
+        <translation>wird abgebrochen: die Anpassung endet bei ihrer nächsten Auswertung…</translation>
+    </message>
+    <message>
+        <source>evaluation %1 (%2), best cost %3</source>
+        <translation>Auswertung %1 (%2), beste Kosten %3</translation>
+    </message>
+    <message>
+        <source>The fit failed: %1</source>
+        <translation>Die Anpassung ist fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Cancelled before the fit started (while reading the recordings).</source>
+        <translation>Abgebrochen, bevor die Anpassung begann (beim Lesen der Aufzeichnungen).</translation>
+    </message>
+    <message>
+        <source>%v evaluations</source>
+        <translation>%v Auswertungen</translation>
+    </message>
+    <message>
+        <source>cost %1 → %2 after %3 evaluations in %4 s</source>
+        <translation>Kosten %1 → %2 nach %3 Auswertungen in %4 s</translation>
+    </message>
+    <message>
+        <source>Cancelled, best so far: %1.</source>
+        <translation>Abgebrochen, bisher bester Punkt: %1.</translation>
+    </message>
+    <message>
+        <source>Done (%1, %2): %3.</source>
+        <translation>Fertig (%1, %2): %3.</translation>
+    </message>
+    <message>
+        <source>converged</source>
+        <translation>konvergiert</translation>
+    </message>
+    <message>
+        <source>RMS %1 (%2): %3</source>
+        <translation>RMS %1 (%2): %3</translation>
+    </message>
+    <message>
+        <source>cancelled, best so far</source>
+        <translation>abgebrochen, bisher bester Punkt</translation>
+    </message>
+    <message>
+        <source>fit done</source>
+        <translation>Anpassung fertig</translation>
+    </message>
+    <message>
+        <source>not determined</source>
+        <translation>nicht bestimmt</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>NO</source>
+        <translation>NEIN</translation>
+    </message>
+    <message>
+        <source>, at a bound</source>
+        <translation>, an einer Grenze</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n parameter(s) not identifiable from these recordings (highlighted): their fitted values are not supported by the data.</source>
+        <translation>
+            <numerusform>%n Parameter aus diesen Aufzeichnungen nicht identifizierbar (hervorgehoben): sein angepasster Wert ist durch die Daten nicht gestützt.</numerusform>
+            <numerusform>%n Parameter aus diesen Aufzeichnungen nicht identifizierbar (hervorgehoben): ihre angepassten Werte sind durch die Daten nicht gestützt.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>t [s]</source>
+        <translation>t [s]</translation>
+    </message>
+    <message>
+        <source>No fit result to apply yet.</source>
+        <translation>Noch kein Anpassungsergebnis zum Übernehmen.</translation>
+    </message>
+    <message>
+        <source>calibration (cancelled, best so far)</source>
+        <translation>Kalibrierung (abgebrochen, bisher bester Punkt)</translation>
+    </message>
+    <message>
+        <source>calibration</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Not applied: %1</source>
+        <translation>Nicht übernommen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>applied %n fitted value(s) to the model</source>
+        <translation>
+            <numerusform>%n angepassten Wert ins Modell übernommen</numerusform>
+            <numerusform>%n angepasste Werte ins Modell übernommen</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>ehss::ui::Channels</name>
     <message>
         <source>Fixed pump</source>
@@ -1149,6 +1520,42 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>Loading sweep point %1 ...</source>
         <translation>Lade Studienpunkt %1 ...</translation>
+    </message>
+    <message>
+        <source>Full-resolution &amp;history…</source>
+        <translation>&amp;Verlauf in voller Auflösung…</translation>
+    </message>
+    <message>
+        <source>Full-resolution history</source>
+        <translation>Verlauf in voller Auflösung</translation>
+    </message>
+    <message>
+        <source>Run time the charts keep at full resolution (older samples as a min/max history; the full rate of a rig run is in its recording). From the next run:</source>
+        <translation>Laufzeit, die die Diagramme in voller Auflösung behalten (ältere Messwerte als Min/Max-Verlauf; die volle Rate eines Prüfstandslaufs steht in seiner Aufzeichnung). Ab dem nächsten Lauf:</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate…</source>
+        <translation>&amp;Kalibrieren…</translation>
+    </message>
+    <message>
+        <source>Fit plant and supply parameters to recordings and apply them to the model</source>
+        <translation>Strecken- und Versorgungsparameter an Aufzeichnungen anpassen und ins Modell übernehmen</translation>
+    </message>
+    <message>
+        <source>charts keep %1 s at full resolution from the next run</source>
+        <translation>Diagramme behalten ab dem nächsten Lauf %1 s in voller Auflösung</translation>
+    </message>
+    <message>
+        <source>Parameters not applied</source>
+        <translation>Parameter nicht übernommen</translation>
+    </message>
+    <message>
+        <source>%1: every value already as fitted</source>
+        <translation>%1: alle Werte schon wie angepasst</translation>
+    </message>
+    <message>
+        <source>%1 applied: %2</source>
+        <translation>%1 übernommen: %2</translation>
     </message>
 </context>
 <context>

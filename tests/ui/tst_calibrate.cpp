@@ -128,8 +128,8 @@ private slots:
         QCOMPARE(params->item(0, 2)->text(), QString("bar"));
         QCOMPARE(params->item(0, 3)->text().toDouble(), 1e4);
         const auto bounds = calibrate::parseFitParameter("plant.bulk_modulus", w.parameters());
-        QCOMPARE(params->item(0, 4)->text().toDouble(), bounds.lo * 1e-5);
-        QCOMPARE(params->item(0, 5)->text().toDouble(), bounds.hi * 1e-5);
+        QCOMPARE(params->item(0, 4)->text(), QString::number(bounds.lo * 1e-5, 'g', 6));
+        QCOMPARE(params->item(0, 5)->text(), QString::number(bounds.hi * 1e-5, 'g', 6));
         // Bounds are validated: low above high is refused and marked.
         QVERIFY(d->setParameterChecked("plant.bulk_modulus", true));
         QVERIFY(!d->setBounds("plant.bulk_modulus", "20000", "5000"));
