@@ -176,7 +176,9 @@ QWidget* CalibrateDialog::buildInputs() {
     auto* fitted = new QGroupBox(tr("Parameters to fit"));
     params_ = new QTableWidget(0, kColCount);
     params_->setObjectName("calibrateParameters");
-    params_->setHorizontalHeaderLabels({tr("Fit"), tr("Parameter"), tr("Unit"), tr("Nominal"), tr("Low"), tr("High")});
+    // The tick column's header is a mark, not a word: a translated one would widen it.
+    params_->setHorizontalHeaderLabels({QStringLiteral("✓"), tr("Parameter"), tr("Unit"), tr("Nominal"), tr("Low"), tr("High")});
+    params_->horizontalHeaderItem(kColFit)->setToolTip(tr("Fit this parameter"));
     params_->verticalHeader()->hide();
     params_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
     params_->setWordWrap(false);
@@ -259,7 +261,7 @@ QWidget* CalibrateDialog::buildInputs() {
     layout->addWidget(files);
     layout->addWidget(fitted, 1);
     layout->addWidget(options);
-    column->setMinimumWidth(470);
+    column->setMinimumWidth(500);
     return column;
 }
 
@@ -268,7 +270,7 @@ QWidget* CalibrateDialog::buildOutputs() {
     progress_->setObjectName("calibrateProgress");
     progress_->setRange(0, 1);
     progress_->setValue(0);
-    progress_->setFormat(tr("%v of ~%m evaluations"));
+    progress_->setFormat(tr("no fit yet"));
 
     costPlot_ = makePlot(this);
     costPlot_->setTitle(tr("Best cost per evaluation"));
@@ -283,6 +285,9 @@ QWidget* CalibrateDialog::buildOutputs() {
     summary_->setObjectName("calibrateSummary");
     summary_->setWordWrap(true);
     summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // A splitter pane ignores a wrapped label's height for width: room for the usual five lines.
+    summary_->setMinimumHeight(5 * summary_->fontMetrics().lineSpacing() + 4);
+    summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
     results_ = new QTableWidget(0, 6);
     results_->setObjectName("calibrateResults");
     results_->setHorizontalHeaderLabels(
@@ -292,7 +297,7 @@ QWidget* CalibrateDialog::buildOutputs() {
     results_->setWordWrap(false);
     results_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     results_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    results_->horizontalHeader()->setStretchLastSection(true);
+    results_->horizontalHeader()->setSectionResizeMode(5, QHeaderView::Stretch);  // "yes" / "NO": the rest
     results_->setMinimumHeight(70);
 
     channel_ = new QComboBox;
@@ -319,6 +324,14 @@ QWidget* CalibrateDialog::buildOutputs() {
     resultLayout->setContentsMargins(0, 0, 0, 0);
     resultLayout->addWidget(summary_);
     resultLayout->addWidget(results_, 1);
+    applyAll_ = new QCheckBox(tr("Apply the non-identifiable values too"));
+    applyAll_->setObjectName("calibrateApplyAll");
+    applyAll_->setToolTip(tr("The data do not determine them: by default Apply keeps their current values"));
+    resultLayout->addWidget(applyAll_);
+    connect(applyAll_, &QCheckBox::toggled, this, [this] {
+        applied_ = false;  // the choice changed: the result may be applied again
+        updateButtons();
+    });
     auto* overlayBox = new QWidget;
     auto* overlayLayout = new QVBoxLayout(overlayBox);
     overlayLayout->setContentsMargins(0, 0, 0, 0);
@@ -339,7 +352,7 @@ QWidget* CalibrateDialog::buildOutputs() {
     layout->setContentsMargins(4, 0, 0, 0);
     layout->addWidget(progress_);
     layout->addWidget(split, 1);
-    column->setMinimumWidth(470);
+    column->setMinimumWidth(460);
     return column;
 }
 

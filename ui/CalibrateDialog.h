@@ -77,8 +77,11 @@ public:
     // The last fit's result (also a cancelled one: the best point so far).
     const std::optional<calibrate::FitResult>& result() const { return result_; }
     // Sets the fitted values into the window's parameters (MainWindow::applyFittedParameters);
-    // false if there is no result or the window refused them.
+    // a parameter the fit found not identifiable keeps its value unless "apply the
+    // non-identifiable too" is ticked (a cancelled fit assessed none: all are applied). False if
+    // there is no result, nothing to apply, or the window refused them.
     bool applyToModel();
+    void setApplyNonIdentifiable(bool on);
     QString statusText() const;
     // Overlay channel: FitSignal Position, P1, P2 or Ps.
     void setOverlaySignal(calibrate::FitSignal signal);
@@ -142,6 +145,7 @@ private:
     QPushButton* start_ = nullptr;
     QPushButton* cancel_ = nullptr;
     QPushButton* apply_ = nullptr;
+    QCheckBox* applyAll_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QLabel* status_ = nullptr;
     QLabel* summary_ = nullptr;

@@ -1,6 +1,7 @@
 // CalibrateDialog, second half: the worker's hand-over drained on the GUI thread (progress,
 // cost curve), the result table, the before/after overlay and Apply to model.
 #include <QBrush>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QFileInfo>
 #include <QFont>
@@ -48,6 +49,16 @@ QList<QPointF> decimateSeries(const std::vector<double>& x, const std::vector<do
         if (second != first) out.append({x[second], y[second] * scale});
     }
     return out;
+}
+
+// NLopt's algorithm names are sentences ("BOBYQA bound-constrained optimization via ..."): the
+// first word of each phase is the name people know.
+QString shortAlgorithm(const std::string& full) {
+    QStringList names;
+    for (const QString& phase : QString::fromStdString(full).split(QStringLiteral(" + "))) {
+        names << phase.section(QLatin1Char(' '), 0, 0);
+    }
+    return names.join(QStringLiteral(" + "));
 }
 
 QString signalList(const std::array<double, calibrate::kFitSignalCount>& rms,
@@ -158,7 +169,7 @@ void CalibrateDialog::showResult() {
         head = tr("Cancelled, best so far: %1.").arg(costs);
     } else {
         head = tr("Done (%1, %2): %3.")
-                   .arg(QString::fromStdString(r.algorithm),
+                   .arg(shortAlgorithm(r.algorithm),
                         r.converged ? tr("converged") : QString::fromStdString(r.reason), costs);
     }
     QStringList lines{head};
@@ -169,26 +180,32 @@ void CalibrateDialog::showResult() {
                           signalList(lane.before, lane.after));
     }
     summary_->setText(lines.join('\n'));
+    summary_->setToolTip(QString::fromStdString(r.algorithm + ": " + r.reason));
     setStatus(r.interrupted ? tr("cancelled, best so far") : tr("fit done"));
 
     results_->setRowCount(static_cast<int>(r.parameters.size()));
-    int notIdentifiable = 0;
+    QStringList flaggedNotes;
     for (std::size_t i = 0; i < r.parameters.size(); ++i) {
         const calibrate::FittedParameter& p = r.parameters[i];
+        // A stopped fit assesses nothing (the engine reports every parameter without an
+        // interval): that is not the data's verdict, so it is not flagged as one.
+        const bool flagged = !p.identifiable && !r.interrupted;
         const auto& spec = model::ParameterRegistry::instance().spec(p.key);
         const int row = static_cast<int>(i);
         const QString interval = std::isfinite(p.stderr_)
                                      ? QStringLiteral("[%1, %2]").arg(displayValue(spec, p.ci95Lo), displayValue(spec, p.ci95Hi))
                                      : tr("not determined");
-        QString identifiable = p.identifiable ? tr("yes") : tr("NO");
+        QString identifiable = r.interrupted ? tr("not assessed (cancelled)") : p.identifiable ? tr("yes") : tr("NO");
         if (p.atBound) identifiable += tr(", at a bound");
-        if (!p.note.empty()) identifiable += QStringLiteral(": ") + QString::fromStdString(p.note);
+        // The engine's why goes to the tooltip and, for the flagged ones, the summary: the
+        // column stays narrow enough for the table to fit beside the inputs.
+        const QString note = r.interrupted ? QString() : QString::fromStdString(p.note);
         const QStringList cells{QString::fromStdString(p.key), displayUnit(spec), displayValue(spec, p.start),
                                 displayValue(spec, p.value), interval, identifiable};
         for (int c = 0; c < cells.size(); ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
-            item->setToolTip(cells[c]);
-            if (!p.identifiable) {
+            item->setToolTip(note.isEmpty() ? cells[c] : cells[c] + QStringLiteral(": ") + note);
+            if (flagged) {
                 item->setBackground(QBrush(kRefusedBackground));
                 if (c == 5) {
                     QFont f = item->font();
@@ -198,13 +215,13 @@ void CalibrateDialog::showResult() {
             }
             results_->setItem(row, c, item);
         }
-        if (!p.identifiable) ++notIdentifiable;
+        if (flagged) flaggedNotes << QStringLiteral("%1 (%2)").arg(QString::fromStdString(p.key), note);
     }
-    if (notIdentifiable > 0) {
+    if (!flaggedNotes.isEmpty()) {
         summary_->setText(summary_->text() + '\n' +
-                          tr("%n parameter(s) not identifiable from these recordings (highlighted): their fitted "
-                             "values are not supported by the data.",
-                             "", notIdentifiable));
+                          tr("%n parameter(s) not identifiable from these recordings (highlighted): %1", "",
+                             static_cast<int>(flaggedNotes.size()))
+                              .arg(flaggedNotes.join(QStringLiteral("; "))));
     }
 }
 
@@ -238,6 +255,8 @@ std::vector<int> CalibrateDialog::overlayPointCounts() const {
     return out;
 }
 
+void CalibrateDialog::setApplyNonIdentifiable(bool on) { applyAll_->setChecked(on); }
+
 int CalibrateDialog::costPointCount() const { return costPlot_->pointCount(costTrace_); }
 
 bool CalibrateDialog::applyToModel() {
@@ -246,14 +265,29 @@ bool CalibrateDialog::applyToModel() {
         return false;
     }
     std::vector<std::pair<std::string, double>> values;
-    for (const auto& p : result_->parameters) values.emplace_back(p.key, p.value);
+    QStringList kept;
+    for (const auto& p : result_->parameters) {
+        if (!p.identifiable && !result_->interrupted && !applyAll_->isChecked()) {
+            kept << QString::fromStdString(p.key);
+            continue;
+        }
+        values.emplace_back(p.key, p.value);
+    }
+    if (values.empty()) {
+        setStatus(tr("Nothing applied: no fitted parameter is identifiable (tick \"Apply the non-identifiable values "
+                     "too\" to apply them anyway)."),
+                  true);
+        return false;
+    }
     const QString source = result_->interrupted ? tr("calibration (cancelled, best so far)") : tr("calibration");
     if (!window_->applyFittedParameters(values, source)) {
         setStatus(tr("Not applied: %1").arg(window_->lastError()), true);
         return false;
     }
     applied_ = true;
-    setStatus(tr("applied %n fitted value(s) to the model", "", static_cast<int>(values.size())));
+    QString text = tr("applied %n fitted value(s) to the model", "", static_cast<int>(values.size()));
+    if (!kept.isEmpty()) text += tr("; kept (not identifiable): %1").arg(kept.join(QStringLiteral(", ")));
+    setStatus(text);
     updateButtons();
     return true;
 }

@@ -398,7 +398,7 @@
     </message>
     <message>
         <source>%1: %2 bound &apos;%3&apos; is not a number (%4)</source>
-        <translation>%1: %2 Grenze '%3' ist keine Zahl (%4)</translation>
+        <translation>%1: %2 Grenze &apos;%3&apos; ist keine Zahl (%4)</translation>
     </message>
     <message>
         <source>low</source>
@@ -542,13 +542,6 @@
         <source>, at a bound</source>
         <translation>, an einer Grenze</translation>
     </message>
-    <message numerus="yes">
-        <source>%n parameter(s) not identifiable from these recordings (highlighted): their fitted values are not supported by the data.</source>
-        <translation>
-            <numerusform>%n Parameter aus diesen Aufzeichnungen nicht identifizierbar (hervorgehoben): sein angepasster Wert ist durch die Daten nicht gestützt.</numerusform>
-            <numerusform>%n Parameter aus diesen Aufzeichnungen nicht identifizierbar (hervorgehoben): ihre angepassten Werte sind durch die Daten nicht gestützt.</numerusform>
-        </translation>
-    </message>
     <message>
         <source>t [s]</source>
         <translation>t [s]</translation>
@@ -574,6 +567,41 @@
         <translation>
             <numerusform>%n angepassten Wert ins Modell übernommen</numerusform>
             <numerusform>%n angepasste Werte ins Modell übernommen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Apply the non-identifiable values too</source>
+        <translation>Auch die nicht identifizierbaren Werte übernehmen</translation>
+    </message>
+    <message>
+        <source>The data do not determine them: by default Apply keeps their current values</source>
+        <translation>Die Daten bestimmen sie nicht: standardmäßig behält Übernehmen ihre aktuellen Werte</translation>
+    </message>
+    <message>
+        <source>not assessed (cancelled)</source>
+        <translation>nicht bewertet (abgebrochen)</translation>
+    </message>
+    <message>
+        <source>Nothing applied: no fitted parameter is identifiable (tick &quot;Apply the non-identifiable values too&quot; to apply them anyway).</source>
+        <translation>Nichts übernommen: kein angepasster Parameter ist identifizierbar (&quot;Auch die nicht identifizierbaren Werte übernehmen&quot; ankreuzen, um sie trotzdem zu übernehmen).</translation>
+    </message>
+    <message>
+        <source>; kept (not identifiable): %1</source>
+        <translation>; beibehalten (nicht identifizierbar): %1</translation>
+    </message>
+    <message>
+        <source>Fit this parameter</source>
+        <translation>Diesen Parameter anpassen</translation>
+    </message>
+    <message>
+        <source>no fit yet</source>
+        <translation>noch keine Anpassung</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n parameter(s) not identifiable from these recordings (highlighted): %1</source>
+        <translation>
+            <numerusform>%n Parameter aus diesen Aufzeichnungen nicht identifizierbar (hervorgehoben): %1</numerusform>
+            <numerusform>%n Parameter aus diesen Aufzeichnungen nicht identifizierbar (hervorgehoben): %1</numerusform>
         </translation>
     </message>
 </context>

@@ -22,6 +22,7 @@
 #include <fstream>
 
 #include "CalibrateDialog.h"
+#include "Translations.h"
 #include "WindowFixture.h"
 #include "experiment/Experiment.h"
 #include "experiment/ExperimentRunner.h"
@@ -142,8 +143,11 @@ private slots:
         QVERIFY(d->setParameterChecked("plant.mass", false));
         QCOMPARE(d->checkedParameters(), std::vector<std::string>{"plant.bulk_modulus"});
 
-        // 1) Global (hundreds of evaluations): cancelled once it is under way. The GUI thread
-        // keeps its event loop running meanwhile: a 10 ms timer keeps firing.
+        // 1) Global over four parameters (about 1900 evaluations, far more than the test
+        // waits for): cancelled once it is under way. The GUI thread keeps its event loop
+        // running meanwhile: a 10 ms timer keeps firing.
+        const std::vector<std::string> more{"valve.flow_gain", "plant.coulomb_friction", "plant.viscous_damping"};
+        for (const auto& k : more) QVERIFY(d->setParameterChecked(k, true));
         d->setMethod(calibrate::FitMethod::Global);
         start->click();
         QVERIFY(d->isRunning());
@@ -169,8 +173,19 @@ private slots:
         QVERIFY2(d->statusText().contains("cancelled"), qPrintable(d->statusText()));
         QVERIFY(apply->isEnabled());  // the best point so far may be applied
         QVERIFY(start->isEnabled());
+        // A stopped fit assessed no interval: shown as such, not flagged as the data's verdict.
+        QCOMPARE(results->rowCount(), 4);
+        for (int row = 0; row < 4; ++row) {
+            QVERIFY2(results->item(row, 5)->text().startsWith("not assessed"), qPrintable(results->item(row, 5)->text()));
+            QCOMPARE(results->item(row, 4)->text(), QString("not determined"));
+            QCOMPARE(results->item(row, 0)->background().style(), Qt::NoBrush);
+        }
 
-        // 2) Local, to the end.
+        // 2) Local, to the end: the bulk modulus, and vspc.alpha, which only the controller
+        // reads (the fit replays the recorded commands): the data cannot determine it.
+        for (const auto& k : more) QVERIFY(d->setParameterChecked(k, false));
+        QVERIFY(d->setParameterChecked("vspc.alpha", true));
+        const double alpha0 = w.parameters().get("vspc.alpha");
         d->setMethod(calibrate::FitMethod::Local);
         QSignalSpy finished(d, &CalibrateDialog::fitFinished);
         QVERIFY(d->start());
@@ -180,15 +195,26 @@ private slots:
         QVERIFY(d->result().has_value());
         const calibrate::FitResult& r = *d->result();
         QVERIFY(!r.interrupted);
-        QCOMPARE(r.parameters.size(), std::size_t{1});
+        QCOMPARE(r.parameters.size(), std::size_t{2});
+        QCOMPARE(r.parameters[0].key, std::string("plant.bulk_modulus"));
+        QCOMPARE(r.parameters[1].key, std::string("vspc.alpha"));
         const double fitted = r.parameters[0].value;
         // The same model made the recording: the fit lands close to the truth; a third of the
         // 25 % start error is a loose bound that still fails a fit that did not move.
         QVERIFY2(std::abs(fitted - kTrueBeta_Pa) < std::abs(kNominalBeta_Pa - kTrueBeta_Pa) / 3.0,
                  qPrintable(QString("fitted %1 Pa, truth %2 Pa").arg(fitted).arg(kTrueBeta_Pa)));
         QVERIFY(r.costAfter < r.costBefore);
-        QCOMPARE(results->rowCount(), 1);
+        QCOMPARE(results->rowCount(), 2);
         QCOMPARE(results->item(0, 0)->text(), QString("plant.bulk_modulus"));
+        QVERIFY2(results->item(0, 5)->text().startsWith("yes"), qPrintable(results->item(0, 5)->text()));
+        QCOMPARE(results->item(0, 5)->background().style(), Qt::NoBrush);
+        // The flat one: flagged in words and colour, the whole row.
+        QCOMPARE(results->item(1, 0)->text(), QString("vspc.alpha"));
+        QVERIFY2(results->item(1, 5)->text().startsWith("NO"), qPrintable(results->item(1, 5)->text()));
+        for (int c = 0; c < results->columnCount(); ++c) {
+            QCOMPARE(results->item(1, c)->background().color(), QColor(0xf8, 0xd7, 0xda));
+        }
+        QVERIFY(results->item(1, 5)->font().bold());
         QCOMPARE(results->item(0, 1)->text(), QString("bar"));
         QCOMPARE(results->item(0, 2)->text().toDouble(), 1e4);
         QCOMPARE(results->item(0, 3)->text(), QString::number(fitted * 1e-5, 'g', 6));
@@ -217,6 +243,8 @@ private slots:
         QVERIFY(apply->isEnabled());
         apply->click();
         QCOMPARE(w.parameters().get("plant.bulk_modulus"), fitted);
+        QCOMPARE(w.parameters().get("vspc.alpha"), alpha0);  // not identifiable: kept
+        QVERIFY2(d->statusText().contains("kept (not identifiable): vspc.alpha"), qPrintable(d->statusText()));
         QVERIFY(!apply->isEnabled());  // applied once
         const QStringList log = w.eventLogLines();
         bool named = false;
@@ -226,6 +254,28 @@ private slots:
         QVERIFY2(named, qPrintable(log.join('\n')));
         QVERIFY(w.saveSetupFile(tmp("setup.json")));
         QCOMPARE(session::loadSetup(tmp("setup.json").toStdString()).params.get("plant.bulk_modulus"), fitted);
+    }
+
+    // German texts are longer: the dialog still fits 1024x700 without scrolling.
+    void germanFitsAt1024x700() {
+        ui::Translations de;
+        QVERIFY(de.install("de"));
+        MainWindow& w = fresh();
+        CalibrateDialog* d = openDialog(w);
+        QVERIFY(d);
+        QCOMPARE(d->windowTitle(), QString("Modell an Aufzeichnungen kalibrieren"));
+        d->resize(1024, 700);
+        QTest::qWait(20);
+        auto* scroll = d->findChild<QScrollArea*>("calibrateScroll");
+        QVERIFY(!scroll->horizontalScrollBar()->isVisible());
+        QVERIFY(!scroll->verticalScrollBar()->isVisible());
+        for (const char* name : {"calibrateStart", "calibrateCancel", "calibrateApply", "calibrateClose"}) {
+            auto* b = d->findChild<QPushButton*>(name);
+            QVERIFY2(b->isVisible() && d->rect().contains(QRect(b->mapTo(d, QPoint(0, 0)), b->size())), name);
+            QVERIFY2(b->width() >= b->sizeHint().width(), name);  // the German label not cut
+        }
+        const QString dir = qEnvironmentVariable("EHSS_SCREENSHOT_DIR");
+        d->grab().save(dir.isEmpty() ? QStringLiteral("/tmp/ehss-calibrate-de.png") : QDir(dir).filePath("ehss-calibrate-de.png"));
     }
 
     // The shown run as a recording, and the window destroyed in the middle of a fit.
