@@ -1,5 +1,5 @@
 #pragma once
-// How the Calibrate dialog shows values: in the parameter's display unit (bar, mm, ms), six
+// Shared by the Calibrate dialog's sources: the parameter table's columns, and how values show: in the parameter's display unit (bar, mm, ms), six
 // significant digits, and the fit's signals in mm and bar. Parsing accepts the locale's decimal
 // separator and the C one, like the tuning panel.
 #include <QColor>
@@ -14,6 +14,9 @@
 namespace ehss::ui {
 
 inline const QColor kRefusedBackground{0xf8, 0xd7, 0xda};
+
+// Columns of the parameters-to-fit table.
+enum ParameterColumn { kColFit, kColKey, kColUnit, kColNominal, kColLo, kColHi, kColCount };
 
 inline QString displayUnit(const model::ParameterSpec& spec) {
     return spec.displayUnit == "1" ? QString() : QString::fromStdString(spec.displayUnit);

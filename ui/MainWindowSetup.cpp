@@ -260,7 +260,11 @@ bool MainWindow::applyFittedParameters(const std::vector<std::pair<std::string, 
         for (const auto& [key, value] : values) {
             const auto& spec = registry.spec(key);
             if (bridge_->isActive() && !spec.liveTunable && value != params_.get(key)) {
-                throw std::invalid_argument(key + " is read when a run starts: stop the run to apply it");
+                // The tuning panel's refusal, word for word (and its translation).
+                throw std::invalid_argument(QObject::tr("%1 is structural: it is read when a run starts and cannot "
+                                                        "change during the run; stop the run to change it")
+                                                .arg(QString::fromStdString(key))
+                                                .toStdString());
             }
             next.set(key, value);
         }

@@ -1,0 +1,334 @@
+// CalibrateDialog, the inputs: the recordings (files, the shown run), the parameter table and
+// its bounds, the options, and the start of the fit on its worker thread.
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QTimer>
+
+#include "CalibrateDialog.h"
+#include "CalibrateFormat.h"
+#include "LoopBridge.h"
+#include "MainWindow.h"
+#include "plot/Plot.h"
+#include "session/RunExport.h"
+
+namespace ehss::ui {
+
+void CalibrateDialog::addParameterRow(const std::string& key, bool checked) {
+    const auto& spec = model::ParameterRegistry::instance().spec(key);
+    const calibrate::FitParameter p = calibrate::parseFitParameter(key, window_->parameters());
+    filling_ = true;
+    const int row = params_->rowCount();
+    params_->insertRow(row);
+    auto* fit = new QTableWidgetItem;
+    fit->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
+    fit->setCheckState(checked ? Qt::Checked : Qt::Unchecked);
+    params_->setItem(row, kColFit, fit);
+    auto fixed = [&](int col, const QString& text) {
+        auto* item = new QTableWidgetItem(text);
+        item->setFlags(Qt::ItemIsEnabled);
+        item->setToolTip(QString::fromStdString(spec.description + " " + spec.rangeText()));
+        params_->setItem(row, col, item);
+    };
+    fixed(kColKey, QString::fromStdString(key));
+    params_->item(row, kColKey)->setData(Qt::UserRole, QString::fromStdString(key));
+    fixed(kColUnit, displayUnit(spec));
+    fixed(kColNominal, displayValue(spec, window_->parameters().get(key)));
+    for (int col : {kColLo, kColHi}) {
+        auto* item = new QTableWidgetItem(displayValue(spec, col == kColLo ? p.lo : p.hi));
+        item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsEditable | Qt::ItemIsSelectable);
+        params_->setItem(row, col, item);
+    }
+    filling_ = false;
+}
+
+int CalibrateDialog::parameterRow(const std::string& key) const {
+    const QString k = QString::fromStdString(key);
+    for (int r = 0; r < params_->rowCount(); ++r) {
+        if (params_->item(r, kColKey)->data(Qt::UserRole).toString() == k) return r;
+    }
+    return -1;
+}
+
+calibrate::FitParameter CalibrateDialog::rowParameter(int row) const {
+    const std::string key = params_->item(row, kColKey)->data(Qt::UserRole).toString().toStdString();
+    const auto& spec = model::ParameterRegistry::instance().spec(key);
+    calibrate::FitParameter p;
+    p.key = key;
+    for (int col : {kColLo, kColHi}) {
+        const QString text = params_->item(row, col)->text();
+        const std::optional<double> v = parseDisplay(spec, text);
+        if (!v) {
+            throw std::invalid_argument(tr("%1: %2 bound '%3' is not a number (%4)")
+                                            .arg(QString::fromStdString(key), col == kColLo ? tr("low") : tr("high"),
+                                                 text, displayUnit(spec))
+                                            .toStdString());
+        }
+        (col == kColLo ? p.lo : p.hi) = *v;
+    }
+    calibrate::checkFitParameter(p);
+    return p;
+}
+
+void CalibrateDialog::validateRow(int row) {
+    QString error;
+    try {
+        (void)rowParameter(row);
+    } catch (const std::exception& e) {
+        error = QString::fromStdString(e.what());
+    }
+    filling_ = true;
+    for (int col : {kColLo, kColHi}) {
+        QTableWidgetItem* item = params_->item(row, col);
+        item->setBackground(error.isEmpty() ? QBrush() : QBrush(kRefusedBackground));
+        item->setToolTip(error);
+    }
+    filling_ = false;
+    if (!error.isEmpty()) setStatus(error, true);
+}
+
+bool CalibrateDialog::setParameterChecked(const std::string& key, bool checked) {
+    int row = parameterRow(key);
+    if (row < 0) {
+        try {
+            addParameterRow(key, checked);
+        } catch (const std::exception& e) {
+            setStatus(QString::fromStdString(e.what()), true);
+            return false;
+        }
+        const int i = moreKeys_->findText(QString::fromStdString(key));
+        if (i >= 0) moreKeys_->removeItem(i);
+        row = params_->rowCount() - 1;
+        params_->scrollToItem(params_->item(row, kColKey));
+    }
+    params_->item(row, kColFit)->setCheckState(checked ? Qt::Checked : Qt::Unchecked);
+    updateButtons();
+    return true;
+}
+
+bool CalibrateDialog::setBounds(const std::string& key, const QString& lo, const QString& hi) {
+    const int row = parameterRow(key);
+    if (row < 0 && !setParameterChecked(key, false)) return false;
+    const int r = row < 0 ? params_->rowCount() - 1 : row;
+    filling_ = true;
+    params_->item(r, kColLo)->setText(lo);
+    params_->item(r, kColHi)->setText(hi);
+    filling_ = false;
+    validateRow(r);
+    return params_->item(r, kColLo)->toolTip().isEmpty();
+}
+
+std::vector<std::string> CalibrateDialog::checkedParameters() const {
+    std::vector<std::string> out;
+    for (int r = 0; r < params_->rowCount(); ++r) {
+        if (params_->item(r, kColFit)->checkState() == Qt::Checked) {
+            out.push_back(params_->item(r, kColKey)->data(Qt::UserRole).toString().toStdString());
+        }
+    }
+    return out;
+}
+
+void CalibrateDialog::setMethod(calibrate::FitMethod method) {
+    method_->setCurrentIndex(method_->findData(static_cast<int>(method)));
+}
+void CalibrateDialog::setWindow_s(double seconds) { window_s_->setValue(seconds); }
+void CalibrateDialog::setMaxEvaluations(int n) { maxEval_->setValue(n); }
+
+bool CalibrateDialog::addRecording(const QString& path) {
+    const QFileInfo fi(path);
+    const QString suffix = fi.suffix().toLower();
+    if (suffix != "csv" && suffix != "mat") {
+        setStatus(tr("%1: a recording is a .csv or .mat file").arg(path), true);
+        return false;
+    }
+    if (!fi.isFile()) {
+        setStatus(tr("%1: no such file").arg(path), true);
+        return false;
+    }
+    const QString abs = fi.absoluteFilePath();
+    if (recordings().contains(abs)) {
+        setStatus(tr("%1 is already in the list").arg(fi.fileName()), true);
+        return false;
+    }
+    auto* item = new QListWidgetItem(fi.fileName());
+    item->setData(Qt::UserRole, abs);
+    item->setToolTip(abs);
+    recordings_->addItem(item);
+    setStatus(tr("added %1").arg(fi.fileName()));
+    updateButtons();
+    return true;
+}
+
+bool CalibrateDialog::addShownRun() {
+    const session::RunRecord* run = window_->shownRun();
+    if (!run || !run->hasSamples()) {
+        setStatus(tr("No run with samples is shown (run one, or show one in the Runs panel)."), true);
+        return false;
+    }
+    if (window_->bridge()->isActive()) {
+        setStatus(tr("A run is still recording: stop it first."), true);
+        return false;
+    }
+    const QString label = QString::fromStdString(run->label);
+    QString path;
+    if (!run->recordingPath.empty() && QFileInfo::exists(QString::fromStdString(run->recordingPath))) {
+        path = QString::fromStdString(run->recordingPath);  // a rig run: its full-rate recording
+    } else {
+        if (!tmp_.isValid()) {
+            setStatus(tr("No temporary folder for the export: %1").arg(tmp_.errorString()), true);
+            return false;
+        }
+        path = tmp_.filePath(QStringLiteral("run-%1.csv").arg(run->id));
+        try {
+            session::exportRunCsv(path.toStdString(), *run);
+        } catch (const std::exception& e) {
+            setStatus(tr("%1: cannot export it for the fit: %2").arg(label, QString::fromStdString(e.what())), true);
+            return false;
+        }
+    }
+    if (recordings().contains(QFileInfo(path).absoluteFilePath())) {
+        setStatus(tr("%1 is already in the list").arg(label), true);
+        return false;
+    }
+    auto* item = new QListWidgetItem(tr("%1 (shown run)").arg(label));
+    item->setData(Qt::UserRole, QFileInfo(path).absoluteFilePath());
+    item->setToolTip(QString::fromStdString(run->describe()));
+    recordings_->addItem(item);
+    setStatus(tr("added %1").arg(label));
+    updateButtons();
+    return true;
+}
+
+void CalibrateDialog::removeRecording(int row) {
+    delete recordings_->takeItem(row);
+    updateButtons();
+}
+
+QStringList CalibrateDialog::recordings() const {
+    QStringList out;
+    for (int i = 0; i < recordings_->count(); ++i) out << recordings_->item(i)->data(Qt::UserRole).toString();
+    return out;
+}
+
+int CalibrateDialog::estimatedEvaluations(const calibrate::FitOptions& o) const {
+    const int n = static_cast<int>(o.parameters.size());
+    // The engine's budget (Calibration.cpp: the global phase takes 400 per parameter of it).
+    const int budget = o.maxEvaluations > 0 ? o.maxEvaluations
+                       : o.method == calibrate::FitMethod::Local ? 60 * n + 40
+                                                                  : 460 * n + 40;
+    return budget + n;  // + the confidence's forward differences, one per parameter
+}
+
+bool CalibrateDialog::start() {
+    if (isRunning()) {
+        setStatus(tr("A fit is running: cancel it first."), true);
+        return false;
+    }
+    calibrate::FitOptions o;
+    o.base = window_->parameters();
+    o.window_s = window_s_->value();
+    o.method = static_cast<calibrate::FitMethod>(method_->currentData().toInt());
+    o.maxEvaluations = maxEval_->value();
+    compared(o).clear();
+    for (std::size_t i = 0; i < calibrate::kFitSignalCount; ++i) {
+        if (signalBoxes_[i]->isChecked()) compared(o).push_back(static_cast<calibrate::FitSignal>(i));
+    }
+    try {
+        if (recordings_->count() == 0) throw std::invalid_argument(tr("Add a recording to fit first.").toStdString());
+        if (compared(o).empty()) throw std::invalid_argument(tr("Tick at least one signal to compare.").toStdString());
+        for (int r = 0; r < params_->rowCount(); ++r) {
+            // The nominal is the window's value now (it may have been edited since the dialog opened).
+            const std::string key = params_->item(r, kColKey)->data(Qt::UserRole).toString().toStdString();
+            const auto& spec = model::ParameterRegistry::instance().spec(key);
+            filling_ = true;
+            params_->item(r, kColNominal)->setText(displayValue(spec, o.base.get(key)));
+            filling_ = false;
+            if (params_->item(r, kColFit)->checkState() != Qt::Checked) continue;
+            calibrate::FitParameter p = rowParameter(r);
+            const double v = o.base.get(key);
+            if (v < p.lo || v > p.hi) {
+                throw std::invalid_argument(tr("%1: the model's value %2 %3 is outside the bounds [%4, %5]: widen them")
+                                                .arg(QString::fromStdString(key), displayValue(spec, v), displayUnit(spec),
+                                                     displayValue(spec, p.lo), displayValue(spec, p.hi))
+                                                .toStdString());
+            }
+            o.parameters.push_back(std::move(p));
+        }
+        if (o.parameters.empty()) throw std::invalid_argument(tr("Tick at least one parameter to fit.").toStdString());
+    } catch (const std::exception& e) {
+        filling_ = false;
+        setStatus(QString::fromStdString(e.what()), true);
+        return false;
+    }
+
+    running_ = o;
+    expected_ = estimatedEvaluations(o);
+    result_.reset();
+    trace_ = {};
+    applied_ = false;
+    cost_.clear();
+    drained_ = 0;
+    shared_ = {};
+    stop_ = false;
+    results_->setRowCount(0);
+    summary_->clear();
+    costPlot_->setTraceData(costTrace_, {});
+    for (int t : overlayTraces_) overlayPlot_->setTraceData(t, {});
+    progress_->setRange(0, expected_);
+    progress_->setValue(0);
+    progress_->setFormat(tr("%v of ~%m evaluations"));
+
+    std::vector<std::string> paths;
+    for (const QString& p : recordings()) paths.push_back(p.toStdString());
+    worker_ = std::thread([this, paths, o] {
+        Shared out;
+        try {
+            std::vector<calibrate::FitRecording> recs;
+            for (const auto& p : paths) {
+                if (stop_) break;
+                recs.push_back(calibrate::loadFitRecording(p, {}, o.window_s));
+            }
+            if (recs.size() == paths.size()) {
+                out.result = calibrate::fit(recs, o, &stop_, [this](const calibrate::FitProgress& p) {
+                    const std::lock_guard lock(mutex_);
+                    shared_.bestCost.push_back(p.bestCost);
+                    shared_.evaluation = p.evaluation;
+                    shared_.phase = p.phase;
+                });
+                // The overlay: two more passes over one lane, skipped when nobody will see them.
+                if (!abandon_ && !recs.front().lanes.empty()) {
+                    out.trace.before = calibrate::simulateLane(recs.front().lanes.front(), o.base, o);
+                    out.trace.after = calibrate::simulateLane(recs.front().lanes.front(), out.result->fitted, o);
+                    out.trace.valid = true;
+                }
+            }
+        } catch (const std::exception& e) {
+            out.error = e.what();
+        }
+        const std::lock_guard lock(mutex_);
+        shared_.result = std::move(out.result);
+        shared_.trace = std::move(out.trace);
+        shared_.error = std::move(out.error);
+        shared_.done = true;
+    });
+    poll_->start();
+    setStatus(tr("fitting %n parameter(s) to %1…", "", static_cast<int>(o.parameters.size()))
+                  .arg(tr("%n recording(s)", "", static_cast<int>(paths.size()))));
+    updateButtons();
+    return true;
+}
+
+void CalibrateDialog::cancel() {
+    if (!isRunning()) return;
+    stop_ = true;
+    setStatus(tr("cancelling: the fit stops at its next evaluation…"));
+    updateButtons();
+}
+
+}  // namespace ehss::ui
