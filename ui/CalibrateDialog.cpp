@@ -106,6 +106,8 @@ CalibrateDialog::CalibrateDialog(MainWindow* window) : QDialog(window), window_(
     poll_->setInterval(kPollMs);
     connect(poll_, &QTimer::timeout, this, &CalibrateDialog::poll);
 
+    // "Add shown run" follows the window: a run that ends or starts changes what it can add.
+    connect(window_, &MainWindow::runStateChanged, this, &CalibrateDialog::updateButtons);
     setStatus(tr("Add recordings, tick the parameters to fit, then Start."));
     updateButtons();
     resize(1000, 680);

@@ -288,8 +288,11 @@ private slots:
         std::ofstream(shortExp.toStdString())
             << R"({"id": "short", "duration_s": 1.5, "reference": {"type": "steps", "start_m": 0.05, "moves": [[0.2, 0.5, 0.1]]}})";
         QVERIFY(w.selectExperiment(shortExp));
+        auto* addRun = d->findChild<QPushButton*>("calibrateAddRun");
+        QVERIFY(!addRun->isEnabled());
         QVERIFY(runToEnd(w));
-        QVERIFY(d->addShownRun());
+        QTRY_VERIFY(addRun->isEnabled());
+        addRun->click();
         QCOMPARE(d->recordings().size(), 1);
         QVERIFY(QFileInfo::exists(d->recordings().front()));
         QVERIFY(!d->addShownRun());  // once
