@@ -236,7 +236,7 @@ QWidget* CalibrateDialog::buildInputs() {
     maxEval_->setObjectName("calibrateMaxEvaluations");
     maxEval_->setRange(0, 100000);
     maxEval_->setSpecialValueText(tr("automatic"));
-    maxEval_->setToolTip(tr("Automatic: 60 per parameter + 40 (local), 460 per parameter + 40 (global)"));
+    maxEval_->setToolTip(tr("Automatic: 100 per parameter + 100 (local), 400 more per parameter (global)"));
     auto* signalRow = new QHBoxLayout;
     const calibrate::FitOptions defaults;
     for (std::size_t i = 0; i < calibrate::kFitSignalCount; ++i) {
@@ -244,7 +244,7 @@ QWidget* CalibrateDialog::buildInputs() {
         auto* box = new QCheckBox(QString::fromUtf8(calibrate::fitSignalName(s).data(),
                                                     static_cast<qsizetype>(calibrate::fitSignalName(s).size())));
         box->setObjectName(QStringLiteral("calibrateSignal_%1").arg(box->text()));
-        box->setChecked(std::find(compared(defaults).begin(), compared(defaults).end(), s) != compared(defaults).end());
+        box->setChecked(std::find(defaults.compared.begin(), defaults.compared.end(), s) != defaults.compared.end());
         signalBoxes_[i] = box;
         signalRow->addWidget(box);
     }

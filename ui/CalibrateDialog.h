@@ -23,7 +23,7 @@
 #include <thread>
 #include <vector>
 
-#include "CalibrationQt.h"
+#include "calibrate/Calibration.h"
 
 class QCheckBox;
 class QComboBox;

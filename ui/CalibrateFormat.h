@@ -8,7 +8,7 @@
 #include <cmath>
 #include <optional>
 
-#include "CalibrationQt.h"
+#include "calibrate/Calibration.h"
 #include "model/Parameters.h"
 
 namespace ehss::ui {

@@ -218,10 +218,11 @@ QStringList CalibrateDialog::recordings() const {
 
 int CalibrateDialog::estimatedEvaluations(const calibrate::FitOptions& o) const {
     const int n = static_cast<int>(o.parameters.size());
-    // The engine's budget (Calibration.cpp: the global phase takes 400 per parameter of it).
+    // The engine's budget (Calibration.h, FitOptions::maxEvaluations).
+    const int local = 100 * n + 100;
     const int budget = o.maxEvaluations > 0 ? o.maxEvaluations
-                       : o.method == calibrate::FitMethod::Local ? 60 * n + 40
-                                                                  : 460 * n + 40;
+                       : o.method == calibrate::FitMethod::Local ? local
+                                                                  : 400 * n + local;
     return budget + n;  // + the confidence's forward differences, one per parameter
 }
 
@@ -235,13 +236,13 @@ bool CalibrateDialog::start() {
     o.window_s = window_s_->value();
     o.method = static_cast<calibrate::FitMethod>(method_->currentData().toInt());
     o.maxEvaluations = maxEval_->value();
-    compared(o).clear();
+    o.compared.clear();
     for (std::size_t i = 0; i < calibrate::kFitSignalCount; ++i) {
-        if (signalBoxes_[i]->isChecked()) compared(o).push_back(static_cast<calibrate::FitSignal>(i));
+        if (signalBoxes_[i]->isChecked()) o.compared.push_back(static_cast<calibrate::FitSignal>(i));
     }
     try {
         if (recordings_->count() == 0) throw std::invalid_argument(tr("Add a recording to fit first.").toStdString());
-        if (compared(o).empty()) throw std::invalid_argument(tr("Tick at least one signal to compare.").toStdString());
+        if (o.compared.empty()) throw std::invalid_argument(tr("Tick at least one signal to compare.").toStdString());
         for (int r = 0; r < params_->rowCount(); ++r) {
             // The nominal is the window's value now (it may have been edited since the dialog opened).
             const std::string key = params_->item(r, kColKey)->data(Qt::UserRole).toString().toStdString();

@@ -321,10 +321,6 @@
         <translation>automatisch</translation>
     </message>
     <message>
-        <source>Automatic: 60 per parameter + 40 (local), 460 per parameter + 40 (global)</source>
-        <translation>Automatisch: 60 je Parameter + 40 (lokal), 460 je Parameter + 40 (global)</translation>
-    </message>
-    <message>
         <source>Method</source>
         <translation>Verfahren</translation>
     </message>
@@ -603,6 +599,10 @@
             <numerusform>%n Parameter aus diesen Aufzeichnungen nicht identifizierbar (hervorgehoben): %1</numerusform>
             <numerusform>%n Parameter aus diesen Aufzeichnungen nicht identifizierbar (hervorgehoben): %1</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Automatic: 100 per parameter + 100 (local), 400 more per parameter (global)</source>
+        <translation>Automatisch: 100 je Parameter + 100 (lokal), 400 weitere je Parameter (global)</translation>
     </message>
 </context>
 <context>

@@ -143,7 +143,7 @@ private slots:
         QVERIFY(d->setParameterChecked("plant.mass", false));
         QCOMPARE(d->checkedParameters(), std::vector<std::string>{"plant.bulk_modulus"});
 
-        // 1) Global over four parameters (about 1900 evaluations, far more than the test
+        // 1) Global over four parameters (about 2100 evaluations, far more than the test
         // waits for): cancelled once it is under way. The GUI thread keeps its event loop
         // running meanwhile: a 10 ms timer keeps firing.
         const std::vector<std::string> more{"valve.flow_gain", "plant.coulomb_friction", "plant.viscous_damping"};
