@@ -1,0 +1,382 @@
+// CalibrateDialog: the layout, the buttons and the worker's stop. The inputs and the start of
+// the fit are CalibrateInputs.cpp; the outcome side (progress, results, overlay, apply) is
+// CalibrateResults.cpp.
+#include "CalibrateDialog.h"
+
+#include <QCheckBox>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QLocale>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "CalibrateFormat.h"
+#include "LoopBridge.h"
+#include "MainWindow.h"
+#include "plot/Plot.h"
+
+namespace ehss::ui {
+
+namespace {
+// The parameters a rig calibration usually needs: what the engineers fit first.
+const std::vector<std::string>& typicalKeys() {
+    static const std::vector<std::string> keys{"plant.bulk_modulus",     "valve.flow_gain",  "plant.coulomb_friction",
+                                               "plant.viscous_damping",  "plant.leakage_internal",
+                                               "plant.load_force",       "supply.tau_pump"};
+    return keys;
+}
+
+constexpr int kPollMs = 40;  // 25 Hz: the charts redraw once per batch of evaluations
+}  // namespace
+
+CalibrateDialog::CalibrateDialog(MainWindow* window) : QDialog(window), window_(window) {
+    setObjectName("calibrateDialog");
+    setWindowTitle(tr("Calibrate the model to recordings"));
+    setSizeGripEnabled(true);
+
+    auto* splitter = new QSplitter(Qt::Horizontal);
+    splitter->setObjectName("calibrateSplitter");
+    splitter->setChildrenCollapsible(false);
+    splitter->addWidget(buildInputs());
+    splitter->addWidget(buildOutputs());
+    splitter->setStretchFactor(0, 0);
+    splitter->setStretchFactor(1, 1);
+
+    // Below this the content scrolls instead of squeezing tables and charts to nothing.
+    auto* content = new QWidget;
+    auto* contentLayout = new QVBoxLayout(content);
+    contentLayout->setContentsMargins(0, 0, 0, 0);
+    contentLayout->addWidget(splitter);
+    content->setMinimumSize(960, 600);
+    auto* scroll = new QScrollArea;
+    scroll->setObjectName("calibrateScroll");
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+
+    start_ = new QPushButton(tr("&Start"));
+    start_->setObjectName("calibrateStart");
+    start_->setDefault(true);
+    cancel_ = new QPushButton(tr("Ca&ncel fit"));
+    cancel_->setObjectName("calibrateCancel");
+    cancel_->setToolTip(tr("Stop the fit at the next evaluation; its best point so far is kept"));
+    apply_ = new QPushButton(tr("&Apply to model"));
+    apply_->setObjectName("calibrateApply");
+    apply_->setToolTip(tr("Set the fitted values in the window's parameters (saved with File > Save setup)"));
+    auto* close = new QPushButton(tr("Close"));
+    close->setObjectName("calibrateClose");
+    connect(start_, &QPushButton::clicked, this, [this] { start(); });
+    connect(cancel_, &QPushButton::clicked, this, &CalibrateDialog::cancel);
+    connect(apply_, &QPushButton::clicked, this, [this] { applyToModel(); });
+    connect(close, &QPushButton::clicked, this, &QDialog::close);
+    status_ = new QLabel;
+    status_->setObjectName("calibrateStatus");
+    status_->setWordWrap(true);
+    status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(status_, 1);
+    buttons->addWidget(start_);
+    buttons->addWidget(cancel_);
+    buttons->addWidget(apply_);
+    buttons->addWidget(close);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(6, 6, 6, 6);
+    layout->addWidget(scroll, 1);
+    layout->addLayout(buttons);
+
+    poll_ = new QTimer(this);
+    poll_->setInterval(kPollMs);
+    connect(poll_, &QTimer::timeout, this, &CalibrateDialog::poll);
+
+    // "Add shown run" follows the window: a run that ends or starts changes what it can add.
+    connect(window_, &MainWindow::runStateChanged, this, &CalibrateDialog::updateButtons);
+    setStatus(tr("Add recordings, tick the parameters to fit, then Start."));
+    updateButtons();
+    resize(1000, 680);
+}
+
+CalibrateDialog::~CalibrateDialog() {
+    abandon_ = true;
+    stopWorker();
+}
+
+void CalibrateDialog::stopWorker() {
+    stop_ = true;
+    if (worker_.joinable()) worker_.join();
+}
+
+void CalibrateDialog::closeEvent(QCloseEvent* e) {
+    // A hidden dialog's fit would go on unseen: closing cancels it (not waiting for it; the
+    // timer takes its end, shown when the dialog is opened again).
+    if (isRunning()) cancel();
+    QDialog::closeEvent(e);
+}
+
+QWidget* CalibrateDialog::buildInputs() {
+    auto* files = new QGroupBox(tr("Recordings"));
+    recordings_ = new QListWidget;
+    recordings_->setObjectName("calibrateRecordings");
+    recordings_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    recordings_->setMinimumHeight(60);
+    recordings_->setMaximumHeight(110);  // the parameter table needs the height more
+    addFile_ = new QPushButton(tr("Add…"));
+    addFile_->setObjectName("calibrateAddFile");
+    addRun_ = new QPushButton(tr("Add shown run"));
+    addRun_->setObjectName("calibrateAddRun");
+    addRun_->setToolTip(tr("Fit the run the window shows (exported to a temporary file)"));
+    remove_ = new QPushButton(tr("Remove"));
+    remove_->setObjectName("calibrateRemove");
+    connect(addFile_, &QPushButton::clicked, this, [this] {
+        auto* d = window_->askForFile(QStringLiteral("calibrate"), tr("Add recordings"), {},
+                                      tr("Recordings (*.mat *.csv);;All files (*)"), false, [this](const QString& f) {
+                                          addRecording(f);
+                                      });
+        d->setFileMode(QFileDialog::ExistingFiles);
+        // QFileDialog emits fileSelected (done() above) only for a single file.
+        connect(d, &QFileDialog::filesSelected, this, [this](const QStringList& list) {
+            if (list.size() > 1) {
+                for (const QString& f : list) addRecording(f);
+            }
+        });
+    });
+    connect(addRun_, &QPushButton::clicked, this, [this] { addShownRun(); });
+    connect(remove_, &QPushButton::clicked, this, [this] {
+        const auto selected = recordings_->selectedItems();
+        for (auto* item : selected) delete item;
+        updateButtons();
+    });
+    connect(recordings_, &QListWidget::itemSelectionChanged, this, &CalibrateDialog::updateButtons);
+    auto* fileButtons = new QHBoxLayout;
+    fileButtons->addWidget(addFile_);
+    fileButtons->addWidget(addRun_);
+    fileButtons->addWidget(remove_);
+    fileButtons->addStretch(1);
+    auto* filesLayout = new QVBoxLayout(files);
+    filesLayout->addWidget(recordings_);
+    filesLayout->addLayout(fileButtons);
+
+    auto* fitted = new QGroupBox(tr("Parameters to fit"));
+    params_ = new QTableWidget(0, kColCount);
+    params_->setObjectName("calibrateParameters");
+    // The tick column's header is a mark, not a word: a translated one would widen it.
+    params_->setHorizontalHeaderLabels({QStringLiteral("✓"), tr("Parameter"), tr("Unit"), tr("Nominal"), tr("Low"), tr("High")});
+    params_->horizontalHeaderItem(kColFit)->setToolTip(tr("Fit this parameter"));
+    params_->verticalHeader()->hide();
+    params_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
+    params_->setWordWrap(false);
+    params_->setSelectionMode(QAbstractItemView::SingleSelection);
+    // The key and unit as wide as their text; the numbers share the rest.
+    params_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    for (int c : {kColNominal, kColLo, kColHi}) params_->horizontalHeader()->setSectionResizeMode(c, QHeaderView::Stretch);
+    params_->horizontalHeader()->setMinimumSectionSize(24);
+    params_->setMinimumHeight(150);
+    connect(params_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (filling_) return;
+        if (item->column() == kColLo || item->column() == kColHi) validateRow(item->row());
+        if (item->column() == kColFit) updateButtons();
+    });
+    for (const auto& key : typicalKeys()) addParameterRow(key, false);
+    // Every other parameter that can be fitted (a number with a range, not a switch).
+    moreKeys_ = new QComboBox;
+    moreKeys_->setObjectName("calibrateMoreKeys");
+    for (const auto& s : model::ParameterRegistry::instance().specs()) {
+        if (parameterRow(s.key) >= 0 || s.integer || !s.choices.empty()) continue;
+        try {
+            (void)calibrate::parseFitParameter(s.key, window_->parameters());
+        } catch (const std::exception&) {
+            continue;
+        }
+        moreKeys_->addItem(QString::fromStdString(s.key));
+        moreKeys_->setItemData(moreKeys_->count() - 1, QString::fromStdString(s.description), Qt::ToolTipRole);
+    }
+    auto* addKey = new QPushButton(tr("Add parameter"));
+    addKey->setObjectName("calibrateAddParameter");
+    connect(addKey, &QPushButton::clicked, this, [this] {
+        if (moreKeys_->count() > 0) setParameterChecked(moreKeys_->currentText().toStdString(), true);
+    });
+    auto* more = new QHBoxLayout;
+    more->addWidget(moreKeys_, 1);
+    more->addWidget(addKey);
+    auto* fittedLayout = new QVBoxLayout(fitted);
+    fittedLayout->addWidget(params_, 1);
+    fittedLayout->addLayout(more);
+
+    auto* options = new QGroupBox(tr("Fit"));
+    method_ = new QComboBox;
+    method_->setObjectName("calibrateMethod");
+    method_->addItem(tr("local (BOBYQA from the nominal values)"), static_cast<int>(calibrate::FitMethod::Local));
+    method_->addItem(tr("global (CRS2 over the bounds, then BOBYQA)"), static_cast<int>(calibrate::FitMethod::Global));
+    window_s_ = new QDoubleSpinBox;
+    window_s_->setObjectName("calibrateWindow");
+    window_s_->setRange(0.05, 10.0);
+    window_s_->setDecimals(2);
+    window_s_->setSingleStep(0.1);
+    window_s_->setSuffix(tr(" s"));
+    window_s_->setValue(calibrate::FitOptions{}.window_s);
+    window_s_->setToolTip(tr("Each window starts from the measured state, so drift cannot build up for longer"));
+    maxEval_ = new QSpinBox;
+    maxEval_->setObjectName("calibrateMaxEvaluations");
+    maxEval_->setRange(0, 100000);
+    maxEval_->setSpecialValueText(tr("automatic"));
+    maxEval_->setToolTip(tr("Automatic: 100 per parameter + 100 (local), 400 more per parameter (global)"));
+    auto* signalRow = new QHBoxLayout;
+    const calibrate::FitOptions defaults;
+    for (std::size_t i = 0; i < calibrate::kFitSignalCount; ++i) {
+        const auto s = static_cast<calibrate::FitSignal>(i);
+        auto* box = new QCheckBox(QString::fromUtf8(calibrate::fitSignalName(s).data(),
+                                                    static_cast<qsizetype>(calibrate::fitSignalName(s).size())));
+        box->setObjectName(QStringLiteral("calibrateSignal_%1").arg(box->text()));
+        box->setChecked(std::find(defaults.compared.begin(), defaults.compared.end(), s) != defaults.compared.end());
+        signalBoxes_[i] = box;
+        signalRow->addWidget(box);
+    }
+    signalRow->addStretch(1);
+    auto* form = new QFormLayout(options);
+    form->addRow(tr("Method"), method_);
+    form->addRow(tr("Window"), window_s_);
+    form->addRow(tr("Evaluations"), maxEval_);
+    form->addRow(tr("Compared"), signalRow);
+
+    auto* column = new QWidget;
+    auto* layout = new QVBoxLayout(column);
+    layout->setContentsMargins(0, 0, 4, 0);
+    layout->addWidget(files);
+    layout->addWidget(fitted, 1);
+    layout->addWidget(options);
+    column->setMinimumWidth(500);
+    return column;
+}
+
+QWidget* CalibrateDialog::buildOutputs() {
+    progress_ = new QProgressBar;
+    progress_->setObjectName("calibrateProgress");
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    progress_->setFormat(tr("no fit yet"));
+
+    costPlot_ = makePlot(this);
+    costPlot_->setTitle(tr("Best cost per evaluation"));
+    costPlot_->setAxisTitles(tr("evaluation"), tr("log10"));  // the rotated title must fit a short plot
+    TraceStyle cost{tr("best cost"), QColor(0x1f, 0x77, 0xb4), Qt::SolidLine, 1.6};
+    cost.inLegend = false;  // one trace: the title says what it is
+    costTrace_ = costPlot_->addTrace(cost);
+    costPlot_->setYAutoscale(true);
+    costPlot_->widget()->setMinimumHeight(160);
+
+    summary_ = new QLabel;
+    summary_->setObjectName("calibrateSummary");
+    summary_->setWordWrap(true);
+    summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    // A splitter pane ignores a wrapped label's height for width: room for the usual five lines.
+    summary_->setMinimumHeight(5 * summary_->fontMetrics().lineSpacing() + 4);
+    summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    results_ = new QTableWidget(0, 6);
+    results_->setObjectName("calibrateResults");
+    results_->setHorizontalHeaderLabels(
+        {tr("Parameter"), tr("Unit"), tr("Old value"), tr("Fitted"), tr("95 % interval"), tr("Identifiable")});
+    results_->verticalHeader()->hide();
+    results_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
+    results_->setWordWrap(false);
+    results_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    results_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    results_->horizontalHeader()->setSectionResizeMode(5, QHeaderView::Stretch);  // "yes" / "NO": the rest
+    results_->setMinimumHeight(70);
+
+    channel_ = new QComboBox;
+    channel_->setObjectName("calibrateChannel");
+    for (auto s : {calibrate::FitSignal::Position, calibrate::FitSignal::P1, calibrate::FitSignal::P2,
+                   calibrate::FitSignal::Ps}) {
+        channel_->addItem(signalTitle(s), static_cast<int>(s));
+    }
+    connect(channel_, &QComboBox::currentIndexChanged, this, [this] { drawOverlay(); });
+    overlayPlot_ = makePlot(this);
+    overlayPlot_->setTitle(tr("Measured and model, first recording's first lane"));
+    overlayTraces_[0] = overlayPlot_->addTrace({tr("measured"), QColor(0x33, 0x33, 0x33), Qt::SolidLine, 1.4});
+    overlayTraces_[1] = overlayPlot_->addTrace({tr("model before"), QColor(0xe6, 0x7e, 0x22), Qt::DashLine, 1.4});
+    overlayTraces_[2] = overlayPlot_->addTrace({tr("model fitted"), QColor(0x1f, 0x77, 0xb4), Qt::SolidLine, 1.6});
+    overlayPlot_->setYAutoscale(true);
+    overlayPlot_->widget()->setMinimumHeight(160);
+    auto* channelRow = new QHBoxLayout;
+    channelRow->addWidget(new QLabel(tr("Signal")));
+    channelRow->addWidget(channel_);
+    channelRow->addStretch(1);
+
+    auto* resultBox = new QWidget;
+    auto* resultLayout = new QVBoxLayout(resultBox);
+    resultLayout->setContentsMargins(0, 0, 0, 0);
+    resultLayout->addWidget(summary_);
+    resultLayout->addWidget(results_, 1);
+    applyAll_ = new QCheckBox(tr("Apply the non-identifiable values too"));
+    applyAll_->setObjectName("calibrateApplyAll");
+    applyAll_->setToolTip(tr("The data do not determine them: by default Apply keeps their current values"));
+    resultLayout->addWidget(applyAll_);
+    connect(applyAll_, &QCheckBox::toggled, this, [this] {
+        applied_ = false;  // the choice changed: the result may be applied again
+        updateButtons();
+    });
+    auto* overlayBox = new QWidget;
+    auto* overlayLayout = new QVBoxLayout(overlayBox);
+    overlayLayout->setContentsMargins(0, 0, 0, 0);
+    overlayLayout->addLayout(channelRow);
+    overlayLayout->addWidget(overlayPlot_->widget(), 1);
+
+    auto* split = new QSplitter(Qt::Vertical);
+    split->setChildrenCollapsible(false);
+    split->addWidget(costPlot_->widget());
+    split->addWidget(resultBox);
+    split->addWidget(overlayBox);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+    split->setStretchFactor(2, 4);
+
+    auto* column = new QWidget;
+    auto* layout = new QVBoxLayout(column);
+    layout->setContentsMargins(4, 0, 0, 0);
+    layout->addWidget(progress_);
+    layout->addWidget(split, 1);
+    column->setMinimumWidth(460);
+    return column;
+}
+
+QString CalibrateDialog::statusText() const { return status_->text(); }
+
+void CalibrateDialog::setStatus(const QString& text, bool error) {
+    status_->setText(text);
+    status_->setStyleSheet(error ? QStringLiteral("color: #c0392b;") : QString());
+}
+
+void CalibrateDialog::updateButtons() {
+    const bool running = isRunning();
+    start_->setEnabled(!running);
+    cancel_->setEnabled(running && !stop_);
+    apply_->setEnabled(!running && result_.has_value() && !applied_);
+    addFile_->setEnabled(!running);
+    remove_->setEnabled(!running && !recordings_->selectedItems().isEmpty());
+    const session::RunRecord* shown = window_->shownRun();
+    addRun_->setEnabled(!running && shown && shown->hasSamples());
+    params_->setEnabled(!running);
+    for (QWidget* w : {static_cast<QWidget*>(method_), static_cast<QWidget*>(window_s_), static_cast<QWidget*>(maxEval_),
+                       static_cast<QWidget*>(moreKeys_)}) {
+        w->setEnabled(!running);
+    }
+}
+
+}  // namespace ehss::ui
