@@ -326,6 +326,11 @@ void MainWindow::buildActions() {
                    [this](const QString& f) { setup_->setCsvFile(f); });
     };
     file->addAction(tr("Import CSV reference…"), this, browseReference);
+    auto* loadParams = file->addAction(tr("Load &parameters…"), this, [this] {
+        askForFile("parameters", tr("Load parameters"), {}, tr("Parameter files (*.json);;All files (*)"), false,
+                   [this](const QString& f) { loadParameterFile(f); });
+    });
+    loadParams->setObjectName("actionLoadParameters");
     connect(setup_, &SetupPanel::browseReferenceRequested, this, browseReference);
     exportAct_ = file->addAction(tr("&Export run (CSV)…"), this, [this] {
         const session::RunRecord* r = shownRun();

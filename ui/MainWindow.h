@@ -101,6 +101,10 @@ public:
     // a live run picks them up), with one "calibrate" line naming source. Refused (error
     // dialog, nothing changed) if one does not validate, or is structural while a run is active.
     bool applyFittedParameters(const std::vector<std::pair<std::string, double>>& values, const QString& source);
+    // File > Load parameters…: a parameter file ({"key": value}, e.g. ehss-cli fit --out) applied
+    // like applyFittedParameters (only the keys whose value it changes). False with an error
+    // dialog naming the file and key on a bad file.
+    bool loadParameterFile(const QString& path);
     // Run > Calibrate…: opens (or raises) the non-modal calibration dialog.
     CalibrateDialog* openCalibrateDialog();
     CalibrateDialog* calibrateDialog() const;  // nullptr until first opened

@@ -252,6 +252,21 @@ void MainWindow::onControllerChanged() {
     applySetup(next, tr("setup"));
 }
 
+bool MainWindow::loadParameterFile(const QString& path) {
+    model::ParameterSet next = params_;
+    try {
+        next.loadFile(path.toStdString());  // names the file, the key, the value and the range
+    } catch (const std::exception& e) {
+        showError(tr("Parameters not loaded"), QString::fromStdString(e.what()));
+        return false;
+    }
+    std::vector<std::pair<std::string, double>> values;
+    for (const auto& spec : model::ParameterRegistry::instance().specs()) {
+        if (next.get(spec.key) != params_.get(spec.key)) values.emplace_back(spec.key, next.get(spec.key));
+    }
+    return applyFittedParameters(values, QFileInfo(path).fileName());
+}
+
 bool MainWindow::applyFittedParameters(const std::vector<std::pair<std::string, double>>& values,
                                        const QString& source) {
     const auto& registry = model::ParameterRegistry::instance();

@@ -105,6 +105,18 @@ private slots:
         QCOMPARE(file.size(), kTruth.size() + 1);
     }
 
+    // Two recordings (different experiments lengths and supplies) share one parameter vector;
+    // each has its own initial states and its own residual line.
+    void severalRecordingsShareOneVector() {
+        const auto a = calibrate::loadFitRecording(path("harmonic.mat"));
+        const auto b = calibrate::loadFitRecording(path("short.csv"));
+        const auto r = calibrate::fit({a, b}, nominalOptions());
+        QVERIFY2(r.converged, r.reason.c_str());
+        QCOMPARE(r.residuals.size(), std::size_t{2});
+        QCOMPARE(r.residuals[1].supply, model::SupplyKind::LoadSensing);
+        for (const auto& p : r.parameters) QVERIFY2(std::abs(p.value / kTruth.at(p.key) - 1.0) < 0.01, p.key.c_str());
+    }
+
     // Windows simulate in parallel; the sum is taken in window order: identical results.
     void resultsDoNotDependOnJobs() {
         const auto rec = calibrate::loadFitRecording(path("short.csv"));

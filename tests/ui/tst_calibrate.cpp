@@ -256,6 +256,22 @@ private slots:
         QCOMPARE(session::loadSetup(tmp("setup.json").toStdString()).params.get("plant.bulk_modulus"), fitted);
     }
 
+    // File > Load parameters: a fit's --out file applied as edits; a bad file changes nothing.
+    void loadParameterFileAppliesItsValues() {
+        MainWindow& w = fresh();
+        std::ofstream(tmp("fitted.json").toStdString()) << R"({"plant.bulk_modulus": 1.2e9, "valve.flow_gain": 7e-7})";
+        QVERIFY(w.loadParameterFile(tmp("fitted.json")));
+        QCOMPARE(w.parameters().get("plant.bulk_modulus"), 1.2e9);
+        QCOMPARE(w.parameters().get("valve.flow_gain"), 7e-7);
+        QVERIFY(w.eventLogLines().join("\n").contains("fitted.json"));
+        std::ofstream(tmp("bad.json").toStdString()) << R"({"plant.bulk_modulus": 5})";
+        QVERIFY(!w.loadParameterFile(tmp("bad.json")));
+        QTRY_VERIFY(w.findChild<QMessageBox*>("errorDialog") != nullptr);
+        QVERIFY(w.lastError().contains("plant.bulk_modulus"));
+        closeDialogs(w, "errorDialog");
+        QCOMPARE(w.parameters().get("plant.bulk_modulus"), 1.2e9);
+    }
+
     // German texts are longer: the dialog still fits 1024x700 without scrolling.
     void germanFitsAt1024x700() {
         ui::Translations de;
