@@ -60,13 +60,29 @@ double outOfRangeRaw(const SignalMap& s) {
     return 0.0;
 }
 
+// plant_fault_kind after a refused fault (a client reads it back).
+constexpr std::uint16_t kPlantFaultRefused = 0xFFFF;
+
+// The largest leakage factor the rig's RK4 integrates stably (see the constructor).
+constexpr double kRk4LeakageFactorMax = 10.0;
+
+bool stiffIntegratorNeeded(const std::vector<PlantFault>& faults) {
+    return std::any_of(faults.begin(), faults.end(), [](const PlantFault& f) {
+        return f.kind == rig::PlantFaultKind::Leakage && f.value > kRk4LeakageFactorMax;
+    });
+}
+
 }  // namespace
 
 VirtualRig::VirtualRig(const VirtualRigConfig& config) : config_(config), rng_(config.seed) {
     rig::SimulatedBackendConfig bc;
     bc.params = config_.params;
     bc.supply = config_.supply;
-    bc.integrator = sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4);  // 5 RK4 substeps per 1 ms
+    // 5 RK4 substeps per 1 ms; the chamber-leakage eigenvalue beta Ci (1/V1 + 1/V2) of a
+    // leakage fault beyond x10 leaves RK4's stability region at 0.2 ms (x50 at mid stroke:
+    // 1.9e4 1/s, h lambda = 3.7 > 2.8), so such a rig integrates with CVODE (BDF) instead.
+    bc.integrator = sim::defaultIntegratorConfig(stiffIntegratorNeeded(config_.plantFaults) ? sim::IntegratorKind::Cvode
+                                                                                           : sim::IntegratorKind::Rk4);
     bc.initialPosition_m = config_.initialPosition_m;
     plant_ = std::make_unique<rig::SimulatedBackend>(bc);
     plant_->activate();
@@ -75,6 +91,22 @@ VirtualRig::VirtualRig(const VirtualRigConfig& config) : config_(config), rng_(c
                                   std::max(1, tableSize(config_.map, RegisterType::Holding)),
                                   std::max(1, tableSize(config_.map, RegisterType::Input)));
     if (!mapping_) throw std::runtime_error("virtual rig: cannot allocate the Modbus mapping");
+    pendingFaults_ = config_.plantFaults;
+    std::stable_sort(pendingFaults_.begin(), pendingFaults_.end(),
+                     [](const PlantFault& a, const PlantFault& b) { return a.at_s < b.at_s; });
+    // Every faulted parameter set the run will see must be valid: refuse it now, not mid-run.
+    ActivePlantFaults check;
+    for (const PlantFault& f : pendingFaults_) {
+        if (const std::string problem = plantFaultProblem(f, config_.map); !problem.empty()) {
+            throw std::invalid_argument("--plant-fault: " + problem);
+        }
+        check.apply(f);
+        try {
+            (void)check.plantParams(config_.params);
+        } catch (const model::ParameterError& e) {
+            throw std::invalid_argument("--plant-fault " + describePlantFault(f) + ": " + e.what());
+        }
+    }
 }
 
 VirtualRig::~VirtualRig() {
@@ -134,7 +166,10 @@ void VirtualRig::publishSensorsLocked() {
     const std::uint16_t inj = injectionLocked(now());
     const bool freeze = inj & rig::kInjectFreeze;
     const bool oor = inj & rig::kInjectOutOfRange;
-    const double values[rig::kSensorCount] = {y_.position_m, y_.velocity_m_s, y_.p1_Pa, y_.p2_Pa, y_.ps_Pa};
+    // Transmitter faults act on the measurement, after the sensor model, before encoding.
+    const double values[rig::kSensorCount] = {plantFaults_.measured(0, y_.position_m), y_.velocity_m_s,
+                                              plantFaults_.measured(1, y_.p1_Pa), plantFaults_.measured(2, y_.p2_Pa),
+                                              plantFaults_.measured(3, y_.ps_Pa)};
     std::uniform_int_distribution<int> noise(-static_cast<int>(config_.noiseLsb), static_cast<int>(config_.noiseLsb));
     for (int i = 0; i < rig::kSensorCount; ++i) {
         const SignalMap& s = config_.map.entries[static_cast<std::size_t>(i)];
@@ -166,7 +201,23 @@ void VirtualRig::advanceLocked(double now_s) {
     const double target = now_s - t0_;
     // After a stall: the true elapsed time, in sub-steps of at most 1 ms.
     while (simTime_ < target - 1e-9 && plant_->state() == rig::BackendState::Active) {
-        const double next = std::min(simTime_ + 1e-3, target);
+        double next = std::min(simTime_ + 1e-3, target);
+        if (enabledAt_s_ >= 0.0 && nextFault_ < pendingFaults_.size()) {
+            // A step ends at a fault's start, so the fault acts from its exact instant on.
+            const double start = enabledAt_s_ + pendingFaults_[nextFault_].at_s;
+            if (start <= simTime_ + 1e-12) {
+                const PlantFault& f = pendingFaults_[nextFault_++];
+                try {
+                    startPlantFaultLocked(f);  // checked alone in the constructor
+                } catch (const model::ParameterError& e) {
+                    // Only together with a fault set through the register can it leave a range.
+                    std::fprintf(stderr, "ehss-virtual-rig: plant fault %s refused: %s\n",
+                                 describePlantFault(f).c_str(), e.what());
+                }
+                continue;
+            }
+            next = std::min(next, start);
+        }
         if (plant_->read(next, y_) != rig::IoStatus::Ok) {
             std::fprintf(stderr, "ehss-virtual-rig: plant failed at t = %.3f s: %s\n", next, plant_->lastError());
             break;
@@ -181,6 +232,53 @@ void VirtualRig::advanceLocked(double now_s) {
         std::fflush(stdout);
     }
     publishSensorsLocked();
+}
+
+void VirtualRig::startPlantFaultLocked(const PlantFault& fault) {
+    ActivePlantFaults next = plantFaults_;
+    next.apply(fault);
+    // A parameter snapshot taken at this step boundary (the rig side; never the client's path).
+    if (next.changesPlant(fault)) plant_->setParameters(next.plantParams(config_.params));
+    plantFaults_ = next;
+    const double run_s = enabledAt_s_ >= 0.0 ? simTime_ - enabledAt_s_ : 0.0;
+    std::printf("plant fault %s at t = %.3f s (rig time %.3f s)\n", describePlantFault(fault).c_str(), run_s,
+                simTime_);
+    std::fflush(stdout);
+}
+
+void VirtualRig::applyPlantFaultRegisterLocked() {
+    const rig::RegisterMap& m = config_.map;
+    const SignalMap& k = m[SignalId::PlantFaultKind];
+    if (!k.present) return;
+    std::uint16_t& kind = mapping_->tab_registers[k.address];
+    if (kind == 0 || kind == kPlantFaultRefused) return;
+    PlantFault f;
+    f.kind = static_cast<rig::PlantFaultKind>(kind);
+    const SignalMap& sg = m[SignalId::PlantFaultSignal];
+    if (sg.present) f.signal = mapping_->tab_registers[sg.address];
+    const SignalMap& v = m[SignalId::PlantFaultValue];
+    if (v.present) f.value = v.decode(mapping_->tab_registers + v.address);
+    if (f.kind != rig::PlantFaultKind::Offset && f.kind != rig::PlantFaultKind::Gain) f.signal = 0;
+    std::string problem = plantFaultProblem(f, m);
+    if (problem.empty() && f.kind == rig::PlantFaultKind::Leakage && f.value > kRk4LeakageFactorMax &&
+        !stiffIntegratorNeeded(config_.plantFaults)) {
+        problem = "plant_fault_value = " + model::formatValue(f.value) +
+                  " is above the leakage factor 10 this rig's RK4 integrates stably; start the rig with a "
+                  "--plant-fault leakage:N@T of N > 10 (it then integrates with CVODE)";
+    }
+    if (problem.empty()) {
+        try {
+            startPlantFaultLocked(f);
+        } catch (const model::ParameterError& e) {
+            problem = e.what();
+        }
+    }
+    if (!problem.empty()) {
+        std::fprintf(stderr, "ehss-virtual-rig: plant fault refused: %s\n", problem.c_str());
+        kind = kPlantFaultRefused;
+    } else {
+        kind = 0;
+    }
 }
 
 void VirtualRig::applyCommandsLocked(double now_s) {
@@ -200,7 +298,10 @@ void VirtualRig::applyCommandsLocked(double now_s) {
         lastHeartbeat_ = hb;
         lastHeartbeatChange_s_ = now_s;
     }
-    if (enable && !enableCoil_) lastHeartbeatChange_s_ = now_s;  // arm the watchdog fresh
+    if (enable && !enableCoil_) {
+        lastHeartbeatChange_s_ = now_s;  // arm the watchdog fresh
+        if (enabledAt_s_ < 0.0) enabledAt_s_ = simTime_;  // the run's start: command-line plant faults count from here
+    }
     if (!enable && watchdogFault_) {
         watchdogFault_ = false;
         std::printf("watchdog: cleared by the enable's falling edge at t = %.3f s\n", simTime_);
@@ -212,6 +313,7 @@ void VirtualRig::applyCommandsLocked(double now_s) {
         mapping_->tab_registers[fi.address] &= static_cast<std::uint16_t>(~rig::kInjectDisconnect);
         disconnectUntil_s_ = now_s + 0.5;
     }
+    applyPlantFaultRegisterLocked();
     if (enableCoil_ && !watchdogFault_) plant_->write({reg(SignalId::Valve), reg(SignalId::Prv), true});
     else plant_->write({0.0, 0.0, false});
     publishSensorsLocked();

@@ -17,6 +17,15 @@
 // sensors (raw 0xFFFF), disconnect. Drop, latency and disconnect act on control connections
 // (those that write the heartbeat), so a monitoring connection can still read the status and
 // clear the faults. A disconnect set via the register is a 500 ms pulse.
+//
+// Plant faults (PlantFaults.h; command line --plant-fault KIND:VALUE@T_S, or at run time the
+// plant_fault_kind/_signal/_value registers): a leaky seal, a worn spool, a weak pump, a load
+// step, a transmitter offset or gain error. A command-line fault starts T_S seconds after the
+// rig's first enable (the enable coil's first rising edge: the start of a client's run, some
+// hundred ms after the rig's start); the plant is integrated up to that instant exactly. A
+// register fault starts when plant_fault_kind is written (write signal and value first); the
+// rig then sets plant_fault_kind back to 0, or to 65535 if it refused the fault (message on
+// stderr). The status word does not announce plant faults: detecting them is the client's job.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -26,6 +35,7 @@
 #include <vector>
 
 #include "model/Parameters.h"
+#include "PlantFaults.h"
 #include "model/PlantParams.h"
 #include "rig/RegisterMap.h"
 #include "rig/SimulatedBackend.h"
@@ -48,6 +58,7 @@ struct VirtualRigConfig {
     std::uint16_t injectMask = 0;   // rig::kInject* bits active from the command line
     int latency_ms = 0;
     double injectAfter_s = 0.0;     // command-line faults start this long after start
+    std::vector<PlantFault> plantFaults;  // at_s from the first enable (any order)
     bool verbose = false;
 };
 
@@ -66,6 +77,10 @@ private:
     void advanceLocked(double now_s);          // plant to now, watchdog, sensors
     void publishSensorsLocked();
     void applyCommandsLocked(double now_s);
+    void applyPlantFaultRegisterLocked();
+    // Starts a fault now; throws model::ParameterError (state unchanged) if a faulted
+    // parameter leaves its range.
+    void startPlantFaultLocked(const PlantFault& fault);
     std::uint16_t injectionLocked(double now_s) const;
     bool isControlRequest(const std::uint8_t* q, int len) const;
     double now() const;
@@ -88,6 +103,10 @@ private:
     bool watchdogFault_ = false;
     double disconnectUntil_s_ = -1.0;
     model::Measurement y_{};
+    ActivePlantFaults plantFaults_;
+    std::vector<PlantFault> pendingFaults_;  // command-line faults by start time
+    std::size_t nextFault_ = 0;
+    double enabledAt_s_ = -1.0;  // simulation time of the first enable; < 0: never enabled
     std::mt19937 rng_;
 };
 

@@ -29,9 +29,22 @@ const char* kHelp =
     "  --inject LIST             faults from the start: drop,freeze,out-of-range,disconnect\n"
     "  --inject-latency-ms N     added reply latency, 0..10000 ms\n"
     "  --inject-after-ms N       command-line faults start N ms after start (default 0)\n"
+    "  --plant-fault KIND:VALUE@T_S   plant fault from T_S seconds after the rig's first enable\n"
+    "                            (the start of a client's run), repeatable; SI units:\n"
+    "                              leakage:N          internal leakage x N, 0..1000\n"
+    "                              flow_gain:F        valve flow gain x F, 0.01..10 (worn spool)\n"
+    "                              supply_deficit:DP  supply DP Pa below the pump's, 0..1e7\n"
+    "                              load:DF            load step DF N, -1e6..1e6\n"
+    "                              offset:SIGNAL:V    transmitter offset (SIGNAL x m, p1, p2, ps Pa),\n"
+    "                                                 within the signal's sensor span\n"
+    "                              gain:SIGNAL:F      transmitter gain, 0.1..10\n"
+    "                            e.g. --plant-fault leakage:20@5 --plant-fault offset:p1:2e5@1\n"
     "  --verbose                 log connections\n"
     "At run time a client may set the fault_injection register (bits: 1 drop, 2 freeze,\n"
-    "4 out-of-range, 8 disconnect pulse of 500 ms) and fault_latency_ms.\n";
+    "4 out-of-range, 8 disconnect pulse of 500 ms) and fault_latency_ms, and start a plant fault\n"
+    "at once: plant_fault_signal (0 x, 1 p1, 2 p2, 3 ps) and plant_fault_value (float32, SI)\n"
+    "first, then plant_fault_kind (1 leakage, 2 offset, 3 gain, 4 flow_gain, 5 supply_deficit,\n"
+    "6 load); the rig sets plant_fault_kind back to 0 (started) or 65535 (refused).\n";
 
 ehss::vrig::VirtualRig* gRig = nullptr;
 void onSignal(int) {
@@ -55,6 +68,7 @@ int main(int argc, char** argv) {
         std::string profile = "reference";
         std::vector<std::string> sets;
         std::string paramsFile;
+        std::vector<std::string> plantFaults;
         for (int i = 1; i < argc; ++i) {
             std::string opt = argv[i];
             std::string val;
@@ -114,6 +128,8 @@ int main(int argc, char** argv) {
                 cfg.latency_ms = static_cast<int>(parseLong(opt, value(), 0, 10000, "ms"));
             } else if (opt == "--inject-after-ms") {
                 cfg.injectAfter_s = 1e-3 * static_cast<double>(parseLong(opt, value(), 0, 86400000, "ms"));
+            } else if (opt == "--plant-fault") {
+                plantFaults.push_back(value());  // parsed below, against the final register map
             } else if (opt == "--verbose") {
                 cfg.verbose = true;
             } else {
@@ -126,6 +142,7 @@ int main(int argc, char** argv) {
         if (!paramsFile.empty()) cfg.params.loadFile(paramsFile);
         for (const auto& s : sets) cfg.params.assign(s);
         cfg.params.validate();
+        for (const auto& f : plantFaults) cfg.plantFaults.push_back(vrig::parsePlantFault(f, cfg.map));
         vrig::VirtualRig rig(cfg);
         const int port = rig.listen();
         gRig = &rig;

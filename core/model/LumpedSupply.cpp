@@ -20,27 +20,28 @@ public:
 
     double commandedPressure(double uRv) const override {
         const double u = std::clamp(uRv, 0.0, p_.uRvMax);
+        double p = 0.0;
         switch (kind_) {
-            case SupplyKind::Fixed: return p_.pFix;
-            case SupplyKind::Vspc: return p_.kRv * u;                   // relief setting
-            case SupplyKind::LoadSensing: return p_.pMargin + p_.kRv * u;  // eq 13: p_m + p_Ls
+            case SupplyKind::Fixed: p = p_.pFix; break;
+            case SupplyKind::Vspc: p = p_.kRv * u; break;                   // relief setting
+            case SupplyKind::LoadSensing: p = p_.pMargin + p_.kRv * u; break;  // eq 13: p_m + p_Ls
         }
-        return 0.0;
+        // A supply fault (supply.pressure_deficit): the pump or its relief valve delivers less
+        // than commanded; a pressure is never negative.
+        return std::max(p - p_.pressureDeficit, 0.0);
     }
 
+    // The fixed supply's relief valve relaxes p_s to p_fix (less a deficit) like the vspc one
+    // (tau_prv); healthy, p_s starts at p_fix and stays there exactly.
     double timeConstant() const {
-        return kind_ == SupplyKind::Vspc ? p_.tauPrv : p_.tauPump;
+        return kind_ == SupplyKind::LoadSensing ? p_.tauPump : p_.tauPrv;
     }
 
     SupplyPower calcDerivatives(std::span<const double> s, double q, double uRv,
                                 std::span<double> ds) const override {
         const double ps = s[0];
         SupplyPower out;
-        if (kind_ == SupplyKind::Fixed) {
-            ds[0] = 0.0;
-        } else {
-            ds[0] = (commandedPressure(uRv) - ps) / timeConstant();
-        }
+        ds[0] = (commandedPressure(uRv) - ps) / timeConstant();
         if (kind_ == SupplyKind::LoadSensing) {
             out.pumpFlow_m3_s = std::max(q, 0.0);
             out.supply_W = ps * out.pumpFlow_m3_s;
@@ -60,7 +61,7 @@ public:
 
     bool calcJacobian(std::span<const double>, double, double, std::span<double> dds_ds,
                       std::span<double> dds_dq) const override {
-        dds_ds[0] = kind_ == SupplyKind::Fixed ? 0.0 : -1.0 / timeConstant();
+        dds_ds[0] = -1.0 / timeConstant();
         dds_dq[0] = 0.0;
         return true;
     }

@@ -81,6 +81,7 @@ std::vector<ParameterSpec> buildTable() {
         row("supply.tau_pump", "s", 0.020, 1e-4, 1.0, "ms", 1e3, "Time constant of the load-sensing pump pressure (load_sensing)."),
         row("supply.k_rv", "Pa/V", 5e5, 1e3, 1e7, "bar/V", bar, "PRV gain k_rv: p_Ls = k_rv u_rv (eq 13); 10 V -> 50 bar."),
         row("supply.u_rv_max", "V", 10.0, 0.1, 24.0, "V", 1.0, "PRV command saturation."),
+        row("supply.pressure_deficit", "Pa", 0.0, 0.0, 1e7, "bar", bar, "Supply fault: the pump (fixed, vspc, load_sensing; lumped or physical) delivers this much below its commanded pressure (a worn pump, a mis-set relief valve). 0 = healthy."),
         // --- VSPC (eqs 9-15)
         row("vspc.alpha", "1", 0.86, 0.05, 1.0, "", 1.0, "Desired normalised valve opening alpha (eqs 9-14): higher saves energy, leaves less reserve."),
         row("vspc.sigma1", "1", 0.2, 0.0, 2.0, "", 1.0, "Safety factor sigma1 on p1 for extension (eq 12)."),

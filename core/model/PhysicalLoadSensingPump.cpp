@@ -24,8 +24,8 @@ public:
     // angle supplying the throttle flow.
     void initialState(double ps0, std::span<double> s) const override {
         s[kPumpPs] = ps0;
-        s[kPumpPls] = std::max(ps0 - p_.pMargin, 0.0);
-        s[kPumpSpool] = ps0 - s[kPumpPls] - p_.pMargin;
+        s[kPumpPls] = std::max(ps0 - margin(), 0.0);
+        s[kPumpSpool] = ps0 - s[kPumpPls] - margin();
         s[kPumpSwash] = std::clamp(throttleFlow(s[kPumpPs] - s[kPumpPls]) / p_.lsQMax, 0.0, 1.0);
     }
 
@@ -37,7 +37,7 @@ public:
     }
 
     double commandedPressure(double uRv) const override {
-        return p_.pMargin + p_.kRv * std::clamp(uRv, 0.0, p_.uRvMax);  // eq 13, Remark 1
+        return margin() + p_.kRv * std::clamp(uRv, 0.0, p_.uRvMax);  // eq 13, Remark 1
     }
 
     SupplyPower calcDerivatives(std::span<const double> s, double q, double uRv,
@@ -49,7 +49,7 @@ public:
         const double qPump = std::clamp(eps, 0.0, 1.0) * p_.lsQMax;
         ds[kPumpPs] = p_.lsBeta / p_.lsHoseVolume * (qPump - q - qTh);
         ds[kPumpPls] = p_.lsBeta / p_.lsLineVolume * (qTh - qPrv);
-        const double yDot = (ps - pls - p_.pMargin - y) / p_.lsSpoolTau;
+        const double yDot = (ps - pls - margin() - y) / p_.lsSpoolTau;
         ds[kPumpSpool] = yDot;
         ds[kPumpSwash] = swashRate(eps, -p_.lsSwashGain * (y + p_.lsDampingTime * yDot));
 
@@ -83,7 +83,7 @@ public:
         at(kPumpSpool, kPumpSpool) = -1.0 / tc;
         // eps' = -K_sw (y (1 - tau_d/tau_c) + tau_d/tau_c (p_s - p_LS - p_m)) unless at a stop.
         const double y = s[kPumpSpool];
-        const double yDot = (ps - pls - p_.pMargin - y) / tc;
+        const double yDot = (ps - pls - margin() - y) / tc;
         const double rate = -p_.lsSwashGain * (y + p_.lsDampingTime * yDot);
         if (swashRate(eps, rate) != 0.0) {
             const double k = p_.lsSwashGain * p_.lsDampingTime / tc;
@@ -98,6 +98,10 @@ public:
     }
 
 private:
+    // A pressure deficit (supply.pressure_deficit, a pump fault) is a compensator spring that
+    // lost preload: the spool regulates p_s - p_LS to p_m - deficit, never below zero.
+    double margin() const { return std::max(p_.pMargin - p_.pressureDeficit, 0.0); }
+
     double throttleFlow(double dp) const noexcept {
         return p_.lsThrottleCoeff * signedRoot(dp, kThrottleEps_Pa);
     }

@@ -73,6 +73,7 @@ SupplyParams SupplyParams::fromSet(const ParameterSet& s) {
     p.tauPump = s.get("supply.tau_pump");
     p.kRv = s.get("supply.k_rv");
     p.uRvMax = s.get("supply.u_rv_max");
+    p.pressureDeficit = s.get("supply.pressure_deficit");
     p.physical = s.get("supply.model") != 0.0;
     p.lsQMax = s.get("supply.ls_q_max");
     p.lsHoseVolume = s.get("supply.ls_hose_volume");

@@ -40,6 +40,7 @@ SupplyKind parseSupplyKind(const std::string& text);  // "fixed" | "vspc" | "loa
 struct SupplyParams {
     double pFix = 0.0, qFix = 0.0, pFloor = 0.0, pMargin = 0.0;
     double tauPrv = 0.0, tauPump = 0.0, kRv = 0.0, uRvMax = 0.0;
+    double pressureDeficit = 0.0;  // supply fault: commanded pressure minus this (Pa)
     // Physical load-sensing pump (supply.model = 1; PhysicalLoadSensingPump.h).
     bool physical = false;
     double lsQMax = 0.0, lsHoseVolume = 0.0, lsLineVolume = 0.0, lsBeta = 0.0;

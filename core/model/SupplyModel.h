@@ -49,6 +49,9 @@ public:
 //  fixed:        p_s = p_fix, Q_pump = Q_fix, overflow (Q_fix - Q_P) over the relief valve;
 //  vspc:         p_s' = (k_rv u_rv - p_s) / tau_prv, Q_pump = Q_fix;
 //  load_sensing: p_s' = (p_m + k_rv u_rv - p_s) / tau_pump, Q_pump = max(Q_P, 0).
+// A supply fault supply.pressure_deficit (Pa, default 0) lowers each commanded pressure by that
+// much (floored at 0); the fixed supply then relaxes to p_fix - deficit with tau_prv (healthy,
+// p_s' = (p_fix - p_s) / tau_prv = 0 from p_s = p_fix: p_s = p_fix exactly).
 std::unique_ptr<SupplyModel> makeLumpedSupply(SupplyKind kind, const SupplyParams& params);
 
 }  // namespace ehss::model

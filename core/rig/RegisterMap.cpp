@@ -22,7 +22,8 @@ using nlohmann::json;
 
 constexpr const char* kNames[kSignalCount] = {
     "position", "velocity", "p1", "p2", "ps", "valve", "prv",
-    "enable", "heartbeat", "status", "fault_injection", "fault_latency_ms"};
+    "enable", "heartbeat", "status", "fault_injection", "fault_latency_ms",
+    "plant_fault_kind", "plant_fault_signal", "plant_fault_value"};
 
 enum class Kind { Length, Speed, Pressure, Voltage, Bits, Word };
 
@@ -142,6 +143,9 @@ SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
                                           "unit", "valid", "description"};
     static const char* kPlainFields[] = {"type", "address", "description"};
     static const char* kStatusFields[] = {"type", "address", "description", "enabled_mask", "fault_mask"};
+    // plant_fault_value is a float32 (a fault value spans decades: 2e5 Pa, 0.9, 20) with
+    // identity scaling; only its word order is the map's choice.
+    static const char* kFloatFields[] = {"type", "address", "word_order", "description"};
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool known = false;
         std::string allowed;
@@ -153,6 +157,7 @@ SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
         };
         if (analog) check(kAnalogFields, std::size(kAnalogFields));
         else if (id == SignalId::Status) check(kStatusFields, std::size(kStatusFields));
+        else if (id == SignalId::PlantFaultValue) check(kFloatFields, std::size(kFloatFields));
         else check(kPlainFields, std::size(kPlainFields));
         if (!known) {
             throw RegisterMapError(where + ": unknown field '" + model::quoteCapped(it.key()) + "'; allowed: " + allowed);
@@ -194,6 +199,7 @@ SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
                                    "'; allowed: uint16, int16, uint32, int32, float32");
         }
     }
+    if (id == SignalId::PlantFaultValue) s.format = ValueFormat::Float32;
     if (s.type == RegisterType::Coil && s.format != ValueFormat::Uint16) {
         throw RegisterMapError(where + ": a coil has no 'format'");
     }
@@ -527,6 +533,9 @@ json RegisterMap::toJson() const {
             o["eng"] = {s.eng0 / toSi, s.eng1 / toSi};
             o["valid"] = {s.valid0 / toSi, s.valid1 / toSi};
             o["unit"] = s.unit;
+        }
+        if (static_cast<SignalId>(i) == SignalId::PlantFaultValue) {
+            o["word_order"] = s.wordOrder == WordOrder::HighFirst ? "high_first" : "low_first";
         }
         if (static_cast<SignalId>(i) == SignalId::Status) {
             o["enabled_mask"] = s.enabledMask;

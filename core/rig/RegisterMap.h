@@ -32,7 +32,9 @@
 //
 // Required: position, p1, p2, ps (sensors), valve, prv (commands), heartbeat. Optional:
 // velocity (else the driver differentiates the position), enable (coil or holding), status,
-// and the virtual rig's fault-injection registers fault_injection and fault_latency_ms.
+// and the virtual rig's fault-injection registers fault_injection and fault_latency_ms and its
+// plant-fault registers plant_fault_kind, plant_fault_signal (one holding register each) and
+// plant_fault_value (a float32 in two holding registers, SI units; optional "word_order").
 // Every error names the signal, the field, the value and the allowed range.
 #include <array>
 #include <cstdint>
@@ -64,6 +66,7 @@ enum class SignalId : int {
     Valve, Prv,                               // commands (V)
     Enable, Heartbeat, Status,                // housekeeping
     FaultInjection, FaultLatency,             // virtual rig only
+    PlantFaultKind, PlantFaultSignal, PlantFaultValue,  // virtual rig only: plant faults
     Count
 };
 inline constexpr int kSignalCount = static_cast<int>(SignalId::Count);
@@ -98,6 +101,13 @@ inline constexpr std::uint16_t kStatusEnabled = 1u << 0;
 inline constexpr std::uint16_t kStatusWatchdog = 1u << 1;
 inline constexpr std::uint16_t kStatusDeviceFault = 1u << 2;
 inline constexpr std::uint16_t kStatusFaultInjected = 1u << 3;
+// Plant faults of the virtual rig (plant_fault_kind, plant_fault_signal registers).
+enum class PlantFaultKind : std::uint16_t {
+    None = 0, Leakage = 1, Offset = 2, Gain = 3, FlowGain = 4, SupplyDeficit = 5, Load = 6
+};
+inline constexpr std::uint16_t kPlantFaultKindCount = 7;
+// Transmitter of an offset or gain fault: 0 position x, 1 p1, 2 p2, 3 ps.
+inline constexpr std::uint16_t kPlantFaultSignalCount = 4;
 // Fault-injection register bits (virtual rig).
 inline constexpr std::uint16_t kInjectDrop = 1u << 0;         // drop every reply
 inline constexpr std::uint16_t kInjectFreeze = 1u << 1;       // sensors stop updating

@@ -15,8 +15,12 @@ add_dependencies(tst_rig_safety ehss-virtual-rig)
 ehss_add_test(NAME tst_fit_rig SOURCES tst_fit_rig.cpp RigTestSupport.h
               LIBS nlohmann_json::nlohmann_json PkgConfig::MODBUS LABELS rig TIMEOUT 420)
 add_dependencies(tst_fit_rig ehss-virtual-rig ehss-cli)
+# Plant faults of the virtual rig (issue 12) seen over Modbus, one fault kind per case.
+ehss_add_test(NAME tst_plant_faults SOURCES tst_plant_faults.cpp RigTestSupport.h
+              LIBS ehss_rig PkgConfig::MODBUS LABELS rig TIMEOUT 120)
+add_dependencies(tst_plant_faults ehss-virtual-rig)
 # Real-time runs against a real-time child process: not beside other CPU-heavy tests on 2 vCPUs.
-set_tests_properties(tst_modbus_rig tst_rig_safety tst_fit_rig PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(tst_modbus_rig tst_rig_safety tst_fit_rig tst_plant_faults PROPERTIES RUN_SERIAL TRUE)
 # The GUI on the hardware backend against ehss-virtual-rig (offscreen).
 if(EHSS_BUILD_GUI)
   ehss_add_test(NAME tst_ui_rig SOURCES tst_ui_rig.cpp RigTestSupport.h
