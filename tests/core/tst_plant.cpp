@@ -234,6 +234,43 @@ private slots:
         if (physical) QVERIFY(e.pilot_J > 0.0);      // throttle and PRV take their share
     }
 
+    // supply.pressure_deficit (a pump or relief-valve fault, set at run time as the virtual
+    // rig does): valve closed, u_rv = 4 V, each supply settles 5 bar below its healthy
+    // pressure (fixed p_fix = 50 bar, vspc k_rv u_rv = 20 bar, load_sensing p_m + k_rv u_rv =
+    // 34 bar, lumped and physical); healthy again once the deficit is set back to 0.
+    void pressureDeficitLowersEverySupply_data() {
+        QTest::addColumn<int>("supply");
+        QTest::addColumn<double>("physical");
+        QTest::addColumn<double>("healthy_bar");
+        QTest::newRow("fixed") << 0 << 0.0 << 50.0;
+        QTest::newRow("vspc") << 1 << 0.0 << 20.0;
+        QTest::newRow("load_sensing") << 2 << 0.0 << 34.0;
+        QTest::newRow("load_sensing physical") << 2 << 1.0 << 34.0;
+    }
+    void pressureDeficitLowersEverySupply() {
+        QFETCH(int, supply);
+        QFETCH(double, physical);
+        QFETCH(double, healthy_bar);
+        model::ParameterSet p;
+        p.set("supply.model", physical);
+        rig::SimulatedBackend b(config(static_cast<SupplyKind>(supply), p, 0.05));
+        b.activate();
+        model::Measurement y;
+        b.write({0.0, 4.0, true});
+        QCOMPARE(b.read(0.5, y), rig::IoStatus::Ok);
+        // 1 %: the physical pump regulates its margin through a spool with a finite gain.
+        QVERIFY2(std::abs(y.ps_Pa - healthy_bar * 1e5) < 0.01 * healthy_bar * 1e5, qPrintable(QString::number(y.ps_Pa)));
+        p.set("supply.pressure_deficit", 5e5);
+        b.setParameters(p);
+        QCOMPARE(b.read(1.0, y), rig::IoStatus::Ok);
+        QVERIFY2(std::abs(y.ps_Pa - (healthy_bar - 5.0) * 1e5) < 0.01 * healthy_bar * 1e5,
+                 qPrintable(QString::number(y.ps_Pa)));
+        p.set("supply.pressure_deficit", 0.0);
+        b.setParameters(p);
+        QCOMPARE(b.read(1.5, y), rig::IoStatus::Ok);
+        QVERIFY2(std::abs(y.ps_Pa - healthy_bar * 1e5) < 0.01 * healthy_bar * 1e5, qPrintable(QString::number(y.ps_Pa)));
+    }
+
     void endStopHoldsThePiston() {
         model::ParameterSet p;
         p.set("plant.leakage_internal", 0.0);  // no flow at all once the piston is stopped

@@ -22,7 +22,7 @@ struct Reading {
     double x_m = 0, v_m_s = 0, p1_Pa = 0, p2_Pa = 0, ps_Pa = 0;
 };
 
-constexpr double kA1 = M_PI / 4 * 0.040 * 0.040;                     // piston area (default plant)
+constexpr double kA1 = M_PI / 4 * 0.040 * 0.040;                    // piston area (default plant)
 constexpr double kA2 = M_PI / 4 * (0.040 * 0.040 - 0.030 * 0.030);  // annulus area
 
 // A client holding fixed commands: valve and PRV voltages, the enable coil on (which starts the
@@ -30,10 +30,12 @@ constexpr double kA2 = M_PI / 4 * (0.040 * 0.040 - 0.030 * 0.030);  // annulus a
 // the heartbeat is written once.
 class FixedCommandClient {
 public:
-    FixedCommandClient(int port, double valve_V, double prv_V) : map_(rig::RegisterMap::defaultMap()) {
+    FixedCommandClient(int port, double valve_V, double prv_V)
+        : map_(rig::RegisterMap::defaultMap()) {
         ctx_ = modbus_new_tcp("127.0.0.1", port);
         modbus_set_response_timeout(ctx_, 1, 0);
-        if (modbus_connect(ctx_) == -1) throw std::runtime_error(std::string("client: ") + modbus_strerror(errno));
+        if (modbus_connect(ctx_) == -1)
+            throw std::runtime_error(std::string("client: ") + modbus_strerror(errno));
         std::uint16_t cmd[3] = {};
         map_[SignalId::Valve].encode(map_[SignalId::Valve].toRaw(valve_V), cmd + 0);
         map_[SignalId::Prv].encode(map_[SignalId::Prv].toRaw(prv_V), cmd + 1);
@@ -60,7 +62,8 @@ public:
             const rig::SignalMap& s = map_[id];
             return s.toEngineering(s.decode(r + s.address));
         };
-        y = {eng(SignalId::Position), eng(SignalId::Velocity), eng(SignalId::P1), eng(SignalId::P2), eng(SignalId::Ps)};
+        y = {eng(SignalId::Position), eng(SignalId::Velocity), eng(SignalId::P1), eng(SignalId::P2),
+             eng(SignalId::Ps)};
         return y;
     }
     // The reading at run time t_s (waits for it; t_s is at most a few seconds).
@@ -97,8 +100,8 @@ ServerProcess faultRig(const QString& supply, QStringList faults) {
 }
 
 QString describe(const Reading& y) {
-    return QString::asprintf("x %.2f mm v %.2f mm/s p1 %.3f p2 %.3f ps %.3f bar", y.x_m * 1e3, y.v_m_s * 1e3,
-                             y.p1_Pa * 1e-5, y.p2_Pa * 1e-5, y.ps_Pa * 1e-5);
+    return QString::asprintf("x %.2f mm v %.2f mm/s p1 %.3f p2 %.3f ps %.3f bar", y.x_m * 1e3,
+                             y.v_m_s * 1e3, y.p1_Pa * 1e-5, y.p2_Pa * 1e-5, y.ps_Pa * 1e-5);
 }
 
 }  // namespace
@@ -110,7 +113,7 @@ private slots:
         auto proc = faultRig("load_sensing", {"offset:p1:2e5@1"});
         FixedCommandClient c(proc.port(), 0.0, 4.0);
         QVERIFY(c.ok());
-        const Reading before = c.meanFrom(0.8, 5);
+        const Reading before = c.meanFrom(0.6, 5);
         const Reading after = c.meanFrom(1.2, 5);
         QVERIFY(c.ok());
         qInfo("before %s\nafter  %s", qPrintable(describe(before)), qPrintable(describe(after)));
@@ -126,7 +129,7 @@ private slots:
         auto proc = faultRig("load_sensing", {"gain:ps:0.9@1"});
         FixedCommandClient c(proc.port(), 0.0, 4.0);
         QVERIFY(c.ok());
-        const Reading before = c.meanFrom(0.8, 5);
+        const Reading before = c.meanFrom(0.6, 5);
         const Reading after = c.meanFrom(1.2, 5);
         QVERIFY(c.ok());
         qInfo("before %s\nafter  %s", qPrintable(describe(before)), qPrintable(describe(after)));
@@ -140,7 +143,7 @@ private slots:
         auto proc = faultRig("load_sensing", {"supply_deficit:1e6@1"});
         FixedCommandClient c(proc.port(), 0.0, 4.0);
         QVERIFY(c.ok());
-        const Reading before = c.meanFrom(0.8, 5);
+        const Reading before = c.meanFrom(0.6, 5);
         // The lumped pump follows its command with tau_pump = 20 ms: settled after 0.5 s.
         const Reading after = c.meanFrom(1.5, 5);
         QVERIFY(c.ok());
@@ -154,7 +157,7 @@ private slots:
         auto proc = faultRig("vspc", {"supply_deficit:5e5@1"});
         FixedCommandClient c(proc.port(), 0.0, 6.0);
         QVERIFY(c.ok());
-        const Reading before = c.meanFrom(0.8, 5);
+        const Reading before = c.meanFrom(0.6, 5);
         const Reading after = c.meanFrom(1.5, 5);
         QVERIFY(c.ok());
         qInfo("before %s\nafter  %s", qPrintable(describe(before)), qPrintable(describe(after)));
@@ -166,7 +169,7 @@ private slots:
         auto proc = faultRig("load_sensing", {"load:2000@1"});
         FixedCommandClient c(proc.port(), 0.0, 4.0);
         QVERIFY(c.ok());
-        const Reading before = c.meanFrom(0.8, 5);
+        const Reading before = c.meanFrom(0.6, 5);
         // Closed valve: the oil columns spring, damped by viscous friction (2 m / b = 37 ms).
         const Reading after = c.meanFrom(1.6, 5);
         QVERIFY(c.ok());
@@ -175,7 +178,8 @@ private slots:
         const double shift = (after.p1_Pa - a * after.p2_Pa) - (before.p1_Pa - a * before.p2_Pa);
         // 2000 N / A1 = 15.9 bar; 5 % covers the Coulomb friction (50 N) that holds the piston
         // wherever it stops, and the leakage creep.
-        qInfo("p1 - a p2 shifted by %.3f bar (expected %.3f bar)", shift * 1e-5, 2000.0 / kA1 * 1e-5);
+        qInfo("p1 - a p2 shifted by %.3f bar (expected %.3f bar)", shift * 1e-5,
+              2000.0 / kA1 * 1e-5);
         QVERIFY(std::fabs(shift - 2000.0 / kA1) < 0.05 * 2000.0 / kA1);
     }
 
@@ -204,10 +208,12 @@ private slots:
         const double plain_s = convergence(0.5);
         const double leaky_s = convergence(1.5);
         QVERIFY(c.ok());
-        qInfo("|p1 - p2| back below 1 bar after %.1f ms (plant leakage), %.1f ms (leakage x50)", plain_s * 1e3,
-              leaky_s * 1e3);
+        qInfo("|p1 - p2| back below 1 bar after %.1f ms (plant leakage), %.1f ms (leakage x50)",
+              plain_s * 1e3, leaky_s * 1e3);
         QVERIFY(plain_s > 0.0 && leaky_s > 0.0);
-        QVERIFY(leaky_s < 0.2 * plain_s);
+        // About 84 ms against 6 ms here (x14: the piston's creep, not the leakage alone, sets
+        // the pace). A third leaves 20 ms for this client being descheduled on a loaded VM.
+        QVERIFY(leaky_s < plain_s / 3.0);
     }
 
     void flowGainHalvesTheSpeed() {
@@ -216,17 +222,27 @@ private slots:
         auto proc = faultRig("fixed", {"flow_gain:0.5@1"});
         FixedCommandClient c(proc.port(), 1.0, 0.0);
         QVERIFY(c.ok());
-        const Reading b0 = c.readAt(0.5), b1 = c.readAt(0.9);
-        const Reading a0 = c.readAt(1.3), a1 = c.readAt(1.7);
+        // Position and read time at about t_s: the time halfway through the transaction.
+        auto at = [&](double t_s, double& x_m) {
+            c.readAt(t_s);
+            const double t0 = c.runTime_s();
+            x_m = c.read().x_m;
+            return 0.5 * (t0 + c.runTime_s());
+        };
+        double xb0 = 0, xb1 = 0, xa0 = 0, xa1 = 0;
+        const double tb0 = at(0.5, xb0), tb1 = at(0.9, xb1);
+        const Reading vb = c.meanFrom(0.92, 5);
+        const double ta0 = at(1.3, xa0), ta1 = at(1.7, xa1);
+        const Reading va = c.meanFrom(1.72, 5);
         QVERIFY(c.ok());
-        const double vBefore = (b1.x_m - b0.x_m) / 0.4, vAfter = (a1.x_m - a0.x_m) / 0.4;
-        qInfo("speed %.2f mm/s before, %.2f mm/s after (velocity register %.2f, %.2f mm/s)", vBefore * 1e3,
-              vAfter * 1e3, b1.v_m_s * 1e3, a1.v_m_s * 1e3);
+        const double vBefore = (xb1 - xb0) / (tb1 - tb0), vAfter = (xa1 - xa0) / (ta1 - ta0);
+        qInfo("speed %.2f mm/s before, %.2f mm/s after (velocity register %.2f, %.2f mm/s)",
+              vBefore * 1e3, vAfter * 1e3, vb.v_m_s * 1e3, va.v_m_s * 1e3);
         QVERIFY(vBefore > 0.01);
-        // 5 %: viscous and Coulomb friction (not halved) shift the pressures a little, the read
-        // times jitter by a ms or two over 400 ms.
-        QVERIFY(std::fabs(vAfter / vBefore - 0.5) < 0.05);
-        QVERIFY(std::fabs(a1.v_m_s / b1.v_m_s - 0.5) < 0.05);
+        // 7 %: viscous and Coulomb friction (not halved) shift the pressures a little (0.46
+        // here), and a read stalled by a few ms moves its position by up to 2 % of the travel.
+        QVERIFY(std::fabs(vAfter / vBefore - 0.5) < 0.07);
+        QVERIFY(std::fabs(va.v_m_s / vb.v_m_s - 0.5) < 0.05);  // the rig's own velocity: no timing
     }
 
     void registerStartsAFaultAtOnce() {
@@ -240,7 +256,8 @@ private slots:
         std::uint16_t value[2] = {};
         map[SignalId::PlantFaultValue].encode(-1.5e5, value);
         QCOMPARE(modbus_write_register(c.ctx(), map[SignalId::PlantFaultSignal].address, 2), 1);
-        QCOMPARE(modbus_write_registers(c.ctx(), map[SignalId::PlantFaultValue].address, 2, value), 2);
+        QCOMPARE(modbus_write_registers(c.ctx(), map[SignalId::PlantFaultValue].address, 2, value),
+                 2);
         QCOMPARE(modbus_write_register(c.ctx(), kind, 2), 1);
         Monitor mon(proc.port());
         QCOMPARE(mon.readHolding(kind), 0);  // started
@@ -249,55 +266,75 @@ private slots:
         qInfo("before %s\nafter  %s", qPrintable(describe(before)), qPrintable(describe(after)));
         QVERIFY(std::fabs(after.p2_Pa - before.p2_Pa + 1.5e5) < 5e3);
         QVERIFY(std::fabs(after.p1_Pa - before.p1_Pa) < 5e3);
-        QVERIFY(waitFor([&] { return proc.output().contains("plant fault offset p2 -150000 Pa"); }, 2000));
+        QVERIFY(waitFor([&] { return proc.output().contains("plant fault offset p2 -150000 Pa"); },
+                        2000));
 
-        // A leakage factor beyond 1000 is refused: the register reads 65535, the plant is unchanged.
+        // A leakage factor beyond 1000 is refused: the register reads 65535, the plant is
+        // unchanged.
         map[SignalId::PlantFaultValue].encode(5000.0, value);
-        QCOMPARE(modbus_write_registers(c.ctx(), map[SignalId::PlantFaultValue].address, 2, value), 2);
+        QCOMPARE(modbus_write_registers(c.ctx(), map[SignalId::PlantFaultValue].address, 2, value),
+                 2);
         QCOMPARE(modbus_write_register(c.ctx(), kind, 1), 1);
         QCOMPARE(mon.readHolding(kind), 65535);
         QString err;
-        QVERIFY(waitFor([&] {
-            proc.process().waitForReadyRead(10);  // no event loop: lets QProcess read its pipes
-            err += QString::fromUtf8(proc.process().readAllStandardError());
-            return err.contains("plant fault refused: plant_fault_value = 5000 is out of range for the leakage "
-                                "factor; allowed [0, 1000]");
-        }, 2000));
+        QVERIFY(waitFor(
+            [&] {
+                proc.process().waitForReadyRead(10);  // no event loop: lets QProcess read its pipes
+                err += QString::fromUtf8(proc.process().readAllStandardError());
+                return err.contains(
+                    "plant fault refused: plant_fault_value = 5000 is out of range for the leakage "
+                    "factor; allowed [0, 1000]");
+            },
+            2000));
         // Beyond x10 this RK4 rig would go unstable: refused with the way out.
         map[SignalId::PlantFaultValue].encode(50.0, value);
-        QCOMPARE(modbus_write_registers(c.ctx(), map[SignalId::PlantFaultValue].address, 2, value), 2);
+        QCOMPARE(modbus_write_registers(c.ctx(), map[SignalId::PlantFaultValue].address, 2, value),
+                 2);
         QCOMPARE(modbus_write_register(c.ctx(), kind, 1), 1);
         QCOMPARE(mon.readHolding(kind), 65535);
-        QVERIFY(waitFor([&] {
-            proc.process().waitForReadyRead(10);
-            err += QString::fromUtf8(proc.process().readAllStandardError());
-            return err.contains("(it then integrates with CVODE)");
-        }, 2000));
+        QVERIFY(waitFor(
+            [&] {
+                proc.process().waitForReadyRead(10);
+                err += QString::fromUtf8(proc.process().readAllStandardError());
+                return err.contains("(it then integrates with CVODE)");
+            },
+            2000));
         QVERIFY(!proc.output().contains("plant fault leakage"));
     }
 
     void badPlantFaultIsUsageError_data() {
         QTest::addColumn<QString>("fault");
         QTest::addColumn<QString>("message");
-        QTest::newRow("no time") << "leakage:20" << "expected KIND:VALUE@T_S";
-        QTest::newRow("unknown kind") << "wear:2@1"
-                                      << "unknown plant fault 'wear'; allowed: leakage:N, offset:SIGNAL:V, gain:SIGNAL:F, "
-                                         "flow_gain:F, supply_deficit:DP, load:DF";
-        QTest::newRow("unknown signal") << "offset:q:1@1" << "unknown signal 'q' of offset; allowed: x, p1, p2, ps";
+        QTest::newRow("no time") << "leakage:20"
+                                 << "expected KIND:VALUE@T_S";
+        QTest::newRow("unknown kind")
+            << "wear:2@1"
+            << "unknown plant fault 'wear'; allowed: leakage:N, offset:SIGNAL:V, gain:SIGNAL:F, "
+               "flow_gain:F, supply_deficit:DP, load:DF";
+        QTest::newRow("unknown signal") << "offset:q:1@1"
+                                        << "unknown signal 'q' of offset; allowed: x, p1, p2, ps";
         QTest::newRow("leakage too big")
-            << "leakage:2000@5" << "--plant-fault leakage factor = '2000' is out of range; allowed [0, 1000]";
+            << "leakage:2000@5"
+            << "--plant-fault leakage factor = '2000' is out of range; allowed [0, 1000]";
         QTest::newRow("flow gain too small")
-            << "flow_gain:0.001@5" << "--plant-fault flow_gain factor = '0.001' is out of range; allowed [0.01, 10]";
+            << "flow_gain:0.001@5"
+            << "--plant-fault flow_gain factor = '0.001' is out of range; allowed [0.01, 10]";
         QTest::newRow("gain too small")
-            << "gain:ps:0.01@1" << "--plant-fault gain of ps = '0.01' is out of range; allowed [0.1, 10]";
+            << "gain:ps:0.01@1"
+            << "--plant-fault gain of ps = '0.01' is out of range; allowed [0.1, 10]";
         QTest::newRow("offset beyond the sensor")
-            << "offset:p1:3e7@1" << "--plant-fault offset of p1 = '3e7' is out of range; allowed [-2.5e+07, 2.5e+07] Pa";
+            << "offset:p1:3e7@1"
+            << "--plant-fault offset of p1 = '3e7' is out of range; allowed [-2.5e+07, 2.5e+07] Pa";
         QTest::newRow("deficit not a number")
-            << "supply_deficit:10bar@1" << "--plant-fault supply_deficit = '10bar' is not a number";
+            << "supply_deficit:10bar@1"
+            << "--plant-fault supply_deficit = '10bar' is not a number";
         QTest::newRow("load too big")
-            << "load:2e6@1" << "--plant-fault load step = '2e6' is out of range; allowed [-1e+06, 1e+06] N";
-        QTest::newRow("negative time") << "load:100@-1" << "--plant-fault start time = '-1' is out of range";
-        QTest::newRow("no value") << "leakage@1" << "leakage needs a value";
+            << "load:2e6@1"
+            << "--plant-fault load step = '2e6' is out of range; allowed [-1e+06, 1e+06] N";
+        QTest::newRow("negative time") << "load:100@-1"
+                                       << "--plant-fault start time = '-1' is out of range";
+        QTest::newRow("no value") << "leakage@1"
+                                  << "leakage needs a value";
     }
     void badPlantFaultIsUsageError() {
         QFETCH(QString, fault);

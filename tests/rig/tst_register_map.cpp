@@ -91,6 +91,24 @@ private slots:
         QVERIFY(!m.has(SignalId::Status));
     }
 
+    void plantFaultRegistersOfTheDefaultMap() {
+        // The virtual rig's run-time plant faults: kind and signal words, a float32 value in two
+        // registers (identity scaling, high word first) that survives a toJson round trip.
+        const RegisterMap m = RegisterMap::defaultMap();
+        QCOMPARE(m[SignalId::PlantFaultKind].address, 34);
+        QCOMPARE(m[SignalId::PlantFaultSignal].address, 35);
+        QCOMPARE(m[SignalId::PlantFaultValue].address, 36);
+        QCOMPARE(m[SignalId::PlantFaultValue].width(), 2);
+        std::uint16_t regs[2] = {};
+        m[SignalId::PlantFaultValue].encode(-1.5e5, regs);
+        QCOMPARE(static_cast<int>(regs[0]), 0xC812);  // -150000.0f = 0xC8127C00
+        QCOMPARE(static_cast<int>(regs[1]), 0x7C00);
+        QCOMPARE(m[SignalId::PlantFaultValue].toEngineering(m[SignalId::PlantFaultValue].decode(regs)), -1.5e5);
+        const RegisterMap back = RegisterMap::fromJson(m.toJson(), "round trip");
+        QCOMPARE(back[SignalId::PlantFaultValue].address, 36);
+        QVERIFY(back[SignalId::PlantFaultValue].format == rig::ValueFormat::Float32);
+    }
+
     void inputRegistersNeedTwoTransactions() {
         json j = defaultJson();
         for (const char* s : {"position", "velocity", "p1", "p2", "ps", "status"}) j["signals"][s]["type"] = "input";
@@ -181,6 +199,13 @@ private slots:
         QTest::newRow("8 kB signal name") << "/signals/" + longName << "{}" << "unknown signal '" + capped;
         QTest::newRow("8 kB field name") << "/signals/p1/" + longName << "1" << "signal 'p1'|unknown field '" + capped;
         QTest::newRow("8 kB top-level key") << "/" + longName << "1" << "unknown top-level key '" + capped;
+        QTest::newRow("plant fault value with a format")
+            << "/signals/plant_fault_value/format" << "\"int16\""
+            << "signal 'plant_fault_value': unknown field 'format'|allowed: type, address, word_order, description";
+        QTest::newRow("plant fault value overlaps the signal")
+            << "/signals/plant_fault_value/address" << "35" << "'plant_fault_signal' and 'plant_fault_value' overlap";
+        QTest::newRow("plant fault kind in a coil")
+            << "/signals/plant_fault_kind/type" << "\"coil\"" << "register type 'coil' not allowed here";
     }
     void badMaps() {
         QFETCH(QString, path);
