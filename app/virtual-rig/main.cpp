@@ -44,7 +44,9 @@ const char* kHelp =
     "4 out-of-range, 8 disconnect pulse of 500 ms) and fault_latency_ms, and start a plant fault\n"
     "at once: plant_fault_signal (0 x, 1 p1, 2 p2, 3 ps) and plant_fault_value (float32, SI)\n"
     "first, then plant_fault_kind (1 leakage, 2 offset, 3 gain, 4 flow_gain, 5 supply_deficit,\n"
-    "6 load); the rig sets plant_fault_kind back to 0 (started) or 65535 (refused).\n";
+    "6 load); the rig sets plant_fault_kind back to 0 (started) or 65535 (refused). A leakage\n"
+    "factor above 10 makes the plant stiff: a rig started with such a --plant-fault integrates\n"
+    "with CVODE instead of RK4; without one, the register refuses leakage factors above 10.\n";
 
 ehss::vrig::VirtualRig* gRig = nullptr;
 void onSignal(int) {
