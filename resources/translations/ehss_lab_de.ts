@@ -1585,6 +1585,22 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>%1 applied: %2</source>
         <translation>%1 übernommen: %2</translation>
     </message>
+    <message>
+        <source>Load &amp;parameters…</source>
+        <translation>&amp;Parameter laden…</translation>
+    </message>
+    <message>
+        <source>Load parameters</source>
+        <translation>Parameter laden</translation>
+    </message>
+    <message>
+        <source>Parameter files (*.json);;All files (*)</source>
+        <translation>Parameterdateien (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Parameters not loaded</source>
+        <translation>Parameter nicht geladen</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::RigConnectionDialog</name>
