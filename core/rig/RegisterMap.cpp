@@ -173,11 +173,11 @@ SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
     else if (type == "input") s.type = RegisterType::Input;
     else if (type == "coil") s.type = RegisterType::Coil;
     else {
-        throw RegisterMapError(where + ": unknown register type 'type' = '" + type +
+        throw RegisterMapError(where + ": unknown register type 'type' = '" + model::quoteCapped(type) +
                                "'; allowed: holding, input, coil");
     }
     if (!allowedType(id, s.type)) {
-        throw RegisterMapError(where + ": register type '" + type + "' not allowed here; allowed: " +
+        throw RegisterMapError(where + ": register type '" + model::quoteCapped(type) + "' not allowed here; allowed: " +
                                allowedTypeText(id));
     }
     if (!j.contains("address")) throw RegisterMapError(where + ": 'address' is required (0..65535)");

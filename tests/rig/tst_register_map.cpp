@@ -168,6 +168,9 @@ private slots:
         QTest::addColumn<QString>("expect"); // substrings of the message, '|' separated
         QTest::newRow("unknown register type") << "/signals/p1/type" << "\"discrete\""
                                                << "signal 'p1'|unknown register type|'discrete'|holding, input, coil";
+        // found by fuzz_register_map (corpus/register_map/long-register-type.json): the value was not capped
+        QTest::newRow("8 kB register type") << "/signals/p1/type" << ("\"" + QString(8192, 'x') + "\"")
+                                            << "signal 'p1'|unknown register type|'xxxxxxxx|...'";
         QTest::newRow("coil for a sensor") << "/signals/ps/type" << "\"coil\"" << "signal 'ps'|'coil' not allowed|holding, input";
         QTest::newRow("input register for a command") << "/signals/valve/type" << "\"input\"" << "signal 'valve'|'input' not allowed";
         QTest::newRow("zero-width raw range") << "/signals/p2/raw" << "[100, 100]" << "signal 'p2'|zero-width raw range|[100, 100]";
