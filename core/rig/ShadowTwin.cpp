@@ -21,6 +21,7 @@ ShadowTwin::ShadowTwin(const TwinConfig& config) : config_(config) {
                                     " s is out of range; allowed (0, inf) s");
     }
     const double ts = config_.params.get("control.sample_time");
+    correctionGain_ = std::min(1.0, ts / config_.pressureCorrection_s);
     system_ = std::make_unique<model::HydraulicSystem>(
         model::truePlantParams(config_.params),
         model::makeSupply(config_.supply, model::SupplyParams::fromSet(config_.params)),
@@ -95,8 +96,7 @@ TwinSample ShadowTwin::observe(const model::Measurement& y) noexcept {
     const double stroke = system_->plantParams().stroke;
     state_[model::kX] = std::clamp(y.position_m, 0.0, stroke);
     state_[model::kV] = y.velocity_m_s;
-    const double dt = config_.params.get("control.sample_time");
-    const double gain = std::min(1.0, dt / config_.pressureCorrection_s);
+    const double gain = correctionGain_;  // looked up once: observe() runs every tick
     const auto ps = static_cast<std::size_t>(model::kSupplyStates + system_->supply().pressureIndex());
     state_[model::kP1] += gain * (y.p1_Pa - state_[model::kP1]);
     state_[model::kP2] += gain * (y.p2_Pa - state_[model::kP2]);

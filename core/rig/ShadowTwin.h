@@ -20,7 +20,6 @@
 // Real time: construction allocates; reset(), observe() and command() do not (RK4 only: the
 // twin refuses CVODE, whose re-initialisation may allocate).
 #include <array>
-#include <limits>
 #include <memory>
 #include <vector>
 
@@ -71,6 +70,7 @@ private:
     void setInputs(const model::ActuatorCommands& c) noexcept;
 
     TwinConfig config_;
+    double correctionGain_ = 0.0;  // per tick: sample time / pressureCorrection_s, at most 1
     std::unique_ptr<model::HydraulicSystem> system_;
     std::unique_ptr<sim::Integrator> integrator_;
     model::ValveActuator valve_;
