@@ -224,7 +224,11 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
         ReferenceSample rl = referenceAt(lane, tel, rate_, rateDot);  // the reference this lane's controller sees
         const double dt = tick_ == 0 ? sampleTime_ : tl - lane.lastTime_s;
         lane.lastTime_s = tl;
-        if (lane.twin && st == rig::IoStatus::Ok) lane.monitor->update(tel, lane.twin->observe(y), dt);
+        rig::TwinSample twin;
+        if (lane.twin && st == rig::IoStatus::Ok) {
+            twin = lane.twin->observe(y);
+            lane.monitor->update(tel, twin, dt);
+        }
         std::uint32_t flags = phaseFlags;
         model::ActuatorCommands cmd{0.0, 0.0, false};
         control::ControllerOutput out{};
@@ -325,6 +329,14 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
         s.theta1 = out.theta1;
         s.theta2 = out.theta2;
         s.flags = flags | (out.saturated ? kSampleSaturated : 0u);
+        if (twin.valid) {
+            s.rx_m = twin.residual[0];
+            s.rv_m_s = twin.residual[1];
+            s.rp1_Pa = twin.residual[2];
+            s.rp2_Pa = twin.residual[3];
+            s.rps_Pa = twin.residual[4];
+            s.flags |= kSampleTwin;
+        }
         if (experimentTick) {
             if ((flags & kSampleTripped) == 0) lane.metrics.add(s);
             lane.lastSampleTime_s = tel;

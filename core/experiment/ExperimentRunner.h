@@ -133,6 +133,9 @@ public:
 
     const RunnerConfig& config() const { return config_; }
     rig::Backend& backend(std::size_t lane) { return *lanes_[lane].backend; }
+    // The residual monitor of a lane's shadow twin (nullptr: no twin); after start(). Its
+    // alarms may be read from any thread while the loop runs (ResidualMonitor.h).
+    const rig::ResidualMonitor* twinMonitor(std::size_t lane) const { return lanes_[lane].monitor.get(); }
     std::size_t laneCount() const { return lanes_.size(); }
     const std::string& failure() const { return failure_; }
 

@@ -138,6 +138,7 @@ public:
     SampleRing& samples() { return samples_; }
     ParameterEventRing& parameterEvents() { return events_; }
     ExperimentRunner& runner() { return *runner_; }
+    const ExperimentRunner& runner() const { return *runner_; }
     // Valid once isEnded(): runner.finish() as called on the loop thread.
     const RunResult& result() const { return result_; }
 

@@ -25,6 +25,9 @@ struct Sample {
     double pilot_J = 0.0;        // throttle / pilot-line loss (physical load-sensing pump)
     double theta1 = 0.0, theta2 = 0.0;
     std::uint32_t flags = 0;     // kSampleSaturated, ...
+    // The shadow twin's residuals r = measured - twin (rig/ShadowTwin.h) of a run with a twin;
+    // valid when flags has kSampleTwin (0 otherwise).
+    double rx_m = 0.0, rv_m_s = 0.0, rp1_Pa = 0.0, rp2_Pa = 0.0, rps_Pa = 0.0;
 };
 
 inline constexpr std::uint32_t kSampleSaturated = 1u << 0;
@@ -41,6 +44,8 @@ inline constexpr std::uint32_t kSampleHold = 1u << 3;
 inline constexpr std::uint32_t kSampleTripped = 1u << 4;
 // The command written differs from the controller's (vetoed by the supervisor).
 inline constexpr std::uint32_t kSampleVetoed = 1u << 5;
+// The shadow twin predicted this tick: the residuals are valid.
+inline constexpr std::uint32_t kSampleTwin = 1u << 6;
 inline constexpr std::uint32_t kSampleNotExperiment = kSampleApproach | kSampleHold;
 
 class SampleSink {

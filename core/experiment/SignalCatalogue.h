@@ -6,8 +6,12 @@
 // (io::recordingColumns), the CSV and MAT writers, replay, the charts' channels and the GUI's
 // exports are all derived from this table; a signal added here appears in all of them.
 //
-// Derived signals (the tracking error e = x - x_d of MODEL.md section 6) are computed from a
-// sample, never recorded, and have no setter.
+// Derived signals (the tracking error e = x - x_d of MODEL.md section 6, the twin's traces
+// x - r_x, ...) are computed from a sample, never recorded, and have no setter.
+//
+// The shadow twin's residuals (availability TwinOnly) are recorded only by runs with a twin
+// (RecordingInfo::twin; header "twin": true): after a lane's other signals, in that order.
+// Recordings without a twin, and those of earlier versions, have none of their columns.
 //
 // A constexpr table: looking a signal up, reading or writing one allocates nothing and can
 // run on the 1 kHz path.
@@ -32,6 +36,7 @@ enum class SignalAvailability : std::uint8_t {
     EstimatedOnHardware,  // exact on a simulated lane, estimated from eq (1) on a hardware lane
     SimulatedOnly,        // the exact energy ledger: 0 on a hardware lane
     PhysicalPumpOnly,     // the physical load-sensing pump (supply.model = 1) of a simulated lane
+    TwinOnly,             // a lane with a shadow twin (run --twin): recorded only by such runs
 };
 
 enum class LaneKind : std::uint8_t { Simulated, Hardware };
@@ -63,7 +68,16 @@ enum class SignalId : std::uint8_t {
     Theta1,
     Theta2,
     Flags,
+    ResidualPosition,
+    ResidualVelocity,
+    ResidualP1,
+    ResidualP2,
+    ResidualPs,
     TrackingError,
+    TwinPosition,
+    TwinP1,
+    TwinP2,
+    TwinPs,
 };
 
 struct SignalDef {
@@ -90,7 +104,7 @@ constexpr std::uint32_t flagsFromDouble(double v) noexcept {
     [](const Sample& s) noexcept -> double { return s.field; }, \
         [](Sample& s, double v) noexcept { s.field = v; }
 
-inline constexpr std::array<SignalDef, 26> kSignals{{
+inline constexpr std::array<SignalDef, 35> kSignals{{
     {SignalId::Time, "t_s", "s", "experiment time (negative during the approach to x_d(0))",
      SignalScope::Run, SignalAvailability::Every, true, EHSS_SIGNAL_FIELD(t_s)},
     {SignalId::Reference, "xd_m", "m", "reference position x_d", SignalScope::Run,
@@ -148,9 +162,31 @@ inline constexpr std::array<SignalDef, 26> kSignals{{
      SignalScope::Lane, SignalAvailability::Every, true,
      [](const Sample& s) noexcept -> double { return static_cast<double>(s.flags); },
      [](Sample& s, double v) noexcept { s.flags = detail::flagsFromDouble(v); }},
+    {SignalId::ResidualPosition, "r_x_m", "m", "shadow twin residual of x (measured - twin)",
+     SignalScope::Lane, SignalAvailability::TwinOnly, true, EHSS_SIGNAL_FIELD(rx_m)},
+    {SignalId::ResidualVelocity, "r_v_m_s", "m/s", "shadow twin residual of v (measured - twin)",
+     SignalScope::Lane, SignalAvailability::TwinOnly, true, EHSS_SIGNAL_FIELD(rv_m_s)},
+    {SignalId::ResidualP1, "r_p1_Pa", "Pa", "shadow twin residual of p1 (measured - twin)",
+     SignalScope::Lane, SignalAvailability::TwinOnly, true, EHSS_SIGNAL_FIELD(rp1_Pa)},
+    {SignalId::ResidualP2, "r_p2_Pa", "Pa", "shadow twin residual of p2 (measured - twin)",
+     SignalScope::Lane, SignalAvailability::TwinOnly, true, EHSS_SIGNAL_FIELD(rp2_Pa)},
+    {SignalId::ResidualPs, "r_ps_Pa", "Pa", "shadow twin residual of ps (measured - twin)",
+     SignalScope::Lane, SignalAvailability::TwinOnly, true, EHSS_SIGNAL_FIELD(rps_Pa)},
     {SignalId::TrackingError, "e_m", "m", "tracking error e = x - x_d (MODEL.md section 6)",
      SignalScope::Lane, SignalAvailability::Every, false,
      [](const Sample& s) noexcept -> double { return s.x_m - s.xd_m; }, nullptr},
+    {SignalId::TwinPosition, "twin_x_m", "m", "the shadow twin's position x - r_x", SignalScope::Lane,
+     SignalAvailability::TwinOnly, false,
+     [](const Sample& s) noexcept -> double { return s.x_m - s.rx_m; }, nullptr},
+    {SignalId::TwinP1, "twin_p1_Pa", "Pa", "the shadow twin's p1 - r_p1", SignalScope::Lane,
+     SignalAvailability::TwinOnly, false,
+     [](const Sample& s) noexcept -> double { return s.p1_Pa - s.rp1_Pa; }, nullptr},
+    {SignalId::TwinP2, "twin_p2_Pa", "Pa", "the shadow twin's p2 - r_p2", SignalScope::Lane,
+     SignalAvailability::TwinOnly, false,
+     [](const Sample& s) noexcept -> double { return s.p2_Pa - s.rp2_Pa; }, nullptr},
+    {SignalId::TwinPs, "twin_ps_Pa", "Pa", "the shadow twin's ps - r_ps", SignalScope::Lane,
+     SignalAvailability::TwinOnly, false,
+     [](const Sample& s) noexcept -> double { return s.ps_Pa - s.rps_Pa; }, nullptr},
 }};
 
 #undef EHSS_SIGNAL_FIELD
@@ -160,30 +196,41 @@ constexpr const SignalDef& signal(SignalId id) noexcept {
 }
 constexpr std::size_t signalIndex(SignalId id) noexcept { return static_cast<std::size_t>(id); }
 
-// The recorded signals of one scope, in recording order.
-constexpr std::size_t recordedCount(SignalScope scope) noexcept {
+// The recorded signals of one scope, in recording order; twin: the twin's residuals
+// (TwinOnly), else the others.
+constexpr bool recordedIn(const SignalDef& s, SignalScope scope, bool twin) noexcept {
+    return s.recorded && s.scope == scope && (s.availability == SignalAvailability::TwinOnly) == twin;
+}
+constexpr std::size_t recordedCount(SignalScope scope, bool twin = false) noexcept {
     std::size_t n = 0;
-    for (const auto& s : kSignals) n += (s.recorded && s.scope == scope) ? 1 : 0;
+    for (const auto& s : kSignals) n += recordedIn(s, scope, twin) ? 1 : 0;
     return n;
 }
 inline constexpr std::size_t kRunSignalCount = recordedCount(SignalScope::Run);
 inline constexpr std::size_t kLaneSignalCount = recordedCount(SignalScope::Lane);
+inline constexpr std::size_t kTwinLaneSignalCount = recordedCount(SignalScope::Lane, true);
 
 namespace detail {
-template <SignalScope Scope>
-constexpr std::array<const SignalDef*, recordedCount(Scope)> recordedOf() noexcept {
-    std::array<const SignalDef*, recordedCount(Scope)> out{};
+template <SignalScope Scope, bool Twin = false>
+constexpr std::array<const SignalDef*, recordedCount(Scope, Twin)> recordedOf() noexcept {
+    std::array<const SignalDef*, recordedCount(Scope, Twin)> out{};
     std::size_t n = 0;
     for (const auto& s : kSignals) {
-        if (s.recorded && s.scope == Scope) out[n++] = &s;
+        if (recordedIn(s, Scope, Twin)) out[n++] = &s;
     }
     return out;
 }
 }  // namespace detail
 
-// The run's and the lanes' recorded signals, in the order of a recording's columns.
+// The run's and the lanes' recorded signals, in the order of a recording's columns; the twin's
+// residuals follow a lane's signals in a recording of a run with a twin.
 inline constexpr auto kRunSignals = detail::recordedOf<SignalScope::Run>();
 inline constexpr auto kLaneSignals = detail::recordedOf<SignalScope::Lane>();
+inline constexpr auto kTwinLaneSignals = detail::recordedOf<SignalScope::Lane, true>();
+// A lane's recorded values: kLaneSignalCount, plus the residuals with a twin.
+constexpr std::size_t laneSignalCount(bool twin) noexcept {
+    return kLaneSignalCount + (twin ? kTwinLaneSignalCount : 0);
+}
 
 // nullptr if no signal has that name.
 constexpr const SignalDef* findSignal(std::string_view name) noexcept {
@@ -194,8 +241,8 @@ constexpr const SignalDef* findSignal(std::string_view name) noexcept {
 }
 
 // Whether a lane of that kind carries a meaningful value of the signal (physicalPump: the
-// lane's supply is the physical load-sensing pump model).
-constexpr bool meaningfulOn(const SignalDef& s, LaneKind lane, bool physicalPump) noexcept {
+// lane's supply is the physical load-sensing pump model; twin: the lane has a shadow twin).
+constexpr bool meaningfulOn(const SignalDef& s, LaneKind lane, bool physicalPump, bool twin = false) noexcept {
     switch (s.availability) {
         case SignalAvailability::Every:
         case SignalAvailability::EstimatedOnHardware:
@@ -204,20 +251,28 @@ constexpr bool meaningfulOn(const SignalDef& s, LaneKind lane, bool physicalPump
             return lane == LaneKind::Simulated;
         case SignalAvailability::PhysicalPumpOnly:
             return lane == LaneKind::Simulated && physicalPump;
+        case SignalAvailability::TwinOnly:
+            return twin;
     }
     return false;
 }
 
-// One lane's recorded values (kLaneSignalCount of them) and back; the run's values likewise
-// (kRunSignalCount). Reading back sets only the recorded fields.
-inline void laneValues(const Sample& s, double* out) noexcept {
+// One lane's recorded values (laneSignalCount(twin) of them) and back; the run's values
+// likewise (kRunSignalCount). Reading back sets only the recorded fields.
+inline void laneValues(const Sample& s, double* out, bool twin = false) noexcept {
     for (std::size_t i = 0; i < kLaneSignals.size(); ++i) out[i] = kLaneSignals[i]->get(s);
+    if (twin) {
+        for (std::size_t i = 0; i < kTwinLaneSignals.size(); ++i) out[kLaneSignals.size() + i] = kTwinLaneSignals[i]->get(s);
+    }
 }
 inline void runValues(const Sample& s, double* out) noexcept {
     for (std::size_t i = 0; i < kRunSignals.size(); ++i) out[i] = kRunSignals[i]->get(s);
 }
-inline void setLaneValues(const double* in, Sample& s) noexcept {
+inline void setLaneValues(const double* in, Sample& s, bool twin = false) noexcept {
     for (std::size_t i = 0; i < kLaneSignals.size(); ++i) kLaneSignals[i]->set(s, in[i]);
+    if (twin) {
+        for (std::size_t i = 0; i < kTwinLaneSignals.size(); ++i) kTwinLaneSignals[i]->set(s, in[kLaneSignals.size() + i]);
+    }
 }
 inline void setRunValues(const double* in, Sample& s) noexcept {
     for (std::size_t i = 0; i < kRunSignals.size(); ++i) kRunSignals[i]->set(s, in[i]);
@@ -246,7 +301,6 @@ constexpr bool catalogueWellFormed() noexcept {
 static_assert(
     detail::catalogueWellFormed(),
     "kSignals: in SignalId order, unique names, units and descriptions, run signals first");
-static_assert(static_cast<std::size_t>(SignalId::TrackingError) + 1 == kSignals.size(),
-              "one SignalId per signal");
+static_assert(static_cast<std::size_t>(SignalId::TwinPs) + 1 == kSignals.size(), "one SignalId per signal");
 
 }  // namespace ehss::experiment

@@ -61,8 +61,8 @@ void Recorder::onSample(const experiment::Sample& s) noexcept {
 
 void Recorder::writerLoop() {
     const std::size_t lanes = info_.supplies.size();
-    const std::size_t per = experiment::kLaneSignals.size();
-    const std::size_t cols = recordingRowWidth(lanes);
+    const std::size_t per = experiment::laneSignalCount(info_.twin);
+    const std::size_t cols = recordingRowWidth(lanes, info_.twin);
     std::vector<double> row(cols, 0.0), chunk;
     chunk.reserve(kChunkRows * cols);
     std::vector<experiment::Sample> batch(1024);
@@ -77,7 +77,7 @@ void Recorder::writerLoop() {
                 const std::size_t lane = static_cast<std::size_t>(s.lane);
                 if (lane >= lanes) continue;
                 if (lane == 0) experiment::runValues(s, row.data());
-                experiment::laneValues(s, &row[experiment::kRunSignals.size() + lane * per]);
+                experiment::laneValues(s, &row[experiment::kRunSignals.size() + lane * per], info_.twin);
                 if (lane + 1 == lanes) {
                     chunk.insert(chunk.end(), row.begin(), row.end());
                     ++pendingRows;

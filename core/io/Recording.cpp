@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <memory>
 
+#include "control/Controller.h"
+#include "experiment/ExperimentRunner.h"
 #include "experiment/SignalCatalogue.h"
 #include "io/RecordFormat.h"
 
@@ -14,15 +16,34 @@ namespace ehss::io {
 using experiment::kLaneSignals;
 using experiment::kRunSignals;
 
-int perLaneSignalCount() { return static_cast<int>(kLaneSignals.size()); }
+using experiment::kTwinLaneSignals;
+using experiment::laneSignalCount;
 
-std::size_t recordingRowWidth(std::size_t lanes) noexcept { return kRunSignals.size() + lanes * kLaneSignals.size(); }
+RecordingInfo recordingInfo(const experiment::RunnerConfig& cfg, const model::ParameterSet& params,
+                            const std::string& profile) {
+    RecordingInfo info;
+    info.experiment = cfg.experiment.id;
+    info.controller = control::controllerName(cfg.controller);
+    info.profile = profile;
+    info.sampleTime_s = params.get("control.sample_time");
+    info.experimentDuration_s = cfg.experiment.duration_s;
+    info.supplies = cfg.supplies;
+    info.params = params;
+    info.twin = cfg.twin.enabled;
+    return info;
+}
 
-void rowValues(const experiment::Sample* const* lanes, std::size_t laneCount, double* row) noexcept {
+int perLaneSignalCount(bool twin) { return static_cast<int>(laneSignalCount(twin)); }
+
+std::size_t recordingRowWidth(std::size_t lanes, bool twin) noexcept {
+    return kRunSignals.size() + lanes * laneSignalCount(twin);
+}
+
+void rowValues(const experiment::Sample* const* lanes, std::size_t laneCount, double* row, bool twin) noexcept {
     if (laneCount == 0) return;
     experiment::runValues(*lanes[0], row);
     for (std::size_t l = 0; l < laneCount; ++l) {
-        experiment::laneValues(*lanes[l], row + kRunSignals.size() + l * kLaneSignals.size());
+        experiment::laneValues(*lanes[l], row + kRunSignals.size() + l * laneSignalCount(twin), twin);
     }
 }
 
@@ -33,21 +54,25 @@ void samplesFromRow(const RecordingInfo& info, const double* row, experiment::Sa
         s.lane = static_cast<std::int32_t>(l);
         s.supply = static_cast<std::int32_t>(info.supplies[l]);
         experiment::setRunValues(row, s);
-        experiment::setLaneValues(row + kRunSignals.size() + l * kLaneSignals.size(), s);
+        experiment::setLaneValues(row + kRunSignals.size() + l * laneSignalCount(info.twin), s, info.twin);
     }
 }
 
 std::vector<std::string> recordingColumns(const RecordingInfo& info, std::vector<std::string>* units) {
     std::vector<std::string> c;
-    c.reserve(recordingRowWidth(info.supplies.size()));
+    c.reserve(recordingRowWidth(info.supplies.size(), info.twin));
     for (const auto* s : kRunSignals) {
         c.emplace_back(s->name);
         if (units) units->emplace_back(s->unit);
     }
     for (const auto k : info.supplies) {
-        for (const auto* s : kLaneSignals) {
+        auto add = [&](const experiment::SignalDef* s) {
             c.push_back(std::string(model::supplyName(k)) + "." + std::string(s->name));
             if (units) units->emplace_back(s->unit);
+        };
+        for (const auto* s : kLaneSignals) add(s);
+        if (info.twin) {
+            for (const auto* s : kTwinLaneSignals) add(s);
         }
     }
     return c;
@@ -61,6 +86,7 @@ nlohmann::json headerJson(const RecordingInfo& info, const nlohmann::json& extra
     j["profile"] = info.profile;
     j["sample_time_s"] = info.sampleTime_s;
     if (info.experimentDuration_s > 0.0) j["experiment_duration_s"] = info.experimentDuration_s;
+    if (info.twin) j["twin"] = true;
     for (const auto k : info.supplies) j["supplies"].push_back(model::supplyName(k));
     std::vector<std::string> units;
     const auto cols = recordingColumns(info, &units);
@@ -124,6 +150,10 @@ RecordingInfo infoFromHeader(const nlohmann::json& h, const std::string& src) {
                 throw std::invalid_argument("'experiment_duration_s' must be a positive number of seconds");
             }
             info.experimentDuration_s = d.get<double>();
+        }
+        if (h.contains("twin")) {
+            if (!h.at("twin").is_boolean()) throw std::invalid_argument("'twin' must be true or false");
+            info.twin = h.at("twin").get<bool>();
         }
         const auto& supplies = h.at("supplies");
         if (!supplies.is_array() || supplies.empty()) {
@@ -222,7 +252,7 @@ std::size_t writeRecording(const std::string& path, const RecordingInfo& info,
     std::unique_ptr<RecordFormat> format =
         ext == ".csv" ? makeCsvFormat(path, header, columns) : makeMatFormat(path, header, columns);
     constexpr std::size_t kChunkRows = 4096;
-    const std::size_t width = recordingRowWidth(lanes.size());
+    const std::size_t width = recordingRowWidth(lanes.size(), info.twin);
     std::vector<double> chunk(kChunkRows * width);
     std::vector<const experiment::Sample*> tick(lanes.size());
     // Flushed (for MAT: verified on disk) after every chunk, so a full disk stops the export
@@ -231,7 +261,7 @@ std::size_t writeRecording(const std::string& path, const RecordingInfo& info,
         const std::size_t n = std::min(kChunkRows, ticks - first);
         for (std::size_t i = 0; i < n; ++i) {
             for (std::size_t l = 0; l < lanes.size(); ++l) tick[l] = &lanes[l][first + i];
-            rowValues(tick.data(), tick.size(), &chunk[i * width]);
+            rowValues(tick.data(), tick.size(), &chunk[i * width], info.twin);
         }
         format->writeRows(chunk.data(), n, width);
         format->flush();

@@ -2,7 +2,8 @@
 // Recordings of a run (ehss-cli run --record FILE.csv|FILE.mat, replay, the GUI's exports):
 // every recorded signal of every lane at the control rate, one row per tick: the run's
 // signals (t_s, xd_m, xd_dot_m_s), then per supply lane "<supply>.<signal>" for each per-lane
-// signal of experiment::kSignals (SignalCatalogue.h), in that order.
+// signal of experiment::kSignals (SignalCatalogue.h), in that order, then, in a run with a
+// shadow twin (header "twin": true), the lane's twin residuals (r_x_m, ...).
 // The header (experiment, controller, profile, sample time, supplies, the full parameter set,
 // names and units, and what the writer adds: e.g. the GUI's run label, backend, parameter edits
 // and run events under "run") is JSON: a '#' comment block in CSV, the char variable
@@ -18,6 +19,10 @@
 #include "model/Parameters.h"
 #include "model/PlantParams.h"
 
+namespace ehss::experiment {
+struct RunnerConfig;
+}
+
 namespace ehss::io {
 
 struct RecordingInfo {
@@ -28,15 +33,21 @@ struct RecordingInfo {
     double experimentDuration_s = 0.0;
     std::vector<model::SupplyKind> supplies;
     model::ParameterSet params;
+    bool twin = false;  // the lanes carry shadow-twin residuals (header "twin": true)
 };
+
+// The recording of a run of cfg: its experiment, controller, sample time, duration, supplies and
+// twin, with params (the run's, the experiment's overrides applied) and the profile's text.
+RecordingInfo recordingInfo(const experiment::RunnerConfig& cfg, const model::ParameterSet& params,
+                            const std::string& profile);
 
 // Column names and units in row order for the lanes of info.
 std::vector<std::string> recordingColumns(const RecordingInfo& info, std::vector<std::string>* units = nullptr);
-int perLaneSignalCount();
-// Values in a row of that many lanes.
-std::size_t recordingRowWidth(std::size_t lanes) noexcept;
+int perLaneSignalCount(bool twin = false);
+// Values in a row of that many lanes (with twin residuals or without).
+std::size_t recordingRowWidth(std::size_t lanes, bool twin = false) noexcept;
 // One row from one sample per lane (lanes[0] gives the run's signals).
-void rowValues(const experiment::Sample* const* lanes, std::size_t laneCount, double* row) noexcept;
+void rowValues(const experiment::Sample* const* lanes, std::size_t laneCount, double* row, bool twin = false) noexcept;
 // The samples of one row: out[i] is lane i (lane, supply and the recorded signals set; tick 0).
 void samplesFromRow(const RecordingInfo& info, const double* row, experiment::Sample* out) noexcept;
 

@@ -22,7 +22,7 @@ void ResidualMonitor::reset() noexcept {
     pending_ = {};
     pendingSince_ = {};
     since_s_ = 0.0;
-    count_ = 0;
+    count_.store(0, std::memory_order_release);
     dropped_ = 0;
     stats_ = {};
 }
@@ -79,11 +79,13 @@ int ResidualMonitor::update(double t_s, const TwinSample& sample, double dt_s) n
         if (pending_[i] && t_s - pendingSince_[i] >= config_.classify_s - 1e-12) {
             pending_[i] = false;
             ++risen;
-            if (count_ == kMaxAlarms) {
+            const std::size_t n = count_.load(std::memory_order_relaxed);
+            if (n == kMaxAlarms) {
                 ++dropped_;
             } else {
-                alarms_[count_++] = {static_cast<TwinSignal>(i), pendingSince_[i], rms_[i], config_.threshold[i], mean_[i],
-                                     cause(i)};
+                alarms_[n] = {static_cast<TwinSignal>(i), pendingSince_[i], rms_[i], config_.threshold[i], mean_[i],
+                              cause(i)};
+                count_.store(n + 1, std::memory_order_release);  // published in full
             }
         }
         if (raised_[i]) {

@@ -17,7 +17,10 @@
 //   motion (x, v) off at the same command           -> valve flow gain (worn spool) or friction
 // The cause is read classify_s after the crossing (the alarm keeps the crossing time).
 // The loop thread calls update() every tick: no allocation, alarms in a fixed-size list.
+// Another thread (the GUI's drain) may read the alarms while it runs: an alarm is written in
+// full before alarmCount() (release/acquire) counts it, and never changes afterwards.
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -62,7 +65,7 @@ public:
     // One tick at time t_s; returns how many alarms rose at it.
     int update(double t_s, const TwinSample& sample, double dt_s) noexcept;
 
-    std::size_t alarmCount() const { return count_; }
+    std::size_t alarmCount() const { return count_.load(std::memory_order_acquire); }  // any thread
     const TwinAlarm& alarm(std::size_t i) const { return alarms_[i]; }
     std::uint64_t alarmsDropped() const { return dropped_; }
     const ResidualStats& stats() const { return stats_; }
@@ -78,7 +81,7 @@ private:
     std::array<double, kTwinSignals> pendingSince_{};
     double since_s_ = 0.0;
     std::array<TwinAlarm, kMaxAlarms> alarms_{};
-    std::size_t count_ = 0;
+    std::atomic<std::size_t> count_{0};
     std::uint64_t dropped_ = 0;
     ResidualStats stats_;
 };

@@ -46,6 +46,7 @@ std::size_t exportRun(const std::string& path, const RunRecord& run, const char*
     info.sampleTime_s = run.params.get("control.sample_time");
     info.experimentDuration_s = run.experiment.duration_s;
     info.params = run.params;
+    info.twin = run.twin;
     std::vector<std::span<const experiment::Sample>> lanes;
     for (int l = 0; l < store.laneCount(); ++l) {
         info.supplies.push_back(static_cast<model::SupplyKind>(store.laneSupply(l)));

@@ -46,6 +46,7 @@ struct RunRecord {
     // The full-rate recording on disk of a hardware run (ehss-lab records every rig run), or
     // empty; the store above keeps a bounded window and history only (SampleStore.h).
     std::string recordingPath;
+    bool twin = false;  // the lanes carry shadow-twin residuals (exports record them)
 
     bool hardware() const { return backend != "sim"; }
     bool hasSamples() const { return store.totalSamples() > 0; }

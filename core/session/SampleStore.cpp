@@ -34,6 +34,10 @@ constexpr Getter kEnvelope[] = {
     [](const Sample& s) { return s.urv_V; },
     [](const Sample& s) { return s.pumpFlow_m3_s; },
     [](const Sample& s) { return s.margin_Pa; },
+    [](const Sample& s) { return s.rx_m; },  // the shadow twin's residuals (0 without one)
+    [](const Sample& s) { return s.rp1_Pa; },
+    [](const Sample& s) { return s.rp2_Pa; },
+    [](const Sample& s) { return s.rps_Pa; },
 };
 
 // The offsets in [0, m) to keep of a bucket of m samples starting at each of `lanes`: the

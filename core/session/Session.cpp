@@ -82,14 +82,8 @@ Session::Session(RunRequest request) : request_(std::move(request)), url_(Backen
     if (!request_.runner.experiment.reference) throw std::invalid_argument("a run needs an experiment (none given)");
     params_ = request_.runner.experiment.applyTo(request_.runner.params);
     if (!request_.recordPath.empty()) {
-        io::RecordingInfo info;
-        info.experiment = request_.runner.experiment.id;
-        info.controller = control::controllerName(request_.runner.controller);
-        info.profile = hardware() ? "hardware " + url_.text : model::describeProfile(params_);
-        info.sampleTime_s = params_.get("control.sample_time");
-        info.experimentDuration_s = request_.runner.experiment.duration_s;
-        info.supplies = request_.runner.supplies;
-        info.params = params_;
+        const io::RecordingInfo info = io::recordingInfo(
+            request_.runner, params_, hardware() ? "hardware " + url_.text : model::describeProfile(params_));
         // A rig's recording is fed from the drain (the GUI thread, or the CLI's): it drops and
         // counts rather than hold that thread up; a batch run waits for its writer instead.
         recorder_ = std::make_unique<io::Recorder>(request_.recordPath, info,
@@ -101,6 +95,11 @@ Session::~Session() {
     if (live_) live_->stop();
     live_.reset();  // joins the loop before the supervisor goes
     if (recorder_) recorder_->closeReportingError();
+}
+
+const rig::ResidualMonitor* Session::twinMonitor(std::size_t lane) const {
+    if (!live_ || lane >= live_->runner().laneCount()) return nullptr;
+    return live_->runner().twinMonitor(lane);
 }
 
 const rig::Backend& Session::backend() const {

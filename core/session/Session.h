@@ -78,6 +78,9 @@ public:
     const experiment::LiveRun& live() const { return *live_; }
     rig::SafetySupervisor& supervisor() { return *supervisor_; }
     const rig::Backend& backend() const;  // lane 0's
+    // The residual monitor of a lane's shadow twin in a live run (nullptr: no twin, or not
+    // started); its alarms can be read while the loop runs (rig/ResidualMonitor.h).
+    const rig::ResidualMonitor* twinMonitor(std::size_t lane) const;
     // Pops what the loop pushed: every sample goes to the recording, then to consumer in
     // batches. Returns the number of samples drained.
     using SampleConsumer = std::function<void(const experiment::Sample* samples, std::size_t count)>;

@@ -40,14 +40,7 @@ int main(int argc, char** argv) {
     cfg.params.set("plant.coulomb_friction", 65.0);
     cfg.params.set("plant.load_force", 800.0);
     cfg.supplies = {model::SupplyKind::LoadSensing};
-    io::RecordingInfo info;
-    info.experiment = cfg.experiment.id;
-    info.controller = "absmc";
-    info.profile = "reference";
-    info.sampleTime_s = cfg.params.get("control.sample_time");
-    info.experimentDuration_s = cfg.experiment.duration_s;
-    info.supplies = cfg.supplies;
-    info.params = cfg.params;
+    const io::RecordingInfo info = io::recordingInfo(cfg, cfg.params, "reference");
     {
         io::Recorder rec(path, info);
         experiment::runSimulation(cfg, sim::IntegratorConfig{}, {&rec});

@@ -32,4 +32,4 @@ target_compile_definitions(tst_calibrate PRIVATE EHSS_CLI_PATH="$<TARGET_FILE:eh
 add_dependencies(tst_calibrate ehss-cli)
 # The shadow twin and its residual monitor beside a simulated rig: no residual for a perfect
 # model, faults detected within 2 s and told apart.
-ehss_add_test(NAME tst_twin SOURCES tst_twin.cpp LIBS ehss_rig LABELS core TIMEOUT 120)
+ehss_add_test(NAME tst_twin SOURCES tst_twin.cpp LIBS ehss_io LABELS core TIMEOUT 120)

@@ -37,14 +37,7 @@ void record(const std::string& path, const std::string& experiment, model::Suppl
     cfg.experiment.overrides.clear();
     for (const auto& [k, v] : kTruth) cfg.params.set(k, v);
     cfg.supplies = {supply};
-    io::RecordingInfo info;
-    info.experiment = cfg.experiment.id;
-    info.controller = "absmc";
-    info.profile = "reference";
-    info.sampleTime_s = cfg.params.get("control.sample_time");
-    info.experimentDuration_s = cfg.experiment.duration_s;
-    info.supplies = cfg.supplies;
-    info.params = cfg.params;
+    const io::RecordingInfo info = io::recordingInfo(cfg, cfg.params, "reference");
     io::Recorder rec(path, info);
     sim::IntegratorConfig ic;
     QVERIFY(experiment::runSimulation(cfg, ic, {&rec}).ok);

@@ -31,16 +31,7 @@ experiment::RunnerConfig shortRun(double duration) {
     return cfg;
 }
 
-io::RecordingInfo infoFor(const experiment::RunnerConfig& cfg) {
-    io::RecordingInfo info;
-    info.experiment = cfg.experiment.id;
-    info.controller = "absmc";
-    info.profile = "reference";
-    info.sampleTime_s = 1e-3;
-    info.supplies = cfg.supplies;
-    info.params = cfg.params;
-    return info;
-}
+io::RecordingInfo infoFor(const experiment::RunnerConfig& cfg) { return io::recordingInfo(cfg, cfg.params, "reference"); }
 
 // A hand-made recording: header JSON, column names, rows (row-major).
 void writeCsv(const std::string& path, const nlohmann::json& header, const std::vector<std::string>& cols,

@@ -75,8 +75,17 @@ private slots:
         }
     }
 
+    // With a twin (header "twin": true) each lane's residuals follow its other signals; without
+    // one (and in recordings of earlier versions) they are no columns.
+    void columnsAreTheCatalogues_data() {
+        QTest::addColumn<bool>("twin");
+        QTest::newRow("without a twin") << false;
+        QTest::newRow("with a twin") << true;
+    }
     void columnsAreTheCatalogues() {
-        const auto info = infoFor({model::SupplyKind::Fixed, model::SupplyKind::LoadSensing});
+        QFETCH(bool, twin);
+        auto info = infoFor({model::SupplyKind::Fixed, model::SupplyKind::LoadSensing});
+        info.twin = twin;
         std::vector<std::string> units;
         const auto cols = io::recordingColumns(info, &units);
         std::vector<std::string> expected, expectedUnits;
@@ -87,36 +96,52 @@ private slots:
             }
         }
         for (const auto k : info.supplies) {
-            for (const auto& d : experiment::kSignals) {
-                if (d.recorded && d.scope == SignalScope::Lane) {
-                    expected.push_back(std::string(model::supplyName(k)) + "." +
-                                       std::string(d.name));
-                    expectedUnits.emplace_back(d.unit);
+            for (const bool residuals : {false, true}) {
+                for (const auto& d : experiment::kSignals) {
+                    const bool isResidual = d.availability == experiment::SignalAvailability::TwinOnly;
+                    if (d.recorded && d.scope == SignalScope::Lane && isResidual == residuals && (twin || !residuals)) {
+                        expected.push_back(std::string(model::supplyName(k)) + "." + std::string(d.name));
+                        expectedUnits.emplace_back(d.unit);
+                    }
                 }
             }
         }
         QCOMPARE(cols, expected);
         QCOMPARE(units, expectedUnits);
-        QCOMPARE(cols.size(), io::recordingRowWidth(2));
-        // The format of existing recordings: 3 run columns, 22 per lane, pilot_J among them.
+        QCOMPARE(cols.size(), io::recordingRowWidth(2, twin));
+        // The format of existing recordings: 3 run columns, 22 per lane, pilot_J among them;
+        // a twin adds 5 (r_x_m, r_v_m_s, r_p1_Pa, r_p2_Pa, r_ps_Pa).
+        const int per = twin ? 27 : 22;
         QCOMPARE(experiment::kRunSignals.size(), std::size_t{3});
-        QCOMPARE(io::perLaneSignalCount(), 22);
-        QCOMPARE(cols[3 + 22 + 17], std::string("load_sensing.pilot_J"));
-        // The header lists the same names and units.
+        QCOMPARE(io::perLaneSignalCount(twin), per);
+        QCOMPARE(cols[3 + per + 17], std::string("load_sensing.pilot_J"));
+        if (twin) {
+            QCOMPARE(cols[3 + 22], std::string("fixed.r_x_m"));
+            QCOMPARE(cols[3 + per + 26], std::string("load_sensing.r_ps_Pa"));
+        }
+        // The header lists the same names and units, and says whether the run had a twin.
         const auto h = io::headerJson(info);
         QCOMPARE(h.at("signals").size(), cols.size());
         for (std::size_t i = 0; i < cols.size(); ++i) {
             QCOMPARE(h["signals"][i]["name"].get<std::string>(), cols[i]);
             QCOMPARE(h["signals"][i]["unit"].get<std::string>(), units[i]);
         }
-        // A derived signal (e = x - x_d) is no column.
-        for (const auto& c : cols) QVERIFY2(c.find("e_m") == std::string::npos, c.c_str());
+        QCOMPARE(h.value("twin", false), twin);
+        QCOMPARE(io::infoFromHeader(h, "header").twin, twin);
+        // Derived signals (e = x - x_d, the twin's traces) are no columns.
+        for (const auto& c : cols) {
+            QVERIFY2(c.find("e_m") == std::string::npos && c.find("twin_") == std::string::npos, c.c_str());
+        }
     }
 
-    // Every recorded signal: written into a row by its getter, read back by its setter.
+    // Every recorded signal: written into a row by its getter, read back by its setter; the
+    // residuals only in a recording with a twin (else they read back as 0).
+    void rowRoundTrip_data() { columnsAreTheCatalogues_data(); }
     void rowRoundTrip() {
-        const auto info = infoFor(
+        QFETCH(bool, twin);
+        auto info = infoFor(
             {model::SupplyKind::Fixed, model::SupplyKind::Vspc, model::SupplyKind::LoadSensing});
+        info.twin = twin;
         std::vector<Sample> in;
         for (int l = 0; l < 3; ++l)
             in.push_back(distinctSample(l, static_cast<int>(info.supplies[l]), 7));
@@ -126,21 +151,31 @@ private slots:
             in[l].xdDot_m_s = in[0].xdDot_m_s;
         }
         const Sample* lanes[] = {&in[0], &in[1], &in[2]};
-        std::vector<double> row(io::recordingRowWidth(3));
-        io::rowValues(lanes, 3, row.data());
+        std::vector<double> row(io::recordingRowWidth(3, twin));
+        io::rowValues(lanes, 3, row.data(), twin);
         std::vector<Sample> out(3);
         io::samplesFromRow(info, row.data(), out.data());
         for (int l = 0; l < 3; ++l) {
             QCOMPARE(out[l].lane, l);
             QCOMPARE(out[l].supply, static_cast<int>(info.supplies[l]));
             for (const auto& d : experiment::kSignals) {
-                QVERIFY2(d.get(out[l]) == d.get(in[l]), std::string(d.name).c_str());
+                const bool residual = d.recorded && d.availability == experiment::SignalAvailability::TwinOnly;
+                if (residual && !twin) {
+                    QVERIFY2(d.get(out[l]) == 0.0, std::string(d.name).c_str());
+                } else if (!d.recorded && d.availability == experiment::SignalAvailability::TwinOnly && !twin) {
+                    continue;  // a twin trace of a recording without a twin: the measured value
+                } else {
+                    QVERIFY2(d.get(out[l]) == d.get(in[l]), std::string(d.name).c_str());
+                }
             }
         }
         // The setters write distinct fields: each value read back is the one written for it.
         std::set<double> seen;
         for (const auto* d : experiment::kLaneSignals) seen.insert(d->get(out[1]));
-        QCOMPARE(seen.size(), experiment::kLaneSignals.size());
+        if (twin) {
+            for (const auto* d : experiment::kTwinLaneSignals) seen.insert(d->get(out[1]));
+        }
+        QCOMPARE(seen.size(), experiment::laneSignalCount(twin));
     }
 
     void flagsThatAreNoBitPatternReadAsNone() {
@@ -184,15 +219,20 @@ private slots:
     void writeRecordingReadsBack_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<double>("tolerance");
-        QTest::newRow("csv (%.9g)") << "w.csv" << 5e-9;
-        QTest::newRow("mat (binary doubles)") << "w.mat" << 0.0;
+        QTest::addColumn<bool>("twin");
+        QTest::newRow("csv (%.9g)") << "w.csv" << 5e-9 << false;
+        QTest::newRow("mat (binary doubles)") << "w.mat" << 0.0 << false;
+        QTest::newRow("csv with twin residuals") << "w.csv" << 5e-9 << true;
+        QTest::newRow("mat with twin residuals") << "w.mat" << 0.0 << true;
     }
     void writeRecordingReadsBack() {
         QFETCH(QString, file);
         QFETCH(double, tolerance);
+        QFETCH(bool, twin);
         QTemporaryDir dir;
         const std::string path = dir.filePath(file).toStdString();
         auto info = infoFor({model::SupplyKind::Vspc, model::SupplyKind::LoadSensing});
+        info.twin = twin;
         std::vector<std::vector<Sample>> lanes(2);
         for (std::size_t k = 0; k < 5000; ++k) {
             for (int l = 0; l < 2; ++l)
@@ -212,7 +252,10 @@ private slots:
         const auto rec = io::readRecordingSamples(path, [&](std::span<const Sample> got) {
             for (std::size_t l = 0; l < got.size(); ++l) {
                 const Sample& want = lanes[l][ticks];
-                for (const auto* d : experiment::kLaneSignals) {
+                std::vector<const experiment::SignalDef*> recorded(experiment::kLaneSignals.begin(),
+                                                                   experiment::kLaneSignals.end());
+                if (twin) recorded.insert(recorded.end(), experiment::kTwinLaneSignals.begin(), experiment::kTwinLaneSignals.end());
+                for (const auto* d : recorded) {
                     if (!near(d->get(got[l]), d->get(want), tolerance) && equal) {
                         equal = false;
                         firstDiff = std::string(d->name) + " lane " + std::to_string(l) + " tick " +

@@ -8,6 +8,13 @@
 #include <functional>
 #include <numbers>
 
+#include <QTemporaryDir>
+
+#include "experiment/Experiment.h"
+#include "experiment/ExperimentRunner.h"
+#include "experiment/SignalCatalogue.h"
+#include "io/Recorder.h"
+#include "io/Recording.h"
 #include "rig/ResidualMonitor.h"
 #include "rig/ShadowTwin.h"
 #include "rig/SimulatedBackend.h"
@@ -126,6 +133,56 @@ private slots:
         QVERIFY2(a->t_s >= 5.0 && a->t_s < 7.0, qPrintable(QString::number(a->t_s)));
         QVERIFY2(QString(a->cause).contains(cause), a->cause);
         for (const auto& other : o.alarms) QVERIFY(other.t_s >= 5.0);  // nothing before the fault
+    }
+
+    // A run with a twin carries the residuals in its samples (flag kSampleTwin on every tick: the
+    // twin is anchored at start()'s read) and records them: the recording's header says "twin": true, each lane has the
+    // r_* columns, and they read back as written (the twin of a simulated lane: about 0).
+    void twinRunRecordsItsResiduals() {
+        QTemporaryDir dir;
+        const std::string path = dir.filePath("twin.csv").toStdString();
+        experiment::RunnerConfig cfg;
+        cfg.experiment = experiment::makeBuiltinExperiment("harmonic");
+        cfg.experiment.duration_s = 2.0;
+        cfg.params = cfg.experiment.applyTo(model::ParameterSet{});
+        cfg.experiment.overrides.clear();
+        cfg.supplies = {model::SupplyKind::Vspc, model::SupplyKind::LoadSensing};
+        cfg.twin.enabled = true;
+        struct Collect : experiment::SampleSink {
+            std::size_t twinTicks = 0, ticks = 0;
+            double maxP1 = 0.0;
+            void onSample(const experiment::Sample& s) noexcept override {
+                ++ticks;
+                if (s.flags & experiment::kSampleTwin) ++twinTicks;
+                maxP1 = std::max(maxP1, std::abs(s.rp1_Pa));
+            }
+        } collect;
+        {
+            io::Recorder rec(path, io::recordingInfo(cfg, cfg.params, "reference"));
+            const auto res = experiment::runSimulation(cfg, sim::IntegratorConfig{}, {&rec, &collect});
+            QVERIFY2(res.ok, res.error.c_str());
+            QVERIFY(res.lanes[1].twin);
+            rec.close();
+        }
+        QCOMPARE(collect.ticks, std::size_t{2 * 2000});
+        QCOMPARE(collect.twinTicks, collect.ticks);
+        QVERIFY2(collect.maxP1 < 1.0, qPrintable(QString::number(collect.maxP1)));
+        std::size_t rows = 0, flagged = 0;
+        double maxPs = 0.0;
+        const auto r = io::readRecordingSamples(path, [&](std::span<const experiment::Sample> lanes) {
+            ++rows;
+            for (const auto& s : lanes) {
+                if (s.flags & experiment::kSampleTwin) ++flagged;
+                maxPs = std::max(maxPs, std::abs(s.rps_Pa));
+            }
+        });
+        QVERIFY(r.info.twin);
+        QVERIFY(r.header.at("twin").get<bool>());
+        QCOMPARE(r.columns.size(), io::recordingRowWidth(2, true));
+        QVERIFY(std::find(r.columns.begin(), r.columns.end(), "load_sensing.r_ps_Pa") != r.columns.end());
+        QCOMPARE(rows, std::size_t{2000});
+        QCOMPARE(flagged, std::size_t{2 * 2000});
+        QVERIFY(maxPs < 1.0);
     }
 };
 

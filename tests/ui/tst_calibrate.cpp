@@ -48,13 +48,7 @@ QString recordTruth(const QString& path) {
     cfg.experiment.overrides.clear();
     cfg.params.set("plant.bulk_modulus", kTrueBeta_Pa);
     cfg.supplies = {model::SupplyKind::LoadSensing};
-    io::RecordingInfo info;
-    info.experiment = cfg.experiment.id;
-    info.controller = "absmc";
-    info.profile = "reference";
-    info.sampleTime_s = 1e-3;
-    info.supplies = cfg.supplies;
-    info.params = cfg.params;
+    const io::RecordingInfo info = io::recordingInfo(cfg, cfg.params, "reference");
     io::Recorder rec(path.toStdString(), info);
     const auto res = experiment::runSimulation(cfg, sim::IntegratorConfig{}, {&rec});
     rec.close();
