@@ -58,8 +58,8 @@ const char* ResidualMonitor::cause(std::size_t s) const noexcept {
 }
 
 int ResidualMonitor::update(double t_s, const TwinSample& sample, double dt_s) noexcept {
-    if (!sample.valid) {
-        since_s_ = 0.0;
+    if (!sample.valid) {  // no residual: an irregular tick is skipped, a re-anchor settles again
+        if (sample.reanchored) since_s_ = 0.0;
         return 0;
     }
     since_s_ += dt_s;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "model/PhysicalLoadSensingPump.h"
 #include "model/PlantProfile.h"
@@ -16,12 +18,17 @@ const char* twinSignalName(TwinSignal s) {
 
 ShadowTwin::ShadowTwin(const TwinConfig& config) : config_(config) {
     config_.params.validate();
-    if (!(config_.pressureCorrection_s > 0.0) || !std::isfinite(config_.pressureCorrection_s)) {
-        throw std::invalid_argument("twin pressure correction = " + model::formatValue(config_.pressureCorrection_s) +
-                                    " s is out of range; allowed (0, inf) s");
+    for (const auto& [name, value] : {std::pair{"pressure", config_.pressureCorrection_s},
+                                      std::pair{"position", config_.positionCorrection_s}}) {
+        if (!(value > 0.0) || !std::isfinite(value)) {
+            throw std::invalid_argument(std::string("twin ") + name + " correction = " + model::formatValue(value) +
+                                        " s is out of range; allowed (0, inf) s");
+        }
     }
     const double ts = config_.params.get("control.sample_time");
+    sampleTime_s_ = ts;
     correctionGain_ = std::min(1.0, ts / config_.pressureCorrection_s);
+    positionGain_ = std::min(1.0, ts / config_.positionCorrection_s);
     system_ = std::make_unique<model::HydraulicSystem>(
         model::truePlantParams(config_.params),
         model::makeSupply(config_.supply, model::SupplyParams::fromSet(config_.params)),
@@ -59,6 +66,8 @@ void ShadowTwin::reset(const model::Measurement& y) noexcept {
     havePending_ = false;
     setInputs(inEffect_);
     anchored_ = true;
+    lastSeen_s_ = y.t_s;
+    lastRegular_ = false;
 }
 
 void ShadowTwin::command(const model::ActuatorCommands& cmd) noexcept {
@@ -75,8 +84,14 @@ TwinSample ShadowTwin::observe(const model::Measurement& y) noexcept {
     TwinSample out;
     if (!anchored_) {
         reset(y);
+        out.reanchored = true;
         return out;
     }
+    const double interval = y.t_s - lastSeen_s_;
+    const bool regular = std::abs(interval - sampleTime_s_) <= 0.5 * sampleTime_s_;
+    const bool residuals = regular && lastRegular_;
+    lastSeen_s_ = y.t_s;
+    lastRegular_ = regular;
     bool ok = true;
     if (y.t_s > integrator_->time()) ok = integrator_->advanceTo(y.t_s).ok;
     const auto x = integrator_->state();
@@ -85,16 +100,17 @@ TwinSample ShadowTwin::observe(const model::Measurement& y) noexcept {
     ok = ok && std::all_of(predicted.begin(), predicted.end(), [](double v) { return std::isfinite(v); });
     if (!ok) {
         reset(y);
+        out.reanchored = true;
         return out;
     }
     const std::array<double, kTwinSignals> measured{y.position_m, y.velocity_m_s, y.p1_Pa, y.p2_Pa, y.ps_Pa};
-    out.valid = true;
+    out.valid = residuals;
     out.predicted = predicted;
-    for (std::size_t i = 0; i < kTwinSignals; ++i) out.residual[i] = measured[i] - predicted[i];
-    // Anchor: the mechanics from the rig, the pressures the twin's own, corrected slowly.
+    for (std::size_t i = 0; i < kTwinSignals; ++i) out.residual[i] = residuals ? measured[i] - predicted[i] : 0.0;
+    // Anchor: the velocity from the rig, position and pressures the twin's own, corrected slowly.
     std::copy(x.begin(), x.end(), state_.begin());
     const double stroke = system_->plantParams().stroke;
-    state_[model::kX] = std::clamp(y.position_m, 0.0, stroke);
+    state_[model::kX] = std::clamp(state_[model::kX] + positionGain_ * (y.position_m - state_[model::kX]), 0.0, stroke);
     state_[model::kV] = y.velocity_m_s;
     const double gain = correctionGain_;  // looked up once: observe() runs every tick
     const auto ps = static_cast<std::size_t>(model::kSupplyStates + system_->supply().pressureIndex());

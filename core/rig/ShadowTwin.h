@@ -3,12 +3,17 @@
 // the valve command chain and the integrator of the simulated backend) driven tick by tick by
 // the commands written to the rig, beside it, and compared with what the rig measures.
 //
-// Anchoring (documented choice): at every tick the twin takes the measured position and
-// velocity as its own (the mechanics cannot drift: the cylinder integrates flow), while its
-// chamber and supply pressures are its own, pulled toward the measured ones by a first-order
-// correction of gain L = 1 / pressureCorrection_s (a Luenberger correction on the pressures
-// only: the twin neither drifts with the noise a closed valve integrates nor copies the
-// measurement; a fault faster than pressureCorrection_s shows in full). From that state it
+// Anchoring (documented choice): at every tick the twin takes the measured velocity as its own
+// (the mechanics cannot drift: the cylinder integrates flow, and friction and load act on the
+// measured motion), while its position and its chamber and supply pressures are its own, pulled
+// toward the measured ones by first-order corrections of gain L = Ts / positionCorrection_s and
+// Ts / pressureCorrection_s per tick (Luenberger corrections: the twin neither drifts with the
+// noise a closed valve integrates nor copies the measurement; a fault faster than the
+// correction shows in full: a transmitter offset is a residual that decays with that time
+// constant). The twin's position is thus the integral of the measured velocity, held to the
+// measured position over positionCorrection_s: a position transmitter offset or gain error
+// shows, while the rig's sampling-time jitter (a reply sampled a few milliseconds from its
+// time stamp) costs only v times the jitter, once, instead of accumulating. From that state it
 // integrates to the next measurement's time with the commands in effect, and the residuals are
 // r = measured - predicted for x, v, p1, p2 and ps.
 //
@@ -41,11 +46,15 @@ struct TwinConfig {
     model::SupplyKind supply = model::SupplyKind::LoadSensing;
     bool hardware = true;  // commands act from the next read (see above); false: at once
     double pressureCorrection_s = 2.0;  // time constant of the pressure correction
+    double positionCorrection_s = 1.0;  // time constant of the position correction
     int rk4Substeps = 5;
 };
 
 struct TwinSample {
-    bool valid = false;  // false before the first prediction
+    // false: no residual at this tick: the twin was (re-)anchored (reanchored), or the tick
+    // was irregular (see ShadowTwin::observe).
+    bool valid = false;
+    bool reanchored = false;
     std::array<double, kTwinSignals> predicted{}, residual{};  // residual = measured - predicted
 };
 
@@ -57,7 +66,11 @@ public:
     void reset(const model::Measurement& y) noexcept;
     // The measurement of this tick (at y.t_s): the twin integrates from its last anchor to y.t_s
     // with the commands in effect, the residuals are taken, then it anchors at y. A solver
-    // failure re-anchors without residuals.
+    // failure re-anchors without residuals. Irregular ticks give no residual (valid = false)
+    // but anchor as usual: a measurement taken more than half a sample time off the nominal
+    // period after the previous one, and the one after it. A loop that stalled reads a sample
+    // the rig took before the stall, stamped with the time after it: its position is then off
+    // by v times the stall, which is timing, not a plant mismatch.
     TwinSample observe(const model::Measurement& y) noexcept;
     // The command written this tick.
     void command(const model::ActuatorCommands& cmd) noexcept;
@@ -71,12 +84,15 @@ private:
 
     TwinConfig config_;
     double correctionGain_ = 0.0;  // per tick: sample time / pressureCorrection_s, at most 1
+    double positionGain_ = 0.0;    // per tick: sample time / positionCorrection_s, at most 1
     std::unique_ptr<model::HydraulicSystem> system_;
     std::unique_ptr<sim::Integrator> integrator_;
     model::ValveActuator valve_;
     std::vector<double> state_, quad_;
     model::ActuatorCommands inEffect_{0.0, 0.0, false}, pending_{0.0, 0.0, false};
     bool anchored_ = false, havePending_ = false;
+    double sampleTime_s_ = 1e-3, lastSeen_s_ = 0.0;
+    bool lastRegular_ = false;  // the previous interval was regular
 };
 
 }  // namespace ehss::rig

@@ -135,8 +135,9 @@ private slots:
         for (const auto& other : o.alarms) QVERIFY(other.t_s >= 5.0);  // nothing before the fault
     }
 
-    // A run with a twin carries the residuals in its samples (flag kSampleTwin on every tick: the
-    // twin is anchored at start()'s read) and records them: the recording's header says "twin": true, each lane has the
+    // A run with a twin carries the residuals in its samples (flag kSampleTwin on every tick but
+    // the first two of a lane: tick 0 reads at the time of start()'s anchoring read, an
+    // irregular interval, and the next one follows an irregular one) and records them: the recording's header says "twin": true, each lane has the
     // r_* columns, and they read back as written (the twin of a simulated lane: about 0).
     void twinRunRecordsItsResiduals() {
         QTemporaryDir dir;
@@ -165,7 +166,7 @@ private slots:
             rec.close();
         }
         QCOMPARE(collect.ticks, std::size_t{2 * 2000});
-        QCOMPARE(collect.twinTicks, collect.ticks);
+        QCOMPARE(collect.twinTicks, collect.ticks - 2 * 2);
         QVERIFY2(collect.maxP1 < 1.0, qPrintable(QString::number(collect.maxP1)));
         std::size_t rows = 0, flagged = 0;
         double maxPs = 0.0;
@@ -181,7 +182,7 @@ private slots:
         QCOMPARE(r.columns.size(), io::recordingRowWidth(2, true));
         QVERIFY(std::find(r.columns.begin(), r.columns.end(), "load_sensing.r_ps_Pa") != r.columns.end());
         QCOMPARE(rows, std::size_t{2000});
-        QCOMPARE(flagged, std::size_t{2 * 2000});
+        QCOMPARE(flagged, std::size_t{2 * 1998});
         QVERIFY(maxPs < 1.0);
     }
 };
