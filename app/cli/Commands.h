@@ -10,4 +10,5 @@ int runMerge(Args& args);         // SweepCommand.cpp
 int runReplay(Args& args);        // ReplayCommand.cpp
 int runPaper(Args& args);         // PaperCommand.cpp
 int runFit(Args& args);           // FitCommand.cpp
+int runTwinBaseline(Args& args);  // TwinBaselineCommand.cpp
 }  // namespace ehss::cli

@@ -31,6 +31,8 @@ constexpr Command kCommands[] = {
     {"merge", "merge FILES...", "merge the JSON of sharded sweeps", ehss::cli::runMerge},
     {"replay", "replay FILE", "paper-style energies from a 'run --record' file", ehss::cli::runReplay},
     {"fit", "fit RECORDING... --fit KEY", "fit plant parameters to recordings (rig calibration)", ehss::cli::runFit},
+    {"twin-baseline", "twin-baseline RECORDING...", "shadow-twin alarm thresholds from clean recordings",
+     ehss::cli::runTwinBaseline},
     {"paper", "paper [--json]", "the paper's figures beside simulated ones (both profiles)", ehss::cli::runPaper},
 };
 

@@ -33,3 +33,8 @@ add_dependencies(tst_calibrate ehss-cli)
 # The shadow twin and its residual monitor beside a simulated rig: no residual for a perfect
 # model, faults detected within 2 s and told apart.
 ehss_add_test(NAME tst_twin SOURCES tst_twin.cpp LIBS ehss_rig LABELS core TIMEOUT 120)
+# The twin baseline: known answers on simulated recordings, ehss-cli twin-baseline end to end
+# (record, baseline, a run with it raises no alarm) and its bad input.
+ehss_add_test(NAME tst_twin_baseline SOURCES tst_twin_baseline.cpp LIBS ehss_calibrate LABELS core TIMEOUT 300)
+target_compile_definitions(tst_twin_baseline PRIVATE EHSS_CLI_PATH="$<TARGET_FILE:ehss-cli>")
+add_dependencies(tst_twin_baseline ehss-cli)
