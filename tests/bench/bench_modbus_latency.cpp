@@ -1,15 +1,26 @@
 // Modbus loop benchmark against ehss-virtual-rig on loopback (a benchmark, not a test: it
 // reports figures and targets and only fails if a loop cannot run).
 //
-// Two loops, one after the other, in the same run and against the same rig process:
+// Three loops, one after the other, in the same run (the first two against the same rig process):
+//   minimal  the reference: a bare libmodbus client, clock_nanosleep to absolute 1 ms deadlines,
+//            one modbus_write_and_read_registers (FC23) of the same blocks per tick;
 //   app      the application's loop: LiveRun (1 kHz, absolute deadlines) ticking an
 //            ExperimentRunner on the harmonic experiment through ModbusBackend, with the
 //            SafetySupervisor in the tick path - exactly what `ehss-cli run --backend` does;
-//   minimal  the reference: a bare libmodbus client, clock_nanosleep to absolute 1 ms deadlines,
-//            one modbus_write_and_read_registers (FC23) of the same blocks per tick.
-// Both report wake-up lateness p50/p99/p99.9/max, round-trip time, overruns (a tick ending after
-// the next deadline) and skipped ticks. Targets: app p50 and p99 (lateness and round trip)
-// within 1.5x the minimal loop's, zero safety trips caused by stalls.
+//   app+twin the app loop with the shadow twin (RunnerConfig::twin.enabled, `run --twin`).
+// Each reports wake-up lateness p50/p99/p99.9/max, round-trip time, overruns (a tick ending after
+// the next deadline) and skipped ticks. The app loops also report their tick time, measured
+// around the backend (LiveRun does not time its ticks): from the start of the lane's read to its
+// sample reaching the sinks, and the loop's own compute, that minus the time spent inside the
+// backend's read() and write() (write() holds the FC23 transaction; read() returns what it
+// fetched): supervisor, reference, controller, twin, sample. The app+twin loop gets a rig of its
+// own (when the bench starts the rig), so it starts from rest as the app loop does, without an
+// approach. The tick time is mostly the round trip, whose median moves by tens of microseconds
+// from run to run (load, the phase against the rig's own 1 kHz loop), so what the twin adds is
+// taken from the compute: its mean with the twin minus without, in percent of the app loop's
+// median tick (the measured medians are reported beside it). Targets: app p50 and p99
+// (lateness and round trip) within 1.5x the minimal loop's, zero safety trips caused by stalls;
+// the twin adds less than 20 % to the median tick, with no overrun.
 //
 // usage: bench_modbus_latency [--duration S] [--rig PATH | --url modbus://HOST:PORT] [--no-rt] [--json]
 #include <pthread.h>
@@ -30,10 +41,12 @@
 #include <ctime>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "experiment/LiveRun.h"
+#include "experiment/Sample.h"
 #include "session/BackendFactory.h"
 #include "rig/DurationHistogram.h"
 #include "rig/ModbusBackend.h"
@@ -59,6 +72,7 @@ void sleepUntilNs(std::int64_t t) {
 
 struct LoopFigures {
     rig::DurationHistogram::Stats lateness, roundTrip;
+    rig::DurationHistogram::Stats tick, compute;  // the app loops only (see above)
     std::uint64_t ticks = 0, skipped = 0, overruns = 0, failures = 0, trips = 0, held = 0;
     std::string tripText;
     bool fifo = false;  // SCHED_FIFO granted
@@ -104,8 +118,51 @@ struct Rig {
     }
 };
 
-LoopFigures runAppLoop(const std::string& url, double duration_s, bool rt) {
+// The app loop's tick time: the backend, wrapped, stamps the start of each read (the tick's
+// first backend call) and sums the time inside read() and write(); a sink, called when the tick
+// hands its sample out, records the tick and the tick without that backend time. One lane, and
+// every call on the loop thread, so plain members suffice.
+class TickTimer final : public rig::Backend, public experiment::SampleSink {
+public:
+    explicit TickTimer(std::unique_ptr<rig::Backend> inner) : inner_(std::move(inner)) {}
+    std::string name() const override { return inner_->name(); }
+    bool isSimulated() const override { return inner_->isSimulated(); }
+    rig::BackendState state() const override { return inner_->state(); }
+    void activate() override { inner_->activate(); }
+    void deactivate() override { inner_->deactivate(); }
+    rig::IoStatus read(double t_s, model::Measurement& out) noexcept override {
+        tickStart_ns_ = nowNs();
+        const rig::IoStatus st = inner_->read(t_s, out);
+        io_ns_ = nowNs() - tickStart_ns_;
+        return st;
+    }
+    rig::IoStatus write(const model::ActuatorCommands& cmd) noexcept override {
+        const std::int64_t t0 = nowNs();
+        const rig::IoStatus st = inner_->write(cmd);
+        io_ns_ += nowNs() - t0;
+        return st;
+    }
+    const char* lastError() const noexcept override { return inner_->lastError(); }
+    void setParameters(const model::ParameterSet& p) noexcept override { inner_->setParameters(p); }
+    bool linkStats(rig::LinkStats& out) const noexcept override { return inner_->linkStats(out); }
+
+    void onSample(const experiment::Sample&) noexcept override {
+        const std::int64_t tick = nowNs() - tickStart_ns_;
+        tick_.record(tick);
+        compute_.record(tick - io_ns_);
+    }
+    const rig::DurationHistogram& tick() const { return tick_; }
+    const rig::DurationHistogram& compute() const { return compute_; }
+
+private:
+    std::unique_ptr<rig::Backend> inner_;
+    std::int64_t tickStart_ns_ = 0, io_ns_ = 0;
+    rig::DurationHistogram tick_, compute_;
+};
+
+LoopFigures runAppLoop(const std::string& url, double duration_s, bool rt, bool twin) {
     experiment::RunnerConfig cfg;
+    cfg.twin.enabled = twin;
     cfg.experiment = experiment::makeBuiltinExperiment("harmonic");
     cfg.experiment.duration_s = duration_s;
     cfg.supplies = {model::SupplyKind::LoadSensing};
@@ -115,9 +172,13 @@ LoopFigures runAppLoop(const std::string& url, double duration_s, bool rt) {
     bo.params = cfg.experiment.applyTo(cfg.params);
     auto backends = session::makeBackends(bo);
     auto* modbus = dynamic_cast<rig::ModbusBackend*>(backends.front().get());
+    auto timed = std::make_unique<TickTimer>(std::move(backends.front()));
+    TickTimer* timer = timed.get();
+    backends.front() = std::move(timed);
     rig::SafetySupervisor supervisor(session::safetyLimitsFor(bo));
     auto runner = std::make_unique<experiment::ExperimentRunner>(cfg, std::move(backends));
     runner->setTickGuard(&supervisor);
+    runner->addSink(timer);
     experiment::LiveRunConfig lc;
     lc.realtimePriority = rt;
     lc.lockMemory = rt;
@@ -134,6 +195,8 @@ LoopFigures runAppLoop(const std::string& url, double duration_s, bool rt) {
     LoopFigures f;
     f.lateness = {st.lateness.count, st.lateness.p50_s, st.lateness.p99_s, st.lateness.p999_s, st.lateness.max_s, 0.0};
     f.roundTrip = ms.roundTrip;
+    f.tick = timer->tick().stats();
+    f.compute = timer->compute().stats();
     f.ticks = st.ticksDone;
     f.skipped = st.ticksSkipped;
     f.overruns = st.overruns;
@@ -200,10 +263,20 @@ nlohmann::json toJson(const LoopFigures& f) {
     auto h = [](const rig::DurationHistogram::Stats& s) {
         return nlohmann::json{{"p50_s", s.p50_s}, {"p99_s", s.p99_s}, {"p999_s", s.p999_s}, {"max_s", s.max_s}};
     };
-    return {{"lateness", h(f.lateness)}, {"round_trip", h(f.roundTrip)}, {"ticks", f.ticks},
+    auto hm = [&](const rig::DurationHistogram::Stats& s) {
+        nlohmann::json j = h(s);
+        j["mean_s"] = s.mean_s;
+        return j;
+    };
+    nlohmann::json j{{"lateness", h(f.lateness)}, {"round_trip", h(f.roundTrip)}, {"ticks", f.ticks},
             {"skipped", f.skipped},      {"overruns", f.overruns},        {"failed_transactions", f.failures},
             {"safety_trips", f.trips},   {"held_ticks", f.held},          {"trip", f.tripText},
             {"sched_fifo", f.fifo}};
+    if (f.tick.count > 0) {
+        j["tick_time"] = hm(f.tick);
+        j["tick_compute"] = hm(f.compute);
+    }
+    return j;
 }
 
 void printRow(const char* name, const LoopFigures& f) {
@@ -257,15 +330,36 @@ int main(int argc, char** argv) {
         }
         std::fprintf(stderr, "bench: %s, %.1f s per loop, real-time %s\n", url.c_str(), duration, rt ? "requested" : "off");
         const LoopFigures minimal = runMinimalLoop(port, duration, rt);
-        const LoopFigures app = runAppLoop(url, duration, rt);
+        const LoopFigures app = runAppLoop(url, duration, rt, false);
+        std::string twinUrl = url;
+        if (rig) {  // a fresh rig: at rest, as the app loop found its own
+            rig.reset();
+            rig = std::make_unique<Rig>(rigPath);
+            twinUrl = "modbus://127.0.0.1:" + std::to_string(rig->port);
+        }
+        const LoopFigures twin = runAppLoop(twinUrl, duration, rt, true);
         const auto ratio = [](double a, double b) { return b > 0 ? a / b : std::nan(""); };
         const double rLate50 = ratio(app.lateness.p50_s, minimal.lateness.p50_s);
         const double rLate99 = ratio(app.lateness.p99_s, minimal.lateness.p99_s);
         const double rRtt50 = ratio(app.roundTrip.p50_s, minimal.roundTrip.p50_s);
         const double rRtt99 = ratio(app.roundTrip.p99_s, minimal.roundTrip.p99_s);
         const bool met = rLate50 <= 1.5 && rLate99 <= 1.5 && rRtt50 <= 1.5 && rRtt99 <= 1.5 && app.trips == 0;
+        // What the twin adds: its compute per tick (means: the p50 bins are 1 us wide), in
+        // percent of the app loop's median tick; and the measured medians, for comparison.
+        const auto change = [&](double withTwin, double without) { return 100.0 * (ratio(withTwin, without) - 1.0); };
+        const double addedCompute_s = twin.compute.mean_s - app.compute.mean_s;
+        const double addedOfTick = 100.0 * ratio(addedCompute_s, app.tick.p50_s);
+        const double tickChange50 = change(twin.tick.p50_s, app.tick.p50_s);
+        const double computeChangeMean = change(twin.compute.mean_s, app.compute.mean_s);
+        const bool twinMet = addedOfTick < 20.0 && twin.overruns == 0;
         if (json) {
             nlohmann::json j{{"url", url}, {"duration_s", duration}, {"app", toJson(app)}, {"minimal", toJson(minimal)},
+                             {"app_twin", toJson(twin)},
+                             {"twin_added", {{"compute_mean_s", addedCompute_s},
+                                             {"percent_of_app_median_tick", addedOfTick},
+                                             {"median_tick_change_percent", tickChange50},
+                                             {"mean_compute_change_percent", computeChangeMean}}},
+                             {"twin_target_met", twinMet},
                              {"ratio_app_to_minimal", {{"lateness_p50", rLate50}, {"lateness_p99", rLate99},
                                                        {"round_trip_p50", rRtt50}, {"round_trip_p99", rRtt99}}},
                              {"targets_met", met}};
@@ -276,6 +370,7 @@ int main(int argc, char** argv) {
                         "round trip ms p50/p99/p99.9/max", "ticks", "skipped", "overrun", "failed", "trips");
             printRow("minimal", minimal);
             printRow("app", app);
+            printRow("app+twin", twin);
             std::printf("app / minimal: lateness p50 %.2fx p99 %.2fx, round trip p50 %.2fx p99 %.2fx (target <= 1.5x)\n",
                         rLate50, rLate99, rRtt50, rRtt99);
             std::printf("safety trips in the app loop: %llu (held-over failed transactions: %llu)%s%s\n",
@@ -284,6 +379,19 @@ int main(int argc, char** argv) {
             std::printf("SCHED_FIFO: minimal %s, app %s\n", minimal.fifo ? "granted" : "not granted",
                         app.fifo ? "granted" : "not granted");
             std::printf("targets %s\n", met ? "met" : "NOT met");
+            std::printf("%-8s %31s | %31s\n", "", "tick time us p50/p99/max/mean", "compute us p50/p99/max/mean");
+            for (const auto& [name, f] : {std::pair<const char*, const LoopFigures&>{"app", app}, {"app+twin", twin}}) {
+                std::printf("%-8s %7.1f %7.1f %7.1f %7.1f | %7.1f %7.1f %7.1f %7.1f\n", name, f.tick.p50_s * 1e6,
+                            f.tick.p99_s * 1e6, f.tick.max_s * 1e6, f.tick.mean_s * 1e6, f.compute.p50_s * 1e6,
+                            f.compute.p99_s * 1e6, f.compute.max_s * 1e6, f.compute.mean_s * 1e6);
+            }
+            std::printf("twin adds %.2f us of compute per tick (mean %.2f -> %.2f us, %+.0f %%) = %.1f %% of the app's "
+                        "median tick of %.1f us (measured median ticks %.1f -> %.1f us, %+.1f %%: the round trip's spread)\n",
+                        addedCompute_s * 1e6, app.compute.mean_s * 1e6, twin.compute.mean_s * 1e6, computeChangeMean,
+                        addedOfTick, app.tick.p50_s * 1e6, app.tick.p50_s * 1e6, twin.tick.p50_s * 1e6, tickChange50);
+            std::printf("overruns: app %llu, app+twin %llu; twin target (< 20 %% added to the median tick, no overrun) %s\n",
+                        static_cast<unsigned long long>(app.overruns), static_cast<unsigned long long>(twin.overruns),
+                        twinMet ? "met" : "NOT met");
         }
         return 0;
     } catch (const std::exception& e) {
