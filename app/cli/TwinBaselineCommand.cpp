@@ -19,8 +19,10 @@ namespace ehss::cli {
 namespace {
 
 constexpr const char* kHelp =
-    "usage: ehss-cli twin-baseline RECORDING.mat|.csv [RECORDING2 ...] [--out BASELINE.json] [--json]\n"
-    "         [--lane SUPPLY] [--twin-params FILE.json] [--factor F] [--window S] [--command-delay MS]\n"
+    "usage: ehss-cli twin-baseline RECORDING.mat|.csv [RECORDING2 ...] [--out BASELINE.json] "
+    "[--json]\n"
+    "         [--lane SUPPLY] [--twin-params FILE.json] [--factor F] [--window S] [--command-delay "
+    "MS]\n"
     "  Replays clean recordings ('ehss-cli run --record', ehss-lab's rig recordings) through the\n"
     "  shadow twin and its residual monitor, as 'run --twin' drives them, and sets each signal's\n"
     "  alarm threshold (x, v, p1, p2, ps) to --factor (3, allowed [1, 100]) times the largest\n"
@@ -34,7 +36,8 @@ constexpr const char* kHelp =
     "  --window S           the moving RMS's time constant (default 0.25, allowed [0.01, 10] s);\n"
     "                       written to the file, the monitor of 'run --twin-baseline' uses it\n"
     "  --command-delay MS   measurement to command acting (default: one sample time for a rig\n"
-    "                       recording, 0 for a simulated one; 0 or whole sample times up to 10 ms)\n"
+    "                       recording, 0 for a simulated one; 0 or whole sample times up to 10 "
+    "ms)\n"
     "  --out FILE           writes the baseline ('run --twin-baseline FILE'), replacing FILE\n"
     "  --json               prints the same object on stdout instead of the table\n"
     "  Exit 0 written, 2 bad input (a missing file, an unknown lane, a value out of range, a\n"
@@ -49,13 +52,15 @@ public:
         : path_(path), tmp_(path + ".tmp-" + std::to_string(static_cast<long>(getpid()))) {
         std::error_code ec;
         if (std::filesystem::is_directory(path, ec)) {
-            throw UsageError("--out '" + model::quoteCapped(path) + "' is a directory; give a file name");
+            throw UsageError("--out '" + model::quoteCapped(path) +
+                             "' is a directory; give a file name");
         }
         out_.open(tmp_, std::ios::trunc);
         if (!out_) {
             const std::string reason = std::strerror(errno);
             const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-            throw UsageError("--out '" + model::quoteCapped(path) + "': cannot write in directory '" +
+            throw UsageError("--out '" + model::quoteCapped(path) +
+                             "': cannot write in directory '" +
                              model::quoteCapped(dir.empty() ? "." : dir.string()) + "': " + reason);
         }
     }
@@ -74,7 +79,9 @@ public:
         if (!out_) throw std::runtime_error("--out '" + path_ + "': writing '" + tmp_ + "' failed");
         std::error_code ec;
         std::filesystem::rename(tmp_, path_, ec);
-        if (ec) throw std::runtime_error("--out '" + path_ + "': renaming '" + tmp_ + "' failed: " + ec.message());
+        if (ec)
+            throw std::runtime_error("--out '" + path_ + "': renaming '" + tmp_ +
+                                     "' failed: " + ec.message());
         committed_ = true;
     }
 
@@ -89,20 +96,24 @@ model::SupplyKind parseLane(const std::string& text) {
     try {
         return model::parseSupplyKind(text);
     } catch (const std::exception&) {
-        throw UsageError("--lane: unknown supply '" + model::quoteCapped(text) + "' (allowed: fixed, vspc, load_sensing)");
+        throw UsageError("--lane: unknown supply '" + model::quoteCapped(text) +
+                         "' (allowed: fixed, vspc, load_sensing)");
     }
 }
 
 void printTable(const calibrate::TwinBaselineResult& r, const std::string& outFile) {
-    std::printf("twin baseline: %s lane, %zu recording%s, %zu rows counted, window %.4g s, factor %.4g\n",
-                model::supplyName(r.supply), r.sources.size(), r.sources.size() == 1 ? "" : "s", r.rowsUsed,
-                r.config.window_s, r.factor);
+    std::printf(
+        "twin baseline: %s lane, %zu recording%s, %zu rows counted, window %.4g s, factor %.4g\n",
+        model::supplyName(r.supply), r.sources.size(), r.sources.size() == 1 ? "" : "s", r.rowsUsed,
+        r.config.window_s, r.factor);
     std::printf("%-6s %22s %14s  %s\n", "signal", "largest moving RMS", "threshold", "unit");
     for (std::size_t i = 0; i < rig::kTwinSignals; ++i) {
         const bool floored = r.config.threshold[i] <= r.floor[i];
-        std::printf("%-6s %22.5g %14.5g  %s%s\n", rig::twinSignalName(static_cast<rig::TwinSignal>(i)), r.largest[i],
-                    r.config.threshold[i], std::string(calibrate::fitSignalUnit(static_cast<calibrate::FitSignal>(i))).c_str(),
-                    floored ? "  (floor)" : "");
+        std::printf(
+            "%-6s %22.5g %14.5g  %s%s\n", rig::twinSignalName(static_cast<rig::TwinSignal>(i)),
+            r.largest[i], r.config.threshold[i],
+            std::string(calibrate::fitSignalUnit(static_cast<calibrate::FitSignal>(i))).c_str(),
+            floored ? "  (floor)" : "");
     }
     if (!outFile.empty()) std::printf("written to %s\n", outFile.c_str());
 }
@@ -125,12 +136,14 @@ int runTwinBaseline(Args& args) {
         } else if (opt == "--twin-params") {
             twinParamsFile = args.value(opt);
         } else if (opt == "--factor") {
-            o.factor = parseNumber(opt, args.value(opt), calibrate::kBaselineFactorMin, calibrate::kBaselineFactorMax, "");
+            o.factor = parseNumber(opt, args.value(opt), calibrate::kBaselineFactorMin,
+                                   calibrate::kBaselineFactorMax, "");
         } else if (opt == "--window") {
             o.window_s = parseNumber(opt, args.value(opt), calibrate::kBaselineWindowMin_s,
                                      calibrate::kBaselineWindowMax_s, "s");
         } else if (opt == "--command-delay") {
-            o.commandDelay_s = 1e-3 * parseNumber(opt, args.value(opt), 0.0, 1e3 * calibrate::kBaselineDelayMax_s, "ms");
+            o.commandDelay_s = 1e-3 * parseNumber(opt, args.value(opt), 0.0,
+                                                  1e3 * calibrate::kBaselineDelayMax_s, "ms");
         } else if (opt == "--out") {
             outFile = args.value(opt);
         } else if (opt == "--json") {
@@ -143,7 +156,9 @@ int runTwinBaseline(Args& args) {
         }
     }
     if (files.empty()) {
-        throw UsageError("twin-baseline: no recording given (ehss-cli twin-baseline RECORDING.mat --out BASELINE.json)");
+        throw UsageError(
+            "twin-baseline: no recording given (ehss-cli twin-baseline RECORDING.mat --out "
+            "BASELINE.json)");
     }
     if (!twinParamsFile.empty()) {
         o.twinParams = model::readJsonFile(twinParamsFile, "parameter file");
@@ -157,8 +172,10 @@ int runTwinBaseline(Args& args) {
     const calibrate::TwinBaselineResult r = calibrate::twinBaseline(recs, o);
     const nlohmann::json j = calibrate::twinBaselineResultJson(r);
     if (out) out->commit(j.dump(2) + '\n');
-    if (json) std::cout << j.dump(2) << '\n';
-    else printTable(r, outFile);
+    if (json)
+        std::cout << j.dump(2) << '\n';
+    else
+        printTable(r, outFile);
     return 0;
 }
 

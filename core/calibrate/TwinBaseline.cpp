@@ -13,7 +13,8 @@ namespace ehss::calibrate {
 
 namespace {
 
-static_assert(kFitSignalCount == rig::kTwinSignals, "FitSignal and TwinSignal are both x, v, p1, p2, ps");
+static_assert(kFitSignalCount == rig::kTwinSignals,
+              "FitSignal and TwinSignal are both x, v, p1, p2, ps");
 
 // loadFitRecording's shortest recording is two fit windows; the baseline has its own test (a
 // counted row), so the window it is given is below any sample time: two rows at least.
@@ -36,34 +37,39 @@ int delaySamples(const TwinBaselineOptions& o, const FitRecording& rec) {
     if (std::isnan(o.commandDelay_s)) return rec.lanes[0].hardware ? 1 : 0;
     const double n = std::round(o.commandDelay_s / ts);
     if (std::abs(n * ts - o.commandDelay_s) > 1e-6 * ts) {
-        throw std::invalid_argument("--command-delay = " + ms(o.commandDelay_s) + " is not a whole number of " +
-                                    rec.path + "'s sample time of " + ms(ts) + "; allowed 0, " + ms(ts) + ", " +
-                                    ms(2 * ts) + ", ... up to " + ms(kBaselineDelayMax_s));
+        throw std::invalid_argument("--command-delay = " + ms(o.commandDelay_s) +
+                                    " is not a whole number of " + rec.path + "'s sample time of " +
+                                    ms(ts) + "; allowed 0, " + ms(ts) + ", " + ms(2 * ts) +
+                                    ", ... up to " + ms(kBaselineDelayMax_s));
     }
     return static_cast<int>(n);
 }
 
 void checkOptions(const TwinBaselineOptions& o) {
     if (!(o.factor >= kBaselineFactorMin && o.factor <= kBaselineFactorMax)) {
-        throw std::invalid_argument("--factor = " + model::formatValue(o.factor) + " is out of range; allowed [" +
-                                    model::formatValue(kBaselineFactorMin) + ", " +
-                                    model::formatValue(kBaselineFactorMax) +
-                                    "] (a factor below 1 puts a threshold under the clean run's own level)");
+        throw std::invalid_argument(
+            "--factor = " + model::formatValue(o.factor) + " is out of range; allowed [" +
+            model::formatValue(kBaselineFactorMin) + ", " + model::formatValue(kBaselineFactorMax) +
+            "] (a factor below 1 puts a threshold under the clean run's own level)");
     }
     if (!(o.window_s >= kBaselineWindowMin_s && o.window_s <= kBaselineWindowMax_s)) {
-        throw std::invalid_argument("--window = " + model::formatValue(o.window_s) + " s is out of range; allowed [" +
+        throw std::invalid_argument("--window = " + model::formatValue(o.window_s) +
+                                    " s is out of range; allowed [" +
                                     model::formatValue(kBaselineWindowMin_s) + ", " +
                                     model::formatValue(kBaselineWindowMax_s) + "] s");
     }
-    if (!std::isnan(o.commandDelay_s) && !(o.commandDelay_s >= 0.0 && o.commandDelay_s <= kBaselineDelayMax_s)) {
-        throw std::invalid_argument("--command-delay = " + ms(o.commandDelay_s) + " is out of range; allowed [0, " +
-                                    ms(kBaselineDelayMax_s) + "]");
+    if (!std::isnan(o.commandDelay_s) &&
+        !(o.commandDelay_s >= 0.0 && o.commandDelay_s <= kBaselineDelayMax_s)) {
+        throw std::invalid_argument("--command-delay = " + ms(o.commandDelay_s) +
+                                    " is out of range; allowed [0, " + ms(kBaselineDelayMax_s) +
+                                    "]");
     }
 }
 
 // Replays one recording; raises result.largest where this recording goes higher.
-TwinBaselineSource replay(const TwinBaselineRecording& in, std::size_t index, const TwinBaselineOptions& o,
-                          const rig::MonitorConfig& mc, TwinBaselineResult& result) {
+TwinBaselineSource replay(const TwinBaselineRecording& in, std::size_t index,
+                          const TwinBaselineOptions& o, const rig::MonitorConfig& mc,
+                          TwinBaselineResult& result) {
     const FitRecording& rec = in.recording;
     const FitLane& lane = rec.lanes[0];
     const double ts = rec.info.sampleTime_s;
@@ -82,12 +88,13 @@ TwinBaselineSource replay(const TwinBaselineRecording& in, std::size_t index, co
     tc.hardware = delay >= 1;  // ShadowTwin's own one-sample delay
     rig::ShadowTwin twin(tc);
     rig::ResidualMonitor monitor(mc);
-    const auto lag = static_cast<std::size_t>(std::max(0, delay - 1));  // rows on top of the twin's own
+    const auto lag =
+        static_cast<std::size_t>(std::max(0, delay - 1));  // rows on top of the twin's own
 
     double sinceAnchor_s = 0.0;
     for (std::size_t k = 0; k < src.rows; ++k) {
-        const model::Measurement y{lane.t[k], lane.measured[0][k], lane.measured[1][k], lane.measured[2][k],
-                                   lane.measured[3][k], lane.measured[4][k]};
+        const model::Measurement y{lane.t[k],           lane.measured[0][k], lane.measured[1][k],
+                                   lane.measured[2][k], lane.measured[3][k], lane.measured[4][k]};
         const double dt = k == 0 ? 0.0 : lane.t[k] - lane.t[k - 1];
         if (k == 0 || dt > kGapSamples * ts) {
             twin.reset(y);
@@ -97,7 +104,8 @@ TwinBaselineSource replay(const TwinBaselineRecording& in, std::size_t index, co
             const rig::TwinSample s = twin.observe(y);
             monitor.update(lane.t[k], s, dt);
             sinceAnchor_s = s.valid ? sinceAnchor_s + dt : 0.0;  // a solver failure re-anchors
-            if (s.valid && sinceAnchor_s >= mc.settle_s - 1e-12 && (in.flags[k] & kNotCounted) == 0) {
+            if (s.valid && sinceAnchor_s >= mc.settle_s - 1e-12 &&
+                (in.flags[k] & kNotCounted) == 0) {
                 ++src.rowsUsed;
                 const auto& rms = monitor.movingRms();
                 for (std::size_t i = 0; i < rig::kTwinSignals; ++i) {
@@ -117,27 +125,31 @@ TwinBaselineSource replay(const TwinBaselineRecording& in, std::size_t index, co
     if (src.rowsUsed == 0) {
         std::size_t flagged = 0;
         for (const auto f : in.flags) flagged += (f & kNotCounted) != 0 ? 1 : 0;
-        throw std::invalid_argument(rec.path + ": no experiment row " + model::formatValue(mc.settle_s) +
-                                    " s or more after the twin's anchor (" + std::to_string(src.rows) + " rows, " +
-                                    std::to_string(flagged) +
-                                    " of them approach, hold or tripped); a baseline needs a clean experiment run");
+        throw std::invalid_argument(
+            rec.path + ": no experiment row " + model::formatValue(mc.settle_s) +
+            " s or more after the twin's anchor (" + std::to_string(src.rows) + " rows, " +
+            std::to_string(flagged) +
+            " of them approach, hold or tripped); a baseline needs a clean experiment run");
     }
     return src;
 }
 
 }  // namespace
 
-TwinBaselineRecording loadTwinBaselineRecording(const std::string& path, std::optional<model::SupplyKind> lane) {
+TwinBaselineRecording loadTwinBaselineRecording(const std::string& path,
+                                                std::optional<model::SupplyKind> lane) {
     TwinBaselineRecording out;
     std::vector<model::SupplyKind> want;
     if (lane) want.push_back(*lane);
     out.recording = loadFitRecording(path, want, kAnyLength_s);
     auto& lanes = out.recording.lanes;
     if (lanes.size() > 1) {
-        const auto ls = std::find_if(lanes.begin(), lanes.end(),
-                                     [](const FitLane& l) { return l.supply == model::SupplyKind::LoadSensing; });
+        const auto ls = std::find_if(lanes.begin(), lanes.end(), [](const FitLane& l) {
+            return l.supply == model::SupplyKind::LoadSensing;
+        });
         if (ls == lanes.end()) {
-            throw std::invalid_argument(path + ": has several lanes (" + lanesText(out.recording.info.supplies) +
+            throw std::invalid_argument(path + ": has several lanes (" +
+                                        lanesText(out.recording.info.supplies) +
                                         ") and no load_sensing one; choose one with --lane");
         }
         FitLane keep = std::move(*ls);
@@ -145,19 +157,22 @@ TwinBaselineRecording loadTwinBaselineRecording(const std::string& path, std::op
         lanes.push_back(std::move(keep));
     }
     const auto& sup = out.recording.info.supplies;
-    const auto laneIndex = static_cast<std::size_t>(std::find(sup.begin(), sup.end(), lanes[0].supply) - sup.begin());
+    const auto laneIndex =
+        static_cast<std::size_t>(std::find(sup.begin(), sup.end(), lanes[0].supply) - sup.begin());
     out.flags.reserve(lanes[0].t.size());
     io::readRecordingSamples(path, [&](std::span<const experiment::Sample> samples) {
         out.flags.push_back(samples[laneIndex].flags);
     });
     if (out.flags.size() != lanes[0].t.size()) {
-        throw std::invalid_argument(path + ": changed while it was read (" + std::to_string(lanes[0].t.size()) +
-                                    " rows, then " + std::to_string(out.flags.size()) + ")");
+        throw std::invalid_argument(path + ": changed while it was read (" +
+                                    std::to_string(lanes[0].t.size()) + " rows, then " +
+                                    std::to_string(out.flags.size()) + ")");
     }
     return out;
 }
 
-TwinBaselineResult twinBaseline(const std::vector<TwinBaselineRecording>& recordings, const TwinBaselineOptions& o) {
+TwinBaselineResult twinBaseline(const std::vector<TwinBaselineRecording>& recordings,
+                                const TwinBaselineOptions& o) {
     if (recordings.empty()) throw std::invalid_argument("twin baseline: no recording given");
     checkOptions(o);
     TwinBaselineResult result;
@@ -166,12 +181,14 @@ TwinBaselineResult twinBaseline(const std::vector<TwinBaselineRecording>& record
     for (const auto& r : recordings) {
         const auto& rec = r.recording;
         if (rec.lanes.size() != 1 || r.flags.size() != rec.lanes[0].t.size()) {
-            throw std::invalid_argument(rec.path + ": not read for a twin baseline (one lane and its row flags)");
+            throw std::invalid_argument(
+                rec.path + ": not read for a twin baseline (one lane and its row flags)");
         }
         if (rec.lanes[0].supply != result.supply) {
-            throw std::invalid_argument(rec.path + ": its lane is '" + model::supplyName(rec.lanes[0].supply) + "', " +
-                                        recordings[0].recording.path + "'s '" + model::supplyName(result.supply) +
-                                        "'; one baseline is for one supply (choose it with --lane)");
+            throw std::invalid_argument(
+                rec.path + ": its lane is '" + model::supplyName(rec.lanes[0].supply) + "', " +
+                recordings[0].recording.path + "'s '" + model::supplyName(result.supply) +
+                "'; one baseline is for one supply (choose it with --lane)");
         }
     }
     rig::MonitorConfig mc;

@@ -45,8 +45,8 @@ struct TwinBaselineRecording {
 // its load_sensing lane. Throws std::invalid_argument naming the file: missing or bad file, no
 // such lane, several lanes and none of them load_sensing (asks for --lane), or what
 // loadFitRecording refuses.
-TwinBaselineRecording loadTwinBaselineRecording(const std::string& path,
-                                                std::optional<model::SupplyKind> lane = std::nullopt);
+TwinBaselineRecording loadTwinBaselineRecording(
+    const std::string& path, std::optional<model::SupplyKind> lane = std::nullopt);
 
 struct TwinBaselineOptions {
     double factor = 3.0;  // threshold = factor * largest moving RMS (at least the floor)
@@ -59,7 +59,8 @@ struct TwinBaselineOptions {
     nlohmann::json twinParams;
 };
 // Allowed ranges, also for the CLI's messages.
-inline constexpr double kBaselineFactorMin = 1.0, kBaselineFactorMax = 100.0;  // < 1 alarms on the clean run
+inline constexpr double kBaselineFactorMin = 1.0,
+                        kBaselineFactorMax = 100.0;  // < 1 alarms on the clean run
 inline constexpr double kBaselineWindowMin_s = 0.01, kBaselineWindowMax_s = 10.0;
 inline constexpr double kBaselineDelayMax_s = 0.01;
 

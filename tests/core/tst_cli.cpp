@@ -240,8 +240,8 @@ private slots:
     void unknownCommandListsEveryCommand() {
         const Result r = cli({"fly"});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains("unknown command 'fly'; allowed: list, run, bench, sweep, merge, replay, fit, paper, "
-                                "--help, --version"),
+        QVERIFY2(r.err.contains("unknown command 'fly'; allowed: list, run, bench, sweep, merge, replay, fit, "
+                                "twin-baseline, paper, --help, --version"),
                  r.err.constData());
         const Result h = cli({"--help"});  // the same table
         for (const char* c : {"list", "run", "bench", "sweep", "merge", "replay", "paper"}) {

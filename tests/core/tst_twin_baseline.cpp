@@ -45,7 +45,9 @@ void writeFlagged(const std::string& path, std::uint32_t flags, std::size_t n) {
     io::writeRecording(path, info, lanes);
 }
 
-std::string at(const QTemporaryDir& dir, const char* name) { return dir.filePath(name).toStdString(); }
+std::string at(const QTemporaryDir& dir, const char* name) {
+    return dir.filePath(name).toStdString();
+}
 
 }  // namespace
 
@@ -56,8 +58,15 @@ private slots:
         QVERIFY(dir_.isValid());
         // The clean run as the command writes it: 15 s of harmonic on the simulated
         // load-sensing lane, the model in its header.
-        const auto r = test::runCli({"run", "harmonic", "--supply", "load_sensing", "--record", dir_.filePath("clean.csv")});
+        const auto r = test::runCli({"run", "harmonic", "--supply", "load_sensing", "--record",
+                                     dir_.filePath("clean.csv")});
         QVERIFY2(r.exitCode == 0, r.err.constData());
+        // The three supplies in lockstep: several lanes.
+        const auto r3 = test::runCli({"run", "harmonic", "--record", dir_.filePath("three.csv")});
+        QVERIFY2(r3.exitCode == 0, r3.err.constData());
+        const auto rv = test::runCli(
+            {"run", "harmonic", "--supply", "vspc", "--record", dir_.filePath("vspc.csv")});
+        QVERIFY2(rv.exitCode == 0, rv.err.constData());
         writeFlagged(at(dir_, "all-hold.csv"), experiment::kSampleHold, 2000);
     }
 
@@ -68,13 +77,14 @@ private slots:
         QCOMPARE(rec.recording.lanes.size(), std::size_t{1});
         QCOMPARE(rec.flags.size(), rec.recording.lanes[0].t.size());
         const auto r = calibrate::twinBaseline({rec});
-        qInfo("largest moving RMS: x %.3g m, v %.3g m/s, p1 %.3g Pa, p2 %.3g Pa, ps %.3g Pa", r.largest[0],
-              r.largest[1], r.largest[2], r.largest[3], r.largest[4]);
+        qInfo("largest moving RMS: x %.3g m, v %.3g m/s, p1 %.3g Pa, p2 %.3g Pa, ps %.3g Pa",
+              r.largest[0], r.largest[1], r.largest[2], r.largest[3], r.largest[4]);
         // tst_twin: a perfect model's x residual is below 1e-9 m, pressures below 1 Pa; the CSV's
         // rounding adds no more than that.
         QVERIFY(r.largest[kX] < 1e-9);
         for (std::size_t i = 2; i < rig::kTwinSignals; ++i) QVERIFY(r.largest[i] < 1.0);
-        for (std::size_t i = 0; i < rig::kTwinSignals; ++i) QCOMPARE(r.config.threshold[i], r.floor[i]);
+        for (std::size_t i = 0; i < rig::kTwinSignals; ++i)
+            QCOMPARE(r.config.threshold[i], r.floor[i]);
         // Every row but the anchor and the 499 after it (the first 0.5 s, settle) is counted.
         QCOMPARE(r.rowsUsed, rec.flags.size() - 500);
         QCOMPARE(r.config.window_s, rig::MonitorConfig{}.window_s);
@@ -97,7 +107,8 @@ private slots:
         calibrate::TwinBaselineOptions o;
         o.factor = factor;
         const auto r = calibrate::twinBaseline({rec}, o);
-        QVERIFY2(std::abs(r.largest[kPs] - a) < 0.01 * a, qPrintable(QString::number(r.largest[kPs])));
+        QVERIFY2(std::abs(r.largest[kPs] - a) < 0.01 * a,
+                 qPrintable(QString::number(r.largest[kPs])));
         QVERIFY(std::abs(r.config.threshold[kPs] - factor * a) < 0.01 * factor * a);
         QCOMPARE(r.config.threshold[kX], r.floor[kX]);
         const auto j = calibrate::twinBaselineResultJson(r);
@@ -142,8 +153,9 @@ private slots:
         o.commandDelay_s = 0.0;
         const auto early = calibrate::twinBaseline({rec}, o);
         for (std::size_t i = 0; i < rig::kTwinSignals; ++i) {
-            qInfo("largest %s residual RMS: automatic %.3g, delay 0 %.3g", rig::twinSignalName(static_cast<rig::TwinSignal>(i)),
-                  automatic.largest[i], early.largest[i]);
+            qInfo("largest %s residual RMS: automatic %.3g, delay 0 %.3g",
+                  rig::twinSignalName(static_cast<rig::TwinSignal>(i)), automatic.largest[i],
+                  early.largest[i]);
         }
         QCOMPARE(automatic.sources[0].commandDelay_s, 1e-3);
         QCOMPARE(early.sources[0].commandDelay_s, 0.0);
@@ -153,7 +165,25 @@ private slots:
         // and 120 Pa against 3e-4 m/s and 3200 Pa a tick early, so a factor 10 between them.
         QVERIFY(automatic.largest[kPs] < 1.0);
         QVERIFY(early.largest[kPs] > 100.0);
-        for (const std::size_t i : {kV, kP1}) QVERIFY(early.largest[i] > 10.0 * automatic.largest[i]);
+        for (const std::size_t i : {kV, kP1})
+            QVERIFY(early.largest[i] > 10.0 * automatic.largest[i]);
+    }
+
+    // A recording of several lanes gives its load_sensing lane unless --lane says otherwise;
+    // several recordings make one baseline of one supply.
+    void lanesAndSeveralRecordings() {
+        const auto clean = calibrate::loadTwinBaselineRecording(at(dir_, "clean.csv"));
+        const auto ls = calibrate::loadTwinBaselineRecording(at(dir_, "three.csv"));
+        const auto vspc =
+            calibrate::loadTwinBaselineRecording(at(dir_, "three.csv"), model::SupplyKind::Vspc);
+        QCOMPARE(ls.recording.lanes.size(), std::size_t{1});
+        QCOMPARE(ls.recording.lanes[0].supply, model::SupplyKind::LoadSensing);
+        QCOMPARE(vspc.recording.lanes[0].supply, model::SupplyKind::Vspc);
+        const auto both = calibrate::twinBaseline({clean, ls});
+        QCOMPARE(both.sources.size(), std::size_t{2});
+        QCOMPARE(both.rowsUsed, both.sources[0].rowsUsed + both.sources[1].rowsUsed);
+        QCOMPARE(both.sources[1].rowsUsed, ls.flags.size() - 500);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, calibrate::twinBaseline({clean, vspc}));
     }
 
     // ehss-cli end to end: a recorded clean run, its baseline (file and --json the same object,
@@ -164,7 +194,8 @@ private slots:
         QVERIFY2(r.exitCode == 0, r.err.constData());
         r = test::runCli({"twin-baseline", csv, "--out", out});
         QVERIFY2(r.exitCode == 0, r.err.constData());
-        for (const char* s : {"x ", "v ", "p1 ", "p2 ", "ps "}) QVERIFY2(r.out.contains(s), r.out.constData());
+        for (const char* s : {"x ", "v ", "p1 ", "p2 ", "ps "})
+            QVERIFY2(r.out.contains(s), r.out.constData());
         const rig::MonitorConfig c = rig::loadTwinBaseline(out.toStdString());
         const auto floor = rig::baselineThresholds({}, 1.0);
         for (std::size_t i = 0; i < rig::kTwinSignals; ++i) {
@@ -180,9 +211,11 @@ private slots:
         QCOMPARE(file["lane"].get<std::string>(), std::string("load_sensing"));
         QCOMPARE(file["sources"].size(), std::size_t{1});
         QVERIFY(file["rows_used"].get<std::size_t>() > 10000);
-        QVERIFY(QDir(dir_.path()).entryList({"baseline.json.tmp*"}).isEmpty());  // renamed, not left
+        QVERIFY(
+            QDir(dir_.path()).entryList({"baseline.json.tmp*"}).isEmpty());  // renamed, not left
 
-        r = test::runCli({"run", "harmonic", "--supply", "load_sensing", "--twin", "--twin-baseline", out, "--json"});
+        r = test::runCli({"run", "harmonic", "--supply", "load_sensing", "--twin",
+                          "--twin-baseline", out, "--json"});
         QVERIFY2(r.exitCode == 0, r.err.constData());
         const auto run = nlohmann::json::parse(r.out.toStdString());
         QVERIFY(run["twin"]["ticks"].get<std::size_t>() > 10000);
@@ -194,28 +227,42 @@ private slots:
         QTest::addColumn<QString>("message");
         const QString clean = dir_.filePath("clean.csv");
         QTest::newRow("no recording") << QStringList{"twin-baseline"} << "no recording given";
-        QTest::newRow("missing file") << QStringList{"twin-baseline", dir_.filePath("none.csv")} << "none.csv";
-        QTest::newRow("lane the recording lacks") << QStringList{"twin-baseline", clean, "--lane", "fixed"}
-                                                  << "has no 'fixed' lane";
+        QTest::newRow("missing file")
+            << QStringList{"twin-baseline", dir_.filePath("none.csv")} << "none.csv";
+        QTest::newRow("lane the recording lacks")
+            << QStringList{"twin-baseline", clean, "--lane", "fixed"} << "has no 'fixed' lane";
         QTest::newRow("unknown lane") << QStringList{"twin-baseline", clean, "--lane", "hybrid"}
                                       << "--lane: unknown supply 'hybrid'";
-        QTest::newRow("factor 0") << QStringList{"twin-baseline", clean, "--factor", "0"} << "--factor";
-        QTest::newRow("factor negative") << QStringList{"twin-baseline", clean, "--factor", "-3"} << "--factor";
-        QTest::newRow("factor NaN") << QStringList{"twin-baseline", clean, "--factor", "nan"} << "--factor";
-        QTest::newRow("window 0") << QStringList{"twin-baseline", clean, "--window", "0"} << "[0.01, 10] s";
-        QTest::newRow("window too long") << QStringList{"twin-baseline", clean, "--window", "11"} << "--window";
-        QTest::newRow("delay not whole samples") << QStringList{"twin-baseline", clean, "--command-delay", "1.5"}
-                                                 << "not a whole number";
-        QTest::newRow("delay too long") << QStringList{"twin-baseline", clean, "--command-delay", "20"}
-                                        << "--command-delay";
-        QTest::newRow("no experiment rows") << QStringList{"twin-baseline", dir_.filePath("all-hold.csv")}
-                                            << "no experiment row";
+        QTest::newRow("factor 0") << QStringList{"twin-baseline", clean, "--factor", "0"}
+                                  << "--factor";
+        QTest::newRow("factor negative")
+            << QStringList{"twin-baseline", clean, "--factor", "-3"} << "--factor";
+        QTest::newRow("factor NaN")
+            << QStringList{"twin-baseline", clean, "--factor", "nan"} << "--factor";
+        QTest::newRow("window 0") << QStringList{"twin-baseline", clean, "--window", "0"}
+                                  << "[0.01, 10] s";
+        QTest::newRow("window too long")
+            << QStringList{"twin-baseline", clean, "--window", "11"} << "--window";
+        QTest::newRow("delay not whole samples")
+            << QStringList{"twin-baseline", clean, "--command-delay", "1.5"}
+            << "not a whole number";
+        QTest::newRow("delay too long")
+            << QStringList{"twin-baseline", clean, "--command-delay", "20"} << "--command-delay";
+        QTest::newRow("no experiment rows")
+            << QStringList{"twin-baseline", dir_.filePath("all-hold.csv")} << "no experiment row";
         QTest::newRow("bad --out directory")
-            << QStringList{"twin-baseline", clean, "--out", dir_.filePath("no/such/dir/b.json")} << "cannot write in directory";
-        QTest::newRow("--out a directory") << QStringList{"twin-baseline", clean, "--out", dir_.path()} << "is a directory";
-        QTest::newRow("missing twin params") << QStringList{"twin-baseline", clean, "--twin-params", dir_.filePath("p.json")}
-                                             << "p.json";
-        QTest::newRow("unknown option") << QStringList{"twin-baseline", clean, "--fit", "x"} << "unknown option '--fit'";
+            << QStringList{"twin-baseline", clean, "--out", dir_.filePath("no/such/dir/b.json")}
+            << "cannot write in directory";
+        QTest::newRow("--out a directory")
+            << QStringList{"twin-baseline", clean, "--out", dir_.path()} << "is a directory";
+        QTest::newRow("missing twin params")
+            << QStringList{"twin-baseline", clean, "--twin-params", dir_.filePath("p.json")}
+            << "p.json";
+        QTest::newRow("recordings of two supplies")
+            << QStringList{"twin-baseline", clean, dir_.filePath("vspc.csv")}
+            << "one baseline is for one supply";
+        QTest::newRow("unknown option")
+            << QStringList{"twin-baseline", clean, "--fit", "x"} << "unknown option '--fit'";
     }
     void badInput() {
         QFETCH(QStringList, args);
