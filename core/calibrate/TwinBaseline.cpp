@@ -103,7 +103,8 @@ TwinBaselineSource replay(const TwinBaselineRecording& in, std::size_t index,
         } else {
             const rig::TwinSample s = twin.observe(y);
             monitor.update(lane.t[k], s, dt);
-            sinceAnchor_s = s.valid ? sinceAnchor_s + dt : 0.0;  // a solver failure re-anchors
+            // A solver failure re-anchors (settles again); an irregular tick only has no residual.
+            sinceAnchor_s = s.reanchored ? 0.0 : sinceAnchor_s + dt;
             if (s.valid && sinceAnchor_s >= mc.settle_s - 1e-12 &&
                 (in.flags[k] & kNotCounted) == 0) {
                 ++src.rowsUsed;

@@ -25,6 +25,7 @@ constexpr auto kPs = static_cast<std::size_t>(rig::TwinSignal::Ps);
 constexpr auto kX = static_cast<std::size_t>(rig::TwinSignal::Position);
 constexpr auto kV = static_cast<std::size_t>(rig::TwinSignal::Velocity);
 constexpr auto kP1 = static_cast<std::size_t>(rig::TwinSignal::P1);
+constexpr auto kP2 = static_cast<std::size_t>(rig::TwinSignal::P2);
 
 // A recording of n rows on one lane, every row flagged (no experiment row).
 void writeFlagged(const std::string& path, std::uint32_t flags, std::size_t n) {
@@ -110,7 +111,11 @@ private slots:
         QVERIFY2(std::abs(r.largest[kPs] - a) < 0.01 * a,
                  qPrintable(QString::number(r.largest[kPs])));
         QVERIFY(std::abs(r.config.threshold[kPs] - factor * a) < 0.01 * factor * a);
-        QCOMPARE(r.config.threshold[kX], r.floor[kX]);
+        // The chambers stay at their floors; the twin's position, its own integral held to the
+        // measured one over 1 s, takes a little of the ps noise through the valve flow (1.2e-5 m).
+        QCOMPARE(r.config.threshold[kP1], r.floor[kP1]);
+        QCOMPARE(r.config.threshold[kP2], r.floor[kP2]);
+        QVERIFY2(r.largest[kX] < 2e-5, qPrintable(QString::number(r.largest[kX])));
         const auto j = calibrate::twinBaselineResultJson(r);
         QCOMPARE(j["thresholds"]["ps"].get<double>(), r.config.threshold[kPs]);
         QCOMPARE(j["largest_moving_rms"]["ps"].get<double>(), r.largest[kPs]);
