@@ -389,6 +389,7 @@ RunResult ExperimentRunner::finish() {
         if (lane.twin) {
             lr.twin = true;
             lr.twinCommandDelay_s = lane.twin->commandDelay_s();
+            lane.monitor->flushPending();  // a trip or the end came before a cause was read
             lr.twinStats = lane.monitor->stats();
             for (std::size_t a = 0; a < lane.monitor->alarmCount(); ++a) lr.twinAlarms.push_back(lane.monitor->alarm(a));
             lr.twinAlarmsDropped = lane.monitor->alarmsDropped();

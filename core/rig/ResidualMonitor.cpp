@@ -57,6 +57,28 @@ const char* ResidualMonitor::cause(std::size_t s) const noexcept {
     return "chamber pressure differs from the twin: load, leakage or transmitter";
 }
 
+void ResidualMonitor::raise(std::size_t i) noexcept {
+    pending_[i] = false;
+    const std::size_t n = count_.load(std::memory_order_relaxed);
+    if (n == kMaxAlarms) {
+        ++dropped_;
+        return;
+    }
+    alarms_[n] = {static_cast<TwinSignal>(i), pendingSince_[i], rms_[i], config_.threshold[i], mean_[i], cause(i)};
+    count_.store(n + 1, std::memory_order_release);  // published in full
+}
+
+int ResidualMonitor::flushPending() noexcept {
+    int risen = 0;
+    for (std::size_t i = 0; i < kTwinSignals; ++i) {
+        if (pending_[i]) {
+            raise(i);
+            ++risen;
+        }
+    }
+    return risen;
+}
+
 int ResidualMonitor::update(double t_s, const TwinSample& sample, double dt_s) noexcept {
     if (!sample.valid) {  // no residual: an irregular tick is skipped, a re-anchor settles again
         if (sample.reanchored) since_s_ = 0.0;
@@ -77,16 +99,8 @@ int ResidualMonitor::update(double t_s, const TwinSample& sample, double dt_s) n
     if (since_s_ < config_.settle_s) return 0;
     for (std::size_t i = 0; i < kTwinSignals; ++i) {
         if (pending_[i] && t_s - pendingSince_[i] >= config_.classify_s - 1e-12) {
-            pending_[i] = false;
+            raise(i);
             ++risen;
-            const std::size_t n = count_.load(std::memory_order_relaxed);
-            if (n == kMaxAlarms) {
-                ++dropped_;
-            } else {
-                alarms_[n] = {static_cast<TwinSignal>(i), pendingSince_[i], rms_[i], config_.threshold[i], mean_[i],
-                              cause(i)};
-                count_.store(n + 1, std::memory_order_release);  // published in full
-            }
         }
         if (raised_[i]) {
             if (!pending_[i] && rms_[i] < 0.5 * config_.threshold[i]) raised_[i] = false;

@@ -65,6 +65,10 @@ public:
     // One tick at time t_s; returns how many alarms rose at it.
     int update(double t_s, const TwinSample& sample, double dt_s) noexcept;
 
+    // The run ended (or tripped) before a pending alarm's cause was read: classify them with
+    // the means so far (the alarms keep their crossing times). Returns how many rose.
+    int flushPending() noexcept;
+
     std::size_t alarmCount() const { return count_.load(std::memory_order_acquire); }  // any thread
     const TwinAlarm& alarm(std::size_t i) const { return alarms_[i]; }
     std::uint64_t alarmsDropped() const { return dropped_; }
@@ -74,6 +78,7 @@ public:
 
 private:
     const char* cause(std::size_t signal) const noexcept;
+    void raise(std::size_t signal) noexcept;
 
     MonitorConfig config_;
     std::array<double, kTwinSignals> meanSq_{}, mean_{}, rms_{};

@@ -1,0 +1,147 @@
+// The shadow twin on a rig (issue 12), end to end: ehss-cli run --backend modbus://... --twin
+// against ehss-virtual-rig on loopback, as an operator runs it.
+//  - No false alarm: clean runs of harmonic (15 s) and multistep (23.3 s) on the reference rig
+//    with the default thresholds, and on the non-ideal rig with the twin given the rig's model
+//    (what a calibration recovers) and thresholds from a clean calibration run of its own
+//    (`ehss-cli twin-baseline` of a recorded harmonic run, as an operator commissions it):
+//    77 s of clean hardware runs, raise no alarm.
+//  - Detection: each plant fault of the virtual rig started at t = 5 s raises its alarm within
+//    2 s on the affected signal, nothing before; leakage, transmitter offsets and a supply
+//    deficit are told apart by their causes. The delays are reported (qInfo).
+// Every run is bounded (the CLI's own run length plus a margin); loopback only.
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "RigTestSupport.h"
+
+using namespace ehss::rigtest;
+
+namespace {
+
+// run EXPERIMENT --backend <rig> --twin --json [extra]; the rig gets rigArgs. Returns the JSON.
+nlohmann::json twinRun(const QString& experiment, const QStringList& rigArgs, const QStringList& extra = {}) {
+    auto rig = startRig(rigArgs);
+    QProcess cli;
+    cli.start(cliPath(), QStringList{"run", experiment, "--backend", QString::fromStdString(rig.url()), "--twin",
+                                     "--no-rt", "--json"} +
+                             extra);
+    if (!cli.waitForFinished(90000)) {
+        cli.kill();
+        throw std::runtime_error("ehss-cli run did not end within 90 s");
+    }
+    const std::string out = cli.readAllStandardOutput().toStdString();
+    if (out.empty()) throw std::runtime_error("no JSON: " + cli.readAllStandardError().toStdString());
+    return nlohmann::json::parse(out);
+}
+
+void report(const QString& what, const nlohmann::json& twin) {
+    const auto& r = twin.at("residuals");
+    qInfo("%s: residual RMS x %.3g mm, v %.3g mm/s, p1 %.3g bar, p2 %.3g bar, ps %.3g bar; %zu alarm(s)",
+          qPrintable(what), 1e3 * r["x"]["rms"].get<double>(), 1e3 * r["v"]["rms"].get<double>(),
+          1e-5 * r["p1"]["rms"].get<double>(), 1e-5 * r["p2"]["rms"].get<double>(),
+          1e-5 * r["ps"]["rms"].get<double>(), twin.at("alarms").size());
+    for (const auto& a : twin.at("alarms")) {
+        qInfo("  %s at %.3f s: %.3g against %.3g (%s)", a["signal"].get<std::string>().c_str(), a["t_s"].get<double>(),
+              a["statistic"].get<double>(), a["threshold"].get<double>(), a["cause"].get<std::string>().c_str());
+    }
+}
+
+}  // namespace
+
+class TestTwinRig : public QObject {
+    Q_OBJECT
+    QTemporaryDir dir_;
+    QString shortHarmonic_, nonidealBaseline_;
+
+    // The non-ideal rig's commissioning: a clean harmonic run recorded, its twin baseline.
+    QString nonidealBaseline() {
+        if (!nonidealBaseline_.isEmpty()) return nonidealBaseline_;
+        const QString rec = dir_.filePath("nonideal-clean.csv"), out = dir_.filePath("nonideal-baseline.json");
+        const auto j = twinRun("harmonic", {"--profile", "nonideal"}, {"--profile", "nonideal", "--record", rec});
+        if (!j.value("ok", false)) throw std::runtime_error("commissioning run failed: " + j.dump().substr(0, 400));
+        QProcess p;
+        p.start(cliPath(), {"twin-baseline", rec, "--out", out, "--json"});
+        if (!p.waitForFinished(60000) || p.exitCode() != 0) {
+            throw std::runtime_error("twin-baseline failed: " + p.readAllStandardError().toStdString());
+        }
+        const auto b = nlohmann::json::parse(p.readAllStandardOutput().toStdString());
+        qInfo("non-ideal rig baseline thresholds: %s", b.at("thresholds").dump().c_str());
+        nonidealBaseline_ = out;
+        return out;
+    }
+
+private slots:
+    void initTestCase() {
+        QVERIFY(dir_.isValid());
+        // The paper's harmonic, 8 s: a fault at 5 s and 3 s to see it.
+        shortHarmonic_ = dir_.filePath("harmonic-8s.json");
+        std::ofstream(shortHarmonic_.toStdString()) << R"({"id": "harmonic-8s", "title": "harmonic, 8 s",
+            "duration_s": 8, "reference": {"type": "builtin", "id": "harmonic"}})";
+    }
+
+    void cleanRunsRaiseNoAlarm_data() {
+        QTest::addColumn<QString>("experiment");
+        QTest::addColumn<QString>("profile");
+        QTest::newRow("harmonic, reference rig") << "harmonic" << "reference";
+        QTest::newRow("multistep, reference rig") << "multistep" << "reference";
+        QTest::newRow("harmonic, non-ideal rig") << "harmonic" << "nonideal";
+        QTest::newRow("multistep, non-ideal rig") << "multistep" << "nonideal";
+    }
+    void cleanRunsRaiseNoAlarm() {
+        QFETCH(QString, experiment);
+        QFETCH(QString, profile);
+        // The run's --profile sets the twin's model too (the twin runs the run's parameters).
+        QStringList extra{"--profile", profile};
+        if (profile == "nonideal") extra += QStringList{"--twin-baseline", nonidealBaseline()};
+        const auto j = twinRun(experiment, {"--profile", profile}, extra);
+        QVERIFY2(j.value("ok", false), j.dump().substr(0, 600).c_str());
+        const auto& twin = j.at("twin");
+        report(experiment + ", " + profile, twin);
+        QVERIFY(twin.at("ticks").get<double>() > 10000);
+        QVERIFY2(twin.at("alarms").empty(), twin.at("alarms").dump().c_str());
+    }
+
+    void faultsAreDetected_data() {
+        QTest::addColumn<QString>("fault");
+        QTest::addColumn<QStringList>("affected");  // the affected signals: the alarm names one
+        QTest::addColumn<QString>("cause");        // what the alarm's cause must say
+        QTest::newRow("internal leakage x5") << "leakage:5@5" << QStringList{"p1", "p2"} << "internal leakage up";
+        QTest::newRow("p1 transmitter +3 bar") << "offset:p1:3e5@5" << QStringList{"p1"} << "p1 transmitter drift";
+        QTest::newRow("ps transmitter -3 bar") << "offset:ps:-3e5@5" << QStringList{"ps"} << "ps transmitter drift";
+        QTest::newRow("x transmitter +1 mm") << "offset:x:1e-3@5" << QStringList{"x"} << "position transmitter drift";
+        QTest::newRow("ps transmitter gain 0.8") << "gain:ps:0.8@5" << QStringList{"ps"} << "ps";
+        QTest::newRow("supply 3 bar low") << "supply_deficit:3e5@5" << QStringList{"ps"} << "pump or PRV fault";
+        QTest::newRow("worn spool, flow gain 0.5") << "flow_gain:0.5@5" << QStringList{"x", "v"} << "valve flow gain";
+        QTest::newRow("load step 2 kN") << "load:2000@5" << QStringList{"p1", "p2", "x", "v"} << "";
+    }
+    void faultsAreDetected() {
+        QFETCH(QString, fault);
+        QFETCH(QStringList, affected);
+        QFETCH(QString, cause);
+        const auto j = twinRun(shortHarmonic_, {"--plant-fault", fault});
+        const auto& twin = j.at("twin");
+        report(fault, twin);
+        // A fault may also trip the rig's safety (a following error) after it is seen: the
+        // twin's alarms of the run up to there are what counts.
+        const nlohmann::json* first = nullptr;
+        for (const auto& a : twin.at("alarms")) {
+            QVERIFY2(a["t_s"].get<double>() >= 5.0, a.dump().c_str());  // nothing before the fault
+            if (!first && affected.contains(QString::fromStdString(a["signal"].get<std::string>()))) first = &a;
+        }
+        QVERIFY2(first, ("no alarm on " + affected.join(", ").toStdString()).c_str());
+        const double delay = (*first)["t_s"].get<double>() - 5.0;
+        qInfo("DETECTED %s: %s after %.3f s, cause: %s", qPrintable(fault), (*first)["signal"].get<std::string>().c_str(),
+              delay, (*first)["cause"].get<std::string>().c_str());
+        QVERIFY2(delay < 2.0, qPrintable(QString::number(delay)));
+        QVERIFY2(QString::fromStdString((*first)["cause"].get<std::string>()).contains(cause),
+                 (*first)["cause"].get<std::string>().c_str());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTwinRig)
+#include "tst_twin_rig.moc"
