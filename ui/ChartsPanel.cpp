@@ -25,6 +25,8 @@ const QColor kDark(0x34, 0x3a, 0x40);
 const QColor kRed(0xd6, 0x27, 0x28);
 const QColor kPurple(0x94, 0x67, 0xbd);
 const QColor kTeal(0x17, 0xbe, 0xcf);
+const QColor kGrey(0xa0, 0xa8, 0xae);
+constexpr double kResidualXPerM = 1e4;  // r_x on the residual chart in 0.1 mm
 // The overlay run: near-black, half transparent, dash-dot (no channel draws dash-dot, and the
 // margin's purple dots stay distinct from it).
 const QColor kOverlay(0x20, 0x20, 0x20, 150);
@@ -41,6 +43,7 @@ QString ChartsPanel::chartName(int chart) {
         case kPressure: return QStringLiteral("pressures");
         case kCommand: return QStringLiteral("commands");
         case kFlow: return QStringLiteral("pump-flow");
+        case kResidual: return QStringLiteral("twin-residuals");
     }
     return QStringLiteral("chart");
 }
@@ -49,7 +52,8 @@ QString ChartsPanel::unitOf(int chart) {
     switch (chart) {
         case kPosition:
         case kError: return QStringLiteral("mm");
-        case kPressure: return QStringLiteral("bar");
+        case kPressure:
+        case kResidual: return QStringLiteral("bar");
         case kCommand: return QStringLiteral("V");
         case kFlow: return QStringLiteral("L/min");
     }
@@ -63,6 +67,7 @@ QString ChartsPanel::valueTitle(int chart) {
         case kPressure: return tr("pressure [bar]");
         case kCommand: return tr("command [V]");
         case kFlow: return tr("pump flow [L/min]");
+        case kResidual: return tr("r = measured - twin [bar; r_x in 0.1 mm]");
     }
     return {};
 }
@@ -103,18 +108,19 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     overlayLabel_->setObjectName("overlayLabel");
     top->addSpacing(12);
     top->addWidget(overlayLabel_);
-        top->addStretch(1);
+    top->addStretch(1);
     auto* hint = new QLabel(tr("time in s"));
     hint->setStyleSheet("color: #7f8c8d;");
     hint->setToolTip(tr("Wheel: zoom time · Shift+wheel: zoom values · drag: pan · hover: read-out · "
                         "double-click: follow the live edge"));
     top->addWidget(hint);
 
-    auto* grid = new QGridLayout;
-    grid->setContentsMargins(2, 2, 2, 2);
-    grid->setSpacing(2);
+    grid_ = new QGridLayout;
+    grid_->setContentsMargins(2, 2, 2, 2);
+    grid_->setSpacing(2);
     const QString titles[kChartCount] = {tr("Position"), tr("Tracking error e = x - x_d"), tr("Pressures"),
-                                         tr("Commands"), tr("Pump flow (all supplies)")};
+                                         tr("Commands"), tr("Pump flow (all supplies)"),
+                                         tr("Twin residuals [bar; r_x: 0.1 mm]")};
     for (int c = 0; c < kChartCount; ++c) {
         Plot* p = makePlot(this);
         p->setTitle(titles[c]);
@@ -133,14 +139,16 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
         });
         connect(p, &Plot::cursorLeft, this, [this] { cursorChart_ = -1; });
     }
-    grid->addWidget(plots_[kPosition]->widget(), 0, 0);
-    grid->addWidget(plots_[kError]->widget(), 0, 1);
-    grid->addWidget(plots_[kPressure]->widget(), 1, 0, 1, 2);
-    grid->addWidget(plots_[kCommand]->widget(), 2, 0);
-    grid->addWidget(plots_[kFlow]->widget(), 2, 1);
-    grid->setRowStretch(0, 1);
-    grid->setRowStretch(1, 1);
-    grid->setRowStretch(2, 1);
+    grid_->addWidget(plots_[kPosition]->widget(), 0, 0);
+    grid_->addWidget(plots_[kError]->widget(), 0, 1);
+    grid_->addWidget(plots_[kCommand]->widget(), 2, 0);
+    grid_->addWidget(plots_[kFlow]->widget(), 2, 1);
+    grid_->setRowStretch(0, 1);
+    grid_->setRowStretch(1, 1);
+    grid_->setRowStretch(2, 1);
+    grid_->setColumnStretch(0, 1);
+    grid_->setColumnStretch(1, 1);
+    placeCharts();
 
     // The channels: signals of the core catalogue (experiment/SignalCatalogue.h) with legend,
     // colour and pen; the catalogue gives the unit and the value.
@@ -148,6 +156,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     addTrace(kPosition, chartChannel(SignalId::Reference, tr("x_d"), kDark, Qt::DashLine));
     addTrace(kPosition, chartChannel(SignalId::Position, tr("x"), kBlue));
     addTrace(kPosition, chartChannel(SignalId::Position, tr("x"), kOverlay, kOverlayStyle), -1, true);
+    addTrace(kPosition, chartChannel(SignalId::TwinPosition, tr("x twin"), kBlue.lighter(140), Qt::DashLine), -1, false, true);
     addTrace(kError, chartChannel(SignalId::TrackingError, tr("e"), kRed));
     addTrace(kError, chartChannel(SignalId::TrackingError, tr("e"), kOverlay, kOverlayStyle), -1, true);
     addTrace(kPressure, chartChannel(SignalId::P1, tr("p1"), kBlue));
@@ -156,6 +165,23 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     addTrace(kPressure, chartChannel(SignalId::Psd, tr("p_sd"), kDark, Qt::DashLine));
     addTrace(kPressure, chartChannel(SignalId::Margin, tr("margin"), kPurple, Qt::DotLine));
     addTrace(kPressure, chartChannel(SignalId::Ps, tr("ps"), kOverlay, kOverlayStyle), -1, true);
+    // The twin's pressures dashed in the colours of the measured ones; the chart's title says
+    // so (a half-width legend has no room for three more entries; the read-out names them).
+    addTrace(kPressure, chartChannel(SignalId::TwinP1, tr("p1 twin"), kBlue, Qt::DashLine), -1, false, true, false);
+    addTrace(kPressure, chartChannel(SignalId::TwinP2, tr("p2 twin"), kTeal, Qt::DashLine), -1, false, true, false);
+    addTrace(kPressure, chartChannel(SignalId::TwinPs, tr("ps twin"), kRed, Qt::DashLine), -1, false, true, false);
+    // Residuals: the pressures in bar (an alarm's default threshold is 2 bar RMS) and r_x in
+    // 0.1 mm, whose default threshold (0.2 mm) then sits at the same height.
+    // r_x (grey, under the pressures: it is the noisiest) first.
+    {
+        Channel rx = chartChannel(SignalId::ResidualPosition, tr("r_x"), kGrey);
+        rx.unit = QStringLiteral("0.1 mm");
+        rx.get = [](const experiment::Sample& s) { return s.rx_m * kResidualXPerM; };
+        addTrace(kResidual, rx, -1, false, true);
+    }
+    addTrace(kResidual, chartChannel(SignalId::ResidualP1, tr("r_p1"), kBlue), -1, false, true);
+    addTrace(kResidual, chartChannel(SignalId::ResidualP2, tr("r_p2"), kTeal), -1, false, true);
+    addTrace(kResidual, chartChannel(SignalId::ResidualPs, tr("r_ps"), kRed), -1, false, true);
     addTrace(kCommand, chartChannel(SignalId::Valve, tr("u_d"), kBlue));
     addTrace(kCommand, chartChannel(SignalId::Prv, tr("u_rv"), kRed));
     addTrace(kCommand, chartChannel(SignalId::Valve, tr("u_d"), kOverlay, kOverlayStyle), -1, true);
@@ -168,7 +194,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     v->setContentsMargins(0, 0, 0, 0);
     v->setSpacing(0);
     v->addLayout(top);
-    v->addLayout(grid, 1);
+    v->addLayout(grid_, 1);
 
     connect(laneBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
         supply_ = laneBox_->itemData(i).toInt();
@@ -181,10 +207,40 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     setOverlay(nullptr, {});
 }
 
-void ChartsPanel::addTrace(int chart, const Channel& c, int supply, bool overlay) {
+void ChartsPanel::addTrace(int chart, const Channel& c, int supply, bool overlay, bool twin, bool inLegend) {
     TraceStyle st{c.name, c.color, c.style, overlay ? 1.5 : (supply == 0 ? 3.0 : 1.6), false};
-    const int idx = plots_[static_cast<std::size_t>(chart)]->addTrace(st);
-    traces_.push_back({chart, idx, c, supply, overlay});
+    st.inLegend = inLegend;
+    Plot* p = plots_[static_cast<std::size_t>(chart)];
+    const int idx = p->addTrace(st);
+    traces_.push_back({chart, idx, c, supply, overlay, twin});
+    if (twin) p->setTraceVisible(idx, twin_);
+}
+
+void ChartsPanel::placeCharts() {
+    // With a twin the residuals share the pressures' row (no extra height: 1024x700 fits).
+    QWidget* pressure = plots_[kPressure]->widget();
+    QWidget* residual = plots_[kResidual]->widget();
+    if (residual->parentWidget() != this) residual->setParent(this);  // a child while out of the grid
+    grid_->removeWidget(pressure);
+    grid_->removeWidget(residual);
+    if (twin_) {
+        grid_->addWidget(pressure, 1, 0);
+        grid_->addWidget(residual, 1, 1);
+    } else {
+        grid_->addWidget(pressure, 1, 0, 1, 2);
+    }
+    residual->setVisible(twin_);
+}
+
+void ChartsPanel::setTwin(bool twin) {
+    if (twin == twin_) return;
+    twin_ = twin;
+    for (const Trace& t : traces_) {
+        if (t.twin) plots_[static_cast<std::size_t>(t.chart)]->setTraceVisible(t.index, drawn(t));
+    }
+    plots_[kPressure]->setTitle(twin ? tr("Pressures (twin dashed)") : tr("Pressures"));
+    placeCharts();
+    redraw();
 }
 
 QList<Channel> ChartsPanel::channels(int chart, bool overlay) const {
@@ -213,7 +269,7 @@ void ChartsPanel::setOverlay(const session::SampleStore* overlay, const QString&
         if (!t.overlay) continue;
         Plot* p = plots_[static_cast<std::size_t>(t.chart)];
         p->setTraceName(t.index, traceLabel(t));
-        p->setTraceVisible(t.index, overlay != nullptr);
+        p->setTraceVisible(t.index, overlay != nullptr && drawn(t));
     }
     overlayLabel_->setText(overlay ? tr("overlay: %1").arg(label) : QString());
     redraw();
@@ -399,7 +455,7 @@ void ChartsPanel::redraw() {
     for (std::size_t i = 0; i < nt; ++i) {
         const Trace& t = traces_[i];
         const session::SampleStore* src = t.overlay ? overlay_ : store_;
-        const int lane = src ? src->laneOfSupply(t.supply >= 0 ? t.supply : supply_) : -1;
+        const int lane = src && drawn(t) ? src->laneOfSupply(t.supply >= 0 ? t.supply : supply_) : -1;
         if (done[i] || lane < 0) continue;
         const int columns = plots_[static_cast<std::size_t>(t.chart)]->plotWidthPx();
         gets.clear();
@@ -407,7 +463,7 @@ void ChartsPanel::redraw() {
         for (std::size_t k = i; k < nt; ++k) {
             const Trace& u = traces_[k];
             const session::SampleStore* usrc = u.overlay ? overlay_ : store_;
-            if (done[k] || usrc != src || usrc->laneOfSupply(u.supply >= 0 ? u.supply : supply_) != lane ||
+            if (done[k] || !drawn(u) || usrc != src || usrc->laneOfSupply(u.supply >= 0 ? u.supply : supply_) != lane ||
                 plots_[static_cast<std::size_t>(u.chart)]->plotWidthPx() != columns) {
                 continue;
             }
@@ -458,7 +514,7 @@ QString ChartsPanel::cursorText(int chart, double t) const {
     }
     bool any = false;
     for (const auto& tr : traces_) {
-        if (tr.chart != chart) continue;
+        if (tr.chart != chart || !drawn(tr)) continue;
         const session::SampleStore* src = tr.overlay ? overlay_ : store_;
         if (!src) continue;
         const int lane = src->laneOfSupply(tr.supply >= 0 ? tr.supply : supply_);

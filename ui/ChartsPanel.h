@@ -1,6 +1,8 @@
 #pragma once
 // The live charts: position (x, x_d), tracking error, pressures (p1, p2, ps, p_sd, margin),
-// commands (u_d, u_rv) and pump flow, in mm / bar / V / L/min. One lane (supply) is shown at a
+// commands (u_d, u_rv) and pump flow, in mm / bar / V / L/min. A run with a shadow twin adds
+// the twin's traces (dashed, beside the measured x, p1, p2, ps) and the residual chart
+// r = measured - twin, which then shares the pressures' row. One lane (supply) is shown at a
 // time except for the pump flow, which compares all lanes. The time axes are linked: a rolling
 // window (default 20 s) or the whole run, and the user's zoom/pan (which stops following the
 // live edge until Follow or a double click). redraw() decimates from the store (SampleStore.h:
@@ -19,6 +21,7 @@
 #include "plot/Plot.h"
 
 class QComboBox;
+class QGridLayout;
 class QDoubleSpinBox;
 class QPushButton;
 class QLabel;
@@ -33,7 +36,7 @@ class ChartsPanel : public QWidget {
     Q_OBJECT
 public:
     enum class ViewMode { Rolling = 0, WholeRun = 1, Manual = 2 };
-    enum ChartId { kPosition = 0, kError, kPressure, kCommand, kFlow, kChartCount };
+    enum ChartId { kPosition = 0, kError, kPressure, kCommand, kFlow, kResidual, kChartCount };
 
     explicit ChartsPanel(QWidget* parent = nullptr);
 
@@ -45,6 +48,9 @@ public:
     // label; nullptr removes it).
     void setOverlay(const session::SampleStore* overlay, const QString& label);
     void setDuration(double duration_s) { duration_ = duration_s; }
+    // The shown run has a shadow twin: its traces and the residual chart are shown.
+    void setTwin(bool twin);
+    bool twin() const { return twin_; }
     void setWindow(double seconds);
     double window() const { return window_; }
     ViewMode viewMode() const { return mode_; }
@@ -57,7 +63,8 @@ public:
     void redraw();
     Plot* plot(int chart) const { return plots_[static_cast<std::size_t>(chart)]; }
     int pointCount(int chart, int trace) const;
-    // The channels a chart draws, in trace order (overlay: those drawn for the overlay run).
+    // The channels a chart draws, in trace order (overlay: those drawn for the overlay run),
+    // the twin's among them (drawn only for a run with a twin).
     QList<Channel> channels(int chart, bool overlay = false) const;
     // PNG or SVG by the suffix, with both axis titles ("t [s]" and the quantity with its unit)
     // though the charts on screen leave the time title out. scale: device pixels per pixel of
@@ -80,8 +87,12 @@ private:
         Channel channel;
         int supply;      // -1: the shown supply
         bool overlay;
+        bool twin;       // the shadow twin's: drawn only for a run with one
     };
-    void addTrace(int chart, const Channel& c, int supply = -1, bool overlay = false);
+    void addTrace(int chart, const Channel& c, int supply = -1, bool overlay = false, bool twin = false,
+                  bool inLegend = true);
+    bool drawn(const Trace& t) const { return !t.twin || (twin_ && !t.overlay); }
+    void placeCharts();
     void xRange(double& lo, double& hi) const;
     void onUserRange(int chart, double lo, double hi);
     void updateCursor();
@@ -121,6 +132,8 @@ private:
     double duration_ = 15.0;
     double manualLo_ = 0.0, manualHi_ = 20.0;
     int supply_ = 2;
+    bool twin_ = false;
+    QGridLayout* grid_ = nullptr;
     int cursorChart_ = -1;
     double cursorT_ = 0.0;
     bool syncing_ = false;

@@ -75,6 +75,7 @@ void LoopBridge::commit(std::unique_ptr<session::Session> session, session::Samp
     lastState_ = -1;
     lastPhase_ = -1;
     tripsSeen_ = rearmsSeen_ = 0;
+    twinAlarmsSeen_.assign(session_->request().runner.supplies.size(), 0);
     timer_.start();
     drain();
 }
@@ -147,6 +148,7 @@ void LoopBridge::drain() {
         rearmsSeen_ = rearms;
         emit rearmed(ls.experimentTime_s);
     }
+    pollTwinAlarms();
     const int phase = static_cast<int>(ls.phase);
     if (phase != lastPhase_) {
         lastPhase_ = phase;
@@ -167,6 +169,19 @@ void LoopBridge::drain() {
         timer_.stop();
         const auto& res = session_->result();
         emit runEnded(res.ok, QString::fromStdString(res.ok ? std::string() : res.error));
+    }
+}
+
+void LoopBridge::pollTwinAlarms() {
+    const auto& supplies = session_->request().runner.supplies;
+    for (std::size_t lane = 0; lane < twinAlarmsSeen_.size() && lane < supplies.size(); ++lane) {
+        const rig::ResidualMonitor* monitor = session_->twinMonitor(lane);
+        if (!monitor) continue;
+        // Written in full before counted (ResidualMonitor.h): safe while the loop runs.
+        const std::size_t count = monitor->alarmCount();
+        for (std::size_t& seen = twinAlarmsSeen_[lane]; seen < count; ++seen) {
+            emit twinAlarm(static_cast<int>(supplies[lane]), monitor->alarm(seen));
+        }
     }
 }
 

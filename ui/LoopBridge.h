@@ -16,6 +16,7 @@
 
 #include "session/SampleStore.h"
 #include "experiment/LiveRun.h"
+#include "rig/ResidualMonitor.h"
 #include "rig/SafetySupervisor.h"
 #include "session/Session.h"
 
@@ -88,11 +89,15 @@ signals:
     void tripped(const QString& cause, double t_s);
     void rearmed(double t_s);
     void phaseChanged(int phase);
+    // A lane's shadow twin raised an alarm (a warning, never a trip), in the drain after the
+    // samples that led to it; supply: the lane's SupplyKind as int.
+    void twinAlarm(int supply, const ehss::rig::TwinAlarm& alarm);
 
 private:
     void commit(std::unique_ptr<session::Session> session, session::SampleStore* store);
     void onStartDone(bool ok, const QString& message);
     void appendToStore(const experiment::Sample* samples, std::size_t count);
+    void pollTwinAlarms();
 
     session::SampleStore* store_ = nullptr;
     std::unique_ptr<session::Session> session_;
@@ -106,6 +111,7 @@ private:
     int lastState_ = -1;
     int lastPhase_ = -1;
     std::uint64_t tripsSeen_ = 0, rearmsSeen_ = 0;
+    std::vector<std::size_t> twinAlarmsSeen_;  // per lane
     bool ended_ = false;
 };
 

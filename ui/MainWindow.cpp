@@ -70,6 +70,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     connect(bridge_, &LoopBridge::statusUpdated, this, &MainWindow::updateStatus);
     connect(bridge_, &LoopBridge::runEnded, this, &MainWindow::onRunEnded);
     connect(bridge_, &LoopBridge::tripped, this, &MainWindow::onTripped);
+    connect(bridge_, &LoopBridge::twinAlarm, this, &MainWindow::onTwinAlarm);
     connect(bridge_, &LoopBridge::rearmed, this, [this](double t_s) {
         if (session::RunRecord* rec = recordingRun(); rec && !rec->trips.empty() && std::isinf(rec->trips.back().second)) {
             rec->trips.back().second = t_s;
@@ -387,6 +388,10 @@ void MainWindow::buildStatusBar() {
     backendLabel_->setMaximumWidth(300);
     stateLabel_ = mk(new ElidedLabel, "statusState", 0, 2);
     stateLabel_->setMinimumWidth(140);
+    // The last shadow-twin alarm of the live run: a warning in amber (a trip has the red banner).
+    twinLabel_ = mk(new ElidedLabel, "statusTwin", 0, 2);
+    twinLabel_->setStyleSheet(QStringLiteral("color: #b9770e; font-weight: bold;"));
+    twinLabel_->hide();
     timeLabel_ = mk(new QLabel, "statusTime", 120, 0);
     rtfLabel_ = mk(new QLabel, "statusRtf", 80, 0);
     loopLabel_ = mk(new ElidedLabel, "statusLoop", 0, 2);

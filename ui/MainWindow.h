@@ -126,7 +126,8 @@ public:
 
     // One line in the event log with wall time and run time (NaN: the live run's time, if
     // any); it also goes to the live run's own events (exported with it). Kinds: start,
-    // pause, resume, stop, finish, failure, export, edit, setup, trip, rearm, approach, ...
+    // pause, resume, stop, finish, failure, export, edit, setup, trip, rearm, approach, twin
+    // (a shadow-twin alarm), ...
     void logEvent(const QString& kind, const QString& text, double t_s = std::numeric_limits<double>::quiet_NaN());
     QStringList eventLogLines() const;
 
@@ -202,6 +203,7 @@ private:
     // Run control internals (MainWindowRun.cpp).
     void onRunStateChanged(int state);
     void onTripped(const QString& cause, double t_s);
+    void onTwinAlarm(int supply, const rig::TwinAlarm& alarm);  // event log and status bar
     void onPhaseChanged(int phase);
     bool askHardwareStart();
     void onRunEnded(bool ok, const QString& message);
@@ -285,6 +287,7 @@ private:
     QComboBox* speedBox_ = nullptr;
     ElidedLabel* backendLabel_ = nullptr;
     ElidedLabel* stateLabel_ = nullptr;
+    ElidedLabel* twinLabel_ = nullptr;  // the last twin alarm of the live run (hidden: none)
     QLabel* timeLabel_ = nullptr;
     QLabel* rtfLabel_ = nullptr;
     ElidedLabel* loopLabel_ = nullptr;

@@ -21,8 +21,10 @@
 #include <limits>
 
 #include "AlphaExplorer.h"
+#include "Channels.h"
 #include "ChartsPanel.h"
 #include "EnergyPanel.h"
+#include "ElidedLabel.h"
 #include "LoopBridge.h"
 #include "MainWindow.h"
 #include "RunBanner.h"
@@ -93,6 +95,9 @@ bool MainWindow::startRun() {
     run->params = cfg.params;
     session::RunRequest req;
     req.runner = cfg;
+    // The shadow twin: its model is the run's parameters (a loaded parameter file among them).
+    req.runner.twin.enabled = setup_->twin();
+    run->twin = req.runner.twin.enabled;  // exports carry the residual columns
     req.backendUrl = run->backend;
     req.rig = rig_;
     req.speed = speed_;
@@ -103,8 +108,10 @@ bool MainWindow::startRun() {
         if (path.isEmpty()) return false;  // refused, the folder named
         req.recordPath = run->recordingPath = path.toStdString();
     }
-    // A new run starts untripped; its first drain (inside begin) may already show its approach.
+    // A new run starts untripped and without twin alarms; its first drain (inside begin) may
+    // already show its approach.
     banner_->clearTrip();
+    twinLabel_->hide();
     banner_->showPhase({});
     session::SampleStore::Limits limits = run->store.limits();
     limits.recentSamples =
@@ -271,6 +278,33 @@ void MainWindow::onTripped(const QString& cause, double t_s) {
     updateStatus();
 }
 
+void MainWindow::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {
+    // The residual's display unit (mm, mm/s, bar), from the catalogue signal it is.
+    static constexpr experiment::SignalId kResidualSignal[] = {
+        experiment::SignalId::ResidualPosition, experiment::SignalId::ResidualVelocity, experiment::SignalId::ResidualP1,
+        experiment::SignalId::ResidualP2, experiment::SignalId::ResidualPs};
+    const auto unit = displayUnit(experiment::signal(kResidualSignal[static_cast<std::size_t>(alarm.signal)]).unit);
+    const QString u = QString::fromUtf8(unit.unit.data(), static_cast<qsizetype>(unit.unit.size()));
+    const QString name = QString::fromLatin1(rig::twinSignalName(alarm.signal));
+    const QString text = tr("%1 residual (%2): moving RMS %3 %4 > threshold %5 %4 (mean %6 %4) from t = %7 s: %8")
+                             .arg(name, supplyTitle(supply))
+                             .arg(alarm.statistic * unit.scale, 0, 'g', 3)
+                             .arg(u)
+                             .arg(alarm.threshold * unit.scale, 0, 'g', 3)
+                             .arg(alarm.mean * unit.scale, 0, 'g', 3)
+                             .arg(alarm.t_s, 0, 'f', 2)
+                             .arg(QString::fromUtf8(alarm.cause));
+    logEvent(QStringLiteral("twin"), text, alarm.t_s);
+    // A warning in the status bar (the whole alarm in its tooltip); the red banner is for
+    // safety trips only.
+    twinLabel_->setFullText(tr("twin warning: %1 residual at t = %2 s: %3")
+                                .arg(name)
+                                .arg(alarm.t_s, 0, 'f', 2)
+                                .arg(QString::fromUtf8(alarm.cause)),
+                            text);
+    twinLabel_->show();
+}
+
 void MainWindow::onPhaseChanged(int phase) {
     if (starting_) return;
     const auto st = bridge_->status();
@@ -368,6 +402,7 @@ void MainWindow::displayRun(session::RunRecord* run) {
     const session::RunRecord* overlay = runs_.find(overlayId_);
     charts_->setStore(run ? &run->store : &idleStore_);
     charts_->setTripIntervals(run ? run->trips : std::vector<std::pair<double, double>>{});
+    charts_->setTwin(run && run->twin);
     charts_->setOverlay(overlay ? &overlay->store : nullptr, overlay ? QString::fromStdString(overlay->label) : QString());
     energy_->clear();
     if (run) {

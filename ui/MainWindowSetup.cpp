@@ -87,6 +87,7 @@ session::Setup MainWindow::currentSetup() const {
     s.backend = backendUrl_.toStdString();
     s.rig = rig_;
     s.speed = speed_;
+    s.twin = setup_->twin();
     s.params = params_;
     s.events = events_;
     return s;
@@ -119,6 +120,7 @@ bool MainWindow::applySetup(const session::Setup& s, const QString& source) {
     events_ = s.events;
     setup_->apply(s);
     onBackendChanged();
+    setup_->setTwin(s.twin);  // the setup's own choice, not the backend's default
     setup_->setDescription(QString::fromStdString(e.title) + tr(" — %1 s").arg(e.duration_s, 0, 'g', 4));
     tuning_->setParameters(params_);
     tuning_->setDefaults(experimentDefaults());
@@ -393,6 +395,7 @@ void MainWindow::restoreSettings() {
     // last connection is offered in the backend box instead.
     const QString lastBackend = QString::fromStdString(s.backend);
     s.backend = "sim";
+    if (lastBackend != "sim") s.twin = false;  // the simulation's default, like the backend
     if (!applySetup(s, "setup-file")) return;
     QStringList notes;
     if (lastBackend != "sim") {

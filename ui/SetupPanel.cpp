@@ -146,6 +146,14 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
     hardwareNote_->hide();
     sv->addWidget(hardwareNote_);
 
+    twinBox_ = new QCheckBox(tr("shadow twin"));
+    twinBox_->setObjectName("twinBox");
+    twinBox_->setToolTip(tr("Runs the model beside each lane, driven by the same commands, and charts the residuals "
+                            "measured - twin of x, v, p1, p2, ps. A residual monitor raises alarms (warnings in the "
+                            "event log and status bar, never a safety trip) naming the likely cause. The twin's model "
+                            "is the run's parameters (File > Load parameters for a calibrated set). On by default for "
+                            "a rig, off for the simulation."));
+
     profileBox_ = new QComboBox;
     profileBox_->setObjectName("profileBox");
     for (const auto& p : availableProfiles()) profileBox_->addItem(QString::fromStdString(p));
@@ -167,6 +175,7 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(description_);
     form->addRow(tr("Controller"), controllerBox_);
     form->addRow(tr("Supplies"), supplies);
+    form->addRow(tr("Twin"), twinBox_);
     form->addRow(tr("Profile"), profileBox_);
     form->addRow(tr("Speed"), speedBox_);
     auto* v = new QVBoxLayout(this);
@@ -207,6 +216,14 @@ void SetupPanel::setSpeed(double speed) {
         i = speedBox_->count() - 1;
     }
     speedBox_->setCurrentIndex(i);
+    filling_ = false;
+}
+
+bool SetupPanel::twin() const { return twinBox_->isChecked(); }
+
+void SetupPanel::setTwin(bool on) {
+    filling_ = true;
+    twinBox_->setChecked(on);
     filling_ = false;
 }
 
@@ -323,6 +340,7 @@ void SetupPanel::apply(const session::Setup& s) {
     }
     const int p = profileBox_->findText(QString::fromStdString(s.profile));
     if (p >= 0) profileBox_->setCurrentIndex(p);
+    twinBox_->setChecked(s.twin);
     filling_ = false;
     setSpeed(s.speed);
 }
@@ -334,6 +352,7 @@ void SetupPanel::setRunning(bool running) {
     controllerBox_->setEnabled(!running);
     for (int s = 0; s < 3; ++s) supplyBoxes_[s]->setEnabled(!running && !(hardware_ && s != 2));
     profileBox_->setEnabled(!running);
+    twinBox_->setEnabled(!running);  // the twin is built when a run starts
 }
 
 void SetupPanel::setHardware(bool hardware) {
@@ -355,6 +374,7 @@ void SetupPanel::setHardware(bool hardware) {
         supplyBoxes_[s]->setFont(f);
     }
     hardwareNote_->setVisible(hardware);
+    twinBox_->setChecked(hardware);  // the default of the backend; the user may change it
     filling_ = false;
     setRunning(running_);
     emit suppliesChanged();

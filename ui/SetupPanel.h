@@ -46,6 +46,10 @@ public:
     bool isHardware() const { return hardware_; }
     void setDescription(const QString& text);
     void setSpeed(double speed);  // shows it (no signal)
+    // The shadow twin beside each lane (residual chart, alarms). Switching to a rig
+    // (setHardware) checks it, back to the simulation unchecks it; the user may change it.
+    bool twin() const;
+    void setTwin(bool on);  // shows it (no signal)
 
 signals:
     void experimentChanged();
@@ -70,6 +74,7 @@ private:
     QComboBox* controllerBox_ = nullptr;
     QCheckBox* supplyBoxes_[3] = {};
     QComboBox* profileBox_ = nullptr;
+    QCheckBox* twinBox_ = nullptr;
     QComboBox* speedBox_ = nullptr;
     QLabel* description_ = nullptr;
     QLabel* hardwareNote_ = nullptr;

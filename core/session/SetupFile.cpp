@@ -31,6 +31,7 @@ nlohmann::json setupToJson(const Setup& s) {
                 {"reply_timeout_ms", std::round(s.rig.replyTimeout_s * 1e6) / 1e3},  // whole us: reads back as saved
                 {"unit_id", s.rig.unitId}};
     j["speed"] = s.speed;
+    j["twin"] = s.twin;
     j["parameters"] = s.params.toJson();
     nlohmann::json ev = nlohmann::json::array();
     for (const auto& e : s.events) {
@@ -48,14 +49,14 @@ nlohmann::json setupToJson(const Setup& s) {
 Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::string& baseDir) {
     if (!j.is_object()) throw SetupError(src + ": a setup must be a JSON object");
     static const char* kKeys[] = {"format", "version", "experiment", "controller", "supplies", "profile",
-                                  "backend", "rig", "speed", "parameters", "events"};
+                                  "backend", "rig", "speed", "twin", "parameters", "events"};
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool known = false;
         for (const char* k : kKeys) known = known || it.key() == k;
         if (!known) {
             throw SetupError(src + ": unknown key '" + model::quoteCapped(it.key()) +
                              "'; allowed: format, version, experiment, controller, supplies, profile, backend, "
-                             "rig, speed, parameters, events");
+                             "rig, speed, twin, parameters, events");
         }
     }
     if (j.contains("format") && (!j["format"].is_string() || j["format"].get<std::string>() != kFormat)) {
@@ -115,6 +116,11 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
             if (!(s.speed == 0.0 || (s.speed >= 0.1 && s.speed <= 10.0))) {
                 throw SetupError(src + ": key 'speed' = " + model::quoteJson(j["speed"]) + " x is out of range; allowed [0.1, 10] or 0");
             }
+        }
+        s.twin = s.backend != "sim";  // the default of a file without the key (older setups)
+        if (j.contains("twin")) {
+            if (!j["twin"].is_boolean()) throw SetupError(src + ": key 'twin' must be true or false, got " + model::quoteJson(j["twin"]));
+            s.twin = j["twin"].get<bool>();
         }
         if (j.contains("supplies")) {
             if (!j["supplies"].is_array() || j["supplies"].empty()) {
@@ -202,6 +208,7 @@ RunRequest requestFromSetup(const Setup& s, const std::string& src, const std::s
     r.backendUrl = s.backend;
     r.rig = s.rig;
     r.speed = s.speed;
+    r.runner.twin.enabled = s.twin;  // the twin's model: the run's parameters
     return r;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // A setup: everything needed to repeat a session (parameters, experiment, controller, supplies,
-// profile, backend, speed) and the time-stamped parameter-change log of the run. Saved as
+// profile, backend, speed, shadow twin) and the time-stamped parameter-change log of the run. Saved as
 // JSON by ehss-lab and run by ehss-cli (`run --setup FILE.json`); Qt-free. Files are read
 // through model/JsonFile (the one JSON boundary: depth and number pre-scan, line and column).
 // Loading validates everything into a new Setup before anything is replaced; errors
@@ -40,6 +40,9 @@ struct Setup {
     std::string backend = "sim";
     RigConnection rig;   // "rig": {"register_map", "reply_timeout_ms", "unit_id"} (modbus backends)
     double speed = 1.0;  // 0 = as fast as possible
+    // The shadow twin beside each lane (residual alarms, warnings only): "twin": true|false.
+    // A file without the key (older setups) gets the GUI's default: on for a rig, off for "sim".
+    bool twin = false;
     model::ParameterSet params;  // effective (experiment overrides applied, then the user's)
     std::vector<ParameterEvent> events;
 };
@@ -60,7 +63,8 @@ Setup parseSetup(const std::string& text, const std::string& sourceName, const s
 struct RunRequest;  // session/Session.h
 // The run a setup describes, as ehss-lab would start it: its experiment (a CSV reference
 // relative to baseDir), controller, supplies, backend and rig connection, speed and its
-// effective parameters (the experiment's overrides are in them already). Throws SetupError.
+// effective parameters (the experiment's overrides are in them already) and the shadow twin
+// (its model: the run's parameters). Throws SetupError.
 RunRequest requestFromSetup(const Setup& s, const std::string& sourceName, const std::string& baseDir);
 // loadSetup(path), then requestFromSetup (`ehss-cli run --setup FILE.json`).
 RunRequest loadRunRequest(const std::string& path);

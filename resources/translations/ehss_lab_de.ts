@@ -770,6 +770,50 @@
         <source>t [s]</source>
         <translation>t [s]</translation>
     </message>
+    <message>
+        <source>r = measured - twin [bar; r_x in 0.1 mm]</source>
+        <translation>r = Messung - Zwilling [bar; r_x in 0,1 mm]</translation>
+    </message>
+    <message>
+        <source>Twin residuals [bar; r_x: 0.1 mm]</source>
+        <translation>Residuen des Zwillings [bar; r_x: 0,1 mm]</translation>
+    </message>
+    <message>
+        <source>x twin</source>
+        <translation>x Zwilling</translation>
+    </message>
+    <message>
+        <source>p1 twin</source>
+        <translation>p1 Zwilling</translation>
+    </message>
+    <message>
+        <source>p2 twin</source>
+        <translation>p2 Zwilling</translation>
+    </message>
+    <message>
+        <source>ps twin</source>
+        <translation>ps Zwilling</translation>
+    </message>
+    <message>
+        <source>r_x</source>
+        <translation>r_x</translation>
+    </message>
+    <message>
+        <source>r_p1</source>
+        <translation>r_p1</translation>
+    </message>
+    <message>
+        <source>r_p2</source>
+        <translation>r_p2</translation>
+    </message>
+    <message>
+        <source>r_ps</source>
+        <translation>r_ps</translation>
+    </message>
+    <message>
+        <source>Pressures (twin dashed)</source>
+        <translation>Drücke (Zwilling gestrichelt)</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::EnergyBars</name>
@@ -1601,6 +1645,14 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>Parameters not loaded</source>
         <translation>Parameter nicht geladen</translation>
     </message>
+    <message>
+        <source>%1 residual (%2): moving RMS %3 %4 &gt; threshold %5 %4 (mean %6 %4) from t = %7 s: %8</source>
+        <translation>Residuum %1 (%2): gleitender Effektivwert %3 %4 &gt; Schwelle %5 %4 (Mittelwert %6 %4) ab t = %7 s: %8</translation>
+    </message>
+    <message>
+        <source>twin warning: %1 residual at t = %2 s: %3</source>
+        <translation>Warnung des Zwillings: Residuum %1 bei t = %2 s: %3</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::RigConnectionDialog</name>
@@ -1908,6 +1960,18 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>The rig drives the load-sensing supply only; this one is estimated from its ps trace (paper-style), not run</source>
         <translation>Der Prüfstand betreibt nur die Load-Sensing-Versorgung; diese wird aus deren ps-Verlauf geschätzt (nach Artikel), nicht gefahren</translation>
+    </message>
+    <message>
+        <source>shadow twin</source>
+        <translation>Schattenzwilling</translation>
+    </message>
+    <message>
+        <source>Runs the model beside each lane, driven by the same commands, and charts the residuals measured - twin of x, v, p1, p2, ps. A residual monitor raises alarms (warnings in the event log and status bar, never a safety trip) naming the likely cause. The twin&apos;s model is the run&apos;s parameters (File &gt; Load parameters for a calibrated set). On by default for a rig, off for the simulation.</source>
+        <translation>Lässt das Modell neben jeder Spur mitlaufen, angesteuert mit denselben Stellgrößen, und zeichnet die Residuen Messung - Zwilling von x, v, p1, p2, ps. Ein Residuenmonitor meldet Alarme (Warnungen im Ereignisprotokoll und in der Statusleiste, nie eine Sicherheitsabschaltung) mit der wahrscheinlichen Ursache. Das Modell des Zwillings sind die Parameter des Laufs (Datei &gt; Parameter laden für einen kalibrierten Satz). Voreingestellt an für einen Prüfstand, aus für die Simulation.</translation>
+    </message>
+    <message>
+        <source>Twin</source>
+        <translation>Zwilling</translation>
     </message>
 </context>
 <context>

@@ -16,3 +16,9 @@ ehss_add_test(NAME tst_ui_runs SOURCES tst_runs.cpp WindowFixture.h LIBS ehss_ui
 ehss_add_test(NAME tst_ui_operator SOURCES tst_operator.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
 # Run > Calibrate…: the fit on its worker thread, cancel, results, overlay, apply (issue 11).
 ehss_add_test(NAME tst_ui_calibrate SOURCES tst_calibrate.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 600)
+# The shadow twin in the GUI: the Twin box, the residual chart, an alarm from ehss-virtual-rig's
+# plant fault over Modbus (label rig, like tst_ui_rig: a real-time child process).
+ehss_add_test(NAME tst_ui_twin SOURCES tst_twin.cpp ../rig/RigTestSupport.h
+              LIBS ehss_ui PkgConfig::MODBUS LABELS rig GUI TIMEOUT 180)
+add_dependencies(tst_ui_twin ehss-virtual-rig)
+set_tests_properties(tst_ui_twin PROPERTIES RUN_SERIAL TRUE)

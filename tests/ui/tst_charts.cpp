@@ -172,6 +172,7 @@ private slots:
         for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
             ui::Plot* p = panel().plot(c);
             QCOMPARE(p->bands(), bands);
+            if (!p->widget()->isVisible()) continue;  // the residual chart: a run with a twin only
             // Just under the top of the plot area (autoscale leaves it free of data), right of
             // the band labels and off the grid lines.
             const double y = p->yMax() - 0.05 * (p->yMax() - p->yMin());
@@ -326,6 +327,7 @@ private slots:
         panel().setViewMode(ChartsPanel::ViewMode::WholeRun);
         grab(size.width() > 1000 ? "charts-ticks-large" : "charts-ticks-small");
         for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
+            if (!panel().plot(c)->widget()->isVisible()) continue;  // the residual chart (no twin)
             for (Qt::Orientation o : {Qt::Horizontal, Qt::Vertical}) {
                 const QStringList labels = panel().plot(c)->tickLabels(o);
                 QVERIFY2(labels.size() >= 2 && niceStepOf(labels) > 0,
@@ -374,6 +376,7 @@ private slots:
             w.redrawNow();
             QCoreApplication::processEvents();
             for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
+                if (!w.charts()->plot(c)->widget()->isVisible()) continue;  // the residual chart (no twin)
                 auto* view = qobject_cast<QGraphicsView*>(w.charts()->plot(c)->widget());
                 QVERIFY(view && view->scene());
                 int labels = 0;

@@ -20,6 +20,7 @@
 #include "ChartsPanel.h"
 #include "EnergyPanel.h"
 #include "RunsPanel.h"
+#include "SetupPanel.h"
 #include "TuningPanel.h"
 #include "WindowFixture.h"
 #include "experiment/Experiment.h"
@@ -176,14 +177,20 @@ private slots:
     void exportReadsBackAsTheStoredSamples_data() {
         QTest::addColumn<QString>("file");
         QTest::addColumn<double>("tolerance");  // relative; %.9g keeps 9 significant digits
-        QTest::newRow("csv") << "back.csv" << 5e-9;
-        QTest::newRow("mat") << "back.mat" << 0.0;
+        QTest::addColumn<bool>("twin");
+        QTest::newRow("csv") << "back.csv" << 5e-9 << false;
+        QTest::newRow("mat") << "back.mat" << 0.0 << false;
+        QTest::newRow("csv-twin") << "back-twin.csv" << 5e-9 << true;
+        QTest::newRow("mat-twin") << "back-twin.mat" << 0.0 << true;
     }
     void exportReadsBackAsTheStoredSamples() {
         QFETCH(QString, file);
         QFETCH(double, tolerance);
+        QFETCH(bool, twin);
         MainWindow& w = window();
+        w.setupPanel()->setTwin(twin);
         QVERIFY(runToEnd(w));
+        QCOMPARE(w.shownRun()->twin, twin);
         const session::SampleStore& store = w.shownRun()->store;
         QCOMPARE(store.laneCount(), 3);
         QVERIFY(w.exportCsv(tmp(file)));
@@ -211,10 +218,12 @@ private slots:
         QVERIFY2(diff.empty(), diff.c_str());
         QCOMPARE(tick, store.lane(0).size());
         QVERIFY(rec.complete);
+        // Every recorded lane signal; the twin's residuals only for a run with a twin.
         for (const auto& d : experiment::kSignals) {
             if (!d.recorded || d.scope != experiment::SignalScope::Lane) continue;
             const std::string col = "load_sensing." + std::string(d.name);
-            QVERIFY2(std::find(rec.columns.begin(), rec.columns.end(), col) != rec.columns.end(), col.c_str());
+            const bool expected = twin || d.availability != experiment::SignalAvailability::TwinOnly;
+            QVERIFY2((std::find(rec.columns.begin(), rec.columns.end(), col) != rec.columns.end()) == expected, col.c_str());
         }
         const auto replay = io::replayRecording(tmp(file).toStdString());
         QCOMPARE(replay.rows, store.lane(0).size());
@@ -249,34 +258,48 @@ private slots:
     }
 
     // The charts' channels are catalogue signals: each shows its catalogue value in the chart's
-    // display unit; the set is what the GUI has always drawn (e = x - x_d on the error chart).
+    // display unit; the set is what the GUI has always drawn (e = x - x_d on the error chart),
+    // and the shadow twin's (its traces and the residual chart, drawn for a run with a twin;
+    // r_x on the residual chart in 0.1 mm beside the pressures in bar).
     void chartChannelsComeFromTheCatalogue() {
         using experiment::SignalId;
         MainWindow& w = window();
         const ui::ChartsPanel* charts = w.charts();
         const std::vector<std::vector<SignalId>> expected = {
-            {SignalId::Reference, SignalId::Position},
+            {SignalId::Reference, SignalId::Position, SignalId::TwinPosition},
             {SignalId::TrackingError},
-            {SignalId::P1, SignalId::P2, SignalId::Ps, SignalId::Psd, SignalId::Margin},
+            {SignalId::P1, SignalId::P2, SignalId::Ps, SignalId::Psd, SignalId::Margin, SignalId::TwinP1,
+             SignalId::TwinP2, SignalId::TwinPs},
             {SignalId::Valve, SignalId::Prv},
             {SignalId::PumpFlow, SignalId::PumpFlow, SignalId::PumpFlow},
+            {SignalId::ResidualPosition, SignalId::ResidualP1, SignalId::ResidualP2, SignalId::ResidualPs},
         };
+        QCOMPARE(expected.size(), std::size_t{ui::ChartsPanel::kChartCount});
         experiment::Sample s;
         s.x_m = 0.125;
         s.xd_m = 0.1;
         s.p1_Pa = 3e6;
         s.pumpFlow_m3_s = 1e-4;
+        s.rx_m = 5e-5;
+        s.rps_Pa = -1e6;
         for (int c = 0; c < ui::ChartsPanel::kChartCount; ++c) {
             const auto channels = charts->channels(c);
             QCOMPARE(static_cast<std::size_t>(channels.size()), expected[static_cast<std::size_t>(c)].size());
             for (qsizetype i = 0; i < channels.size(); ++i) {
                 const ui::Channel& ch = channels[i];
                 QCOMPARE(ch.signal, expected[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)]);
+                if (c == ui::ChartsPanel::kResidual && ch.signal == SignalId::ResidualPosition) {
+                    QCOMPARE(ch.unit, QString("0.1 mm"));
+                    QCOMPARE(ch.get(s), 0.5);  // 50 um
+                    continue;
+                }
                 QCOMPARE(ch.unit, ui::ChartsPanel::unitOf(c));
                 const auto& d = experiment::signal(ch.signal);
                 QCOMPARE(ch.get(s), d.get(s) * ui::displayUnit(d.unit).scale);
             }
         }
+        QCOMPARE(charts->channels(ui::ChartsPanel::kResidual)[3].get(s), -10.0);  // r_ps in bar
+        QCOMPARE(charts->channels(ui::ChartsPanel::kPosition)[2].get(s), 124.95);  // x - r_x in mm
         QCOMPARE(charts->channels(ui::ChartsPanel::kError)[0].get(s), 25.0);  // (x - x_d) in mm
         QCOMPARE(charts->channels(ui::ChartsPanel::kPressure)[0].get(s), 30.0);  // bar
         QCOMPARE(charts->channels(ui::ChartsPanel::kFlow)[0].get(s), 6.0);       // L/min

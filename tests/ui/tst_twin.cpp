@@ -1,0 +1,239 @@
+// The shadow twin in the GUI: the Setup panel's Twin box follows the backend (on for a rig, off
+// for the simulation, the user's choice kept in a setup file; a file without the key still
+// loads), and a hardware run against ehss-virtual-rig with a plant fault shows the twin's
+// traces, fills the residual chart and logs the monitor's alarm naming the signal and its
+// cause (a p1 transmitter offset). Offscreen, every wait bounded. The window of the fault run is saved as
+// tests/ui/twin-gui-fault.png in the build directory (look at it: a blank chart is a failure).
+#include <QCheckBox>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QSettings>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include "../rig/RigTestSupport.h"
+#include "ChartsPanel.h"
+#include "ElidedLabel.h"
+#include "LoopBridge.h"
+#include "MainWindow.h"
+#include "RunBanner.h"
+#include "SetupPanel.h"
+#include "plot/Plot.h"
+#include "session/SetupFile.h"
+
+using namespace ehss;
+
+namespace {
+// The plot index of the trace a chart draws under legend name, or -1.
+int traceNamed(ui::Plot* p, const QString& name) {
+    for (int i = 0; i < p->traceCount(); ++i) {
+        if (p->traceStyle(i).name == name) return i;
+    }
+    return -1;
+}
+// A main window on a temporary settings file (its recordings folder in it), shown at size.
+struct TempWindow {
+    explicit TempWindow(QSize size) : settings(dir.filePath("settings.ini"), QSettings::IniFormat), w(prepared()) {
+        w.setDiscardOnClose(true);
+        w.resize(size);
+        w.show();
+    }
+    QSettings* prepared() {
+        settings.setValue("recordings/folder", dir.filePath("recordings"));
+        return &settings;
+    }
+    QTemporaryDir dir;
+    QSettings settings;
+    ui::MainWindow w;
+};
+}  // namespace
+
+class TestUiTwin : public QObject {
+    Q_OBJECT
+private slots:
+    void twinFollowsTheBackendAndTheSetup() {
+        TempWindow tw({1280, 800});
+        ui::MainWindow& w = tw.w;
+        QTemporaryDir& dir = tw.dir;
+        auto* box = w.findChild<QCheckBox*>("twinBox");
+        QVERIFY(box && box->isVisible());
+        QVERIFY(!box->toolTip().isEmpty());
+        QVERIFY(!box->isChecked());  // the window opens on the simulation
+        QVERIFY(!w.currentSetup().twin);
+        QVERIFY(w.setBackendUrl("modbus://127.0.0.1:1502"));
+        QVERIFY(box->isChecked());  // a rig: on
+        QVERIFY(w.currentSetup().twin);
+        box->setChecked(false);     // the user's choice stands ...
+        QVERIFY(w.setBackendUrl("modbus://127.0.0.1:1503"));
+        QVERIFY(!box->isChecked());  // ... while it stays a rig
+        QVERIFY(w.setBackendUrl("sim"));
+        QVERIFY(!box->isChecked());
+        box->setChecked(true);      // a twin on the simulation, if asked for
+        QVERIFY(w.currentSetup().twin);
+        QVERIFY(w.setBackendUrl("modbus://127.0.0.1:1502"));
+        QVERIFY(box->isChecked());
+        QVERIFY(w.setBackendUrl("sim"));
+        QVERIFY(!box->isChecked());  // back on the simulation: off
+
+        // Saved with the setup, loaded back as saved (not the backend's default).
+        box->setChecked(true);
+        const QString path = dir.filePath("setup.json");
+        QVERIFY(w.saveSetupFile(path));
+        QCOMPARE(session::loadSetup(path.toStdString()).twin, true);
+        box->setChecked(false);
+        QVERIFY(w.loadSetupFile(path));
+        QVERIFY(box->isChecked());
+        QCOMPARE(w.backendUrl(), QString("sim"));
+        // An older setup without the key: the default of its backend.
+        const QString old = dir.filePath("old-rig.json");
+        std::ofstream(old.toStdString()) << R"({"backend": "modbus://127.0.0.1:1502", "speed": 1})";
+        QVERIFY2(w.loadSetupFile(old), qPrintable(w.lastError()));
+        QVERIFY(box->isChecked());
+        const QString oldSim = dir.filePath("old-sim.json");
+        std::ofstream(oldSim.toStdString()) << R"({"backend": "sim"})";
+        QVERIFY2(w.loadSetupFile(oldSim), qPrintable(w.lastError()));
+        QVERIFY(!box->isChecked());
+        // Anything but a boolean is refused, naming the key; the setup stays as it was.
+        const QString bad = dir.filePath("bad.json");
+        std::ofstream(bad.toStdString()) << R"({"twin": "yes"})";
+        QVERIFY(!w.loadSetupFile(bad));
+        QVERIFY2(w.lastError().contains("'twin'"), qPrintable(w.lastError()));
+        QVERIFY(!box->isChecked());
+    }
+
+    // A simulated run without the twin shows no twin traces and no residual chart; with it
+    // (the model is the plant: residuals near zero) the residual chart shares the pressures' row.
+    void residualChartOnlyForARunWithATwin() {
+        TempWindow tw({1024, 700});
+        ui::MainWindow& w = tw.w;
+        w.setSpeed(0.0);
+        auto runOnce = [&](bool twin) {
+            w.setupPanel()->setTwin(twin);
+            QVERIFY(w.startRun());
+            QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->result() != nullptr && !w.bridge()->isActive(), 60000);
+        };
+        ui::ChartsPanel* charts = w.charts();
+        QWidget* residual = charts->plot(ui::ChartsPanel::kResidual)->widget();
+        runOnce(false);
+        QVERIFY(!w.shownRun()->twin);
+        QVERIFY(!charts->twin());
+        QVERIFY(!residual->isVisible());
+        ui::Plot* pressure = charts->plot(ui::ChartsPanel::kPressure);
+        QCOMPARE(charts->pointCount(ui::ChartsPanel::kPressure, traceNamed(pressure, "ps twin")), 0);
+        QVERIFY(charts->pointCount(ui::ChartsPanel::kPressure, traceNamed(pressure, "ps")) > 0);
+        const int widthAlone = pressure->widget()->width();
+        runOnce(true);
+        QVERIFY(w.shownRun()->twin);
+        QVERIFY(charts->twin());
+        QTRY_VERIFY(residual->isVisible());
+        QVERIFY(charts->pointCount(ui::ChartsPanel::kResidual, 0) > 0);
+        QVERIFY(charts->pointCount(ui::ChartsPanel::kPressure, traceNamed(pressure, "ps twin")) > 0);
+        QTRY_VERIFY(pressure->widget()->width() < widthAlone * 0.7);  // the row is shared
+        QVERIFY(residual->width() > 200 && residual->height() > 80);
+        // Showing the run without a twin again hides them.
+        QVERIFY(w.showRun(w.runs().at(0).id));
+        QVERIFY(!charts->twin());
+        QVERIFY(!residual->isVisible());
+    }
+
+    // A rig whose p1 transmitter reads 3 bar high from 2 s after enable (a supply deficit of
+    // 10 bar, the other fault the brief offers, trips this rig's following-error interlock at
+    // once, with or without a twin): the twin (the run's model) sees the true p1, so r_p1 steps
+    // to about +3 bar (the pressure correction pulls the twin slowly toward the offset) and the
+    // monitor names p1 and transmitter drift as the cause.
+    void hardwareRunWithAPlantFaultRaisesATwinAlarm() {
+        auto rigProc = rigtest::startRig({"--supply", "load_sensing", "--plant-fault", "offset:p1:3e5@2"});
+        TempWindow tw({1366, 860});
+        ui::MainWindow& w = tw.w;
+        QVERIFY(w.setBackendUrl(QString::fromStdString(rigProc.url())));
+        QVERIFY(w.findChild<QCheckBox*>("twinBox")->isChecked());  // from the GUI: on for the rig
+        w.confirmHardwareStart();
+        QVERIFY2(w.startRun(), qPrintable(w.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->isActive(), 10000);
+        // About 5 s of the harmonic (bounded: 20 s of wall time).
+        QElapsedTimer t;
+        t.start();
+        while (w.bridge()->status().experimentTime_s < 5.0 && w.bridge()->isActive() && t.elapsed() < 20000) {
+            QTest::qWait(50);
+        }
+        QVERIFY2(w.bridge()->status().experimentTime_s >= 5.0, qPrintable(QString::number(w.bridge()->status().experimentTime_s)));
+        QVERIFY2(!w.bridge()->interlockTripped(), qPrintable(w.bridge()->interlockCause()));  // a warning, no trip
+        w.redrawNow();
+        const QString shot = QStringLiteral(EHSS_BINARY_DIR "/tests/ui/twin-gui-fault.png");
+        QVERIFY(w.grab().save(shot));
+        qInfo("screenshot: %s", qPrintable(shot));
+        w.stopRun();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 5000);
+
+        const session::RunRecord* run = w.shownRun();
+        QVERIFY(run && run->hardware() && run->twin);
+        // The alarm in the event log: p1, its statistic against the threshold in bar, the cause.
+        const QStringList log = w.eventLogLines();
+        QString alarm;
+        for (const QString& l : log) {
+            if (l.contains(" · twin: p1 residual")) alarm = l;
+        }
+        QVERIFY2(!alarm.isEmpty(), qPrintable(log.join("\n")));
+        QVERIFY2(alarm.contains("bar >") && alarm.contains("threshold 2 bar") && alarm.contains("p1 transmitter drift"),
+                 qPrintable(alarm));
+        QVERIFY2(!log.join("\n").contains(" · trip: "), qPrintable(log.join("\n")));
+        // The status bar's warning (amber, not the trip banner), the whole alarm in its tooltip.
+        auto* warning = w.findChild<ui::ElidedLabel*>("statusTwin");
+        QVERIFY(warning && warning->isVisible());
+        QVERIFY2(warning->fullText().contains("p1 residual") && warning->fullText().contains("p1 transmitter drift"),
+                 qPrintable(warning->fullText()));
+        QVERIFY(warning->toolTip().contains("threshold 2 bar"));
+        QVERIFY(!w.banner()->tripShown());
+        // And in the run's own events (exports carry them), at or after the fault.
+        bool inEvents = false;
+        for (const auto& e : run->events) {
+            if (e.kind == "twin" && e.text.rfind("p1 residual", 0) == 0) {
+                inEvents = true;
+                QVERIFY2(e.t_s >= 1.5, qPrintable(QString::number(e.t_s)));
+            }
+        }
+        QVERIFY(inEvents);
+
+        // The residual chart: shown, its series filled, r_p1 well above zero after the fault.
+        ui::ChartsPanel* charts = w.charts();
+        QVERIFY(charts->twin());
+        ui::Plot* res = charts->plot(ui::ChartsPanel::kResidual);
+        QVERIFY(res->widget()->isVisible());
+        QVERIFY(traceNamed(res, "r_p1") >= 0);
+        for (int i = 0; i < res->traceCount(); ++i) QVERIFY2(charts->pointCount(ui::ChartsPanel::kResidual, i) > 10, qPrintable(QString::number(i)));
+        QVERIFY2(res->yMax() > 2.0, qPrintable(QString::number(res->yMax())));  // the axis reaches the offset
+        const auto& samples = w.store().lane(0);
+        double before = 0.0, after = 0.0;
+        int nAfter = 0;
+        for (const auto& s : samples) {
+            if (!(s.flags & experiment::kSampleTwin)) continue;
+            const double r_bar = s.rp1_Pa * 1e-5;
+            if (s.t_s > 0.8 && s.t_s < 1.8) before = std::max(before, std::fabs(r_bar));
+            if (s.t_s > 3.5) {
+                after += r_bar;
+                ++nAfter;
+            }
+        }
+        QVERIFY(nAfter > 100);
+        after /= nAfter;
+        qInfo("r_p1: |max| %.2f bar before the fault, mean %.2f bar after", before, after);
+        QVERIFY2(after > 2.0 && after < 3.5, qPrintable(QString::number(after)));  // 3 bar, partly corrected
+        QVERIFY2(before < 1.0, qPrintable(QString::number(before)));
+        // The twin's traces beside the measured ones.
+        ui::Plot* pos = charts->plot(ui::ChartsPanel::kPosition);
+        ui::Plot* pr = charts->plot(ui::ChartsPanel::kPressure);
+        QVERIFY(charts->pointCount(ui::ChartsPanel::kPosition, traceNamed(pos, "x twin")) > 10);
+        for (const char* n : {"p1 twin", "p2 twin", "ps twin"}) {
+            QVERIFY2(charts->pointCount(ui::ChartsPanel::kPressure, traceNamed(pr, n)) > 10, n);
+            QCOMPARE(pr->traceStyle(traceNamed(pr, n)).style, Qt::DashLine);
+        }
+    }
+};
+
+QTEST_MAIN(TestUiTwin)
+#include "tst_twin.moc"
