@@ -1646,8 +1646,8 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <translation>Parameter nicht geladen</translation>
     </message>
     <message>
-        <source>%1 residual (%2): moving RMS %3 %4 &gt; threshold %5 %4 (mean %6 %4) from t = %7 s: %8</source>
-        <translation>Residuum %1 (%2): gleitender Effektivwert %3 %4 &gt; Schwelle %5 %4 (Mittelwert %6 %4) ab t = %7 s: %8</translation>
+        <source>%1 residual (%2) above its threshold from t = %7 s: moving RMS %3 %4, threshold %5 %4, mean %6 %4: %8</source>
+        <translation>Residuum %1 (%2) über seiner Schwelle ab t = %7 s: gleitender Effektivwert %3 %4, Schwelle %5 %4, Mittelwert %6 %4: %8</translation>
     </message>
     <message>
         <source>twin warning: %1 residual at t = %2 s: %3</source>

@@ -179,7 +179,7 @@ private slots:
             if (l.contains(" · twin: p1 residual")) alarm = l;
         }
         QVERIFY2(!alarm.isEmpty(), qPrintable(log.join("\n")));
-        QVERIFY2(alarm.contains("bar >") && alarm.contains("threshold 2 bar") && alarm.contains("p1 transmitter drift"),
+        QVERIFY2(alarm.contains("moving RMS") && alarm.contains(" bar, threshold 2 bar, mean ") && alarm.contains("p1 transmitter drift"),
                  qPrintable(alarm));
         QVERIFY2(!log.join("\n").contains(" · trip: "), qPrintable(log.join("\n")));
         // The status bar's warning (amber, not the trip banner), the whole alarm in its tooltip.
