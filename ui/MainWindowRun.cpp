@@ -286,8 +286,8 @@ void MainWindow::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {
     const auto unit = displayUnit(experiment::signal(kResidualSignal[static_cast<std::size_t>(alarm.signal)]).unit);
     const QString u = QString::fromUtf8(unit.unit.data(), static_cast<qsizetype>(unit.unit.size()));
     const QString name = QString::fromLatin1(rig::twinSignalName(alarm.signal));
-    // The statistic is the monitor's when it classified the alarm (ResidualMonitor::classify_s
-    // after the crossing), which may be back under the threshold by then: no ">" claimed.
+    // The statistic is the largest moving RMS from the crossing until the monitor read the cause
+    // (ResidualMonitor::classify_s later; ResidualMonitor.h).
     const QString text = tr("%1 residual (%2) above its threshold from t = %7 s: moving RMS %3 %4, threshold %5 %4, "
                             "mean %6 %4: %8")
                              .arg(name, supplyTitle(supply))

@@ -21,6 +21,7 @@ void ResidualMonitor::reset() noexcept {
     raised_ = {};
     pending_ = {};
     pendingSince_ = {};
+    pendingPeak_ = {};
     since_s_ = 0.0;
     count_.store(0, std::memory_order_release);
     dropped_ = 0;
@@ -64,7 +65,8 @@ void ResidualMonitor::raise(std::size_t i) noexcept {
         ++dropped_;
         return;
     }
-    alarms_[n] = {static_cast<TwinSignal>(i), pendingSince_[i], rms_[i], config_.threshold[i], mean_[i], cause(i)};
+    alarms_[n] = {static_cast<TwinSignal>(i), pendingSince_[i], pendingPeak_[i], config_.threshold[i], mean_[i],
+                  cause(i)};
     count_.store(n + 1, std::memory_order_release);  // published in full
 }
 
@@ -98,6 +100,7 @@ int ResidualMonitor::update(double t_s, const TwinSample& sample, double dt_s) n
     int risen = 0;
     if (since_s_ < config_.settle_s) return 0;
     for (std::size_t i = 0; i < kTwinSignals; ++i) {
+        if (pending_[i]) pendingPeak_[i] = std::max(pendingPeak_[i], rms_[i]);
         if (pending_[i] && t_s - pendingSince_[i] >= config_.classify_s - 1e-12) {
             raise(i);
             ++risen;
@@ -110,6 +113,7 @@ int ResidualMonitor::update(double t_s, const TwinSample& sample, double dt_s) n
         raised_[i] = true;
         pending_[i] = true;
         pendingSince_[i] = t_s;
+        pendingPeak_[i] = rms_[i];
     }
     return risen;
 }

@@ -45,7 +45,9 @@ struct MonitorConfig {
 struct TwinAlarm {
     TwinSignal signal = TwinSignal::P1;
     double t_s = 0.0;
-    double statistic = 0.0, threshold = 0.0;  // moving RMS against its threshold (SI)
+    // The largest moving RMS from the crossing to the reading of the cause, against the
+    // threshold it crossed (SI): the statistic is never below its threshold.
+    double statistic = 0.0, threshold = 0.0;
     double mean = 0.0;                         // moving mean of the residual at that time
     const char* cause = "";                    // static text
 };
@@ -83,7 +85,7 @@ private:
     MonitorConfig config_;
     std::array<double, kTwinSignals> meanSq_{}, mean_{}, rms_{};
     std::array<bool, kTwinSignals> raised_{}, pending_{};
-    std::array<double, kTwinSignals> pendingSince_{};
+    std::array<double, kTwinSignals> pendingSince_{}, pendingPeak_{};
     double since_s_ = 0.0;
     std::array<TwinAlarm, kMaxAlarms> alarms_{};
     std::atomic<std::size_t> count_{0};

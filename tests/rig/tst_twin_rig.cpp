@@ -131,6 +131,7 @@ private slots:
         const nlohmann::json* first = nullptr;
         for (const auto& a : twin.at("alarms")) {
             QVERIFY2(a["t_s"].get<double>() >= 5.0, a.dump().c_str());  // nothing before the fault
+            QVERIFY2(a["statistic"].get<double>() >= a["threshold"].get<double>(), a.dump().c_str());
             if (!first && affected.contains(QString::fromStdString(a["signal"].get<std::string>()))) first = &a;
         }
         QVERIFY2(first, ("no alarm on " + affected.join(", ").toStdString()).c_str());
