@@ -11,6 +11,12 @@
 
 namespace ehss::rig {
 
+namespace {
+// Readings missing for longer than this many sample times: the twin re-anchors rather than
+// integrate across the gap on the last command.
+constexpr double kGapSamples = 20.0;
+}  // namespace
+
 const char* twinSignalName(TwinSignal s) {
     static constexpr const char* kNames[kTwinSignals] = {"x", "v", "p1", "p2", "ps"};
     return kNames[static_cast<std::size_t>(s)];
@@ -88,6 +94,11 @@ TwinSample ShadowTwin::observe(const model::Measurement& y) noexcept {
         return out;
     }
     const double interval = y.t_s - lastSeen_s_;
+    if (interval > kGapSamples * sampleTime_s_) {  // a gap (communication loss): start afresh
+        reset(y);
+        out.reanchored = true;
+        return out;
+    }
     const bool regular = std::abs(interval - sampleTime_s_) <= 0.5 * sampleTime_s_;
     const bool residuals = regular && lastRegular_;
     lastSeen_s_ = y.t_s;

@@ -71,6 +71,8 @@ public:
     // period after the previous one, and the one after it. A loop that stalled reads a sample
     // the rig took before the stall, stamped with the time after it: its position is then off
     // by v times the stall, which is timing, not a plant mismatch.
+    // After a gap of more than 20 sample times without a reading (a communication loss) the
+    // twin re-anchors at y (reanchored; the monitor settles again).
     TwinSample observe(const model::Measurement& y) noexcept;
     // The command written this tick.
     void command(const model::ActuatorCommands& cmd) noexcept;

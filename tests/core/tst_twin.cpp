@@ -135,6 +135,30 @@ private slots:
         for (const auto& other : o.alarms) QVERIFY(other.t_s >= 5.0);  // nothing before the fault
     }
 
+    // Irregular ticks give no residual, and a gap of readings (a communication loss) re-anchors
+    // the twin (the monitor settles again) instead of integrating across it.
+    void irregularTicksAndGaps() {
+        rig::TwinConfig tc;
+        tc.supply = model::SupplyKind::LoadSensing;
+        rig::ShadowTwin twin(tc);
+        model::Measurement y{0.0, 0.1, 0.0, 20e5, 10e5, 34e5};
+        twin.reset(y);
+        auto at = [&](double t) {
+            y.t_s = t;
+            return twin.observe(y);
+        };
+        QVERIFY(!at(0.001).valid);  // follows the anchor
+        QVERIFY(at(0.002).valid);
+        const auto late = at(0.0045);  // 2.5 ms: irregular
+        QVERIFY(!late.valid && !late.reanchored);
+        QVERIFY(!at(0.0055).valid);  // after an irregular one
+        QVERIFY(at(0.0065).valid);
+        const auto gap = at(0.5);  // no reading for 0.49 s
+        QVERIFY(!gap.valid && gap.reanchored);
+        QVERIFY(!at(0.501).valid);
+        QVERIFY(at(0.502).valid);
+    }
+
     // A run with a twin carries the residuals in its samples (flag kSampleTwin on every tick but
     // the first two of a lane: tick 0 reads at the time of start()'s anchoring read, an
     // irregular interval, and the next one follows an irregular one) and records them: the recording's header says "twin": true, each lane has the
