@@ -1,6 +1,11 @@
 #include "CliArgs.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 
 #include "model/JsonFile.h"
 #include "model/Number.h"
@@ -8,6 +13,40 @@
 #include "model/PlantProfile.h"
 
 namespace ehss::cli {
+
+AtomicOutFile::AtomicOutFile(const std::string& option, const std::string& path)
+    : option_(option), path_(path), tmp_(path + ".tmp-" + std::to_string(static_cast<long>(getpid()))) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        throw UsageError(option_ + " '" + model::quoteCapped(path) + "' is a directory; give a file name");
+    }
+    out_.open(tmp_, std::ios::trunc);
+    if (!out_) {
+        const std::string reason = std::strerror(errno);
+        const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+        throw UsageError(option_ + " '" + model::quoteCapped(path) + "': cannot write in directory '" +
+                         model::quoteCapped(dir.empty() ? "." : dir.string()) + "': " + reason);
+    }
+}
+
+AtomicOutFile::~AtomicOutFile() {
+    if (!committed_) {
+        out_.close();
+        std::error_code ec;
+        std::filesystem::remove(tmp_, ec);
+    }
+}
+
+void AtomicOutFile::commit(const std::string& text) {
+    out_ << text;
+    out_.close();
+    if (!out_) throw std::runtime_error(option_ + " '" + path_ + "': writing '" + tmp_ + "' failed");
+    std::error_code ec;
+    std::filesystem::rename(tmp_, path_, ec);
+    if (ec) throw std::runtime_error(option_ + " '" + path_ + "': renaming '" + tmp_ + "' failed: " + ec.message());
+    committed_ = true;
+}
+
 
 Args::Args(int argc, char** argv, int first) {
     for (int i = first; i < argc; ++i) args_.emplace_back(argv[i]);

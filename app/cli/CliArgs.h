@@ -1,6 +1,7 @@
 #pragma once
 // Small command-line helpers shared by the ehss-cli commands. Bad usage throws UsageError
 // (exit code 2) with a message naming the option, the value and what is allowed.
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -31,6 +32,25 @@ private:
     std::size_t pos_ = 0;
     std::string pendingValue_;
     bool hasPending_ = false;
+};
+
+// An --out file written whole or not at all: opened (as a temporary file beside it) before
+// the work, so a bad directory is reported at once (UsageError naming the option and the
+// reason), and renamed over the target once commit() has written it: a reader never sees half a
+// file; destroyed without a commit (the work failed) it leaves nothing behind.
+class AtomicOutFile {
+public:
+    AtomicOutFile(const std::string& option, const std::string& path);
+    AtomicOutFile(const AtomicOutFile&) = delete;
+    AtomicOutFile& operator=(const AtomicOutFile&) = delete;
+    ~AtomicOutFile();
+    // Throws std::runtime_error naming the file on a failed write or rename.
+    void commit(const std::string& text);
+
+private:
+    std::string option_, path_, tmp_;
+    std::ofstream out_;
+    bool committed_ = false;
 };
 
 double parseNumber(const std::string& option, const std::string& text, double lo, double hi,

@@ -5,8 +5,8 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "Commands.h"
 #include "calibrate/Calibration.h"
@@ -167,10 +167,8 @@ int runFit(Args& args) {
         }
     }
     if (files.empty()) throw UsageError("fit: no recording given (ehss-cli fit RECORDING.mat --fit KEY ...)");
-    if (!outFile.empty()) {
-        std::ofstream probe(outFile, std::ios::app);
-        if (!probe) throw UsageError("--out '" + outFile + "': cannot open for writing");
-    }
+    std::optional<AtomicOutFile> out;  // opened now: a bad directory costs no fit
+    if (!outFile.empty()) out.emplace("--out", outFile);
     std::vector<calibrate::FitRecording> recs, val;
     for (const auto& f : files) recs.push_back(calibrate::loadFitRecording(f, lanes, o.window_s));
     for (const auto& f : validateFiles) val.push_back(calibrate::loadFitRecording(f, lanes, o.window_s));
@@ -204,12 +202,7 @@ int runFit(Args& args) {
     }
     sigaction(SIGINT, &old, nullptr);
     if (tty) std::fputc('\n', stderr);
-    if (!outFile.empty()) {
-        std::ofstream out(outFile, std::ios::trunc);
-        out << calibrate::fittedParameterFile(r).dump(2) << '\n';
-        out.close();
-        if (!out) throw std::runtime_error("--out '" + outFile + "': writing failed");
-    }
+    if (out) out->commit(calibrate::fittedParameterFile(r).dump(2) + '\n');
     if (json) std::cout << calibrate::fitResultJson(r, o, recs).dump(2) << '\n';
     else printText(r, o);
     if (!r.converged) {

@@ -1,12 +1,7 @@
 // ehss-cli twin-baseline RECORDING... --out BASELINE.json: the shadow twin's alarm thresholds
 // from clean recordings (core/calibrate/TwinBaseline.h has the replay), for run --twin-baseline.
-#include <unistd.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
@@ -42,54 +37,6 @@ constexpr const char* kHelp =
     "  --json               prints the same object on stdout instead of the table\n"
     "  Exit 0 written, 2 bad input (a missing file, an unknown lane, a value out of range, a\n"
     "  recording without an experiment row), 1 a failed write.";
-
-// --out goes to a temporary file beside it, renamed over it once whole: a reader (or a run
-// started meanwhile) never sees half a baseline. Opened before the replay, so a bad directory
-// is reported at once.
-class AtomicOutFile {
-public:
-    explicit AtomicOutFile(const std::string& path)
-        : path_(path), tmp_(path + ".tmp-" + std::to_string(static_cast<long>(getpid()))) {
-        std::error_code ec;
-        if (std::filesystem::is_directory(path, ec)) {
-            throw UsageError("--out '" + model::quoteCapped(path) +
-                             "' is a directory; give a file name");
-        }
-        out_.open(tmp_, std::ios::trunc);
-        if (!out_) {
-            const std::string reason = std::strerror(errno);
-            const std::filesystem::path dir = std::filesystem::path(path).parent_path();
-            throw UsageError("--out '" + model::quoteCapped(path) +
-                             "': cannot write in directory '" +
-                             model::quoteCapped(dir.empty() ? "." : dir.string()) + "': " + reason);
-        }
-    }
-    AtomicOutFile(const AtomicOutFile&) = delete;
-    AtomicOutFile& operator=(const AtomicOutFile&) = delete;
-    ~AtomicOutFile() {
-        if (!committed_) {
-            out_.close();
-            std::error_code ec;
-            std::filesystem::remove(tmp_, ec);
-        }
-    }
-    void commit(const std::string& text) {
-        out_ << text;
-        out_.close();
-        if (!out_) throw std::runtime_error("--out '" + path_ + "': writing '" + tmp_ + "' failed");
-        std::error_code ec;
-        std::filesystem::rename(tmp_, path_, ec);
-        if (ec)
-            throw std::runtime_error("--out '" + path_ + "': renaming '" + tmp_ +
-                                     "' failed: " + ec.message());
-        committed_ = true;
-    }
-
-private:
-    std::string path_, tmp_;
-    std::ofstream out_;
-    bool committed_ = false;
-};
 
 // One lane: a baseline is for one supply (fit's --lane takes a list).
 model::SupplyKind parseLane(const std::string& text) {
@@ -166,7 +113,7 @@ int runTwinBaseline(Args& args) {
         check.mergeJson(o.twinParams, twinParamsFile);
     }
     std::optional<AtomicOutFile> out;
-    if (!outFile.empty()) out.emplace(outFile);
+    if (!outFile.empty()) out.emplace("--out", outFile);
     std::vector<calibrate::TwinBaselineRecording> recs;
     for (const auto& f : files) recs.push_back(calibrate::loadTwinBaselineRecording(f, lane));
     const calibrate::TwinBaselineResult r = calibrate::twinBaseline(recs, o);
