@@ -53,6 +53,25 @@ if(EHSS_BUILD_GUI OR EHSS_BUILD_TESTS)
   find_package(Qt6 6.4 REQUIRED COMPONENTS ${_qt_components})
 endif()
 
+# The Python package `ehss` (python/): Debian's interpreter (/usr/bin/python3, with Debian's
+# numpy and pytest), not whichever python3 comes first on PATH, and pybind11 (pybind11-dev).
+option(EHSS_BUILD_PYTHON "Build the Python package ehss (python/; needs pybind11 and the Python 3 headers)" ON)
+set(EHSS_PYTHON OFF)
+if(EHSS_BUILD_PYTHON AND NOT EHSS_FUZZ)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python 3 interpreter of the ehss package and its tests")
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(EHSS_PYTHON ON)
+  else()
+    message(STATUS "Python package ehss not built: pybind11 or the Python 3 headers not found (packaging/install-deps.sh)")
+  endif()
+endif()
+
 set(EHSS_RESOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/resources)
 
 add_subdirectory(core)
@@ -70,4 +89,9 @@ endif()
 if(EHSS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After tests/ (enable_testing) so the package's pytest suite registers with ctest.
+if(EHSS_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -63,6 +63,15 @@ set(CPACK_PACKAGE_CONTACT "EHSS Lab developers <ehss-lab@users.noreply.github.co
 set(CPACK_GENERATOR DEB)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # ehss-lab_<version>_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)   # runtime dependencies computed by dpkg-shlibdeps
+if(EHSS_PYTHON)
+  # The Python package (python/CMakeLists.txt installs it into dist-packages): its module is
+  # built for one CPython ABI and links no libpython, so shlibdeps cannot see the interpreter;
+  # numpy is imported by the module's arrays. dpkg-shlibdeps adds the C++ libraries to these.
+  math(EXPR _py_next "${Python3_VERSION_MINOR} + 1")
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS
+      "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${_py_next}), python3-numpy")
+  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3-pandas")
+endif()
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_PACKAGE_DESCRIPTION
     "Fixed-displacement, VSPC and load-sensing supplies compared live on one plant and reference, with adaptive backstepping sliding-mode, sliding-mode and PID position control, parameter sweeps, a Modbus TCP hardware backend, a virtual rig and a safety supervisor.")

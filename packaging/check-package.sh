@@ -27,6 +27,19 @@ for f in ./usr/bin/ehss-cli ./usr/bin/ehss-lab ./usr/bin/ehss-virtual-rig \
 done
 depends=$(dpkg-deb -f "$deb" Depends)
 grep -q libqt6 <<<"$depends" || fail "Depends not computed (no libqt6 in Depends: $depends)"
+# The Python package, when the build has it (EHSS_BUILD_PYTHON): in Debian's dist-packages.
+pydir=./usr/lib/python3/dist-packages/ehss
+python_pkg=false
+if [ -f "$build/python/ehss/__init__.py" ]; then
+  python_pkg=true
+  for f in $pydir/__init__.py $pydir/_ehss.pyi $pydir/py.typed; do
+    grep -q " $f\$" "$build/package-contents.txt" || fail "package lacks $f"
+  done
+  grep -Eq " $pydir/_ehss\.cpython-[0-9]+-[a-z0-9_]+-linux-gnu\.so\$" "$build/package-contents.txt" \
+    || fail "package lacks the compiled module $pydir/_ehss.cpython-*.so"
+  grep -q "python3-numpy" <<<"$depends" || fail "Depends lacks python3-numpy: $depends"
+  grep -Eq "python3 \(>= 3\.[0-9]+\)" <<<"$depends" || fail "Depends lacks the python3 version: $depends"
+fi
 
 $SUDO apt-get install -y -q "$(realpath "$deb")" >/dev/null || fail "apt-get install"
 trap '$SUDO apt-get remove -y -q ehss-lab >/dev/null 2>&1 || true' EXIT
@@ -40,6 +53,20 @@ echo "check-package: every executable reports version $version"
 grep -q '"load_sensing"' "$build/installed-run.json" || fail "installed run JSON"
 /usr/bin/ehss-cli run /usr/share/ehss-lab/experiments/multistep.json --supply load_sensing >/dev/null \
   || fail "installed experiment file"
+if $python_pkg; then
+  # Imported from the installed package (run from / so no source or build tree is on sys.path),
+  # and its run equals the installed CLI's.
+  py_out=$(cd / && env -u PYTHONPATH PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -c '
+import json, sys, ehss
+assert ehss.__file__.startswith("/usr/lib/python3/dist-packages/ehss/"), ehss.__file__
+r = ehss.run("harmonic")
+cli = json.load(open(sys.argv[1]))
+strip = lambda o: {k: strip(v) for k, v in o.items() if "wall" not in k} if isinstance(o, dict) else o
+assert strip(r.metrics) == strip(cli), "ehss.run differs from the installed ehss-cli"
+assert r.ticks == 15000 and r.signals["vspc"]["p1_Pa"].shape == (15000,)
+print(ehss.__file__)' "$build/installed-run.json") || fail "installed Python package: $py_out"
+  echo "check-package: import ehss from $py_out: run equals the installed ehss-cli"
+fi
 rt=$(mktemp -d); chmod 700 "$rt"
 XDG_RUNTIME_DIR=$rt QT_QPA_PLATFORM=offscreen /usr/bin/ehss-lab --screenshot "$build/installed-screenshot.png" --after 2 \
   || fail "installed ehss-lab --screenshot"
@@ -65,7 +92,8 @@ grep -q "pedantic" <<<"$as_out" && fail "appstreamcli pedantic issues: $as_out"
 
 $SUDO apt-get remove -y -q ehss-lab >/dev/null || fail "apt-get remove"
 trap - EXIT
-for p in /usr/bin/ehss-cli /usr/bin/ehss-lab /usr/share/ehss-lab /usr/share/applications/ehss-lab.desktop; do
+for p in /usr/bin/ehss-cli /usr/bin/ehss-lab /usr/share/ehss-lab /usr/share/applications/ehss-lab.desktop \
+         /usr/lib/python3/dist-packages/ehss; do
   [ ! -e "$p" ] || fail "$p left behind after removal"
 done
 echo "check-package: ok ($(wc -l < "$build/package-contents.txt") entries)"

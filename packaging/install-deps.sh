@@ -19,6 +19,10 @@ packages=(
   mbpoll python3-pymodbus desktop-file-utils appstream fonts-dejavu-core
   # packaging: man pages from --help
   help2man
+  # python package and studies: the ehss module (pybind11, numpy), its pytest suite, pandas
+  # frames, the notebook's plots and execution, Dask sweeps
+  pybind11-dev python3-dev python3-numpy python3-pandas python3-matplotlib python3-pytest
+  python3-nbconvert python3-ipykernel python3-distributed
 )
 
 SUDO=""

@@ -1,0 +1,37 @@
+"""Type stub of the compiled module _ehss (python/src/Module.cpp); use the ehss package."""
+from typing import Any, Dict, List, Optional, Tuple
+
+class RunSamples:
+    """The samples of a finished run; arrays are built on request."""
+    def supplies(self) -> List[str]: ...
+    def ticks(self) -> int: ...
+    @staticmethod
+    def signal_names() -> List[str]: ...
+    def signal(self, supply: str, name: str) -> Any:
+        """One lane's signal as a new numpy.ndarray of float64, one value per tick."""
+        ...
+
+def parameters() -> List[Dict[str, Any]]:
+    """Metadata of every parameter (key, default, unit, min, max, description, integer, choices)."""
+    ...
+def experiments() -> List[str]:
+    """Ids of the built-in experiments."""
+    ...
+def signals() -> List[Dict[str, Any]]:
+    """The signal catalogue: name, unit, description, scope, recorded."""
+    ...
+def run(experiment: str, sets: List[str], supplies: List[str], controller: str, profile: Optional[str],
+        integrator: str, signals: bool = ...) -> Dict[str, Any]:
+    """One simulated run: metrics, supplies (lane order), samples (RunSamples, or None with signals=False), units, columns, column_units, ok, error."""
+    ...
+def sweep(experiment: str, axes: List[Tuple[str, str]], samples: int, seed: Optional[int], jobs: int,
+          sets: List[str], supplies: List[str], controller: str, profile: Optional[str], integrator: str,
+          shard: Optional[Tuple[int, int]]) -> Dict[str, Any]:
+    """A parameter study: the sweep document (points, pareto, missing, header keys)."""
+    ...
+def replay(path: str) -> Dict[str, Any]:
+    """Paper-style energies of a recording."""
+    ...
+def load_recording(path: str) -> Dict[str, Any]:
+    """header, columns (name -> numpy.ndarray), units, complete."""
+    ...
