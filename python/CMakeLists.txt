@@ -25,6 +25,7 @@ if(EHSS_BUILD_TESTS AND TARGET ehss-cli)
   add_test(NAME python_ehss
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(python_ehss PROPERTIES LABELS python TIMEOUT 600
+  # RUN_SERIAL: one test measures that two Python threads run the engine in parallel.
+  set_tests_properties(python_ehss PROPERTIES LABELS python TIMEOUT 600 RUN_SERIAL TRUE
     ENVIRONMENT "PYTHONPATH=${EHSS_PYTHON_DIR};EHSS_CLI=$<TARGET_FILE:ehss-cli>;XDG_RUNTIME_DIR=${_rt};PYTHONDONTWRITEBYTECODE=1")
 endif()

@@ -176,22 +176,27 @@ def test_run_releases_the_gil():
 def test_two_threads_run_in_parallel():
     if (os.cpu_count() or 1) < 2:
         pytest.skip("one core: no parallelism to measure")
+    ehss.run("harmonic")  # warm-up
+    per_thread = 2
     t0 = time.perf_counter()
-    one = ehss.run("harmonic")
-    single = time.perf_counter() - t0
+    sequential = [ehss.run("harmonic") for _ in range(2 * per_thread)]
+    serial_s = time.perf_counter() - t0
     results = []
-    threads = [threading.Thread(target=lambda: results.append(ehss.run("harmonic"))) for _ in range(2)]
+    threads = [threading.Thread(target=lambda: results.extend(ehss.run("harmonic") for _ in range(per_thread)))
+               for _ in range(2)]
     t0 = time.perf_counter()
     for t in threads:
         t.start()
     for t in threads:
         t.join()
-    both = time.perf_counter() - t0
-    assert len(results) == 2
+    parallel_s = time.perf_counter() - t0
+    assert len(results) == 2 * per_thread
     for r in results:
-        assert without_wall_time(r.metrics) == without_wall_time(one.metrics)
-    # Serialised by the GIL it would take 2x; coarse bound for a shared 2-core machine.
-    assert both < 1.8 * single, (both, single)
+        assert without_wall_time(r.metrics) == without_wall_time(sequential[0].metrics)
+    # Serialised by the GIL the threads would take as long as the sequential runs; on 2 cores
+    # they take about half. Coarse bound (0.9, i.e. < 1.8x one thread's share) for a shared
+    # machine; ctest runs this suite alone (RUN_SERIAL).
+    assert parallel_s < 0.9 * serial_s, (parallel_s, serial_s)
 
 
 def test_run_without_signals_keeps_metrics(harmonic_run):
