@@ -46,6 +46,7 @@ def signals() -> List[Dict[str, Any]]:
 
 
 def _experiment_name(experiment: PathLike) -> str:
+    """A built-in id or the path of an experiment file (str or os.PathLike) as text."""
     return os.fspath(experiment)
 
 
@@ -71,6 +72,7 @@ def _sets(params: Optional[Mapping[str, ParamValue]]) -> List[str]:
 
 
 def _supplies(supplies: Union[str, Iterable[str]]) -> List[str]:
+    """One supply name (or "all") or several, as a list of names."""
     if isinstance(supplies, str):
         return [supplies]
     return [str(s) for s in supplies]
