@@ -56,6 +56,7 @@ grep -q '"load_sensing"' "$build/installed-run.json" || fail "installed run JSON
 if $python_pkg; then
   # Imported from the installed package (run from / so no source or build tree is on sys.path),
   # and its run equals the installed CLI's.
+  run_json=$(realpath "$build/installed-run.json")
   py_out=$(cd / && env -u PYTHONPATH PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -c '
 import json, sys, ehss
 assert ehss.__file__.startswith("/usr/lib/python3/dist-packages/ehss/"), ehss.__file__
@@ -64,7 +65,7 @@ cli = json.load(open(sys.argv[1]))
 strip = lambda o: {k: strip(v) for k, v in o.items() if "wall" not in k} if isinstance(o, dict) else o
 assert strip(r.metrics) == strip(cli), "ehss.run differs from the installed ehss-cli"
 assert r.ticks == 15000 and r.signals["vspc"]["p1_Pa"].shape == (15000,)
-print(ehss.__file__)' "$build/installed-run.json") || fail "installed Python package: $py_out"
+print(ehss.__file__)' "$run_json") || fail "installed Python package: $py_out"
   echo "check-package: import ehss from $py_out: run equals the installed ehss-cli"
 fi
 rt=$(mktemp -d); chmod 700 "$rt"
