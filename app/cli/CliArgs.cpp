@@ -143,17 +143,4 @@ std::string integratorOptionsHelp() {
            "  --max-steps N            CVODE internal steps allowed per tick (default 20000)\n";
 }
 
-void resolveRunInputs(experiment::RunnerConfig& cfg, const std::string& experimentName,
-                      const std::string& profileText, const std::string& paramsFile,
-                      const std::vector<std::string>& sets) {
-    cfg.experiment = experiment::resolveExperiment(experimentName);
-    model::ParameterSet params = cfg.experiment.applyTo(model::ParameterSet{});
-    if (!profileText.empty()) model::applyProfile(params, model::parsePlantProfile(profileText));
-    if (!paramsFile.empty()) params.loadFile(paramsFile);
-    for (const auto& s : sets) params.assign(s);
-    params.validate();
-    cfg.experiment.overrides.clear();
-    cfg.params = params;
-}
-
 }  // namespace ehss::cli

@@ -64,11 +64,4 @@ std::string integratorOptionsHelp();
 sim::IntegratorConfig defaultIntegrator();
 sim::IntegratorConfig defaultCvode();
 
-// Resolves the experiment and its parameter set, in order of precedence: the experiment's own
-// values (alpha, p_fix), then the plant profile, the --params file and each --set. Fills
-// cfg.experiment (overrides folded into cfg.params). Throws on any bad input.
-void resolveRunInputs(experiment::RunnerConfig& cfg, const std::string& experimentName,
-                      const std::string& profileText, const std::string& paramsFile,
-                      const std::vector<std::string>& sets);
-
 }  // namespace ehss::cli

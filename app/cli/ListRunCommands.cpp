@@ -12,6 +12,7 @@
 #include "io/Recorder.h"
 #include "model/JsonFile.h"
 #include "model/PlantProfile.h"
+#include "session/RunInputs.h"
 #include "session/SetupFile.h"
 
 namespace ehss::cli {
@@ -118,10 +119,7 @@ int runRun(Args& args) {
         } else if (opt == "--controller") {
             controller = control::parseControllerKind(args.value(opt));
         } else if (opt == "--supply") {
-            const std::string v = args.value(opt);
-            supplies = v == "all" ? std::vector<model::SupplyKind>{model::SupplyKind::Fixed, model::SupplyKind::Vspc,
-                                                                   model::SupplyKind::LoadSensing}
-                                  : std::vector<model::SupplyKind>{model::parseSupplyKind(v)};
+            supplies = session::parseSupplies({args.value(opt)});
         } else if (opt == "--set") {
             sets.push_back(args.value(opt));
         } else if (opt == "--params") {
@@ -174,7 +172,7 @@ int runRun(Args& args) {
         req.runner.params.validate();
     } else {
         if (experimentName.empty()) throw UsageError("run: EXPERIMENT or --setup FILE.json is required (see ehss-cli run --help)");
-        resolveRunInputs(req.runner, experimentName, profileText, paramsFile, sets);
+        session::resolveRunInputs(req.runner, experimentName, profileText, paramsFile, sets);
         req.backendUrl = "sim";
     }
     if (controller) req.runner.controller = *controller;

@@ -17,6 +17,7 @@
 #include "experiment/Sweep.h"
 #include "model/JsonFile.h"
 #include "model/PlantProfile.h"
+#include "session/RunInputs.h"
 
 namespace ehss::cli {
 
@@ -132,9 +133,7 @@ int runSweepCommand(Args& args) {
         } else if (opt == "--controller") {
             cfg.controller = control::parseControllerKind(args.value(opt));
         } else if (opt == "--supply") {
-            const std::string v = args.value(opt);
-            if (v == "all") cfg.supplies = {model::SupplyKind::Fixed, model::SupplyKind::Vspc, model::SupplyKind::LoadSensing};
-            else cfg.supplies = {model::parseSupplyKind(v)};
+            cfg.supplies = session::parseSupplies({args.value(opt)});
         } else if (opt == "--profile") {
             profileText = args.value(opt);
             model::parsePlantProfile(profileText);
@@ -153,7 +152,7 @@ int runSweepCommand(Args& args) {
     }
     if (experimentName.empty()) throw UsageError("sweep: EXPERIMENT is required (see ehss-cli sweep --help)");
     if (seedGiven && !spec.monteCarlo()) throw UsageError("sweep: --seed is for Monte Carlo (normal(...), uniform(...))");
-    resolveRunInputs(cfg, experimentName, profileText, paramsFile, sets);
+    session::resolveRunInputs(cfg, experimentName, profileText, paramsFile, sets);
     const model::ParameterSet& params = cfg.params;
     // Validate everything before any work starts: spec, every point, output paths.
     spec.validate();
@@ -161,13 +160,7 @@ int runSweepCommand(Args& args) {
     if (!csvPath.empty()) checkWritable("--csv", csvPath);
     if (!outPath.empty()) checkWritable("--out", outPath);
 
-    nlohmann::json header;
-    header["experiment"] = cfg.experiment.id;
-    header["controller"] = control::controllerName(cfg.controller);
-    header["profile"] = model::describeProfile(params);
-    header["integrator"] = sim::integratorName(integ.kind);
-    for (const auto k : cfg.supplies) header["supplies"].push_back(model::supplyName(k));
-    header["parameters"] = params.toJson();
+    const nlohmann::json header = experiment::sweepHeader(cfg, integ);
     const auto keys = experiment::sweepKeys(spec);
 
     std::FILE* csv = nullptr;

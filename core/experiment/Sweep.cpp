@@ -10,6 +10,7 @@
 #include "experiment/WorkerPool.h"
 #include "model/JsonFile.h"
 #include "model/Number.h"
+#include "model/PlantProfile.h"
 #include "model/SensorModel.h"
 
 namespace ehss::experiment {
@@ -394,6 +395,17 @@ nlohmann::json paretoSummary(const std::vector<nlohmann::json>& points) {
         j[s]["energy_vs_pressure_margin"] = front(points, s, "max_pressure_margin_Pa", -1.0);
     }
     return j;
+}
+
+nlohmann::json sweepHeader(const RunnerConfig& base, const sim::IntegratorConfig& integrator) {
+    nlohmann::json header;
+    header["experiment"] = base.experiment.id;
+    header["controller"] = control::controllerName(base.controller);
+    header["profile"] = model::describeProfile(base.params);
+    header["integrator"] = sim::integratorName(integrator.kind);
+    for (const auto k : base.supplies) header["supplies"].push_back(model::supplyName(k));
+    header["parameters"] = base.params.toJson();
+    return header;
 }
 
 nlohmann::json sweepDocument(const SweepSpec& spec, const nlohmann::json& header,

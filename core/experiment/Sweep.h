@@ -79,6 +79,9 @@ std::vector<nlohmann::json> runSweep(const SweepSpec& spec, const RunnerConfig& 
 // "saving_vs_fixed", "saving_load_sensing_vs_vspc", "paper_style"}.
 nlohmann::json sweepPointJson(const SweepSpec& spec, const SweepPoint& point, const RunResult& r);
 
+// The document header of a study of base (ehss-cli sweep, ehss.sweep): experiment, controller,
+// profile, integrator, supplies and the full parameter set the points start from.
+nlohmann::json sweepHeader(const RunnerConfig& base, const sim::IntegratorConfig& integrator);
 // The study document: header, points, Pareto summary, missing indices.
 nlohmann::json sweepDocument(const SweepSpec& spec, const nlohmann::json& header,
                              std::vector<nlohmann::json> points, bool interrupted);

@@ -15,6 +15,8 @@ namespace {
 // Readings missing for longer than this many sample times: the twin re-anchors rather than
 // integrate across the gap on the last command.
 constexpr double kGapSamples = 20.0;
+// Consecutive regular ticks that end an anchoring window.
+constexpr int kAnchorTicks = 10;
 }  // namespace
 
 const char* twinSignalName(TwinSignal s) {
@@ -74,6 +76,7 @@ void ShadowTwin::reset(const model::Measurement& y) noexcept {
     anchored_ = true;
     lastSeen_s_ = y.t_s;
     lastRegular_ = false;
+    anchorTicksLeft_ = kAnchorTicks;
 }
 
 void ShadowTwin::command(const model::ActuatorCommands& cmd) noexcept {
@@ -115,19 +118,26 @@ TwinSample ShadowTwin::observe(const model::Measurement& y) noexcept {
         return out;
     }
     const std::array<double, kTwinSignals> measured{y.position_m, y.velocity_m_s, y.p1_Pa, y.p2_Pa, y.ps_Pa};
-    out.valid = residuals;
+    // Anchoring window: set to the measurement until kAnchorTicks regular ticks in a row.
+    const bool anchoring = anchorTicksLeft_ > 0;
+    if (anchoring) anchorTicksLeft_ = residuals ? anchorTicksLeft_ - 1 : kAnchorTicks;
+    out.valid = residuals && !anchoring;
+    out.reanchored = anchoring;
     out.predicted = predicted;
-    for (std::size_t i = 0; i < kTwinSignals; ++i) out.residual[i] = residuals ? measured[i] - predicted[i] : 0.0;
-    // Anchor: the velocity from the rig, position and pressures the twin's own, corrected slowly.
+    for (std::size_t i = 0; i < kTwinSignals; ++i) out.residual[i] = out.valid ? measured[i] - predicted[i] : 0.0;
+    // Anchor: the velocity from the rig, position and pressures the twin's own, corrected slowly
+    // (in full while anchoring).
     std::copy(x.begin(), x.end(), state_.begin());
     const double stroke = system_->plantParams().stroke;
-    state_[model::kX] = std::clamp(state_[model::kX] + positionGain_ * (y.position_m - state_[model::kX]), 0.0, stroke);
+    const double xGain = anchoring ? 1.0 : positionGain_;
+    state_[model::kX] = std::clamp(state_[model::kX] + xGain * (y.position_m - state_[model::kX]), 0.0, stroke);
     state_[model::kV] = y.velocity_m_s;
-    const double gain = correctionGain_;  // looked up once: observe() runs every tick
+    const double gain = anchoring ? 1.0 : correctionGain_;  // looked up once: observe() runs every tick
     const auto ps = static_cast<std::size_t>(model::kSupplyStates + system_->supply().pressureIndex());
-    state_[model::kP1] += gain * (y.p1_Pa - state_[model::kP1]);
-    state_[model::kP2] += gain * (y.p2_Pa - state_[model::kP2]);
-    state_[ps] += gain * (y.ps_Pa - state_[ps]);
+    for (const auto& [i, measuredPa] : {std::pair{static_cast<std::size_t>(model::kP1), y.p1_Pa},
+                                        std::pair{static_cast<std::size_t>(model::kP2), y.p2_Pa}, std::pair{ps, y.ps_Pa}}) {
+        state_[i] = std::max(0.0, state_[i] + gain * (measuredPa - state_[i]));  // a noisy 0 bar stays >= 0
+    }
     integrator_->resetState(state_);
     if (havePending_) {  // the command sent with this read acts from now
         inEffect_ = pending_;

@@ -73,6 +73,12 @@ public:
     // by v times the stall, which is timing, not a plant mismatch.
     // After a gap of more than 20 sample times without a reading (a communication loss) the
     // twin re-anchors at y (reanchored; the monitor settles again).
+    // Anchoring takes a window, not one sample: after reset() the twin is set to every
+    // measurement (reanchored, no residual) until 10 consecutive ticks were regular. The sample
+    // that ends a gap is the one whose age is least known: a rig (or a loop) stalled between
+    // sampling and replying hands over values older than their time stamp, and a twin anchored
+    // on them would carry v times that age as a position offset for its correction time (a
+    // false position alarm, seen under heavy load with a 22 ms stall).
     TwinSample observe(const model::Measurement& y) noexcept;
     // The command written this tick.
     void command(const model::ActuatorCommands& cmd) noexcept;
@@ -95,6 +101,7 @@ private:
     bool anchored_ = false, havePending_ = false;
     double sampleTime_s_ = 1e-3, lastSeen_s_ = 0.0;
     bool lastRegular_ = false;  // the previous interval was regular
+    int anchorTicksLeft_ = 0;   // > 0: anchoring (see observe); regular ticks still to see
 };
 
 }  // namespace ehss::rig

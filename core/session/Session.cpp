@@ -170,16 +170,25 @@ std::size_t Session::finish(const SampleConsumer& consumer) {
     return n;
 }
 
-void Session::runToEnd(const std::atomic<bool>* interrupt) {
+void Session::runToEnd(const std::atomic<bool>* interrupt, const std::vector<experiment::SampleSink*>& extraSinks) {
     if (!hardware()) {
         std::vector<experiment::SampleSink*> sinks;
         if (recorder_) sinks.push_back(recorder_.get());
-        result_ = experiment::runSimulation(request_.runner, request_.integrator, sinks);
+        sinks.insert(sinks.end(), extraSinks.begin(), extraSinks.end());
+        result_ = experiment::runSimulation(request_.runner, request_.integrator, sinks, interrupt);
         finished_ = true;
+        interrupted_ = interrupt && interrupt->load() && !result_.ok;
+        if (interrupted_) result_.error = "interrupted by the operator";
         // A failed recording (full disk, I/O error) fails the run for the caller.
         if (recorder_) recordError_ = recorder_->closeReportingError();
         return;
     }
+    const SampleConsumer toSinks = [&extraSinks](const experiment::Sample* samples, std::size_t count) {
+        for (std::size_t i = 0; i < count; ++i) {
+            for (auto* sink : extraSinks) sink->onSample(samples[i]);
+        }
+    };
+    const SampleConsumer consumer = extraSinks.empty() ? SampleConsumer{} : toSinks;
     start();
     while (!live_->waitEnded(0.02)) {
         const bool stopNow = interrupt && interrupt->load();
@@ -187,9 +196,9 @@ void Session::runToEnd(const std::atomic<bool>* interrupt) {
             interrupted_ = interrupted_ || stopNow;
             live_->stop();
         }
-        drain();  // into the recording (or nowhere): nobody else consumes it
+        drain(consumer);  // into the recording, then the extra sinks
     }
-    finish();
+    finish(consumer);
     if (supervisor_->tripped()) {
         result_.ok = false;
         result_.error = "safety trip: " + supervisor_->tripInfo().describe();

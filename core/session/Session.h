@@ -89,12 +89,15 @@ public:
     // and takes the result. Returns the samples drained here.
     std::size_t finish(const SampleConsumer& consumer = {});
 
-    // --- Unattended run to the end (ehss-cli) ---
-    // Simulation: the batch runner in this thread (lanes in lockstep, recording as a sink).
-    // Rig: start(), then drain every 20 ms; a safety trip or interrupt (set by a signal
-    // handler) stops the run, which then fails with the trip's cause or "interrupted by the
-    // operator". Throws what start() throws (activation failed).
-    void runToEnd(const std::atomic<bool>* interrupt = nullptr);
+    // --- Unattended run to the end (ehss-cli, the Python package) ---
+    // Simulation: the batch runner in this thread (lanes in lockstep; the recording, then
+    // extraSinks, as sinks). Rig: start(), then drain every 20 ms into the recording, then
+    // extraSinks. A safety trip or interrupt (set by a signal handler or another thread) stops
+    // the run, which then fails with the trip's cause or "interrupted by the operator". The
+    // sinks see every sample of the run (on this thread; they outlive the call). Throws what
+    // start() throws (activation failed).
+    void runToEnd(const std::atomic<bool>* interrupt = nullptr,
+                  const std::vector<experiment::SampleSink*>& extraSinks = {});
 
     // --- Results (after finish() or runToEnd()) ---
     const experiment::RunResult& result() const { return result_; }

@@ -22,6 +22,7 @@
 #include "io/Replay.h"
 #include "model/Parameters.h"
 #include "model/PlantProfile.h"
+#include "session/RunInputs.h"
 #include "session/Session.h"
 
 namespace py = pybind11;
@@ -30,9 +31,9 @@ namespace ehss::python {
 
 namespace {
 
-// The inputs common to run and sweep, as the CLI resolves them (app/cli/CliArgs.cpp
-// resolveRunInputs): the experiment's own values, then the plant profile, then each parameter
-// in the order given ("key=value" text, as --set KEY=VALUE).
+// The inputs common to run and sweep, resolved as ehss-cli resolves them (session/RunInputs.h):
+// the experiment's own values, then the plant profile, then each parameter in the order given
+// ("key=value" text, as --set KEY=VALUE).
 struct RunInputs {
     experiment::RunnerConfig runner;
     sim::IntegratorConfig integrator;
@@ -43,29 +44,9 @@ RunInputs resolveInputs(const std::string& experimentName, const std::vector<std
                         const std::optional<std::string>& profile, const std::string& integrator) {
     RunInputs in;
     in.runner.controller = control::parseControllerKind(controller);
-    in.runner.supplies.clear();
-    for (const auto& s : supplies) {
-        if (s == "all") {
-            in.runner.supplies = {model::SupplyKind::Fixed, model::SupplyKind::Vspc, model::SupplyKind::LoadSensing};
-        } else {
-            in.runner.supplies.push_back(model::parseSupplyKind(s));
-        }
-    }
-    for (std::size_t i = 0; i < in.runner.supplies.size(); ++i) {
-        const auto& all = in.runner.supplies;
-        if (std::find(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(i), all[i]) != all.begin() + static_cast<std::ptrdiff_t>(i)) {
-            throw std::invalid_argument(std::string("supply '") + model::supplyName(all[i]) +
-                                        "' given twice; each of fixed, vspc, load_sensing is one lane");
-        }
-    }
+    in.runner.supplies = session::parseSupplies(supplies);
     in.integrator = sim::defaultIntegratorConfig(sim::parseIntegratorKind(integrator));
-    in.runner.experiment = experiment::resolveExperiment(experimentName);
-    model::ParameterSet params = in.runner.experiment.applyTo(model::ParameterSet{});
-    if (profile) model::applyProfile(params, model::parsePlantProfile(*profile));
-    for (const auto& s : sets) params.assign(s);
-    params.validate();
-    in.runner.experiment.overrides.clear();
-    in.runner.params = params;
+    session::resolveRunInputs(in.runner, experimentName, profile.value_or(""), "", sets);
     return in;
 }
 
@@ -147,23 +128,16 @@ py::dict runImpl(const std::string& experimentName, const std::vector<std::strin
     req.backendUrl = "sim";
     req.speed = 1.0;
     req.suppliesChosen = true;
-    const session::Session session(req);  // the session's own validation (supplies, experiment)
+    session::Session session(req);  // the session's own validation (supplies, experiment)
     const auto& runner = session.request().runner;
     const double ts = session.params().get("control.sample_time");
     const auto expected = static_cast<std::size_t>(std::ceil(runner.experiment.duration_s / ts)) + 2;
     SampleCollector collector(keepSignals ? runner.supplies.size() : 0, expected);
     std::vector<experiment::SampleSink*> sinks;
     if (keepSignals) sinks.push_back(&collector);
-    experiment::RunResult result;
-    runInterruptible([&](const std::atomic<bool>& stop) {
-        result = experiment::runSimulation(runner, session.request().integrator, sinks, &stop);
-    });
-    // The JSON of Session::resultJson for a simulated run (ehss-cli run --json): the session
-    // takes no extra sink, so the batch run is called here with the collector and the same
-    // request, and its report is built as the session builds it.
-    nlohmann::json j = experiment::toJson(result, &runner.experiment);
-    j["integrator"] = sim::integratorName(session.request().integrator.kind);
-    j["profile"] = model::describeProfile(session.params());
+    runInterruptible([&](const std::atomic<bool>& stop) { session.runToEnd(&stop, sinks); });
+    const experiment::RunResult& result = session.result();
+    const nlohmann::json j = session.resultJson();  // the JSON of ehss-cli run --json
 
     py::dict units;
     for (const auto& def : experiment::kSignals) units[py::str(std::string(def.name))] = py::str(std::string(def.unit));
@@ -211,14 +185,7 @@ py::dict sweepImpl(const std::string& experimentName, const std::vector<std::pai
     const model::ParameterSet& params = in.runner.params;
     spec.validate();
     const auto points = experiment::shardPoints(spec, params);  // validates every point
-    // The document header of ehss-cli sweep (app/cli/SweepCommand.cpp).
-    nlohmann::json header;
-    header["experiment"] = in.runner.experiment.id;
-    header["controller"] = control::controllerName(in.runner.controller);
-    header["profile"] = model::describeProfile(params);
-    header["integrator"] = sim::integratorName(in.integrator.kind);
-    for (const auto k : in.runner.supplies) header["supplies"].push_back(model::supplyName(k));
-    header["parameters"] = params.toJson();
+    const nlohmann::json header = experiment::sweepHeader(in.runner, in.integrator);
 
     std::vector<nlohmann::json> results;
     runInterruptible([&](const std::atomic<bool>& stop) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "io/Replay.h"
+#include "session/RunInputs.h"
 #include "session/Session.h"
 #include "session/SetupFile.h"
 
@@ -176,6 +177,60 @@ private slots:
         for (const char* k : {"fixed", "vspc", "load_sensing"}) QVERIFY2(j["supplies"].contains(k), k);
         QVERIFY(!j.contains("hardware"));
         QCOMPARE(s.finish(consumer), std::size_t{0});  // finishing twice drains nothing more
+    }
+
+    // runToEnd hands every sample of a batch run to the caller's sinks too (the Python
+    // package's collector), and an interrupt stops it as the operator's.
+    void runToEndFeedsExtraSinksAndStops() {
+        struct Counter : experiment::SampleSink {
+            std::vector<std::uint64_t> perLane = std::vector<std::uint64_t>(3, 0);
+            void onSample(const experiment::Sample& s) noexcept override { ++perLane[static_cast<std::size_t>(s.lane)]; }
+        } counter;
+        session::Session s(harmonic(0.2));
+        s.runToEnd(nullptr, {&counter});
+        QVERIFY(s.result().ok);
+        for (auto c : counter.perLane) QCOMPARE(c, std::uint64_t{200});  // 0.2 s at 1 kHz
+        QCOMPARE(s.resultJson()["integrator"].get<std::string>(), std::string("rk4"));
+
+        const std::atomic<bool> interrupt{true};
+        Counter none;
+        session::Session stopped(harmonic(0.2));
+        stopped.runToEnd(&interrupt, {&none});
+        QVERIFY(!stopped.result().ok);
+        QCOMPARE(stopped.result().error, std::string("interrupted by the operator"));
+        QCOMPARE(stopped.resultJson()["error"].get<std::string>(), std::string("interrupted by the operator"));
+        for (auto c : none.perLane) QCOMPARE(c, std::uint64_t{0});
+    }
+
+    // Supplies by name, as every front end takes them.
+    void suppliesParsed() {
+        using V = std::vector<SupplyKind>;
+        QCOMPARE(session::parseSupplies({"all"}), (V{SupplyKind::Fixed, SupplyKind::Vspc, SupplyKind::LoadSensing}));
+        QCOMPARE(session::parseSupplies({"load_sensing", "fixed"}), (V{SupplyKind::LoadSensing, SupplyKind::Fixed}));
+        for (const auto& bad : std::vector<std::vector<std::string>>{{}, {"vspc", "all"}, {"vspc", "vspc"}, {"pump"}}) {
+            QVERIFY_THROWS_EXCEPTION(std::invalid_argument, session::parseSupplies(bad));
+        }
+        try {
+            session::parseSupplies({"vspc", "all"});
+        } catch (const std::invalid_argument& e) {
+            QCOMPARE(std::string(e.what()), std::string("supply 'vspc' given twice; each of fixed, vspc, load_sensing is one lane"));
+        }
+    }
+
+    // The experiment's values, then the profile, the file and each KEY=VALUE; bad input leaves
+    // the configuration as it was.
+    void runInputsResolved() {
+        experiment::RunnerConfig cfg;
+        session::resolveRunInputs(cfg, "alpha-study", "nonideal", "", {"vspc.alpha=0.3"});
+        QCOMPARE(cfg.experiment.id, std::string("alpha-study"));
+        QVERIFY(cfg.experiment.overrides.empty());
+        QCOMPARE(cfg.params.get("vspc.alpha"), 0.3);
+        QCOMPARE(cfg.params.get("profile.coulomb_friction_factor"), 3.0);  // the non-ideal profile
+        const experiment::RunnerConfig before = cfg;
+        QVERIFY_THROWS_EXCEPTION(std::exception, session::resolveRunInputs(cfg, "harmonic", "", "", {"vspc.alpha=7"}));
+        QVERIFY_THROWS_EXCEPTION(std::exception, session::resolveRunInputs(cfg, "no-such-experiment", "", "", {}));
+        QCOMPARE(cfg.experiment.id, before.experiment.id);
+        QCOMPARE(cfg.params.get("vspc.alpha"), 0.3);
     }
 
     // A recording made through the session (batch and live) replays complete, one row per tick.

@@ -30,9 +30,11 @@ struct Outcome {
 
 // 10 s of a proportional position loop on a simulated rig (the rig), the twin beside it.
 // fault(t, rigParams, measurement) may change the rig's parameters (returns true when it did)
-// and the measurement the twin sees.
+// and the measurement the twin sees; twinSees(t, measurement) false: the twin gets no reading
+// at this tick (a communication loss), and may change what it gets.
 Outcome runWithTwin(model::SupplyKind supply,
-                    const std::function<bool(double, model::ParameterSet&, model::Measurement&)>& fault = {}) {
+                    const std::function<bool(double, model::ParameterSet&, model::Measurement&)>& fault = {},
+                    const std::function<bool(double, model::Measurement&)>& twinSees = {}) {
     model::ParameterSet params;
     rig::SimulatedBackendConfig bc;
     bc.params = params;
@@ -52,8 +54,8 @@ Outcome runWithTwin(model::SupplyKind supply,
         model::Measurement y;
         if (plant.read(t, y) != rig::IoStatus::Ok) break;
         if (fault && fault(t, rigParams, y)) plant.setParameters(rigParams);
-        const auto s = twin.observe(y);
-        monitor.update(t, s, dt);
+        model::Measurement seen = y;
+        if (!twinSees || twinSees(t, seen)) monitor.update(t, twin.observe(seen), dt);
         const double xd = 0.1 + 0.05 * std::sin(2.0 * std::numbers::pi * 0.5 * t);
         const double u = std::clamp(400.0 * (xd - y.position_m), -10.0, 10.0);
         const model::ActuatorCommands cmd{u, supply == model::SupplyKind::Fixed ? 0.0 : 5.0, true};
@@ -147,22 +149,60 @@ private slots:
             y.t_s = t;
             return twin.observe(y);
         };
-        QVERIFY(!at(0.001).valid);  // follows the anchor
-        QVERIFY(at(0.002).valid);
-        const auto late = at(0.0045);  // 2.5 ms: irregular
+        // Anchoring: set to the readings until 10 ticks in a row were regular (the first
+        // interval after the anchor counts as irregular).
+        for (int k = 1; k <= 11; ++k) {
+            const auto s = at(0.001 * k);
+            QVERIFY2(!s.valid && s.reanchored, qPrintable(QString::number(k)));
+        }
+        QVERIFY(at(0.012).valid);
+        const auto late = at(0.0145);  // 2.5 ms: irregular
         QVERIFY(!late.valid && !late.reanchored);
-        QVERIFY(!at(0.0055).valid);  // after an irregular one
-        QVERIFY(at(0.0065).valid);
-        const auto gap = at(0.5);  // no reading for 0.49 s
+        QVERIFY(!at(0.0155).valid);  // after an irregular one
+        QVERIFY(at(0.0165).valid);
+        const auto gap = at(0.5);  // no reading for 0.48 s
         QVERIFY(!gap.valid && gap.reanchored);
-        QVERIFY(!at(0.501).valid);
-        QVERIFY(at(0.502).valid);
+        for (int k = 1; k <= 11; ++k) QVERIFY(at(0.5 + 0.001 * k).reanchored);
+        QVERIFY(at(0.512).valid);
+        // An irregular tick inside the window starts its count again.
+        twin.reset(y);
+        for (int k = 1; k <= 5; ++k) QVERIFY(at(0.512 + 0.001 * k).reanchored);
+        QVERIFY(at(0.5195).reanchored);  // 2.5 ms
+        for (int k = 1; k <= 11; ++k) QVERIFY(at(0.5195 + 0.001 * k).reanchored);
+        QVERIFY(at(0.5315).valid);
+    }
+
+    // A stalled rig (or loop) ends a gap with a reading older than its time stamp. Known
+    // answer: the twin of a perfect model, no reading from 2.000 s to 2.030 s (30 ticks: a gap),
+    // then at 2.030 s the rig's values of 2.008 s (22 ms stale, at about 0.16 m/s: 3.5 mm of
+    // position), then fresh ones: the anchoring window forgets the stale anchor, no alarm, and
+    // the position residual after it stays within the clean run's.
+    void staleReadingAfterAGapIsNoOffset() {
+        model::Measurement stale{};
+        double vAtGap = 0.0;
+        const auto o = runWithTwin(model::SupplyKind::LoadSensing, {}, [&](double t, model::Measurement& y) {
+            if (std::abs(t - 2.008) < 1e-7) stale = y;
+            if (t >= 2.0 - 1e-7 && t < 2.030 - 1e-7) return false;
+            if (std::abs(t - 2.030) < 1e-7) {
+                vAtGap = y.velocity_m_s;
+                const double stamp = y.t_s;
+                y = stale;
+                y.t_s = stamp;
+            }
+            return true;
+        });
+        report("stale reading after a gap", o);
+        const double band = rig::MonitorConfig{}.threshold[0];
+        QVERIFY2(std::abs(vAtGap) * 0.022 > 10 * band, "the stale anchor would be a position offset well above the band");
+        QVERIFY(o.alarms.empty());
+        QVERIFY2(o.stats.maxAbs[0] < 0.2 * band, qPrintable(QString::number(o.stats.maxAbs[0])));
     }
 
     // A run with a twin carries the residuals in its samples (flag kSampleTwin on every tick but
-    // the first two of a lane: tick 0 reads at the time of start()'s anchoring read, an
-    // irregular interval, and the next one follows an irregular one) and records them: the recording's header says "twin": true, each lane has the
-    // r_* columns, and they read back as written (the twin of a simulated lane: about 0).
+    // the first 12 of a lane: the anchoring window; tick 0 reads at the time of start()'s
+    // anchoring read, an irregular interval, tick 1 follows it, then 10 regular ones) and records
+    // them: the recording's header says "twin": true, each lane has the r_* columns, and they
+    // read back as written (the twin of a simulated lane: about 0).
     void twinRunRecordsItsResiduals() {
         QTemporaryDir dir;
         const std::string path = dir.filePath("twin.csv").toStdString();
@@ -190,7 +230,7 @@ private slots:
             rec.close();
         }
         QCOMPARE(collect.ticks, std::size_t{2 * 2000});
-        QCOMPARE(collect.twinTicks, collect.ticks - 2 * 2);
+        QCOMPARE(collect.twinTicks, collect.ticks - 2 * 12);
         QVERIFY2(collect.maxP1 < 1.0, qPrintable(QString::number(collect.maxP1)));
         std::size_t rows = 0, flagged = 0;
         double maxPs = 0.0;
@@ -206,7 +246,7 @@ private slots:
         QCOMPARE(r.columns.size(), io::recordingRowWidth(2, true));
         QVERIFY(std::find(r.columns.begin(), r.columns.end(), "load_sensing.r_ps_Pa") != r.columns.end());
         QCOMPARE(rows, std::size_t{2000});
-        QCOMPARE(flagged, std::size_t{2 * 1998});
+        QCOMPARE(flagged, std::size_t{2 * 1988});
         QVERIFY(maxPs < 1.0);
     }
 };

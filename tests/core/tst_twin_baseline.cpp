@@ -21,6 +21,10 @@ using namespace ehss;
 
 namespace {
 
+// Rows of a clean recording the baseline does not judge: the anchor, its anchoring window (11
+// ticks: until 10 in a row were regular after the first interval) and the 0.5 s settle after it.
+constexpr std::size_t kUnjudged = 1 + 11 + 499;
+
 constexpr auto kPs = static_cast<std::size_t>(rig::TwinSignal::Ps);
 constexpr auto kX = static_cast<std::size_t>(rig::TwinSignal::Position);
 constexpr auto kV = static_cast<std::size_t>(rig::TwinSignal::Velocity);
@@ -86,8 +90,9 @@ private slots:
         for (std::size_t i = 2; i < rig::kTwinSignals; ++i) QVERIFY(r.largest[i] < 1.0);
         for (std::size_t i = 0; i < rig::kTwinSignals; ++i)
             QCOMPARE(r.config.threshold[i], r.floor[i]);
-        // Every row but the anchor and the 499 after it (the first 0.5 s, settle) is counted.
-        QCOMPARE(r.rowsUsed, rec.flags.size() - 500);
+        // Every row but the anchor, the 11 of its anchoring window (10 regular ticks in a row
+        // after the first interval) and the 499 after them (0.5 s settle) is counted.
+        QCOMPARE(r.rowsUsed, rec.flags.size() - kUnjudged);
         QCOMPARE(r.config.window_s, rig::MonitorConfig{}.window_s);
     }
 
@@ -134,7 +139,7 @@ private slots:
         }
         const auto r = calibrate::twinBaseline({rec});
         QCOMPARE(r.config.threshold[kPs], r.floor[kPs]);
-        QCOMPARE(r.rowsUsed, from - 500);
+        QCOMPARE(r.rowsUsed, from - kUnjudged);
     }
 
     // A rig lane's command acts one sample later (ShadowTwin's hardware = true). The simulated
@@ -187,7 +192,7 @@ private slots:
         const auto both = calibrate::twinBaseline({clean, ls});
         QCOMPARE(both.sources.size(), std::size_t{2});
         QCOMPARE(both.rowsUsed, both.sources[0].rowsUsed + both.sources[1].rowsUsed);
-        QCOMPARE(both.sources[1].rowsUsed, ls.flags.size() - 500);
+        QCOMPARE(both.sources[1].rowsUsed, ls.flags.size() - kUnjudged);
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, calibrate::twinBaseline({clean, vspc}));
     }
 
