@@ -65,6 +65,7 @@ cli = json.load(open(sys.argv[1]))
 strip = lambda o: {k: strip(v) for k, v in o.items() if "wall" not in k} if isinstance(o, dict) else o
 assert strip(r.metrics) == strip(cli), "ehss.run differs from the installed ehss-cli"
 assert r.ticks == 15000 and r.signals["vspc"]["p1_Pa"].shape == (15000,)
+assert callable(ehss._ehss.merge) and callable(ehss._ehss.fit), "the installed _ehss lacks merge/fit (Study.cpp)"
 print(ehss.__file__)' "$run_json") || fail "installed Python package: $py_out"
   echo "check-package: import ehss from $py_out: run equals the installed ehss-cli"
 fi

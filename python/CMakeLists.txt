@@ -5,8 +5,8 @@
 set(EHSS_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR})
 set(EHSS_PYTHON_PACKAGE_DIR ${EHSS_PYTHON_DIR}/ehss)
 
-pybind11_add_module(_ehss MODULE src/Module.cpp src/Convert.cpp)
-target_link_libraries(_ehss PRIVATE ehss_session ehss_io ehss_experiment ehss_warnings)
+pybind11_add_module(_ehss MODULE src/Module.cpp src/Convert.cpp src/Study.cpp)
+target_link_libraries(_ehss PRIVATE ehss_session ehss_calibrate ehss_io ehss_experiment ehss_warnings)
 set_target_properties(_ehss PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${EHSS_PYTHON_PACKAGE_DIR})
 
 set(_py_files __init__.py _ehss.pyi py.typed)

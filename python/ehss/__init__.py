@@ -1,22 +1,26 @@
-"""EHSS Lab's engine from Python: runs, sweeps and recordings, as ``ehss-cli`` offers them.
+"""EHSS Lab's engine from Python: runs, sweeps, shard merges, rig calibration and recordings,
+as ``ehss-cli`` offers them.
 
-The package wraps the core's run session and sweep engine (the compiled module ``_ehss``);
-results equal the CLI's for the same inputs (``ehss-cli run --json``, ``sweep --json``,
-``replay --json``). Every engine call releases the GIL, so Python threads run in parallel; bad
-input raises ``ValueError`` with the CLI's message (key, value, unit, range); Ctrl-C stops a
+The package wraps the core's run session, sweep engine and calibration (the compiled module
+``_ehss``); results equal the CLI's for the same inputs (``ehss-cli run --json``, ``sweep
+--json``, ``replay --json``, ``merge --json``, ``fit --json``). ``sweep(..., client=...)``
+spreads a study over a Dask cluster (``dask.distributed.Client``) with the local sweep's
+results. Every engine call releases the GIL, so Python threads run in parallel; bad input raises ``ValueError`` with the CLI's message (key, value, unit, range); Ctrl-C stops a
 run or a sweep cleanly and raises ``KeyboardInterrupt``.
 
 From a build tree: ``PYTHONPATH=build/ci/python /usr/bin/python3 -c 'import ehss'``.
 """
 from __future__ import annotations
 
+import json
 import os
+import time
 from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 from . import _ehss
 
-__all__ = ["parameters", "experiments", "signals", "run", "sweep", "replay", "load_recording",
-           "Result", "SweepResult", "SUPPLIES"]
+__all__ = ["parameters", "experiments", "signals", "run", "sweep", "merge", "fit", "replay", "load_recording",
+           "Result", "SweepResult", "FitResult", "SUPPLIES"]
 
 #: The three supply architectures, in the order of a run's lanes.
 SUPPLIES: Tuple[str, ...] = ("fixed", "vspc", "load_sensing")
@@ -204,7 +208,7 @@ def sweep(experiment: PathLike = "harmonic", grid: Optional[Mapping[str, Any]] =
           samples: int = 0, seed: Optional[int] = None, params: Optional[Mapping[str, ParamValue]] = None,
           supplies: Union[str, Sequence[str]] = SUPPLIES, controller: str = "absmc",
           profile: Optional[str] = None, integrator: str = "rk4",
-          shard: Optional[Tuple[int, int]] = None) -> SweepResult:
+          shard: Optional[Tuple[int, int]] = None, client: Any = None) -> SweepResult:
     """A parameter study, as ``ehss-cli sweep EXPERIMENT --param KEY=SPEC ... --json``.
 
     grid: ``{key: values}`` with one or two keys for a grid (a list or numpy array of values, or
@@ -213,13 +217,219 @@ def sweep(experiment: PathLike = "harmonic", grid: Optional[Mapping[str, Any]] =
     parallel runs (results do not depend on it). shard: ``(I, N)`` runs the points with
     index % N == I-1. The other arguments are those of :func:`run`. Raises ValueError on bad
     input; Ctrl-C stops starting points, waits for the running ones and raises KeyboardInterrupt.
+
+    client: a ``dask.distributed.Client``: the study is split into N = min(points, 4 x the
+    cluster's worker threads) shards, each a task running ``sweep(..., shard=(I, N), jobs=jobs)``
+    on a worker, and the shard documents are merged (:func:`merge`): the points equal those of
+    the local sweep exactly (only ``shard`` says how it was split). The workers import ehss
+    themselves: their PYTHONPATH must hold the package (``build/ci/python`` of a build tree, or
+    the installed .deb), and an experiment file's path must be readable on every worker. The
+    inputs are checked locally before any task is submitted (ValueError); a worker's error is
+    raised here; Ctrl-C cancels the tasks and raises KeyboardInterrupt.
     """
     if not grid:
         raise ValueError("sweep: grid needs at least one parameter, e.g. {'vspc.alpha': [0.6, 0.7, 0.8]}")
     axes = [(str(k), _axis_text(v)) for k, v in grid.items()]
-    doc = _ehss.sweep(_experiment_name(experiment), axes, int(samples), seed, int(jobs), _sets(params),
-                      _supplies(supplies), controller, profile, integrator, shard)
-    return SweepResult(doc)
+    args = (_experiment_name(experiment), axes, int(samples), seed, int(jobs), _sets(params),
+            _supplies(supplies), controller, profile, integrator)
+    if client is None:
+        return SweepResult(_ehss.sweep(*args, shard))
+    return SweepResult(_dask_sweep(client, args, shard))
+
+
+def _check_client(client: Any) -> None:
+    """TypeError unless client is a dask.distributed.Client (ImportError names the package)."""
+    try:
+        from distributed import Client
+    except ImportError as e:
+        raise ImportError("ehss.sweep(client=...) needs dask.distributed (Debian python3-distributed): %s" % e) from e
+    if not isinstance(client, Client):
+        raise TypeError("sweep: client must be a dask.distributed.Client (or None for a local sweep), got %s"
+                        % type(client).__name__)
+    if client.status != "running":
+        raise ValueError("sweep: the dask client is %r, not running (closed or not connected)" % client.status)
+
+
+def _dask_sweep(client: Any, args: Tuple[Any, ...], shard: Optional[Tuple[int, int]]) -> Dict[str, Any]:
+    """The study of sweep(..., client=client): shards as Dask tasks, merged here."""
+    _check_client(client)
+    if shard is not None:
+        raise ValueError("sweep: shard and client exclude each other (the client splits the study into shards)")
+    # An empty shard (index total + 1 of total + 1) checks every input and point, as the full
+    # sweep would, and tells the study's size without running a point.
+    probe = _ehss.sweep(*args, (100001, 100001))
+    total = int(probe["sweep"]["total_points"])
+    threads = sum(client.nthreads().values())
+    if threads < 1:
+        raise ValueError("sweep: the dask cluster has no worker (client.nthreads() is empty)")
+    count = max(1, min(total, 4 * threads))
+    futures = [client.submit(_sweep_shard, args, (i, count), pure=False) for i in range(1, count + 1)]
+    try:
+        # Polled every 50 ms, as the local engine calls are (Interruptible.h), so Ctrl-C is seen
+        # at once; the first failed task ends the wait (gather raises its error).
+        while not all(f.done() for f in futures):
+            if any(f.status == "error" for f in futures):
+                break
+            time.sleep(0.05)
+        docs = client.gather(futures)
+    except BaseException:
+        client.cancel(futures)  # Ctrl-C or a failed task: nothing keeps running for this study
+        raise
+    return merge(docs, names=["dask shard %d/%d" % (i, count) for i in range(1, count + 1)]).document
+
+
+def _sweep_shard(args: Tuple[Any, ...], shard: Tuple[int, int]) -> Dict[str, Any]:
+    """One Dask task: the shard's sweep document (runs on a worker, which imports ehss)."""
+    return _ehss.sweep(*args, shard)
+
+
+def merge(documents: Sequence[Any], names: Optional[Sequence[str]] = None) -> SweepResult:
+    """Merges the shards of one study, as ``ehss-cli merge SHARD.json... --json``.
+
+    documents: sweep documents (dicts), SweepResults (``sweep(..., shard=(I, N))``) or paths of
+    ``ehss-cli sweep --shard I/N --json`` files. names: how errors name each document (default:
+    the path, or "document K"). The result's ``missing`` lists the indices no shard holds; the
+    Pareto summary is recomputed. Raises ValueError for documents of different studies or
+    points that disagree.
+    """
+    texts, labels = [], []
+    for k, d in enumerate(documents):
+        if isinstance(d, SweepResult):
+            d = d.document
+        if isinstance(d, (str, os.PathLike)):
+            path = os.fspath(d)
+            try:
+                with open(path, encoding="utf-8") as f:
+                    texts.append(f.read())
+            except OSError as e:
+                raise ValueError("%s: cannot read (%s)" % (path, e.strerror)) from None
+            labels.append(path)
+        elif isinstance(d, Mapping):
+            texts.append(json.dumps(d, allow_nan=False))
+            labels.append("document %d" % (k + 1))
+        else:
+            raise TypeError("merge: a document is a dict, a SweepResult or a path, got %s" % type(d).__name__)
+    if names is not None:
+        labels = [str(n) for n in names]
+    return SweepResult(_ehss.merge(texts, labels))
+
+
+class FitResult:
+    """A rig calibration: ``document`` (the object of ``ehss-cli fit --json``) and views of it.
+
+    ``values`` (key -> fitted value, SI), ``intervals`` (key -> (lo, hi), the 95 % interval),
+    ``stderr`` (key -> standard error, None if not determined), ``identifiable`` (key -> bool),
+    ``parameters`` (the document's list: key, unit, start, value, lo, hi, ci95, note, ...),
+    ``cost_before``/``cost_after``, ``residuals`` / ``validation`` (per recording lane: RMS of
+    model - measured per signal before and after, SI), ``converged``, ``interrupted``,
+    ``reason``, and ``parameter_file`` (the fitted values as ``fit --out`` writes them).
+    """
+
+    def __init__(self, raw: Dict[str, Any]) -> None:
+        self.document: Dict[str, Any] = raw["document"]
+        self.parameter_file: Dict[str, float] = raw["parameter_file"]
+        d = self.document
+        self.parameters: List[Dict[str, Any]] = d["parameters"]
+        self.values: Dict[str, float] = {p["key"]: p["value"] for p in self.parameters}
+        self.intervals: Dict[str, Tuple[float, float]] = {p["key"]: (p["ci95"][0], p["ci95"][1])
+                                                          for p in self.parameters}
+        self.stderr: Dict[str, Optional[float]] = {p["key"]: p["stderr"] for p in self.parameters}
+        self.identifiable: Dict[str, bool] = {p["key"]: bool(p["identifiable"]) for p in self.parameters}
+        self.units: Dict[str, str] = {p["key"]: p["unit"] for p in self.parameters}
+        self.cost_before: float = d["cost_before"]
+        self.cost_after: float = d["cost_after"]
+        self.residuals: List[Dict[str, Any]] = d["residuals"]
+        self.validation: List[Dict[str, Any]] = d.get("validation", [])
+        self.converged: bool = bool(d["converged"])
+        self.interrupted: bool = bool(d["interrupted"])
+        self.reason: str = d["reason"]
+
+    def save(self, path: PathLike) -> None:
+        """Writes the fitted values as a parameter file (``fit --out``: ``run --params``, the
+        virtual rig, the GUI), whole or not at all (a temporary file renamed)."""
+        path = os.fspath(path)
+        tmp = "%s.tmp-%d" % (path, os.getpid())
+        try:
+            with open(tmp, "w", encoding="utf-8") as f:
+                f.write(json.dumps(self.parameter_file, indent=2) + "\n")
+            os.replace(tmp, path)
+        finally:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+
+    def __repr__(self) -> str:
+        vals = ", ".join("%s=%.5g" % kv for kv in self.values.items())
+        return "<ehss.FitResult %s converged=%s>" % (vals, self.converged)
+
+
+def _fit_keys(fit: Union[str, Sequence[str], Mapping[str, Any]]) -> List[str]:
+    """``fit=`` as the ``--fit KEY[=LO:HI]`` texts: a key, keys, or {key: None | (lo, hi)}."""
+    if isinstance(fit, str):
+        return [fit]
+    if isinstance(fit, Mapping):
+        out = []
+        for key, bounds in fit.items():
+            if bounds is None:
+                out.append(str(key))
+                continue
+            try:
+                lo, hi = bounds
+                out.append("%s=%r:%r" % (key, float(lo), float(hi)))
+            except (TypeError, ValueError):
+                raise ValueError("fit %s = %r: bounds are (LO, HI) in the parameter's SI unit, or None for "
+                                 "nominal/3..nominal*3" % (key, bounds)) from None
+        return out
+    return [str(k) for k in fit]
+
+
+def _paths(paths: Union[PathLike, Sequence[PathLike]]) -> List[str]:
+    """One path or several, as a list of str."""
+    if isinstance(paths, (str, os.PathLike)):
+        return [os.fspath(paths)]
+    return [os.fspath(p) for p in paths]
+
+
+def fit(recordings: Union[PathLike, Sequence[PathLike]], fit: Union[str, Sequence[str], Mapping[str, Any]],
+        lanes: Optional[Union[str, Sequence[str]]] = None, signals: Union[str, Sequence[str]] = ("x", "p1", "p2", "ps"),
+        weights: Optional[Mapping[str, float]] = None, window_s: float = 0.5,
+        command_delay_ms: Optional[float] = None, method: str = "local", max_evals: int = 0, jobs: int = 0,
+        params_file: Optional[PathLike] = None, params: Optional[Mapping[str, ParamValue]] = None,
+        start: str = "recording", validate: Union[PathLike, Sequence[PathLike]] = (),
+        integrator: str = "rk4") -> FitResult:
+    """Rig calibration, as ``ehss-cli fit RECORDING... --fit KEY[=LO:HI]... --json``.
+
+    recordings: one or more recordings (``run --record`` CSV/MAT, the GUI's rig recordings); they
+    share one parameter vector. fit: the parameters to estimate: a key, a list of keys, or
+    ``{key: (lo, hi)}`` (SI; None: nominal/3..nominal*3 within the range) -- ``--fit``. lanes:
+    supplies to use (``--lane``; default every lane). signals: compared signals of x, v, p1, p2,
+    ps (``--signals``). weights: ``{signal: weight}`` (``--weights``). window_s: window length
+    (``--window``, 0.01..60 s). command_delay_ms: the rig's command delay (``--command-delay``;
+    None: one sample on hardware lanes, 0 on simulated ones). method: ``local`` (BOBYQA) or
+    ``global`` (CRS2 then BOBYQA). max_evals: cost evaluations (0: the default). jobs: threads
+    (0: every core; the result does not depend on it). params_file / params: applied on top of
+    the first recording's parameters (``--params``, ``--set``). start: ``recording`` (fitted keys
+    start from the model above) or ``nominal`` (from their defaults). validate: recordings only
+    evaluated with the start and the fitted model (``--validate``). integrator: ``rk4`` or
+    ``cvode``. Releases the GIL; raises ValueError with the CLI's message on bad input (file,
+    key, value, unit, range), KeyboardInterrupt on Ctrl-C. A fit that does not converge is
+    returned (``converged`` False, ``reason``), as the CLI prints it with exit code 1.
+    """
+    if isinstance(signals, str):
+        signal_text = signals
+    else:
+        signal_text = ",".join(str(s) for s in signals)
+    w = []
+    for k, v in (weights or {}).items():
+        try:
+            w.append((str(k), float(v)))
+        except (TypeError, ValueError):
+            raise ValueError("weights %s = %r: not a number" % (k, v)) from None
+    lane_list = [] if lanes is None else _supplies(lanes)
+    raw = _ehss.fit(_paths(recordings), _fit_keys(fit), lane_list, signal_text, w, float(window_s),
+                    None if command_delay_ms is None else float(command_delay_ms), method, int(max_evals),
+                    int(jobs), None if params_file is None else os.fspath(params_file), _sets(params), start,
+                    _paths(validate) if validate else [], integrator)
+    return FitResult(raw)
 
 
 def replay(path: PathLike) -> Dict[str, Any]:

@@ -1,4 +1,4 @@
-"""Type stub of the compiled module _ehss (python/src/Module.cpp); use the ehss package."""
+"""Type stub of the compiled module _ehss (python/src/Module.cpp, Study.cpp); use the ehss package."""
 from typing import Any, Dict, List, Optional, Tuple
 
 class RunSamples:
@@ -34,4 +34,13 @@ def replay(path: str) -> Dict[str, Any]:
     ...
 def load_recording(path: str) -> Dict[str, Any]:
     """header, columns (name -> numpy.ndarray), units, complete."""
+    ...
+def merge(documents: List[str], names: List[str]) -> Dict[str, Any]:
+    """Merges shard documents (JSON text) of one study, as ehss-cli merge --json; names label each in errors."""
+    ...
+def fit(recordings: List[str], fit: List[str], lanes: List[str], signals: str,
+        weights: List[Tuple[str, float]], window_s: float, command_delay_ms: Optional[float], method: str,
+        max_evals: int, jobs: int, params_file: Optional[str], sets: List[str], start: str,
+        validate: List[str], integrator: str) -> Dict[str, Any]:
+    """Rig calibration: document (the object of ehss-cli fit --json) and parameter_file (the fitted values)."""
     ...

@@ -13,6 +13,7 @@
 
 #include "Convert.h"
 #include "Interruptible.h"
+#include "Study.h"
 #include "control/Controller.h"
 #include "experiment/ExperimentRunner.h"
 #include "experiment/RunReport.h"
@@ -331,4 +332,5 @@ PYBIND11_MODULE(_ehss, m) {
         py::arg("path"), "Paper-style energies of a recording, as ehss-cli replay --json.");
     m.def("load_recording", &loadRecordingImpl, py::arg("path"),
           "A recording read back: header dict, columns (name -> float64 array), units, complete.");
+    registerStudy(m);
 }

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import ehss
-from test_run import without_wall_time
+from test_run import cli_error, without_wall_time
 
 
 def test_sweep_three_alphas_equals_cli(cli_json):
@@ -49,12 +49,6 @@ def test_sweep_dataframe():
     vspc = df[df["supply"] == "vspc"].sort_values("vspc.alpha")
     assert list(vspc["vspc.alpha"]) == [0.6, 0.9]
     assert list(vspc["energy_J"]) == [p["supplies"]["vspc"]["energy_J"] for p in s.points]
-
-
-def cli_error(cli, *args):
-    proc = cli(*args, check=False)
-    assert proc.returncode == 2, proc.stderr
-    return proc.stderr.strip().splitlines()[-1][len("ehss-cli: "):]
 
 
 @pytest.mark.parametrize("spec", ["0.6,7", "1.0:0.5:0.1", "normal(0.8"])
