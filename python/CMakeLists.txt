@@ -28,4 +28,14 @@ if(EHSS_BUILD_TESTS AND TARGET ehss-cli)
   # RUN_SERIAL: one test measures that two Python threads run the engine in parallel.
   set_tests_properties(python_ehss PROPERTIES LABELS python TIMEOUT 600 RUN_SERIAL TRUE
     ENVIRONMENT "PYTHONPATH=${EHSS_PYTHON_DIR};EHSS_CLI=$<TARGET_FILE:ehss-cli>;XDG_RUNTIME_DIR=${_rt};PYTHONDONTWRITEBYTECODE=1")
+  # The student's notebook, executed by nbconvert on the python3 kernel (fails on any cell
+  # error), rendered to HTML; figures and outputs in build/<preset>/examples.
+  set(_nb_out ${CMAKE_BINARY_DIR}/examples)
+  add_test(NAME python_notebook
+           COMMAND sh ${PROJECT_SOURCE_DIR}/examples/run-notebook.sh ${Python3_EXECUTABLE}
+                   ${PROJECT_SOURCE_DIR}/examples/alpha-tradeoff.ipynb ${_nb_out}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  # RUN_SERIAL: the notebook's sweeps take both cores, as python_ehss's timing test does.
+  set_tests_properties(python_notebook PROPERTIES LABELS python TIMEOUT 600 RUN_SERIAL TRUE
+    ENVIRONMENT "PYTHONPATH=${EHSS_PYTHON_DIR};XDG_RUNTIME_DIR=${_rt};JUPYTER_RUNTIME_DIR=${_rt}/jupyter;PYTHONDONTWRITEBYTECODE=1")
 endif()
