@@ -8,10 +8,13 @@
 2. Monte Carlo throughput: points per second of an N-point sweep (default 1000, vspc.alpha
    uniform(0.6,0.95)) through ehss.sweep(jobs=J) against `ehss-cli sweep --jobs J` (its
    "N points, J jobs, S s wall" line on stderr).
+3. Dask (with --dask-samples M > 0, default 200): points per second of an M-point Monte Carlo
+   through ehss.sweep(client=...) on a LocalCluster of 2 worker processes (1 thread each)
+   against ehss.sweep(jobs=2), the cluster's start-up timed apart; the points must be identical.
 
 Usage (from the source root, after building the ci preset):
   PYTHONPATH=build/ci/python /usr/bin/python3 tests/bench/bench_python.py \
-      [--cli build/ci/app/cli/ehss-cli] [--repeat 15] [--samples 1000] [--jobs 2] [--experiment harmonic]
+      [--cli build/ci/app/cli/ehss-cli] [--repeat 15] [--samples 1000] [--jobs 2] [--experiment harmonic] [--dask-samples 200]
 """
 import argparse
 import json
@@ -31,6 +34,7 @@ def main():
     ap.add_argument("--samples", type=int, default=1000)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--experiment", default="harmonic", help="experiment of the Monte Carlo sweep")
+    ap.add_argument("--dask-samples", type=int, default=200, help="points of the Dask comparison (0: skip it)")
     args = ap.parse_args()
     import ehss
 
@@ -71,7 +75,41 @@ def main():
     print("  ehss.sweep  %7.2f s  %7.2f points/s" % (py_s, len(s.points) / py_s))
     print("  ehss-cli    %7.2f s  %7.2f points/s" % (cli_s, int(m.group(1)) / cli_s))
     print("  points identical to the CLI's: %s" % same)
+    if args.dask_samples > 0:
+        same = bench_dask(ehss, args) and same
     return 0 if same else 1
+
+
+def bench_dask(ehss, args):
+    """ehss.sweep on a 2-worker LocalCluster against ehss.sweep(jobs=2); True if the points agree."""
+    import distributed
+
+    spec = dict(grid={"vspc.alpha": "uniform(0.6,0.95)"}, samples=args.dask_samples, seed=2)
+    t0 = time.perf_counter()
+    cluster = distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                       dashboard_address=None, silence_logs=40)
+    client = distributed.Client(cluster)
+    client.wait_for_workers(2)
+    start_s = time.perf_counter() - t0
+    try:
+        ehss.sweep(args.experiment, grid={"vspc.alpha": [0.8]}, client=client)  # warm-up: workers import ehss
+        t0 = time.perf_counter()
+        d = ehss.sweep(args.experiment, client=client, **spec)
+        dask_s = time.perf_counter() - t0
+    finally:
+        client.close()
+        cluster.close()
+    t0 = time.perf_counter()
+    local = ehss.sweep(args.experiment, jobs=2, **spec)
+    local_s = time.perf_counter() - t0
+    same = d.points == local.points
+    print("Monte Carlo %s, %d points, Dask LocalCluster (2 processes x 1 thread, %d shards) vs jobs=2:"
+          % (args.experiment, len(d.points), d.document["shard"]["merged_files"]))
+    print("  cluster start-up %7.2f s (not counted)" % start_s)
+    print("  ehss.sweep(client=...)  %7.2f s  %7.2f points/s" % (dask_s, len(d.points) / dask_s))
+    print("  ehss.sweep(jobs=2)      %7.2f s  %7.2f points/s" % (local_s, len(local.points) / local_s))
+    print("  points identical: %s" % same)
+    return same
 
 
 if __name__ == "__main__":
