@@ -31,3 +31,5 @@ foreach(_d core paper rig ui bench)
     add_subdirectory(${_d})
   endif()
 endforeach()
+# A single-node Slurm running the study scripts of packaging/slurm (label cluster).
+add_subdirectory(cluster)

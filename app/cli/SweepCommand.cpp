@@ -5,6 +5,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -16,6 +17,7 @@
 #include "experiment/RunReport.h"
 #include "experiment/Sweep.h"
 #include "model/JsonFile.h"
+#include "model/Number.h"
 #include "model/PlantProfile.h"
 
 namespace ehss::cli {
@@ -31,10 +33,63 @@ const char* kSweepHelp =
     "  --set KEY=VALUE  --params FILE.json   fixed parameters of every point\n"
     "  --jobs N                 parallel runs (default: hardware threads); results do not depend on N\n"
     "  --shard I/N              run only the points with index % N == I-1 (merge with 'ehss-cli merge')\n"
+    "  --shard slurm            I and N of this Slurm array task: I = SLURM_ARRAY_TASK_ID - SLURM_ARRAY_TASK_MIN + 1,\n"
+    "                           N = SLURM_ARRAY_TASK_COUNT (sbatch --array=0-3 or --array=1-4: shards 1..4 of 4)\n"
+    "  --shard slurm/N          the study has N shards, array task ids 0..N-1 are shards 1..N: I = SLURM_ARRAY_TASK_ID + 1\n"
+    "                           (re-submit failed tasks with sbatch --array=2,5 and the same slurm/N)\n"
     "  --json                   print one JSON object (points[], pareto) on stdout (default: a table)\n"
     "  --csv FILE               also write the points as a CSV table (rows appear as points finish)\n"
     "  --out FILE.json          also write the JSON document to FILE (rewritten on Ctrl-C)\n"
     "  Ctrl-C stops starting new points; finished points are written and the exit code is 130.\n";
+
+// Slurm's largest array task id (MaxArraySize is at most 4000001).
+constexpr long long kMaxSlurmArrayId = 4000000;
+// Shards a study may have (experiment::parseShard's limit).
+constexpr long long kMaxShards = 10000;
+
+// --shard slurm | slurm/N: the shard of this Slurm array task from the variables sbatch --array
+// sets in its environment. "slurm" takes I and N from the array itself, so its ids must be one
+// contiguous range (--array=0-3, --array=1-4; not --array=1,3 or 0-6:2). "slurm/N" fixes the
+// study's N and reads the array ids as 0-based shard numbers, so a submission of a subset of the
+// tasks (re-submitting the failed ones, where SLURM_ARRAY_TASK_COUNT is the subset's size) runs
+// exactly those shards. Bad or missing variables are usage errors naming the variable.
+void parseSlurmShard(const std::string& text, int& index, int& count) {
+    const std::string where = "--shard " + text;
+    auto variable = [&](const char* name, long long lo, long long hi) {
+        const char* value = std::getenv(name);
+        if (value == nullptr) {
+            throw UsageError(where + ": " + name + " is not set (run inside a Slurm array job, sbatch --array=0-3)");
+        }
+        return model::parseWholeNumber<UsageError>(value, where + ": " + name, "", lo, hi);
+    };
+    if (text == "slurm") {
+        const long long id = variable("SLURM_ARRAY_TASK_ID", 0, kMaxSlurmArrayId);
+        const long long lo = variable("SLURM_ARRAY_TASK_MIN", 0, kMaxSlurmArrayId);
+        const long long hi = variable("SLURM_ARRAY_TASK_MAX", lo, kMaxSlurmArrayId);
+        const long long n = variable("SLURM_ARRAY_TASK_COUNT", 1, kMaxShards);
+        if (hi - lo + 1 != n) {
+            throw UsageError(where + ": the array's task ids " + std::to_string(lo) + ".." + std::to_string(hi) +
+                             " are not one contiguous range of SLURM_ARRAY_TASK_COUNT = " + std::to_string(n) +
+                             " tasks; submit --array=0-" + std::to_string(n - 1) +
+                             ", or give the study's shard count with --shard slurm/N (array ids 0..N-1)");
+        }
+        if (id < lo || id > hi) {
+            throw UsageError(where + ": SLURM_ARRAY_TASK_ID = '" + std::to_string(id) + "' is out of range; allowed [" +
+                             std::to_string(lo) + ", " + std::to_string(hi) +
+                             "] (SLURM_ARRAY_TASK_MIN..SLURM_ARRAY_TASK_MAX)");
+        }
+        index = static_cast<int>(id - lo + 1);
+        count = static_cast<int>(n);
+        return;
+    }
+    const long long n = model::parseWholeNumber<UsageError>(text.substr(6), where + ": N", "", 1, kMaxShards);
+    try {
+        index = static_cast<int>(variable("SLURM_ARRAY_TASK_ID", 0, n - 1) + 1);
+    } catch (const UsageError& e) {
+        throw UsageError(std::string(e.what()) + " (with slurm/N the array task ids 0..N-1 are shards 1..N)");
+    }
+    count = static_cast<int>(n);
+}
 
 std::atomic<bool> gStop{false};
 extern "C" void onSigint(int) { gStop.store(true); }
@@ -122,7 +177,14 @@ int runSweepCommand(Args& args) {
         } else if (opt == "--jobs") {
             jobs = parseInt(opt, args.value(opt), 1, 256);
         } else if (opt == "--shard") {
-            experiment::parseShard(args.value(opt), spec.shardIndex, spec.shardCount);
+            const std::string v = args.value(opt);
+            if (v == "slurm" || v.rfind("slurm/", 0) == 0) {
+                parseSlurmShard(v, spec.shardIndex, spec.shardCount);
+                std::fprintf(stderr, "ehss-cli: sweep: --shard %s: shard %d/%d\n", v.c_str(), spec.shardIndex,
+                             spec.shardCount);
+            } else {
+                experiment::parseShard(v, spec.shardIndex, spec.shardCount);
+            }
         } else if (opt == "--json") {
             json = true;
         } else if (opt == "--csv") {

@@ -1,8 +1,10 @@
 #pragma once
 // Runs the ehss-cli binary under test (EHSS_CLI_PATH, set by CMake) and collects its exit
-// code and output; a run that hangs is killed after two minutes (exit code -1).
+// code and output; a run that hangs is killed after two minutes (exit code -1). env: the
+// child's environment (default: this process's).
 #include <QByteArray>
 #include <QProcess>
+#include <QProcessEnvironment>
 #include <QStringList>
 
 namespace ehss::test {
@@ -12,8 +14,10 @@ struct CliResult {
     QByteArray out, err;
 };
 
-inline CliResult runCli(const QStringList& args) {
+inline CliResult runCli(const QStringList& args,
+                        const QProcessEnvironment& env = QProcessEnvironment::systemEnvironment()) {
     QProcess p;
+    p.setProcessEnvironment(env);
     p.start(QStringLiteral(EHSS_CLI_PATH), args);
     if (!p.waitForFinished(120000)) {
         p.kill();

@@ -17,6 +17,17 @@ namespace {
 using Result = ehss::test::CliResult;
 Result cli(const QStringList& args) { return ehss::test::runCli(args); }
 
+// This environment without any Slurm array variable (the test may itself run inside a Slurm
+// job), plus the given ones ("NAME=VALUE").
+QProcessEnvironment slurmEnv(const QStringList& vars) {
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const QString& k : env.keys()) {
+        if (k.startsWith("SLURM_ARRAY_")) env.remove(k);
+    }
+    for (const QString& v : vars) env.insert(v.section('=', 0, 0), v.section('=', 1));
+    return env;
+}
+
 int lines(const QString& path) {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) return 0;
@@ -50,6 +61,86 @@ private slots:
         QCOMPARE(r.exitCode, 2);
         QVERIFY2(r.err.contains(expected.toUtf8()), r.err.constData());
         QVERIFY(r.out.isEmpty());  // refused before any work
+    }
+
+    // --shard slurm[/N] with bad or missing array variables: exit 2 naming the variable, its
+    // value and what is allowed, before any work.
+    void slurmShardBadEnvironment_data() {
+        QTest::addColumn<QString>("shard");
+        QTest::addColumn<QStringList>("vars");
+        QTest::addColumn<QString>("expected");
+        const QStringList ok{"SLURM_ARRAY_TASK_ID=1", "SLURM_ARRAY_TASK_MIN=0", "SLURM_ARRAY_TASK_MAX=3",
+                             "SLURM_ARRAY_TASK_COUNT=4"};
+        QTest::newRow("not in an array job") << "slurm" << QStringList{}
+            << "--shard slurm: SLURM_ARRAY_TASK_ID is not set (run inside a Slurm array job, sbatch --array=0-3)";
+        QTest::newRow("no count") << "slurm" << ok.mid(0, 3) << "--shard slurm: SLURM_ARRAY_TASK_COUNT is not set";
+        QTest::newRow("no min") << "slurm" << QStringList{ok[0], ok[2], ok[3]} << "SLURM_ARRAY_TASK_MIN is not set";
+        QTest::newRow("id not a number") << "slurm" << QStringList{"SLURM_ARRAY_TASK_ID=x1"} + ok.mid(1)
+            << "--shard slurm: SLURM_ARRAY_TASK_ID = 'x1' is not a number";
+        QTest::newRow("id empty") << "slurm" << QStringList{"SLURM_ARRAY_TASK_ID="} + ok.mid(1)
+            << "SLURM_ARRAY_TASK_ID = '' is not a number";
+        QTest::newRow("negative id") << "slurm" << QStringList{"SLURM_ARRAY_TASK_ID=-1"} + ok.mid(1)
+            << "SLURM_ARRAY_TASK_ID = '-1' is out of range; allowed [0, 4e+06]";
+        QTest::newRow("count too large") << "slurm" << ok.mid(0, 3) + QStringList{"SLURM_ARRAY_TASK_COUNT=20000"}
+            << "SLURM_ARRAY_TASK_COUNT = '20000' is out of range; allowed [1, 10000]";
+        QTest::newRow("id outside min..max") << "slurm" << QStringList{"SLURM_ARRAY_TASK_ID=7"} + ok.mid(1)
+            << "SLURM_ARRAY_TASK_ID = '7' is out of range; allowed [0, 3]";
+        QTest::newRow("array 1,3") << "slurm"
+            << QStringList{"SLURM_ARRAY_TASK_ID=3", "SLURM_ARRAY_TASK_MIN=1", "SLURM_ARRAY_TASK_MAX=3",
+                           "SLURM_ARRAY_TASK_COUNT=2"}
+            << "task ids 1..3 are not one contiguous range of SLURM_ARRAY_TASK_COUNT = 2 tasks";
+        QTest::newRow("slurm/N without id") << "slurm/4" << QStringList{}
+            << "--shard slurm/4: SLURM_ARRAY_TASK_ID is not set";
+        QTest::newRow("slurm/N id = N") << "slurm/4" << QStringList{"SLURM_ARRAY_TASK_ID=4"}
+            << "SLURM_ARRAY_TASK_ID = '4' is out of range; allowed [0, 3] (with slurm/N the array task ids 0..N-1 are shards 1..N)";
+        QTest::newRow("slurm/0") << "slurm/0" << ok << "--shard slurm/0: N = '0' is out of range; allowed [1, 10000]";
+        QTest::newRow("slurm/2.5") << "slurm/2.5" << ok << "--shard slurm/2.5: N = '2.5' is not a whole number";
+        QTest::newRow("slurm/") << "slurm/" << ok << "--shard slurm/: N = '' is not a number";
+    }
+    void slurmShardBadEnvironment() {
+        QFETCH(QString, shard);
+        QFETCH(QStringList, vars);
+        QFETCH(QString, expected);
+        const Result r = ehss::test::runCli({"sweep", "harmonic", "--param", "vspc.alpha=0.5", "--shard", shard},
+                                            slurmEnv(vars));
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(expected.toUtf8()), r.err.constData());
+        QVERIFY(r.out.isEmpty());
+    }
+
+    // Each Slurm form selects shard 2 of 4: the same document as --shard 2/4.
+    void slurmShardIsTheArrayTask_data() {
+        QTest::addColumn<QString>("shard");
+        QTest::addColumn<QStringList>("vars");
+        QTest::newRow("array 0-3") << "slurm"
+            << QStringList{"SLURM_ARRAY_TASK_ID=1", "SLURM_ARRAY_TASK_MIN=0", "SLURM_ARRAY_TASK_MAX=3",
+                           "SLURM_ARRAY_TASK_COUNT=4"};
+        QTest::newRow("array 1-4") << "slurm"
+            << QStringList{"SLURM_ARRAY_TASK_ID=2", "SLURM_ARRAY_TASK_MIN=1", "SLURM_ARRAY_TASK_MAX=4",
+                           "SLURM_ARRAY_TASK_COUNT=4"};
+        QTest::newRow("resubmitted task 1 of 0-3") << "slurm/4"
+            << QStringList{"SLURM_ARRAY_TASK_ID=1", "SLURM_ARRAY_TASK_MIN=1", "SLURM_ARRAY_TASK_MAX=1",
+                           "SLURM_ARRAY_TASK_COUNT=1"};
+        QTest::newRow("resubmitted tasks 1,3 of 0-3") << "slurm/4"
+            << QStringList{"SLURM_ARRAY_TASK_ID=1", "SLURM_ARRAY_TASK_MIN=1", "SLURM_ARRAY_TASK_MAX=3",
+                           "SLURM_ARRAY_TASK_COUNT=2"};
+    }
+    void slurmShardIsTheArrayTask() {
+        QFETCH(QString, shard);
+        QFETCH(QStringList, vars);
+        const QStringList base{"sweep", "harmonic", "--param", "vspc.alpha=0.6:0.95:0.05", "--supply", "vspc",
+                               "--jobs", "1", "--json", "--shard"};
+        const Result want = ehss::test::runCli(base + QStringList{"2/4"}, slurmEnv({}));
+        QCOMPARE(want.exitCode, 0);
+        const Result got = ehss::test::runCli(base + QStringList{shard}, slurmEnv(vars));
+        QCOMPARE(got.exitCode, 0);
+        QVERIFY2(got.err.contains(QString("--shard %1: shard 2/4").arg(shard).toUtf8()), got.err.constData());
+        const auto a = nlohmann::json::parse(want.out.toStdString());
+        const auto b = nlohmann::json::parse(got.out.toStdString());
+        QCOMPARE(b["shard"]["index"].get<int>(), 2);
+        QCOMPARE(b["shard"]["count"].get<int>(), 4);
+        QCOMPARE(b["points"].size(), std::size_t{2});  // indices 1 and 5 of the 8 points
+        QVERIFY(a["points"] == b["points"]);
     }
 
     void shardsMergeToTheFullStudy() {
