@@ -22,7 +22,7 @@ packages=(
   # python package and studies: the ehss module (pybind11, numpy), its pytest suite, pandas
   # frames, the notebook's plots and execution, Dask sweeps
   pybind11-dev python3-dev python3-numpy python3-pandas python3-matplotlib python3-pytest
-  python3-nbconvert python3-ipykernel python3-distributed
+  python3-nbconvert jupyter-nbconvert jupyter-core python3-ipykernel python3-distributed
   # Slurm single-node test: the daemons tests/cluster starts itself, the clients, munge auth
   slurmctld slurmd slurm-client munge
 )

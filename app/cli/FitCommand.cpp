@@ -172,16 +172,7 @@ int runFit(Args& args) {
     std::vector<calibrate::FitRecording> recs, val;
     for (const auto& f : files) recs.push_back(calibrate::loadFitRecording(f, lanes, o.window_s));
     for (const auto& f : validateFiles) val.push_back(calibrate::loadFitRecording(f, lanes, o.window_s));
-    // The model: the first recording's parameters, then --params, then each --set.
-    o.base = recs[0].info.params;
-    if (!paramsFile.empty()) o.base.loadFile(paramsFile);
-    for (const auto& s : sets) o.base.assign(s);
-    const model::ParameterSet nominal;
-    for (const auto& k : fitKeys) {
-        o.parameters.push_back(calibrate::parseFitParameter(k, start == "nominal" ? nominal : o.base));
-        if (start == "nominal") o.base.set(o.parameters.back().key, nominal.get(o.parameters.back().key));
-    }
-    o.base.validate();
+    calibrate::setFitModel(o, recs, fitKeys, paramsFile, sets, start == "nominal");
 
     const bool tty = isatty(STDERR_FILENO) != 0;
     auto progress = [&](const calibrate::FitProgress& p) {

@@ -885,4 +885,22 @@ nlohmann::json fittedParameterFile(const FitResult& r) {
     return j;
 }
 
+void setFitModel(FitOptions& options, const std::vector<FitRecording>& recordings,
+                 const std::vector<std::string>& fitKeys, const std::string& paramsFile,
+                 const std::vector<std::string>& sets, bool startNominal) {
+    if (recordings.empty()) throw std::invalid_argument("fit: no recording given");
+    model::ParameterSet base = recordings.front().info.params;
+    if (!paramsFile.empty()) base.loadFile(paramsFile);
+    for (const auto& s : sets) base.assign(s);
+    const model::ParameterSet nominal;
+    std::vector<FitParameter> parameters;
+    for (const auto& k : fitKeys) {
+        parameters.push_back(parseFitParameter(k, startNominal ? nominal : base));
+        if (startNominal) base.set(parameters.back().key, nominal.get(parameters.back().key));
+    }
+    base.validate();
+    options.base = std::move(base);
+    options.parameters = std::move(parameters);
+}
+
 }  // namespace ehss::calibrate

@@ -112,6 +112,15 @@ struct FitOptions {
     model::ParameterSet base;
 };
 
+// The model of a fit as ehss-cli fit and ehss.fit assemble it: the first recording's
+// parameters, then the parameter file (empty: none), then each "key=value" of sets; the fitted
+// keys (parseFitParameter forms) start from those values, or from their defaults with
+// startNominal. Fills options.parameters and options.base (validated). Throws
+// std::invalid_argument / model::ParameterError naming the bad key, value or file.
+void setFitModel(FitOptions& options, const std::vector<FitRecording>& recordings,
+                 const std::vector<std::string>& fitKeys, const std::string& paramsFile,
+                 const std::vector<std::string>& sets, bool startNominal);
+
 struct FitProgress {
     std::size_t evaluation = 0;
     double cost = 0.0, bestCost = 0.0;

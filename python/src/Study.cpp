@@ -110,17 +110,7 @@ py::dict fitImpl(const FitArgs& a) {
         for (const auto& f : a.recordings) recs.push_back(calibrate::loadFitRecording(f, lanes, o.window_s));
         for (const auto& f : a.validate) val.push_back(calibrate::loadFitRecording(f, lanes, o.window_s));
     }
-    // The model as ehss-cli fit builds it: the first recording's parameters, then the parameter
-    // file, then each set; start "nominal" starts the fitted keys from their defaults.
-    o.base = recs[0].info.params;
-    if (a.paramsFile) o.base.loadFile(*a.paramsFile);
-    for (const auto& s : a.sets) o.base.assign(s);
-    const model::ParameterSet nominal;
-    for (const auto& k : a.fit) {
-        o.parameters.push_back(calibrate::parseFitParameter(k, a.start == "nominal" ? nominal : o.base));
-        if (a.start == "nominal") o.base.set(o.parameters.back().key, nominal.get(o.parameters.back().key));
-    }
-    o.base.validate();
+    calibrate::setFitModel(o, recs, a.fit, a.paramsFile.value_or(""), a.sets, a.start == "nominal");
     runInterruptible([&](const std::atomic<bool>& stop) { r = calibrate::fit(recs, o, &stop, {}, val); });
     py::dict out;
     out["document"] = toPython(calibrate::fitResultJson(r, o, recs));
