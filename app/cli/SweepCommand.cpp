@@ -6,8 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
+#include <optional>
 #include <iostream>
 #include <thread>
 
@@ -94,28 +93,6 @@ void parseSlurmShard(const std::string& text, int& index, int& count) {
 
 std::atomic<bool> gStop{false};
 extern "C" void onSigint(int) { gStop.store(true); }
-
-void checkWritable(const std::string& option, const std::string& path) {
-    namespace fs = std::filesystem;
-    const fs::path p(path);
-    const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) {
-        throw UsageError(option + " '" + path + "': directory '" + dir.string() + "' does not exist");
-    }
-    std::ofstream probe(path, std::ios::app);
-    if (!probe) throw UsageError(option + " '" + path + "': cannot open for writing");
-}
-
-void writeFile(const std::string& path, const std::string& text) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp);
-        out << text;
-        if (!out) throw std::runtime_error(path + ": write failed");
-    }
-    std::filesystem::rename(tmp, path);
-}
 
 std::string table(const nlohmann::json& doc, const std::vector<std::string>& keys) {
     std::string out;
@@ -219,8 +196,10 @@ int runSweepCommand(Args& args) {
     // Validate everything before any work starts: spec, every point, output paths.
     spec.validate();
     const auto points = experiment::shardPoints(spec, params);
-    if (!csvPath.empty()) checkWritable("--csv", csvPath);
-    if (!outPath.empty()) checkWritable("--out", outPath);
+    // Opened now (temporary files, renamed whole at the end): a bad path costs no point.
+    std::optional<AtomicOutFile> csvSorted, out;
+    if (!csvPath.empty()) csvSorted.emplace("--csv", csvPath);
+    if (!outPath.empty()) out.emplace("--out", outPath);
 
     const nlohmann::json header = experiment::sweepHeader(cfg, integ);
     const auto keys = experiment::sweepKeys(spec);
@@ -274,9 +253,9 @@ int runSweepCommand(Args& args) {
         std::fclose(csv);
         std::string text = experiment::sweepCsvHeader(keys);
         for (const auto& p : doc["points"]) text += experiment::sweepCsvRow(keys, p);
-        writeFile(csvPath, text);  // sorted by index
+        csvSorted->commit(text);  // sorted by index, in place of the rows in completion order
     }
-    if (!outPath.empty()) writeFile(outPath, doc.dump(1) + "\n");
+    if (out) out->commit(doc.dump(1) + "\n");
     if (json) std::cout << doc.dump(2) << '\n';
     else std::fputs(table(doc, keys).c_str(), stdout);
     if (interrupted) {
@@ -315,7 +294,8 @@ int runMerge(Args& args) {
         }
     }
     if (files.empty()) throw UsageError("merge: give the shard JSON files to merge");
-    if (!csvPath.empty()) checkWritable("--csv", csvPath);
+    std::optional<AtomicOutFile> csv;  // opened now: a bad path costs no reading
+    if (!csvPath.empty()) csv.emplace("--csv", csvPath);
     std::vector<nlohmann::json> docs;
     for (const auto& f : files) {
         docs.push_back(model::readJsonFile(f, "sweep document"));
@@ -326,7 +306,7 @@ int runMerge(Args& args) {
     if (!csvPath.empty()) {
         std::string text = experiment::sweepCsvHeader(keys);
         for (const auto& p : merged["points"]) text += experiment::sweepCsvRow(keys, p);
-        writeFile(csvPath, text);
+        csv->commit(text);
     }
     if (json) std::cout << merged.dump(2) << '\n';
     else std::fputs(table(merged, keys).c_str(), stdout);

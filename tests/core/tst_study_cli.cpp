@@ -48,7 +48,9 @@ private slots:
         QTest::newRow("bad distribution") << QStringList{"sweep", "harmonic", "--param", "vspc.alpha=normal(0.8)", "--samples", "3"} << "takes two numbers";
         QTest::newRow("no samples") << QStringList{"sweep", "harmonic", "--param", "vspc.alpha=uniform(0.6,0.9)"} << "--samples";
         QTest::newRow("bad shard") << QStringList{"sweep", "harmonic", "--param", "vspc.alpha=0.5", "--shard", "0/2"} << "--shard '0/2'";
-        QTest::newRow("unwritable csv") << QStringList{"sweep", "harmonic", "--param", "vspc.alpha=0.5", "--csv", "/nonexistent-dir/x.csv"} << "does not exist";
+        QTest::newRow("unwritable csv") << QStringList{"sweep", "harmonic", "--param", "vspc.alpha=0.5", "--csv", "/nonexistent-dir/x.csv"} << "--csv '/nonexistent-dir/x.csv': cannot write in directory '/nonexistent-dir'";
+        QTest::newRow("out is a directory") << QStringList{"sweep", "harmonic", "--param", "vspc.alpha=0.5", "--out", "/tmp"} << "--out '/tmp' is a directory";
+        QTest::newRow("merge csv unwritable") << QStringList{"merge", "/nonexistent-a.json", "--csv", "/nonexistent-dir/m.csv"} << "--csv '/nonexistent-dir/m.csv': cannot write in directory";
         QTest::newRow("bad record path") << QStringList{"run", "harmonic", "--record", "/nonexistent-dir/x.mat"} << "does not exist";
         QTest::newRow("bad record extension") << QStringList{"run", "harmonic", "--record", "x.h5"} << ".csv or .mat";
         QTest::newRow("bad profile") << QStringList{"run", "harmonic", "--profile", "ideal"} << "allowed: reference, nonideal";
