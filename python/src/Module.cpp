@@ -13,6 +13,7 @@
 
 #include "Convert.h"
 #include "Interruptible.h"
+#include "PrefaultAllocator.h"
 #include "Study.h"
 #include "control/Controller.h"
 #include "experiment/ExperimentRunner.h"
@@ -51,6 +52,9 @@ RunInputs resolveInputs(const std::string& experimentName, const std::vector<std
     return in;
 }
 
+// A lane's samples (PrefaultAllocator.h: the buffer is populated before the run fills it).
+using LaneSamples = std::vector<experiment::Sample, PrefaultAllocator<experiment::Sample>>;
+
 // Collects every sample of a batch run, per lane (the run is single-threaded: no locking).
 class SampleCollector : public experiment::SampleSink {
 public:
@@ -61,17 +65,17 @@ public:
         const auto lane = static_cast<std::size_t>(s.lane);
         if (lane < lanes_.size()) lanes_[lane].push_back(s);  // reserved: no allocation in a normal run
     }
-    std::vector<std::vector<experiment::Sample>> take() { return std::move(lanes_); }
+    std::vector<LaneSamples> take() { return std::move(lanes_); }
 
 private:
-    std::vector<std::vector<experiment::Sample>> lanes_;
+    std::vector<LaneSamples> lanes_;
 };
 
 // The samples of a finished run, kept on the C++ side: a signal's array is built when Python
 // asks for it (Result.signals is filled on first access), so ehss.run costs the run itself.
 class RunSamples {
 public:
-    RunSamples(std::vector<model::SupplyKind> supplies, std::vector<std::vector<experiment::Sample>> lanes)
+    RunSamples(std::vector<model::SupplyKind> supplies, std::vector<LaneSamples> lanes)
         : supplies_(std::move(supplies)), lanes_(std::move(lanes)) {}
     std::vector<std::string> supplies() const {
         std::vector<std::string> out;
@@ -95,10 +99,10 @@ public:
 
 private:
     std::vector<model::SupplyKind> supplies_;
-    std::vector<std::vector<experiment::Sample>> lanes_;
+    std::vector<LaneSamples> lanes_;
 };
 
-py::array_t<double> signalArray(const std::vector<experiment::Sample>& samples, const experiment::SignalDef& def) {
+py::array_t<double> signalArray(const LaneSamples& samples, const experiment::SignalDef& def) {
     py::array_t<double> a(static_cast<py::ssize_t>(samples.size()));
     auto m = a.mutable_unchecked<1>();
     for (std::size_t i = 0; i < samples.size(); ++i) m(static_cast<py::ssize_t>(i)) = def.get(samples[i]);
