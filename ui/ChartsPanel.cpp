@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -194,7 +195,17 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     v->setContentsMargins(0, 0, 0, 0);
     v->setSpacing(0);
     v->addLayout(top);
-    v->addLayout(grid_, 1);
+    // The charts scroll rather than overlap when the window leaves them less than their
+    // minimum height (a trip banner above them at 1024x700).
+    auto* area = new QWidget;
+    area->setObjectName("chartArea");
+    area->setLayout(grid_);
+    auto* scroll = new QScrollArea;
+    scroll->setObjectName("chartScroll");
+    scroll->setWidget(area);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    v->addWidget(scroll, 1);
 
     connect(laneBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
         supply_ = laneBox_->itemData(i).toInt();

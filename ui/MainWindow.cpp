@@ -347,8 +347,10 @@ void MainWindow::buildActions() {
     auto* charts = file->addMenu(tr("Export chart (PNG/SVG)"));
     charts->setObjectName("exportChartMenu");
     const auto scales = chartExportScales();
+    QMenu* residualMenu = nullptr;
     for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
         QMenu* target = charts->addMenu(ChartsPanel::chartName(c));  // one entry per resolution
+        if (c == ChartsPanel::kResidual) residualMenu = target;
         for (double scale : scales) {
             target->addAction(tr("%1x resolution").arg(scale), this, [this, c, scale] {
                 askForFile("chart", tr("Export chart"), ChartsPanel::chartName(c) + ".png", tr("PNG (*.png);;SVG (*.svg)"),
@@ -356,6 +358,9 @@ void MainWindow::buildActions() {
             });
         }
     }
+    // The twin's residual chart is shown (and exported) only for a run with a twin.
+    connect(charts, &QMenu::aboutToShow, this,
+            [this, residualMenu] { residualMenu->menuAction()->setVisible(charts_->twin()); });
     file->addSeparator();
     auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);

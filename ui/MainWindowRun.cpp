@@ -28,6 +28,7 @@
 #include "LoopBridge.h"
 #include "MainWindow.h"
 #include "RunBanner.h"
+#include "TwinCauses.h"
 #include "session/RunExport.h"
 #include "RunsPanel.h"
 #include "SetupPanel.h"
@@ -296,14 +297,14 @@ void MainWindow::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {
                              .arg(alarm.threshold * unit.scale, 0, 'g', 3)
                              .arg(alarm.mean * unit.scale, 0, 'g', 3)
                              .arg(alarm.t_s, 0, 'f', 2)
-                             .arg(QString::fromUtf8(alarm.cause));
+                             .arg(twinCauseText(alarm.cause));
     logEvent(QStringLiteral("twin"), text, alarm.t_s);
     // A warning in the status bar (the whole alarm in its tooltip); the red banner is for
     // safety trips only.
     twinLabel_->setFullText(tr("twin warning: %1 residual at t = %2 s: %3")
                                 .arg(name)
                                 .arg(alarm.t_s, 0, 'f', 2)
-                                .arg(QString::fromUtf8(alarm.cause)),
+                                .arg(twinCauseText(alarm.cause)),
                             text);
     twinLabel_->show();
 }
@@ -372,6 +373,14 @@ void MainWindow::onRunEnded(bool ok, const QString& message) {
     if (rec && bridge_->result()) {
         rec->result = *bridge_->result();
         if (!ok) logEvent(QStringLiteral("failure"), tr("run failed: %1").arg(message));
+        for (const auto& lane : rec->result->lanes) {
+            if (lane.twinAlarmsDropped == 0) continue;
+            logEvent(QStringLiteral("twin"),
+                     tr("twin: %1 more alarm(s) of %2 not listed: a run keeps its first %3 per lane")
+                         .arg(lane.twinAlarmsDropped)
+                         .arg(supplyTitle(static_cast<int>(lane.supply)))
+                         .arg(rig::ResidualMonitor::kMaxAlarms));
+        }
     }
     QString recordingFailure;
     if (rec && !rec->recordingPath.empty() && bridge_->session()) {

@@ -471,6 +471,7 @@ FitRecording loadFitRecording(const std::string& path, const std::vector<model::
             for (std::size_t k = 0; k < kFitSignalCount; ++k) l.measured[k].push_back(v[k]);
             l.valve_V.push_back(s.u_V);
             l.prv_V.push_back(s.urv_V);
+            l.flags.push_back(s.flags);
         }
     });
     rec.info = r.info;

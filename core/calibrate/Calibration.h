@@ -34,6 +34,7 @@
 #include <array>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <string>
@@ -75,6 +76,7 @@ struct FitLane {
     std::vector<double> t;  // backend time of each row: row index * sample time
     std::array<std::vector<double>, kFitSignalCount> measured;
     std::vector<double> valve_V, prv_V;
+    std::vector<std::uint32_t> flags;  // each row's sample flags (approach, hold, tripped, twin)
 };
 struct FitRecording {
     std::string path;

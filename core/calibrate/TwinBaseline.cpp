@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "experiment/Sample.h"
-#include "io/Recording.h"
 #include "model/JsonFile.h"
 #include "rig/ShadowTwin.h"
 
@@ -157,18 +156,7 @@ TwinBaselineRecording loadTwinBaselineRecording(const std::string& path,
         lanes.clear();
         lanes.push_back(std::move(keep));
     }
-    const auto& sup = out.recording.info.supplies;
-    const auto laneIndex =
-        static_cast<std::size_t>(std::find(sup.begin(), sup.end(), lanes[0].supply) - sup.begin());
-    out.flags.reserve(lanes[0].t.size());
-    io::readRecordingSamples(path, [&](std::span<const experiment::Sample> samples) {
-        out.flags.push_back(samples[laneIndex].flags);
-    });
-    if (out.flags.size() != lanes[0].t.size()) {
-        throw std::invalid_argument(path + ": changed while it was read (" +
-                                    std::to_string(lanes[0].t.size()) + " rows, then " +
-                                    std::to_string(out.flags.size()) + ")");
-    }
+    out.flags = lanes[0].flags;
     return out;
 }
 

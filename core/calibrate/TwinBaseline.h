@@ -17,8 +17,8 @@
 // skipped: a step of more than 1.5 sample times) re-anchors the twin and restarts the monitor,
 // so the settle time applies again.
 //
-// Cost: each file is read twice, once by calibrate::loadFitRecording (signals, commands, the
-// checks a fit makes) and once for the row flags FitRecording does not keep.
+// Files are read by calibrate::loadFitRecording (signals, commands, row flags, the checks a
+// fit makes), once.
 #include <array>
 #include <cstddef>
 #include <cstdint>

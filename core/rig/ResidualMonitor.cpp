@@ -28,6 +28,28 @@ void ResidualMonitor::reset() noexcept {
     stats_ = {};
 }
 
+namespace {
+enum Cause {
+    kDriftX, kDriftV, kDriftP1, kDriftP2, kDriftPs,  // by TwinSignal
+    kSupplyLow, kInternalLeak, kExternalLeak, kMotion, kSupplyOff, kChamberOff, kCauseCount
+};
+constexpr const char* kCauseText[kCauseCount] = {
+    "a steady offset on x alone: position transmitter drift",
+    "a steady offset on v alone: velocity transmitter drift",
+    "a steady offset on p1 alone: p1 transmitter drift",
+    "a steady offset on p2 alone: p2 transmitter drift",
+    "a steady offset on ps alone: ps transmitter drift",
+    "supply pressure below the twin at the same command: pump or PRV fault",
+    "p1 and p2 closer to each other than the twin: internal leakage up",
+    "p1 and p2 both below the twin: external leakage up or a pressure loss",
+    "motion differs from the twin at the same command: valve flow gain (worn spool) or friction",
+    "supply pressure differs from the twin: pump, PRV or ps transmitter",
+    "chamber pressure differs from the twin: load, leakage or transmitter",
+};
+}  // namespace
+
+std::span<const char* const> twinCauses() noexcept { return kCauseText; }
+
 const char* ResidualMonitor::cause(std::size_t s) const noexcept {
     const auto P1 = static_cast<std::size_t>(TwinSignal::P1), P2 = static_cast<std::size_t>(TwinSignal::P2),
                PS = static_cast<std::size_t>(TwinSignal::Ps);
@@ -37,25 +59,15 @@ const char* ResidualMonitor::cause(std::size_t s) const noexcept {
     for (std::size_t i = 0; i < kTwinSignals; ++i) {
         if (i != s && rms_[i] > 0.5 * config_.threshold[i]) othersQuiet = false;
     }
-    if (othersQuiet && std::abs(mean_[s]) > 0.8 * rms_[s]) {
-        switch (static_cast<TwinSignal>(s)) {
-            case TwinSignal::Position: return "a steady offset on x alone: position transmitter drift";
-            case TwinSignal::Velocity: return "a steady offset on v alone: velocity transmitter drift";
-            case TwinSignal::P1: return "a steady offset on p1 alone: p1 transmitter drift";
-            case TwinSignal::P2: return "a steady offset on p2 alone: p2 transmitter drift";
-            case TwinSignal::Ps: return "a steady offset on ps alone: ps transmitter drift";
-        }
-    }
+    if (othersQuiet && std::abs(mean_[s]) > 0.8 * rms_[s]) return kCauseText[kDriftX + s];
     // The chambers are fed from ps: a supply below the twin pulls them down with it.
-    if (significant(PS) && mean_[PS] < 0.0) return "supply pressure below the twin at the same command: pump or PRV fault";
+    if (significant(PS) && mean_[PS] < 0.0) return kCauseText[kSupplyLow];
     const bool chambers = significant(P1) && significant(P2);
-    if (chambers && mean_[P1] * mean_[P2] < 0.0) return "p1 and p2 closer to each other than the twin: internal leakage up";
-    if (chambers && mean_[P1] < 0.0 && mean_[P2] < 0.0) return "p1 and p2 both below the twin: external leakage up or a pressure loss";
-    if (s <= static_cast<std::size_t>(TwinSignal::Velocity)) {
-        return "motion differs from the twin at the same command: valve flow gain (worn spool) or friction";
-    }
-    if (s == PS) return "supply pressure differs from the twin: pump, PRV or ps transmitter";
-    return "chamber pressure differs from the twin: load, leakage or transmitter";
+    if (chambers && mean_[P1] * mean_[P2] < 0.0) return kCauseText[kInternalLeak];
+    if (chambers && mean_[P1] < 0.0 && mean_[P2] < 0.0) return kCauseText[kExternalLeak];
+    if (s <= static_cast<std::size_t>(TwinSignal::Velocity)) return kCauseText[kMotion];
+    if (s == PS) return kCauseText[kSupplyOff];
+    return kCauseText[kChamberOff];
 }
 
 void ResidualMonitor::raise(std::size_t i) noexcept {

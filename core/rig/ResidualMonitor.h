@@ -23,6 +23,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -51,6 +52,10 @@ struct TwinAlarm {
     double mean = 0.0;                         // moving mean of the residual at that time
     const char* cause = "";                    // static text
 };
+
+// Every cause an alarm can give (TwinAlarm::cause points at one of them): static English text,
+// which front ends translate by the text itself (ehss-lab: context "TwinCause").
+std::span<const char* const> twinCauses() noexcept;
 
 struct ResidualStats {
     std::uint64_t count = 0;

@@ -255,10 +255,8 @@ def _dask_sweep(client: Any, args: Tuple[Any, ...], shard: Optional[Tuple[int, i
     _check_client(client)
     if shard is not None:
         raise ValueError("sweep: shard and client exclude each other (the client splits the study into shards)")
-    # An empty shard (index total + 1 of total + 1) checks every input and point, as the full
-    # sweep would, and tells the study's size without running a point.
-    probe = _ehss.sweep(*args, (100001, 100001))
-    total = int(probe["sweep"]["total_points"])
+    # Every input and point checked here, as the local sweep checks them, before any task.
+    total = int(_ehss.sweep_points(*args))
     threads = sum(client.nthreads().values())
     if threads < 1:
         raise ValueError("sweep: the dask cluster has no worker (client.nthreads() is empty)")

@@ -29,6 +29,11 @@ def sweep(experiment: str, axes: List[Tuple[str, str]], samples: int, seed: Opti
           shard: Optional[Tuple[int, int]]) -> Dict[str, Any]:
     """A parameter study: the sweep document (points, pareto, missing, header keys)."""
     ...
+def sweep_points(experiment: str, axes: List[Tuple[str, str]], samples: int, seed: Optional[int], jobs: int,
+                 sets: List[str], supplies: List[str], controller: str, profile: Optional[str],
+                 integrator: str) -> int:
+    """The number of points of a study (inputs and every point checked, nothing run)."""
+    ...
 def replay(path: str) -> Dict[str, Any]:
     """Paper-style energies of a recording."""
     ...

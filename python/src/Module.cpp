@@ -164,12 +164,20 @@ py::dict runImpl(const std::string& experimentName, const std::vector<std::strin
     return out;
 }
 
-py::dict sweepImpl(const std::string& experimentName, const std::vector<std::pair<std::string, std::string>>& axes,
-                   int samples, std::optional<std::uint64_t> seed, int jobs, const std::vector<std::string>& sets,
-                   const std::vector<std::string>& supplies, const std::string& controller,
-                   const std::optional<std::string>& profile, const std::string& integrator,
-                   const std::optional<std::pair<int, int>>& shard) {
+// A study checked as ehss-cli sweep checks it before any point runs: spec, inputs, every point.
+struct SweepSetup {
     experiment::SweepSpec spec;
+    RunInputs in;
+    std::size_t points = 0;  // of this shard
+};
+
+SweepSetup prepareSweep(const std::string& experimentName, const std::vector<std::pair<std::string, std::string>>& axes,
+                        int samples, std::optional<std::uint64_t> seed, int jobs, const std::vector<std::string>& sets,
+                        const std::vector<std::string>& supplies, const std::string& controller,
+                        const std::optional<std::string>& profile, const std::string& integrator,
+                        const std::optional<std::pair<int, int>>& shard) {
+    SweepSetup setup;
+    experiment::SweepSpec& spec = setup.spec;
     for (const auto& [key, text] : axes) spec.axes.push_back(experiment::parseSweepAxis(key + "=" + text));
     if (samples < 0 || samples > 100000) {
         throw std::invalid_argument("samples = " + std::to_string(samples) + ": allowed 1..100000 (0: a grid)");
@@ -186,10 +194,21 @@ py::dict sweepImpl(const std::string& experimentName, const std::vector<std::pai
                                         "): allowed (I, N) with 1 <= I <= N");
         }
     }
-    RunInputs in = resolveInputs(experimentName, sets, supplies, controller, profile, integrator);
-    const model::ParameterSet& params = in.runner.params;
+    setup.in = resolveInputs(experimentName, sets, supplies, controller, profile, integrator);
     spec.validate();
-    const auto points = experiment::shardPoints(spec, params);  // validates every point
+    setup.points = experiment::shardPoints(spec, setup.in.runner.params).size();  // validates every point
+    return setup;
+}
+
+py::dict sweepImpl(const std::string& experimentName, const std::vector<std::pair<std::string, std::string>>& axes,
+                   int samples, std::optional<std::uint64_t> seed, int jobs, const std::vector<std::string>& sets,
+                   const std::vector<std::string>& supplies, const std::string& controller,
+                   const std::optional<std::string>& profile, const std::string& integrator,
+                   const std::optional<std::pair<int, int>>& shard) {
+    const SweepSetup setup = prepareSweep(experimentName, axes, samples, seed, jobs, sets, supplies, controller, profile,
+                                          integrator, shard);
+    const experiment::SweepSpec& spec = setup.spec;
+    const RunInputs& in = setup.in;
     const nlohmann::json header = experiment::sweepHeader(in.runner, in.integrator);
 
     std::vector<nlohmann::json> results;
@@ -290,6 +309,19 @@ PYBIND11_MODULE(_ehss, m) {
           py::arg("jobs"), py::arg("sets"), py::arg("supplies"), py::arg("controller"), py::arg("profile"),
           py::arg("integrator"), py::arg("shard"),
           "A parameter study (grid or Monte Carlo) on the worker pool (GIL released); returns the sweep document.");
+    m.def(
+        "sweep_points",
+        [](const std::string& experimentName, const std::vector<std::pair<std::string, std::string>>& axes, int samples,
+           std::optional<std::uint64_t> seed, int jobs, const std::vector<std::string>& sets,
+           const std::vector<std::string>& supplies, const std::string& controller,
+           const std::optional<std::string>& profile, const std::string& integrator) {
+            return prepareSweep(experimentName, axes, samples, seed, jobs, sets, supplies, controller, profile,
+                                integrator, std::nullopt)
+                .points;
+        },
+        py::arg("experiment"), py::arg("axes"), py::arg("samples"), py::arg("seed"), py::arg("jobs"), py::arg("sets"),
+        py::arg("supplies"), py::arg("controller"), py::arg("profile"), py::arg("integrator"),
+        "The number of points of a study, its inputs and every point checked as sweep checks them (no run).");
     m.def(
         "replay",
         [](const std::string& path) {

@@ -21,6 +21,53 @@
     </message>
 </context>
 <context>
+    <name>TwinCause</name>
+    <message>
+        <source>a steady offset on x alone: position transmitter drift</source>
+        <translation>ein stetiger Versatz nur auf x: Drift des Wegaufnehmers</translation>
+    </message>
+    <message>
+        <source>a steady offset on v alone: velocity transmitter drift</source>
+        <translation>ein stetiger Versatz nur auf v: Drift des Geschwindigkeitsaufnehmers</translation>
+    </message>
+    <message>
+        <source>a steady offset on p1 alone: p1 transmitter drift</source>
+        <translation>ein stetiger Versatz nur auf p1: Drift des p1-Druckaufnehmers</translation>
+    </message>
+    <message>
+        <source>a steady offset on p2 alone: p2 transmitter drift</source>
+        <translation>ein stetiger Versatz nur auf p2: Drift des p2-Druckaufnehmers</translation>
+    </message>
+    <message>
+        <source>a steady offset on ps alone: ps transmitter drift</source>
+        <translation>ein stetiger Versatz nur auf ps: Drift des ps-Druckaufnehmers</translation>
+    </message>
+    <message>
+        <source>supply pressure below the twin at the same command: pump or PRV fault</source>
+        <translation>Versorgungsdruck unter dem des Zwillings bei gleichem Befehl: Fehler an Pumpe oder DBV</translation>
+    </message>
+    <message>
+        <source>p1 and p2 closer to each other than the twin: internal leakage up</source>
+        <translation>p1 und p2 näher beieinander als beim Zwilling: innere Leckage gestiegen</translation>
+    </message>
+    <message>
+        <source>p1 and p2 both below the twin: external leakage up or a pressure loss</source>
+        <translation>p1 und p2 beide unter dem Zwilling: äußere Leckage gestiegen oder ein Druckverlust</translation>
+    </message>
+    <message>
+        <source>motion differs from the twin at the same command: valve flow gain (worn spool) or friction</source>
+        <translation>Bewegung weicht bei gleichem Befehl vom Zwilling ab: Durchflussverstärkung des Ventils (verschlissener Schieber) oder Reibung</translation>
+    </message>
+    <message>
+        <source>supply pressure differs from the twin: pump, PRV or ps transmitter</source>
+        <translation>Versorgungsdruck weicht vom Zwilling ab: Pumpe, DBV oder ps-Aufnehmer</translation>
+    </message>
+    <message>
+        <source>chamber pressure differs from the twin: load, leakage or transmitter</source>
+        <translation>Kammerdruck weicht vom Zwilling ab: Last, Leckage oder Aufnehmer</translation>
+    </message>
+</context>
+<context>
     <name>ehss::ui::AboutDialog</name>
     <message>
         <source>%1 (built with %2)</source>
@@ -1652,6 +1699,10 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>twin warning: %1 residual at t = %2 s: %3</source>
         <translation>Warnung des Zwillings: Residuum %1 bei t = %2 s: %3</translation>
+    </message>
+    <message>
+        <source>twin: %1 more alarm(s) of %2 not listed: a run keeps its first %3 per lane</source>
+        <translation>Zwilling: %1 weitere Alarm(e) von %2 nicht aufgeführt: ein Lauf behält die ersten %3 je Spur</translation>
     </message>
 </context>
 <context>

@@ -24,10 +24,15 @@
 #include "HelpMarkdown.h"
 #include "MainWindow.h"
 #include "Translations.h"
+#include "TwinCauses.h"
+#include "rig/ResidualMonitor.h"
 
 using ehss::ui::HelpBrowser;
 using ehss::ui::MainWindow;
 using ehss::ui::Translations;
+using ehss::ui::twinCauseSources;
+using ehss::ui::twinCauseText;
+namespace rig = ehss::rig;
 using namespace ehss::test;
 
 namespace {
@@ -97,6 +102,21 @@ private slots:
         }
         QMessageBox english(QMessageBox::Warning, "EHSS Lab", "Save the setup?", QMessageBox::Save);
         QCOMPARE(buttonText(english, QMessageBox::Save), QString("Save"));  // removed with the translation
+    }
+
+    // The shadow twin's causes (core English text) are the ones lupdate extracts, and each has
+    // its German text.
+    void twinCausesAreTranslated() {
+        const auto core = rig::twinCauses();
+        const auto ui = twinCauseSources();
+        QCOMPARE(ui.size(), core.size());
+        for (std::size_t i = 0; i < core.size(); ++i) QCOMPARE(QString(ui[i]), QString(core[i]));
+        Translations t;
+        QVERIFY(t.install("de"));
+        for (const char* cause : core) {
+            const QString de = twinCauseText(cause);
+            QVERIFY2(!de.isEmpty() && de != QString::fromUtf8(cause), cause);
+        }
     }
 
     // Without qtbase_de.qm the application is German, Qt's buttons English, and the warning
