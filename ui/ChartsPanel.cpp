@@ -197,15 +197,16 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     v->addLayout(top);
     // The charts scroll rather than overlap when the window leaves them less than their
     // minimum height (a trip banner above them at 1024x700).
-    auto* area = new QWidget;
-    area->setObjectName("chartArea");
-    area->setLayout(grid_);
-    auto* scroll = new QScrollArea;
-    scroll->setObjectName("chartScroll");
-    scroll->setWidget(area);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    v->addWidget(scroll, 1);
+    chartArea_ = new QWidget;
+    chartArea_->setObjectName("chartArea");
+    chartArea_->setLayout(grid_);
+    chartScroll_ = new QScrollArea;
+    chartScroll_->setObjectName("chartScroll");
+    chartScroll_->setWidget(chartArea_);
+    chartScroll_->setWidgetResizable(true);
+    chartScroll_->setFrameShape(QFrame::NoFrame);
+    v->addWidget(chartScroll_, 1);
+    yieldHeight(0);
 
     connect(laneBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
         supply_ = laneBox_->itemData(i).toInt();
@@ -241,6 +242,10 @@ void ChartsPanel::placeCharts() {
         grid_->addWidget(pressure, 1, 0, 1, 2);
     }
     residual->setVisible(twin_);
+}
+
+void ChartsPanel::yieldHeight(int px) {
+    chartScroll_->setMinimumHeight(std::max(0, chartArea_->minimumSizeHint().height() - std::max(0, px)));
 }
 
 void ChartsPanel::setTwin(bool twin) {

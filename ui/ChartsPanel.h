@@ -22,6 +22,7 @@
 
 class QComboBox;
 class QGridLayout;
+class QScrollArea;
 class QDoubleSpinBox;
 class QPushButton;
 class QLabel;
@@ -50,6 +51,9 @@ public:
     void setDuration(double duration_s) { duration_ = duration_s; }
     // The shown run has a shadow twin: its traces and the residual chart are shown.
     void setTwin(bool twin);
+    // A banner above the charts takes px of the window's height: the charts give up to that
+    // much of their minimum height and scroll, rather than overlap or make the window taller.
+    void yieldHeight(int px);
     bool twin() const { return twin_; }
     void setWindow(double seconds);
     double window() const { return window_; }
@@ -134,6 +138,8 @@ private:
     int supply_ = 2;
     bool twin_ = false;
     QGridLayout* grid_ = nullptr;
+    QWidget* chartArea_ = nullptr;
+    QScrollArea* chartScroll_ = nullptr;
     int cursorChart_ = -1;
     double cursorT_ = 0.0;
     bool syncing_ = false;

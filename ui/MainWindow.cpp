@@ -122,6 +122,11 @@ MainWindow::~MainWindow() {
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
+    // The banner's height comes out of the charts' minimum (they scroll) rather than making the
+    // window taller than the screen or the charts overlap.
+    if (watched == banner_ && (e->type() == QEvent::Show || e->type() == QEvent::Hide || e->type() == QEvent::Resize)) {
+        charts_->yieldHeight(banner_->isVisible() ? banner_->height() : 0);
+    }
     // A QLineEdit claims Ctrl+E (end of line, emacs style) through ShortcutOverride, so the
     // export shortcut would never fire from a tuning box or the table's editor. For the
     // window's own run shortcuts the override is declined: the shortcut wins, the box keeps
