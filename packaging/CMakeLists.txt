@@ -21,6 +21,11 @@ if(EXISTS ${EHSS_RESOURCE_DIR}/register-maps)
   install(DIRECTORY ${EHSS_RESOURCE_DIR}/register-maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ehss-lab/register-maps)
 endif()
 
+# The Slurm array-job scripts of a study (README, Studies on a Slurm cluster): installed beside
+# the experiments, so a cluster with the package installed on its nodes needs no source tree.
+install(PROGRAMS slurm/submit-study.sh slurm/ehss-sweep.sbatch slurm/ehss-merge.sbatch
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/ehss-lab/slurm)
+
 install(FILES copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # Man pages generated from each executable's --help (help2man), so they never drift.

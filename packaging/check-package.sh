@@ -69,6 +69,11 @@ assert callable(ehss._ehss.merge) and callable(ehss._ehss.fit), "the installed _
 print(ehss.__file__)' "$run_json") || fail "installed Python package: $py_out"
   echo "check-package: import ehss from $py_out: run equals the installed ehss-cli"
 fi
+# The Slurm scripts: installed executable, and the submitter answers --help (no cluster needed).
+for f in submit-study.sh ehss-sweep.sbatch ehss-merge.sbatch; do
+  [ -x "/usr/share/ehss-lab/slurm/$f" ] || fail "/usr/share/ehss-lab/slurm/$f missing or not executable"
+done
+/usr/share/ehss-lab/slurm/submit-study.sh --help | grep -q -- '--resubmit' || fail "installed submit-study.sh --help"
 rt=$(mktemp -d); chmod 700 "$rt"
 XDG_RUNTIME_DIR=$rt QT_QPA_PLATFORM=offscreen /usr/bin/ehss-lab --screenshot "$build/installed-screenshot.png" --after 2 \
   || fail "installed ehss-lab --screenshot"
