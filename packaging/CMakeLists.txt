@@ -75,8 +75,11 @@ if(EHSS_PYTHON)
   math(EXPR _py_next "${Python3_VERSION_MINOR} + 1")
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
       "python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), python3 (<< ${Python3_VERSION_MAJOR}.${_py_next}), python3-numpy")
-  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3-pandas")
+  # to_dataframe(), ehss.sweep(client=) on Dask, the example notebook's plots.
+  set(CPACK_DEBIAN_PACKAGE_SUGGESTS "python3-pandas, python3-distributed, python3-matplotlib, ")
 endif()
+# The Slurm scripts (share/ehss-lab/slurm) submit with sbatch.
+string(APPEND CPACK_DEBIAN_PACKAGE_SUGGESTS "slurm-client")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_PACKAGE_DESCRIPTION
     "Fixed-displacement, VSPC and load-sensing supplies compared live on one plant and reference, with adaptive backstepping sliding-mode, sliding-mode and PID position control, parameter sweeps, a Modbus TCP hardware backend, a virtual rig and a safety supervisor.")
