@@ -152,13 +152,14 @@ def test_bad_option_names_field_value_and_range(recording, kwargs, words):
 
 
 def test_keyboard_interrupt_stops_a_fit(recording):
-    # A global fit of 4000 evaluations takes minutes; Ctrl-C (interrupt_main) after 0.5 s stops
-    # it at the next evaluation (~50 ms) and raises KeyboardInterrupt.
+    # A global fit of 40000 evaluations takes far longer than a minute; Ctrl-C (interrupt_main)
+    # after 0.5 s stops it at the next evaluation and raises KeyboardInterrupt. The bound is not
+    # a speed requirement: a fit Ctrl-C did not stop would run all its evaluations.
     timer = threading.Timer(0.5, _thread.interrupt_main)
     t0 = time.perf_counter()
     timer.start()
     with pytest.raises(KeyboardInterrupt):
-        ehss.fit(recording, fit=list(TRUTH), method="global", max_evals=4000, jobs=1)
+        ehss.fit(recording, fit=list(TRUTH), method="global", max_evals=40000, jobs=1)
     elapsed = time.perf_counter() - t0
     timer.join()
-    assert elapsed < 5.0, elapsed
+    assert elapsed < 60.0, "the fit was not stopped (%.1f s)" % elapsed

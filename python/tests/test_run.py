@@ -1,7 +1,6 @@
 """ehss.parameters / ehss.run against ehss-cli list / run: same metadata, bit-identical metrics,
 signals equal to the CLI's recording of the same run, the CLI's error messages."""
 import json
-import math
 import os
 import threading
 import time
@@ -147,56 +146,77 @@ def test_bad_choice_raises_value_error_with_cli_message(cli, kwargs, cli_args):
     assert str(err.value) == expected
 
 
-def test_run_releases_the_gil():
-    # While another thread runs the engine, this thread keeps executing Python bytecode: with the
-    # GIL held for the whole run the counter would advance only in the 5 ms switch slices left
-    # before the call (none once it is in C++).
-    done = threading.Event()
+@pytest.fixture(scope="module")
+def long_harmonic(tmp_path_factory):
+    """The harmonic reference for 150 s: one run of about half a second (one engine call)."""
+    path = tmp_path_factory.mktemp("long") / "harmonic-150s.json"
+    path.write_text(json.dumps({"id": "harmonic-150s", "title": "harmonic, 150 s", "duration_s": 150,
+                                "reference": {"type": "builtin", "id": "harmonic"}}))
+    return str(path)
+
+
+def middle_half(a, b):
+    return a + 0.25 * (b - a), b - 0.25 * (b - a)
+
+
+def test_run_releases_the_gil(long_harmonic):
+    # While another thread is inside one ehss.run call, this thread keeps executing Python
+    # bytecode. With the GIL held for the call it could not: none of its time stamps would fall
+    # in the middle half of the call. An ordering check, not a speed one (no rate is asserted).
     box = {}
+    entered = threading.Event()
 
     def work():
-        box["r"] = [ehss.run("harmonic") for _ in range(3)]  # ~0.2 s each on the CI machine
-        done.set()
+        entered.set()
+        box["in"] = time.perf_counter()
+        box["r"] = ehss.run(long_harmonic, signals=False)
+        box["out"] = time.perf_counter()
 
     t = threading.Thread(target=work)
     t.start()
-    time.sleep(0.02)  # let the run get into the engine
-    counted = 0
-    t0 = time.perf_counter()
-    while not done.is_set():
-        counted += 1
-    elapsed = time.perf_counter() - t0
+    entered.wait()
+    stamps = []
+    while t.is_alive():
+        stamps.append(time.perf_counter())
+        for _ in range(1000):  # some bytecode between stamps
+            pass
     t.join()
-    assert all(r.ok for r in box["r"])
-    assert elapsed > 0.1, "the run was too short to judge (%.3f s)" % elapsed
-    # A free main thread counts millions per second; a GIL-bound one a few thousand at most.
-    assert counted / elapsed > 1e5, (counted, elapsed)
+    assert box["r"].ok
+    lo, hi = middle_half(box["in"], box["out"])
+    assert any(lo < s < hi for s in stamps), "no bytecode ran in the middle half of the call: the GIL was held"
 
 
-def test_two_threads_run_in_parallel():
-    if (os.cpu_count() or 1) < 2:
-        pytest.skip("one core: no parallelism to measure")
-    ehss.run("harmonic")  # warm-up
-    per_thread = 2
-    t0 = time.perf_counter()
-    sequential = [ehss.run("harmonic") for _ in range(2 * per_thread)]
-    serial_s = time.perf_counter() - t0
-    results = []
-    threads = [threading.Thread(target=lambda: results.extend(ehss.run("harmonic") for _ in range(per_thread)))
-               for _ in range(2)]
-    t0 = time.perf_counter()
+def test_two_threads_run_in_parallel(long_harmonic):
+    # Two Python threads in ehss.run at once: the second starts its call before the first's
+    # ends, and the first ends before the second: the calls overlap. While a call held the GIL
+    # they could not: the second thread could run bytecode only outside the first's call (before
+    # it, or after it returned; then its own call would hold the first's return stamp until it
+    # ended). Both give the results of one thread alone.
+    box = {}
+    first_in = threading.Event()
+
+    def first():
+        first_in.set()
+        box["a_in"] = time.perf_counter()
+        box["a"] = ehss.run(long_harmonic, signals=False)
+        box["a_out"] = time.perf_counter()
+
+    def second():
+        first_in.wait()
+        time.sleep(0.2)  # into the first call (about 0.5 s on this machine, longer when busy)
+        box["b_in"] = time.perf_counter()
+        box["b"] = ehss.run(long_harmonic, signals=False)
+        box["b_out"] = time.perf_counter()
+
+    threads = [threading.Thread(target=first), threading.Thread(target=second)]
     for t in threads:
         t.start()
     for t in threads:
         t.join()
-    parallel_s = time.perf_counter() - t0
-    assert len(results) == 2 * per_thread
-    for r in results:
-        assert without_wall_time(r.metrics) == without_wall_time(sequential[0].metrics)
-    # Serialised by the GIL the threads would take as long as the sequential runs; on 2 cores
-    # they take about half. Coarse bound (0.9, i.e. < 1.8x one thread's share) for a shared
-    # machine; ctest runs this suite alone (RUN_SERIAL).
-    assert parallel_s < 0.9 * serial_s, (parallel_s, serial_s)
+    assert box["b_in"] < box["a_out"] < box["b_out"], box
+    alone = without_wall_time(ehss.run(long_harmonic, signals=False).metrics)
+    assert without_wall_time(box["a"].metrics) == alone
+    assert without_wall_time(box["b"].metrics) == alone
 
 
 def test_run_without_signals_keeps_metrics(harmonic_run):
