@@ -114,6 +114,10 @@ struct FitOptions {
     model::ParameterSet base;
 };
 
+// The delay from a row's measurement to its command acting on the plant (FitOptions::
+// commandDelay_s, or automatic: one sample time ts on a hardware lane, none on a simulated one).
+double fitCommandDelay(const FitOptions& options, const FitLane& lane, double ts);
+
 // The model of a fit as ehss-cli fit and ehss.fit assemble it: the first recording's
 // parameters, then the parameter file (empty: none), then each "key=value" of sets; the fitted
 // keys (parseFitParameter forms) start from those values, or from their defaults with
