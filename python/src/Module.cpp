@@ -186,13 +186,9 @@ SweepSetup prepareSweep(const std::string& experimentName, const std::vector<std
     if (seed) spec.seed = *seed;
     if (seed && !spec.monteCarlo()) throw std::invalid_argument("sweep: seed is for Monte Carlo (normal(...), uniform(...))");
     if (jobs < 1 || jobs > 256) throw std::invalid_argument("jobs = " + std::to_string(jobs) + ": allowed 1..256");
-    if (shard) {
+    if (shard) {  // checked with the rest of the spec (SweepSpec::validate)
         spec.shardIndex = shard->first;
         spec.shardCount = shard->second;
-        if (spec.shardCount < 1 || spec.shardIndex < 1 || spec.shardIndex > spec.shardCount) {
-            throw std::invalid_argument("shard = (" + std::to_string(shard->first) + ", " + std::to_string(shard->second) +
-                                        "): allowed (I, N) with 1 <= I <= N");
-        }
     }
     setup.in = resolveInputs(experimentName, sets, supplies, controller, profile, integrator);
     spec.validate();
