@@ -31,4 +31,26 @@ QString supplyTitle(int supply) {
     return QStringLiteral("?");
 }
 
+QString suppliesText(const std::vector<model::SupplyKind>& supplies) {
+    QStringList names;
+    for (const auto k : supplies) names << supplyTitle(static_cast<int>(k));
+    return names.join(QStringLiteral(", "));
+}
+
+QString runStateText(session::RunState state) {
+    const char* ctx = "ehss::ui::RunState";
+    switch (state) {
+        case session::RunState::Idle: return QCoreApplication::translate(ctx, "ready");
+        case session::RunState::Connecting: return QCoreApplication::translate(ctx, "connecting to the rig");
+        case session::RunState::Approaching: return QCoreApplication::translate(ctx, "approach to x_d(0)");
+        case session::RunState::Running: return QCoreApplication::translate(ctx, "running");
+        case session::RunState::Paused: return QCoreApplication::translate(ctx, "paused");
+        case session::RunState::Holding: return QCoreApplication::translate(ctx, "paused, holding the rig");
+        case session::RunState::Tripped: return QCoreApplication::translate(ctx, "tripped");
+        case session::RunState::FinishedComplete: return QCoreApplication::translate(ctx, "finished (complete)");
+        case session::RunState::FinishedIncomplete: return QCoreApplication::translate(ctx, "finished (incomplete)");
+    }
+    return QStringLiteral("?");
+}
+
 }  // namespace ehss::ui

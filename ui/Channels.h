@@ -8,8 +8,11 @@
 #include <cstddef>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "experiment/SignalCatalogue.h"
+#include "model/PlantParams.h"
+#include "session/RunState.h"
 
 namespace ehss::ui {
 
@@ -69,5 +72,10 @@ Channel chartChannel(experiment::SignalId signal, const QString& legend, const Q
 // Per supply kind (fixed, vspc, load_sensing): one colour everywhere in the application.
 QColor supplyColor(int supply);
 QString supplyTitle(int supply);
+// "Fixed pump, VSPC, Load sensing"
+QString suppliesText(const std::vector<model::SupplyKind>& supplies);
+// The run state in the operator's words ("running", "approach to x_d(0)", "paused, holding the
+// rig", "finished (incomplete)", ...).
+QString runStateText(session::RunState state);
 
 }  // namespace ehss::ui

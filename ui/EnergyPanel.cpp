@@ -168,6 +168,12 @@ EnergyPanel::EnergyPanel(QWidget* parent) : QWidget(parent) {
     caption_->setObjectName("energyCaption");
     caption_->setStyleSheet("color: #34495e; font-weight: bold;");
     caption_->setTextFormat(Qt::PlainText);
+    coverage_ = new QLabel;
+    coverage_->setObjectName("energyCoverage");
+    coverage_->setTextFormat(Qt::PlainText);
+    coverage_->setWordWrap(true);
+    coverage_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
+    coverage_->hide();
     summary_ = new QLabel;
     summary_->setObjectName("energySummary");
     summary_->setTextFormat(Qt::RichText);
@@ -186,6 +192,7 @@ EnergyPanel::EnergyPanel(QWidget* parent) : QWidget(parent) {
     auto* v = new QVBoxLayout;
     v->setSpacing(2);
     v->addWidget(caption_);
+    v->addWidget(coverage_);
     v->addWidget(summary_, 1);
     h->addLayout(v, 1);
     clear();
@@ -231,15 +238,30 @@ void EnergyPanel::clear() {
     showSummary(true);  // a reset shows at once
 }
 
+void EnergyPanel::setCoverage(const QString& text, bool incomplete) {
+    coverage_->setText(text);
+    coverage_->setStyleSheet(incomplete ? QStringLiteral("color: #c0392b; font-weight: bold;") : QString());
+    coverage_->setVisible(!text.isEmpty());
+}
+
+QString EnergyPanel::coverage() const { return coverage_->isVisible() ? coverage_->text() : QString(); }
+
 void EnergyPanel::update(const std::array<const experiment::Sample*, 3>& last) {
     std::array<LaneEnergy, 3> lanes{};
+    // The lanes tick in lockstep: their last samples cover the same experiment interval. Until
+    // an experiment sample exists (the approach, a trip before t = 0) there is nothing to
+    // compare, so no saving is shown.
+    bool experimentRan = false;
     for (std::size_t i = 0; i < 3; ++i) {
         if (!last[i]) continue;
         const auto& s = *last[i];
         lanes[i] = {true, s.supply_J, s.useful_J, s.metering_J, s.relief_J, s.leakage_J, s.friction_J};
+        experimentRan = experimentRan || ((s.flags & experiment::kSampleApproach) == 0 && s.t_s >= 0.0);
     }
     bars_->setLanes(lanes);
-    auto pct = [](double v) { return std::isfinite(v) ? QString::number(100 * v, 'f', 1) + " %" : QString("–"); };
+    auto pct = [experimentRan](double v) {
+        return experimentRan && std::isfinite(v) ? QString::number(100 * v, 'f', 1) + " %" : QString("–");
+    };
     // A supply the run did not drive counts with its paper-style estimate, marked as such.
     auto energyOf = [&](std::size_t i) { return lanes[i].present ? lanes[i].supply_J : estimate_[i]; };
     auto saved = [&](std::size_t i) { return experiment::saving(energyOf(i), energyOf(0)); };
@@ -251,6 +273,9 @@ void EnergyPanel::update(const std::array<const experiment::Sample*, 3>& last) {
                 .arg(pct(saved(1)) + mark(1), pct(paper_ ? paper_->savingVsFixed_vspc : std::nan("")));
     html += tr("<tr><td>Load sensing</td><td><b>%1</b></td><td>%2</td></tr></table>")
                 .arg(pct(saved(2)) + mark(2), pct(paper_ ? paper_->savingVsFixed_loadSensing : std::nan("")));
+    if (!experimentRan && (lanes[0].present || lanes[1].present || lanes[2].present)) {
+        html += tr("<p>The experiment has not run (approach to x_d(0)): no energy to compare.</p>");
+    }
     if (paper_ && !paper_->notes.empty()) {
         html += "<p style='color:#7f8c8d'>" + QString::fromStdString(paper_->notes).toHtmlEscaped() + "</p>";
     }

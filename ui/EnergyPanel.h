@@ -58,6 +58,12 @@ public:
     void setCaption(const QString& text);
     QString caption() const;
     void setEstimates(const std::array<double, 3>& estimate_J);
+    // What interval the figures cover, under the caption: an incomplete run names its reason
+    // and the interval that ran (the same for every supply); empty: none (a live run).
+    void setCoverage(const QString& text, bool incomplete);
+    QString coverage() const;
+    // The savings of the shown figures ("–" while nothing of the experiment has run).
+    QString summaryText() const { return latestSummary_; }
     // Latest sample per supply (nullptr: lane not in the run).
     void update(const std::array<const experiment::Sample*, 3>& last);
     void clear();
@@ -73,6 +79,7 @@ private:
     static constexpr int kSummaryMs = 250;
     EnergyBars* bars_;
     QLabel* caption_;
+    QLabel* coverage_;
     QLabel* summary_;
     QTimer* summaryTimer_;
     QElapsedTimer summarySet_;

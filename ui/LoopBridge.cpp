@@ -8,18 +8,41 @@ LoopBridge::LoopBridge(QObject* parent) : QObject(parent) {
     timer_.setInterval(33);
     timer_.setTimerType(Qt::PreciseTimer);
     connect(&timer_, &QTimer::timeout, this, &LoopBridge::drain);
+    machine_.setListener([this](const session::RunStateEvent& e) {
+        emit runEvent(e);
+        if (e.from != e.to) emit stateChanged(static_cast<int>(e.to));
+    });
 }
 
 LoopBridge::~LoopBridge() {
+    machine_.setListener({});  // nothing is told about the teardown
     if (starter_.joinable()) starter_.join();
     if (session_ && session_->started()) session_->live().stop();
 }
 
-bool LoopBridge::begin(const session::RunRequest& request, session::SampleStore& store) {
+session::Session* LoopBridge::liveSession() {
+    if (pending_) return pending_.get();
+    if (session_ && !session_->ended() && session::isLive(machine_.state())) return session_.get();
+    return nullptr;
+}
+
+bool LoopBridge::begin(const session::RunRequest& request, session::SampleStore& store, const std::string& describe) {
     if (isActive() || isStarting()) throw std::logic_error("a run is active: stop it before starting another");
-    auto session = std::make_unique<session::Session>(request);  // validates; no rig I/O yet
+    // The machine refuses first (a latched trip), before any rig I/O or recording file.
+    if (const auto why = machine_.check(session::RunInput::Start); !why.accepted) {
+        machine_.apply(session::RunInput::Start);  // logs the refusal
+        throw std::logic_error(why.reason);
+    }
+    auto session = std::make_unique<session::Session>(request, &machine_);  // validates; no rig I/O yet
+    session->begin(describe);
     if (!session->hardware()) {
-        session->start();  // a simulation activates at once
+        try {
+            session->start();  // a simulation activates at once
+        } catch (const std::exception& e) {
+            session->activated(false, e.what());
+            throw;
+        }
+        session->activated(true);
         commit(std::move(session), &store);
         return true;
     }
@@ -47,8 +70,9 @@ void LoopBridge::onStartDone(bool ok, const QString& message) {
     auto session = std::move(pending_);
     session::SampleStore* store = pendingStore_;
     pendingStore_ = nullptr;
+    session->activated(ok, message.toStdString());  // Approaching / Running / Tripped, or Idle
     if (!ok) {
-        session.reset();  // never started: discarded (its recording closed) before anyone hears
+        session.reset();  // never started: discarded (its recording closed)
         emit startFailed(message);  // the previous run kept
         return;
     }
@@ -70,39 +94,43 @@ void LoopBridge::commit(std::unique_ptr<session::Session> session, session::Samp
     frameTimes_.clear();
     frameTimes_.reserve(1 << 14);
     drained_ = 0;
-    ended_ = false;
+    endSeen_ = false;
     session_ = std::move(session);  // the previous (ended) run's loop is joined here
-    lastState_ = -1;
-    lastPhase_ = -1;
-    tripsSeen_ = rearmsSeen_ = 0;
     twinAlarmsSeen_.assign(session_->request().runner.supplies.size(), 0);
     timer_.start();
     drain();
 }
 
-experiment::LiveState LoopBridge::state() const {
-    return session_ ? session_->live().state() : experiment::LiveState::Idle;
-}
-
 experiment::LiveStatus LoopBridge::status() const {
-    return session_ ? session_->live().status() : experiment::LiveStatus{};
+    return session_ && session_->started() ? session_->live().status() : experiment::LiveStatus{};
 }
 
-void LoopBridge::pause() {
-    if (isActive()) session_->live().pause();
+namespace {
+QString reasonOf(const session::RunStateMachine::Outcome& o) {
+    return o.accepted ? QString() : QString::fromStdString(o.reason);
 }
-void LoopBridge::resume() {
-    if (isActive()) session_->live().resume();
+}  // namespace
+
+QString LoopBridge::pause() {
+    if (auto* s = liveSession()) return reasonOf(s->pause());
+    return reasonOf(machine_.apply(session::RunInput::Pause));
 }
-void LoopBridge::step() {
-    if (isActive()) session_->live().step();
+QString LoopBridge::resume() {
+    if (auto* s = liveSession()) return reasonOf(s->resume());
+    return reasonOf(machine_.apply(session::RunInput::Resume));
 }
-void LoopBridge::stop() {
-    if (isActive()) session_->live().stop();
+QString LoopBridge::step() {
+    if (auto* s = liveSession()) return reasonOf(s->step());
+    return reasonOf(machine_.apply(session::RunInput::Pause));
 }
-void LoopBridge::setSpeed(double speed) {
+QString LoopBridge::stop() {
+    if (auto* s = liveSession()) return reasonOf(s->stop());
+    return reasonOf(machine_.apply(session::RunInput::Stop));
+}
+QString LoopBridge::setSpeed(double speed) {
     experiment::LiveRun::validateSpeed(speed);
     if (isActive()) session_->live().setSpeed(speed);
+    return {};
 }
 
 void LoopBridge::pauseAt(double t_s) {
@@ -121,51 +149,25 @@ void LoopBridge::appendToStore(const experiment::Sample* samples, std::size_t co
 }
 
 void LoopBridge::drain() {
-    if (!session_) return;
+    if (!session_ || !session_->started()) return;
     QElapsedTimer frame;
     frame.start();
     auto& live = session_->live();
-    // Read "ended" before draining: everything pushed before the end is then in the ring.
-    const bool endedNow = live.isEnded();
     const auto toStore = [this](const experiment::Sample* s, std::size_t n) { appendToStore(s, n); };
-    int n = static_cast<int>(session_->drain(toStore));
-    if (endedNow && !ended_) {
-        n += static_cast<int>(session_->finish(toStore));  // joins the ended loop; closes a recording
-    }
+    // Drains, then feeds the machine what the loop reported (trip, faults while tripped, the
+    // end of the approach, the end of the loop), after the samples that led to it.
+    const int n = static_cast<int>(session_->poll(toStore));
     drained_ += static_cast<std::uint64_t>(n);
     experiment::ParameterAppliedEvent ev;
     while (live.parameterEvents().pop(ev)) emit parametersApplied(ev.version, ev.tick, ev.t_s);
-    // Trips and re-arms after the samples that led to them, so a chart shows them in place.
-    const experiment::LiveStatus ls = live.status();
-    const rig::SafetySupervisor& sup = session_->supervisor();
-    const std::uint64_t trips = sup.tripCount(), rearms = sup.rearmCount();
-    if (trips != tripsSeen_) {
-        tripsSeen_ = trips;
-        const rig::TripInfo info = sup.tripInfo();
-        emit tripped(QString::fromStdString(info.describe()), info.experimentTime_s);
-    }
-    if (rearms != rearmsSeen_) {
-        rearmsSeen_ = rearms;
-        emit rearmed(ls.experimentTime_s);
-    }
     pollTwinAlarms();
-    const int phase = static_cast<int>(ls.phase);
-    if (phase != lastPhase_) {
-        lastPhase_ = phase;
-        emit phaseChanged(phase);
-    }
-    const int st = static_cast<int>(live.state());
-    if (st != lastState_) {
-        lastState_ = st;
-        emit stateChanged(st);
-    }
     if (n > 0) {
         emit batchArrived(n);
         frameTimes_.push_back(static_cast<double>(frame.nsecsElapsed()) * 1e-9);
     }
     emit statusUpdated();
-    if (endedNow && !ended_) {
-        ended_ = true;
+    if (session_->ended() && !endSeen_) {
+        endSeen_ = true;
         timer_.stop();
         const auto& res = session_->result();
         emit runEnded(res.ok, QString::fromStdString(res.ok ? std::string() : res.error));
@@ -186,18 +188,19 @@ void LoopBridge::pollTwinAlarms() {
 }
 
 void LoopBridge::emergencyStop() {
-    if (session_) session_->supervisor().requestEmergencyStop();
+    // A loop still stopping (its run just ended) gets it too: nothing reaches the rig after.
+    if (auto* s = liveSession()) s->emergencyStop();
+    else if (session_ && session_->started() && !session_->ended()) session_->emergencyStop();
+    else machine_.apply(session::RunInput::EmergencyStop);
     emit statusUpdated();
 }
 
-void LoopBridge::resetInterlock() {
-    if (session_) session_->supervisor().requestReset();
+QString LoopBridge::rearm() {
+    QString why;
+    if (auto* s = liveSession()) why = reasonOf(s->rearm());
+    else why = reasonOf(machine_.apply(session::RunInput::Rearm));
     emit statusUpdated();
-}
-
-QString LoopBridge::interlockCause() const {
-    if (!session_ || !session_->supervisor().tripped()) return {};
-    return QString::fromStdString(session_->supervisor().tripInfo().describe());
+    return why;
 }
 
 }  // namespace ehss::ui

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include <QAction>
+#include <cstring>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -69,18 +70,8 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     connect(bridge_, &LoopBridge::stateChanged, this, &MainWindow::onRunStateChanged);
     connect(bridge_, &LoopBridge::statusUpdated, this, &MainWindow::updateStatus);
     connect(bridge_, &LoopBridge::runEnded, this, &MainWindow::onRunEnded);
-    connect(bridge_, &LoopBridge::tripped, this, &MainWindow::onTripped);
+    connect(bridge_, &LoopBridge::runEvent, this, &MainWindow::onRunEvent);
     connect(bridge_, &LoopBridge::twinAlarm, this, &MainWindow::onTwinAlarm);
-    connect(bridge_, &LoopBridge::rearmed, this, [this](double t_s) {
-        if (session::RunRecord* rec = recordingRun(); rec && !rec->trips.empty() && std::isinf(rec->trips.back().second)) {
-            rec->trips.back().second = t_s;
-            if (rec->id == shownId_) charts_->setTripIntervals(rec->trips);
-        }
-        banner_->clearTrip();
-        logEvent(QStringLiteral("rearm"), tr("re-armed: control resumes from where the actuator stands"), t_s);
-        updateStatus();
-    });
-    connect(bridge_, &LoopBridge::phaseChanged, this, &MainWindow::onPhaseChanged);
     connect(bridge_, &LoopBridge::started, this, &MainWindow::onRigStarted);
     connect(bridge_, &LoopBridge::startFailed, this, &MainWindow::onRigStartFailed);
     connect(runsPanel_, &RunsPanel::showRequested, this, &MainWindow::showRun);
@@ -257,15 +248,18 @@ void MainWindow::buildActions() {
     estopAct_->setToolTip(tr("Safe output now: valve centred, PRV to minimum, enable off; latches (Esc)"));
     rearmAct_ = new QAction(st->standardIcon(QStyle::SP_DialogResetButton), tr("Re-&arm"), this);
     rearmAct_->setObjectName("actionRearm");
-    rearmAct_->setToolTip(tr("Reset a tripped interlock; the actuator resumes from where it is"));
+    rearmAct_->setToolTip(tr("Acknowledge a trip or emergency stop: a tripped run ends, the next run can start"));
+    // Both are logged by the run state machine (onRunEvent), in every state.
     connect(estopAct_, &QAction::triggered, this, [this] {
         bridge_->emergencyStop();
-        logEvent(QStringLiteral("estop"), tr("emergency stop by the operator"));
-        statusBar()->showMessage(tr("EMERGENCY STOP: safe output latched, press Re-arm to resume"), 10000);
+        statusBar()->showMessage(tr("EMERGENCY STOP: safe output latched; Re-arm acknowledges it"), 10000);
+        updateActions();
+        updateStatus();
     });
     connect(rearmAct_, &QAction::triggered, this, [this] {
-        bridge_->resetInterlock();
-        logEvent(QStringLiteral("rearm"), tr("re-arm requested by the operator"));
+        const QString why = bridge_->rearm();
+        if (!why.isEmpty()) statusBar()->showMessage(tr("Re-arm: %1").arg(why), 8000);
+        updateActions();
     });
     connect(startAct_, &QAction::triggered, this, [this] { startRun(); });
     connect(pauseAct_, &QAction::triggered, this, &MainWindow::pauseRun);
@@ -478,16 +472,18 @@ bool MainWindow::setBackendUrl(const QString& url) {
 }
 
 void MainWindow::updateActions() {
-    using experiment::LiveState;
-    const LiveState st = bridge_->state();
+    using session::RunState;
+    const RunState st = bridge_->runState();
     const bool active = bridge_->isActive();
-    startAct_->setEnabled((!active && !bridge_->isStarting() && !isLoadingSweepRun()) || st == LiveState::Paused);
-    startAct_->setText(active && st == LiveState::Paused ? tr("&Resume") : tr("&Start"));
-    pauseAct_->setEnabled(active && st == LiveState::Running);
+    const bool paused = st == RunState::Paused || st == RunState::Holding;
+    const bool canStart = bridge_->machine().check(session::RunInput::Start).accepted;
+    startAct_->setEnabled((canStart && !active && !bridge_->isStarting() && !isLoadingSweepRun()) || paused);
+    startAct_->setText(paused ? tr("&Resume") : tr("&Start"));
+    pauseAct_->setEnabled(st == RunState::Running || st == RunState::Approaching);
     // Single ticks are for the simulation: a paused rig is held by the running loop.
-    const session::RunRecord* live = recordingRun();
-    stepAct_->setEnabled(active && st == LiveState::Paused && live && live->backend == "sim");
-    stopAct_->setEnabled(active);
+    stepAct_->setEnabled(st == RunState::Paused || (st == RunState::Running && !bridge_->machine().hardware()));
+    stopAct_->setEnabled(session::isLive(st));
+    rearmAct_->setEnabled(bridge_->machine().check(session::RunInput::Rearm).accepted);
     resetAct_->setEnabled(true);
     if (!active) {
         setup_->setRunning(false);
@@ -507,14 +503,14 @@ void MainWindow::updateStatus() {
     }
     backendLabel_->setFullText(tr("backend: %1").arg(backendUrl_), details);
     const session::RunRecord* shown = shownRun();
-    QString state = bridge_->hasRun() ? QString(experiment::liveStateName(st.state)) : tr("ready");
-    if (!bridge_->isActive() && shown && shown->id != lastLiveId_) {
+    // The run state machine's state, in words; a shown older run is a review.
+    const session::RunState rs = bridge_->runState();
+    QString state = runStateText(rs);
+    if (!session::isLive(rs) && shown && shown->id != lastLiveId_) {
         state = tr("review %1").arg(QString::fromStdString(shown->label));
-    } else if (!bridge_->isActive() && !shown) {
+    } else if (!session::isLive(rs) && !shown) {
         state = tr("ready");
     }
-    if (bridge_->isActive() && st.phase == experiment::RunPhase::Approach) state = tr("approach to x_d(0)");
-    if (bridge_->isActive() && st.phase == experiment::RunPhase::Hold) state = tr("paused, holding the rig");
     const bool tripped = bridge_->interlockTripped();
     if (tripped) state = tr("TRIPPED: %1").arg(bridge_->interlockCause());
     stateLabel_->setStyleSheet(tripped ? QStringLiteral("color: #c0392b; font-weight: bold;") : QString());
@@ -530,6 +526,18 @@ void MainWindow::updateStatus() {
     }
     loop += tr(" · drops %1").arg(st.samplesDropped);
     if (st.fifoRequested) loop += st.fifoGranted ? tr(" · FIFO") : tr(" · FIFO refused (errno %1)").arg(st.fifoErrno);
+    if (st.realtimeApplied && st.fifoRequested && !st.fifoGranted && !realtimeReported_ && bridge_->isActive()) {
+        realtimeReported_ = true;
+        const QString why = tr("Real-time priority refused (%1): the 1 kHz loop competes with the desktop and may "
+                               "trip on overload. Grant this user rtprio 80 and memlock unlimited "
+                               "(/etc/security/limits.conf) or run with CAP_SYS_NICE and CAP_IPC_LOCK.")
+                                .arg(QString::fromLocal8Bit(std::strerror(st.fifoErrno)));
+        statusBar()->showMessage(why, 20000);
+        logEvent(QStringLiteral("realtime"),
+                 tr("real-time priority refused (%1); memory lock %2")
+                     .arg(QString::fromLocal8Bit(std::strerror(st.fifoErrno)),
+                          st.mlockGranted ? tr("granted") : tr("refused (%1)").arg(QString::fromLocal8Bit(std::strerror(st.mlockErrno)))));
+    }
     rig::LinkStats link;
     if (bridge_->linkStats(link)) {
         loop += tr(" · modbus %1 transactions, %2 failed, %3 re-read, round trip p50 %4 p99 %5 max %6")

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "session/RunHistory.h"
+#include "session/RunState.h"
 #include "session/SampleStore.h"
 #include "session/SetupFile.h"
 #include "experiment/ExperimentRunner.h"
@@ -124,10 +125,11 @@ public:
     bool overlayRun(int runId);  // 0: no overlay
     RunsPanel* runsPanel() const { return runsPanel_; }
 
-    // One line in the event log with wall time and run time (NaN: the live run's time, if
-    // any); it also goes to the live run's own events (exported with it). Kinds: start,
-    // pause, resume, stop, finish, failure, export, edit, setup, trip, rearm, approach, twin
-    // (a shadow-twin alarm), ...
+    // One line in the event log with wall time and the experiment clock (NaN: the live run's,
+    // if any; negative and labelled during the approach); it also goes to the live run's own
+    // events (exported with it). The run's states (start, approach, pause, trip, stop, finish,
+    // ...) come from the run state machine (LoopBridge::runEvent); other kinds: export, edit,
+    // setup, record, twin (a shadow-twin alarm), ...
     void logEvent(const QString& kind, const QString& text, double t_s = std::numeric_limits<double>::quiet_NaN());
     QStringList eventLogLines() const;
 
@@ -202,9 +204,10 @@ private:
     void onApplied(quint64 version, quint64 tick, double t_s);
     // Run control internals (MainWindowRun.cpp).
     void onRunStateChanged(int state);
-    void onTripped(const QString& cause, double t_s);
+    // An event of the run state machine: the log line, the run's own events, the banner.
+    void onRunEvent(const session::RunStateEvent& e);
+    void showTrip(const QString& cause, double t_s);
     void onTwinAlarm(int supply, const rig::TwinAlarm& alarm);  // event log and status bar
-    void onPhaseChanged(int phase);
     bool askHardwareStart();
     void onRunEnded(bool ok, const QString& message);
     void discardShownRun();
@@ -235,7 +238,8 @@ private:
     // One event log line; edits carry their run and snapshot version to show when applied.
     struct LogLine {
         QString wallTime;  // hh:mm:ss.zzz
-        double t_s;
+        double t_s;        // the experiment clock (NaN: none)
+        bool approach = false;  // t_s is on the approach, before the experiment's t = 0
         QString kind;
         QString text;
         int runId = 0;
@@ -251,7 +255,6 @@ private:
     int overlayId_ = 0;
     int recordingId_ = 0;  // the live run receiving samples and events (0: none)
     int lastLiveId_ = 0;   // the last live run started (others shown are "review")
-    int lastLiveState_ = 0;
     std::vector<LogLine> log_;
     LoopBridge* bridge_ = nullptr;
     ChartsPanel* charts_ = nullptr;
@@ -282,7 +285,10 @@ private:
     void onRigStartFailed(const QString& message);
     void refuseStart(const QString& message, bool unavailable);
     void finishStart(std::unique_ptr<session::RunRecord> run);
-    bool starting_ = false;  // inside bridge_->begin(): phase changes wait for the start's log line
+    // The run being started (inside bridge_->begin(), or while a rig connects): the machine's
+    // events are its own before it joins the history.
+    session::RunRecord* startingRun_ = nullptr;
+    bool realtimeReported_ = false;  // the live run's refused real-time request was named
     QComboBox* backendBox_ = nullptr;
     QComboBox* speedBox_ = nullptr;
     ElidedLabel* backendLabel_ = nullptr;

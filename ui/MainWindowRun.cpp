@@ -68,15 +68,22 @@ QString MainWindow::runCaption(const session::RunRecord& run) const {
 }
 
 bool MainWindow::startRun() {
-    using experiment::LiveState;
-    const LiveState st = bridge_->state();
-    if (bridge_->isActive() && st == LiveState::Paused) {
-        bridge_->resume();
-        lastLiveState_ = static_cast<int>(LiveState::Running);
-        logEvent(QStringLiteral("resume"), tr("resumed"));
+    const session::RunState st = bridge_->runState();
+    if (st == session::RunState::Paused || st == session::RunState::Holding) {
+        bridge_->resume();  // logged by the run state machine
+        updateActions();
         return true;
     }
+    if (st == session::RunState::Tripped) {
+        // Resume of a tripped run: refused by the machine (logged with its reason).
+        statusBar()->showMessage(tr("Resume: %1").arg(bridge_->resume()), 8000);
+        return false;
+    }
     if (bridge_->isActive() || bridge_->isStarting()) return true;
+    if (const auto why = bridge_->machine().check(session::RunInput::Start); !why.accepted) {
+        refuseStart(QString::fromStdString(why.reason), false);
+        return false;
+    }
     if (isLoadingSweepRun()) {
         showError(tr("Cannot start"), tr("A sweep point is loading; start when it is shown."));
         return false;
@@ -103,6 +110,9 @@ bool MainWindow::startRun() {
     req.rig = rig_;
     req.speed = speed_;
     req.pauseAt_s = breakpoint_s_;
+    // A rig's 1 kHz loop asks for real-time priority and locked memory, like ehss-cli does, so
+    // it does not compete with chart redraws; a refusal is named in the status bar.
+    req.realtimePriority = req.lockMemory = run->hardware();
     if (run->hardware()) {
         // Every rig run is recorded at full rate (the store keeps a bounded window and history).
         const QString path = hardwareRecordingPath();
@@ -118,11 +128,18 @@ bool MainWindow::startRun() {
     limits.recentSamples =
         session::SampleStore::samplesFor(fullResolutionWindow_s(), cfg.params.get("control.sample_time"));
     run->store.setLimits(limits);
-    starting_ = true;  // its phase is shown once the start is logged
     bool startedNow = false;
+    const QString describe =
+        tr("run %1: %2, %3, %4 on %5, speed %6")
+            .arg(runs_.nextId())
+            .arg(QString::fromStdString(experiment_.id), QString::fromStdString(run->controller).toUpper(),
+                 suppliesText(cfg.supplies), backendUrl_,
+                 run->hardware() ? tr("real time") : speed_ == 0.0 ? tr("as fast as possible") : QString("%1x").arg(speed_));
+    startingRun_ = run.get();  // the machine's first events are this run's
     try {
-        startedNow = bridge_->begin(req, run->store);
+        startedNow = bridge_->begin(req, run->store, describe.toStdString());
     } catch (const std::exception& e) {
+        startingRun_ = nullptr;
         const bool unavailable = dynamic_cast<const session::BackendUnavailable*>(&e) != nullptr;
         refuseStart(QString::fromStdString(e.what()), unavailable);
         return false;
@@ -160,6 +177,7 @@ void MainWindow::onRigStarted() {
 
 void MainWindow::onRigStartFailed(const QString& message) {
     showConnecting(false);
+    startingRun_ = nullptr;
     // The rig never ran: its recording (opened before the connect) holds no row; remove it.
     if (pendingRun_ && !pendingRun_->recordingPath.empty()) QFile::remove(QString::fromStdString(pendingRun_->recordingPath));
     pendingRun_.reset();
@@ -168,37 +186,33 @@ void MainWindow::onRigStartFailed(const QString& message) {
 }
 
 void MainWindow::refuseStart(const QString& msg, bool unavailable) {
-    starting_ = false;
     // Nothing changed: the previous run stays shown and exportable.
-    logEvent(QStringLiteral("failure"), tr("start refused (%1): %2").arg(backendUrl_, msg));
+    logEvent(QStringLiteral("refused"), tr("start refused (%1): %2").arg(backendUrl_, msg));
     showError(unavailable ? tr("Hardware backend not available") : tr("Cannot start the run"), msg,
               unavailable ? "backendUnavailableDialog" : "errorDialog");
 }
 
 void MainWindow::finishStart(std::unique_ptr<session::RunRecord> run) {
-    using experiment::LiveState;
     events_.erase(std::remove_if(events_.begin(), events_.end(), [](const session::ParameterEvent& e) { return e.version != 0; }),
                   events_.end());
     submitted_ = 0;
-    lastLiveState_ = static_cast<int>(LiveState::Running);
     session::RunRecord& rec = addRun(std::move(run));
+    startingRun_ = nullptr;
     recordingId_ = rec.id;
     lastLiveId_ = rec.id;
     overlayId_ = 0;
+    // The machine's events so far (start, connecting, approach or trip) belong to this run.
+    for (auto& l : log_) {
+        if (l.runId == -1) l.runId = rec.id;
+    }
     displayRun(&rec);
-    setup_->setRunning(true);
-    tuning_->setRunning(true);
-    logEvent(QStringLiteral("start"), tr("%1: %2, %3, %4, %5 lane(s), speed %6")
-                                          .arg(QString::fromStdString(rec.label), QString::fromStdString(rec.experiment.id),
-                                               QString::fromStdString(rec.controller), backendUrl_)
-                                          .arg(rec.store.laneCount())
-                                          .arg(speed_ == 0.0 ? tr("as fast as possible") : QString("%1x").arg(speed_)),
-             -bridge_->status().approach_s);
+    const bool live = session::isLive(bridge_->runState());
+    setup_->setRunning(live);
+    tuning_->setRunning(live);
     if (!rec.recordingPath.empty()) {
         logEvent(QStringLiteral("record"), tr("recording the run at full rate to %1").arg(QString::fromStdString(rec.recordingPath)));
     }
-    starting_ = false;
-    onPhaseChanged(static_cast<int>(bridge_->status().phase));
+    realtimeReported_ = false;  // updateStatus() names a refused real-time request once
     refreshRuns();
     updateActions();
 }
@@ -268,14 +282,47 @@ bool MainWindow::askHardwareStart() {
     return false;
 }
 
-void MainWindow::onTripped(const QString& cause, double t_s) {
+void MainWindow::showTrip(const QString& cause, double t_s) {
     if (session::RunRecord* rec = recordingRun()) {
         rec->trips.emplace_back(t_s, std::numeric_limits<double>::infinity());
         if (rec->id == shownId_) charts_->setTripIntervals(rec->trips);
     }
+    banner_->showPhase({});
     banner_->showTrip(cause, t_s);
-    logEvent(QStringLiteral("trip"), cause, t_s);
     statusBar()->showMessage(tr("SAFETY TRIP: %1").arg(cause), 15000);
+    updateStatus();
+}
+
+void MainWindow::onRunEvent(const session::RunStateEvent& e) {
+    using session::RunState;
+    const QString text = QString::fromStdString(e.text);
+    // The line, on the machine's own clocks; the run's own events (exported with it).
+    LogLine l{QString::fromStdString(e.wallTime).mid(11, 12), e.clock.experimentTime_s, e.clock.approach,
+              QString::fromStdString(e.kind), text};
+    session::RunRecord* rec = recordingRun() ? recordingRun() : startingRun_;
+    if (rec) {
+        l.runId = recordingRun() ? rec->id : -1;  // a starting run's id is known once it is added
+        rec->events.push_back({e.wallTime, e.clock.experimentTime_s, e.kind, e.text});
+    }
+    log_.push_back(l);
+    refreshEventLog();
+    // The banner follows the state: a trip (its cause), the approach, a held rig.
+    if (e.to == RunState::Tripped && e.from != RunState::Tripped) {
+        showTrip(QString::fromStdString(bridge_->machine().tripCause()), e.clock.experimentTime_s);
+    } else if (e.kind == "rearm") {
+        if (session::RunRecord* r = runs_.find(lastLiveId_); r && !r->trips.empty() && std::isinf(r->trips.back().second)) {
+            r->trips.back().second = r->trips.back().first;  // the run ended at its trip
+            if (r->id == shownId_) charts_->setTripIntervals(r->trips);
+        }
+        banner_->clearTrip();
+    } else if (e.to == RunState::Approaching) {
+        banner_->showPhase(tr("Approach: %1").arg(text));
+    } else if (e.to == RunState::Holding) {
+        banner_->showPhase(tr("Paused on the rig: the loop keeps running and holds the actuator where the "
+                              "reference stopped. Resume (F5) continues the experiment."));
+    } else if (e.from != e.to) {
+        banner_->showPhase({});
+    }
     updateStatus();
 }
 
@@ -309,60 +356,27 @@ void MainWindow::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {
     twinLabel_->show();
 }
 
-void MainWindow::onPhaseChanged(int phase) {
-    if (starting_) return;
-    const auto st = bridge_->status();
-    switch (static_cast<experiment::RunPhase>(phase)) {
-        case experiment::RunPhase::Approach: {
-            const QString text =
-                tr("Approach: moving to x_d(0) = %1 mm at up to %2 mm/s; the experiment clock starts at t = 0, "
-                   "in %3 s")
-                    .arg(experiment_.reference->evaluate(0.0).position_m * 1e3, 0, 'f', 1)
-                    .arg(params_.get("safety.approach_speed") * 1e3, 0, 'g', 3)
-                    .arg(st.approach_s, 0, 'f', 1);
-            banner_->showPhase(text);
-            logEvent(QStringLiteral("approach"), text, st.experimentTime_s);
-            break;
-        }
-        case experiment::RunPhase::Hold:
-            banner_->showPhase(tr("Paused on the rig: the loop keeps running and holds the actuator where the "
-                                  "reference stopped. Resume (F5) continues the experiment."));
-            break;
-        case experiment::RunPhase::Experiment:
-            if (st.approach_s > 0.0 && std::fabs(st.experimentTime_s) < 0.5) {
-                logEvent(QStringLiteral("approach"), tr("at x_d(0): the experiment clock starts"), 0.0);
-            }
-            banner_->showPhase({});
-            break;
-    }
-    updateStatus();
-}
-
+// Refused inputs are logged with their reason by the run state machine; here they also reach
+// the status bar.
 void MainWindow::pauseRun() {
-    if (bridge_->state() != experiment::LiveState::Running) return;
-    bridge_->pause();
-    lastLiveState_ = static_cast<int>(experiment::LiveState::Paused);  // logged here, not again when seen
-    logEvent(QStringLiteral("pause"), tr("paused"));
+    if (const QString why = bridge_->pause(); !why.isEmpty()) statusBar()->showMessage(tr("Pause: %1").arg(why), 8000);
+    updateActions();
 }
-void MainWindow::stepRun() { bridge_->step(); }
-void MainWindow::stopRun() { bridge_->stop(); }
+void MainWindow::stepRun() {
+    if (const QString why = bridge_->step(); !why.isEmpty()) statusBar()->showMessage(tr("Step: %1").arg(why), 8000);
+    updateActions();
+}
+void MainWindow::stopRun() {
+    if (const QString why = bridge_->stop(); !why.isEmpty()) statusBar()->showMessage(tr("Stop: %1").arg(why), 8000);
+    updateActions();
+}
 
 void MainWindow::onRunStateChanged(int state) {
-    using experiment::LiveState;
-    const auto st = static_cast<LiveState>(state);
-    const auto prev = static_cast<LiveState>(lastLiveState_);
-    lastLiveState_ = state;
-    if (recordingId_ != 0 && st != prev) {
-        switch (st) {
-            // Pause and resume by the operator are logged where they are asked for; a pause
-            // seen here first is the loop's own (the breakpoint).
-            case LiveState::Paused: logEvent(QStringLiteral("pause"), tr("paused at the breakpoint")); break;
-            case LiveState::Running: break;
-            case LiveState::Stopped: logEvent(QStringLiteral("stop"), tr("stopped by the operator")); break;
-            case LiveState::Finished: logEvent(QStringLiteral("finish"), tr("finished")); break;
-            case LiveState::Failed: break;  // logged with its message when the run has ended
-            case LiveState::Idle: break;
-        }
+    // Logged by the machine (onRunEvent); here only what the state enables.
+    const bool live = session::isLive(static_cast<session::RunState>(state));
+    if (!live) {
+        setup_->setRunning(false);
+        tuning_->setRunning(false);
     }
     updateActions();
     emit runStateChanged(state);
@@ -371,8 +385,7 @@ void MainWindow::onRunStateChanged(int state) {
 void MainWindow::onRunEnded(bool ok, const QString& message) {
     session::RunRecord* rec = recordingRun();
     if (rec && bridge_->result()) {
-        rec->result = *bridge_->result();
-        if (!ok) logEvent(QStringLiteral("failure"), tr("run failed: %1").arg(message));
+        rec->result = *bridge_->result();  // the failure itself is logged by the machine
         for (const auto& lane : rec->result->lanes) {
             if (lane.twinAlarmsDropped == 0) continue;
             logEvent(QStringLiteral("twin"),
@@ -428,7 +441,24 @@ void MainWindow::displayRun(session::RunRecord* run) {
             if (run->store.laneOfSupply(1) < 0) est[1] = run->result->paperVspc_J;
         }
         energy_->setEstimates(est);
+        // Every figure covers what ran, the same interval for every supply; an early end says so.
+        if (const auto& r = run->result) {
+            if (r->complete) {
+                energy_->setCoverage(tr("Complete: t = 0 - %1 s for every supply.").arg(r->duration_s, 0, 'f', 2), false);
+            } else {
+                energy_->setCoverage(
+                    tr("INCOMPLETE (%1): every figure covers t = 0 - %2 s of the planned %3 s, the same interval "
+                       "for every supply.")
+                        .arg(QString::fromStdString(r->incompleteReason))
+                        .arg(std::max(0.0, r->duration_s), 0, 'f', 2)
+                        .arg(r->plannedDuration_s, 0, 'f', 1),
+                    true);
+            }
+        } else {
+            energy_->setCoverage({}, false);
+        }
     } else {
+        energy_->setCoverage({}, false);
         charts_->setDuration(experiment_.duration_s);
         energy_->setExperiment(experiment_);
         energy_->setCaption(tr("no run yet: %1 (the paper's figures for it)").arg(QString::fromStdString(experiment_.id)));
@@ -537,7 +567,7 @@ void MainWindow::discardShownRun() {
     tuning_->setRunning(false);
     refreshRuns();
     updateActions();
-    emit runStateChanged(static_cast<int>(experiment::LiveState::Idle));
+    emit runStateChanged(static_cast<int>(bridge_->runState()));
 }
 
 bool MainWindow::loadSweepRun(double alpha, bool asOverlay) {
@@ -626,8 +656,8 @@ bool MainWindow::exportRun(int runId, const QString& path) {
         run->exported = true;
         // The run's own event (not the live run's, if another one is live).
         run->events.push_back({isoNow(), std::nan(""), "export", text.toStdString()});
-        log_.push_back({QTime::currentTime().toString("hh:mm:ss.zzz"), std::nan(""), QStringLiteral("export"), text,
-                        run->id});
+        log_.push_back({QTime::currentTime().toString("hh:mm:ss.zzz"), std::nan(""), false, QStringLiteral("export"),
+                        text, run->id});
     } catch (const std::exception& e) {
         showError(tr("Export failed"), QString::fromStdString(e.what()));
         return false;
@@ -653,8 +683,14 @@ void MainWindow::onBatch() { redrawFrame(); }
 
 void MainWindow::logEvent(const QString& kind, const QString& text, double t_s) {
     session::RunRecord* rec = recordingRun();
-    if (!std::isfinite(t_s) && rec) t_s = bridge_->status().simTime_s;
-    LogLine l{QTime::currentTime().toString("hh:mm:ss.zzz"), t_s, kind, text};
+    bool approach = false;
+    if (!std::isfinite(t_s) && rec && bridge_->session()) {
+        // The experiment clock, the one every line and chart uses (the approach is negative).
+        const session::RunClock c = bridge_->session()->clock();
+        t_s = c.experimentTime_s;
+        approach = c.approach;
+    }
+    LogLine l{QTime::currentTime().toString("hh:mm:ss.zzz"), t_s, approach, kind, text};
     if (rec) {
         l.runId = rec->id;
         rec->events.push_back({isoNow(), t_s, kind.toStdString(), text.toStdString()});
@@ -675,14 +711,14 @@ void MainWindow::onParameterEdited(const QString& key, double oldValue, double n
     if (rec && bridge_->submitParameters(params_)) {
         e.version = ++submitted_;
         const auto st = bridge_->status();
-        e.t_s = st.simTime_s;
+        e.t_s = st.experimentTime_s;
         e.appliedTick = st.ticksDone;  // the tick count at submission, replaced when applied
         rec->edits.push_back(e);
     }
     events_.push_back(e);
     const auto& spec = model::ParameterRegistry::instance().spec(e.key);
     const double sc = spec.displayScale;
-    LogLine l{QTime::currentTime().toString("hh:mm:ss.zzz"), e.t_s, QStringLiteral("edit"),
+    LogLine l{QTime::currentTime().toString("hh:mm:ss.zzz"), e.t_s, false, QStringLiteral("edit"),
               QStringLiteral("%1: %2 → %3 %4")
                   .arg(key)
                   .arg(oldValue * sc, 0, 'g', 6)
@@ -718,7 +754,10 @@ void MainWindow::onApplied(quint64 version, quint64 tick, double t_s) {
 }
 
 QString MainWindow::logText(const LogLine& l) const {
-    const QString t = std::isfinite(l.t_s) ? tr("t %1 s").arg(l.t_s, 0, 'f', 3) : QStringLiteral("t –");
+    // Wall time, then the experiment clock (labelled during the approach, before its t = 0).
+    const QString t = !std::isfinite(l.t_s) ? QStringLiteral("t –")
+                      : l.approach          ? tr("t = %1 s (approach)").arg(l.t_s, 0, 'f', 3)
+                                            : tr("t = %1 s").arg(l.t_s, 0, 'f', 3);
     QString text = QStringLiteral("%1 · %2 · %3: %4").arg(l.wallTime, t, l.kind, l.text);
     if (l.version) {
         text += std::isfinite(l.appliedAt_s) ? tr(" (applied at t = %1 s)").arg(l.appliedAt_s, 0, 'f', 3) : tr(" (pending)");

@@ -61,6 +61,14 @@ void printHardwareTable(const session::Session& s) {
 
 int runSession(const session::RunRequest& request, bool json) {
     session::Session s(request);  // bad input throws here (exit 2), before any rig I/O
+    if (s.hardware()) {
+        // The run state machine's events as they happen (stderr: stdout stays the report):
+        // wall time, the experiment clock, what happened.
+        s.machine().setListener([](const session::RunStateEvent& e) {
+            std::fprintf(stderr, "ehss-cli: %s  %s  %s: %s\n", e.wallTime.substr(11).c_str(),
+                         session::formatRunClock(e.clock).c_str(), e.kind.c_str(), e.text.c_str());
+        });
+    }
     {
         InterruptScope scope;
         try {

@@ -314,6 +314,14 @@ void VirtualRig::applyCommandsLocked(double now_s) {
         disconnectUntil_s_ = now_s + 0.5;
     }
     applyPlantFaultRegisterLocked();
+    // What a client commanded first, once: tests check that a run held at the safe output
+    // (an emergency stop before activation) never sent anything else.
+    if (!commandSeen_ && (enable || reg(SignalId::Valve) != 0.0 || reg(SignalId::Prv) != 0.0)) {
+        commandSeen_ = true;
+        std::printf("command: first enabled or non-zero command at t = %.3f s: valve %g V, PRV %g V, enable %s\n",
+                    simTime_, reg(SignalId::Valve), reg(SignalId::Prv), enable ? "on" : "off");
+        std::fflush(stdout);
+    }
     if (enableCoil_ && !watchdogFault_) plant_->write({reg(SignalId::Valve), reg(SignalId::Prv), true});
     else plant_->write({0.0, 0.0, false});
     publishSensorsLocked();
@@ -402,6 +410,12 @@ int VirtualRig::run() {
                 std::this_thread::sleep_for(std::chrono::milliseconds(latency));
                 lock.lock();
             }
+            if (!firstReplyDone_ && config_.firstReplyDelay_ms > 0) {
+                lock.unlock();
+                std::this_thread::sleep_for(std::chrono::milliseconds(config_.firstReplyDelay_ms));
+                lock.lock();
+            }
+            firstReplyDone_ = true;
             advanceLocked(now());
             modbus_reply(ctx_, query, rc, mapping_);
             applyCommandsLocked(now());

@@ -58,6 +58,7 @@ struct VirtualRigConfig {
     std::uint16_t injectMask = 0;   // rig::kInject* bits active from the command line
     int latency_ms = 0;
     double injectAfter_s = 0.0;     // command-line faults start this long after start
+    int firstReplyDelay_ms = 0;     // the rig's first reply is this late (a rig still booting)
     std::vector<PlantFault> plantFaults;  // at_s from the first enable (any order)
     bool verbose = false;
 };
@@ -101,6 +102,8 @@ private:
     double lastHeartbeatChange_s_ = 0.0;
     bool enableCoil_ = false;
     bool watchdogFault_ = false;
+    bool firstReplyDone_ = false;
+    bool commandSeen_ = false;  // the first enabled or non-zero command was printed
     double disconnectUntil_s_ = -1.0;
     model::Measurement y_{};
     ActivePlantFaults plantFaults_;

@@ -29,6 +29,7 @@ const char* kHelp =
     "  --inject LIST             faults from the start: drop,freeze,out-of-range,disconnect\n"
     "  --inject-latency-ms N     added reply latency, 0..10000 ms\n"
     "  --inject-after-ms N       command-line faults start N ms after start (default 0)\n"
+    "  --first-reply-delay-ms N  answer the first request N ms late, 0..60000 (a rig still booting)\n"
     "  --plant-fault KIND:VALUE@T_S   plant fault from T_S seconds after the rig's first enable\n"
     "                            (the start of a client's run), repeatable; SI units:\n"
     "                              leakage:N          internal leakage x N, 0..1000\n"
@@ -128,6 +129,8 @@ int main(int argc, char** argv) {
                 }
             } else if (opt == "--inject-latency-ms") {
                 cfg.latency_ms = static_cast<int>(parseLong(opt, value(), 0, 10000, "ms"));
+            } else if (opt == "--first-reply-delay-ms") {
+                cfg.firstReplyDelay_ms = static_cast<int>(parseLong(opt, value(), 0, 60000, "ms"));
             } else if (opt == "--inject-after-ms") {
                 cfg.injectAfter_s = 1e-3 * static_cast<double>(parseLong(opt, value(), 0, 86400000, "ms"));
             } else if (opt == "--plant-fault") {

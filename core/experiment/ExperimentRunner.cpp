@@ -51,6 +51,7 @@ const char* runPhaseName(RunPhase phase) {
         case RunPhase::Approach: return "approach";
         case RunPhase::Experiment: return "experiment";
         case RunPhase::Hold: return "hold";
+        case RunPhase::Tripped: return "tripped";
     }
     return "?";
 }
@@ -122,6 +123,8 @@ void ExperimentRunner::start() {
     valveCoeff_ = active_.get("valve.flow_gain") * std::sqrt(2.0 / active_.get("plant.oil_density"));
     valveMax_V = active_.get("valve.u_max");
     tick_ = 0;
+    frozen_ = false;
+    for (auto& lane : lanes_) lane.haveTruthAtTrip = false;
     experimentTicksDone_ = 0;
     lastExperimentTime_ = 0.0;
     phase_.store(static_cast<int>(approach_s_ > 0.0 ? RunPhase::Approach : RunPhase::Experiment));
@@ -185,19 +188,41 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
     // by the loop time the experiment did not get (trapezoid over the tick).
     const double dLoop = tick_ == 0 ? 0.0 : t_s - lastLoopTime_s_;
     lastLoopTime_s_ = t_s;
-    const double target = holdRequested_ ? 0.0 : 1.0;
+    // A latched trip stops the experiment clock where it tripped: the run has ended, the loop
+    // only holds the safe output (and the guard watches for later faults or a re-arm).
+    const bool frozen = guard_ && guard_->latched();
+    if (frozen && !frozen_) {
+        for (auto& lane : lanes_) {
+            const rig::EnergyTruth* e = lane.backend->truth();
+            lane.haveTruthAtTrip = e != nullptr;
+            if (e) lane.truthAtTrip = *e;
+        }
+    }
+    if (!frozen && frozen_) {
+        for (auto& lane : lanes_) lane.haveTruthAtTrip = false;  // re-armed: the run goes on
+    }
+    frozen_ = frozen;
+    const double target = holdRequested_ || frozen ? 0.0 : 1.0;
     double rateDot = 0.0;
-    if (rate_ != target || rate_ != 1.0) {
+    if (frozen) {
+        // No ramp: the output is the safe one, not a reference to follow. The clock is held
+        // bit for bit where it stopped (the offset takes up the loop time).
+        offset_s_ = t_s - experimentTime_.load(std::memory_order_relaxed);
+        rate_ = 0.0;
+    } else if (rate_ != target || rate_ != 1.0) {
         const double step = dLoop / holdRamp_s_;
         const double next = target < rate_ ? std::max(target, rate_ - step) : std::min(target, rate_ + step);
         offset_s_ += (1.0 - 0.5 * (rate_ + next)) * dLoop;
         if (next != rate_) rateDot = target < rate_ ? -1.0 / holdRamp_s_ : 1.0 / holdRamp_s_;
         rate_ = next;
     }
-    const double te = t_s - offset_s_;
+    const double te = frozen ? experimentTime_.load(std::memory_order_relaxed) : t_s - offset_s_;
     const bool hold = holdRequested_ || rate_ < 1.0;
-    const RunPhase ph = hold ? RunPhase::Hold : te < -0.5 * sampleTime_ ? RunPhase::Approach : RunPhase::Experiment;
-    if (hold || rateDot != 0.0) {
+    const RunPhase ph = frozen ? RunPhase::Tripped
+                        : hold ? RunPhase::Hold
+                        : te < -0.5 * sampleTime_ ? RunPhase::Approach
+                                                  : RunPhase::Experiment;
+    if (hold || frozen || rateDot != 0.0) {
         // The run ends later by the hold: this tick, then what is left of the experiment.
         const double left = std::max(0.0, config_.experiment.duration_s - te);
         totalTicks_.store(static_cast<std::uint64_t>(std::llround(t_s / sampleTime_ + left / sampleTime_)),
@@ -245,8 +270,9 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
                 lane.backend->write(lane.lastCmd);
                 if (lane.twin) lane.twin->command(lane.lastCmd);
                 // A held-over failure has no data (a gap); a trip with a clean reading is
-                // recorded with the safe output that was written.
-                if (v == rig::GuardVerdict::Hold || st != rig::IoStatus::Ok) continue;
+                // recorded with the safe output that was written, once: after it the run has
+                // ended (frozen) and nothing more is sampled.
+                if (v == rig::GuardVerdict::Hold || st != rig::IoStatus::Ok || frozen) continue;
                 cmd = lane.lastCmd;
                 flags |= kSampleTripped;
                 control = false;
@@ -370,20 +396,25 @@ RunResult ExperimentRunner::finish() {
     }
     res.ok = failure_.empty();
     res.error = failure_;
+    res.plannedDuration_s = config_.experiment.duration_s;
+    res.tripped = frozen_;
+    res.complete = res.ok && !frozen_ && experimentTicksDone_ >= experimentTicks_;
     const double tEnd = res.duration_s;
     for (auto& lane : lanes_) {
         LaneResult lr;
         lr.supply = lane.supply;
         lr.backend = lane.backend->name();
-        if (res.ok) {
+        if (res.ok && !frozen_) {
             model::Measurement y;
             lane.backend->read(tEnd + offset_s_, y);  // the plant moves on to the end of the last interval
         }
         lr.metrics = lane.metrics;
         if (const rig::EnergyTruth* e = lane.backend->truth()) {
             lr.exactEnergy = true;
-            lr.energy = *e;
-            lr.energy_J = e->supply_J;
+            // Tripped: the figures end where the clock stopped (the plant idling on the safe
+            // output afterwards is not the experiment's).
+            lr.energy = lane.haveTruthAtTrip ? lane.truthAtTrip : *e;
+            lr.energy_J = lr.energy.supply_J;
         }
         if (const sim::IntegratorStats* solver = lane.backend->solverStats()) lr.solver = *solver;
         if (lane.twin) {

@@ -75,6 +75,13 @@ struct RunResult {
     double paperVspc_J = 0.0;
     bool ok = true;
     std::string error;
+    // The whole experiment ran (not stopped, tripped, failed or ended in its approach). Every
+    // figure above (energies, metrics, the paper-style estimates) covers the experiment clock
+    // 0..duration_s of what ran, the same interval for every supply; planned: its duration.
+    bool complete = true;
+    double plannedDuration_s = 0.0;
+    bool tripped = false;             // a safety trip ended it (its clock stopped at the trip)
+    std::string incompleteReason;     // plain words (the run state machine's), empty if complete
 
     const LaneResult* lane(model::SupplyKind kind) const;
 };
@@ -90,7 +97,9 @@ enum class TickStatus { Running, Finished, Failed };
 // actuator is held there; on resume the clock speeds up again over the same ramp. Time scaling
 // keeps the reference continuous in position and velocity: x_r(t) = x_d(te(t)) with
 // dte/dt = s(t) in [0, 1], so v_r = s v_d, a_r = s^2 a_d + (ds/dt) v_d, j_r ~ s^3 j_d + 3 s (ds/dt) a_d.
-enum class RunPhase : int { Approach = 0, Experiment = 1, Hold = 2 };
+// Tripped: a tick guard latched a trip; the experiment clock stands still and no sample is
+// pushed (the run has ended) while the loop holds the safe output, until the guard re-arms.
+enum class RunPhase : int { Approach = 0, Experiment = 1, Hold = 2, Tripped = 3 };
 const char* runPhaseName(RunPhase phase);
 
 class ExperimentRunner {
@@ -164,6 +173,9 @@ private:
         double lastSampleTime_s = 0.0;   // the time of its last experiment sample (energy estimate)
         bool haveSample = false;
         double rest_m = 0.0;             // measured at start(): where the approach begins
+        // The energies when a trip stopped the clock: the run's figures end there.
+        rig::EnergyTruth truthAtTrip;
+        bool haveTruthAtTrip = false;
         std::unique_ptr<rig::ShadowTwin> twin;  // with its monitor, when config.twin.enabled
         std::unique_ptr<rig::ResidualMonitor> monitor;
     };
@@ -190,6 +202,7 @@ private:
     double rate_ = 1.0;          // experiment clock / loop clock (1 but for a hold and its ramps)
     double holdRamp_s_ = 0.1;    // safety.hold_ramp
     double lastLoopTime_s_ = 0.0;
+    bool frozen_ = false;        // a guard's trip stopped the experiment clock (RunPhase::Tripped)
     std::atomic<int> phase_{static_cast<int>(RunPhase::Experiment)};
     std::atomic<double> experimentTime_{0.0};
     std::string failure_;

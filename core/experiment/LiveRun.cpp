@@ -159,6 +159,7 @@ LiveStatus LiveRun::status() const {
     s.samplesPushed = samples_.pushed();
     s.samplesDropped = samples_.dropped();
     s.eventsDropped = events_.dropped();
+    s.realtimeApplied = realtimeApplied_.load();
     s.fifoRequested = config_.realtimePriority;
     s.fifoGranted = fifoGranted_.load();
     s.fifoErrno = fifoErrno_.load();
@@ -181,6 +182,7 @@ void LiveRun::applyRealtimeRequests() {
         mlockGranted_.store(ok);
         mlockErrno_.store(ok ? 0 : errno);
     }
+    realtimeApplied_.store(true);
 }
 
 void LiveRun::countLoad(std::uint64_t k, std::uint64_t skipped, double t_s) noexcept {

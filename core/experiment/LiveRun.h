@@ -96,6 +96,7 @@ struct LiveStatus {
     std::uint64_t samplesPushed = 0;
     std::uint64_t samplesDropped = 0;    // ring full
     std::uint64_t eventsDropped = 0;
+    bool realtimeApplied = false;        // the loop thread has made its requests (below)
     bool fifoRequested = false, fifoGranted = false;
     bool mlockRequested = false, mlockGranted = false;
     int fifoErrno = 0, mlockErrno = 0;
@@ -180,7 +181,7 @@ private:
     std::uint64_t bucketTicks_ = 100;
     void countLoad(std::uint64_t k, std::uint64_t skipped, double t_s) noexcept;
     rig::DurationHistogram lateness_;
-    std::atomic<bool> fifoGranted_{false}, mlockGranted_{false};
+    std::atomic<bool> fifoGranted_{false}, mlockGranted_{false}, realtimeApplied_{false};
     std::atomic<int> fifoErrno_{0}, mlockErrno_{0};
     RunResult result_;
 };

@@ -61,6 +61,10 @@ nlohmann::json toJson(const RunResult& r, const Experiment* e) {
     j["wall_time_s"] = r.wallTime_s;
     j["ok"] = r.ok;
     if (!r.ok) j["error"] = r.error;
+    // Every figure covers the experiment clock 0..duration_s of what ran, for every supply.
+    j["complete"] = r.complete;
+    j["planned_duration_s"] = r.plannedDuration_s;
+    if (!r.complete) j["incomplete_reason"] = r.incompleteReason;
     nlohmann::json supplies = nlohmann::json::object();
     long steps = 0, rhs = 0, jac = 0;
     for (const auto& l : r.lanes) {
@@ -143,6 +147,11 @@ std::string formatTable(const RunResult& r, const Experiment* e) {
                   r.experiment.c_str(), r.controller.c_str(), r.alpha, r.duration_s, r.wallTime_s);
     out += line;
     if (!r.ok) out += "RUN FAILED: " + r.error + "\n";
+    if (!r.complete) {
+        std::snprintf(line, sizeof line, "INCOMPLETE: %s; every figure covers t = 0 - %.3f s of the planned %.3f s\n",
+                      r.incompleteReason.c_str(), r.duration_s, r.plannedDuration_s);
+        out += line;
+    }
     std::snprintf(line, sizeof line, "%-13s %10s %8s %10s %10s %10s %10s %11s\n", "supply", "energy kJ",
                   "saved %", "max|e| mm", "mean|e| mm", "rms e mm", "margin bar", "peak L/min");
     out += line;

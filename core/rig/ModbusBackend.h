@@ -44,7 +44,9 @@ struct ModbusBackendConfig {
     // Oldest sample read() hands out, aged from the reply that brought it (steady clock);
     // older ones are read again (once at most). Default: two periods at 1 kHz. [1e-4, 10] s.
     double maxSampleAge_s = 0.002;
-    double connectTimeout_s = 1.0;       // activate()
+    // activate(): the TCP connect, then the first clean status word (a rig still booting its
+    // fieldbus may take seconds to answer its first request).
+    double connectTimeout_s = 3.0;
     double reconnectInterval_s = 0.1;    // fast-path reconnect attempts after a lost link
     double velocityFilter_s = 0.002;     // when the map has no velocity signal
     std::string label;                   // e.g. the supply it drives, shown in name()

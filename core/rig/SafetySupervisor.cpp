@@ -264,8 +264,30 @@ void SafetySupervisor::trip(TripCause cause, std::size_t lane, double t_s, int s
     ioStatus_.store(static_cast<int>(st), std::memory_order_relaxed);
     cause_.store(static_cast<int>(cause), std::memory_order_release);
     tripCount_.fetch_add(1, std::memory_order_relaxed);
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+        lanes_[i].blending = false;
+        lanes_[i].lastFound = i == lane ? cause : TripCause::None;
+    }
     tripped_.store(true, std::memory_order_release);
-    for (auto& ls : lanes_) ls.blending = false;
+}
+
+void SafetySupervisor::reportLater(TripCause cause, std::size_t lane, double t_s, int signal, double value,
+                                   IoStatus st) noexcept {
+    const std::size_t n = laterCount_.load(std::memory_order_relaxed);
+    if (n >= kMaxLaterFaults) {
+        laterDropped_.fetch_add(1, std::memory_order_relaxed);
+        return;
+    }
+    TripInfo& t = later_[n];
+    t = TripInfo{};
+    t.cause = cause;
+    t.lane = static_cast<int>(lane);
+    t.t_s = t_s;
+    t.signal = signal;
+    t.value = value;
+    t.ioStatus = static_cast<int>(st);
+    t.experimentTime_s = haveExperimentTime_ ? experimentTime_s_ : t_s;
+    laterCount_.store(n + 1, std::memory_order_release);
 }
 
 TripCause SafetySupervisor::check(LaneState& ls, IoStatus st, const model::Measurement& y, int& signal,
@@ -351,6 +373,10 @@ GuardVerdict SafetySupervisor::afterRead(std::size_t lane, double t_s, IoStatus 
     double value = 0.0;
     const TripCause found = check(ls, st, y, signal, value);
     if (tripped_.load(std::memory_order_acquire)) {
+        // A fault that appears while tripped (the rig lost, its watchdog) is reported once per
+        // appearance; the latched cause seen again is not news.
+        if (found != TripCause::None && found != ls.lastFound) reportLater(found, lane, t_s, signal, value, st);
+        ls.lastFound = found;
         if (!resetRequested_.load(std::memory_order_acquire) || found != TripCause::None || st != IoStatus::Ok ||
             estopRequested_.load(std::memory_order_acquire)) {
             return GuardVerdict::Safe;

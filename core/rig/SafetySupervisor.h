@@ -106,6 +106,7 @@ public:
     void onTick(double experimentTime_s, bool approach) noexcept override;
     void onLoopLoad(double t_s, std::uint64_t skipped, std::uint64_t scheduled, double window_s, double replyTime_s,
                     double period_s) noexcept override;
+    bool latched() const noexcept override { return tripped(); }
 
     // Any thread; effective within one cycle.
     void requestEmergencyStop() noexcept { estopRequested_.store(true, std::memory_order_release); }
@@ -118,6 +119,13 @@ public:
     // Transient failures held over without a trip (stalls, single lost replies).
     std::uint64_t heldTicks() const noexcept { return held_.load(std::memory_order_relaxed); }
     std::uint64_t rearmCount() const noexcept { return rearms_.load(std::memory_order_relaxed); }
+    // Faults found while tripped (a later communication loss, device fault, ...): each time a
+    // cause other than the one before it appears, the first kMaxLaterFaults are kept. Written
+    // in full before counted: readable from any thread while the loop runs.
+    static constexpr std::size_t kMaxLaterFaults = 32;
+    std::size_t laterFaultCount() const noexcept { return laterCount_.load(std::memory_order_acquire); }
+    const TripInfo& laterFault(std::size_t i) const noexcept { return later_[i]; }
+    std::uint64_t laterFaultsDropped() const noexcept { return laterDropped_.load(std::memory_order_relaxed); }
     // Longest run of consecutive failed transactions seen while armed.
     int maxConsecutiveFailures() const noexcept { return maxFailures_.load(std::memory_order_relaxed); }
     const SafetyLimits& limits() const { return limits_; }
@@ -138,6 +146,8 @@ private:
         // Re-arm blend.
         bool blending = false;
         double blendStart_s = 0.0, blendDuration_s = 0.0, blendFrom_m = 0.0;
+        // While tripped: the cause found in this lane's last reading (the latched one at first).
+        TripCause lastFound = TripCause::None;
     };
     void trip(TripCause cause, std::size_t lane, double t_s, int signal, double value, IoStatus st,
               double limit = 0.0) noexcept;
@@ -157,6 +167,10 @@ private:
     std::atomic<double> tripExperimentTime_{0.0}, tripLimit_{0.0}, tripReply_{0.0}, tripPeriod_{0.0};
     std::atomic<double> tripLimitTime_{0.0};
     std::size_t laneCount_ = 1;
+    std::array<TripInfo, kMaxLaterFaults> later_{};
+    std::atomic<std::size_t> laterCount_{0};
+    std::atomic<std::uint64_t> laterDropped_{0};
+    void reportLater(TripCause cause, std::size_t lane, double t_s, int signal, double value, IoStatus st) noexcept;
     // Loop thread only: this tick's experiment clock and phase (onTick).
     double experimentTime_s_ = 0.0;
     bool haveExperimentTime_ = false;

@@ -56,6 +56,9 @@ public:
     // period_s the control period.
     virtual void onLoopLoad(double /*t_s*/, std::uint64_t /*skipped*/, std::uint64_t /*scheduled*/,
                             double /*window_s*/, double /*replyTime_s*/, double /*period_s*/) noexcept {}
+    // A trip is latched: the runner stops the experiment clock and pushes no samples (the run
+    // has ended; the loop only holds the safe output) until the guard re-arms.
+    virtual bool latched() const noexcept { return false; }
 };
 
 }  // namespace ehss::rig

@@ -26,7 +26,15 @@ nlohmann::json runExportHeader(const RunRecord& run) {
     for (const auto& e : run.events) {
         events.push_back({{"wall_time", e.wallTime}, {"t_s", e.t_s}, {"kind", e.kind}, {"text", e.text}});
     }
-    return {{"label", run.label}, {"backend", run.backend}, {"edits", edits}, {"events", events}};
+    nlohmann::json header = {{"label", run.label}, {"backend", run.backend}, {"edits", edits}, {"events", events}};
+    // A run that ended early says so: what ran (the experiment clock of every figure) and why.
+    if (run.result) {
+        header["complete"] = run.result->complete;
+        header["duration_s"] = run.result->duration_s;
+        header["planned_duration_s"] = run.result->plannedDuration_s;
+        if (!run.result->complete) header["incomplete_reason"] = run.result->incompleteReason;
+    }
+    return header;
 }
 
 namespace {

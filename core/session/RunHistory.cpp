@@ -5,7 +5,9 @@
 namespace ehss::session {
 
 std::string RunRecord::describe() const {
-    return label + ": " + experiment.id + ", " + controller + ", " + backend;
+    std::string d = label + ": " + experiment.id + ", " + controller + ", " + backend;
+    if (result && !result->complete) d += " (incomplete: " + result->incompleteReason + ")";
+    return d;
 }
 
 RunRecord& RunHistory::add(std::unique_ptr<RunRecord> run) {

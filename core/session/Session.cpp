@@ -7,6 +7,7 @@
 #include "experiment/RunReport.h"
 #include "io/Recorder.h"
 #include "model/PlantProfile.h"
+#include "control/Controller.h"
 
 namespace ehss::session {
 
@@ -64,7 +65,9 @@ std::vector<model::SupplyKind> hardwareSupplies(const std::vector<model::SupplyK
     return {ls ? model::SupplyKind::LoadSensing : requested.front()};
 }
 
-Session::Session(RunRequest request) : request_(std::move(request)), url_(BackendUrl::parse(request_.backendUrl)) {
+Session::Session(RunRequest request, RunStateMachine* machine)
+    : request_(std::move(request)), url_(BackendUrl::parse(request_.backendUrl)) {
+    if (machine) machine_ = machine;
     if (!isBackendSchemeAvailable(url_.scheme)) {
         throw BackendUnavailable("the hardware backend '" + url_.scheme + "' is not available in this build (" +
                                  url_.text + "); use the simulated backend 'sim'");
@@ -123,8 +126,15 @@ void Session::start() {
     auto runner = std::make_unique<experiment::ExperimentRunner>(request_.runner, makeBackends(br));
     // The safety supervisor sits in the one tick path for every backend: limits from the
     // register map for a rig, from the stroke for the simulation.
-    auto supervisor = std::make_unique<rig::SafetySupervisor>(safetyLimitsFor(br));
-    runner->setTickGuard(supervisor.get());
+    // Kept by the session from here (even if activation fails): emergencyStop() may reach it
+    // from the controlling thread while this runs on a worker.
+    supervisor_ = std::make_unique<rig::SafetySupervisor>(safetyLimitsFor(br));
+    rig::SafetySupervisor* supervisor = supervisor_.get();
+    supervisorPtr_.store(supervisor);
+    // An emergency stop pressed before now trips the first tick: activation writes only the
+    // safe output (enable off), then the loop holds it.
+    if (estopLatched_.load()) supervisor->requestEmergencyStop();
+    runner->setTickGuard(supervisor);
     const rig::Backend* backend = &runner->backend(0);
     experiment::LiveRunConfig lc;
     lc.speed = request_.speed;
@@ -135,7 +145,6 @@ void Session::start() {
     auto live = std::make_unique<experiment::LiveRun>(std::move(runner), lc);
     live->pauseAt(request_.pauseAt_s);
     live->start();  // may throw (activation): the session stays unstarted
-    supervisor_ = std::move(supervisor);
     live_ = std::move(live);
     backend_ = backend;
     buffer_.resize(8192);
@@ -171,14 +180,22 @@ std::size_t Session::finish(const SampleConsumer& consumer) {
 }
 
 void Session::runToEnd(const std::atomic<bool>* interrupt, const std::vector<experiment::SampleSink*>& extraSinks) {
+    begin(request_.runner.experiment.id + ", " + control::controllerName(request_.runner.controller) + ", " +
+          supplyList(request_.runner.supplies) + " on " + url_.text);
     if (!hardware()) {
         std::vector<experiment::SampleSink*> sinks;
         if (recorder_) sinks.push_back(recorder_.get());
         sinks.insert(sinks.end(), extraSinks.begin(), extraSinks.end());
+        machine_->apply(RunInput::Activated, RunClock{0.0, false});
         result_ = experiment::runSimulation(request_.runner, request_.integrator, sinks, interrupt);
         finished_ = true;
         interrupted_ = interrupt && interrupt->load() && !result_.ok;
         if (interrupted_) result_.error = "interrupted by the operator";
+        const RunClock end{result_.duration_s, false};
+        if (interrupted_) machine_->apply(RunInput::Stop, end);
+        else if (!result_.ok) machine_->apply(RunInput::Failed, end, result_.error);
+        else machine_->apply(RunInput::Ended, end);
+        settleResult();
         // A failed recording (full disk, I/O error) fails the run for the caller.
         if (recorder_) recordError_ = recorder_->closeReportingError();
         return;
@@ -189,22 +206,148 @@ void Session::runToEnd(const std::atomic<bool>* interrupt, const std::vector<exp
         }
     };
     const SampleConsumer consumer = extraSinks.empty() ? SampleConsumer{} : toSinks;
-    start();
-    while (!live_->waitEnded(0.02)) {
-        const bool stopNow = interrupt && interrupt->load();
-        if (supervisor_->tripped() || stopNow) {
-            interrupted_ = interrupted_ || stopNow;
-            live_->stop();
-        }
-        drain(consumer);  // into the recording, then the extra sinks
+    try {
+        start();
+    } catch (const std::exception& e) {
+        activated(false, e.what());
+        throw;
     }
-    finish(consumer);
+    activated(true);
+    while (!finished_) {
+        live_->waitEnded(0.02);
+        const bool stopNow = interrupt && interrupt->load();
+        poll(consumer);  // into the recording, then the extra sinks; the machine hears the loop
+        if (finished_) break;
+        if (machine_->state() == RunState::Tripped || stopNow) {
+            interrupted_ = interrupted_ || stopNow;
+            stop();  // a tripped CLI run ends at once (the trip stays latched in its result)
+        }
+    }
     if (supervisor_->tripped()) {
         result_.ok = false;
         result_.error = "safety trip: " + supervisor_->tripInfo().describe();
     } else if (interrupted_) {
         result_.ok = false;
         result_.error = "interrupted by the operator";
+    }
+}
+
+void Session::begin(const std::string& describe) {
+    machine_->setHardware(hardware());
+    const auto out = machine_->apply(RunInput::Start, {}, describe);
+    if (!out.accepted) throw std::logic_error(out.reason);
+}
+
+void Session::activated(bool ok, const std::string& message) {
+    if (!ok) {
+        machine_->apply(RunInput::ActivationFailed, {}, message);
+        return;
+    }
+    const experiment::LiveStatus st = live_->status();
+    const bool approach = st.approach_s > 0.0;
+    char text[200];
+    const double x0 = request_.runner.experiment.reference->evaluate(0.0).position_m;
+    std::snprintf(text, sizeof text,
+                  "moving to x_d(0) = %.1f mm at up to %.3g mm/s; the experiment clock starts at t = 0 in %.1f s",
+                  x0 * 1e3, params_.get("safety.approach_speed") * 1e3, st.approach_s);
+    machine_->apply(RunInput::Activated, RunClock{-st.approach_s, approach}, approach ? text : "");
+    if (machine_->state() == RunState::FinishedIncomplete) live_->stop();  // stopped while connecting
+}
+
+void Session::emergencyStop() {
+    estopLatched_.store(true);
+    if (rig::SafetySupervisor* s = supervisorPtr_.load()) s->requestEmergencyStop();
+    machine_->apply(RunInput::EmergencyStop, clock());
+}
+
+RunClock Session::clock() const {
+    if (!live_) return {};
+    const double te = live_->runner().experimentTime_s();
+    return RunClock{te, te < 0.0 && live_->runner().approachDuration_s() > 0.0};
+}
+
+RunStateMachine::Outcome Session::pause() {
+    const auto out = machine_->apply(RunInput::Pause, clock());
+    if (out.accepted && live_) live_->pause();
+    return out;
+}
+
+RunStateMachine::Outcome Session::resume() {
+    const auto out = machine_->apply(RunInput::Resume, clock());
+    if (out.accepted && live_) live_->resume();
+    return out;
+}
+
+RunStateMachine::Outcome Session::step() {
+    const RunState s = machine_->state();
+    if (s == RunState::Paused && live_) {
+        live_->step();
+        return {};
+    }
+    if (s == RunState::Running || s == RunState::Approaching) {
+        const auto out = machine_->apply(RunInput::Pause, clock());
+        if (out.accepted && live_) live_->step();  // running: a step is "pause now"
+        return out;
+    }
+    return machine_->apply(RunInput::Pause, clock());  // refused with its reason
+}
+
+RunStateMachine::Outcome Session::stop() {
+    const auto out = machine_->apply(RunInput::Stop, clock());
+    if (out.accepted && live_) live_->stop();
+    return out;
+}
+
+RunStateMachine::Outcome Session::rearm() {
+    const bool wasTripped = machine_->state() == RunState::Tripped;
+    const auto out = machine_->apply(RunInput::Rearm, clock());
+    // A tripped run ends: the loop stops with the safe output it holds (no control resumes).
+    if (out.accepted && wasTripped && live_) live_->stop();
+    return out;
+}
+
+void Session::pollLoop() {
+    if (!live_) return;
+    const rig::SafetySupervisor& sup = *supervisor_;
+    if (const std::uint64_t trips = sup.tripCount(); trips != tripsSeen_) {
+        tripsSeen_ = trips;
+        const rig::TripInfo info = sup.tripInfo();
+        const bool approach = info.experimentTime_s < 0.0 && live_->runner().approachDuration_s() > 0.0;
+        machine_->apply(RunInput::Trip, RunClock{info.experimentTime_s, approach}, info.describe());
+    }
+    for (const std::size_t n = sup.laterFaultCount(); faultsSeen_ < n; ++faultsSeen_) {
+        const rig::TripInfo& f = sup.laterFault(faultsSeen_);
+        machine_->apply(RunInput::Fault, RunClock{f.experimentTime_s, false}, f.describe());
+    }
+    if (machine_->state() == RunState::Approaching && live_->status().phase == experiment::RunPhase::Experiment) {
+        machine_->apply(RunInput::ApproachDone, RunClock{0.0, false});
+    }
+}
+
+std::size_t Session::poll(const SampleConsumer& consumer) {
+    if (!live_ || finished_) return 0;
+    const bool endedNow = live_->isEnded();  // read first: everything pushed before is in the ring
+    std::size_t n = drain(consumer);
+    pollLoop();
+    if (endedNow) {
+        n += finish(consumer);
+        pollLoop();  // the last reports
+        const RunClock end{result_.duration_s, false};
+        if (!result_.ok) machine_->apply(RunInput::Failed, end, result_.error);
+        else if (result_.complete) machine_->apply(RunInput::Ended, end);
+        else machine_->apply(RunInput::Ended, clock());
+        settleResult();
+    }
+    return n;
+}
+
+void Session::settleResult() {
+    // The machine is the one judge of complete: a stop, a trip or a failure ends incomplete
+    // even on the run's last tick.
+    result_.complete = result_.complete && machine_->complete();
+    result_.incompleteReason = result_.complete ? std::string() : machine_->incompleteReason();
+    if (!result_.complete && result_.incompleteReason.empty()) {
+        result_.incompleteReason = "the experiment did not run to its end";
     }
 }
 
@@ -248,9 +391,27 @@ nlohmann::json Session::hardwareJson() const {
     return hwj;
 }
 
+nlohmann::json runEventsJson(const RunStateMachine& machine, std::size_t from) {
+    nlohmann::json list = nlohmann::json::array();
+    const auto& events = machine.events();
+    for (std::size_t i = from; i < events.size(); ++i) {
+        const RunStateEvent& e = events[i];
+        const bool t = std::isfinite(e.clock.experimentTime_s);
+        list.push_back({{"kind", e.kind},
+                        {"text", e.text},
+                        {"wall_time", e.wallTime},
+                        {"t_s", t ? nlohmann::json(e.clock.experimentTime_s) : nlohmann::json(nullptr)},
+                        {"clock", !t ? "none" : e.clock.approach ? "approach" : "experiment"},
+                        {"state", runStateKey(e.to)}});
+    }
+    return list;
+}
+
 nlohmann::json Session::resultJson() const {
     if (!finished_) throw std::logic_error("session: resultJson() before the run finished");
     auto j = experiment::toJson(result_, &request_.runner.experiment);
+    j["state"] = runStateKey(machine_->state());
+    j["events"] = runEventsJson(*machine_, machine_->runFirstEvent());
     if (hardware()) {
         addPaperStyleSupplies(j, result_);
         j["integrator"] = nullptr;
@@ -276,6 +437,9 @@ nlohmann::json Session::activationFailedJson(const std::string& why) const {
     j["experiment"] = request_.runner.experiment.id;
     j["backend"] = url_.text;
     j["hardware"] = {{"url", url_.text}, {"activated", false}};
+    j["complete"] = false;
+    j["state"] = runStateKey(machine_->state());
+    j["events"] = runEventsJson(*machine_, machine_->runFirstEvent());
     return j;
 }
 

@@ -10,9 +10,14 @@
 //              the paper-style supplies and the "hardware" section: link and safety figures)
 //
 // The one-supply rule of a hardware run (a rig has one pump): hardwareSupplies().
+// The run's state is the run state machine (session/RunState.h) the session drives: the one it
+// is given (a console's, spanning runs: ehss-lab), else its own (ehss-cli, the Python package).
+// Operator inputs go through the session (begin, emergencyStop, pause, resume, step, stop,
+// rearm), which asks the machine first; what the loop reports reaches the machine in poll().
 // Threads: construct, start() and the rest from one controlling thread at a time; start() may
-// block up to the rig's connect timeout, so a GUI calls it on a worker thread and touches the
-// session again only after it returned. drain() and finish() on the controlling thread.
+// block up to the rig's connect timeout, so a GUI calls it on a worker thread and, while it
+// runs, calls only emergencyStop() and stop() (they latch what activation must honour).
+// drain(), poll() and finish() on the controlling thread.
 #include <atomic>
 #include <cstddef>
 #include <functional>
@@ -27,6 +32,7 @@
 #include "experiment/LiveRun.h"
 #include "rig/SafetySupervisor.h"
 #include "session/BackendFactory.h"
+#include "session/RunState.h"
 #include "sim/Integrator.h"
 
 namespace ehss::io {
@@ -52,6 +58,11 @@ struct RunRequest {
 // The one supply a hardware run drives: the only one requested; of several, the load-sensing
 // lane if requested, else the first, unless chosen is set (the user named several supplies
 // explicitly), which throws std::invalid_argument naming the supplies and the allowed choice.
+// The events of a run state machine from index `from` on, as the "events" array of run --json:
+// kind, text, wall_time (ISO 8601), t_s (the experiment clock, null: none), clock
+// ("experiment", "approach" or "none"), state (after the event).
+nlohmann::json runEventsJson(const RunStateMachine& machine, std::size_t from = 0);
+
 std::vector<model::SupplyKind> hardwareSupplies(const std::vector<model::SupplyKind>& requested, bool chosen);
 
 class Session {
@@ -59,7 +70,7 @@ public:
     // Validates the request (URL, speed, rig connection, supplies by the one-supply rule) and
     // opens the recording, if any, so a bad path costs nothing. No rig I/O. Throws
     // std::invalid_argument (bad input), BackendUnavailable (scheme not built in).
-    explicit Session(RunRequest request);
+    explicit Session(RunRequest request, RunStateMachine* machine = nullptr);
     ~Session();  // stops and joins the loop; closes a recording still open
     Session(const Session&) = delete;
     Session& operator=(const Session&) = delete;
@@ -68,6 +79,28 @@ public:
     const BackendUrl& url() const { return url_; }
     bool hardware() const { return !url_.simulated(); }
     const model::ParameterSet& params() const { return params_; }  // experiment overrides applied
+
+    // --- The run state (controlling thread) ---
+    RunStateMachine& machine() { return *machine_; }
+    const RunStateMachine& machine() const { return *machine_; }
+    RunState state() const { return machine_->state(); }
+    // The machine's Start: Idle or Finished -> Connecting (refused: std::logic_error with the
+    // machine's reason, nothing changed). describe: the start's event text.
+    void begin(const std::string& describe);
+    // After start() returned (ok) or threw (the message): Activated (Approaching, Running, or
+    // Tripped if the emergency stop was pressed meanwhile) or ActivationFailed (Idle).
+    void activated(bool ok, const std::string& message = {});
+    // Accepted in every state. With a loop the supervisor forces the safe output at the next
+    // tick; before activation it is latched so that the first tick trips. Thread-safe part: the
+    // latch (may be called while start() runs on another thread).
+    void emergencyStop();
+    RunStateMachine::Outcome pause();
+    RunStateMachine::Outcome resume();
+    RunStateMachine::Outcome step();   // simulation: one tick when paused, else pause
+    RunStateMachine::Outcome stop();
+    RunStateMachine::Outcome rearm();  // tripped: the run ends (incomplete); ended: clears the latch
+    // The clock the run is at: the experiment clock of the last tick (approach: negative).
+    RunClock clock() const;
 
     // --- Live run (loop thread; the GUI, and ehss-cli for a rig) ---
     // Builds the backends, the supervisor and the LiveRun and starts it: activates (connects to)
@@ -85,6 +118,10 @@ public:
     // batches. Returns the number of samples drained.
     using SampleConsumer = std::function<void(const experiment::Sample* samples, std::size_t count)>;
     std::size_t drain(const SampleConsumer& consumer = {});
+    // drain(), then what the loop reported: a trip, faults while tripped, the end of the
+    // approach, the end of the loop (then finish()). Returns the samples drained.
+    std::size_t poll(const SampleConsumer& consumer = {});
+    bool ended() const { return finished_; }
     // After the loop ended: joins it, drains the rest (to consumer too), closes the recording
     // and takes the result. Returns the samples drained here.
     std::size_t finish(const SampleConsumer& consumer = {});
@@ -111,6 +148,9 @@ public:
 
 private:
     nlohmann::json hardwareJson() const;
+    void pollLoop();  // the loop's reports into the machine
+    // The machine's verdict on the run, into the result (complete, incompleteReason).
+    void settleResult();
 
     RunRequest request_;
     BackendUrl url_;
@@ -126,6 +166,14 @@ private:
     std::string recordError_;
     bool finished_ = false;
     bool interrupted_ = false;
+    RunStateMachine ownMachine_;
+    RunStateMachine* machine_ = &ownMachine_;
+    // The emergency stop before the supervisor existed (start() honours it), and the supervisor
+    // once start() made it (emergencyStop() from the controlling thread reaches it directly).
+    std::atomic<bool> estopLatched_{false};
+    std::atomic<rig::SafetySupervisor*> supervisorPtr_{nullptr};
+    std::uint64_t tripsSeen_ = 0;
+    std::size_t faultsSeen_ = 0;
 };
 
 }  // namespace ehss::session

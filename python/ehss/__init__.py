@@ -98,6 +98,23 @@ class Result:
         self.error: str = raw["error"]
 
     @property
+    def state(self) -> str:
+        """The run state machine's final state (``"finished_complete"``, ``"finished_incomplete"``)."""
+        return str(self.metrics.get("state", ""))
+
+    @property
+    def complete(self) -> bool:
+        """True when the whole experiment ran; every figure of ``metrics`` covers
+        ``metrics["duration_s"]`` of the planned ``metrics["planned_duration_s"]`` either way."""
+        return bool(self.metrics.get("complete", False))
+
+    @property
+    def events(self) -> List[Dict[str, Any]]:
+        """The run's events (start, approach, trip, stop, finish, ...): kind, text, wall_time,
+        t_s (the experiment clock; None: none), clock ("experiment", "approach", "none")."""
+        return list(self.metrics.get("events", []))
+
+    @property
     def signals(self) -> Dict[str, Dict[str, Any]]:
         """Lane (supply name) -> signal name -> float64 numpy array, one value per control
         tick: the run's signals (t_s, xd_m, xd_dot_m_s), each lane's recorded signals (x_m,
@@ -136,8 +153,8 @@ class Result:
         return pd.DataFrame({c: self.column(c) for c in self.columns})
 
     def __repr__(self) -> str:
-        return "<ehss.Result %s %s ticks=%d ok=%s>" % (self.metrics.get("experiment"), self.supplies,
-                                                        self.ticks, self.ok)
+        return "<ehss.Result %s %s ticks=%d ok=%s %s>" % (self.metrics.get("experiment"), self.supplies,
+                                                           self.ticks, self.ok, self.state)
 
 
 def run(experiment: PathLike = "harmonic", params: Optional[Mapping[str, ParamValue]] = None,

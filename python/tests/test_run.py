@@ -230,3 +230,15 @@ def test_run_without_signals_keeps_metrics(harmonic_run):
 def test_supply_given_twice_is_refused():
     with pytest.raises(ValueError, match="vspc.*twice"):
         ehss.run("harmonic", supplies=("vspc", "vspc"))
+
+
+def test_run_state_is_the_machine_s(harmonic_run):
+    # The run state machine's verdict, as ehss-cli run --json gives it: a whole run is complete,
+    # its events go from the start to the finish on the experiment clock.
+    assert harmonic_run.complete
+    assert harmonic_run.state == "finished_complete"
+    kinds = [e["kind"] for e in harmonic_run.events]
+    assert kinds[0] == "start" and kinds[-1] == "finish"
+    assert harmonic_run.events[-1]["t_s"] == harmonic_run.metrics["duration_s"]
+    assert harmonic_run.events[-1]["clock"] == "experiment"
+    assert harmonic_run.metrics["planned_duration_s"] == 15.0

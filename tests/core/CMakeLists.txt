@@ -26,6 +26,8 @@ ehss_add_test(NAME tst_setupfile SOURCES tst_setupfile.cpp LIBS ehss_session LAB
 # The bounded sample store (long runs): window, min/max history, lockstep lanes.
 ehss_add_test(NAME tst_sample_store SOURCES tst_sample_store.cpp LIBS ehss_session LABELS core)
 ehss_add_test(NAME tst_session SOURCES tst_session.cpp LIBS ehss_session LABELS core TIMEOUT 300)
+# The run state machine: every transition (and refusal), and a live session driving it.
+ehss_add_test(NAME tst_run_state SOURCES tst_run_state.cpp LIBS ehss_session LABELS core TIMEOUT 120)
 # Rig calibration: known truth on the simulated backend, jobs invariance, ehss-cli fit's bad input.
 ehss_add_test(NAME tst_calibrate SOURCES tst_calibrate.cpp LIBS ehss_calibrate LABELS core TIMEOUT 300)
 target_compile_definitions(tst_calibrate PRIVATE EHSS_CLI_PATH="$<TARGET_FILE:ehss-cli>")

@@ -282,7 +282,9 @@ private slots:
         experiment::Sample rearm;
         QVERIFY(waitFor([&] {
             while (hw.live->samples().pop(s)) {
-                if (first && s.t_s > trip.experimentTime_s && !(s.flags & experiment::kSampleTripped)) {
+                // Tripped, the run pushes nothing and its clock stands still: the first sample
+                // after the reset is the re-arm's, at the experiment time the trip stopped.
+                if (first && s.t_s >= trip.experimentTime_s && !(s.flags & experiment::kSampleTripped)) {
                     rearm = s;
                     first = false;
                 }
@@ -292,6 +294,7 @@ private slots:
         QCOMPARE(hw.supervisor.rearmCount(), std::uint64_t{1});
         QVERIFY(!hw.supervisor.tripped());
         // The reference handed to the controller starts exactly at the measured position.
+        qInfo("rearm sample t %.9f trip %.9f flags %u tick %llu", rearm.t_s, trip.experimentTime_s, rearm.flags, (unsigned long long)rearm.tick);
         QVERIFY2(std::fabs(rearm.xd_m - rearm.x_m) < 1e-12, qPrintable(QString::number(rearm.xd_m - rearm.x_m)));
         hw.live->stop();
         QVERIFY(hw.live->waitEnded(5.0));

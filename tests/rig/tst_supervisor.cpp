@@ -179,9 +179,10 @@ private slots:
         QVERIFY(peak > 0.019);
     }
 
-    // Inside the one tick path: a trip mid-run forces the safe output, the actuator stops;
-    // after the reset the controller starts from the measured position and the valve command
-    // does not jump.
+    // Inside the one tick path: a trip mid-run forces the safe output, the actuator stops and
+    // the experiment clock with it (the run has ended: the trip's own tick is recorded, flagged,
+    // with the safe output; nothing after it); after the reset the controller starts from the
+    // measured position, the clock goes on from the trip, and the valve command does not jump.
     void runnerTripAndRearmDoesNotJump() {
         experiment::RunnerConfig cfg;
         cfg.experiment = experiment::makeBuiltinExperiment("harmonic");
@@ -210,30 +211,30 @@ private slots:
         for (; k < 2500; ++k) runner.tick(runner.tickTime(k));  // 1 s in the safe state
         QVERIFY(sup.tripped());
         QCOMPARE(sup.tripInfo().cause, TripCause::EmergencyStop);
-        // No control while tripped: those ticks are recorded with the safe output that was
-        // written (valve centred, PRV zero) and flagged, not left out or shown as controlled.
-        QCOMPARE(log.s.size(), std::size_t{2500});
+        QCOMPARE(runner.phase(), experiment::RunPhase::Tripped);
+        // The trip's tick is recorded with the safe output that was written (valve centred,
+        // PRV zero) and flagged; the 999 tripped ticks after it are not the experiment's.
+        QCOMPARE(log.s.size(), std::size_t{1501});
+        const double tTrip = log.s.back().t_s;
+        QCOMPARE(runner.experimentTime_s(), tTrip);  // the clock stood still
         for (std::size_t i = 0; i < log.s.size(); ++i) {
             const bool tripped = (log.s[i].flags & experiment::kSampleTripped) != 0;
-            QCOMPARE(tripped, i >= 1500);
-            if (tripped) {
-                QCOMPARE(log.s[i].u_V, 0.0);
-                QCOMPARE(log.s[i].urv_V, 0.0);
-            }
+            QCOMPARE(tripped, i == 1500);
         }
+        QCOMPARE(log.s.back().u_V, 0.0);
+        QCOMPARE(log.s.back().urv_V, 0.0);
         const double xStopped = log.s.back().x_m;
         sup.requestReset();
         for (; k < 14500; ++k) runner.tick(runner.tickTime(k));
         QVERIFY2(!sup.tripped(), sup.tripInfo().describe().c_str());
         QCOMPARE(sup.rearmCount(), std::uint64_t{1});
-        // The tripped ticks are not the experiment's tracking: the metrics leave them out.
-        QCOMPARE(log.s.size(), std::size_t{14500});
-        log.s.erase(log.s.begin() + 1500, log.s.begin() + 2500);
+        QCOMPARE(log.s.size(), std::size_t{1501 + 12000});
+        log.s.erase(log.s.begin() + 1500);  // the trip's own sample
         const experiment::Sample& first = log.s[1500];
-        // The reference the controller sees starts at the measured position (the nominal
-        // reference is 50+ mm away by now)...
+        // The reference the controller sees starts at the measured position, on the clock the
+        // trip stopped...
         QVERIFY(std::fabs(first.xd_m - first.x_m) < 1e-12);
-        QVERIFY(std::fabs(cfg.experiment.reference->evaluate(first.t_s).position_m - first.x_m) > 0.01);
+        QVERIFY2(std::fabs(first.t_s - tTrip) < 1e-9, qPrintable(QString("%1 vs %2").arg(first.t_s).arg(tTrip)));
         QVERIFY(std::fabs(first.x_m - xStopped) < 0.005);  // a centred valve held it (leakage only)
         // ...and the actuator never jumps: over the first 100 ms it accelerates smoothly from
         // rest (the blend has zero velocity and acceleration at its start) - well below the
@@ -249,7 +250,10 @@ private slots:
             maxStep = std::max(maxStep, std::fabs(log.s[i].x_m - log.s[i - 1].x_m));
             QVERIFY(log.s[i].xd_m > 0.049 && log.s[i].xd_m < 0.351);  // within the reference's range
         }
-        QVERIFY2(maxStep < 2.5e-4, qPrintable(QString::number(maxStep)));  // 250 mm/s
+        // 300 mm/s: the blend (0.5 s) from the measured position onto a reference that moves on
+        // from the trip peaks at q'(r - x0) + q v_r, about 260 mm/s here (measured 0.258 mm per
+        // tick at t = 1.78 s); a jump would be a whole offset in one tick.
+        QVERIFY2(maxStep < 3e-4, qPrintable(QString::number(maxStep)));
         // After the blend the run tracks the experiment again (blend of |o0| / 20 mm/s * 1.875).
         const experiment::Sample& last = log.s.back();
         QVERIFY(std::fabs(last.xd_m - cfg.experiment.reference->evaluate(last.t_s).position_m) < 1e-12);

@@ -27,6 +27,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "EnergyPanel.h"
 #include "LoopBridge.h"
 #include "MainWindow.h"
 #include "io/Recording.h"
@@ -39,13 +40,30 @@
 using namespace ehss;
 using namespace ehss::rigtest;
 
+namespace {
+// A window on a rig, its settings and recordings in a temporary folder, the hardware start
+// confirmed (the session's question answered).
+struct RigWindow {
+    QTemporaryDir dir;
+    QSettings settings{dir.filePath("settings.ini"), QSettings::IniFormat};
+    ui::MainWindow w{&settings};
+    explicit RigWindow(ServerProcess& rig) {
+        settings.setValue("recordings/folder", dir.filePath("recordings"));
+        w.setDiscardOnClose(true);
+        w.show();
+        if (!w.setBackendUrl(QString::fromStdString(rig.url()))) qFatal("backend refused");
+        w.confirmHardwareStart();
+    }
+};
+}  // namespace
+
 class TestUiRig : public QObject {
     Q_OBJECT
 private slots:
     // A rig that accepts the connection and never answers (a listening socket nobody reads):
     // the start connects on a worker thread, so a timer on the GUI thread keeps firing while
     // it is under way; the busy indicator shows, Start is disabled, and when the activation
-    // gives up (its 1 s connect timeout) the start is refused with a message, nothing changed.
+    // gives up (its 3 s connect timeout) the start is refused with a message, nothing changed.
     void blackholedRigLeavesTheGuiResponsive() {
         const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
         QVERIFY(fd >= 0);
@@ -227,7 +245,7 @@ private slots:
                             [](const ui::PlotBand& b) { return b.label == "approach"; }));
         const QString shots = qEnvironmentVariable("EHSS_SHOT_DIR");
         if (!shots.isEmpty()) QVERIFY(w.grab().save(shots + "/rig-approach.png"));
-        QVERIFY(w.eventLogLines().join("\n").contains("Approach: moving to x_d(0)"));
+        QVERIFY(w.eventLogLines().join("\n").contains("approach: moving to x_d(0)"));
         const double movedTo = w.store().lane(0).back().x_m;
         QVERIFY2(movedTo < 0.297, qPrintable(QString::number(movedTo)));  // on its way down (quintic: ~8 mm by 1.5 s)
         rigProc.kill();
@@ -249,6 +267,82 @@ private slots:
         w.stopRun();
         QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 5000);
         QVERIFY(banner->tripShown());  // stays until re-armed or a new run starts
+    }
+
+    // Esc while the rig connects (it answers its first request only after 2 s): the e-stop is
+    // the pending run's, not the last one's; activation then ends in Tripped, the rig never
+    // sees an enabled or non-zero command, Stop ends the run incomplete, Re-arm clears the
+    // banner and "TRIPPED", and a new run may start.
+    void emergencyStopWhileConnectingLatches() {
+        auto rigProc = startRig({"--first-reply-delay-ms", "2000", "--initial-position-mm", "300"});
+        RigWindow rw(rigProc);
+        ui::MainWindow& w = rw.w;
+        QVERIFY2(w.startRun(), qPrintable(w.lastError()));
+        QVERIFY(w.bridge()->isStarting());
+        QCOMPARE(w.bridge()->runState(), session::RunState::Connecting);
+        QTest::qWait(300);
+        w.findChild<QAction*>("actionEmergencyStop")->trigger();
+        QVERIFY2(w.eventLogLines().join("\n").contains("emergency stop while connecting"),
+                 qPrintable(w.eventLogLines().join("\n")));
+        QVERIFY(w.bridge()->isStarting());  // still connecting: nothing was activated yet
+        QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->runState(), session::RunState::Tripped, 10000);
+        QTRY_VERIFY(w.banner()->tripShown());
+        QVERIFY2(w.banner()->text().contains("emergency stop"), qPrintable(w.banner()->text()));
+        QTest::qWait(500);  // the loop holds the safe output
+        QCOMPARE(w.bridge()->runState(), session::RunState::Tripped);
+        for (const auto& smp : w.store().lane(0)) {
+            QCOMPARE(smp.u_V, 0.0);
+            QCOMPARE(smp.urv_V, 0.0);
+        }
+        QVERIFY2(!rigProc.output().contains("first enabled or non-zero command"), qPrintable(rigProc.output()));
+        w.stopRun();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 5000);
+        QCOMPARE(w.bridge()->runState(), session::RunState::FinishedIncomplete);
+        QVERIFY(w.banner()->tripShown());  // latched until acknowledged
+        QVERIFY(w.findChild<QLabel*>("statusState")->toolTip().contains("TRIPPED"));
+        QVERIFY(!w.findChild<QAction*>("actionStart")->isEnabled());  // re-arm first
+        w.findChild<QAction*>("actionRearm")->trigger();
+        QVERIFY(!w.banner()->tripShown());
+        QTRY_VERIFY(!w.findChild<QLabel*>("statusState")->toolTip().contains("TRIPPED"));
+        QVERIFY(w.findChild<QAction*>("actionStart")->isEnabled());
+        QVERIFY2(!rigProc.output().contains("first enabled or non-zero command"), qPrintable(rigProc.output()));
+        QVERIFY(w.shownRun() && w.shownRun()->result && !w.shownRun()->result->complete);
+    }
+
+    // A trip ends the run as a run: the experiment clock and the charts stop at the trip, a
+    // later loss of the rig is still reported, Resume is refused with the reason.
+    void tripStopsTheClockAndLaterFaultsAreReported() {
+        auto rigProc = startRig({"--supply", "load_sensing"});
+        RigWindow rw(rigProc);
+        ui::MainWindow& w = rw.w;
+        QVERIFY2(w.startRun(), qPrintable(w.lastError()));
+        QTRY_COMPARE_WITH_TIMEOUT(w.bridge()->runState(), session::RunState::Running, 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->status().experimentTime_s > 1.0, 10000);
+        w.pauseRun();
+        QTRY_COMPARE(w.bridge()->runState(), session::RunState::Holding);
+        w.findChild<QAction*>("actionEmergencyStop")->trigger();
+        QCOMPARE(w.bridge()->runState(), session::RunState::Tripped);
+        QTRY_VERIFY(w.bridge()->status().phase == experiment::RunPhase::Tripped);
+        w.startRun();  // Resume: refused, the run has ended
+        QCOMPARE(w.bridge()->runState(), session::RunState::Tripped);
+        const QString refused = w.eventLogLines().join("\n");
+        QVERIFY2(refused.contains("refused") && !refused.contains("resume: resumed"), qPrintable(refused));
+        w.bridge()->drain();
+        const double tTrip = w.bridge()->status().experimentTime_s;
+        const std::size_t samples = w.store().lane(0).size();
+        QTest::qWait(600);
+        w.bridge()->drain();
+        QCOMPARE(w.bridge()->status().experimentTime_s, tTrip);  // the clock stands still
+        QCOMPARE(w.store().lane(0).size(), samples);            // and the charts get nothing
+        rigProc.kill();
+        QTRY_VERIFY_WITH_TIMEOUT(w.eventLogLines().join("\n").contains("communication loss"), 5000);
+        QVERIFY(w.eventLogLines().join("\n").contains("(while tripped)"));
+        w.findChild<QAction*>("actionRearm")->trigger();  // acknowledges: the run ends incomplete
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 5000);
+        QCOMPARE(w.bridge()->runState(), session::RunState::FinishedIncomplete);
+        QVERIFY(!w.banner()->tripShown());
+        QVERIFY(w.shownRun()->result && !w.shownRun()->result->complete);
+        QVERIFY2(w.energy()->coverage().contains("INCOMPLETE"), qPrintable(w.energy()->coverage()));
     }
 
     void badConnectionRefused() {

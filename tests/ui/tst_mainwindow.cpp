@@ -40,7 +40,7 @@
 #include "io/Recording.h"
 
 using namespace ehss;
-using experiment::LiveState;
+using session::RunState;
 using ui::MainWindow;
 
 namespace {
@@ -51,7 +51,7 @@ int totalPoints(const ui::ChartsPanel* c) {
     }
     return n;
 }
-LiveState state(MainWindow& w) { return w.bridge()->state(); }
+RunState state(MainWindow& w) { return w.bridge()->runState(); }
 }  // namespace
 
 class TestMainWindow : public uitest::WindowFixture {
@@ -88,7 +88,9 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(w.store().totalSamples() > samplesFirst + 3000, 20000);
         QTRY_VERIFY(totalPoints(w.charts()) > first);
         QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->result() != nullptr, 60000);
-        QCOMPARE(state(w), LiveState::Finished);
+        QCOMPARE(state(w), RunState::FinishedComplete);
+        QVERIFY(w.shownRun()->result->complete);
+        QVERIFY2(w.energy()->coverage().startsWith("Complete"), qPrintable(w.energy()->coverage()));
         const auto st = w.bridge()->status();
         // No sample lost between loop and store.
         QCOMPARE(w.store().totalSamples(), 3 * st.ticksDone);
@@ -213,9 +215,10 @@ private slots:
         QVERIFY(!msg->isVisible());
     }
 
-    // Esc reaches the safe output at the next tick and latches: the lanes stop producing
-    // samples (the supervisor holds the safe output) while the loop keeps ticking; Re-arm
-    // resumes from the measured position.
+    // Esc reaches the safe output at the next tick and latches: the run is over (Tripped), its
+    // experiment clock stops at the trip and no sample arrives after the trip's own, while the
+    // loop keeps ticking on the safe output; Resume is refused; Re-arm ends the run incomplete,
+    // clears "TRIPPED", and the energy panel says what interval its figures cover.
     void emergencyStopLatchesAndRearms() {
         MainWindow& w = window();
         w.setSpeed(1.0);
@@ -226,32 +229,55 @@ private slots:
         QVERIFY(estop);
         QCOMPARE(estop->shortcut(), QKeySequence(Qt::Key_Escape));
         QTest::keyClick(&w, Qt::Key_Escape);
-        QTRY_VERIFY(w.bridge()->interlockTripped());
+        QVERIFY(w.bridge()->interlockTripped());
+        QCOMPARE(state(w), RunState::Tripped);
         QVERIFY2(w.bridge()->interlockCause().contains("emergency", Qt::CaseInsensitive),
                  qPrintable(w.bridge()->interlockCause()));
         QTRY_VERIFY(w.findChild<QLabel*>("statusState")->text().contains("TRIPPED"));
+        QTRY_VERIFY(w.bridge()->status().phase == experiment::RunPhase::Tripped);
         w.bridge()->drain();
-        // Controlled samples of one lane; the tripped ticks are recorded too, flagged, with the
-        // safe output that was written (valve centred, PRV zero).
-        auto controlled = [&w] {
-            std::size_t n = 0;
-            for (const auto& s : w.store().lane(0)) n += (s.flags & experiment::kSampleTripped) ? 0 : 1;
-            return n;
-        };
-        const auto samples = controlled();
+        const auto samples = w.store().totalSamples();
+        const double tTrip = w.bridge()->status().experimentTime_s;
         const auto ticks = w.bridge()->status().ticksDone;
         QTRY_VERIFY(w.bridge()->status().ticksDone > ticks + 100);  // still ticking, safe output
         w.bridge()->drain();
-        QCOMPARE(controlled(), samples);  // latched: no new controlled samples
+        QCOMPARE(w.store().totalSamples(), samples);  // the run has ended: no more samples
+        QCOMPARE(w.bridge()->status().experimentTime_s, tTrip);
         const auto& last = w.store().lane(0).back();
-        QVERIFY(last.flags & experiment::kSampleTripped);
+        QVERIFY(last.flags & experiment::kSampleTripped);  // the trip's own tick, safe output
         QCOMPARE(last.u_V, 0.0);
         QCOMPARE(last.urv_V, 0.0);
+        w.startRun();  // Resume of a tripped run: refused, with the reason in the log
+        QCOMPARE(state(w), RunState::Tripped);
+        QVERIFY(w.eventLogLines().last().contains("refused"));
+        QVERIFY(!w.findChild<QAction*>("actionPause")->isEnabled());
         w.findChild<QAction*>("actionRearm")->trigger();
-        QTRY_VERIFY(!w.bridge()->interlockTripped());
-        QTRY_VERIFY(controlled() > samples + 100);  // running again
-        w.findChild<QAction*>("actionStop")->trigger();
+        QVERIFY(!w.bridge()->interlockTripped());
         QTRY_VERIFY(!w.bridge()->isActive());
+        QCOMPARE(state(w), RunState::FinishedIncomplete);
+        QTRY_VERIFY(!w.findChild<QLabel*>("statusState")->text().contains("TRIPPED"));
+        QVERIFY(w.shownRun()->result && !w.shownRun()->result->complete);
+        QVERIFY2(w.energy()->coverage().contains("INCOMPLETE"), qPrintable(w.energy()->coverage()));
+        // The log has one clock: every line after the start names the experiment time, never
+        // more than the run's duration, and no "lane 0" or "(ok)".
+        for (const QString& line : w.eventLogLines()) {
+            QVERIFY2(!line.contains("lane 0") && !line.contains("(ok)"), qPrintable(line));
+        }
+    }
+
+    // An emergency stop with no run latches the console: Start is refused until re-armed.
+    void emergencyStopWithNoRunLatches() {
+        MainWindow& w = window();
+        QCOMPARE(state(w), RunState::Idle);
+        w.findChild<QAction*>("actionEmergencyStop")->trigger();
+        QVERIFY(w.bridge()->interlockTripped());
+        QVERIFY(!w.findChild<QAction*>("actionStart")->isEnabled());
+        QVERIFY(!w.startRun());
+        QVERIFY(w.eventLogLines().join("\n").contains("emergency stop latched with no run"));
+        QVERIFY(w.findChild<QAction*>("actionRearm")->isEnabled());
+        w.findChild<QAction*>("actionRearm")->trigger();
+        QVERIFY(!w.bridge()->interlockTripped());
+        QVERIFY(w.findChild<QAction*>("actionStart")->isEnabled());
     }
 
     void pauseStepStopReset() {
@@ -260,7 +286,8 @@ private slots:
         QVERIFY(w.startRun());
         QTRY_VERIFY(w.bridge()->status().ticksDone > 20);
         w.findChild<QAction*>("actionPause")->trigger();
-        QTRY_COMPARE(state(w), LiveState::Paused);
+        QCOMPARE(state(w), RunState::Paused);  // at once; the loop stops at its next tick boundary
+        QTRY_COMPARE(w.bridge()->status().state, experiment::LiveState::Paused);
         QTRY_VERIFY(w.findChild<QAction*>("actionStep")->isEnabled());
         w.bridge()->drain();
         // Everything the loop produced up to the pause is in the store.
@@ -274,10 +301,10 @@ private slots:
         QTRY_COMPARE(w.store().totalSamples(), 3 * (ticks + 1));
         QCOMPARE(w.findChild<QAction*>("actionStart")->text(), QString("&Resume"));
         w.findChild<QAction*>("actionStart")->trigger();
-        QTRY_COMPARE(state(w), LiveState::Running);
+        QTRY_COMPARE(state(w), RunState::Running);
         QTRY_VERIFY(w.bridge()->status().ticksDone > ticks + 10);
         w.findChild<QAction*>("actionStop")->trigger();
-        QTRY_COMPARE(state(w), LiveState::Stopped);
+        QTRY_COMPARE(state(w), RunState::FinishedIncomplete);
         QTRY_VERIFY(!w.bridge()->isActive());
         QVERIFY(w.findChild<QAction*>("actionStart")->isEnabled());
         QVERIFY(w.store().totalSamples() > 0);

@@ -32,7 +32,7 @@
 #include "WindowFixture.h"
 
 using namespace ehss;
-using experiment::LiveState;
+using session::RunState;
 using ui::MainWindow;
 
 namespace {
@@ -174,7 +174,7 @@ private slots:
         QCOMPARE(estop->mapTo(&w, QPoint(0, 0)).x(), x);
         // Trip: the state names the cause; elided or not, the full text is in the tooltip.
         w.findChild<QAction*>("actionStart")->trigger();  // resume: the supervisor trips at a tick
-        QTRY_COMPARE(w.bridge()->state(), LiveState::Running);
+        QTRY_COMPARE(w.bridge()->runState(), RunState::Running);
         w.findChild<QAction*>("actionEmergencyStop")->trigger();
         QTRY_VERIFY(w.bridge()->interlockTripped());
         auto* state = w.findChild<ui::ElidedLabel*>("statusState");
@@ -187,6 +187,8 @@ private slots:
         QVERIFY(state->width() >= 140);
         w.stopRun();
         QTRY_VERIFY(!w.bridge()->isActive());
+        w.findChild<QAction*>("actionRearm")->trigger();  // the trip outlives its run until acknowledged
+        QVERIFY(!w.bridge()->interlockTripped());
     }
 
     // Item 15: restore one default from the row's and the table's context menu, all from the
@@ -236,16 +238,16 @@ private slots:
         QVERIFY(w.startRun());
         QTRY_VERIFY(w.bridge()->status().ticksDone > 20);
         w.pauseRun();
-        QTRY_COMPARE(w.bridge()->state(), LiveState::Paused);
+        QTRY_COMPARE(w.bridge()->runState(), RunState::Paused);
         QVERIFY(w.startRun());
-        QTRY_COMPARE(w.bridge()->state(), LiveState::Running);
+        QTRY_COMPARE(w.bridge()->runState(), RunState::Running);
         w.logEvent("trip", "following error 12 mm", 1.5);
         w.stopRun();
         QTRY_VERIFY(!w.bridge()->isActive());
         const QString log = w.eventLogLines().join("\n");
         for (const char* kind : {"start:", "pause:", "resume:", "stop:"}) QVERIFY2(log.contains(kind), kind);
-        QVERIFY(log.contains(QRegularExpression("\\d\\d:\\d\\d:\\d\\d\\.\\d{3} · t 1\\.500 s · trip: following error")));
-        QVERIFY(log.contains(QRegularExpression("· t \\d+\\.\\d{3} s · pause: paused")));
+        QVERIFY(log.contains(QRegularExpression("\\d\\d:\\d\\d:\\d\\d\\.\\d{3} · t = 1\\.500 s · trip: following error")));
+        QVERIFY(log.contains(QRegularExpression("· t = \\d+\\.\\d{3} s · pause: paused")));
         const auto& ev = w.shownRun()->events;
         QVERIFY(std::any_of(ev.begin(), ev.end(), [](const session::RunEvent& e) { return e.kind == "trip"; }));
         auto* list = w.findChild<QListWidget*>("eventLog");
