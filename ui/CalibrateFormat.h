@@ -8,6 +8,7 @@
 #include <cmath>
 #include <optional>
 
+#include "ParameterText.h"  // displayUnit, displayValue
 #include "calibrate/Calibration.h"
 #include "model/Parameters.h"
 
@@ -17,14 +18,6 @@ inline const QColor kRefusedBackground{0xf8, 0xd7, 0xda};
 
 // Columns of the parameters-to-fit table.
 enum ParameterColumn { kColFit, kColKey, kColUnit, kColNominal, kColLo, kColHi, kColCount };
-
-inline QString displayUnit(const model::ParameterSpec& spec) {
-    return spec.displayUnit == "1" ? QString() : QString::fromStdString(spec.displayUnit);
-}
-
-inline QString displayValue(const model::ParameterSpec& spec, double si) {
-    return QString::number(si * spec.displayScale, 'g', 6);
-}
 
 inline std::optional<double> parseDisplay(const model::ParameterSpec& spec, const QString& text) {
     bool ok = false;

@@ -87,6 +87,8 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     connect(runsPanel_, &RunsPanel::overlayRequested, this, &MainWindow::overlayRun);
     connect(runsPanel_, &RunsPanel::overlayCleared, this, [this] { overlayRun(0); });
     connect(tuning_, &TuningPanel::parameterEdited, this, &MainWindow::onParameterEdited);
+    connect(tuning_, &TuningPanel::parameterEdited, this, &MainWindow::showSetupState);  // after the edit
+    connect(setup_, &SetupPanel::restoreRequested, this, &MainWindow::restoreOfferedValues);
     connect(setup_, &SetupPanel::experimentChanged, this, &MainWindow::onExperimentChanged);
     connect(setup_, &SetupPanel::controllerChanged, this, &MainWindow::onControllerChanged);
     connect(setup_, &SetupPanel::speedChanged, this, [this](double s) { setSpeed(s); });
@@ -99,6 +101,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
         }
         tuning_->setParameters(params_);
         tuning_->setDefaults(experimentDefaults());
+        showSetupState();
         statusBar()->showMessage(tr("plant profile: %1").arg(QString::fromStdString(setup_->profile())), 5000);
     });
     connect(explorer_, &AlphaExplorer::loadRequested, this, [this](double a, bool ov) { loadSweepRun(a, ov); });
@@ -519,8 +522,15 @@ void MainWindow::updateStatus() {
     if (tripped) state = tr("TRIPPED: %1").arg(bridge_->interlockCause());
     stateLabel_->setStyleSheet(tripped ? QStringLiteral("color: #c0392b; font-weight: bold;") : QString());
     stateLabel_->setFullText(tr("state: %1").arg(state));
-    const double dur = bridge_->hasRun() ? st.duration_s : experiment_.duration_s;
-    timeLabel_->setText(tr("t = %1 / %2 s").arg(st.experimentTime_s, 0, 'f', 2).arg(dur, 0, 'f', 1));
+    double t = st.experimentTime_s;
+    double dur = bridge_->hasRun() ? st.duration_s : experiment_.duration_s;
+    if (shown && !bridge_->isActive()) {
+        // A run ended or under review: its own clock and duration, not the bridge's last run's
+        // nor the experiment chosen since.
+        t = shown->store.endTime_s();
+        dur = shown->experiment.duration_s;
+    }
+    timeLabel_->setText(tr("t = %1 / %2 s").arg(t, 0, 'f', 2).arg(dur, 0, 'f', 1));
     rtfLabel_->setText(tr("RTF %1x").arg(st.realTimeFactor, 0, 'f', 2));
     QString loop = tr("ticks %1 · skipped %2 · slips %3 · overruns %4")
                        .arg(st.ticksDone).arg(st.ticksSkipped).arg(st.clockSlips).arg(st.overruns);

@@ -219,6 +219,15 @@ private:
     // Setup internals (MainWindowSetup.cpp).
     model::ParameterSet experimentDefaults() const;
     QStringList differingFromDefaults() const;
+    // ownParameters: the experiment's own parameters replace the setup's (what the setup left
+    // had changed is offered in the setup dock, never applied).
+    bool applySetup(const session::Setup& s, const QString& source, bool ownParameters);
+    // The setup dock after the parameters changed: the profile and description in force, the
+    // differences from the experiment's defaults.
+    void showSetupState();
+    void restoreOfferedValues();  // the setup dock's offer, accepted: each value an edit
+    bool applyParameterValues(const std::vector<std::pair<std::string, double>>& values, const QString& source,
+                              const QString& kind);
     void rememberBackend(const QString& url);
     void rebuildBackendBox();
     void onBackendChanged();
@@ -318,6 +327,7 @@ private:
     bool discardOnClose_ = false;
     QString lastError_;
     QString currentSetupPath_;
+    QString setupOrigin_;  // where the setup's parameters came from: "the last session", a file name, or empty
 };
 
 }  // namespace ehss::ui

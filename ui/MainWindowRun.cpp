@@ -415,7 +415,7 @@ void MainWindow::displayRun(session::RunRecord* run) {
     charts_->setStore(run ? &run->store : &idleStore_);
     charts_->setTripIntervals(run ? run->trips : std::vector<std::pair<double, double>>{});
     charts_->setTwin(run && run->twin);
-    charts_->setOverlay(overlay ? &overlay->store : nullptr, overlay ? QString::fromStdString(overlay->label) : QString());
+    charts_->setOverlay(overlay ? &overlay->store : nullptr, overlay ? overlayLabel(*overlay, run) : QString());
     energy_->clear();
     if (run) {
         // The run's own experiment and its paper figures, never the one chosen since.
@@ -479,7 +479,7 @@ bool MainWindow::overlayRun(int runId) {
     const session::RunRecord* r = runs_.find(runId);
     if (runId != 0 && !r) return false;
     overlayId_ = runId;
-    charts_->setOverlay(r ? &r->store : nullptr, r ? QString::fromStdString(r->label) : QString());
+    charts_->setOverlay(r ? &r->store : nullptr, r ? overlayLabel(*r, shownRun()) : QString());
     redrawNow();
     refreshRuns();
     return true;

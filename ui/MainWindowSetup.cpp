@@ -15,8 +15,10 @@
 #include "EnergyPanel.h"
 #include "LoopBridge.h"
 #include "MainWindow.h"
+#include "ParameterText.h"
 #include "SetupPanel.h"
 #include "TuningPanel.h"
+#include "model/PlantProfile.h"
 
 namespace ehss::ui {
 
@@ -68,8 +70,9 @@ bool MainWindow::selectExperiment(const QString& nameOrPath) {
     }
     session::Setup next = currentSetup();
     next.experiment = spec;
-    next.params = params_;
-    return applySetup(next, nameOrPath);
+    // Named (command line, File > Open experiment): its own parameters, even if it is the one
+    // the last session left; what that session changed is offered.
+    return applySetup(next, nameOrPath, true);
 }
 
 bool MainWindow::selectController(const QString& name) {
@@ -94,6 +97,11 @@ session::Setup MainWindow::currentSetup() const {
 }
 
 bool MainWindow::applySetup(const session::Setup& s, const QString& source) {
+    // A newly chosen experiment brings its own parameters; a loaded setup's are the setup's.
+    return applySetup(s, source, experimentSpec_ != s.experiment && source != "setup-file");
+}
+
+bool MainWindow::applySetup(const session::Setup& s, const QString& source, bool ownParameters) {
     experiment::Experiment e;
     control::ControllerKind kind;
     try {
@@ -106,13 +114,17 @@ bool MainWindow::applySetup(const session::Setup& s, const QString& source) {
         showError(tr("Setup not applied"), QString::fromStdString(ex.what()));
         return false;
     }
-    const bool newExperiment = experimentSpec_ != s.experiment;
     const bool firstSetup = experimentSpec_.is_null();
+    // What the setup being left changed from its experiment's defaults: offered, never carried.
+    std::vector<std::pair<std::string, double>> changedBefore;
+    if (!firstSetup) {
+        for (const auto& key : differingKeys(params_, experimentDefaults())) changedBefore.emplace_back(key, params_.get(key));
+    }
+    const QString origin = setupOrigin_.isEmpty() ? QString::fromStdString(experiment_.id)
+                                                  : tr("%1 (%2)").arg(QString::fromStdString(experiment_.id), setupOrigin_);
     experimentSpec_ = s.experiment;
     experiment_ = e;
-    // A newly chosen experiment brings its own settings (alpha, p_fix); a loaded setup's
-    // parameters already hold them.
-    params_ = newExperiment && source != "setup-file" ? e.applyTo(s.params) : s.params;
+    params_ = ownParameters ? e.applyTo(model::ParameterSet{}) : s.params;
     controller_ = kind;
     speed_ = s.speed;
     backendUrl_ = QString::fromStdString(s.backend);
@@ -121,10 +133,17 @@ bool MainWindow::applySetup(const session::Setup& s, const QString& source) {
     setup_->apply(s);
     onBackendChanged();
     setup_->setTwin(s.twin);  // the setup's own choice, not the backend's default
-    setup_->setDescription(QString::fromStdString(e.title) + tr(" — %1 s").arg(e.duration_s, 0, 'g', 4));
     tuning_->setParameters(params_);
     tuning_->setDefaults(experimentDefaults());
     tuning_->setController(kind);
+    if (source == "setup-file") setup_->clearOffer();  // the file's values are the setup now
+    if (ownParameters && !firstSetup) {
+        setupOrigin_.clear();
+        // An offer still open stays open (against the new defaults) unless this one replaces it.
+        if (!changedBefore.empty()) setup_->offerRestore(origin, changedBefore, params_);
+        else setup_->offerRestore(setup_->offerOrigin(), setup_->offeredValues(), params_);
+    }
+    showSetupState();
     if (!shownRun()) {
         // Nothing shown: the energy panel shows the chosen experiment's paper figures. A shown
         // run keeps its own experiment's (displayRun), never mixed with the new one's.
@@ -133,12 +152,18 @@ bool MainWindow::applySetup(const session::Setup& s, const QString& source) {
         idleStore_.setLanes(lanes);
         displayRun(nullptr);
     }
-    if (newExperiment && !firstSetup && source != "setup-file") {
-        const QStringList carried = differingFromDefaults();
-        const QString text = carried.isEmpty()
-                                 ? tr("experiment %1: every parameter at its defaults").arg(QString::fromStdString(e.id))
-                                 : tr("experiment %1: carried over (differ from its defaults): %2")
-                                       .arg(QString::fromStdString(e.id), carried.join(", "));
+    if (ownParameters && !firstSetup) {
+        QStringList offered;
+        for (const auto& [key, value] : setup_->offeredValues()) {
+            offered << QString::fromStdString(key) + ' ' +
+                           displayValueWithUnit(model::ParameterRegistry::instance().spec(key), value);
+        }
+        const QString id = QString::fromStdString(e.id);
+        const QString text =
+            offered.isEmpty()
+                ? tr("experiment %1: its own parameters").arg(id)
+                : tr("experiment %1: its own parameters; not applied, offered in the setup: %2 from %3")
+                      .arg(id, offered.join(", "), setup_->offerOrigin());
         logEvent(QStringLiteral("setup"), text);
         statusBar()->showMessage(text, 10000);
     }
@@ -147,14 +172,25 @@ bool MainWindow::applySetup(const session::Setup& s, const QString& source) {
     return true;
 }
 
-model::ParameterSet MainWindow::experimentDefaults() const {
-    model::ParameterSet d;
-    try {
-        applyPlantProfile(d, setup_->profile());
-    } catch (const std::exception&) {
-        // an unknown profile was refused where it was chosen: the reference plant
+void MainWindow::showSetupState() {
+    const model::ParameterSet d = experimentDefaults();
+    setup_->showProfile(model::describeProfile(params_));
+    setup_->showDifferences(QString::fromStdString(experiment_.id), params_, d);
+    setup_->setDescription(experimentDescription(experiment_, params_));
+}
+
+void MainWindow::restoreOfferedValues() {
+    const auto values = setup_->offeredValues();
+    if (values.empty()) return;
+    if (applyParameterValues(values, tr("values of %1").arg(setup_->offerOrigin()), QStringLiteral("setup"))) {
+        setup_->clearOffer();
     }
-    return experiment_.applyTo(d);
+}
+
+model::ParameterSet MainWindow::experimentDefaults() const {
+    // The experiment's own parameters: its overrides (alpha, p_fix, a plant profile's factors)
+    // on the registry's defaults. A profile chosen in the setup is a difference from them.
+    return experiment_.applyTo(model::ParameterSet{});
 }
 
 QStringList MainWindow::differingFromDefaults() const {
@@ -271,6 +307,11 @@ bool MainWindow::loadParameterFile(const QString& path) {
 
 bool MainWindow::applyFittedParameters(const std::vector<std::pair<std::string, double>>& values,
                                        const QString& source) {
+    return applyParameterValues(values, source, QStringLiteral("calibrate"));
+}
+
+bool MainWindow::applyParameterValues(const std::vector<std::pair<std::string, double>>& values, const QString& source,
+                                      const QString& kind) {
     const auto& registry = model::ParameterRegistry::instance();
     model::ParameterSet next = params_;
     try {
@@ -308,8 +349,9 @@ bool MainWindow::applyFittedParameters(const std::vector<std::pair<std::string, 
     }
     const QString text = changes.isEmpty() ? tr("%1: every value already as fitted").arg(source)
                                            : tr("%1 applied: %2").arg(source, changes.join(QStringLiteral("; ")));
-    logEvent(QStringLiteral("calibrate"), text);
+    logEvent(kind, text);
     statusBar()->showMessage(text, 10000);
+    showSetupState();
     return true;
 }
 
@@ -322,6 +364,7 @@ bool MainWindow::loadSetupFile(const QString& path) {
         return false;  // the current setup stays untouched
     }
     if (!applySetup(s, "setup-file")) return false;
+    setupOrigin_ = QFileInfo(path).fileName();
     currentSetupPath_ = path;
     addRecent(path);
     statusBar()->showMessage(tr("loaded %1").arg(path), 5000);
@@ -397,6 +440,7 @@ void MainWindow::restoreSettings() {
     s.backend = "sim";
     if (lastBackend != "sim") s.twin = false;  // the simulation's default, like the backend
     if (!applySetup(s, "setup-file")) return;
+    setupOrigin_ = tr("the last session");
     QStringList notes;
     if (lastBackend != "sim") {
         rememberBackend(lastBackend);

@@ -6,10 +6,13 @@
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 #include "Channels.h"
+#include "ParameterText.h"
 #include "experiment/RunReport.h"
+#include "model/PlantProfile.h"
 
 namespace ehss::ui {
 
@@ -17,13 +20,57 @@ namespace {
 QString num(double v, double scale, int decimals) {
     return std::isfinite(v) ? QString::number(v * scale, 'f', decimals) : QStringLiteral("–");
 }
+const char* const kProfileColumn = "profile";
+
+// The plant a run ran on: its parameters' profile, or the rig's own.
+QString runProfile(const session::RunRecord& run) {
+    return run.hardware() ? RunsPanel::tr("rig") : QString::fromStdString(model::describeProfile(run.params));
+}
+
+QString cellText(const session::RunRecord& run, const std::string& key) {
+    if (key == kProfileColumn) return runProfile(run);
+    const auto& spec = model::ParameterRegistry::instance().spec(key);
+    return spec.choices.empty() ? displayValue(spec, run.params.get(key)) : displayValueWithUnit(spec, run.params.get(key));
+}
 }  // namespace
+
+QString overlayLabel(const session::RunRecord& overlay, const session::RunRecord* shown) {
+    const QString run = RunsPanel::tr("run %1").arg(overlay.id);
+    if (!shown) return parameterText("vspc.alpha", overlay.params.get("vspc.alpha")) + QStringLiteral(" · ") + run;
+    QStringList parts;
+    if (overlay.experiment.id != shown->experiment.id) {
+        parts << RunsPanel::tr("other experiment %1").arg(QString::fromStdString(overlay.experiment.id));
+    }
+    if (overlay.controller != shown->controller) parts << QString::fromStdString(overlay.controller);
+    if (overlay.backend != shown->backend) parts << QString::fromStdString(overlay.backend);
+    QStringList values;
+    std::vector<std::string> keys = differingKeys(overlay.params, shown->params);
+    // alpha first: what the study varies.
+    std::stable_partition(keys.begin(), keys.end(), [](const std::string& k) { return k == "vspc.alpha"; });
+    bool profileNamed = false;
+    for (const auto& key : keys) {
+        if (model::isProfileKey(key)) {
+            if (!profileNamed) values << RunsPanel::tr("profile %1").arg(runProfile(overlay));
+            profileNamed = true;
+        } else {
+            values << parameterText(key, overlay.params.get(key));
+        }
+    }
+    if (values.size() > 3) {
+        const auto more = values.size() - 3;
+        values = values.mid(0, 3);
+        values << RunsPanel::tr("+%1 more").arg(more);
+    }
+    parts += values;
+    if (parts.isEmpty()) parts << RunsPanel::tr("same parameters");
+    return parts.join(QStringLiteral(", ")) + QStringLiteral(" · ") + run;
+}
 
 RunsPanel::RunsPanel(QWidget* parent) : QWidget(parent) {
     setObjectName("runsPanel");
     table_ = new QTableWidget(0, kColumnCount);
     table_->setObjectName("runsTable");
-    table_->setHorizontalHeaderLabels({tr("Run"), tr("Experiment"), tr("Controller"), tr("Backend"), tr("Supply"),
+    table_->setHorizontalHeaderLabels({tr("Run"), tr("Experiment"), tr("Controller"), tr("Backend"), tr("alpha"), tr("Supply"),
                                        tr("Energy [kJ]"), tr("Saved vs fixed"), tr("max |e| [mm]"),
                                        tr("mean |e| [mm]"), tr("rms e [mm]"), tr("max margin [bar]"),
                                        tr("peak flow [L/min]")});
@@ -86,6 +133,14 @@ void RunsPanel::selectRun(int id) {
     }
 }
 
+int RunsPanel::parameterColumn(const std::string& key) const {
+    if (key == "vspc.alpha") return kAlpha;
+    for (std::size_t i = 0; i < differing_.size(); ++i) {
+        if (differing_[i] == key) return kColumnCount + static_cast<int>(i);
+    }
+    return -1;
+}
+
 void RunsPanel::updateButtons() {
     const bool any = selectedRun() != 0;
     show_->setEnabled(any);
@@ -95,17 +150,58 @@ void RunsPanel::updateButtons() {
 void RunsPanel::setRuns(const session::RunHistory& runs, int shownId, int overlayId) {
     const int selected = selectedRun();
     table_->setRowCount(0);
-    auto addRow = [this](const session::RunRecord& run, const QString& supply, const QStringList& values, bool estimate,
-                         const QString& mark) {
+    // A column for every parameter that differs between the runs listed (the profile's
+    // factors as one), shown right after alpha.
+    differing_.clear();
+    if (runs.size() > 1) {
+        const session::RunRecord& first = runs.at(0);
+        auto differs = [&](auto value) {
+            for (std::size_t i = 1; i < runs.size(); ++i) {
+                if (value(runs.at(i)) != value(first)) return true;
+            }
+            return false;
+        };
+        if (differs([](const session::RunRecord& r) { return runProfile(r); })) differing_.emplace_back(kProfileColumn);
+        for (const auto& spec : model::ParameterRegistry::instance().specs()) {
+            if (spec.key == "vspc.alpha" || model::isProfileKey(spec.key)) continue;
+            if (differs([&](const session::RunRecord& r) { return r.params.get(spec.key); })) differing_.push_back(spec.key);
+        }
+    }
+    const int columns = kColumnCount + static_cast<int>(differing_.size());
+    QHeaderView* header = table_->horizontalHeader();
+    table_->setColumnCount(kColumnCount);  // the previous differing columns go, the fixed ones keep their order
+    table_->setColumnCount(columns);
+    for (int c = kColumnCount; c < columns; ++c) {
+        const std::string& key = differing_[static_cast<std::size_t>(c - kColumnCount)];
+        QString title = key == kProfileColumn ? tr("Profile") : parameterLabel(key);
+        QString tip = key == kProfileColumn ? tr("Plant profile the run's parameters describe (rig: the rig's own plant)")
+                                            : QString::fromStdString(key + ": " +
+                                                                     model::ParameterRegistry::instance().spec(key).description);
+        if (key != kProfileColumn) {
+            const QString unit = displayUnit(model::ParameterRegistry::instance().spec(key));
+            if (!unit.isEmpty()) title += QStringLiteral(" [%1]").arg(unit);
+        }
+        auto* h = new QTableWidgetItem(title);
+        h->setToolTip(tip + tr("\n(differs between the listed runs)"));
+        table_->setHorizontalHeaderItem(c, h);
+        header->moveSection(header->visualIndex(c), header->visualIndex(kAlpha) + 1 + (c - kColumnCount));
+    }
+    auto addRow = [this, columns](const session::RunRecord& run, const QString& supply, const QStringList& values,
+                                  bool estimate, const QString& mark) {
         const int row = table_->rowCount();
         table_->insertRow(row);
         QStringList cells = {QString::fromStdString(run.label) + mark, QString::fromStdString(run.experiment.id),
-                             QString::fromStdString(run.controller), QString::fromStdString(run.backend), supply};
+                             QString::fromStdString(run.controller), QString::fromStdString(run.backend),
+                             cellText(run, "vspc.alpha"), supply};
         cells += values;
-        for (int c = 0; c < kColumnCount; ++c) {
+        for (const auto& key : differing_) {
+            while (cells.size() < kColumnCount) cells << QString();
+            cells << cellText(run, key);
+        }
+        for (int c = 0; c < columns; ++c) {
             auto* it = new QTableWidgetItem(cells.value(c));
             it->setData(Qt::UserRole, run.id);
-            if (c >= kEnergy) it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            if (c >= kEnergy || c == kAlpha) it->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
             if (estimate) {
                 QFont f = it->font();
                 f.setItalic(true);

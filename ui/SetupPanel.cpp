@@ -2,17 +2,26 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QRegularExpression>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStackedWidget>
+#include <QStandardItemModel>
+#include <QTreeWidget>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "Channels.h"
+#include "ParameterText.h"
 #include "experiment/Experiment.h"
 #include "model/PlantProfile.h"
 
@@ -29,6 +38,26 @@ std::vector<std::string> availableProfiles() {
 
 void applyPlantProfile(model::ParameterSet& params, const std::string& profile) {
     model::applyProfile(params, model::parsePlantProfile(profile));
+}
+
+QString experimentDescription(const experiment::Experiment& e, const model::ParameterSet& inForce) {
+    const double alpha = inForce.get("vspc.alpha");
+    QString title = QString::fromStdString(e.title);
+    // A title quoting an alpha ("alpha 0.86 (paper Figs 4-7)") quotes the one in force.
+    static const QRegularExpression quoted(QStringLiteral("\\balpha (\\d+(?:\\.\\d+)?)"));
+    const QRegularExpressionMatch m = quoted.match(title);
+    if (m.hasMatch() && std::abs(m.captured(1).toDouble() - alpha) > 1e-12) {
+        title.replace(m.capturedStart(1), m.capturedLength(1), QString::number(alpha, 'g', 4));
+    }
+    QStringList facts{QCoreApplication::translate("ehss::ui::SetupPanel", "%1 s").arg(e.duration_s, 0, 'g', 4)};
+    if (!m.hasMatch()) facts << parameterText("vspc.alpha", alpha);
+    facts << parameterText("supply.p_fix", inForce.get("supply.p_fix"));
+    const std::string plant = model::describeProfile(inForce);
+    const std::string own = model::describeProfile(e.applyTo(model::ParameterSet{}));
+    facts << (plant == own ? QCoreApplication::translate("ehss::ui::SetupPanel", "plant %1").arg(QString::fromStdString(plant))
+                           : QCoreApplication::translate("ehss::ui::SetupPanel", "plant %1 (the experiment's: %2)")
+                                 .arg(QString::fromStdString(plant), QString::fromStdString(own)));
+    return title.isEmpty() ? facts.join(QStringLiteral(" · ")) : title + '\n' + facts.join(QStringLiteral(" · "));
 }
 
 SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
@@ -178,10 +207,86 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("Twin"), twinBox_);
     form->addRow(tr("Profile"), profileBox_);
     form->addRow(tr("Speed"), speedBox_);
+    // What differs from the experiment's defaults: a marker always in view, the list under the form.
+    marker_ = new QLabel;
+    marker_->setObjectName("setupDifferencesMarker");
+    marker_->setWordWrap(true);
+    marker_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // wraps, never widens
+    marker_->setTextFormat(Qt::RichText);
+    differencesTitle_ = new QLabel;
+    differencesTitle_->setObjectName("setupDifferencesTitle");
+    differencesTitle_->setWordWrap(true);
+    differencesTitle_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    differencesTitle_->setStyleSheet("font-weight: bold;");
+    differences_ = new QTreeWidget;
+    differences_->setObjectName("setupDifferences");
+    differences_->setColumnCount(4);
+    differences_->setHeaderLabels({tr("Parameter"), tr("Value"), tr("Default"), tr("Unit")});
+    differences_->setRootIsDecorated(false);
+    differences_->setUniformRowHeights(true);
+    differences_->setSelectionMode(QAbstractItemView::NoSelection);
+    differences_->setFocusPolicy(Qt::NoFocus);
+    differences_->setTextElideMode(Qt::ElideMiddle);
+    differences_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);  // as tall as its rows
+    differences_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    differences_->header()->setStretchLastSection(false);
+    differences_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    for (int c = 1; c < 4; ++c) differences_->header()->setSectionResizeMode(c, QHeaderView::ResizeToContents);
+    differences_->setMinimumWidth(120);
+    connect(marker_, &QLabel::linkActivated, this, [this] { scroll_->ensureWidgetVisible(differences_); });
+
+    // The values changed before a new experiment started from its own: offered, never applied.
+    offer_ = new QFrame;
+    offer_->setObjectName("restoreOffer");
+    offer_->setFrameShape(QFrame::StyledPanel);
+    offer_->setStyleSheet("QFrame#restoreOffer { background: #fef5e7; border: 1px solid #f0b27a; }");
+    offerText_ = new QLabel;
+    offerText_->setObjectName("restoreOfferText");
+    offerText_->setWordWrap(true);
+    offerText_->setTextFormat(Qt::RichText);
+    offerText_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    offerRestore_ = new QPushButton(tr("Restore"));
+    offerRestore_->setObjectName("restoreOfferRestore");
+    offerRestore_->setToolTip(tr("Set these values again (each an edit in the event log)"));
+    auto* dismiss = new QPushButton(tr("Dismiss"));
+    dismiss->setObjectName("restoreOfferDismiss");
+    dismiss->setToolTip(tr("Keep the experiment's own parameters"));
+    connect(offerRestore_, &QPushButton::clicked, this, &SetupPanel::restoreRequested);
+    connect(dismiss, &QPushButton::clicked, this, &SetupPanel::clearOffer);
+    auto* ov = new QVBoxLayout(offer_);
+    ov->setContentsMargins(6, 4, 6, 4);
+    ov->addWidget(offerText_);
+    auto* ob = new QHBoxLayout;
+    ob->addWidget(offerRestore_);
+    ob->addWidget(dismiss);
+    ob->addStretch(1);
+    ov->addLayout(ob);
+    offer_->hide();
+
+    // The form scrolls when the dock is short (1024x700); the offer and the marker stay in view.
+    auto* inner = new QWidget;
+    auto* iv = new QVBoxLayout(inner);
+    iv->setContentsMargins(0, 0, 0, 6);  // the scroll bar's room is the right margin (1024 px windows)
+    iv->addLayout(form);
+    iv->addWidget(differencesTitle_);
+    iv->addWidget(differences_);
+    iv->addStretch(1);
+    scroll_ = new QScrollArea;
+    scroll_->setObjectName("setupScroll");
+    scroll_->setWidget(inner);
+    scroll_->setWidgetResizable(true);
+    scroll_->setFrameShape(QFrame::NoFrame);
+    scroll_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll_->setMinimumWidth(inner->minimumSizeHint().width() + scroll_->verticalScrollBar()->sizeHint().width());
     auto* v = new QVBoxLayout(this);
-    v->setContentsMargins(6, 6, 6, 6);
-    v->addLayout(form);
-    v->addStretch(1);
+    v->setContentsMargins(4, 6, 0, 0);
+    v->setSpacing(4);
+    auto* top = new QVBoxLayout;
+    top->setContentsMargins(2, 0, 6, 0);
+    top->addWidget(offer_);
+    top->addWidget(marker_);
+    v->addLayout(top);
+    v->addWidget(scroll_, 1);
 
     connect(experimentBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
         custom_->setCurrentIndex(experimentBox_->itemData(i).toInt());
@@ -228,6 +333,105 @@ void SetupPanel::setTwin(bool on) {
 }
 
 void SetupPanel::setDescription(const QString& text) { description_->setText(text); }
+
+QString SetupPanel::description() const { return description_->text(); }
+
+void SetupPanel::showProfile(const std::string& inForce) {
+    filling_ = true;
+    const QString custom = QString::fromStdString(inForce);
+    int i = profileBox_->findText(custom);
+    // A profile no named one matches ("custom") is shown, never offered as a choice.
+    for (int k = profileBox_->count(); k-- > 0;) {
+        if (k != i && profileBox_->itemData(k).toString() == QLatin1String("in-force")) profileBox_->removeItem(k);
+    }
+    i = profileBox_->findText(custom);
+    if (i < 0) {
+        profileBox_->addItem(custom, QStringLiteral("in-force"));
+        i = profileBox_->count() - 1;
+        if (auto* m = qobject_cast<QStandardItemModel*>(profileBox_->model())) m->item(i)->setEnabled(false);
+    }
+    profileBox_->setCurrentIndex(i);
+    profileBox_->setToolTip(
+        profileBox_->itemData(i).toString() == QLatin1String("in-force")
+            ? tr("The parameters' plant factors (profile.*, sensor.*, load.profile) match no named profile; "
+                 "the setup's difference list names them. Choose a profile to set its factors.")
+            : tr("The plant profile the parameters describe (MODEL.md section 7); choosing one sets its factors."));
+    filling_ = false;
+}
+
+void SetupPanel::showDifferences(const QString& experimentId, const model::ParameterSet& inForce,
+                                 const model::ParameterSet& defaults) {
+    const auto& reg = model::ParameterRegistry::instance();
+    differing_ = ui::differingKeys(inForce, defaults);
+    differences_->clear();
+    QStringList labels;
+    for (const auto& key : differing_) {
+        const auto& spec = reg.spec(key);
+        auto* it = new QTreeWidgetItem(differences_, {parameterLabel(key), displayValueWithUnit(spec, inForce.get(key)),
+                                                      displayValueWithUnit(spec, defaults.get(key)), displayUnit(spec)});
+        // The unit is in its own column: the value cells without it (a switch keeps its name).
+        if (spec.choices.empty()) {
+            it->setText(1, displayValue(spec, inForce.get(key)));
+            it->setText(2, displayValue(spec, defaults.get(key)));
+        }
+        it->setTextAlignment(1, Qt::AlignRight | Qt::AlignVCenter);
+        it->setTextAlignment(2, Qt::AlignRight | Qt::AlignVCenter);
+        it->setToolTip(0, QString::fromStdString(key + ": " + spec.description));
+        labels << parameterLabel(key);
+    }
+    const int n = static_cast<int>(differing_.size());
+    if (n == 0) {
+        marker_->setText(tr("<span style='color:#7f8c8d;'>✓ %1's own parameters</span>").arg(experimentId.toHtmlEscaped()));
+        marker_->setToolTip(tr("Every parameter has the experiment's default"));
+    } else {
+        QStringList shown = labels.mid(0, 4);
+        if (n > 4) shown << tr("+%1 more").arg(n - 4);
+        const QString count = n == 1 ? tr("1 parameter differs") : tr("%1 parameters differ").arg(n);
+        marker_->setText(tr("<span style='color:#d35400;'>●</span> <b>%1</b> from %2's defaults: %3 (<a href='list'>list</a>)")
+                             .arg(count, experimentId.toHtmlEscaped(), shown.join(QStringLiteral(", ")).toHtmlEscaped()));
+        marker_->setToolTip(labels.join(QStringLiteral(", ")));
+    }
+    differencesTitle_->setText(tr("Differs from %1's defaults").arg(experimentId));
+    differencesTitle_->setVisible(n > 0);
+    differences_->setVisible(n > 0);
+    if (n > 0) {
+        const int row = differences_->sizeHintForRow(0);
+        differences_->setFixedHeight(differences_->header()->sizeHint().height() + n * row + 2 * differences_->frameWidth());
+    }
+}
+
+void SetupPanel::offerRestore(const QString& origin, const std::vector<std::pair<std::string, double>>& values,
+                              const model::ParameterSet& defaults) {
+    const auto& reg = model::ParameterRegistry::instance();
+    offered_.clear();
+    QStringList lines;
+    for (const auto& [key, value] : values) {
+        if (value == defaults.get(key)) continue;  // the new experiment has it already
+        offered_.emplace_back(key, value);
+        const auto& spec = reg.spec(key);
+        lines << tr("%1 %2 (now %3)")
+                     .arg(parameterLabel(key), displayValueWithUnit(spec, value), displayValueWithUnit(spec, defaults.get(key)))
+                     .toHtmlEscaped();
+    }
+    offerOrigin_ = offered_.empty() ? QString() : origin;
+    if (offered_.empty()) {
+        offer_->hide();
+        return;
+    }
+    const int n = static_cast<int>(offered_.size());
+    const QString question = n == 1 ? tr("Restore the value changed on %1?").arg(origin)
+                                    : tr("Restore the %1 values changed on %2?").arg(n).arg(origin);
+    offerText_->setText("<b>" + question.toHtmlEscaped() + "</b><br>" + lines.join(QStringLiteral("<br>")));
+    offer_->setToolTip(tr("The experiment started from its own parameters; these values from before are not applied "
+                          "unless restored."));
+    offer_->show();
+}
+
+void SetupPanel::clearOffer() {
+    offered_.clear();
+    offerOrigin_.clear();
+    offer_->hide();
+}
 
 nlohmann::json SetupPanel::experimentSpec() const {
     const int kind = experimentBox_->currentData().toInt();
@@ -352,6 +556,7 @@ void SetupPanel::setRunning(bool running) {
     controllerBox_->setEnabled(!running);
     for (int s = 0; s < 3; ++s) supplyBoxes_[s]->setEnabled(!running && !(hardware_ && s != 2));
     profileBox_->setEnabled(!running);
+    offerRestore_->setEnabled(!running);  // structural values among them: restored between runs
     twinBox_->setEnabled(!running);  // the twin is built when a run starts
 }
 

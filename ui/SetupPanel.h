@@ -1,14 +1,22 @@
 #pragma once
 // Experiment setup: built-in experiments, a custom ramp, a step list, a CSV reference; the
-// controller, the supplies to compare, the plant profile and the run speed.
+// controller, the supplies to compare, the plant profile and the run speed. Above them, what is
+// in force: a marker naming how many parameters differ from the experiment's defaults (the
+// list of them, label / value / default / unit, under the form) and, after a new experiment
+// started from its own parameters, the offer to restore the values changed before.
 #include <QWidget>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "experiment/Experiment.h"
 #include "session/SetupFile.h"
 
 class QComboBox;
+class QFrame;
+class QPushButton;
+class QScrollArea;
+class QTreeWidget;
 class QCheckBox;
 class QDoubleSpinBox;
 class QLineEdit;
@@ -21,6 +29,9 @@ namespace ehss::ui {
 std::vector<std::string> availableProfiles();
 // Sets the profile's parameters in params; throws std::invalid_argument for an unknown one.
 void applyPlantProfile(model::ParameterSet& params, const std::string& profile);
+// The setup's description of e with the parameters in force: its title (the alpha it quotes
+// replaced by the one in force), the duration, p_fix and the plant profile in force.
+QString experimentDescription(const experiment::Experiment& e, const model::ParameterSet& inForce);
 
 class SetupPanel : public QWidget {
     Q_OBJECT
@@ -45,6 +56,24 @@ public:
     void setHardware(bool hardware);
     bool isHardware() const { return hardware_; }
     void setDescription(const QString& text);
+    QString description() const;
+    // The profile the parameters describe (model::describeProfile): a named one, or "custom"
+    // (shown, not choosable). No signal.
+    void showProfile(const std::string& inForce);
+    // The marker and the list of the parameters of inForce that differ from defaults (the
+    // experiment's own parameters, experimentId names them).
+    void showDifferences(const QString& experimentId, const model::ParameterSet& inForce,
+                         const model::ParameterSet& defaults);
+    std::vector<std::string> differingKeys() const { return differing_; }
+    // Offers values (SI) changed before a new experiment started from its own parameters:
+    // a bar "Restore the N values changed on ORIGIN?" listing them against defaults, with
+    // Restore (restoreRequested) and Dismiss. Values equal to their default are left out; an
+    // empty offer hides the bar.
+    void offerRestore(const QString& origin, const std::vector<std::pair<std::string, double>>& values,
+                      const model::ParameterSet& defaults);
+    const std::vector<std::pair<std::string, double>>& offeredValues() const { return offered_; }
+    QString offerOrigin() const { return offerOrigin_; }
+    void clearOffer();
     void setSpeed(double speed);  // shows it (no signal)
     // The shadow twin beside each lane (residual chart, alarms). Switching to a rig
     // (setHardware) checks it, back to the simulation unchecks it; the user may change it.
@@ -58,6 +87,7 @@ signals:
     void speedChanged(double speed);
     void profileChanged();
     void browseReferenceRequested();  // "Browse…" for a CSV reference
+    void restoreRequested();          // the offer's Restore button (offeredValues())
 
 private:
     void selectSpec(const nlohmann::json& spec);
@@ -78,6 +108,16 @@ private:
     QComboBox* speedBox_ = nullptr;
     QLabel* description_ = nullptr;
     QLabel* hardwareNote_ = nullptr;
+    QScrollArea* scroll_ = nullptr;
+    QFrame* offer_ = nullptr;
+    QLabel* offerText_ = nullptr;
+    QPushButton* offerRestore_ = nullptr;
+    QLabel* marker_ = nullptr;
+    QLabel* differencesTitle_ = nullptr;
+    QTreeWidget* differences_ = nullptr;
+    std::vector<std::string> differing_;
+    std::vector<std::pair<std::string, double>> offered_;
+    QString offerOrigin_;
     bool filling_ = false;
     bool hardware_ = false;
     bool running_ = false;

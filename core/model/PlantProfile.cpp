@@ -41,6 +41,14 @@ void applyProfile(ParameterSet& set, PlantProfile profile) {
     }
 }
 
+namespace {
+// Plant-side deviations that neither profile sets: both have them at their defaults.
+constexpr const char* kOtherDeviations[] = {"profile.valve_deadband",     "profile.valve_hysteresis",
+                                            "sensor.position_noise",      "sensor.pressure_noise",
+                                            "sensor.position_resolution", "sensor.pressure_resolution",
+                                            "load.profile"};
+}  // namespace
+
 std::string describeProfile(const ParameterSet& set) {
     const auto& reg = ParameterRegistry::instance();
     bool reference = true, nonideal = true;
@@ -49,15 +57,29 @@ std::string describeProfile(const ParameterSet& set) {
         reference = reference && x == reg.spec(v.key).defaultValue;
         nonideal = nonideal && x == v.nonideal;
     }
-    for (const char* key : {"profile.valve_deadband", "profile.valve_hysteresis",
-                            "sensor.position_noise", "sensor.pressure_noise",
-                            "sensor.position_resolution", "sensor.pressure_resolution",
-                            "load.profile"}) {
+    for (const char* key : kOtherDeviations) {
         if (set.get(key) != reg.spec(key).defaultValue) reference = nonideal = false;
     }
     if (reference) return "reference";
     if (nonideal) return "nonideal";
     return "custom";
+}
+
+const std::vector<std::string>& profileKeys() {
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> k;
+        for (const auto& v : kNonideal) k.emplace_back(v.key);
+        for (const char* key : kOtherDeviations) k.emplace_back(key);
+        return k;
+    }();
+    return keys;
+}
+
+bool isProfileKey(const std::string& key) {
+    for (const auto& k : profileKeys()) {
+        if (k == key) return true;
+    }
+    return false;
 }
 
 double LoadProfile::extraForce(double t) const noexcept {

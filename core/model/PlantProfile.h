@@ -8,6 +8,7 @@
 // The deviations live in their own parameters (profile.*, sensor.*, load.*) that only the
 // simulated backend reads; controllers and the VSPC read plant.* and valve.* as before.
 #include <string>
+#include <vector>
 
 #include "model/Parameters.h"
 #include "model/PlantParams.h"
@@ -23,6 +24,11 @@ void applyProfile(ParameterSet& set, PlantProfile profile);
 // Reference if every profile key has its default, Nonideal if it matches the profile, else
 // "custom" (for reports).
 std::string describeProfile(const ParameterSet& set);
+// The keys describeProfile reads: the profile's own (profile.*, sensor.velocity_*) and the
+// other plant-side deviations (valve deadband and hysteresis, sensor noise and resolution,
+// load profile). Reports and the GUI name these as one "profile" value.
+const std::vector<std::string>& profileKeys();
+bool isProfileKey(const std::string& key);
 
 // External load added to plant.load_force (eq 4): 0 constant, 1 step at stepTime, 2 sine.
 struct LoadProfile {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/Recording.h"
+#include "model/PlantProfile.h"
 
 namespace ehss::session {
 
@@ -42,7 +43,9 @@ std::size_t exportRun(const std::string& path, const RunRecord& run, const char*
     io::RecordingInfo info;
     info.experiment = run.experiment.id;
     info.controller = run.controller;
-    info.profile = run.profile;
+    // The plant the run's parameters describe (its profile factors), like ehss-cli's
+    // recordings; never the name a setup box showed.
+    info.profile = run.hardware() ? "hardware " + run.backend : model::describeProfile(run.params);
     info.sampleTime_s = run.params.get("control.sample_time");
     info.experimentDuration_s = run.experiment.duration_s;
     info.params = run.params;

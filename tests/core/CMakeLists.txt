@@ -23,6 +23,7 @@ ehss_add_test(NAME tst_study_cli SOURCES tst_study_cli.cpp LIBS nlohmann_json::n
 target_compile_definitions(tst_study_cli PRIVATE EHSS_CLI_PATH="$<TARGET_FILE:ehss-cli>")
 add_dependencies(tst_study_cli ehss-cli)
 ehss_add_test(NAME tst_setupfile SOURCES tst_setupfile.cpp LIBS ehss_session LABELS core)
+ehss_add_test(NAME tst_run_export SOURCES tst_run_export.cpp LIBS ehss_session LABELS core)
 # The bounded sample store (long runs): window, min/max history, lockstep lanes.
 ehss_add_test(NAME tst_sample_store SOURCES tst_sample_store.cpp LIBS ehss_session LABELS core)
 ehss_add_test(NAME tst_session SOURCES tst_session.cpp LIBS ehss_session LABELS core TIMEOUT 300)

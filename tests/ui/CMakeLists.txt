@@ -14,6 +14,8 @@ qt_add_resources(tst_ui_i18n tst_i18n_pages PREFIX /help BASE i18n FILES i18n/en
 # Operator-grade GUI: runs as records of their own, and the operator's details.
 ehss_add_test(NAME tst_ui_runs SOURCES tst_runs.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
 ehss_add_test(NAME tst_ui_operator SOURCES tst_operator.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
+# The GUI tells the truth: what is in force vs what the setup shows, runs told apart by what differs.
+ehss_add_test(NAME tst_ui_setup SOURCES tst_setup.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 300)
 # Run > Calibrate…: the fit on its worker thread, cancel, results, overlay, apply (issue 11).
 ehss_add_test(NAME tst_ui_calibrate SOURCES tst_calibrate.cpp WindowFixture.h LIBS ehss_ui LABELS ui GUI TIMEOUT 600)
 # The shadow twin in the GUI: the Twin box, the residual chart, an alarm from ehss-virtual-rig's

@@ -190,7 +190,7 @@ private slots:
     }
 
     // Item 15: restore one default from the row's and the table's context menu, all from the
-    // button; each logged as an edit. Switching experiment names what was carried over.
+    // button; each logged as an edit. Switching experiment names what it offers to restore.
     // The log has start / pause / resume / stop with wall and run time, and logEvent().
     void restoreDefaultsAndEventLog() {
         MainWindow& w = window();
@@ -223,11 +223,13 @@ private slots:
         QCOMPARE(w.parameters().get("absmc.k1"), w.tuning()->defaults().get("absmc.k1"));
         QVERIFY(w.eventLogLines().last().contains("edit: absmc.k1") || w.eventLogLines().last().contains("edit: vspc.sigma2"));
 
-        // Carried over to a new experiment: named in the log and the status bar.
+        // A new experiment starts from its own parameters: the edit is not carried over but
+        // offered, named in the log and the status bar.
         QVERIFY(w.tuning()->enter("vspc.sigma1", "0.9"));
         QVERIFY(w.selectExperiment("multistep"));
-        QVERIFY2(w.eventLogLines().last().contains("carried over") && w.eventLogLines().last().contains("vspc.sigma1"),
+        QVERIFY2(w.eventLogLines().last().contains("offered") && w.eventLogLines().last().contains("vspc.sigma1 0.9"),
                  qPrintable(w.eventLogLines().last()));
+        QCOMPARE(w.parameters().get("vspc.sigma1"), w.tuning()->defaults().get("vspc.sigma1"));
         QVERIFY(!w.eventLogLines().last().contains("vspc.alpha"));  // the experiment's own
         QVERIFY(w.statusBar()->currentMessage().contains("vspc.sigma1"));
 
