@@ -380,6 +380,9 @@ void SetupPanel::showDifferences(const QString& experimentId, const model::Param
         labels << parameterLabel(key);
     }
     const int n = static_cast<int>(differing_.size());
+    bool anyUnit = false;
+    for (const auto& key : differing_) anyUnit = anyUnit || !displayUnit(reg.spec(key)).isEmpty();
+    differences_->setColumnHidden(3, !anyUnit);  // no empty Unit column for dimensionless ones
     if (n == 0) {
         marker_->setText(tr("<span style='color:#7f8c8d;'>✓ %1's own parameters</span>").arg(experimentId.toHtmlEscaped()));
         marker_->setToolTip(tr("Every parameter has the experiment's default"));

@@ -1577,14 +1577,6 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         </translation>
     </message>
     <message>
-        <source>experiment %1: every parameter at its defaults</source>
-        <translation>Experiment %1: alle Parameter auf Voreinstellung</translation>
-    </message>
-    <message>
-        <source>experiment %1: carried over (differ from its defaults): %2</source>
-        <translation>Experiment %1: übernommen (abweichend von der Voreinstellung): %2</translation>
-    </message>
-    <message>
         <source>recent rig connection</source>
         <translation>letzte Prüfstandsverbindung</translation>
     </message>
@@ -1703,6 +1695,26 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>twin: %1 more alarm(s) of %2 not listed: a run keeps its first %3 per lane</source>
         <translation>Zwilling: %1 weitere Alarm(e) von %2 nicht aufgeführt: ein Lauf behält die ersten %3 je Spur</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>experiment %1: its own parameters</source>
+        <translation>Experiment %1: seine eigenen Parameter</translation>
+    </message>
+    <message>
+        <source>experiment %1: its own parameters; not applied, offered in the setup: %2 from %3</source>
+        <translation>Experiment %1: seine eigenen Parameter; nicht übernommen, im Aufbau angeboten: %2 aus %3</translation>
+    </message>
+    <message>
+        <source>values of %1</source>
+        <translation>Werte aus %1</translation>
+    </message>
+    <message>
+        <source>the last session</source>
+        <translation>letzte Sitzung</translation>
     </message>
 </context>
 <context>
@@ -1905,6 +1917,48 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source> (paper-style)</source>
         <translation> (nach Artikel)</translation>
     </message>
+    <message>
+        <source>alpha</source>
+        <translation>alpha</translation>
+    </message>
+    <message>
+        <source>rig</source>
+        <translation>Prüfstand</translation>
+    </message>
+    <message>
+        <source>run %1</source>
+        <translation>Lauf %1</translation>
+    </message>
+    <message>
+        <source>other experiment %1</source>
+        <translation>anderes Experiment %1</translation>
+    </message>
+    <message>
+        <source>profile %1</source>
+        <translation>Profil %1</translation>
+    </message>
+    <message>
+        <source>+%1 more</source>
+        <translation>+%1 weitere</translation>
+    </message>
+    <message>
+        <source>same parameters</source>
+        <translation>gleiche Parameter</translation>
+    </message>
+    <message>
+        <source>Profile</source>
+        <translation>Profil</translation>
+    </message>
+    <message>
+        <source>Plant profile the run&apos;s parameters describe (rig: the rig&apos;s own plant)</source>
+        <translation>Streckenprofil, das die Parameter des Laufs beschreiben (Prüfstand: dessen eigene Strecke)</translation>
+    </message>
+    <message>
+        <source>
+(differs between the listed runs)</source>
+        <translation>
+(unterscheidet sich zwischen den aufgeführten Läufen)</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::SetupPanel</name>
@@ -2023,6 +2077,102 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>Twin</source>
         <translation>Zwilling</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>plant %1</source>
+        <translation>Strecke %1</translation>
+    </message>
+    <message>
+        <source>plant %1 (the experiment&apos;s: %2)</source>
+        <translation>Strecke %1 (die des Experiments: %2)</translation>
+    </message>
+    <message>
+        <source>Parameter</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Wert</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>Voreinstellung</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>Restore</source>
+        <translation>Wiederherstellen</translation>
+    </message>
+    <message>
+        <source>Set these values again (each an edit in the event log)</source>
+        <translation>Diese Werte wieder setzen (jeder eine Änderung im Ereignisprotokoll)</translation>
+    </message>
+    <message>
+        <source>Dismiss</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <source>Keep the experiment&apos;s own parameters</source>
+        <translation>Die eigenen Parameter des Experiments behalten</translation>
+    </message>
+    <message>
+        <source>The parameters&apos; plant factors (profile.*, sensor.*, load.profile) match no named profile; the setup&apos;s difference list names them. Choose a profile to set its factors.</source>
+        <translation>Die Streckenfaktoren der Parameter (profile.*, sensor.*, load.profile) passen zu keinem benannten Profil; die Abweichungsliste des Aufbaus nennt sie. Ein gewähltes Profil setzt seine Faktoren.</translation>
+    </message>
+    <message>
+        <source>The plant profile the parameters describe (MODEL.md section 7); choosing one sets its factors.</source>
+        <translation>Das Streckenprofil, das die Parameter beschreiben (MODEL.md Abschnitt 7); ein gewähltes Profil setzt seine Faktoren.</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#7f8c8d;&apos;&gt;✓ %1&apos;s own parameters&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#7f8c8d;&apos;&gt;✓ die eigenen Parameter von %1&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>Every parameter has the experiment&apos;s default</source>
+        <translation>Jeder Parameter hat die Voreinstellung des Experiments</translation>
+    </message>
+    <message>
+        <source>+%1 more</source>
+        <translation>+%1 weitere</translation>
+    </message>
+    <message>
+        <source>1 parameter differs</source>
+        <translation>1 Parameter weicht ab</translation>
+    </message>
+    <message>
+        <source>%1 parameters differ</source>
+        <translation>%1 Parameter weichen ab</translation>
+    </message>
+    <message>
+        <source>&lt;span style=&apos;color:#d35400;&apos;&gt;●&lt;/span&gt; &lt;b&gt;%1&lt;/b&gt; from %2&apos;s defaults: %3 (&lt;a href=&apos;list&apos;&gt;list&lt;/a&gt;)</source>
+        <translation>&lt;span style=&apos;color:#d35400;&apos;&gt;●&lt;/span&gt; &lt;b&gt;%1&lt;/b&gt; von den Voreinstellungen von %2: %3 (&lt;a href=&apos;list&apos;&gt;Liste&lt;/a&gt;)</translation>
+    </message>
+    <message>
+        <source>Differs from %1&apos;s defaults</source>
+        <translation>Abweichend von den Voreinstellungen von %1</translation>
+    </message>
+    <message>
+        <source>%1 %2 (now %3)</source>
+        <translation>%1 %2 (jetzt %3)</translation>
+    </message>
+    <message>
+        <source>Restore the value changed on %1?</source>
+        <translation>Den in %1 geänderten Wert wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>Restore the %1 values changed on %2?</source>
+        <translation>Die %1 in %2 geänderten Werte wiederherstellen?</translation>
+    </message>
+    <message>
+        <source>The experiment started from its own parameters; these values from before are not applied unless restored.</source>
+        <translation>Das Experiment beginnt mit seinen eigenen Parametern; diese früheren Werte gelten erst, wenn sie wiederhergestellt werden.</translation>
     </message>
 </context>
 <context>
