@@ -222,6 +222,15 @@ private:
     // Setup internals (MainWindowSetup.cpp).
     model::ParameterSet experimentDefaults() const;
     QStringList differingFromDefaults() const;
+    // ownParameters: the experiment's own parameters replace the setup's (what the setup left
+    // had changed is offered in the setup dock, never applied).
+    bool applySetup(const session::Setup& s, const QString& source, bool ownParameters);
+    // The setup dock after the parameters changed: the profile and description in force, the
+    // differences from the experiment's defaults.
+    void showSetupState();
+    void restoreOfferedValues();  // the setup dock's offer, accepted: each value an edit
+    bool applyParameterValues(const std::vector<std::pair<std::string, double>>& values, const QString& source,
+                              const QString& kind);
     void rememberBackend(const QString& url);
     void rebuildBackendBox();
     void onBackendChanged();
@@ -289,6 +298,10 @@ private:
     // events are its own before it joins the history.
     session::RunRecord* startingRun_ = nullptr;
     bool realtimeReported_ = false;  // the live run's refused real-time request was named
+    // The live run's last shadow-twin alarm: a trip within kTwinCauseWindow_s after it names it.
+    static constexpr double kTwinCauseWindow_s = 5.0;
+    double lastTwinAlarm_s_ = std::numeric_limits<double>::quiet_NaN();
+    QString lastTwinAlarmText_;
     QComboBox* backendBox_ = nullptr;
     QComboBox* speedBox_ = nullptr;
     ElidedLabel* backendLabel_ = nullptr;
@@ -324,6 +337,7 @@ private:
     bool discardOnClose_ = false;
     QString lastError_;
     QString currentSetupPath_;
+    QString setupOrigin_;  // where the setup's parameters came from: "the last session", a file name, or empty
 };
 
 }  // namespace ehss::ui

@@ -213,6 +213,7 @@ void MainWindow::finishStart(std::unique_ptr<session::RunRecord> run) {
         logEvent(QStringLiteral("record"), tr("recording the run at full rate to %1").arg(QString::fromStdString(rec.recordingPath)));
     }
     realtimeReported_ = false;  // updateStatus() names a refused real-time request once
+    lastTwinAlarm_s_ = std::numeric_limits<double>::quiet_NaN();
     refreshRuns();
     updateActions();
 }
@@ -288,7 +289,13 @@ void MainWindow::showTrip(const QString& cause, double t_s) {
         if (rec->id == shownId_) charts_->setTripIntervals(rec->trips);
     }
     banner_->showPhase({});
-    banner_->showTrip(cause, t_s);
+    // A twin alarm shortly before the trip is its likely cause: named in the banner.
+    QString likely;
+    if (std::isfinite(lastTwinAlarm_s_) && std::isfinite(t_s) && t_s - lastTwinAlarm_s_ <= kTwinCauseWindow_s &&
+        t_s >= lastTwinAlarm_s_ - 1e-9) {
+        likely = tr("%1 (shadow twin, %2 s before the trip)").arg(lastTwinAlarmText_).arg(t_s - lastTwinAlarm_s_, 0, 'f', 2);
+    }
+    banner_->showTrip(cause, t_s, likely);
     statusBar()->showMessage(tr("SAFETY TRIP: %1").arg(cause), 15000);
     updateStatus();
 }
@@ -346,6 +353,8 @@ void MainWindow::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {
                              .arg(alarm.t_s, 0, 'f', 2)
                              .arg(twinCauseText(alarm.cause));
     logEvent(QStringLiteral("twin"), text, alarm.t_s);
+    lastTwinAlarm_s_ = alarm.t_s;
+    lastTwinAlarmText_ = tr("%1: %2").arg(name, twinCauseText(alarm.cause));
     // A warning in the status bar (the whole alarm in its tooltip); the red banner is for
     // safety trips only.
     twinLabel_->setFullText(tr("twin warning: %1 residual at t = %2 s: %3")
@@ -428,7 +437,7 @@ void MainWindow::displayRun(session::RunRecord* run) {
     charts_->setStore(run ? &run->store : &idleStore_);
     charts_->setTripIntervals(run ? run->trips : std::vector<std::pair<double, double>>{});
     charts_->setTwin(run && run->twin);
-    charts_->setOverlay(overlay ? &overlay->store : nullptr, overlay ? QString::fromStdString(overlay->label) : QString());
+    charts_->setOverlay(overlay ? &overlay->store : nullptr, overlay ? overlayLabel(*overlay, run) : QString());
     energy_->clear();
     if (run) {
         // The run's own experiment and its paper figures, never the one chosen since.
@@ -509,7 +518,7 @@ bool MainWindow::overlayRun(int runId) {
     const session::RunRecord* r = runs_.find(runId);
     if (runId != 0 && !r) return false;
     overlayId_ = runId;
-    charts_->setOverlay(r ? &r->store : nullptr, r ? QString::fromStdString(r->label) : QString());
+    charts_->setOverlay(r ? &r->store : nullptr, r ? overlayLabel(*r, shownRun()) : QString());
     redrawNow();
     refreshRuns();
     return true;

@@ -1,5 +1,7 @@
 #include "RunBanner.h"
 
+#include <cmath>
+
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -23,7 +25,7 @@ RunBanner::RunBanner(QWidget* parent) : QFrame(parent) {
     detail_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     rearm_ = new QPushButton(tr("Re-arm"));
     rearm_->setObjectName("runBannerRearm");
-    rearm_->setToolTip(tr("Reset the interlock once its cause is cleared; the actuator resumes from where it stands"));
+    rearm_->setToolTip(tr("Acknowledge the trip once its cause is cleared: the run ends, a new one can start"));
     connect(rearm_, &QPushButton::clicked, this, &RunBanner::rearmRequested);
     auto* text = new QVBoxLayout;
     text->setSpacing(2);
@@ -36,11 +38,14 @@ RunBanner::RunBanner(QWidget* parent) : QFrame(parent) {
     refresh();
 }
 
-void RunBanner::showTrip(const QString& cause, double t_s) {
+void RunBanner::showTrip(const QString& cause, double t_s, const QString& likelyCause) {
     tripped_ = true;
-    tripTitle_ = tr("SAFETY TRIP at t = %1 s: %2").arg(t_s, 0, 'f', 3).arg(cause);
-    tripDetail_ = tr("Safe output latched: valve centred, PRV at its minimum, enable off. Clear the cause, "
-                     "then Re-arm: the actuator resumes from where it stands.");
+    tripTitle_ = std::isfinite(t_s) ? tr("SAFETY TRIP at t = %1 s: %2").arg(t_s, 0, 'f', 3).arg(cause)
+                                    : tr("SAFETY TRIP: %1").arg(cause);
+    tripDetail_.clear();
+    if (!likelyCause.isEmpty()) tripDetail_ = tr("Likely cause: %1").arg(likelyCause) + "\n";
+    tripDetail_ += tr("Safe output latched: valve centred, PRV at its minimum, enable off. The run has ended: "
+                      "clear the cause, then Re-arm to acknowledge it and start a new run.");
     refresh();
 }
 

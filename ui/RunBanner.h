@@ -15,8 +15,9 @@ class RunBanner : public QFrame {
 public:
     explicit RunBanner(QWidget* parent = nullptr);
 
-    // cause: TripInfo::describe(); t_s: the experiment clock of the trip.
-    void showTrip(const QString& cause, double t_s);
+    // cause: TripInfo::describe(); t_s: the experiment clock of the trip (NaN: none);
+    // likelyCause: what the shadow twin diagnosed just before it, if anything.
+    void showTrip(const QString& cause, double t_s, const QString& likelyCause = {});
     void clearTrip();
     // An informational phase line (approach, hold); empty text hides it. A trip takes
     // precedence while it lasts.

@@ -30,7 +30,9 @@ private slots:
         auto rigProc = startRig({"--supply", "load_sensing"});
         const auto cfg = harmonic(5.0);
         HardwareRun hw(rigProc.url(), cfg);
-        QVERIFY(hw.live->waitEnded(30.0));
+        // A trip ends the experiment, not the loop: wait for either and name the trip.
+        QVERIFY(waitFor([&] { return hw.live->isEnded() || hw.supervisor.tripped(); }, 30000));
+        QVERIFY2(!hw.supervisor.tripped(), hw.supervisor.tripInfo().describe().c_str());
         const experiment::RunResult res = hw.live->result();
         QVERIFY2(res.ok, res.error.c_str());
         QVERIFY2(!hw.supervisor.tripped(), hw.supervisor.tripInfo().describe().c_str());

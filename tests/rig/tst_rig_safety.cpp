@@ -43,7 +43,9 @@ private slots:
         QVERIFY2(approach > 5.0 && approach < 12.0, qPrintable(QString::number(approach)));
         std::vector<experiment::Sample> v;
         v.reserve(20000);
-        QVERIFY(collect(hw, v, [&] { return hw.live->isEnded(); }, 30000));
+        // A trip ends the experiment but not the loop (it holds the safe output): stop waiting
+        // at either, and name the trip.
+        QVERIFY(collect(hw, v, [&] { return hw.live->isEnded() || hw.supervisor.tripped(); }, 30000));
         collect(hw, v, [] { return true; }, 0);
         QVERIFY2(!hw.supervisor.tripped(), hw.supervisor.tripInfo().describe().c_str());
         QVERIFY2(hw.live->result().ok, hw.live->result().error.c_str());
@@ -116,7 +118,8 @@ private slots:
         const auto during = hw.live->status();
         QCOMPARE(during.state, experiment::LiveState::Paused);
         hw.live->resume();
-        QVERIFY(collect(hw, v, [&] { return hw.live->isEnded(); }, 15000));
+        QVERIFY(collect(hw, v, [&] { return hw.live->isEnded() || hw.supervisor.tripped(); }, 15000));
+        QVERIFY2(!hw.supervisor.tripped(), hw.supervisor.tripInfo().describe().c_str());
         collect(hw, v, [] { return true; }, 0);
         // The reference slows to a stop on its path within the 100 ms ramp (safety.hold_ramp)
         // and stands still; the actuator is held within 1 mm of it (and tracks it on the ramps

@@ -158,11 +158,13 @@ private slots:
         // About 5 s of the harmonic (bounded: 20 s of wall time).
         QElapsedTimer t;
         t.start();
-        while (w.bridge()->status().experimentTime_s < 5.0 && w.bridge()->isActive() && t.elapsed() < 20000) {
+        // (A trip stops the experiment clock: it ends the wait and is named.)
+        while (w.bridge()->status().experimentTime_s < 5.0 && w.bridge()->isActive() && !w.bridge()->interlockTripped() &&
+               t.elapsed() < 20000) {
             QTest::qWait(50);
         }
-        QVERIFY2(w.bridge()->status().experimentTime_s >= 5.0, qPrintable(QString::number(w.bridge()->status().experimentTime_s)));
         QVERIFY2(!w.bridge()->interlockTripped(), qPrintable(w.bridge()->interlockCause()));  // a warning, no trip
+        QVERIFY2(w.bridge()->status().experimentTime_s >= 5.0, qPrintable(QString::number(w.bridge()->status().experimentTime_s)));
         w.redrawNow();
         const QString shot = QStringLiteral(EHSS_BINARY_DIR "/tests/ui/twin-gui-fault.png");
         QVERIFY(w.grab().save(shot));
