@@ -1,6 +1,7 @@
 #pragma once
 // The plain signal structs that cross the backend boundary: what the sensors report and
 // what the actuators are told. Shared by controllers, backends and the runner.
+#include <cstdint>
 
 namespace ehss::model {
 
@@ -12,6 +13,9 @@ struct Measurement {
     double p1_Pa = 0.0;
     double p2_Pa = 0.0;
     double ps_Pa = 0.0;
+    // The device's raw status word with this reading (a rig whose register map has one; 0
+    // otherwise): what a device-fault trip names, bit by bit.
+    std::uint16_t deviceStatus = 0;
 };
 
 // Commands held until the next tick.

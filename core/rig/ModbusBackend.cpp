@@ -377,6 +377,7 @@ void ModbusBackend::decodeSensors(double t) noexcept {
     lastReplyTime_s_ = nowSeconds();
     lastPosition_m_ = last_.position_m;
     if (m.has(SignalId::Status)) status_ = *value(SignalId::Status).second;
+    last_.deviceStatus = status_;  // with the reading: a device-fault trip names its bits
 }
 
 IoStatus ModbusBackend::read(double t_s, model::Measurement& out) noexcept {
@@ -459,7 +460,14 @@ void ModbusBackend::activate() {
         nanosleep(&ts, nullptr);
     }
     if (st != IoStatus::Ok) {
-        const std::string why = std::string(statusText(st)) + ": " + error_.data();
+        std::string why = std::string(statusText(st)) + ": " + error_.data();
+        if (st == IoStatus::DeviceFault) {
+            // Off the fast path: the status word's set bits by the map's names, and their remedies.
+            if (const auto sw = config_.map.statusMeaning()) {
+                why = "device fault: " + sw->describe(status_);
+                for (const std::string& r : sw->remedies(status_)) why += "; " + r;
+            }
+        }
         disconnect();
         state_ = BackendState::Error;
         throw std::runtime_error("modbus://" + config_.host + ":" + std::to_string(config_.port) +

@@ -20,7 +20,8 @@
 // and the socket drained; a closed connection is re-opened at most every reconnectInterval.
 // read() returns the status of the transaction that produced its values: Ok, Timeout,
 // CommError (no connection), BadReply (malformed, Modbus exception) or DeviceFault (the status
-// word has a fault bit; the measurement is still filled in). The comm-loss decision (N
+// word has a fault bit; the measurement is still filled in, its deviceStatus the raw status
+// word, which the supervisor's trip names bit by bit). The comm-loss decision (N
 // consecutive failures) belongs to the SafetySupervisor, not to the driver.
 #include <array>
 #include <atomic>

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -142,7 +143,7 @@ SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
     static const char* kAnalogFields[] = {"type", "address", "format", "word_order", "raw", "eng",
                                           "unit", "valid", "description"};
     static const char* kPlainFields[] = {"type", "address", "description"};
-    static const char* kStatusFields[] = {"type", "address", "description", "enabled_mask", "fault_mask"};
+    static const char* kStatusFields[] = {"type", "address", "description", "enabled_mask", "fault_mask", "bits"};
     // plant_fault_value is a float32 (a fault value spans decades: 2e5 Pa, 0.9, 20) with
     // identity scaling; only its word order is the map's choice.
     static const char* kFloatFields[] = {"type", "address", "word_order", "description"};
@@ -276,7 +277,87 @@ SignalMap parseSignal(SignalId id, const json& j, const std::string& src) {
     return s;
 }
 
+// The status word's "bits": {"1": {"name": "...", "remedy": "..."}, ...}.
+// A remedy belongs to a fault bit: on any other bit it would never be shown.
+std::array<StatusBit, kStatusBitCount> parseStatusBits(const json& j, const std::string& src, std::uint16_t faultMask) {
+    const std::string where = src + ": signal 'status': 'bits'";
+    if (!j.is_object()) {
+        throw RegisterMapError(where + " must be an object {\"BIT\": {\"name\": ..., \"remedy\": ...}}, got " +
+                               model::quoteJson(j));
+    }
+    std::array<StatusBit, kStatusBitCount> bits{};
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        const std::string& key = it.key();
+        const bool digits = !key.empty() && key.size() <= 2 && key.find_first_not_of("0123456789") == std::string::npos &&
+                            !(key.size() == 2 && key[0] == '0');
+        if (!digits || std::stoi(key) >= kStatusBitCount) {
+            throw RegisterMapError(where + ": key '" + model::quoteCapped(key) +
+                                   "' is not a bit number; allowed: whole numbers 0..15 (bit 0 = mask 1)");
+        }
+        const std::string bw = where + "['" + key + "']";
+        const json& b = it.value();
+        if (!b.is_object()) {
+            throw RegisterMapError(bw + " must be an object {\"name\": ..., \"remedy\": ...}, got " + model::quoteJson(b));
+        }
+        for (auto f = b.begin(); f != b.end(); ++f) {
+            if (f.key() != "name" && f.key() != "remedy") {
+                throw RegisterMapError(bw + ": unknown field '" + model::quoteCapped(f.key()) + "'; allowed: name, remedy");
+            }
+            if (!f.value().is_string()) {
+                throw RegisterMapError(bw + ": '" + f.key() + "' must be a string, got " + model::quoteJson(f.value()));
+            }
+        }
+        StatusBit& bit = bits[static_cast<std::size_t>(std::stoi(key))];
+        bit.name = b.value("name", std::string());
+        bit.remedy = b.value("remedy", std::string());
+        if (bit.name.empty()) throw RegisterMapError(bw + ": 'name' is required and must not be empty");
+        if (!bit.remedy.empty() && !(faultMask & (1u << std::stoi(key)))) {
+            throw RegisterMapError(bw + ": a 'remedy' on bit " + key + ", which 'fault_mask' = " +
+                                   std::to_string(faultMask) + " does not hold (the bit never trips); add " +
+                                   std::to_string(1u << std::stoi(key)) + " to fault_mask or drop the remedy");
+        }
+    }
+    return bits;
+}
+
 }  // namespace
+
+std::string StatusWordMeaning::describe(std::uint16_t word) const {
+    char head[96];
+    std::snprintf(head, sizeof head, "status word (%s register %d) = 0x%04x", registerTypeName(type), address,
+                  static_cast<unsigned>(word));
+    std::string s = head;
+    std::string set;
+    for (int b = 0; b < kStatusBitCount; ++b) {
+        if (!(word & (1u << b))) continue;
+        const std::string& name = bits[static_cast<std::size_t>(b)].name;
+        set += (set.empty() ? ": bit " : ", bit ") + std::to_string(b) + " " +
+               (name.empty() ? std::string("(not named in the register map)") : name);
+    }
+    return s + (set.empty() ? ": no bit set" : set);
+}
+
+std::vector<std::string> StatusWordMeaning::remedies(std::uint16_t word) const {
+    std::vector<std::string> out;
+    for (int b = 0; b < kStatusBitCount; ++b) {
+        const std::string& r = bits[static_cast<std::size_t>(b)].remedy;
+        if (!(word & faultMask & (1u << b)) || r.empty()) continue;
+        if (std::find(out.begin(), out.end(), r) == out.end()) out.push_back(r);
+    }
+    return out;
+}
+
+std::optional<StatusWordMeaning> RegisterMap::statusMeaning() const {
+    if (!has(SignalId::Status)) return std::nullopt;
+    const SignalMap& s = (*this)[SignalId::Status];
+    StatusWordMeaning m;
+    m.type = s.type;
+    m.address = s.address;
+    m.enabledMask = s.enabledMask;
+    m.faultMask = s.faultMask;
+    m.bits = statusBits;
+    return m;
+}
 
 const char* registerTypeName(RegisterType t) {
     switch (t) {
@@ -428,6 +509,9 @@ RegisterMap RegisterMap::fromJson(const json& j, const std::string& src) {
             fail(src, "unknown signal '" + model::quoteCapped(it.key()) + "'; allowed: " + all);
         }
         m.entries[idx] = parseSignal(static_cast<SignalId>(idx), it.value(), src);
+        if (static_cast<SignalId>(idx) == SignalId::Status && it.value().contains("bits")) {
+            m.statusBits = parseStatusBits(it.value()["bits"], src, m.entries[idx].faultMask);
+        }
     }
     for (SignalId id : {SignalId::Position, SignalId::P1, SignalId::P2, SignalId::Ps, SignalId::Valve,
                         SignalId::Prv, SignalId::Heartbeat}) {
@@ -540,6 +624,15 @@ json RegisterMap::toJson() const {
         if (static_cast<SignalId>(i) == SignalId::Status) {
             o["enabled_mask"] = s.enabledMask;
             o["fault_mask"] = s.faultMask;
+            json bits = json::object();
+            for (int b = 0; b < kStatusBitCount; ++b) {
+                const StatusBit& sb = statusBits[static_cast<std::size_t>(b)];
+                if (sb.name.empty()) continue;
+                json o2 = {{"name", sb.name}};
+                if (!sb.remedy.empty()) o2["remedy"] = sb.remedy;
+                bits[std::to_string(b)] = o2;
+            }
+            if (!bits.empty()) o["bits"] = bits;
         }
         sig[kNames[i]] = o;
     }

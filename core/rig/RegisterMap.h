@@ -16,7 +16,9 @@
 //                 "raw": [-32000, 32000], "eng": [-10, 10], "unit": "V"},
 //       "enable": {"type": "coil", "address": 0},
 //       "heartbeat": {"type": "holding", "address": 18},
-//       "status": {"type": "holding", "address": 5, "enabled_mask": 1, "fault_mask": 6},
+//       "status": {"type": "holding", "address": 5, "enabled_mask": 1, "fault_mask": 6,
+//                  "bits": {"1": {"name": "watchdog: heartbeat not changing",
+//                                 "remedy": "check the client's heartbeat ..., then re-arm"}}},
 //       ...
 //     },
 //     "safety": { "position_min_mm": 5, ... }        // see SafetySupervisor.h
@@ -35,6 +37,11 @@
 // and the virtual rig's fault-injection registers fault_injection and fault_latency_ms and its
 // plant-fault registers plant_fault_kind, plant_fault_signal (one holding register each) and
 // plant_fault_value (a float32 in two holding registers, SI units; optional "word_order").
+// The status word's optional "bits" object names its bits: the key is the bit number "0".."15"
+// (bit 0 = mask 1), the value {"name": "...", "remedy": "..."}: a non-empty name (how a trip
+// text names the bit) and, optionally, what the operator can do when the bit is set. A device
+// fault then reads "status word (holding register 5) = 0x0002: bit 1 watchdog: heartbeat not
+// changing" and the remedies of its set bits.
 // Every error names the signal, the field, the value and the allowed range.
 #include <array>
 #include <cstdint>
@@ -114,6 +121,29 @@ inline constexpr std::uint16_t kInjectFreeze = 1u << 1;       // sensors stop up
 inline constexpr std::uint16_t kInjectOutOfRange = 1u << 2;   // sensors report raw 0xFFFF
 inline constexpr std::uint16_t kInjectDisconnect = 1u << 3;   // close connections (pulse)
 
+// What one bit of a status word means ("bits" of the status signal); empty: the map names none.
+struct StatusBit {
+    std::string name;    // e.g. "watchdog: heartbeat not changing"
+    std::string remedy;  // what the operator can do while it is set (may be empty)
+};
+inline constexpr int kStatusBitCount = 16;
+
+// A map's status word and the meaning of its bits, kept apart from the map so a trip can be
+// worded after the map is gone (SafetyLimits, TripInfo hold it).
+struct StatusWordMeaning {
+    RegisterType type = RegisterType::Holding;
+    int address = 0;
+    std::uint16_t enabledMask = 0, faultMask = 0;
+    std::array<StatusBit, kStatusBitCount> bits{};
+
+    // "status word (holding register 5) = 0x0006: bit 1 watchdog: heartbeat not changing,
+    // bit 2 device fault: ..." - the register, the raw value in hex, every set bit by its name
+    // (a bit the map does not name: "bit 4 (not named in the register map)").
+    std::string describe(std::uint16_t word) const;
+    // The remedies of the set fault bits, in bit order, each once; empty when none is named.
+    std::vector<std::string> remedies(std::uint16_t word) const;
+};
+
 struct RegisterMap {
     std::string device = "unnamed device";
     int unitId = 1;
@@ -121,10 +151,14 @@ struct RegisterMap {
     std::string sourceName = "register map";
     // The "safety" object of the file, kept verbatim for SafetySupervisor (may be null).
     std::string safetyJson;
+    // The status word's "bits" (index = bit number); all empty without a status signal.
+    std::array<StatusBit, kStatusBitCount> statusBits{};
 
     const SignalMap& operator[](SignalId id) const { return entries[static_cast<int>(id)]; }
     SignalMap& operator[](SignalId id) { return entries[static_cast<int>(id)]; }
     bool has(SignalId id) const { return (*this)[id].present; }
+    // The status word and its bits' meaning (nothing without a status signal).
+    std::optional<StatusWordMeaning> statusMeaning() const;
 
     // Contiguous register block [start, start + count) of one table (count 0: unused).
     struct Block {

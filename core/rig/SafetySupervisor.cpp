@@ -52,15 +52,47 @@ const char* tripCauseName(TripCause c) {
     return "?";
 }
 
+namespace {
+
+// A device fault in words: the status word, its raw value and its set bits by the map's names,
+// then what the operator can do (the set fault bits' remedies). No lane: a hardware run drives
+// one supply.
+std::string describeDeviceFault(const TripInfo& info) {
+    const auto word = static_cast<std::uint16_t>(info.value >= 0.0 && info.value <= 65535.0 ? info.value : 0.0);
+    char at[48];
+    std::snprintf(at, sizeof at, " at t = %.3f s", info.experimentTime_s);
+    std::string text = std::string(tripCauseName(info.cause)) + ": ";
+    std::vector<std::string> remedies;
+    if (info.deviceStatus) {
+        text += info.deviceStatus->describe(word);
+        remedies = info.deviceStatus->remedies(word);
+    } else {
+        char w[96];
+        std::snprintf(w, sizeof w, "the device's status word (0x%04x) reports a fault", static_cast<unsigned>(word));
+        text += w;
+    }
+    text += at;
+    if (remedies.empty()) {
+        remedies.push_back("Clear the fault on the device (its manual says what the status bits mean; a register map "
+                           "can name them under the status signal's \"bits\"), then re-arm.");
+    }
+    text += ". What to do:";
+    for (const std::string& r : remedies) text += " " + r;
+    return text;
+}
+
+}  // namespace
+
 std::string TripInfo::describe() const {
     if (cause == TripCause::None) return "not tripped";
+    if (cause == TripCause::DeviceFault) return describeDeviceFault(*this);
     char buf[384];
     const char* sig = signal >= 0 ? signalName(static_cast<SignalId>(signal)) : "";
     const double t = experimentTime_s;
     switch (cause) {
         case TripCause::CommLoss:
-            std::snprintf(buf, sizeof buf, "%s: %g consecutive failed transactions (last: %s) at t = %.3f s, lane %d",
-                          tripCauseName(cause), value, statusText(static_cast<IoStatus>(ioStatus)), t, lane);
+            std::snprintf(buf, sizeof buf, "%s: %g consecutive failed transactions (last: %s) at t = %.3f s",
+                          tripCauseName(cause), value, statusText(static_cast<IoStatus>(ioStatus)), t);
             break;
         case TripCause::SensorNaN:
         case TripCause::SensorRange:
@@ -70,8 +102,8 @@ std::string TripInfo::describe() const {
                           value, t, lane);
             break;
         case TripCause::SensorFrozen:
-            std::snprintf(buf, sizeof buf, "%s: every sensor unchanged for %g cycles at t = %.3f s, lane %d",
-                          tripCauseName(cause), value, t, lane);
+            std::snprintf(buf, sizeof buf, "%s: every sensor unchanged for %g cycles at t = %.3f s",
+                          tripCauseName(cause), value, t);
             break;
         case TripCause::ValveRate:
             std::snprintf(buf, sizeof buf, "%s: %g V/s (limit %g V/s) at t = %.3f s, lane %d", tripCauseName(cause),
@@ -122,6 +154,7 @@ SafetyLimits SafetyLimits::fromMap(const RegisterMap& map, const model::Paramete
         l.validMin[static_cast<std::size_t>(i)] = s.valid0;
         l.validMax[static_cast<std::size_t>(i)] = s.valid1;
     }
+    if (auto sw = map.statusMeaning()) l.statusWord = std::make_shared<const StatusWordMeaning>(std::move(*sw));
     if (map.safetyJson.empty()) return l;
     const nlohmann::json j = nlohmann::json::parse(map.safetyJson);
     const std::string src = map.sourceName + ": safety";
@@ -243,6 +276,7 @@ TripInfo SafetySupervisor::tripInfo() const noexcept {
     t.replyTime_s = tripReply_.load(std::memory_order_relaxed);
     t.period_s = tripPeriod_.load(std::memory_order_relaxed);
     t.limitTime_s = tripLimitTime_.load(std::memory_order_relaxed);
+    if (t.cause == TripCause::DeviceFault) t.deviceStatus = limits_.statusWord;
     return t;
 }
 
@@ -282,7 +316,10 @@ TripCause SafetySupervisor::check(LaneState& ls, IoStatus st, const model::Measu
         return ls.failures >= limits_.commLossTransactions ? TripCause::CommLoss : TripCause::None;
     }
     ls.failures = 0;
-    if (st == IoStatus::DeviceFault) return TripCause::DeviceFault;
+    if (st == IoStatus::DeviceFault) {
+        value = y.deviceStatus;  // TripInfo::describe() names its bits
+        return TripCause::DeviceFault;
+    }
     if (st != IoStatus::Ok) return TripCause::BackendFault;
     bool allSame = ls.haveLast;
     for (int i = 0; i < kSensorCount; ++i) {

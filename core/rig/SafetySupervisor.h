@@ -35,6 +35,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,9 @@ struct SafetyLimits {
     // Plausibility bands per sensor (position, velocity, p1, p2, ps), SI; +-inf = unchecked.
     std::array<double, kSensorCount> validMin{};
     std::array<double, kSensorCount> validMax{};
+    // The map's status word and its bits' names and remedies (fromMap; null without one):
+    // what a device-fault trip's text names.
+    std::shared_ptr<const StatusWordMeaning> statusWord;
 
     // Soft limits from the stroke (1.25 % in from each end), bands unchecked; following error
     // and overload from the safety.* parameters.
@@ -82,7 +86,8 @@ struct TripInfo {
     int lane = -1;
     double t_s = 0.0;
     int signal = -1;           // SignalId of the sensor, -1 if none
-    double value = 0.0;        // the offending value (SI), or the failed-transaction count
+    double value = 0.0;        // the offending value (SI), the failed-transaction count, or the
+                               // device fault's raw status word
     int ioStatus = 0;          // IoStatus of the read that tripped
     // The experiment clock at the trip (what the charts show; t_s is the loop's own clock,
     // which also runs through the approach and paused holds).
@@ -91,6 +96,8 @@ struct TripInfo {
     double limitTime_s = 0.0;  // following error: how long the error may stay above the limit
     double replyTime_s = 0.0;  // overload: the rig's median transaction time
     double period_s = 0.0;     // overload: the control period
+    // Device fault: the map's status word (value holds its raw value); null without one.
+    std::shared_ptr<const StatusWordMeaning> deviceStatus;
     std::string describe() const;  // allocates: call off the loop thread
 };
 

@@ -2,6 +2,7 @@
 // A hardware run as ehss-cli and the GUI do it, for the rig tests: the Modbus backend of a
 // register map, the safety supervisor in the tick path, a LiveRun at 1x on the true clock that
 // holds the rig while paused.
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -32,13 +33,16 @@ struct HardwareRun {
     std::unique_ptr<experiment::LiveRun> live;
 
     // Starts the run (connects, activates, approaches); throws what LiveRun::start() throws.
+    // wrap: the guard installed instead of the supervisor (a test's wrapper that forwards to
+    // the supervisor it is given and outlives the run).
+    using GuardWrap = std::function<rig::TickGuard*(rig::SafetySupervisor&)>;
     HardwareRun(const std::string& url, const experiment::RunnerConfig& cfg,
-                const experiment::LiveRunConfig& loop = hardwareLoop())
+                const experiment::LiveRunConfig& loop = hardwareLoop(), const GuardWrap& wrap = {})
         : supervisor(limitsFor(url, cfg)) {
         auto backends = session::makeBackends(request(url, cfg));
         modbus = dynamic_cast<rig::ModbusBackend*>(backends.front().get());
         auto runner = std::make_unique<experiment::ExperimentRunner>(cfg, std::move(backends));
-        runner->setTickGuard(&supervisor);
+        runner->setTickGuard(wrap ? wrap(supervisor) : &supervisor);
         live = std::make_unique<experiment::LiveRun>(std::move(runner), loop);
         live->start();
     }

@@ -209,6 +209,27 @@ private slots:
             << "/signals/plant_fault_value/address" << "35" << "'plant_fault_signal' and 'plant_fault_value' overlap";
         QTest::newRow("plant fault kind in a coil")
             << "/signals/plant_fault_kind/type" << "\"coil\"" << "register type 'coil' not allowed here";
+        // The status word's bit names.
+        QTest::newRow("status bits not an object")
+            << "/signals/status/bits" << "[1]" << "signal 'status': 'bits' must be an object|got [1]";
+        QTest::newRow("status bit 16") << "/signals/status/bits/16" << "{\"name\": \"x\"}"
+                                       << "key '16' is not a bit number|allowed: whole numbers 0..15";
+        QTest::newRow("status bit with a leading zero")
+            << "/signals/status/bits/01" << "{\"name\": \"x\"}" << "key '01' is not a bit number";
+        QTest::newRow("status bit not a number") << "/signals/status/bits/watchdog" << "{\"name\": \"x\"}"
+                                                 << "key 'watchdog' is not a bit number";
+        QTest::newRow("status bit a string")
+            << "/signals/status/bits/2" << "\"plant\"" << "'bits'['2'] must be an object|got \"plant\"";
+        QTest::newRow("status bit without a name") << "/signals/status/bits/1/name" << "DELETE"
+                                                   << "'bits'['1']: 'name' is required and must not be empty";
+        QTest::newRow("status bit name not a string")
+            << "/signals/status/bits/1/name" << "5" << "'bits'['1']: 'name' must be a string, got 5";
+        QTest::newRow("status bit unknown field") << "/signals/status/bits/1/colour" << "\"red\""
+                                                  << "unknown field 'colour'; allowed: name, remedy";
+        QTest::newRow("remedy on a bit that never trips")
+            << "/signals/status/bits/3/remedy" << "\"reset it\""
+            << "a 'remedy' on bit 3, which 'fault_mask' = 6 does not hold|add 8 to fault_mask";
+        QTest::newRow("bits on a sensor") << "/signals/p1/bits" << "{}" << "signal 'p1': unknown field 'bits'";
     }
     void badMaps() {
         QFETCH(QString, path);
@@ -253,6 +274,43 @@ private slots:
             const QString msg = QString::fromUtf8(e.what());
             for (const QString& part : expect.split('|')) QVERIFY2(msg.contains(part), qPrintable(msg + "  [missing: " + part + "]"));
         }
+    }
+
+    // The default map names the virtual rig's status bits; a status word with two of them set
+    // is written with its register, its hex value and both names; the fault bits' remedies
+    // come in bit order; the names survive toJson() and a map without bits names none.
+    void statusBitsOfTheDefaultMap() {
+        const RegisterMap m = RegisterMap::defaultMap();
+        const auto sw = m.statusMeaning();
+        QVERIFY(sw);
+        QCOMPARE(sw->address, 5);
+        QCOMPARE(sw->faultMask, std::uint16_t(rig::kStatusWatchdog | rig::kStatusDeviceFault));
+        QCOMPARE(sw->bits[1].name, std::string("watchdog: heartbeat not changing"));
+        QVERIFY(!sw->bits[1].remedy.empty());
+        const std::string text = sw->describe(rig::kStatusWatchdog | rig::kStatusFaultInjected);
+        QCOMPARE(text, std::string("status word (holding register 5) = 0x000a: bit 1 watchdog: heartbeat not changing, "
+                                   "bit 3 fault injection active (fault_injection register non-zero)"));
+        QCOMPARE(sw->describe(0), std::string("status word (holding register 5) = 0x0000: no bit set"));
+        QVERIFY(sw->describe(1u << 9).find("bit 9 (not named in the register map)") != std::string::npos);
+        // Remedies of the set fault bits only (bit 3 is not a fault bit), in bit order.
+        const auto r = sw->remedies(0x000e);
+        QCOMPARE(r.size(), std::size_t{2});
+        QCOMPARE(r[0], sw->bits[1].remedy);
+        QCOMPARE(r[1], sw->bits[2].remedy);
+        QVERIFY(sw->remedies(rig::kStatusFaultInjected | rig::kStatusEnabled).empty());
+        const RegisterMap back = RegisterMap::fromJson(m.toJson(), "round trip");
+        for (int b = 0; b < rig::kStatusBitCount; ++b) {
+            QCOMPARE(back.statusBits[static_cast<std::size_t>(b)].name, m.statusBits[static_cast<std::size_t>(b)].name);
+            QCOMPARE(back.statusBits[static_cast<std::size_t>(b)].remedy,
+                     m.statusBits[static_cast<std::size_t>(b)].remedy);
+        }
+        const RegisterMap coupler =
+            RegisterMap::loadFile(EHSS_SOURCE_DIR "/resources/register-maps/example-coupler-input-image.json");
+        QCOMPARE(coupler.statusMeaning()->describe(0x0004),
+                 std::string("status word (input register 5) = 0x0004: bit 2 (not named in the register map)"));
+        const RegisterMap beckhoff =
+            RegisterMap::loadFile(EHSS_SOURCE_DIR "/resources/register-maps/example-beckhoff-bk9000.json");
+        QVERIFY(!beckhoff.statusMeaning());
     }
 
     void safetyLimitsFromTheDefaultMap() {

@@ -1,11 +1,16 @@
 // Safe operation of a hardware run against ehss-virtual-rig on loopback: the approach from
 // where the rig rests to x_d(0), a start refused outside the soft limits, pause holding the
 // position with the loop and the heartbeat going on (no watchdog trip), a slow rig tripping as
-// a loop overload with its reply time, and a rig that cannot follow tripping on following
-// error. Child processes on free ports; every wait bounded.
+// a loop overload with its reply time, a rig that cannot follow tripping on following
+// error, and the rig's watchdog firing on a stalled client: the trip names the status word,
+// its watchdog bit and what to do, and the re-arm it advises works. Child processes on free
+// ports; every wait bounded.
 #include <QtTest>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "HardwareRunSupport.h"
 #include "RigTestSupport.h"
@@ -27,6 +32,40 @@ bool collect(HardwareRun& hw, std::vector<experiment::Sample>& v, Pred pred, int
         },
         timeoutMs);
 }
+
+// The supervisor in the tick path, with one stall of the loop thread on request: the client's
+// heartbeat stops for stall_ms (a preempted or overloaded control loop) while the link stays up.
+class StallingGuard final : public rig::TickGuard {
+public:
+    StallingGuard(rig::SafetySupervisor& sup, int stall_ms) : sup_(sup), stall_ms_(stall_ms) {}
+    void stallOnce() { stall_.store(true); }
+    bool stalled() const { return done_.load(); }
+
+    void onStart(std::size_t lanes, double t_s) noexcept override { sup_.onStart(lanes, t_s); }
+    rig::GuardVerdict afterRead(std::size_t lane, double t_s, rig::IoStatus st, const model::Measurement& y,
+                                const rig::ReferenceOffset& nominal, rig::ReferenceOffset& off) noexcept override {
+        if (stall_.exchange(false)) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(stall_ms_));
+            done_.store(true);
+        }
+        return sup_.afterRead(lane, t_s, st, y, nominal, off);
+    }
+    bool beforeWrite(std::size_t lane, double t_s, const model::ActuatorCommands& cmd) noexcept override {
+        return sup_.beforeWrite(lane, t_s, cmd);
+    }
+    model::ActuatorCommands safeOutput() const noexcept override { return sup_.safeOutput(); }
+    std::string checkStart(std::size_t lane, const model::Measurement& y) const override { return sup_.checkStart(lane, y); }
+    void onTick(double experimentTime_s, bool approach) noexcept override { sup_.onTick(experimentTime_s, approach); }
+    void onLoopLoad(double t_s, std::uint64_t skipped, std::uint64_t scheduled, double window_s, double replyTime_s,
+                    double period_s) noexcept override {
+        sup_.onLoopLoad(t_s, skipped, scheduled, window_s, replyTime_s, period_s);
+    }
+
+private:
+    rig::SafetySupervisor& sup_;
+    const int stall_ms_;
+    std::atomic<bool> stall_{false}, done_{false};
+};
 
 }  // namespace
 
@@ -202,6 +241,49 @@ private slots:
             }
         }
         QVERIFY2(maxErr < 0.05, qPrintable(QString::number(maxErr)));
+        hw.live->stop();
+        QVERIFY(hw.live->waitEnded(5.0));
+    }
+
+    void watchdogTripNamesTheStatusWordAndTheRemedy() {
+        // The client's loop stalls for 200 ms; the rig's 50 ms watchdog puts it in its safe
+        // state and raises its watchdog bit. The client then trips on a device fault whose text
+        // names the status register, its raw value, the bit by the map's name and what the
+        // operator can do, not "device fault (device fault) ... lane 0". 200 ms of skipped
+        // ticks stay below the overload limit (25 % of a 1 s window); the rig's wake-ups may be
+        // 50 ms late, so it fires within 100 ms of the stall's start.
+        auto rigProc = startRig({"--supply", "load_sensing", "--watchdog-ms", "50"});
+        std::unique_ptr<StallingGuard> guard;  // outlives the run
+        HardwareRun hw(rigProc.url(), harmonic(15.0), hardwareLoop(), [&](rig::SafetySupervisor& sup) {
+            guard = std::make_unique<StallingGuard>(sup, 200);
+            return guard.get();
+        });
+        std::vector<experiment::Sample> v;
+        v.reserve(40000);
+        QVERIFY(collect(hw, v, [&] { return hw.live->status().ticksDone > 1000; }, 10000));
+        QVERIFY2(!hw.supervisor.tripped(), hw.supervisor.tripInfo().describe().c_str());
+        guard->stallOnce();
+        QVERIFY(collect(hw, v, [&] { return hw.supervisor.tripped(); }, 5000));
+        QVERIFY(guard->stalled());
+        const rig::TripInfo trip = hw.supervisor.tripInfo();
+        const std::string text = trip.describe();
+        qInfo("%s", text.c_str());
+        QVERIFY(waitFor([&] { return rigProc.output().contains("watchdog: heartbeat unchanged"); }, 2000));
+        QCOMPARE(trip.cause, TripCause::DeviceFault);
+        QCOMPARE(trip.value, double(rig::kStatusWatchdog));  // the rig drops "enabled" in its safe state
+        for (const std::string must :
+             {"device fault: status word (holding register 5) = 0x0002: bit 1 watchdog: heartbeat not changing at t = ",
+              "What to do: ", "control loop keeps its period", "watchdog time (ehss-virtual-rig --watchdog-ms",
+              "then re-arm"}) {
+            QVERIFY2(text.find(must) != std::string::npos, qPrintable(QString::fromStdString(text + "\nlacks: " + must)));
+        }
+        QVERIFY2(text.find("lane") == std::string::npos && text.find("(device fault)") == std::string::npos, text.c_str());
+        // The advice holds: the trip's safe output dropped the enable, which clears the rig's
+        // watchdog, so the re-arm takes effect at the next clean reading.
+        hw.supervisor.requestReset();
+        QVERIFY(collect(hw, v, [&] { return hw.supervisor.rearmCount() == 1; }, 5000));
+        QVERIFY(!hw.supervisor.tripped());
+        QVERIFY(waitFor([&] { return rigProc.output().contains("watchdog: cleared"); }, 2000));
         hw.live->stop();
         QVERIFY(hw.live->waitEnded(5.0));
     }

@@ -343,6 +343,43 @@ private slots:
                  text.c_str());
     }
 
+    // A device fault names the status word, its raw value and each set bit by the map's name,
+    // then what the operator can do; no lane number. Without the map's meaning: the raw word
+    // and a remedy of its own.
+    void deviceFaultNamesTheStatusBits() {
+        rig::SafetyLimits l = limits();
+        l.statusWord = rig::SafetyLimits::fromMap(rig::RegisterMap::defaultMap(), model::ParameterSet{}).statusWord;
+        QVERIFY(l.statusWord);
+        rig::SafetySupervisor sup(l);
+        sup.onStart(1, 0.0);
+        sup.onTick(5.828, false);
+        model::Measurement y = rest(1);
+        y.deviceStatus = rig::kStatusWatchdog | rig::kStatusDeviceFault;  // two bits set
+        rig::ReferenceOffset off;
+        QCOMPARE(sup.afterRead(0, 6.0, IoStatus::DeviceFault, y, {0.1, 0.0, 0.0, 0.0}, off), GuardVerdict::Safe);
+        const rig::TripInfo t = sup.tripInfo();
+        QCOMPARE(t.cause, TripCause::DeviceFault);
+        QCOMPARE(t.value, 6.0);
+        const std::string text = t.describe();
+        qInfo("%s", text.c_str());
+        const std::string head = "device fault: status word (holding register 5) = 0x0006: bit 1 watchdog: heartbeat "
+                                 "not changing, bit 2 device fault: the rig's plant simulation failed at t = 5.828 s. "
+                                 "What to do: ";
+        QVERIFY2(text.rfind(head, 0) == 0, text.c_str());
+        const std::size_t watchdog = text.find(t.deviceStatus->bits[1].remedy);
+        const std::size_t plant = text.find(t.deviceStatus->bits[2].remedy);
+        QVERIFY2(watchdog != std::string::npos && plant != std::string::npos && watchdog < plant, text.c_str());
+        QVERIFY2(text.find("heartbeat") != std::string::npos && text.find("re-arm") != std::string::npos, text.c_str());
+        QVERIFY2(text.find("lane") == std::string::npos, text.c_str());
+
+        rig::TripInfo bare = t;
+        bare.deviceStatus.reset();
+        const std::string raw = bare.describe();
+        QVERIFY2(raw.find("status word (0x0006) reports a fault at t = 5.828 s") != std::string::npos &&
+                     raw.find("What to do: Clear the fault on the device") != std::string::npos,
+                 raw.c_str());
+    }
+
     void nonFiniteCommandIsNamedAsSuch() {
         Drive d;
         d.sup.onStart(1, 0.0);
