@@ -2,6 +2,7 @@
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QFrame>
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -11,7 +12,6 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "Channels.h"
 #include "control/Controller.h"
@@ -27,8 +27,15 @@ constexpr double kKJ = 1e-3;  // J -> kJ
 const QColor kLoadedInk(0x11, 0x11, 0x11);
 const QColor kOverlayInk(0x20, 0x20, 0x20, 150);
 MarkerShape supplyMarker(int supply) { return supply == 1 ? MarkerShape::Circle : MarkerShape::Square; }
-QString alphaText(double alpha) { return QString::number(alpha, 'g', 3); }
+// Smallest axis spans: tracking error twice the smallest cost (a spread below it fills at most
+// half the axis), margin 1 bar, energy 0.1 kJ (the relative span of AlphaExplorer::
+// readableRange takes over for any real run).
+constexpr double kMinErrorSpan_mm = 2.0 * AlphaExplorer::kMinCostSpread_m * kMm;
+constexpr double kMinMarginSpan_bar = 1.0;
+constexpr double kMinEnergySpan_kJ = 0.1;
 }  // namespace
+
+QString AlphaExplorer::alphaText(double alpha) { return QString::number(alpha, 'g', 3); }
 
 experiment::RunnerConfig AlphaExplorer::withAlpha(experiment::RunnerConfig c, double alpha) {
     // The experiment's own alpha override would win over the set: drop it for the sweep.
@@ -84,6 +91,28 @@ AlphaExplorer::AlphaExplorer(QWidget* parent) : QWidget(parent) {
     loadedLabel_->setObjectName("alphaLoaded");
     loadedLabel_->setWordWrap(true);
 
+    // The verdict of a finished sweep: a framed note, the offer of alpha-study beside it.
+    auto* verdictFrame = new QFrame;
+    verdictFrame->setObjectName("alphaVerdict");
+    verdictFrame->setFrameShape(QFrame::StyledPanel);
+    verdictFrame->setStyleSheet("#alphaVerdict { background: #fdf6e3; border: 1px solid #d9c48f; border-radius: 3px; }");
+    costNote_ = new QLabel;
+    costNote_->setObjectName("alphaCostNote");
+    costNote_->setWordWrap(true);
+    costNote_->setTextFormat(Qt::RichText);
+    offerStudy_ = new QPushButton(tr("Sweep %1").arg(QString::fromLatin1(kStudyExperiment)));
+    offerStudy_->setObjectName("alphaOfferStudy");
+    offerStudy_->setToolTip(tr("Select the %1 experiment (non-ideal plant) and sweep the same alpha range")
+                                .arg(QString::fromLatin1(kStudyExperiment)));
+    auto* verdictLayout = new QHBoxLayout(verdictFrame);  // the offer beside the note: one row less
+    verdictLayout->setContentsMargins(8, 6, 8, 6);
+    verdictLayout->addWidget(costNote_, 1);
+    verdictLayout->addWidget(offerStudy_, 0, Qt::AlignBottom);
+    verdict_ = verdictFrame;
+    verdict_->setVisible(false);
+    connect(offerStudy_, &QPushButton::clicked, this,
+            [this] { emit experimentRequested(QString::fromLatin1(kStudyExperiment)); });
+
     errorPlot_ = makePlot(this);
     errorPlot_->setTitle(tr("Supply energy E vs mean tracking error"));
     // Value title short: a rotated title longer than the plot is cut.
@@ -114,7 +143,8 @@ AlphaExplorer::AlphaExplorer(QWidget* parent) : QWidget(parent) {
         p->setTraceVisible(kOverlayMark, false);
         p->setHoverLine(false);
         connect(p, &Plot::pointHovered, this, [this, p](int trace, int index) { showHover(p, trace, index); });
-        p->widget()->setMinimumHeight(170);
+        // Tall enough for five value labels (Qt Charts elides what does not fit).
+        p->widget()->setMinimumHeight(240);
         connect(p, &Plot::pointClicked, this, [this](int trace, int index, Qt::KeyboardModifiers mods) {
             if (trace < 0 || trace >= static_cast<int>(traceToPoint_.size())) return;
             const auto& map = traceToPoint_[static_cast<std::size_t>(trace)];
@@ -129,6 +159,15 @@ AlphaExplorer::AlphaExplorer(QWidget* parent) : QWidget(parent) {
         errorPlot_->addTrace({tr("%1 front").arg(supplyTitle(s)), supplyColor(s).darker(115),
                               s == 1 ? Qt::SolidLine : Qt::DashLine, 1.3, false});
     }
+    // The knees: a dark triangle in the supply's colour, named beside the point.
+    for (int s = 1; s < 3; ++s) {
+        TraceStyle k{tr("%1 knee").arg(supplyTitle(s)), supplyColor(s).darker(170), Qt::SolidLine, 1.0, true};
+        k.marker = MarkerShape::Triangle;
+        k.markerSize = 14.0;
+        k.inLegend = false;
+        errorPlot_->addTrace(k);
+        errorPlot_->setTraceVisible(s == 1 ? kVspcKnee : kLsKnee, false);
+    }
     errorPlot_->widget()->setObjectName("alphaErrorPlot");
     marginPlot_->widget()->setObjectName("alphaMarginPlot");
 
@@ -137,6 +176,7 @@ AlphaExplorer::AlphaExplorer(QWidget* parent) : QWidget(parent) {
     v->addLayout(form);
     v->addLayout(buttons);
     v->addWidget(message_);
+    v->addWidget(verdict_);
     v->addWidget(overlay_);
     v->addWidget(loadedLabel_);
     v->addWidget(errorPlot_->widget(), 1);
@@ -192,8 +232,10 @@ bool AlphaExplorer::startSweep() {
     swept_ = base;
     loaded_.reset();
     overlayAlpha_.reset();
+    const int gen = ++generation_;
+    complete_ = false;
+    updateVerdict();
     updateMarks();
-    redrawPlots();
     cancel_ = false;
     running_ = true;
     run_->setEnabled(false);
@@ -205,7 +247,7 @@ bool AlphaExplorer::startSweep() {
     // The sweep runs on the core worker pool, from a background thread so the GUI never
     // waits; points are posted in alpha order (the finished prefix), whatever finishes first.
     const int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    worker_ = std::thread([this, base, alphas, integ, jobs] {
+    worker_ = std::thread([this, base, alphas, integ, jobs, gen] {
         const int total = static_cast<int>(alphas.size());
         std::vector<SweepPoint> pts(alphas.size());
         std::vector<char> ended(alphas.size(), 0);
@@ -222,8 +264,9 @@ bool AlphaExplorer::startSweep() {
             }
             ended[i] = 1;
             for (; posted < pts.size() && ended[posted]; ++posted) {
-                QMetaObject::invokeMethod(this, [this, p = pts[posted], total] { onPoint(p, total); },
-                                          Qt::QueuedConnection);
+                QMetaObject::invokeMethod(
+                    this, [this, p = pts[posted], total, gen] { if (gen == generation_) onPoint(p, total); },
+                    Qt::QueuedConnection);
             }
         };
         experiment::runJobs(
@@ -241,13 +284,33 @@ bool AlphaExplorer::startSweep() {
             },
             pool);
         const bool cancelled = posted < pts.size();
-        QMetaObject::invokeMethod(this, [this, cancelled] { onDone(cancelled); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(this, [this, cancelled, gen] { if (gen == generation_) onDone(cancelled); },
+                                  Qt::QueuedConnection);
     });
     return true;
 }
 
 void AlphaExplorer::cancel() {
     if (running_) cancel_ = true;
+}
+
+void AlphaExplorer::clearSweep() {
+    const bool had = running_ || !points_.empty();
+    cancel_ = true;
+    joinWorker();  // the pool stops between points; what it posted is dropped by the generation
+    ++generation_;
+    running_ = false;
+    complete_ = false;
+    run_->setEnabled(true);
+    cancelButton_->setEnabled(false);
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    points_.clear();
+    loaded_.reset();
+    overlayAlpha_.reset();
+    if (had) message_->setText(tr("The experiment changed: the earlier sweep is cleared; press Sweep to sweep this one."));
+    updateVerdict();
+    updateMarks();
 }
 
 void AlphaExplorer::onPoint(SweepPoint p, int total) {
@@ -266,35 +329,10 @@ void AlphaExplorer::onDone(bool cancelled) {
     cancelButton_->setEnabled(false);
     message_->setText(cancelled ? tr("cancelled after %1 points").arg(points_.size())
                                 : tr("done: %1 points; click one to load its traces").arg(points_.size()));
+    complete_ = !cancelled;
+    updateVerdict();
+    redrawPlots();
     emit sweepFinished(cancelled);
-}
-
-std::vector<int> AlphaExplorer::paretoFront(const std::vector<SweepPoint>& points, int supply) {
-    // (mean error, energy, point) of the supply's successful points, by error then energy:
-    // a point is on the front when its energy is below that of every point with less error.
-    struct Entry {
-        double error, energy;
-        int index;
-    };
-    std::vector<Entry> e;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        if (!points[i].ok) continue;
-        for (const auto& l : points[i].lanes) {
-            if (l.supply == supply) e.push_back({l.meanError_m, l.energy_J, static_cast<int>(i)});
-        }
-    }
-    std::sort(e.begin(), e.end(), [](const Entry& a, const Entry& b) {
-        return a.error < b.error || (a.error == b.error && a.energy < b.energy);
-    });
-    std::vector<int> front;
-    double best = std::numeric_limits<double>::infinity();
-    for (const Entry& x : e) {
-        if (x.energy < best) {
-            front.push_back(x.index);
-            best = x.energy;
-        }
-    }
-    return front;
 }
 
 QString AlphaExplorer::describePoint(int index, int supply) const {
@@ -398,13 +436,33 @@ void AlphaExplorer::redrawPlots() {
         plot->setTraceData(kOverlayMark, overlayPts);
         plot->setTraceVisible(kLoadedMark, loaded_.has_value());
         plot->setTraceVisible(kOverlayMark, overlayAlpha_.has_value());
+        if (which == 0) {
+            // The knee of each supply whose tracking alpha costs (a finished sweep only).
+            for (int s = 1; s < 3; ++s) {
+                const int trace = s == 1 ? kVspcKnee : kLsKnee;
+                const int k = complete_ && trackingCost(points_, s).has ? knee(points_, s) : -1;
+                QList<QPointF> at;
+                if (k >= 0) {
+                    for (const auto& l : points_[static_cast<std::size_t>(k)].lanes) {
+                        if (l.supply == s) at.append(QPointF(xOf(l), l.energy_J * kKJ));
+                    }
+                }
+                plot->setTraceData(trace, at);
+                plot->setTraceVisible(trace, !at.isEmpty());
+                plot->setPointText(trace, k >= 0 ? tr("knee %1").arg(alphaText(points_[static_cast<std::size_t>(k)].alpha))
+                                                 : QString());
+            }
+        }
         if (xhi >= xlo) {
-            // Room left and right for the marks' text (centred on the point); a single point
-            // (or all alike) gets a few percent of its value either side.
-            const double px = xhi > xlo ? (xhi - xlo) * 0.15 : std::abs(xhi) * 0.05 + 1e-6;
-            plot->setXRange(xlo - px, xhi + px);
-            const double py = yhi > ylo ? (yhi - ylo) * 0.12 : std::abs(yhi) * 0.05 + 1e-6;
-            plot->setYRange(ylo - py, yhi + py);
+            // Round ranges with room for the marks' text (centred on the point), never narrower
+            // than a minimum span: a cluster of points stays a cluster.
+            readableRange(xlo, xhi, 0.15, which == 0 ? kMinErrorSpan_mm : kMinMarginSpan_bar, Qt::Horizontal);
+            plot->setXRange(xlo, xhi);
+            readableRange(ylo, yhi, 0.12, kMinEnergySpan_kJ, Qt::Vertical);
+            plot->setYRange(ylo, yhi);
+        } else {  // no points (cleared): no range left over from another experiment's sweep
+            plot->setXRange(0.0, 1.0);
+            plot->setYRange(0.0, 1.0);
         }
     }
 }

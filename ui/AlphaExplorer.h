@@ -8,6 +8,15 @@
 // experiment, controller and plant profile, its energy and errors. The energy-vs-error plot
 // draws each supply's Pareto front: the points no other point beats in both energy and mean
 // tracking error, joined as a staircase (the best energy reachable for a given error).
+//
+// A finished sweep is judged from its own numbers: alpha has a tracking cost when some supply's
+// mean tracking error moves over the swept alphas by at least kMinCostSpread_m and by at least
+// kRelativeCost of its mean (trackingCost). Without one (the paper's harmonic on the reference
+// plant: 0.0483 - 0.0488 mm) the panel says so plainly and offers the alpha-study experiment
+// (requestExperiment), where alpha costs tracking; with one it marks each supply's knee (the
+// point farthest from the chord of the normalised error-energy curve, as the notebook does).
+// Axes are round ranges (ui/plot/NiceTicks) never narrower than a minimum span, so a spread far
+// below the cost threshold stays a cluster of points and is not blown up into a trade-off.
 #include <QList>
 #include <QPointF>
 #include <QWidget>
@@ -40,9 +49,30 @@ struct SweepPoint {
     std::string error;
 };
 
+// Whether alpha moves one supply's mean tracking error over a sweep by an amount that matters.
+struct TrackingCost {
+    int supply = 0;
+    int points = 0;                  // successful points of the supply
+    double min_m = 0.0, max_m = 0.0, mean_m = 0.0;  // of its mean tracking error
+    double threshold_m = 0.0;        // max(kMinCostSpread_m, kRelativeCost * mean)
+    bool has = false;                // max - min >= threshold (needs two points)
+    double spread_m() const { return max_m - min_m; }
+};
+
 class AlphaExplorer : public QWidget {
     Q_OBJECT
 public:
+    // A tracking cost is a change of the mean tracking error by at least 0.01 mm: one count of
+    // the default map's position transmitter (400 mm over 40000 counts), the finest step a rig
+    // reports, so a smaller change could not be seen on the rig at all ...
+    static constexpr double kMinCostSpread_m = 10e-6;
+    // ... and by at least a tenth of the error itself. The two experiments this separates are
+    // far apart on either side: harmonic (reference plant) moves by 1 % over alpha 0.5 - 1,
+    // alpha-study (non-ideal plant) by a factor of about 8 (tests/paper/tst_paper.cpp).
+    static constexpr double kRelativeCost = 0.10;
+    // The experiment offered when the swept one shows no tracking cost.
+    static constexpr const char* kStudyExperiment = "alpha-study";
+
     // Provides the configuration to sweep (the current setup), called at Run.
     using ConfigProvider = std::function<experiment::RunnerConfig()>;
     explicit AlphaExplorer(QWidget* parent = nullptr);
@@ -71,13 +101,39 @@ public:
     // Indices of the points whose `supply` lane no other point beats in both supply energy and
     // mean tracking error (failed points left out), by ascending error.
     static std::vector<int> paretoFront(const std::vector<SweepPoint>& points, int supply);
-    // Plot trace indices (the same on both plots for the scatter and the marks).
-    enum Trace { kVspcPoints = 0, kLsPoints = 1, kLoadedMark = 2, kOverlayMark = 3, kVspcFront = 4, kLsFront = 5 };
+    // The mean-error spread of `supply` over the successful points, judged (see kMinCostSpread_m).
+    static TrackingCost trackingCost(const std::vector<SweepPoint>& points, int supply);
+    // Index of the knee of `supply`: with the points in alpha order and error and energy each
+    // scaled to [0, 1], the point farthest from the line through the first and the last; -1
+    // with fewer than three successful points.
+    static int knee(const std::vector<SweepPoint>& points, int supply);
+    // An axis range for data [lo, hi]: padded by `pad` of the spread, at least
+    // max(minSpan, kMinSpanFraction * max(|lo|, |hi|)) wide (about the data's middle, not below
+    // zero for data that is not), out to round ticks: ~5 steps on the x axis (niceRange), 3 or 4
+    // on the value axis, whose labels the plot limits by its height.
+    static void readableRange(double& lo, double& hi, double pad, double minSpan, Qt::Orientation axis);
+    static constexpr double kMinSpanFraction = 0.2;  // twice kRelativeCost: a spread below the
+                                                     // cost threshold fills at most half the axis
+    // The verdict of the last finished sweep (empty text while none is shown).
+    QString costNote() const;
+    bool studyOffered() const;
+    // Drops the sweep's points, marks and verdict (a running sweep is stopped): the window
+    // calls it when the experiment changes, so no old experiment's results stay on show.
+    void clearSweep();
+    // Plot trace indices (the same on both plots for the scatter and the marks; the fronts
+    // and the knees on the error plot only).
+    enum Trace {
+        kVspcPoints = 0, kLsPoints = 1, kLoadedMark = 2, kOverlayMark = 3, kVspcFront = 4, kLsFront = 5,
+        kVspcKnee = 6, kLsKnee = 7
+    };
 
 signals:
     void pointFinished(int index);
     void sweepFinished(bool cancelled);
     void loadRequested(double alpha, bool asOverlay);
+    // The operator asks to sweep another experiment (the offer of alpha-study): the window
+    // selects it and, if that succeeds, starts the sweep.
+    void experimentRequested(const QString& id);
 
 private:
     void onPoint(SweepPoint p, int total);
@@ -86,12 +142,17 @@ private:
     void joinWorker();
     void showHover(Plot* plot, int trace, int index);
     void updateMarks();
+    void updateVerdict();
+    static QString alphaText(double alpha);
 
     ConfigProvider provider_;
     sim::IntegratorConfig integrator_ = sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4);
     std::thread worker_;
     std::atomic<bool> cancel_{false};
     bool running_ = false;
+    // Each sweep (and each clear) a new generation: results posted by an older one are dropped.
+    int generation_ = 0;
+    bool complete_ = false;  // the points are a finished sweep (the verdict and knees apply)
     std::vector<SweepPoint> points_;
     experiment::RunnerConfig swept_;  // the configuration the points were swept from
     std::optional<double> loaded_, overlayAlpha_;
@@ -105,6 +166,9 @@ private:
     QLabel* message_ = nullptr;
     QCheckBox* overlay_ = nullptr;
     QLabel* loadedLabel_ = nullptr;
+    QWidget* verdict_ = nullptr;  // the note and the offer, shown after a finished sweep
+    QLabel* costNote_ = nullptr;
+    QPushButton* offerStudy_ = nullptr;
     Plot* errorPlot_ = nullptr;
     Plot* marginPlot_ = nullptr;
 };

@@ -103,6 +103,9 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     });
     connect(explorer_, &AlphaExplorer::loadRequested, this, [this](double a, bool ov) { loadSweepRun(a, ov); });
     explorer_->setConfigProvider([this] { return runnerConfig(); });
+    connect(explorer_, &AlphaExplorer::experimentRequested, this, [this](const QString& id) {
+        if (selectExperiment(id)) explorer_->startSweep();
+    });
 
     // Ready to run: harmonic, ABSMC, all three supplies, simulated backend.
     session::Setup defaults;

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "AlphaExplorer.h"
 #include "ChartsPanel.h"
 #include "EnergyPanel.h"
 #include "LoopBridge.h"
@@ -108,6 +109,7 @@ bool MainWindow::applySetup(const session::Setup& s, const QString& source) {
     }
     const bool newExperiment = experimentSpec_ != s.experiment;
     const bool firstSetup = experimentSpec_.is_null();
+    if (newExperiment) explorer_->clearSweep();  // its points belong to the old experiment
     experimentSpec_ = s.experiment;
     experiment_ = e;
     // A newly chosen experiment brings its own settings (alpha, p_fix); a loaded setup's

@@ -252,6 +252,54 @@
         <source>Charts: alpha = %1</source>
         <translation>Diagramme: alpha = %1</translation>
     </message>
+    <message>
+        <source>Sweep %1</source>
+        <translation>%1 variieren</translation>
+    </message>
+    <message>
+        <source>Select the %1 experiment (non-ideal plant) and sweep the same alpha range</source>
+        <translation>Das Experiment %1 (nichtideale Strecke) wählen und denselben alpha-Bereich variieren</translation>
+    </message>
+    <message>
+        <source>%1 knee</source>
+        <translation>%1-Knie</translation>
+    </message>
+    <message>
+        <source>The experiment changed: the earlier sweep is cleared; press Sweep to sweep this one.</source>
+        <translation>Das Experiment hat gewechselt: Die frühere Variation ist gelöscht; Variieren drücken, um dieses zu variieren.</translation>
+    </message>
+    <message>
+        <source>knee %1</source>
+        <translation>Knie %1</translation>
+    </message>
+    <message>
+        <source>alpha %1 - %2</source>
+        <translation>alpha %1 - %2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Alpha has no tracking cost on %1.&lt;/b&gt; Over %2 the mean tracking error moves by %3 mm only (%4 % of %5 mm; a cost is at least %6 mm and %7 %): alpha trades energy against pressure margin alone.</source>
+        <translation>&lt;b&gt;Alpha kostet auf %1 keine Folgegenauigkeit.&lt;/b&gt; Über %2 ändert sich der mittlere Folgefehler nur um %3 mm (%4 % von %5 mm; ein Preis wären mindestens %6 mm und %7 %): alpha tauscht allein Energie gegen Druckreserve.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt; (non-ideal plant) shows the tracking cost and its knee.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt; (nichtideale Strecke) zeigt den Preis an Folgegenauigkeit und sein Knie.</translation>
+    </message>
+    <message>
+        <source>%1 from %2 to %3 mm</source>
+        <translation>%1 von %2 bis %3 mm</translation>
+    </message>
+    <message>
+        <source>%1 at alpha %2</source>
+        <translation>%1 bei alpha %2</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Alpha costs tracking on %1.&lt;/b&gt; Over %2 the mean tracking error moves: %3.</source>
+        <translation>&lt;b&gt;Alpha kostet auf %1 Folgegenauigkeit.&lt;/b&gt; Über %2 ändert sich der mittlere Folgefehler: %3.</translation>
+    </message>
+    <message>
+        <source>Knee (triangle): %1; beyond it more alpha saves little energy and costs tracking.</source>
+        <translation>Knie (Dreieck): %1; jenseits davon spart mehr alpha kaum Energie und kostet Folgegenauigkeit.</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::CalibrateDialog</name>
