@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "AlphaExplorer.h"
 #include "ChartsPanel.h"
 #include "EnergyPanel.h"
 #include "LoopBridge.h"
@@ -122,6 +123,8 @@ bool MainWindow::applySetup(const session::Setup& s, const QString& source, bool
     }
     const QString origin = setupOrigin_.isEmpty() ? QString::fromStdString(experiment_.id)
                                                   : tr("%1 (%2)").arg(QString::fromStdString(experiment_.id), setupOrigin_);
+    // Sweep points belong to the experiment they ran on.
+    if (experimentSpec_ != s.experiment) explorer_->clearSweep();
     experimentSpec_ = s.experiment;
     experiment_ = e;
     params_ = ownParameters ? e.applyTo(model::ParameterSet{}) : s.params;

@@ -288,7 +288,7 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
             }
         } else if (st != rig::IoStatus::Ok) {
             // Allocation is acceptable here: the run is over.
-            failure_ = std::string(model::supplyName(lane.supply)) + " lane: " + rig::statusText(st) +
+            failure_ = std::string(model::supplyTitle(lane.supply)) + ": " + rig::statusText(st) +
                        " at t = " + model::formatValue(te) + " s: " + lane.backend->lastError();
             writeSafeOutput();
             return TickStatus::Failed;

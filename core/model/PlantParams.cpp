@@ -56,6 +56,15 @@ const char* supplyName(SupplyKind kind) {
     return "?";
 }
 
+const char* supplyTitle(SupplyKind kind) {
+    switch (kind) {
+        case SupplyKind::Fixed: return "fixed pump";
+        case SupplyKind::Vspc: return "VSPC";
+        case SupplyKind::LoadSensing: return "load sensing";
+    }
+    return "?";
+}
+
 SupplyKind parseSupplyKind(const std::string& text) {
     if (text == "fixed") return SupplyKind::Fixed;
     if (text == "vspc") return SupplyKind::Vspc;

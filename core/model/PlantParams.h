@@ -35,6 +35,8 @@ struct PlantParams {
 enum class SupplyKind { Fixed = 0, Vspc = 1, LoadSensing = 2 };
 inline constexpr int kSupplyCount = 3;
 const char* supplyName(SupplyKind kind);
+// In words, for operators: "fixed pump", "VSPC", "load sensing".
+const char* supplyTitle(SupplyKind kind);
 SupplyKind parseSupplyKind(const std::string& text);  // "fixed" | "vspc" | "load_sensing"
 
 struct SupplyParams {

@@ -52,39 +52,80 @@ const char* tripCauseName(TripCause c) {
     return "?";
 }
 
-std::string TripInfo::describe() const {
+namespace {
+
+// A device fault in words: the status word, its raw value and its set bits by the map's names,
+// then what the operator can do (the set fault bits' remedies). No lane: a hardware run drives
+// one supply.
+std::string describeDeviceFault(const TripInfo& info) {
+    const auto word = static_cast<std::uint16_t>(info.value >= 0.0 && info.value <= 65535.0 ? info.value : 0.0);
+    char at[48];
+    std::snprintf(at, sizeof at, " at t = %.3f s", info.experimentTime_s);
+    std::string text = std::string(tripCauseName(info.cause)) + ": ";
+    std::vector<std::string> remedies;
+    if (info.deviceStatus) {
+        text += info.deviceStatus->describe(word);
+        remedies = info.deviceStatus->remedies(word);
+    } else {
+        char w[96];
+        std::snprintf(w, sizeof w, "the device's status word (0x%04x) reports a fault", static_cast<unsigned>(word));
+        text += w;
+    }
+    text += at;
+    if (remedies.empty()) {
+        remedies.push_back("Clear the fault on the device (its manual says what the status bits mean; a register map "
+                           "can name them under the status signal's \"bits\"), then re-arm.");
+    }
+    text += ". What to do:";
+    for (const std::string& r : remedies) text += " " + r;
+    return text;
+}
+
+}  // namespace
+
+std::string TripInfo::describe(const std::vector<std::string>& laneNames) const {
     if (cause == TripCause::None) return "not tripped";
+    // Which supply's lane, in words, where a run drives several (a rig drives one: nothing).
+    const std::string where = lane >= 0 && static_cast<std::size_t>(lane) < laneNames.size() && laneNames.size() > 1
+                                  ? " (" + laneNames[static_cast<std::size_t>(lane)] + ")"
+                                  : std::string();
+    if (cause == TripCause::DeviceFault) return describeDeviceFault(*this) + where;
     char buf[384];
     const char* sig = signal >= 0 ? signalName(static_cast<SignalId>(signal)) : "";
     const double t = experimentTime_s;
+    // A sensor's value in the units an operator reads: mm, mm/s, bar.
+    const bool length = signal == static_cast<int>(SignalId::Position) || signal == static_cast<int>(SignalId::Velocity);
+    const double shown = length ? value * 1e3 : value * 1e-5;
+    const char* unit = signal == static_cast<int>(SignalId::Position)   ? "mm"
+                       : signal == static_cast<int>(SignalId::Velocity) ? "mm/s"
+                                                                        : "bar";
     switch (cause) {
         case TripCause::CommLoss:
-            std::snprintf(buf, sizeof buf, "%s: %g consecutive failed transactions (last: %s) at t = %.3f s, lane %d",
-                          tripCauseName(cause), value, statusText(static_cast<IoStatus>(ioStatus)), t, lane);
+            std::snprintf(buf, sizeof buf, "%s: %g consecutive failed transactions (last: %s) at t = %.3f s",
+                          tripCauseName(cause), value, statusText(static_cast<IoStatus>(ioStatus)), t);
             break;
         case TripCause::SensorNaN:
+            std::snprintf(buf, sizeof buf, "%s: %s reads %g at t = %.3f s", tripCauseName(cause), sig, value, t);
+            break;
         case TripCause::SensorRange:
         case TripCause::PositionLimit:
         case TripCause::PressureLimit:
-            std::snprintf(buf, sizeof buf, "%s: %s = %g (SI) at t = %.3f s, lane %d", tripCauseName(cause), sig,
-                          value, t, lane);
+            std::snprintf(buf, sizeof buf, "%s: %s = %.4g %s at t = %.3f s", tripCauseName(cause), sig, shown, unit, t);
             break;
         case TripCause::SensorFrozen:
-            std::snprintf(buf, sizeof buf, "%s: every sensor unchanged for %g cycles at t = %.3f s, lane %d",
-                          tripCauseName(cause), value, t, lane);
+            std::snprintf(buf, sizeof buf, "%s: every sensor unchanged for %g cycles at t = %.3f s",
+                          tripCauseName(cause), value, t);
             break;
         case TripCause::ValveRate:
-            std::snprintf(buf, sizeof buf, "%s: %g V/s (limit %g V/s) at t = %.3f s, lane %d", tripCauseName(cause),
-                          value, limit, t, lane);
+            std::snprintf(buf, sizeof buf, "%s: %g V/s (limit %g V/s) at t = %.3f s", tripCauseName(cause), value,
+                          limit, t);
             break;
         case TripCause::CommandNotFinite:
-            std::snprintf(buf, sizeof buf, "%s: %s command %g at t = %.3f s, lane %d", tripCauseName(cause), sig, value,
-                          t, lane);
+            std::snprintf(buf, sizeof buf, "%s: %s command %g at t = %.3f s", tripCauseName(cause), sig, value, t);
             break;
         case TripCause::FollowingError:
-            std::snprintf(buf, sizeof buf,
-                          "%s: |x - x_d| = %.1f mm above %.1f mm for longer than %.0f ms at t = %.3f s, lane %d",
-                          tripCauseName(cause), value * 1e3, limit * 1e3, limitTime_s * 1e3, t, lane);
+            std::snprintf(buf, sizeof buf, "%s: |x - x_d| = %.1f mm above %.1f mm for longer than %.0f ms at t = %.3f s",
+                          tripCauseName(cause), value * 1e3, limit * 1e3, limitTime_s * 1e3, t);
             break;
         case TripCause::Overload:
             std::snprintf(buf, sizeof buf,
@@ -94,10 +135,15 @@ std::string TripInfo::describe() const {
                           replyTime_s > period_s ? "" : ", so the loop itself is late (machine load or stalls)", t);
             break;
         default:
-            std::snprintf(buf, sizeof buf, "%s (%s) at t = %.3f s, lane %d", tripCauseName(cause),
-                          statusText(static_cast<IoStatus>(ioStatus)), t, lane);
+            // The I/O status only where it says something (never "(ok)").
+            if (static_cast<IoStatus>(ioStatus) != IoStatus::Ok) {
+                std::snprintf(buf, sizeof buf, "%s (%s) at t = %.3f s", tripCauseName(cause),
+                              statusText(static_cast<IoStatus>(ioStatus)), t);
+            } else {
+                std::snprintf(buf, sizeof buf, "%s at t = %.3f s", tripCauseName(cause), t);
+            }
     }
-    return buf;
+    return buf + where;
 }
 
 SafetyLimits SafetyLimits::defaults(const model::ParameterSet& params) {
@@ -122,6 +168,7 @@ SafetyLimits SafetyLimits::fromMap(const RegisterMap& map, const model::Paramete
         l.validMin[static_cast<std::size_t>(i)] = s.valid0;
         l.validMax[static_cast<std::size_t>(i)] = s.valid1;
     }
+    if (auto sw = map.statusMeaning()) l.statusWord = std::make_shared<const StatusWordMeaning>(std::move(*sw));
     if (map.safetyJson.empty()) return l;
     const nlohmann::json j = nlohmann::json::parse(map.safetyJson);
     const std::string src = map.sourceName + ": safety";
@@ -190,16 +237,16 @@ void SafetySupervisor::onStart(std::size_t laneCount, double) noexcept {
     approach_ = false;
 }
 
-std::string SafetySupervisor::checkStart(std::size_t lane, const model::Measurement& y) const {
-    const std::string where = "lane " + std::to_string(lane) + ": ";
+std::string SafetySupervisor::checkStart(std::size_t /*lane*/, const model::Measurement& y) const {
+    // The runner names the backend (and so the lane) in front of it.
     if (!std::isfinite(y.position_m)) {
-        return where + "the position is unknown (the sensor reads " + model::formatValue(y.position_m) + ")";
+        return "the position is unknown (the sensor reads " + model::formatValue(y.position_m) + ")";
     }
     if (y.position_m < limits_.positionMin_m || y.position_m > limits_.positionMax_m) {
         char buf[200];
         std::snprintf(buf, sizeof buf, "the position %.1f mm is outside the soft limits [%.1f, %.1f] mm",
                       y.position_m * 1e3, limits_.positionMin_m * 1e3, limits_.positionMax_m * 1e3);
-        return where + buf;
+        return buf;
     }
     return {};
 }
@@ -243,6 +290,7 @@ TripInfo SafetySupervisor::tripInfo() const noexcept {
     t.replyTime_s = tripReply_.load(std::memory_order_relaxed);
     t.period_s = tripPeriod_.load(std::memory_order_relaxed);
     t.limitTime_s = tripLimitTime_.load(std::memory_order_relaxed);
+    if (t.cause == TripCause::DeviceFault) t.deviceStatus = limits_.statusWord;
     return t;
 }
 
@@ -304,7 +352,10 @@ TripCause SafetySupervisor::check(LaneState& ls, IoStatus st, const model::Measu
         return ls.failures >= limits_.commLossTransactions ? TripCause::CommLoss : TripCause::None;
     }
     ls.failures = 0;
-    if (st == IoStatus::DeviceFault) return TripCause::DeviceFault;
+    if (st == IoStatus::DeviceFault) {
+        value = y.deviceStatus;  // TripInfo::describe() names its bits
+        return TripCause::DeviceFault;
+    }
     if (st != IoStatus::Ok) return TripCause::BackendFault;
     bool allSame = ls.haveLast;
     for (int i = 0; i < kSensorCount; ++i) {

@@ -180,8 +180,10 @@ std::size_t Session::finish(const SampleConsumer& consumer) {
 }
 
 void Session::runToEnd(const std::atomic<bool>* interrupt, const std::vector<experiment::SampleSink*>& extraSinks) {
-    begin(request_.runner.experiment.id + ", " + control::controllerName(request_.runner.controller) + ", " +
-          supplyList(request_.runner.supplies) + " on " + url_.text);
+    std::string supplies;
+    for (const auto& n : laneNames()) supplies += (supplies.empty() ? "" : ", ") + n;
+    begin(request_.runner.experiment.id + ", " + control::controllerName(request_.runner.controller) + ", " + supplies +
+          " on " + url_.text);
     if (!hardware()) {
         std::vector<experiment::SampleSink*> sinks;
         if (recorder_) sinks.push_back(recorder_.get());
@@ -225,11 +227,17 @@ void Session::runToEnd(const std::atomic<bool>* interrupt, const std::vector<exp
     }
     if (supervisor_->tripped()) {
         result_.ok = false;
-        result_.error = "safety trip: " + supervisor_->tripInfo().describe();
+        result_.error = "safety trip: " + supervisor_->tripInfo().describe(laneNames());
     } else if (interrupted_) {
         result_.ok = false;
         result_.error = "interrupted by the operator";
     }
+}
+
+std::vector<std::string> Session::laneNames() const {
+    std::vector<std::string> names;
+    for (const auto k : request_.runner.supplies) names.push_back(model::supplyTitle(k));
+    return names;
 }
 
 void Session::begin(const std::string& describe) {
@@ -313,11 +321,11 @@ void Session::pollLoop() {
         tripsSeen_ = trips;
         const rig::TripInfo info = sup.tripInfo();
         const bool approach = info.experimentTime_s < 0.0 && live_->runner().approachDuration_s() > 0.0;
-        machine_->apply(RunInput::Trip, RunClock{info.experimentTime_s, approach}, info.describe());
+        machine_->apply(RunInput::Trip, RunClock{info.experimentTime_s, approach}, info.describe(laneNames()));
     }
     for (const std::size_t n = sup.laterFaultCount(); faultsSeen_ < n; ++faultsSeen_) {
         const rig::TripInfo& f = sup.laterFault(faultsSeen_);
-        machine_->apply(RunInput::Fault, RunClock{f.experimentTime_s, false}, f.describe());
+        machine_->apply(RunInput::Fault, RunClock{f.experimentTime_s, false}, f.describe(laneNames()));
     }
     if (machine_->state() == RunState::Approaching && live_->status().phase == experiment::RunPhase::Experiment) {
         machine_->apply(RunInput::ApproachDone, RunClock{0.0, false});
@@ -366,7 +374,7 @@ nlohmann::json Session::hardwareJson() const {
     hwj["realtime"] = {{"fifo_granted", st.fifoGranted}, {"mlock_granted", st.mlockGranted}};
     hwj["safety"] = {{"tripped", supervisor_->tripped()},
                      {"cause", rig::tripCauseName(trip.cause)},
-                     {"detail", trip.describe()},
+                     {"detail", trip.describe(laneNames())},
                      {"trips", supervisor_->tripCount()},
                      {"held_ticks", supervisor_->heldTicks()},
                      {"max_consecutive_failures", supervisor_->maxConsecutiveFailures()}};

@@ -149,6 +149,7 @@ public:
 private:
     nlohmann::json hardwareJson() const;
     void pollLoop();  // the loop's reports into the machine
+    std::vector<std::string> laneNames() const;  // the supplies in lane order, in words
     // The machine's verdict on the run, into the result (complete, incompleteReason).
     void settleResult();
 
