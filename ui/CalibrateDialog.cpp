@@ -14,18 +14,21 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QListWidget>
+#include <QResizeEvent>
+#include <QDir>
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSpinBox>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "CalibrateFormat.h"
 #include "LoopBridge.h"
@@ -44,7 +47,18 @@ const std::vector<std::string>& typicalKeys() {
 }
 
 constexpr int kPollMs = 40;  // 25 Hz: the charts redraw once per batch of evaluations
+
+// A word-wrapped label that asks for the height its text takes at its width: a splitter pane
+// ignores a label's height for width, and the results below it must not cover its last lines.
+class WrappedLabel : public QLabel {
+protected:
+    void resizeEvent(QResizeEvent* e) override {
+        QLabel::resizeEvent(e);
+        fitTextHeight(this);
+    }
+};
 }  // namespace
+
 
 CalibrateDialog::CalibrateDialog(MainWindow* window) : QDialog(window), window_(window) {
     setObjectName("calibrateDialog");
@@ -58,6 +72,8 @@ CalibrateDialog::CalibrateDialog(MainWindow* window) : QDialog(window), window_(
     splitter->addWidget(buildOutputs());
     splitter->setStretchFactor(0, 0);
     splitter->setStretchFactor(1, 1);
+    // The results need the width (seven columns beside each other); the inputs' numbers do not.
+    splitter->setSizes({440, 540});
 
     // Below this the content scrolls instead of squeezing tables and charts to nothing.
     auto* content = new QWidget;
@@ -80,11 +96,20 @@ CalibrateDialog::CalibrateDialog(MainWindow* window) : QDialog(window), window_(
     apply_ = new QPushButton(tr("&Apply to model"));
     apply_->setObjectName("calibrateApply");
     apply_->setToolTip(tr("Set the fitted values in the window's parameters (saved with File > Save setup)"));
+    save_ = new QPushButton(tr("Sa&ve fitted values…"));
+    save_->setObjectName("calibrateSave");
+    save_->setToolTip(tr("Write the values Apply would set as a parameter file (File > Load parameters, "
+                         "ehss-cli run --params, the virtual rig)"));
     auto* close = new QPushButton(tr("Close"));
     close->setObjectName("calibrateClose");
     connect(start_, &QPushButton::clicked, this, [this] { start(); });
     connect(cancel_, &QPushButton::clicked, this, &CalibrateDialog::cancel);
     connect(apply_, &QPushButton::clicked, this, [this] { applyToModel(); });
+    connect(save_, &QPushButton::clicked, this, [this] {
+        window_->askForFile(QStringLiteral("parameters"), tr("Save fitted values"), QStringLiteral("fitted.json"),
+                            tr("Parameter files (*.json);;All files (*)"), true,
+                            [this](const QString& f) { saveFittedValues(f); });
+    });
     connect(close, &QPushButton::clicked, this, &QDialog::close);
     status_ = new QLabel;
     status_->setObjectName("calibrateStatus");
@@ -95,6 +120,7 @@ CalibrateDialog::CalibrateDialog(MainWindow* window) : QDialog(window), window_(
     buttons->addWidget(start_);
     buttons->addWidget(cancel_);
     buttons->addWidget(apply_);
+    buttons->addWidget(save_);
     buttons->addWidget(close);
 
     auto* layout = new QVBoxLayout(this);
@@ -132,9 +158,21 @@ void CalibrateDialog::closeEvent(QCloseEvent* e) {
 
 QWidget* CalibrateDialog::buildInputs() {
     auto* files = new QGroupBox(tr("Recordings"));
-    recordings_ = new QListWidget;
+    recordings_ = new QTableWidget(0, kRecCount);
     recordings_->setObjectName("calibrateRecordings");
+    recordings_->setHorizontalHeaderLabels({tr("File"), tr("Duration"), tr("Supply"), tr("Trips, holds")});
+    recordings_->horizontalHeaderItem(kRecEvents)->setToolTip(
+        tr("Trips (left out of the fit), holds and ticks without rows (kept) in the recording"));
+    recordings_->verticalHeader()->hide();
+    recordings_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
+    recordings_->setWordWrap(false);
+    recordings_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    recordings_->setSelectionBehavior(QAbstractItemView::SelectRows);
     recordings_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    recordings_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    recordings_->horizontalHeader()->setSectionResizeMode(kRecFile, QHeaderView::Stretch);
+    recordings_->horizontalHeader()->setTextElideMode(Qt::ElideMiddle);
+    recordings_->setTextElideMode(Qt::ElideMiddle);  // a long file name keeps its start and its end
     recordings_->setMinimumHeight(60);
     recordings_->setMaximumHeight(110);  // the parameter table needs the height more
     addFile_ = new QPushButton(tr("Add…"));
@@ -150,6 +188,9 @@ QWidget* CalibrateDialog::buildInputs() {
                                           addRecording(f);
                                       });
         d->setFileMode(QFileDialog::ExistingFiles);
+        // Where the rig runs are recorded (File > Open recordings folder).
+        const QString folder = window_->recordingsFolder();
+        if (QDir().mkpath(folder)) d->setDirectory(folder);
         // QFileDialog emits fileSelected (done() above) only for a single file.
         connect(d, &QFileDialog::filesSelected, this, [this](const QStringList& list) {
             if (list.size() > 1) {
@@ -159,11 +200,13 @@ QWidget* CalibrateDialog::buildInputs() {
     });
     connect(addRun_, &QPushButton::clicked, this, [this] { addShownRun(); });
     connect(remove_, &QPushButton::clicked, this, [this] {
-        const auto selected = recordings_->selectedItems();
-        for (auto* item : selected) delete item;
+        QList<int> rows;
+        for (const QModelIndex& i : recordings_->selectionModel()->selectedRows()) rows << i.row();
+        std::sort(rows.begin(), rows.end(), std::greater<>());
+        for (int r : rows) recordings_->removeRow(r);
         updateButtons();
     });
-    connect(recordings_, &QListWidget::itemSelectionChanged, this, &CalibrateDialog::updateButtons);
+    connect(recordings_, &QTableWidget::itemSelectionChanged, this, &CalibrateDialog::updateButtons);
     auto* fileButtons = new QHBoxLayout;
     fileButtons->addWidget(addFile_);
     fileButtons->addWidget(addRun_);
@@ -204,13 +247,15 @@ QWidget* CalibrateDialog::buildInputs() {
         } catch (const std::exception&) {
             continue;
         }
-        moreKeys_->addItem(QString::fromStdString(s.key));
-        moreKeys_->setItemData(moreKeys_->count() - 1, QString::fromStdString(s.description), Qt::ToolTipRole);
+        const ParameterLook look = parameterLook(s.key);
+        moreKeys_->addItem(QStringLiteral("%1 (%2)").arg(look.label, QString::fromStdString(s.key)),
+                           QString::fromStdString(s.key));
+        moreKeys_->setItemData(moreKeys_->count() - 1, look.details(), Qt::ToolTipRole);
     }
     auto* addKey = new QPushButton(tr("Add parameter"));
     addKey->setObjectName("calibrateAddParameter");
     connect(addKey, &QPushButton::clicked, this, [this] {
-        if (moreKeys_->count() > 0) setParameterChecked(moreKeys_->currentText().toStdString(), true);
+        if (moreKeys_->count() > 0) setParameterChecked(moreKeys_->currentData().toString().toStdString(), true);
     });
     auto* more = new QHBoxLayout;
     more->addWidget(moreKeys_, 1);
@@ -261,7 +306,7 @@ QWidget* CalibrateDialog::buildInputs() {
     layout->addWidget(files);
     layout->addWidget(fitted, 1);
     layout->addWidget(options);
-    column->setMinimumWidth(500);
+    column->setMinimumWidth(430);
     return column;
 }
 
@@ -279,16 +324,20 @@ QWidget* CalibrateDialog::buildOutputs() {
     cost.inLegend = false;  // one trace: the title says what it is
     costTrace_ = costPlot_->addTrace(cost);
     costPlot_->setYAutoscale(true);
-    costPlot_->widget()->setMinimumHeight(160);
 
-    summary_ = new QLabel;
+    summary_ = new WrappedLabel;
     summary_->setObjectName("calibrateSummary");
     summary_->setWordWrap(true);
     summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    // A splitter pane ignores a wrapped label's height for width: room for the usual five lines.
-    summary_->setMinimumHeight(5 * summary_->fontMetrics().lineSpacing() + 4);
     summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
-    results_ = new QTableWidget(0, 6);
+    warnings_ = new WrappedLabel;
+    warnings_->setObjectName("calibrateWarnings");
+    warnings_->setWordWrap(true);
+    warnings_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    warnings_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    warnings_->setStyleSheet(QStringLiteral("color: #a04000;"));
+    warnings_->hide();
+    results_ = new QTableWidget(0, kResCount);
     results_->setObjectName("calibrateResults");
     results_->setHorizontalHeaderLabels(
         {tr("Parameter"), tr("Unit"), tr("Old value"), tr("Fitted"), tr("95 % interval"), tr("Identifiable")});
@@ -296,8 +345,10 @@ QWidget* CalibrateDialog::buildOutputs() {
     results_->verticalHeader()->setDefaultSectionSize(fontMetrics().height() + 8);
     results_->setWordWrap(false);
     results_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    // Every column as wide as its text; the parameter's label takes what is left.
     results_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    results_->horizontalHeader()->setSectionResizeMode(5, QHeaderView::Stretch);  // "yes" / "NO": the rest
+    results_->horizontalHeader()->setSectionResizeMode(kResParameter, QHeaderView::Stretch);
+    results_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     results_->setMinimumHeight(70);
 
     channel_ = new QComboBox;
@@ -313,7 +364,6 @@ QWidget* CalibrateDialog::buildOutputs() {
     overlayTraces_[1] = overlayPlot_->addTrace({tr("model before"), QColor(0xe6, 0x7e, 0x22), Qt::DashLine, 1.4});
     overlayTraces_[2] = overlayPlot_->addTrace({tr("model fitted"), QColor(0x1f, 0x77, 0xb4), Qt::SolidLine, 1.6});
     overlayPlot_->setYAutoscale(true);
-    overlayPlot_->widget()->setMinimumHeight(160);
     auto* channelRow = new QHBoxLayout;
     channelRow->addWidget(new QLabel(tr("Signal")));
     channelRow->addWidget(channel_);
@@ -323,10 +373,11 @@ QWidget* CalibrateDialog::buildOutputs() {
     auto* resultLayout = new QVBoxLayout(resultBox);
     resultLayout->setContentsMargins(0, 0, 0, 0);
     resultLayout->addWidget(summary_);
+    resultLayout->addWidget(warnings_);
     resultLayout->addWidget(results_, 1);
-    applyAll_ = new QCheckBox(tr("Apply the non-identifiable values too"));
+    applyAll_ = new QCheckBox(tr("Apply and save the non-identifiable values too"));
     applyAll_->setObjectName("calibrateApplyAll");
-    applyAll_->setToolTip(tr("The data do not determine them: by default Apply keeps their current values"));
+    applyAll_->setToolTip(tr("The data do not determine them: by default Apply and Save keep them out"));
     resultLayout->addWidget(applyAll_);
     connect(applyAll_, &QCheckBox::toggled, this, [this] {
         applied_ = false;  // the choice changed: the result may be applied again
@@ -334,29 +385,37 @@ QWidget* CalibrateDialog::buildOutputs() {
     });
     auto* overlayBox = new QWidget;
     auto* overlayLayout = new QVBoxLayout(overlayBox);
-    overlayLayout->setContentsMargins(0, 0, 0, 0);
+    overlayLayout->setContentsMargins(0, 4, 0, 0);
     overlayLayout->addLayout(channelRow);
     overlayLayout->addWidget(overlayPlot_->widget(), 1);
 
+    // The charts share one place (the cost while fitting, the overlay once done), so the
+    // results have the height for every fitted parameter.
+    plots_ = new QTabWidget;
+    plots_->setObjectName("calibratePlots");
+    plots_->addTab(costPlot_->widget(), tr("Cost"));
+    plots_->addTab(overlayBox, tr("Measured and model"));
+    plots_->setMinimumHeight(200);
+
     auto* split = new QSplitter(Qt::Vertical);
     split->setChildrenCollapsible(false);
-    split->addWidget(costPlot_->widget());
+    split->addWidget(plots_);
     split->addWidget(resultBox);
-    split->addWidget(overlayBox);
-    split->setStretchFactor(0, 3);
-    split->setStretchFactor(1, 2);
-    split->setStretchFactor(2, 4);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 0);
 
     auto* column = new QWidget;
     auto* layout = new QVBoxLayout(column);
     layout->setContentsMargins(4, 0, 0, 0);
     layout->addWidget(progress_);
     layout->addWidget(split, 1);
-    column->setMinimumWidth(460);
+    column->setMinimumWidth(520);
     return column;
 }
 
 QString CalibrateDialog::statusText() const { return status_->text(); }
+
+QString CalibrateDialog::warningText() const { return warnings_->text(); }
 
 void CalibrateDialog::setStatus(const QString& text, bool error) {
     status_->setText(text);
@@ -368,6 +427,7 @@ void CalibrateDialog::updateButtons() {
     start_->setEnabled(!running);
     cancel_->setEnabled(running && !stop_);
     apply_->setEnabled(!running && result_.has_value() && !applied_);
+    save_->setEnabled(!running && result_.has_value());
     addFile_->setEnabled(!running);
     remove_->setEnabled(!running && !recordings_->selectedItems().isEmpty());
     const session::RunRecord* shown = window_->shownRun();

@@ -10,9 +10,12 @@
 // the fit returns its best point so far. Closing or destroying the dialog (or the window)
 // while a fit runs stops and joins the worker.
 //
-// Layout: inputs on the left (recordings, parameters with bounds, options), progress, cost
-// curve, results and the before/after overlay on the right; the whole scrolls when the dialog
-// is smaller than 1000x640, so it stays usable on a 1024x700 screen.
+// Layout: inputs on the left (recordings with their length, supplies and trips; parameters with
+// bounds; options), on the right the progress, the cost curve and the before/after overlay
+// (tabs), the summary, the fit's warnings and the results, every row and column of which shows
+// at the default 1000x680; the whole scrolls when the dialog is smaller than 960x600, so it
+// stays usable on a 1024x700 screen. Parameters show with their labels, in units that suit
+// them (CalibrateFormat.h).
 #include <QDialog>
 #include <QTemporaryDir>
 #include <atomic>
@@ -29,10 +32,10 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
-class QListWidget;
 class QProgressBar;
 class QPushButton;
 class QSpinBox;
+class QTabWidget;
 class QTableWidget;
 class QTimer;
 
@@ -49,8 +52,9 @@ public:
     explicit CalibrateDialog(MainWindow* window);
     ~CalibrateDialog() override;
 
-    // Recordings to fit (.csv or .mat); false (with the reason in statusText()) for another
-    // suffix or a file that is not there, or one already in the list.
+    // Recordings to fit (.csv or .mat), listed with their duration, supplies and trips, holds or
+    // missing rows (io::summarizeRecording); false (with the reason in statusText()) for another
+    // suffix, a file that is not there or not a recording, or one already in the list.
     bool addRecording(const QString& path);
     // The window's shown run, exported to a temporary file the dialog owns (a rig run's
     // full-rate recording is used as it is); false if no run with samples is shown or a live
@@ -82,7 +86,14 @@ public:
     // there is no result, nothing to apply, or the window refused them.
     bool applyToModel();
     void setApplyNonIdentifiable(bool on);
+    // Save fitted values…: the values Apply would set, as the parameter file ehss-cli fit --out
+    // writes (calibrate::fittedParameterFile), which File > Load parameters reads. False (message)
+    // without a result, with nothing to save, or on a write error.
+    bool saveFittedValues(const QString& path);
     QString statusText() const;
+    // The last fit's warnings (trips, holds, missing rows in its recordings), one a line; empty
+    // without any.
+    QString warningText() const;
     // Overlay channel: FitSignal Position, P1, P2 or Ps.
     void setOverlaySignal(calibrate::FitSignal signal);
     // Points drawn now per overlay trace (measured, before, after).
@@ -128,11 +139,15 @@ private:
     void setStatus(const QString& text, bool error = false);
     void updateButtons();
     void stopWorker();
+    // The result's parameters Apply and Save take (the non-identifiable only when ticked, or
+    // when the fit was cancelled); kept: the keys left out.
+    std::vector<calibrate::FittedParameter> chosenParameters(QStringList* kept) const;
+    void addRecordingRow(const QString& name, const QString& path, const QString& toolTip);
     int estimatedEvaluations(const calibrate::FitOptions& o) const;
 
     MainWindow* window_;
     QTemporaryDir tmp_;  // the shown runs' exports
-    QListWidget* recordings_ = nullptr;
+    QTableWidget* recordings_ = nullptr;
     QPushButton* addFile_ = nullptr;
     QPushButton* addRun_ = nullptr;
     QPushButton* remove_ = nullptr;
@@ -145,10 +160,13 @@ private:
     QPushButton* start_ = nullptr;
     QPushButton* cancel_ = nullptr;
     QPushButton* apply_ = nullptr;
+    QPushButton* save_ = nullptr;
     QCheckBox* applyAll_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QLabel* status_ = nullptr;
     QLabel* summary_ = nullptr;
+    QLabel* warnings_ = nullptr;
+    QTabWidget* plots_ = nullptr;
     QTableWidget* results_ = nullptr;
     QComboBox* channel_ = nullptr;
     Plot* costPlot_ = nullptr;

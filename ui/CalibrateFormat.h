@@ -1,15 +1,20 @@
 #pragma once
-// Shared by the Calibrate dialog's sources: the parameter table's columns, and how values show: in the parameter's display unit (bar, mm, ms), six
-// significant digits, and the fit's signals in mm and bar. Parsing accepts the locale's decimal
-// separator and the C one, like the tuning panel.
+// Shared by the Calibrate dialog's sources: the tables' columns, and how values show. A
+// parameter shows with a label and in a unit that suits the values a rig has (the bulk
+// modulus in GPa, the valve flow gain in mm²/V, a leakage in L/(min·bar)), not always the
+// registry's display unit (bar would give "10000 bar"); keys without an entry of their own use
+// the registry's display unit and the first clause of its description. Numbers show with four
+// significant digits, without an exponent from 0.001 to a million. Parsing accepts the locale's
+// decimal separator and the C one, like the tuning panel. The fit's signals show in mm and bar.
 #include <QColor>
-#include <QLocale>
 #include <QString>
-#include <cmath>
+class QLabel;
+class QTableWidget;
 #include <optional>
+#include <string>
 
 #include "calibrate/Calibration.h"
-#include "model/Parameters.h"
+#include "io/Recording.h"
 
 namespace ehss::ui {
 
@@ -17,38 +22,49 @@ inline const QColor kRefusedBackground{0xf8, 0xd7, 0xda};
 
 // Columns of the parameters-to-fit table.
 enum ParameterColumn { kColFit, kColKey, kColUnit, kColNominal, kColLo, kColHi, kColCount };
+// Columns of the results table.
+enum ResultColumn { kResParameter, kResUnit, kResStart, kResFitted, kResInterval, kResIdentifiable, kResCount };
+// Columns of the recordings table.
+enum RecordingColumn { kRecFile, kRecDuration, kRecSupply, kRecEvents, kRecCount };
 
-inline QString displayUnit(const model::ParameterSpec& spec) {
-    return spec.displayUnit == "1" ? QString() : QString::fromStdString(spec.displayUnit);
-}
+// v with `digits` significant digits: fixed notation (trailing zeros dropped) for
+// 0.001 <= |v| < 1e6, else an exponent ("1.2e-07").
+QString formatNumber(double v, int digits = 4);
+// "[lo, hi]" with the digits it takes for the two to differ (4 at least, 8 at most).
+QString formatInterval(double lo, double hi);
 
-inline QString displayValue(const model::ParameterSpec& spec, double si) {
-    return QString::number(si * spec.displayScale, 'g', 6);
-}
+// How the dialog shows one parameter.
+struct ParameterLook {
+    std::string key;
+    QString label;  // "Bulk modulus" (translated)
+    QString unit;   // "GPa"; empty for a number without a unit
+    double scale = 1.0;  // shown = SI * scale
 
-inline std::optional<double> parseDisplay(const model::ParameterSpec& spec, const QString& text) {
-    bool ok = false;
-    const QString t = text.trimmed();
-    double v = QLocale().toDouble(t, &ok);
-    if (!ok) v = QLocale::c().toDouble(t, &ok);
-    if (!ok || !std::isfinite(v)) return std::nullopt;
-    return v / spec.displayScale;
-}
+    QString text(double si) const { return formatNumber(si * scale); }
+    QString withUnit(double si) const { return unit.isEmpty() ? text(si) : text(si) + QLatin1Char(' ') + unit; }
+    std::optional<double> parse(const QString& shown) const;  // SI; nullopt if not a finite number
+    // The key, the description, the range in this unit: for tooltips.
+    QString details() const;
+};
+ParameterLook parameterLook(const std::string& key);  // throws like ParameterRegistry::spec
+
+// A word-wrapped label's minimum height set to what its text takes at its width.
+void fitTextHeight(QLabel* label);
+// A table's minimum height set to show its header and every row (at most maxRows) without
+// scrolling.
+void fitRowsHeight(QTableWidget* table, int maxRows);
 
 // Display scale and unit of a fit signal (SI inside: m, m/s, Pa).
-inline double signalScale(calibrate::FitSignal s) {
-    return s == calibrate::FitSignal::Position || s == calibrate::FitSignal::Velocity ? 1e3 : 1e-5;
-}
-inline QString signalUnit(calibrate::FitSignal s) {
-    switch (s) {
-        case calibrate::FitSignal::Position: return QStringLiteral("mm");
-        case calibrate::FitSignal::Velocity: return QStringLiteral("mm/s");
-        default: return QStringLiteral("bar");
-    }
-}
-inline QString signalTitle(calibrate::FitSignal s) {
-    const auto name = calibrate::fitSignalName(s);
-    return QStringLiteral("%1 [%2]").arg(QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size())), signalUnit(s));
-}
+double signalScale(calibrate::FitSignal s);
+QString signalUnit(calibrate::FitSignal s);
+QString signalTitle(calibrate::FitSignal s);
+
+// The recordings table's words for a recording: "12.5 s", "VSPC, Load sensing", and its trips,
+// holds and ticks without rows ("trip at 3.2 s (0.4 s)"; "none"). The tooltip lists every span.
+QString durationText(const io::RecordingSummary& s);
+QString suppliesText(const io::RecordingInfo& info);
+QString eventsText(const io::RecordingSummary& s);
+QString eventsToolTip(const io::RecordingSummary& s);
+bool hasEvents(const io::RecordingSummary& s);
 
 }  // namespace ehss::ui

@@ -5,10 +5,10 @@
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QLabel>
-#include <QListWidget>
 #include <QProgressBar>
 #include <QSpinBox>
 #include <QTableWidget>
+#include <QTabWidget>
 #include <QTimer>
 
 #include "CalibrateDialog.h"
@@ -16,12 +16,26 @@
 #include "LoopBridge.h"
 #include "MainWindow.h"
 #include "plot/Plot.h"
+#include "io/Recording.h"
 #include "session/RunExport.h"
 
 namespace ehss::ui {
 
+namespace {
+// A bound cell keeps its exact SI value beside the text it shows: unedited, the text (rounded to
+// four digits) is not parsed back, so a bound on the parameter's range stays on it.
+constexpr int kBoundSiRole = Qt::UserRole;
+constexpr int kBoundTextRole = Qt::UserRole + 1;
+
+void setBoundCell(QTableWidgetItem* item, const ParameterLook& look, double si) {
+    item->setText(look.text(si));
+    item->setData(kBoundSiRole, si);
+    item->setData(kBoundTextRole, item->text());
+}
+}  // namespace
+
 void CalibrateDialog::addParameterRow(const std::string& key, bool checked) {
-    const auto& spec = model::ParameterRegistry::instance().spec(key);
+    const ParameterLook look = parameterLook(key);
     const calibrate::FitParameter p = calibrate::parseFitParameter(key, window_->parameters());
     filling_ = true;
     const int row = params_->rowCount();
@@ -29,19 +43,21 @@ void CalibrateDialog::addParameterRow(const std::string& key, bool checked) {
     auto* fit = new QTableWidgetItem;
     fit->setFlags(Qt::ItemIsUserCheckable | Qt::ItemIsEnabled);
     fit->setCheckState(checked ? Qt::Checked : Qt::Unchecked);
+    fit->setToolTip(look.details());
     params_->setItem(row, kColFit, fit);
     auto fixed = [&](int col, const QString& text) {
         auto* item = new QTableWidgetItem(text);
         item->setFlags(Qt::ItemIsEnabled);
-        item->setToolTip(QString::fromStdString(spec.description + " " + spec.rangeText()));
+        item->setToolTip(look.details());
         params_->setItem(row, col, item);
     };
-    fixed(kColKey, QString::fromStdString(key));
+    fixed(kColKey, look.label);
     params_->item(row, kColKey)->setData(Qt::UserRole, QString::fromStdString(key));
-    fixed(kColUnit, displayUnit(spec));
-    fixed(kColNominal, displayValue(spec, window_->parameters().get(key)));
+    fixed(kColUnit, look.unit);
+    fixed(kColNominal, look.text(window_->parameters().get(key)));
     for (int col : {kColLo, kColHi}) {
-        auto* item = new QTableWidgetItem(displayValue(spec, col == kColLo ? p.lo : p.hi));
+        auto* item = new QTableWidgetItem;
+        setBoundCell(item, look, col == kColLo ? p.lo : p.hi);
         item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsEditable | Qt::ItemIsSelectable);
         params_->setItem(row, col, item);
     }
@@ -58,16 +74,18 @@ int CalibrateDialog::parameterRow(const std::string& key) const {
 
 calibrate::FitParameter CalibrateDialog::rowParameter(int row) const {
     const std::string key = params_->item(row, kColKey)->data(Qt::UserRole).toString().toStdString();
-    const auto& spec = model::ParameterRegistry::instance().spec(key);
+    const ParameterLook look = parameterLook(key);
     calibrate::FitParameter p;
     p.key = key;
     for (int col : {kColLo, kColHi}) {
-        const QString text = params_->item(row, col)->text();
-        const std::optional<double> v = parseDisplay(spec, text);
+        const QTableWidgetItem* item = params_->item(row, col);
+        const QString text = item->text();
+        const std::optional<double> v =
+            text == item->data(kBoundTextRole).toString() ? std::optional<double>(item->data(kBoundSiRole).toDouble())
+                                                          : look.parse(text);
         if (!v) {
             throw std::invalid_argument(tr("%1: %2 bound '%3' is not a number (%4)")
-                                            .arg(QString::fromStdString(key), col == kColLo ? tr("low") : tr("high"),
-                                                 text, displayUnit(spec))
+                                            .arg(look.label, col == kColLo ? tr("low") : tr("high"), text, look.unit)
                                             .toStdString());
         }
         (col == kColLo ? p.lo : p.hi) = *v;
@@ -102,7 +120,7 @@ bool CalibrateDialog::setParameterChecked(const std::string& key, bool checked) 
             setStatus(QString::fromStdString(e.what()), true);
             return false;
         }
-        const int i = moreKeys_->findText(QString::fromStdString(key));
+        const int i = moreKeys_->findData(QString::fromStdString(key));
         if (i >= 0) moreKeys_->removeItem(i);
         row = params_->rowCount() - 1;
         params_->scrollToItem(params_->item(row, kColKey));
@@ -140,6 +158,25 @@ void CalibrateDialog::setMethod(calibrate::FitMethod method) {
 void CalibrateDialog::setWindow_s(double seconds) { window_s_->setValue(seconds); }
 void CalibrateDialog::setMaxEvaluations(int n) { maxEval_->setValue(n); }
 
+void CalibrateDialog::addRecordingRow(const QString& name, const QString& path, const QString& toolTip) {
+    io::RecordingInfo info;
+    const io::RecordingSummary summary = io::summarizeRecording(path.toStdString(), &info);  // throws for a bad file
+    const int row = recordings_->rowCount();
+    recordings_->insertRow(row);
+    const QString events = eventsText(summary);
+    const QStringList cells{name, durationText(summary), suppliesText(info), events};
+    for (int c = 0; c < kRecCount; ++c) {
+        auto* item = new QTableWidgetItem(cells[c]);
+        item->setToolTip(c == kRecEvents ? eventsToolTip(summary) : toolTip);
+        if (c == kRecFile) item->setData(Qt::UserRole, path);
+        if (c == kRecEvents && hasEvents(summary)) item->setForeground(QColor(0xa0, 0x40, 0x00));
+        recordings_->setItem(row, c, item);
+    }
+    setStatus(hasEvents(summary) ? tr("added %1: %2 (tripped rows are left out of the fit)").arg(name, events)
+                                 : tr("added %1").arg(name));
+    updateButtons();
+}
+
 bool CalibrateDialog::addRecording(const QString& path) {
     const QFileInfo fi(path);
     const QString suffix = fi.suffix().toLower();
@@ -156,12 +193,12 @@ bool CalibrateDialog::addRecording(const QString& path) {
         setStatus(tr("%1 is already in the list").arg(fi.fileName()), true);
         return false;
     }
-    auto* item = new QListWidgetItem(fi.fileName());
-    item->setData(Qt::UserRole, abs);
-    item->setToolTip(abs);
-    recordings_->addItem(item);
-    setStatus(tr("added %1").arg(fi.fileName()));
-    updateButtons();
+    try {
+        addRecordingRow(fi.fileName(), abs, abs);
+    } catch (const std::exception& e) {
+        setStatus(tr("Not added: %1").arg(QString::fromStdString(e.what())), true);
+        return false;
+    }
     return true;
 }
 
@@ -196,23 +233,24 @@ bool CalibrateDialog::addShownRun() {
         setStatus(tr("%1 is already in the list").arg(label), true);
         return false;
     }
-    auto* item = new QListWidgetItem(tr("%1 (shown run)").arg(label));
-    item->setData(Qt::UserRole, QFileInfo(path).absoluteFilePath());
-    item->setToolTip(QString::fromStdString(run->describe()));
-    recordings_->addItem(item);
-    setStatus(tr("added %1").arg(label));
-    updateButtons();
+    try {
+        addRecordingRow(tr("%1 (shown run)").arg(label), QFileInfo(path).absoluteFilePath(),
+                        QString::fromStdString(run->describe()));
+    } catch (const std::exception& e) {
+        setStatus(tr("Not added: %1").arg(QString::fromStdString(e.what())), true);
+        return false;
+    }
     return true;
 }
 
 void CalibrateDialog::removeRecording(int row) {
-    delete recordings_->takeItem(row);
+    recordings_->removeRow(row);
     updateButtons();
 }
 
 QStringList CalibrateDialog::recordings() const {
     QStringList out;
-    for (int i = 0; i < recordings_->count(); ++i) out << recordings_->item(i)->data(Qt::UserRole).toString();
+    for (int i = 0; i < recordings_->rowCount(); ++i) out << recordings_->item(i, kRecFile)->data(Qt::UserRole).toString();
     return out;
 }
 
@@ -241,22 +279,21 @@ bool CalibrateDialog::start() {
         if (signalBoxes_[i]->isChecked()) o.compared.push_back(static_cast<calibrate::FitSignal>(i));
     }
     try {
-        if (recordings_->count() == 0) throw std::invalid_argument(tr("Add a recording to fit first.").toStdString());
+        if (recordings_->rowCount() == 0) throw std::invalid_argument(tr("Add a recording to fit first.").toStdString());
         if (o.compared.empty()) throw std::invalid_argument(tr("Tick at least one signal to compare.").toStdString());
         for (int r = 0; r < params_->rowCount(); ++r) {
             // The nominal is the window's value now (it may have been edited since the dialog opened).
             const std::string key = params_->item(r, kColKey)->data(Qt::UserRole).toString().toStdString();
-            const auto& spec = model::ParameterRegistry::instance().spec(key);
+            const ParameterLook look = parameterLook(key);
             filling_ = true;
-            params_->item(r, kColNominal)->setText(displayValue(spec, o.base.get(key)));
+            params_->item(r, kColNominal)->setText(look.text(o.base.get(key)));
             filling_ = false;
             if (params_->item(r, kColFit)->checkState() != Qt::Checked) continue;
             calibrate::FitParameter p = rowParameter(r);
             const double v = o.base.get(key);
             if (v < p.lo || v > p.hi) {
-                throw std::invalid_argument(tr("%1: the model's value %2 %3 is outside the bounds [%4, %5]: widen them")
-                                                .arg(QString::fromStdString(key), displayValue(spec, v), displayUnit(spec),
-                                                     displayValue(spec, p.lo), displayValue(spec, p.hi))
+                throw std::invalid_argument(tr("%1: the model's value %2 is outside the bounds [%3, %4]: widen them")
+                                                .arg(look.label, look.withUnit(v), look.text(p.lo), look.text(p.hi))
                                                 .toStdString());
             }
             o.parameters.push_back(std::move(p));
@@ -278,7 +315,12 @@ bool CalibrateDialog::start() {
     shared_ = {};
     stop_ = false;
     results_->setRowCount(0);
+    results_->setMinimumHeight(70);
     summary_->clear();
+    fitTextHeight(summary_);
+    warnings_->clear();
+    warnings_->hide();
+    plots_->setCurrentIndex(0);  // the cost curve while fitting
     costPlot_->setTraceData(costTrace_, {});
     for (int t : overlayTraces_) overlayPlot_->setTraceData(t, {});
     progress_->setRange(0, expected_);

@@ -7,8 +7,10 @@
 #include <QFont>
 #include <QLabel>
 #include <QProgressBar>
+#include <QSaveFile>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QTabWidget>
 #include <QTimer>
 #include <algorithm>
 #include <cmath>
@@ -16,6 +18,7 @@
 
 #include "CalibrateDialog.h"
 #include "CalibrateFormat.h"
+#include "Channels.h"
 #include "MainWindow.h"
 #include "model/PlantParams.h"
 #include "plot/Plot.h"
@@ -23,6 +26,9 @@
 namespace ehss::ui {
 
 namespace {
+// Rows of results shown without scrolling; more scroll (the charts keep their height).
+constexpr int kMaxResultRowsShown = 10;
+
 // At most maxPoints points of (x[i], y[i] * scale): the min and the max of each of maxPoints / 2
 // equal index slices, in time order (the rows are equally spaced in time, so index slices are
 // time slices). A line through them has the envelope of the raw trace; spikes stay.
@@ -61,12 +67,14 @@ QString shortAlgorithm(const std::string& full) {
     return names.join(QStringLiteral(" + "));
 }
 
+// The compared signals' RMS before and after.
 QString signalList(const std::array<double, calibrate::kFitSignalCount>& rms,
-                   const std::array<double, calibrate::kFitSignalCount>& after) {
+                   const std::array<double, calibrate::kFitSignalCount>& after,
+                   const std::vector<calibrate::FitSignal>& compared) {
     QStringList parts;
-    for (std::size_t i = 0; i < calibrate::kFitSignalCount; ++i) {
+    for (const calibrate::FitSignal s : compared) {
+        const auto i = static_cast<std::size_t>(s);
         if (!std::isfinite(rms[i])) continue;
-        const auto s = static_cast<calibrate::FitSignal>(i);
         const auto name = calibrate::fitSignalName(s);
         parts << QStringLiteral("%1 %2 → %3 %4")
                      .arg(QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size())))
@@ -153,6 +161,7 @@ void CalibrateDialog::finish() {
     progress_->setValue(evaluations);
     showResult();
     drawOverlay();
+    if (trace_.valid) plots_->setCurrentIndex(1);  // done: how the fitted model follows the measurement
     updateButtons();
     emit fitFinished(true);
 }
@@ -176,12 +185,28 @@ void CalibrateDialog::showResult() {
     for (const auto& lane : r.residuals) {
         lines << tr("RMS %1 (%2): %3")
                      .arg(QFileInfo(QString::fromStdString(lane.recording)).fileName(),
-                          QString::fromUtf8(model::supplyName(lane.supply)),
-                          signalList(lane.before, lane.after));
+                          supplyTitle(static_cast<int>(lane.supply)),
+                          signalList(lane.before, lane.after, running_.compared));
     }
     summary_->setText(lines.join('\n'));
+    fitTextHeight(summary_);
     summary_->setToolTip(QString::fromStdString(r.algorithm + ": " + r.reason));
     setStatus(r.interrupted ? tr("cancelled, best so far") : tr("fit done"));
+
+    // The recordings' trips, holds and missing rows, with the file's name for its path.
+    QStringList warnings;
+    for (const auto& w : r.warnings) {
+        QString text = QString::fromStdString(w);
+        for (const QString& path : recordings()) text.replace(path, QFileInfo(path).fileName());
+        warnings << text;
+    }
+    warnings_->setText(warnings.isEmpty() ? QString() : tr("Warning: %1").arg(warnings.join(QStringLiteral("\n"))));
+    warnings_->setVisible(!warnings.isEmpty());
+    fitTextHeight(warnings_);
+    if (!warnings.isEmpty()) {
+        setStatus(tr("%1, with %n warning(s) about the recordings", "", static_cast<int>(warnings.size()))
+                      .arg(r.interrupted ? tr("cancelled, best so far") : tr("fit done")));
+    }
 
     results_->setRowCount(static_cast<int>(r.parameters.size()));
     QStringList flaggedNotes;
@@ -190,24 +215,35 @@ void CalibrateDialog::showResult() {
         // A stopped fit assesses nothing (the engine reports every parameter without an
         // interval): that is not the data's verdict, so it is not flagged as one.
         const bool flagged = !p.identifiable && !r.interrupted;
-        const auto& spec = model::ParameterRegistry::instance().spec(p.key);
+        const ParameterLook look = parameterLook(p.key);
         const int row = static_cast<int>(i);
-        const QString interval = std::isfinite(p.stderr_)
-                                     ? QStringLiteral("[%1, %2]").arg(displayValue(spec, p.ci95Lo), displayValue(spec, p.ci95Hi))
-                                     : tr("not determined");
-        QString identifiable = r.interrupted ? tr("not assessed (cancelled)") : p.identifiable ? tr("yes") : tr("NO");
+        const QString interval = std::isfinite(p.stderr_) ? formatInterval(p.ci95Lo * look.scale, p.ci95Hi * look.scale)
+                                                          : tr("not determined");
+        QString identifiable = r.interrupted ? tr("not assessed") : p.identifiable ? tr("yes") : tr("NO");
         if (p.atBound) identifiable += tr(", at a bound");
         // The engine's why goes to the tooltip and, for the flagged ones, the summary: the
         // column stays narrow enough for the table to fit beside the inputs.
-        const QString note = r.interrupted ? QString() : QString::fromStdString(p.note);
-        const QStringList cells{QString::fromStdString(p.key), displayUnit(spec), displayValue(spec, p.start),
-                                displayValue(spec, p.value), interval, identifiable};
+        const QString note = r.interrupted ? tr("the fit was cancelled: no interval") : QString::fromStdString(p.note);
+        const QStringList cells{look.label, look.unit, look.text(p.start), look.text(p.value), interval, identifiable};
+        const QString exact = tr("%1: %2 -> %3 %4 (%5 .. %6)")
+                                  .arg(QString::fromStdString(p.key))
+                                  .arg(p.start, 0, 'g', 9)
+                                  .arg(p.value, 0, 'g', 9)
+                                  .arg(QString::fromStdString(p.unit))
+                                  .arg(p.ci95Lo, 0, 'g', 6)
+                                  .arg(p.ci95Hi, 0, 'g', 6);
         for (int c = 0; c < cells.size(); ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
-            item->setToolTip(note.isEmpty() ? cells[c] : cells[c] + QStringLiteral(": ") + note);
+            QString tip = c == kResParameter ? look.details() : exact;
+            if (!note.isEmpty()) tip += QStringLiteral("\n") + note;
+            item->setToolTip(tip);
+            if (c == kResParameter) item->setData(Qt::UserRole, QString::fromStdString(p.key));
+            if (c != kResParameter && c != kResUnit && c != kResIdentifiable) {
+                item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            }
             if (flagged) {
                 item->setBackground(QBrush(kRefusedBackground));
-                if (c == 5) {
+                if (c == kResIdentifiable) {
                     QFont f = item->font();
                     f.setBold(true);
                     item->setFont(f);
@@ -215,14 +251,16 @@ void CalibrateDialog::showResult() {
             }
             results_->setItem(row, c, item);
         }
-        if (flagged) flaggedNotes << QStringLiteral("%1 (%2)").arg(QString::fromStdString(p.key), note);
+        if (flagged) flaggedNotes << QStringLiteral("%1 (%2)").arg(look.label, note);
     }
     if (!flaggedNotes.isEmpty()) {
         summary_->setText(summary_->text() + '\n' +
                           tr("%n parameter(s) not identifiable from these recordings (highlighted): %1", "",
                              static_cast<int>(flaggedNotes.size()))
                               .arg(flaggedNotes.join(QStringLiteral("; "))));
+        fitTextHeight(summary_);
     }
+    fitRowsHeight(results_, kMaxResultRowsShown);
 }
 
 void CalibrateDialog::setOverlaySignal(calibrate::FitSignal signal) {
@@ -259,23 +297,29 @@ void CalibrateDialog::setApplyNonIdentifiable(bool on) { applyAll_->setChecked(o
 
 int CalibrateDialog::costPointCount() const { return costPlot_->pointCount(costTrace_); }
 
+std::vector<calibrate::FittedParameter> CalibrateDialog::chosenParameters(QStringList* kept) const {
+    std::vector<calibrate::FittedParameter> out;
+    for (const auto& p : result_->parameters) {
+        if (!p.identifiable && !result_->interrupted && !applyAll_->isChecked()) {
+            if (kept) kept->append(parameterLook(p.key).label);
+            continue;
+        }
+        out.push_back(p);
+    }
+    return out;
+}
+
 bool CalibrateDialog::applyToModel() {
     if (!result_ || isRunning()) {
         setStatus(tr("No fit result to apply yet."), true);
         return false;
     }
-    std::vector<std::pair<std::string, double>> values;
     QStringList kept;
-    for (const auto& p : result_->parameters) {
-        if (!p.identifiable && !result_->interrupted && !applyAll_->isChecked()) {
-            kept << QString::fromStdString(p.key);
-            continue;
-        }
-        values.emplace_back(p.key, p.value);
-    }
+    std::vector<std::pair<std::string, double>> values;
+    for (const auto& p : chosenParameters(&kept)) values.emplace_back(p.key, p.value);
     if (values.empty()) {
-        setStatus(tr("Nothing applied: no fitted parameter is identifiable (tick \"Apply the non-identifiable values "
-                     "too\" to apply them anyway)."),
+        setStatus(tr("Nothing applied: no fitted parameter is identifiable (tick \"Apply and save the non-identifiable "
+                     "values too\" to apply them anyway)."),
                   true);
         return false;
     }
@@ -289,6 +333,35 @@ bool CalibrateDialog::applyToModel() {
     if (!kept.isEmpty()) text += tr("; kept (not identifiable): %1").arg(kept.join(QStringLiteral(", ")));
     setStatus(text);
     updateButtons();
+    return true;
+}
+
+bool CalibrateDialog::saveFittedValues(const QString& path) {
+    if (!result_ || isRunning()) {
+        setStatus(tr("No fit result to save yet."), true);
+        return false;
+    }
+    QStringList kept;
+    calibrate::FitResult chosen;
+    chosen.parameters = chosenParameters(&kept);
+    if (chosen.parameters.empty()) {
+        setStatus(tr("Nothing saved: no fitted parameter is identifiable (tick \"Apply and save the non-identifiable "
+                     "values too\" to save them anyway)."),
+                  true);
+        return false;
+    }
+    // The parameter file ehss-cli fit --out writes.
+    const QByteArray text = QByteArray::fromStdString(calibrate::fittedParameterFile(chosen).dump(2) + '\n');
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) || file.write(text) != text.size() || !file.commit()) {
+        setStatus(tr("Not saved: %1: %2").arg(path, file.errorString()), true);
+        return false;
+    }
+    QString status = tr("saved %n fitted value(s) to %1 (File > Load parameters reads it)", "",
+                        static_cast<int>(chosen.parameters.size()))
+                         .arg(QFileInfo(path).fileName());
+    if (!kept.isEmpty()) status += tr("; left out (not identifiable): %1").arg(kept.join(QStringLiteral(", ")));
+    setStatus(status);
     return true;
 }
 

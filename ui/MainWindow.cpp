@@ -5,6 +5,8 @@
 #include <QCloseEvent>
 #include <QComboBox>
 #include <QDateTime>
+#include <QDesktopServices>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -22,6 +24,7 @@
 #include <QStyle>
 #include <QTabWidget>
 #include <QToolBar>
+#include <QUrl>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -337,6 +340,16 @@ void MainWindow::buildActions() {
                    [this](const QString& f) { loadParameterFile(f); });
     });
     loadParams->setObjectName("actionLoadParameters");
+    // Where every rig run is recorded (setting recordings/folder); Calibrate's Add… starts there.
+    auto* recordingsAct = file->addAction(tr("Open &recordings folder"), this, [this] {
+        const QString dir = recordingsFolder();
+        if (!QDir().mkpath(dir) || !QDesktopServices::openUrl(QUrl::fromLocalFile(dir))) {
+            showError(tr("Recordings folder"), tr("The recordings folder %1 cannot be created or opened (setting "
+                                                  "recordings/folder).").arg(dir));
+        }
+    });
+    recordingsAct->setObjectName("actionOpenRecordingsFolder");
+    recordingsAct->setToolTip(tr("Show the folder the rig runs are recorded to in the file manager"));
     connect(setup_, &SetupPanel::browseReferenceRequested, this, browseReference);
     exportAct_ = file->addAction(tr("&Export run (CSV)…"), this, [this] {
         const session::RunRecord* r = shownRun();

@@ -34,6 +34,8 @@ constexpr const char* kHelp =
     "  (local) or CRS2 then BOBYQA (global); windows simulate in parallel on --jobs threads (all\n"
     "  cores), the result is the same for any --jobs. Prints each value with its 95 % interval,\n"
     "  flags parameters the data cannot determine, the cost and RMS residuals before and after;\n"
+    "  warns (stderr, and \"warnings\" in --json) of trips, holds and ticks without rows in a\n"
+    "  recording, naming the time span; tripped rows are left out of the fit.\n"
     "  --validate recordings are only evaluated (cross-validation). --out writes the fitted values\n"
     "  as a parameter file (run --params, ehss-virtual-rig --params, the GUI). Ctrl-C stops with\n"
     "  the best point so far. Exit 0 converged, 1 not converged or stopped, 2 bad input.";
@@ -193,6 +195,7 @@ int runFit(Args& args) {
     }
     sigaction(SIGINT, &old, nullptr);
     if (tty) std::fputc('\n', stderr);
+    for (const auto& w : r.warnings) std::fprintf(stderr, "ehss-cli: fit: warning: %s\n", w.c_str());
     if (out) out->commit(calibrate::fittedParameterFile(r).dump(2) + '\n');
     if (json) std::cout << calibrate::fitResultJson(r, o, recs).dump(2) << '\n';
     else printText(r, o);

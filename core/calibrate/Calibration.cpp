@@ -451,6 +451,11 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
     res.wall_s = secondsSince(wall0);
     res.optimizer_s = std::max(0.0, res.wall_s - problem.evaluationWall());
     if (res.algorithm.empty()) res.algorithm = "none";
+    for (const auto* recs : {&recordings, &validation}) {
+        for (const auto& rec : *recs) {
+            for (auto& w : fitWarnings(rec)) res.warnings.push_back(std::move(w));
+        }
+    }
     return res;
 }
 

@@ -11,7 +11,10 @@
 // integrator as the simulated backend) is driven tick by tick by the valve and PRV commands the
 // recording says were written, and its x, v, p1, p2, ps after each tick are compared with the
 // measured ones. Drift cannot build up for longer than a window; every parameter (mechanics,
-// hydraulics, supply) acts through the same simulation.
+// hydraulics, supply) acts through the same simulation. Rows flagged tripped (the safety
+// supervisor's safe output, often after a fault of the rig or its sensors) are left out: no
+// window starts on or spans one, the windows restart at the first row after the trip. Holds
+// and ticks without rows stay in (fitWarnings says so).
 //
 // Cost: the mean over every compared value of weight * ((model - measured) / scale)^2, scales
 // 1 mm, 10 mm/s and 1 bar. Windows are independent simulations: they run in parallel on
@@ -85,13 +88,21 @@ struct FitRecording {
     double duration_s = 0.0;
     bool complete = true;
     std::vector<FitLane> lanes;
+    io::RecordingSummary summary;  // its trips, holds and gaps (all lanes)
 };
 // Reads a recording (CSV or MAT). lanes: the supplies to keep (empty: every lane); a lane the
-// recording does not have, a recording shorter than 2 windows or whose rows do not match the
-// duration its header claims, or without the columns a fit needs, throws std::invalid_argument
-// naming the file.
+// recording does not have, a recording shorter than 2 windows (not counting a lane's tripped
+// rows, which the fit leaves out) or whose rows do not match the duration its header claims, or
+// without the columns a fit needs, throws std::invalid_argument naming the file.
 FitRecording loadFitRecording(const std::string& path, const std::vector<model::SupplyKind>& lanes = {},
                               double window_s = 0.5);
+
+// What a fit of this recording should be told: each trip (its rows are left out of the fit:
+// the supervisor's safe output, not the plant under control), each run of ticks without rows
+// (a communication fault or skipped ticks: the model integrates over it with the last recorded
+// command) and each hold (kept: the commands written while paused are recorded), naming the
+// file and the time span. Empty for a clean recording.
+std::vector<std::string> fitWarnings(const FitRecording& recording);
 
 enum class FitMethod { Local, Global };
 
@@ -166,6 +177,7 @@ struct FitResult {
     bool converged = false;
     bool interrupted = false;  // stopped by the stop flag: the best point so far
     std::string reason;        // NLopt's (or the stop's) reason
+    std::vector<std::string> warnings;  // fitWarnings of the recordings, then of the validation ones
 };
 
 // Runs the fit. stop (may be null): set from another thread (Ctrl-C, Cancel) ends it at the

@@ -119,10 +119,14 @@ FitRecording loadFitRecording(const std::string& path, const std::vector<model::
     rec.path = path;
     std::vector<FitLane> all;  // every lane of the recording, in its order
     std::vector<double> rowTime;  // experiment time t_s of each row
+    std::vector<std::uint32_t> rowFlags;  // the OR of each row's lane flags
     double firstExperiment = kInf, lastExperiment = -kInf;
     const io::RecordingReader r = io::readRecordingSamples(path, [&](std::span<const experiment::Sample> samples) {
         if (all.empty()) all.resize(samples.size());
         rowTime.push_back(samples[0].t_s);
+        std::uint32_t flags = 0;
+        for (const auto& s : samples) flags |= s.flags;
+        rowFlags.push_back(flags);
         if ((samples[0].flags & experiment::kSampleNotExperiment) == 0) {
             firstExperiment = std::min(firstExperiment, samples[0].t_s);
             lastExperiment = std::max(lastExperiment, samples[0].t_s);
@@ -169,11 +173,25 @@ FitRecording loadFitRecording(const std::string& path, const std::vector<model::
         rec.lanes.push_back(std::move(l));
     }
     rec.complete = r.complete;
+    io::RecordingScan scan(ts);
+    for (std::size_t k = 0; k < rowTime.size(); ++k) scan.addRow(rowTime[k], rowFlags[k]);
+    rec.summary = scan.finish(r.complete);
     const std::size_t rows = rec.lanes.empty() ? 0 : rec.lanes[0].t.size();
     rec.duration_s = rows ? rec.lanes[0].t.back() - rec.lanes[0].t.front() + ts : 0.0;
-    if (rows < 2 * static_cast<std::size_t>(std::max(1.0, std::round(window_s / ts)))) {
+    const auto windowRows = 2 * static_cast<std::size_t>(std::max(1.0, std::round(window_s / ts)));
+    if (rows < windowRows) {
         throw std::invalid_argument(path + ": " + std::to_string(rows) + " rows (" + model::formatValue(rec.duration_s) +
                                     " s) are fewer than two fit windows of " + model::formatValue(window_s) + " s");
+    }
+    for (const auto& l : rec.lanes) {
+        const auto kept = static_cast<std::size_t>(std::count_if(
+            l.flags.begin(), l.flags.end(), [](std::uint32_t f) { return (f & experiment::kSampleTripped) == 0; }));
+        if (kept < windowRows) {
+            throw std::invalid_argument(path + ": lane '" + model::supplyName(l.supply) + "' has " + std::to_string(kept) +
+                                        " of its " + std::to_string(rows) + " rows outside a trip, fewer than two fit " +
+                                        "windows of " + model::formatValue(window_s) +
+                                        " s (tripped rows are left out of a fit)");
+        }
     }
     // A complete recording whose experiment rows do not add up to the length its header claims
     // is not the run it says it is (cut, concatenated or edited).
@@ -196,6 +214,47 @@ FitRecording loadFitRecording(const std::string& path, const std::vector<model::
         }
     }
     return rec;
+}
+
+namespace {
+
+// "at t = 1.2 s for 0.35 s (350 rows)", the first three spans, then how many more and their total.
+std::string spansText(const std::vector<io::RecordingSpan>& spans, const char* what, const char* count) {
+    std::string text;
+    double total = 0.0;
+    for (std::size_t i = 0; i < spans.size(); ++i) {
+        total += spans[i].duration_s;
+        if (i < 3) {
+            text += std::string(i ? "; " : "") + what + " t = " + model::formatValue(spans[i].t_s) + " s for " +
+                    model::formatValue(spans[i].duration_s) + " s (" + std::to_string(spans[i].rows) + " " + count + ")";
+        }
+    }
+    if (spans.size() > 3) {
+        text += "; and " + std::to_string(spans.size() - 3) + " more, " + model::formatValue(total) + " s in all";
+    }
+    return text;
+}
+
+}  // namespace
+
+std::vector<std::string> fitWarnings(const FitRecording& rec) {
+    std::vector<std::string> out;
+    const io::RecordingSummary& s = rec.summary;
+    if (!s.tripped.empty()) {
+        out.push_back(rec.path + ": tripped " + spansText(s.tripped, "at", "rows") +
+                      ": those rows are left out of the fit (the supervisor's safe output, not the plant under control)");
+    }
+    if (!s.gaps.empty()) {
+        out.push_back(rec.path + ": no rows " + spansText(s.gaps, "after", "ticks missing") +
+                      " (a communication fault or skipped ticks): kept, the model integrates over it with the last "
+                      "recorded command");
+    }
+    if (!s.held.empty()) {
+        out.push_back(rec.path + ": paused (hold) " + spansText(s.held, "at", "rows") +
+                      ": kept in the fit (the commands written while holding are recorded)");
+    }
+    if (!rec.complete) out.push_back(rec.path + ": the recording is cut short (no end marker): its rows up to the cut are fitted");
+    return out;
 }
 
 // The delay from a row's measurement to its command acting on the plant. Automatic (NaN): one

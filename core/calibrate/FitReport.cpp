@@ -42,6 +42,11 @@ nlohmann::json fitResultJson(const FitResult& r, const FitOptions& o, const std:
     for (const auto& rec : recordings) {
         nlohmann::json rj{{"file", rec.path}, {"experiment", rec.info.experiment}, {"duration_s", rec.duration_s},
                           {"complete", rec.complete}, {"backend", rec.backend}};
+        for (const auto& [name, spans] : {std::pair{"tripped", &rec.summary.tripped}, std::pair{"gaps", &rec.summary.gaps},
+                                          std::pair{"held", &rec.summary.held}}) {
+            rj[name] = nlohmann::json::array();
+            for (const auto& sp : *spans) rj[name].push_back({{"t_s", sp.t_s}, {"duration_s", sp.duration_s}, {"rows", sp.rows}});
+        }
         for (const auto& l : rec.lanes) {
             rj["lanes"].push_back(model::supplyName(l.supply));
             rj["command_delay_s"].push_back(fitCommandDelay(o, l, rec.info.sampleTime_s));
@@ -59,6 +64,7 @@ nlohmann::json fitResultJson(const FitResult& r, const FitOptions& o, const std:
     j["cost_after"] = r.costAfter;
     j["residuals"] = residualsJson(r.residuals, o);
     if (!r.validation.empty()) j["validation"] = residualsJson(r.validation, o);
+    j["warnings"] = r.warnings;
     j["converged"] = r.converged;
     j["interrupted"] = r.interrupted;
     j["reason"] = r.reason;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 
+#include "experiment/Sample.h"
 #include "model/HydraulicSystem.h"
 #include "model/PhysicalLoadSensingPump.h"
 #include "model/PlantProfile.h"
@@ -41,12 +42,27 @@ std::vector<Window> makeWindows(const std::vector<FitRecording>& recs, double wi
         const double ts = recs[r].info.sampleTime_s;
         const auto rows = static_cast<std::size_t>(std::max(1.0, std::round(window_s / ts)));
         for (std::size_t l = 0; l < recs[r].lanes.size(); ++l) {
-            const std::size_t n = recs[r].lanes[l].t.size();
-            for (std::size_t b = 0; b + 1 < n; b += rows) {
-                std::size_t e = std::min(b + rows, n - 1);
-                if (n - 1 - e < kMinWindowRows) e = n - 1;
-                out.push_back({r, l, b, e, 0});
-                if (e == n - 1) break;
+            const FitLane& lane = recs[r].lanes[l];
+            const std::size_t n = lane.t.size();
+            auto tripped = [&](std::size_t k) {
+                return k < lane.flags.size() && (lane.flags[k] & experiment::kSampleTripped) != 0;
+            };
+            // Each run [first, last] of rows without a trip.
+            for (std::size_t first = 0; first < n;) {
+                while (first < n && tripped(first)) ++first;
+                if (first >= n) break;
+                std::size_t last = first;
+                while (last + 1 < n && !tripped(last + 1)) ++last;
+                const bool whole = first == 0 && last == n - 1;
+                if (whole || last - first >= kMinWindowRows) {
+                    for (std::size_t b = first; b < last; b += rows) {
+                        std::size_t e = std::min(b + rows, last);
+                        if (last - e < kMinWindowRows) e = last;
+                        out.push_back({r, l, b, e, 0});
+                        if (e == last) break;
+                    }
+                }
+                first = last + 1;
             }
         }
     }

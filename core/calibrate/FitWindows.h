@@ -26,7 +26,8 @@ struct Window {
 };
 
 // The windows of every lane of the recordings (a tail shorter than 20 rows joins the window
-// before it).
+// before it). Rows flagged kSampleTripped are left out: each run of rows between trips is cut
+// on its own (a run shorter than 20 rows gives no window).
 std::vector<Window> makeWindows(const std::vector<FitRecording>& recs, double window_s);
 
 // What one window's simulation gives.

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "control/Controller.h"
 #include "experiment/ExperimentRunner.h"
@@ -233,6 +234,62 @@ RecordingReader readRecordingSamples(const std::string& path,
             ++tick;
             onTick(lanes);
         });
+}
+
+void RecordingScan::addRow(double t_s, std::uint32_t flags) {
+    const std::size_t k = s_.rows;
+    const bool hold = (flags & experiment::kSampleHold) != 0;
+    const bool wasHold = k > 0 && (lastFlags_ & experiment::kSampleHold) != 0;
+    // A span grows by the time from the row before (a gap inside a trip is the trip's), or by
+    // one sample time where the experiment time stands (a hold).
+    const double step = k > 0 ? std::max(ts_, t_s - lastT_s_) : ts_;
+    auto extend = [&](std::vector<RecordingSpan>& spans, std::uint32_t flag) {
+        if ((flags & flag) == 0) return;
+        if (k > 0 && (lastFlags_ & flag) != 0) {
+            spans.back().rows += 1;
+            spans.back().duration_s += step;
+        } else {
+            spans.push_back({t_s, ts_, k, 1});
+        }
+    };
+    extend(s_.tripped, experiment::kSampleTripped);
+    extend(s_.held, experiment::kSampleHold);
+    if (k > 0 && !hold && !wasHold && t_s - lastT_s_ > 1.5 * ts_) {
+        const double missing = t_s - lastT_s_ - ts_;
+        s_.gaps.push_back({lastT_s_, missing, k, static_cast<std::size_t>(std::max(1.0, std::round(missing / ts_)))});
+        s_.duration_s += missing;
+    }
+    s_.duration_s += ts_;
+    s_.rows = k + 1;
+    lastT_s_ = t_s;
+    lastFlags_ = flags;
+}
+
+RecordingSummary RecordingScan::finish(bool complete) const {
+    RecordingSummary out = s_;
+    out.complete = complete;
+    return out;
+}
+
+RecordingSummary summarizeRecording(const std::string& path, RecordingInfo* info) {
+    std::optional<RecordingScan> scan;
+    RecordingInfo header;
+    std::vector<experiment::Sample> lanes;
+    const RecordingReader r = readChecked(
+        path,
+        [&](const RecordingReader& checked) {
+            header = checked.info;
+            scan.emplace(header.sampleTime_s);
+            lanes.resize(header.supplies.size());
+        },
+        [&](const std::vector<std::string>&, const double* row) {
+            samplesFromRow(header, row, lanes.data());
+            std::uint32_t flags = 0;
+            for (const auto& s : lanes) flags |= s.flags;
+            scan->addRow(lanes[0].t_s, flags);
+        });
+    if (info) *info = r.info;
+    return scan->finish(r.complete);
 }
 
 std::size_t writeRecording(const std::string& path, const RecordingInfo& info,

@@ -8,6 +8,8 @@
 // names and units, and what the writer adds: e.g. the GUI's run label, backend, parameter edits
 // and run events under "run") is JSON: a '#' comment block in CSV, the char variable
 // header_json in MAT.
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <string>
@@ -74,6 +76,48 @@ RecordingReader readRecording(const std::string& path,
 // sample.tick counts the rows from 0.
 RecordingReader readRecordingSamples(const std::string& path,
                                      const std::function<void(std::span<const experiment::Sample> lanes)>& onTick);
+
+// What a recording holds beyond its header, for a list of recordings and a fit's warnings: its
+// length and the spans where the run was not under normal control. Times are the experiment
+// time t_s the rows carry (negative during the approach, standing still during a hold).
+struct RecordingSpan {
+    double t_s = 0.0;         // the span's first row (a gap: the row before it)
+    double duration_s = 0.0;  // its rows x the sample time (a gap: the time without rows)
+    std::size_t firstRow = 0;  // index of its first row (a gap: of the row after it)
+    std::size_t rows = 0;      // rows in it (a gap: the ticks missing)
+};
+struct RecordingSummary {
+    std::size_t rows = 0;
+    // Rows x sample time plus the gaps: the time the recording covers.
+    double duration_s = 0.0;
+    bool complete = true;
+    // Rows flagged kSampleTripped in any lane: the safety supervisor wrote its safe output.
+    std::vector<RecordingSpan> tripped;
+    // Rows flagged kSampleHold: paused on the rig, the loop holding the reference.
+    std::vector<RecordingSpan> held;
+    // Ticks without a row (held-over communication failures, ticks the loop skipped): the
+    // experiment time jumps by more than 1.5 sample times between two rows outside a hold.
+    std::vector<RecordingSpan> gaps;
+};
+
+// Builds a RecordingSummary row by row (summarizeRecording, and a fit that reads the rows anyway).
+class RecordingScan {
+public:
+    explicit RecordingScan(double sampleTime_s) : ts_(sampleTime_s) {}
+    // One row: its experiment time and the OR of its lanes' flags.
+    void addRow(double t_s, std::uint32_t flags);
+    RecordingSummary finish(bool complete = true) const;
+
+private:
+    double ts_;
+    RecordingSummary s_;
+    double lastT_s_ = 0.0;
+    std::uint32_t lastFlags_ = 0;
+};
+
+// Reads the recording's rows once (streaming) and summarises them; throws like readRecording.
+// info (may be null) receives the header's info.
+RecordingSummary summarizeRecording(const std::string& path, RecordingInfo* info = nullptr);
 
 // A whole run written at once (the GUI's exports), CSV or MAT by the extension, in the format
 // the recorder writes, so io::readRecording and ehss-cli replay read it: one row per tick for

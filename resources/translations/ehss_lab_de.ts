@@ -500,10 +500,6 @@
         <translation>Mindestens ein zu vergleichendes Signal ankreuzen.</translation>
     </message>
     <message>
-        <source>%1: the model&apos;s value %2 %3 is outside the bounds [%4, %5]: widen them</source>
-        <translation>%1: der Modellwert %2 %3 liegt außerhalb der Grenzen [%4, %5]: Grenzen erweitern</translation>
-    </message>
-    <message>
         <source>Tick at least one parameter to fit.</source>
         <translation>Mindestens einen anzupassenden Parameter ankreuzen.</translation>
     </message>
@@ -613,22 +609,6 @@
         </translation>
     </message>
     <message>
-        <source>Apply the non-identifiable values too</source>
-        <translation>Auch die nicht identifizierbaren Werte übernehmen</translation>
-    </message>
-    <message>
-        <source>The data do not determine them: by default Apply keeps their current values</source>
-        <translation>Die Daten bestimmen sie nicht: standardmäßig behält Übernehmen ihre aktuellen Werte</translation>
-    </message>
-    <message>
-        <source>not assessed (cancelled)</source>
-        <translation>nicht bewertet (abgebrochen)</translation>
-    </message>
-    <message>
-        <source>Nothing applied: no fitted parameter is identifiable (tick &quot;Apply the non-identifiable values too&quot; to apply them anyway).</source>
-        <translation>Nichts übernommen: kein angepasster Parameter ist identifizierbar (&quot;Auch die nicht identifizierbaren Werte übernehmen&quot; ankreuzen, um sie trotzdem zu übernehmen).</translation>
-    </message>
-    <message>
         <source>; kept (not identifiable): %1</source>
         <translation>; beibehalten (nicht identifizierbar): %1</translation>
     </message>
@@ -650,6 +630,276 @@
     <message>
         <source>Automatic: 100 per parameter + 100 (local), 400 more per parameter (global)</source>
         <translation>Automatisch: 100 je Parameter + 100 (lokal), 400 weitere je Parameter (global)</translation>
+    </message>
+    <message>
+        <source>Sa&amp;ve fitted values…</source>
+        <translation>Angepasste Werte s&amp;peichern…</translation>
+    </message>
+    <message>
+        <source>Write the values Apply would set as a parameter file (File &gt; Load parameters, ehss-cli run --params, the virtual rig)</source>
+        <translation>Die Werte, die Übernehmen setzen würde, als Parameterdatei schreiben (Datei &gt; Parameter laden, ehss-cli run --params, der virtuelle Prüfstand)</translation>
+    </message>
+    <message>
+        <source>Save fitted values</source>
+        <translation>Angepasste Werte speichern</translation>
+    </message>
+    <message>
+        <source>Parameter files (*.json);;All files (*)</source>
+        <translation>Parameterdateien (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>File</source>
+        <translation>Datei</translation>
+    </message>
+    <message>
+        <source>Duration</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>Supply</source>
+        <translation>Versorgung</translation>
+    </message>
+    <message>
+        <source>Trips, holds</source>
+        <translation>Auslösungen, Halte</translation>
+    </message>
+    <message>
+        <source>Trips (left out of the fit), holds and ticks without rows (kept) in the recording</source>
+        <translation>Auslösungen (von der Anpassung ausgenommen), Halte und Takte ohne Zeilen (behalten) in der Aufzeichnung</translation>
+    </message>
+    <message>
+        <source>Apply and save the non-identifiable values too</source>
+        <translation>Auch die nicht identifizierbaren Werte übernehmen und speichern</translation>
+    </message>
+    <message>
+        <source>The data do not determine them: by default Apply and Save keep them out</source>
+        <translation>Die Daten bestimmen sie nicht: standardmäßig lassen Übernehmen und Speichern sie weg</translation>
+    </message>
+    <message>
+        <source>Cost</source>
+        <translation>Kosten</translation>
+    </message>
+    <message>
+        <source>Measured and model</source>
+        <translation>Messung und Modell</translation>
+    </message>
+    <message>
+        <source>added %1: %2 (tripped rows are left out of the fit)</source>
+        <translation>%1 hinzugefügt: %2 (ausgelöste Zeilen werden von der Anpassung ausgenommen)</translation>
+    </message>
+    <message>
+        <source>Not added: %1</source>
+        <translation>Nicht hinzugefügt: %1</translation>
+    </message>
+    <message>
+        <source>%1: the model&apos;s value %2 is outside the bounds [%3, %4]: widen them</source>
+        <translation>%1: der Modellwert %2 liegt außerhalb der Grenzen [%3, %4]: Grenzen erweitern</translation>
+    </message>
+    <message>
+        <source>Warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1, with %n warning(s) about the recordings</source>
+        <translation>
+            <numerusform>%1, mit %n Warnung zu den Aufzeichnungen</numerusform>
+            <numerusform>%1, mit %n Warnungen zu den Aufzeichnungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>not assessed</source>
+        <translation>nicht bewertet</translation>
+    </message>
+    <message>
+        <source>the fit was cancelled: no interval</source>
+        <translation>die Anpassung wurde abgebrochen: kein Intervall</translation>
+    </message>
+    <message>
+        <source>%1: %2 -&gt; %3 %4 (%5 .. %6)</source>
+        <translation>%1: %2 -&gt; %3 %4 (%5 .. %6)</translation>
+    </message>
+    <message>
+        <source>Nothing applied: no fitted parameter is identifiable (tick &quot;Apply and save the non-identifiable values too&quot; to apply them anyway).</source>
+        <translation>Nichts übernommen: kein angepasster Parameter ist identifizierbar (&quot;Auch die nicht identifizierbaren Werte übernehmen und speichern&quot; ankreuzen, um sie trotzdem zu übernehmen).</translation>
+    </message>
+    <message>
+        <source>No fit result to save yet.</source>
+        <translation>Noch kein Ergebnis zum Speichern.</translation>
+    </message>
+    <message>
+        <source>Nothing saved: no fitted parameter is identifiable (tick &quot;Apply and save the non-identifiable values too&quot; to save them anyway).</source>
+        <translation>Nichts gespeichert: kein angepasster Parameter ist identifizierbar (&quot;Auch die nicht identifizierbaren Werte übernehmen und speichern&quot; ankreuzen, um sie trotzdem zu speichern).</translation>
+    </message>
+    <message>
+        <source>Not saved: %1: %2</source>
+        <translation>Nicht gespeichert: %1: %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>saved %n fitted value(s) to %1 (File &gt; Load parameters reads it)</source>
+        <translation>
+            <numerusform>%n angepassten Wert in %1 gespeichert (Datei &gt; Parameter laden liest ihn)</numerusform>
+            <numerusform>%n angepasste Werte in %1 gespeichert (Datei &gt; Parameter laden liest sie)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>; left out (not identifiable): %1</source>
+        <translation>; weggelassen (nicht identifizierbar): %1</translation>
+    </message>
+    <message>
+        <source>range %1 to %2%3</source>
+        <translation>Bereich %1 bis %2%3</translation>
+    </message>
+    <message>
+        <source>trip at %1 (%2)</source>
+        <translation>Auslösung bei %1 (%2)</translation>
+    </message>
+    <message>
+        <source>%1 trips</source>
+        <translation>%1 Auslösungen</translation>
+    </message>
+    <message>
+        <source>no data %1</source>
+        <translation>keine Daten %1</translation>
+    </message>
+    <message>
+        <source>hold at %1</source>
+        <translation>Halten bei %1</translation>
+    </message>
+    <message>
+        <source>%1 holds</source>
+        <translation>%1-mal Halten</translation>
+    </message>
+    <message>
+        <source>cut short</source>
+        <translation>abgeschnitten</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>tripped at t = %1 for %2 (%3 rows): left out of the fit</source>
+        <translation>ausgelöst bei t = %1 für %2 (%3 Zeilen): von der Anpassung ausgenommen</translation>
+    </message>
+    <message>
+        <source>no rows after t = %1 for %2 (%3 ticks missing: a communication fault or skipped ticks)</source>
+        <translation>keine Zeilen nach t = %1 für %2 (%3 Takte fehlen: ein Kommunikationsfehler oder übersprungene Takte)</translation>
+    </message>
+    <message>
+        <source>paused (hold) at t = %1 for %2: kept in the fit</source>
+        <translation>pausiert (Halten) bei t = %1 für %2: in der Anpassung behalten</translation>
+    </message>
+    <message>
+        <source>cut short: the recording has no end marker</source>
+        <translation>abgeschnitten: der Aufzeichnung fehlt die Endmarke</translation>
+    </message>
+    <message>
+        <source>no trip, hold or missing rows</source>
+        <translation>keine Auslösung, kein Halten, keine fehlenden Zeilen</translation>
+    </message>
+    <message>
+        <source>Bulk modulus</source>
+        <translation>Kompressionsmodul</translation>
+    </message>
+    <message>
+        <source>Moving mass</source>
+        <translation>Bewegte Masse</translation>
+    </message>
+    <message>
+        <source>Viscous damping</source>
+        <translation>Viskose Dämpfung</translation>
+    </message>
+    <message>
+        <source>Load force</source>
+        <translation>Lastkraft</translation>
+    </message>
+    <message>
+        <source>Coulomb friction</source>
+        <translation>Coulomb-Reibung</translation>
+    </message>
+    <message>
+        <source>Friction velocity scale</source>
+        <translation>Geschwindigkeitsskala der Reibung</translation>
+    </message>
+    <message>
+        <source>Internal leakage</source>
+        <translation>Interne Leckage</translation>
+    </message>
+    <message>
+        <source>External leakage</source>
+        <translation>Externe Leckage</translation>
+    </message>
+    <message>
+        <source>Dead volume, chamber 1</source>
+        <translation>Totvolumen, Kammer 1</translation>
+    </message>
+    <message>
+        <source>Dead volume, chamber 2</source>
+        <translation>Totvolumen, Kammer 2</translation>
+    </message>
+    <message>
+        <source>End-stop stiffness</source>
+        <translation>Endanschlagsteifigkeit</translation>
+    </message>
+    <message>
+        <source>End-stop damping</source>
+        <translation>Endanschlagdämpfung</translation>
+    </message>
+    <message>
+        <source>Valve flow gain</source>
+        <translation>Ventil-Durchflussverstärkung</translation>
+    </message>
+    <message>
+        <source>Pump time constant</source>
+        <translation>Pumpen-Zeitkonstante</translation>
+    </message>
+    <message>
+        <source>Relief valve time constant</source>
+        <translation>Zeitkonstante des Druckbegrenzungsventils</translation>
+    </message>
+    <message>
+        <source>Relief valve gain</source>
+        <translation>Verstärkung des Druckbegrenzungsventils</translation>
+    </message>
+    <message>
+        <source>Load-sensing margin</source>
+        <translation>Load-Sensing-Differenzdruck</translation>
+    </message>
+    <message>
+        <source>Supply pressure deficit</source>
+        <translation>Druckdefizit der Versorgung</translation>
+    </message>
+    <message>
+        <source>LS pump oil bulk modulus</source>
+        <translation>LS-Pumpe: Kompressionsmodul des Öls</translation>
+    </message>
+    <message>
+        <source>LS pump relief flow gain</source>
+        <translation>LS-Pumpe: Durchflussverstärkung des DBV</translation>
+    </message>
+    <message>
+        <source>LS pump throttle coefficient</source>
+        <translation>LS-Pumpe: Drosselbeiwert</translation>
+    </message>
+    <message>
+        <source>LS pump swash-plate gain</source>
+        <translation>LS-Pumpe: Schwenkwinkelverstärkung</translation>
+    </message>
+    <message>
+        <source>Valve spool time constant</source>
+        <translation>Zeitkonstante des Ventilschiebers</translation>
+    </message>
+    <message>
+        <source>Valve deadband</source>
+        <translation>Ventil-Totzone</translation>
+    </message>
+    <message>
+        <source>Valve hysteresis</source>
+        <translation>Ventil-Hysterese</translation>
+    </message>
+    <message>
+        <source>VSPC valve opening α</source>
+        <translation>VSPC-Ventilöffnung α</translation>
     </message>
 </context>
 <context>
@@ -1703,6 +1953,22 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>twin: %1 more alarm(s) of %2 not listed: a run keeps its first %3 per lane</source>
         <translation>Zwilling: %1 weitere Alarm(e) von %2 nicht aufgeführt: ein Lauf behält die ersten %3 je Spur</translation>
+    </message>
+    <message>
+        <source>Open &amp;recordings folder</source>
+        <translation>&amp;Aufzeichnungsordner öffnen</translation>
+    </message>
+    <message>
+        <source>Recordings folder</source>
+        <translation>Aufzeichnungsordner</translation>
+    </message>
+    <message>
+        <source>The recordings folder %1 cannot be created or opened (setting recordings/folder).</source>
+        <translation>Der Aufzeichnungsordner %1 kann nicht angelegt oder geöffnet werden (Einstellung recordings/folder).</translation>
+    </message>
+    <message>
+        <source>Show the folder the rig runs are recorded to in the file manager</source>
+        <translation>Den Ordner, in den die Prüfstandsläufe aufgezeichnet werden, im Dateimanager zeigen</translation>
     </message>
 </context>
 <context>

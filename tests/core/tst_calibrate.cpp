@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <sstream>
 
 #include "CliProcess.h"
@@ -16,6 +17,7 @@
 #include "experiment/Experiment.h"
 #include "experiment/ExperimentRunner.h"
 #include "io/Recorder.h"
+#include "io/Recording.h"
 
 using namespace ehss;
 
@@ -42,6 +44,41 @@ void record(const std::string& path, const std::string& experiment, model::Suppl
     sim::IntegratorConfig ic;
     QVERIFY(experiment::runSimulation(cfg, ic, {&rec}).ok);
     rec.close();
+}
+
+// Collects one lane's samples of a simulated run.
+class Collect : public experiment::SampleSink {
+public:
+    void onSample(const experiment::Sample& s) noexcept override { samples.push_back(s); }
+    std::vector<experiment::Sample> samples;
+};
+
+// A 3 s harmonic run on the load-sensing lane with the truth's parameters, as its samples.
+std::vector<experiment::Sample> truthSamples(io::RecordingInfo& info) {
+    experiment::RunnerConfig cfg;
+    cfg.experiment = experiment::makeBuiltinExperiment("harmonic");
+    cfg.experiment.duration_s = 3.0;
+    cfg.params = cfg.experiment.applyTo(model::ParameterSet{});
+    cfg.experiment.overrides.clear();
+    for (const auto& [k, v] : kTruth) cfg.params.set(k, v);
+    cfg.supplies = {model::SupplyKind::LoadSensing};
+    info = io::recordingInfo(cfg, cfg.params, "reference");
+    Collect c;
+    if (!experiment::runSimulation(cfg, sim::IntegratorConfig{}, {&c}).ok) return {};
+    return c.samples;
+}
+
+void writeLane(const std::string& path, const io::RecordingInfo& info, const std::vector<experiment::Sample>& lane) {
+    const std::vector<std::span<const experiment::Sample>> lanes{lane};
+    io::writeRecording(path, info, lanes);
+}
+
+// Rows from t0 to t1 (experiment time, t0 <= t < t1).
+template <typename F>
+void forRows(std::vector<experiment::Sample>& lane, double t0, double t1, F f) {
+    for (auto& s : lane) {
+        if (s.t_s >= t0 - 1e-9 && s.t_s < t1 - 1e-9) f(s);
+    }
 }
 
 calibrate::FitOptions nominalOptions() {
@@ -147,6 +184,145 @@ private slots:
         double worst = 0;
         for (std::size_t k = 0; k < tr.t.size(); ++k) worst = std::max(worst, std::abs(tr.model[2][k] - tr.measured[2][k]));
         QVERIFY2(worst < 50.0, qPrintable(QString::number(worst)));  // Pa, CSV's %.9g included
+    }
+
+    // The summary of a recording row by row: a trip (with a gap inside it, which counts to the
+    // trip), a hold whose experiment time stands, a gap outside both.
+    void recordingScanFindsTripsHoldsAndGaps() {
+        using experiment::kSampleHold;
+        using experiment::kSampleTripped;
+        io::RecordingScan scan(1e-3);
+        double t = 0.0;
+        auto rows = [&](int n, std::uint32_t flags, bool advance = true) {
+            for (int i = 0; i < n; ++i) {
+                scan.addRow(t, flags);
+                if (advance) t += 1e-3;
+            }
+        };
+        rows(1000, 0);               // 0 .. 0.999 s
+        rows(100, kSampleTripped);   // 1.0 .. 1.099 s
+        t += 0.010;                  // 10 ticks without rows inside the trip
+        rows(50, kSampleTripped);    // 1.11 .. 1.159 s
+        rows(500, 0);                // 1.16 .. 1.659 s
+        rows(200, kSampleHold, false);  // held at t = 1.66 s
+        rows(300, 0);                // 1.66 .. 1.959 s
+        t += 0.020;                  // 20 ticks missing
+        rows(100, 0);
+        const io::RecordingSummary s = scan.finish(true);
+        QCOMPARE(s.rows, std::size_t{2250});
+        QCOMPARE(s.tripped.size(), std::size_t{1});
+        QCOMPARE(s.tripped[0].t_s, 1.0);
+        QCOMPARE(s.tripped[0].rows, std::size_t{150});
+        QCOMPARE(s.tripped[0].firstRow, std::size_t{1000});
+        QVERIFY(std::abs(s.tripped[0].duration_s - 0.160) < 1e-9);  // 150 rows and the 10 ms inside
+        QCOMPARE(s.held.size(), std::size_t{1});
+        QVERIFY(std::abs(s.held[0].t_s - 1.66) < 1e-9);
+        QVERIFY(std::abs(s.held[0].duration_s - 0.2) < 1e-9);
+        QCOMPARE(s.held[0].rows, std::size_t{200});
+        // The 10 ms inside the trip and the 20 ms later, nothing at the hold's standing time.
+        QCOMPARE(s.gaps.size(), std::size_t{2});
+        QCOMPARE(s.gaps[0].rows, std::size_t{10});
+        QCOMPARE(s.gaps[1].rows, std::size_t{20});
+        QVERIFY(std::abs(s.gaps[1].t_s - 1.959) < 1e-9);
+        QVERIFY(std::abs(s.gaps[1].duration_s - 0.020) < 1e-9);
+        QVERIFY(std::abs(s.duration_s - (2.250 + 0.030)) < 1e-9);
+    }
+
+    // A recording with a trip whose rows are wrong (a pressure transmitter fault: p1, p2 and x
+    // off while the supervisor holds the safe output), a gap and a hold: the summary and the
+    // warnings name each span, the tripped rows are left out of the fit (at the truth the cost
+    // is the integrator's, not the fault's), the fit recovers the truth, and ehss-cli fit
+    // warns on stderr and in --json.
+    void trippedRowsAreLeftOutAndWarned() {
+        io::RecordingInfo info;
+        std::vector<experiment::Sample> lane = truthSamples(info);
+        QCOMPARE(lane.size(), std::size_t{3000});
+        forRows(lane, 1.0, 1.3, [](experiment::Sample& s) {
+            s.flags |= experiment::kSampleTripped;
+            s.p1_Pa *= 1.5;
+            s.p2_Pa += 20e5;
+            s.x_m += 5e-3;
+        });
+        writeLane(path("tripped.csv"), info, lane);
+        // The same with a gap of 50 ticks and a hold flag on 100 rows.
+        std::vector<experiment::Sample> faults;
+        for (auto s : lane) {
+            if (s.t_s >= 2.0 - 1e-9 && s.t_s < 2.05 - 1e-9) continue;
+            if (s.t_s >= 2.5 - 1e-9 && s.t_s < 2.6 - 1e-9) s.flags |= experiment::kSampleHold;
+            faults.push_back(s);
+        }
+        writeLane(path("faults.csv"), info, faults);
+
+        io::RecordingInfo read;
+        const io::RecordingSummary s = io::summarizeRecording(path("faults.csv"), &read);
+        QCOMPARE(read.supplies, std::vector<model::SupplyKind>{model::SupplyKind::LoadSensing});
+        QCOMPARE(s.rows, std::size_t{2950});
+        QVERIFY(std::abs(s.duration_s - 3.0) < 1e-9);
+        QCOMPARE(s.tripped.size(), std::size_t{1});
+        QVERIFY(std::abs(s.tripped[0].t_s - 1.0) < 1e-9);
+        QVERIFY(std::abs(s.tripped[0].duration_s - 0.3) < 1e-9);
+        QCOMPARE(s.tripped[0].rows, std::size_t{300});
+        QCOMPARE(s.gaps.size(), std::size_t{1});
+        QCOMPARE(s.gaps[0].rows, std::size_t{50});
+        QCOMPARE(s.held.size(), std::size_t{1});
+        QCOMPARE(s.held[0].rows, std::size_t{100});
+
+        const auto rec = calibrate::loadFitRecording(path("tripped.csv"));
+        const auto warnings = calibrate::fitWarnings(rec);
+        QCOMPARE(warnings.size(), std::size_t{1});
+        QVERIFY2(warnings[0].find(path("tripped.csv") + ": tripped at t = 1 s for 0.3 s (300 rows)") == 0,
+                 warnings[0].c_str());
+        QVERIFY2(warnings[0].find("left out of the fit") != std::string::npos, warnings[0].c_str());
+        const auto all = calibrate::fitWarnings(calibrate::loadFitRecording(path("faults.csv")));
+        QCOMPARE(all.size(), std::size_t{3});
+        QVERIFY2(all[1].find("no rows after t = 1.999 s for 0.05 s (50 ticks missing)") != std::string::npos, all[1].c_str());
+        QVERIFY2(all[2].find("paused (hold) at t = 2.5 s for 0.1 s (100 rows): kept") != std::string::npos, all[2].c_str());
+
+        // No window starts on or spans a tripped row: the overlay has none of them.
+        calibrate::FitOptions at;
+        at.base = rec.info.params;
+        const auto tr = calibrate::simulateLane(rec.lanes[0], rec.info.params, at);
+        for (double t : tr.t) QVERIFY2(t < 1.0 - 1e-9 || t >= 1.3 - 1e-9, qPrintable(QString::number(t)));
+        QVERIFY(tr.t.size() > 2500);
+        // At the truth the model reproduces every row it compares: had the faulty rows been
+        // compared, p1 alone (50 % off, tens of bar) would cost orders of magnitude more.
+        const auto clean = calibrate::loadFitRecording(path("short.csv"));
+        const auto truthCost = calibrate::fit({rec}, at);
+        const auto cleanCost = calibrate::fit({clean}, [&] {
+            calibrate::FitOptions o;
+            o.base = clean.info.params;
+            return o;
+        }());
+        QVERIFY2(truthCost.costBefore < 10.0 * cleanCost.costBefore + 1e-9,
+                 qPrintable(QString("%1 vs %2").arg(truthCost.costBefore).arg(cleanCost.costBefore)));
+        QCOMPARE(truthCost.warnings, warnings);
+        // 300 rows fewer compared (and the window cut at the trip).
+        QVERIFY(truthCost.residualCount < cleanCost.residualCount - 299 * at.compared.size());
+        // From the nominal model the fit recovers the truth.
+        const auto r = calibrate::fit({rec}, nominalOptions());
+        QVERIFY2(r.converged, r.reason.c_str());
+        for (const auto& p : r.parameters) QVERIFY2(std::abs(p.value / kTruth.at(p.key) - 1.0) < 0.01, p.key.c_str());
+
+        // ehss-cli fit: the warning on stderr and in the JSON, the span per recording.
+        const auto cli = test::runCli({"fit", qpath("faults.csv"), "--fit", "plant.bulk_modulus", "--max-evals", "5", "--json"});
+        QVERIFY2(cli.err.contains("ehss-cli: fit: warning: " + qpath("faults.csv").toUtf8() + ": tripped at t = 1 s"),
+                 cli.err.constData());
+        const auto j = nlohmann::json::parse(cli.out.toStdString());
+        QCOMPARE(j["warnings"].size(), std::size_t{3});
+        QCOMPARE(j["recordings"][0]["tripped"][0]["rows"].get<int>(), 300);
+        QCOMPARE(j["recordings"][0]["gaps"][0]["rows"].get<int>(), 50);
+
+        // Too few rows outside the trips for two windows: refused, naming the file.
+        forRows(lane, 0.0, 2.8, [](experiment::Sample& s) { s.flags |= experiment::kSampleTripped; });
+        writeLane(path("all-tripped.csv"), info, lane);
+        try {
+            (void)calibrate::loadFitRecording(path("all-tripped.csv"));
+            QFAIL("a recording tripped nearly throughout was read for a fit");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(std::string(e.what()).find("all-tripped.csv: lane 'load_sensing' has 200 of its 3000 rows outside a trip") !=
+                         std::string::npos,
+                     e.what());
+        }
     }
 
     void badInput_data() {

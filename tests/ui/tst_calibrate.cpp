@@ -5,28 +5,38 @@
 // setup. Destroying the window in the middle of a fit stops and joins the worker.
 // Offscreen, a fresh window and a temporary settings file per test.
 #include <QAction>
+#include <QDesktopServices>
 #include <QDir>
 #include <QElapsedTimer>
+#include <QFileDialog>
+#include <QHeaderView>
 #include <QImage>
+#include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QSet>
 #include <QSignalSpy>
+#include <QStyleOptionViewItem>
 #include <QTableWidget>
 #include <QTimer>
+#include <QUrl>
 #include <QtTest>
 
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <span>
 
 #include "CalibrateDialog.h"
+#include "CalibrateFormat.h"
 #include "Translations.h"
 #include "WindowFixture.h"
 #include "experiment/Experiment.h"
 #include "experiment/ExperimentRunner.h"
 #include "io/Recorder.h"
+#include "io/Recording.h"
 #include "session/SetupFile.h"
 
 using namespace ehss;
@@ -53,6 +63,48 @@ QString recordTruth(const QString& path) {
     const auto res = experiment::runSimulation(cfg, sim::IntegratorConfig{}, {&rec});
     rec.close();
     return res.ok && rec.rowsWritten() == 3000 ? path : QString();
+}
+
+// recordTruth's run with rows 1.0 to 1.3 s flagged tripped, as a rig recording with a trip
+// (what the rows hold does not matter here: the dialog reads the flags).
+QString recordWithTrip(const QString& path) {
+    const QString truth = recordTruth(path + ".truth.csv");
+    if (truth.isEmpty()) return {};
+    std::vector<experiment::Sample> lane;
+    const auto r = io::readRecordingSamples(truth.toStdString(), [&](std::span<const experiment::Sample> row) {
+        experiment::Sample s = row[0];
+        if (s.t_s >= 1.0 - 1e-9 && s.t_s < 1.3 - 1e-9) s.flags |= experiment::kSampleTripped;
+        lane.push_back(s);
+    });
+    const std::vector<std::span<const experiment::Sample>> lanes{lane};
+    io::writeRecording(path.toStdString(), r.info, lanes);
+    QFile::remove(truth);
+    return path;
+}
+
+// Receives the URLs QDesktopServices would hand to the file manager.
+class UrlCatcher : public QObject {
+    Q_OBJECT
+public:
+    QList<QUrl> urls;
+public slots:
+    void open(const QUrl& url) { urls << url; }
+};
+
+// Digits in a number as shown (the significant ones and leading zeros).
+int digitCount(const QString& text) {
+    int n = 0;
+    for (QChar c : text) n += c.isDigit() ? 1 : 0;
+    return n;
+}
+
+// The width the widest cell of column c asks for (its delegate's size hint).
+int contentWidth(const QTableWidget& t, int c) {
+    QStyleOptionViewItem opt;
+    opt.initFrom(&t);
+    int w = 0;
+    for (int r = 0; r < t.rowCount(); ++r) w = std::max(w, t.itemDelegate()->sizeHint(opt, t.model()->index(r, c)).width());
+    return w;
 }
 
 CalibrateDialog* openDialog(MainWindow& w) {
@@ -118,19 +170,21 @@ private slots:
         QVERIFY(!d->start());  // no parameter ticked
 
         // The typical keys come first with the engine's default bounds (nominal / 3 .. x 3),
-        // shown in the display unit (bar).
-        QCOMPARE(params->item(0, 1)->text(), QString("plant.bulk_modulus"));
-        QCOMPARE(params->item(0, 2)->text(), QString("bar"));
-        QCOMPARE(params->item(0, 3)->text().toDouble(), 1e4);
+        // with their labels, the bulk modulus in GPa (not "10000 bar"), four digits.
+        QCOMPARE(params->item(0, 1)->text(), QString("Bulk modulus"));
+        QVERIFY(params->item(0, 1)->toolTip().contains("plant.bulk_modulus"));
+        QCOMPARE(params->item(0, 2)->text(), QString("GPa"));
+        QCOMPARE(params->item(0, 3)->text(), QString("1"));
         const auto bounds = calibrate::parseFitParameter("plant.bulk_modulus", w.parameters());
-        QCOMPARE(params->item(0, 4)->text(), QString::number(bounds.lo * 1e-5, 'g', 6));
-        QCOMPARE(params->item(0, 5)->text(), QString::number(bounds.hi * 1e-5, 'g', 6));
+        QCOMPARE(params->item(0, 4)->text(), QString("0.3333"));
+        QCOMPARE(params->item(0, 5)->text(), QString("3"));
+        QCOMPARE(bounds.hi, 3e9);
         // Bounds are validated: low above high is refused and marked.
         QVERIFY(d->setParameterChecked("plant.bulk_modulus", true));
-        QVERIFY(!d->setBounds("plant.bulk_modulus", "20000", "5000"));
+        QVERIFY(!d->setBounds("plant.bulk_modulus", "2", "0.5"));
         QVERIFY(!params->item(0, 4)->toolTip().isEmpty());
         QVERIFY(!d->start());
-        QVERIFY(d->setBounds("plant.bulk_modulus", "5000", "20000"));  // 0.5 .. 2 GPa
+        QVERIFY(d->setBounds("plant.bulk_modulus", "0.5", "2"));  // GPa
         QVERIFY(params->item(0, 4)->toolTip().isEmpty());
         // A parameter from the full list gets a row of its own; unticked, it is not fitted.
         QVERIFY(d->setParameterChecked("plant.mass", true));
@@ -199,19 +253,20 @@ private slots:
                  qPrintable(QString("fitted %1 Pa, truth %2 Pa").arg(fitted).arg(kTrueBeta_Pa)));
         QVERIFY(r.costAfter < r.costBefore);
         QCOMPARE(results->rowCount(), 2);
-        QCOMPARE(results->item(0, 0)->text(), QString("plant.bulk_modulus"));
+        QCOMPARE(results->item(0, 0)->text(), QString("Bulk modulus"));
         QVERIFY2(results->item(0, 5)->text().startsWith("yes"), qPrintable(results->item(0, 5)->text()));
         QCOMPARE(results->item(0, 5)->background().style(), Qt::NoBrush);
         // The flat one: flagged in words and colour, the whole row.
-        QCOMPARE(results->item(1, 0)->text(), QString("vspc.alpha"));
+        QCOMPARE(results->item(1, 0)->text(), QString("VSPC valve opening α"));
         QVERIFY2(results->item(1, 5)->text().startsWith("NO"), qPrintable(results->item(1, 5)->text()));
         for (int c = 0; c < results->columnCount(); ++c) {
             QCOMPARE(results->item(1, c)->background().color(), QColor(0xf8, 0xd7, 0xda));
         }
         QVERIFY(results->item(1, 5)->font().bold());
-        QCOMPARE(results->item(0, 1)->text(), QString("bar"));
-        QCOMPARE(results->item(0, 2)->text().toDouble(), 1e4);
-        QCOMPARE(results->item(0, 3)->text(), QString::number(fitted * 1e-5, 'g', 6));
+        QCOMPARE(results->item(0, 1)->text(), QString("GPa"));
+        QCOMPARE(results->item(0, 2)->text(), QString("1"));
+        QCOMPARE(results->item(0, 3)->text(), ui::formatNumber(fitted * 1e-9));
+        QVERIFY(digitCount(results->item(0, 3)->text()) <= 5);
         QVERIFY(!results->item(0, 4)->text().isEmpty());
         QVERIFY(!results->item(0, 5)->text().isEmpty());
         QCOMPARE(progress->value(), progress->maximum());
@@ -238,7 +293,7 @@ private slots:
         apply->click();
         QCOMPARE(w.parameters().get("plant.bulk_modulus"), fitted);
         QCOMPARE(w.parameters().get("vspc.alpha"), alpha0);  // not identifiable: kept
-        QVERIFY2(d->statusText().contains("kept (not identifiable): vspc.alpha"), qPrintable(d->statusText()));
+        QVERIFY2(d->statusText().contains("kept (not identifiable): VSPC valve opening α"), qPrintable(d->statusText()));
         QVERIFY(!apply->isEnabled());  // applied once
         const QStringList log = w.eventLogLines();
         bool named = false;
@@ -248,6 +303,142 @@ private slots:
         QVERIFY2(named, qPrintable(log.join('\n')));
         QVERIFY(w.saveSetupFile(tmp("setup.json")));
         QCOMPARE(session::loadSetup(tmp("setup.json").toStdString()).params.get("plant.bulk_modulus"), fitted);
+    }
+
+    // File > Open recordings folder creates the folder and opens it; Calibrate's Add… starts
+    // there; the list shows each recording's duration, supply and trips; the fit warns of the
+    // trip (its rows left out); at the default 1000x680 every row and column of the results
+    // shows, in labels, units and four digits; Save fitted values writes a parameter file
+    // that File > Load parameters reads.
+    void recordingsTripsWarningsLayoutAndSave() {
+        MainWindow& w = window();
+        const QString folder = tmp("recordings");
+        settings().setValue("recordings/folder", folder);
+        QVERIFY(!QFileInfo::exists(folder));
+        UrlCatcher catcher;
+        QDesktopServices::setUrlHandler(QStringLiteral("file"), &catcher, "open");
+        auto* openFolder = w.findChild<QAction*>("actionOpenRecordingsFolder");
+        QVERIFY(openFolder);
+        openFolder->trigger();
+        QDesktopServices::unsetUrlHandler(QStringLiteral("file"));
+        QCOMPARE(catcher.urls, QList<QUrl>{QUrl::fromLocalFile(folder)});
+        QVERIFY(QFileInfo(folder).isDir());
+
+        const QString tripped = recordWithTrip(QDir(folder).filePath("rig-run-tripped.csv"));
+        const QString clean = recordTruth(tmp("truth.csv"));
+        QVERIFY(!tripped.isEmpty() && !clean.isEmpty());
+        CalibrateDialog* d = openDialog(w);
+        QVERIFY(d);
+        QCOMPARE(d->size(), QSize(1000, 680));
+        // Add… opens in the recordings folder; the file chosen there is added.
+        d->findChild<QPushButton*>("calibrateAddFile")->click();
+        QFileDialog* files = nullptr;
+        QTRY_VERIFY((files = w.findChild<QFileDialog*>("fileDialog-calibrate")) != nullptr);
+        QCOMPARE(files->directory().absolutePath(), QDir(folder).absolutePath());
+        files->selectFile(tripped);
+        static_cast<QDialog*>(files)->accept();  // QFileDialog's own accept() is protected
+        QCOMPARE(d->recordings(), QStringList{QFileInfo(tripped).absoluteFilePath()});
+        QVERIFY(d->addRecording(clean));
+        QVERIFY(!d->addRecording(tmp("settings.ini")));  // not a recording
+
+        auto* list = d->findChild<QTableWidget*>("calibrateRecordings");
+        QVERIFY(list);
+        QCOMPARE(list->rowCount(), 2);
+        QStringList headers;
+        for (int c = 0; c < list->columnCount(); ++c) headers << list->horizontalHeaderItem(c)->text();
+        QCOMPARE(headers, (QStringList{"File", "Duration", "Supply", "Trips, holds"}));
+        QCOMPARE(list->item(0, 0)->text(), QString("rig-run-tripped.csv"));
+        QCOMPARE(list->item(0, 1)->text(), QString("3 s"));
+        QCOMPARE(list->item(0, 2)->text(), QString("Load sensing"));
+        QCOMPARE(list->item(0, 3)->text(), QString("trip at 1 s (0.3 s)"));
+        QVERIFY2(list->item(0, 3)->toolTip().contains("tripped at t = 1 s for 0.3 s (300 rows): left out of the fit"),
+                 qPrintable(list->item(0, 3)->toolTip()));
+        QCOMPARE(list->item(1, 3)->text(), QString("none"));
+        for (int c = 0; c < list->columnCount(); ++c) {  // every column in view, none cut
+            QVERIFY2(list->columnViewportPosition(c) + list->columnWidth(c) <= list->viewport()->width(), qPrintable(headers[c]));
+            QVERIFY2(list->columnWidth(c) >= contentWidth(*list, c), qPrintable(headers[c]));
+        }
+
+        // The seven typical parameters, a short local fit (stopped by the evaluation limit, so
+        // assessed): every row and column of its results at 1000x680.
+        for (const char* key : {"plant.bulk_modulus", "valve.flow_gain", "plant.coulomb_friction", "plant.viscous_damping",
+                                "plant.leakage_internal", "plant.load_force", "supply.tau_pump"}) {
+            QVERIFY(d->setParameterChecked(key, true));
+        }
+        d->setMethod(calibrate::FitMethod::Local);
+        d->setMaxEvaluations(16);
+        QSignalSpy finished(d, &CalibrateDialog::fitFinished);
+        QVERIFY(d->start());
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 240000);
+        QCOMPARE(finished.at(0).at(0).toBool(), true);
+        const calibrate::FitResult r = *d->result();
+        QVERIFY(!r.interrupted);
+        QCOMPARE(r.parameters.size(), std::size_t{7});
+
+        // The warning: the file, the span, what the fit did with it.
+        auto* warnings = d->findChild<QLabel*>("calibrateWarnings");
+        QVERIFY(warnings && warnings->isVisible());
+        QVERIFY2(d->warningText().contains("rig-run-tripped.csv: tripped at t = 1 s for 0.3 s (300 rows): those rows are "
+                                           "left out of the fit"),
+                 qPrintable(d->warningText()));
+        QVERIFY(!d->warningText().contains("truth.csv"));
+        QVERIFY2(d->statusText().contains("1 warning"), qPrintable(d->statusText()));
+
+        QTest::qWait(50);
+        const QString dir = qEnvironmentVariable("EHSS_SCREENSHOT_DIR");
+        d->grab().save(dir.isEmpty() ? QStringLiteral("/tmp/ehss-calibrate-results.png")
+                                     : QDir(dir).filePath("ehss-calibrate-results.png"));
+        auto* scroll = d->findChild<QScrollArea*>("calibrateScroll");
+        QVERIFY(!scroll->horizontalScrollBar()->isVisible());
+        QVERIFY(!scroll->verticalScrollBar()->isVisible());
+        auto* results = d->findChild<QTableWidget*>("calibrateResults");
+        QCOMPARE(results->rowCount(), 7);
+        QVERIFY(!results->horizontalScrollBar()->isVisible());
+        QVERIFY(!results->verticalScrollBar()->isVisible());
+        const QFontMetrics fm = results->horizontalHeader()->fontMetrics();
+        for (int c = 0; c < results->columnCount(); ++c) {
+            const QString h = results->horizontalHeaderItem(c)->text();
+            QVERIFY2(results->columnViewportPosition(c) + results->columnWidth(c) <= results->viewport()->width(), qPrintable(h));
+            QVERIFY2(results->columnWidth(c) >= contentWidth(*results, c), qPrintable(h));  // no cell cut
+            QVERIFY2(results->columnWidth(c) >= fm.horizontalAdvance(h) + 8, qPrintable(h));     // nor its header
+        }
+        for (int row = 0; row < results->rowCount(); ++row) {
+            QVERIFY2(results->rowViewportPosition(row) + results->rowHeight(row) <= results->viewport()->height(),
+                     qPrintable(results->item(row, 0)->text()));
+            // Labels, not keys; values in four significant digits.
+            QVERIFY(!results->item(row, 0)->text().contains('.'));
+            for (int c : {2, 3}) {
+                const QString v = results->item(row, c)->text();
+                QVERIFY2(digitCount(v) <= 5 && !v.contains('e'), qPrintable(v));
+            }
+        }
+        QCOMPARE(results->item(0, 0)->text(), QString("Bulk modulus"));
+        QCOMPARE(results->item(0, 1)->text(), QString("GPa"));
+        QCOMPARE(results->item(1, 1)->text(), QString("mm²/V"));
+        QCOMPARE(results->item(4, 1)->text(), QString("L/(min·bar)"));
+
+        // Save fitted values… (the file dialog's way): the values Apply would set.
+        auto* save = d->findChild<QPushButton*>("calibrateSave");
+        QVERIFY(save && save->isEnabled());
+        save->click();
+        QFileDialog* saveDialog = nullptr;
+        QTRY_VERIFY((saveDialog = w.findChild<QFileDialog*>("fileDialog-parameters")) != nullptr);
+        saveDialog->selectFile(tmp("fitted.json"));
+        static_cast<QDialog*>(saveDialog)->accept();
+        QTRY_VERIFY(QFileInfo::exists(tmp("fitted.json")));
+        QVERIFY2(d->statusText().contains("fitted.json"), qPrintable(d->statusText()));
+        std::size_t identifiable = 0;
+        for (const auto& p : r.parameters) identifiable += p.identifiable ? 1 : 0;
+        QFile written(tmp("fitted.json"));
+        QVERIFY(written.open(QIODevice::ReadOnly));
+        QCOMPARE(nlohmann::json::parse(written.readAll().toStdString()).size(), identifiable);
+        // With the non-identifiable too: every fitted value, read back by File > Load parameters.
+        d->setApplyNonIdentifiable(true);
+        QVERIFY(d->saveFittedValues(tmp("all.json")));
+        QVERIFY(w.loadParameterFile(tmp("all.json")));
+        for (const auto& p : r.parameters) QCOMPARE(w.parameters().get(p.key), p.value);
+        QVERIFY(!d->saveFittedValues(tmp("no-such-dir/x.json")));
+        QVERIFY2(d->statusText().startsWith("Not saved"), qPrintable(d->statusText()));
     }
 
     // File > Load parameters: a fit's --out file applied as edits; a bad file changes nothing.
