@@ -14,7 +14,6 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QResizeEvent>
 #include <QDir>
 #include <QLocale>
 #include <QProgressBar>
@@ -47,16 +46,9 @@ const std::vector<std::string>& typicalKeys() {
 }
 
 constexpr int kPollMs = 40;  // 25 Hz: the charts redraw once per batch of evaluations
+// Lines the summary and the warnings show each before they scroll.
+constexpr int kReportLines = 4;
 
-// A word-wrapped label that asks for the height its text takes at its width: a splitter pane
-// ignores a label's height for width, and the results below it must not cover its last lines.
-class WrappedLabel : public QLabel {
-protected:
-    void resizeEvent(QResizeEvent* e) override {
-        QLabel::resizeEvent(e);
-        fitTextHeight(this);
-    }
-};
 }  // namespace
 
 
@@ -73,7 +65,7 @@ CalibrateDialog::CalibrateDialog(MainWindow* window) : QDialog(window), window_(
     splitter->setStretchFactor(0, 0);
     splitter->setStretchFactor(1, 1);
     // The results need the width (seven columns beside each other); the inputs' numbers do not.
-    splitter->setSizes({440, 540});
+    splitter->setSizes({465, 515});
 
     // Below this the content scrolls instead of squeezing tables and charts to nothing.
     auto* content = new QWidget;
@@ -325,17 +317,11 @@ QWidget* CalibrateDialog::buildOutputs() {
     costTrace_ = costPlot_->addTrace(cost);
     costPlot_->setYAutoscale(true);
 
-    summary_ = new WrappedLabel;
+    summary_ = new BoundedText(kReportLines);
     summary_->setObjectName("calibrateSummary");
-    summary_->setWordWrap(true);
-    summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    summary_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
-    warnings_ = new WrappedLabel;
+    warnings_ = new BoundedText(kReportLines);
     warnings_->setObjectName("calibrateWarnings");
-    warnings_->setWordWrap(true);
-    warnings_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    warnings_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
-    warnings_->setStyleSheet(QStringLiteral("color: #a04000;"));
+    warnings_->setTextColour(QColor(0xa0, 0x40, 0x00));
     warnings_->hide();
     results_ = new QTableWidget(0, kResCount);
     results_->setObjectName("calibrateResults");
@@ -409,13 +395,13 @@ QWidget* CalibrateDialog::buildOutputs() {
     layout->setContentsMargins(4, 0, 0, 0);
     layout->addWidget(progress_);
     layout->addWidget(split, 1);
-    column->setMinimumWidth(520);
+    column->setMinimumWidth(505);
     return column;
 }
 
 QString CalibrateDialog::statusText() const { return status_->text(); }
 
-QString CalibrateDialog::warningText() const { return warnings_->text(); }
+QString CalibrateDialog::warningText() const { return warnings_->toPlainText(); }
 
 void CalibrateDialog::setStatus(const QString& text, bool error) {
     status_->setText(text);

@@ -41,6 +41,7 @@ class QTimer;
 
 namespace ehss::ui {
 
+class BoundedText;
 class MainWindow;
 class Plot;
 
@@ -164,8 +165,8 @@ private:
     QCheckBox* applyAll_ = nullptr;
     QProgressBar* progress_ = nullptr;
     QLabel* status_ = nullptr;
-    QLabel* summary_ = nullptr;
-    QLabel* warnings_ = nullptr;
+    BoundedText* summary_ = nullptr;
+    BoundedText* warnings_ = nullptr;
     QTabWidget* plots_ = nullptr;
     QTableWidget* results_ = nullptr;
     QComboBox* channel_ = nullptr;

@@ -2,7 +2,10 @@
 
 #include <QCoreApplication>
 #include <QHeaderView>
-#include <QLabel>
+#include <QScrollBar>
+#include <QTextBlock>
+#include <QTextDocument>
+#include <QTextLayout>
 #include <QTableWidget>
 #include <QLocale>
 #include <QStringList>
@@ -79,7 +82,12 @@ QString labelFromDescription(const model::ParameterSpec& spec) {
     return d.isEmpty() || d.size() > 32 ? QString::fromStdString(spec.key) : d;
 }
 
-QString seconds(double s) { return formatNumber(s, 3) + QStringLiteral(" s"); }
+// To the millisecond (a rig's rows carry the time of a late reply); below a second in ms.
+QString seconds(double s) {
+    const double ms = std::round(s * 1e3);
+    if (ms != 0.0 && std::abs(ms) < 1e3) return formatNumber(ms, 3) + QStringLiteral(" ms");
+    return formatNumber(ms / 1e3, 4) + QStringLiteral(" s");
+}
 
 }  // namespace
 
@@ -158,9 +166,54 @@ QString signalTitle(calibrate::FitSignal s) {
     return QStringLiteral("%1 [%2]").arg(QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size())), signalUnit(s));
 }
 
-void fitTextHeight(QLabel* label) {
-    const int h = label->text().isEmpty() ? 0 : label->heightForWidth(label->width());
-    if (h != label->minimumHeight()) label->setMinimumHeight(h);
+BoundedText::BoundedText(int maxLines, QWidget* parent) : QTextEdit(parent), maxLines_(maxLines) {
+    setReadOnly(true);
+    setFrameShape(QFrame::NoFrame);
+    setLineWrapMode(QTextEdit::WidgetWidth);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    document()->setDocumentMargin(1);
+    QPalette p = palette();
+    p.setColor(QPalette::Base, Qt::transparent);
+    setPalette(p);
+    viewport()->setAutoFillBackground(false);
+    fitHeight();
+}
+
+void BoundedText::setContent(const QString& plain) {
+    setPlainText(plain);
+    fitHeight();
+    moveCursor(QTextCursor::Start);
+    verticalScrollBar()->setValue(0);
+}
+
+void BoundedText::setTextColour(const QColor& c) {
+    QPalette p = palette();
+    p.setColor(QPalette::Text, c);
+    setPalette(p);
+}
+
+void BoundedText::resizeEvent(QResizeEvent* e) {
+    QTextEdit::resizeEvent(e);
+    fitHeight();
+}
+
+void BoundedText::fitHeight() {
+    QTextDocument* doc = document();
+    doc->setTextWidth(viewport()->width());
+    const double text = doc->size().height();  // lays the document out
+    // The bottom of the maxLines_-th line as laid out (wrapped lines count one each).
+    double cap = text;
+    int lines = 0;
+    for (QTextBlock b = doc->begin(); b.isValid() && lines < maxLines_; b = b.next()) {
+        const QTextLayout* layout = b.layout();
+        for (int i = 0; i < layout->lineCount() && lines < maxLines_; ++i, ++lines) {
+            cap = layout->position().y() + layout->lineAt(i).y() + layout->lineAt(i).height() + doc->documentMargin();
+        }
+    }
+    const int h = (toPlainText().isEmpty() ? 0 : static_cast<int>(std::ceil(std::min(text, cap)))) + 2 * frameWidth();
+    if (h != height()) setFixedHeight(h);
 }
 
 void fitRowsHeight(QTableWidget* table, int maxRows) {
@@ -182,40 +235,41 @@ bool hasEvents(const io::RecordingSummary& s) {
 }
 
 QString eventsText(const io::RecordingSummary& s) {
+    // Short for the table's cell (the tooltip has every span): where, or how many.
     QStringList parts;
     if (!s.tripped.empty()) {
-        parts << (s.tripped.size() == 1 ? tr("trip at %1 (%2)").arg(seconds(s.tripped[0].t_s), seconds(s.tripped[0].duration_s))
-                                        : tr("%1 trips").arg(s.tripped.size()));
+        parts << (s.tripped.size() == 1 ? tr("trip at %1").arg(seconds(s.tripped[0].t_s)) : tr("%1 trips").arg(s.tripped.size()));
     }
-    if (!s.gaps.empty()) {
-        double total = 0.0;
-        for (const auto& g : s.gaps) total += g.duration_s;
-        parts << tr("no data %1").arg(seconds(total));
-    }
-    if (!s.held.empty()) {
-        parts << (s.held.size() == 1 ? tr("hold at %1").arg(seconds(s.held[0].t_s)) : tr("%1 holds").arg(s.held.size()));
-    }
+    if (!s.gaps.empty()) parts << tr("gaps");
+    if (!s.held.empty()) parts << (s.held.size() == 1 ? tr("hold") : tr("%1 holds").arg(s.held.size()));
     if (!s.complete) parts << tr("cut short");
-    return parts.isEmpty() ? tr("none") : parts.join(QStringLiteral("; "));
+    return parts.isEmpty() ? tr("none") : parts.join(QStringLiteral(", "));
 }
 
 QString eventsToolTip(const io::RecordingSummary& s) {
+    // Per kind a heading, then its first spans: a loaded rig loop can skip ticks a hundred times.
+    constexpr std::size_t kListed = 5;
     QStringList lines;
-    for (const auto& t : s.tripped) {
-        lines << tr("tripped at t = %1 for %2 (%3 rows): left out of the fit")
-                     .arg(seconds(t.t_s), seconds(t.duration_s))
-                     .arg(t.rows);
-    }
-    for (const auto& g : s.gaps) {
-        lines << tr("no rows after t = %1 for %2 (%3 ticks missing: a communication fault or skipped ticks)")
-                     .arg(seconds(g.t_s), seconds(g.duration_s))
-                     .arg(g.rows);
-    }
-    for (const auto& h : s.held) {
-        lines << tr("paused (hold) at t = %1 for %2: kept in the fit").arg(seconds(h.t_s), seconds(h.duration_s));
-    }
-    if (!s.complete) lines << tr("cut short: the recording has no end marker");
-    if (lines.isEmpty()) lines << tr("no trip, hold or missing rows");
+    auto list = [&](const std::vector<io::RecordingSpan>& spans, const QString& heading, const char* span) {
+        if (spans.empty()) return;
+        lines << heading;
+        double total = 0.0;
+        for (std::size_t i = 0; i < spans.size(); ++i) {
+            total += spans[i].duration_s;
+            if (i < kListed) {
+                lines << QStringLiteral("  ") + tr(span).arg(seconds(spans[i].t_s), seconds(spans[i].duration_s)).arg(spans[i].rows);
+            }
+        }
+        if (spans.size() > kListed) {
+            lines << QStringLiteral("  ") + tr("and %1 more, %2 in all").arg(spans.size() - kListed).arg(seconds(total));
+        }
+    };
+    list(s.tripped, tr("Tripped (left out of the fit):"), QT_TRANSLATE_NOOP("ehss::ui::CalibrateDialog", "at t = %1 for %2 (%3 rows)"));
+    list(s.gaps, tr("Ticks without rows (a communication fault or skipped ticks; kept in the fit):"),
+         QT_TRANSLATE_NOOP("ehss::ui::CalibrateDialog", "after t = %1 for %2 (%3 ticks)"));
+    list(s.held, tr("Paused, holding (kept in the fit):"), QT_TRANSLATE_NOOP("ehss::ui::CalibrateDialog", "at t = %1 for %2 (%3 rows)"));
+    if (!s.complete) lines << tr("Cut short: the recording has no end marker.");
+    if (lines.isEmpty()) lines << tr("No trip, hold or missing rows.");
     return lines.join(QLatin1Char('\n'));
 }
 

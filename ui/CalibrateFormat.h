@@ -8,7 +8,7 @@
 // decimal separator and the C one, like the tuning panel. The fit's signals show in mm and bar.
 #include <QColor>
 #include <QString>
-class QLabel;
+#include <QTextEdit>
 class QTableWidget;
 #include <optional>
 #include <string>
@@ -48,8 +48,22 @@ struct ParameterLook {
 };
 ParameterLook parameterLook(const std::string& key);  // throws like ParameterRegistry::spec
 
-// A word-wrapped label's minimum height set to what its text takes at its width.
-void fitTextHeight(QLabel* label);
+// Read-only wrapped text that looks like a label: as tall as its text at its width, up to
+// maxLines, beyond which it scrolls (the fit's summary and warnings: many recordings must not
+// push the results out of the dialog).
+class BoundedText : public QTextEdit {
+public:
+    explicit BoundedText(int maxLines, QWidget* parent = nullptr);
+    void setContent(const QString& plain);
+    void setTextColour(const QColor& c);
+
+protected:
+    void resizeEvent(QResizeEvent* e) override;
+
+private:
+    void fitHeight();
+    int maxLines_;
+};
 // A table's minimum height set to show its header and every row (at most maxRows) without
 // scrolling.
 void fitRowsHeight(QTableWidget* table, int maxRows);
@@ -60,7 +74,8 @@ QString signalUnit(calibrate::FitSignal s);
 QString signalTitle(calibrate::FitSignal s);
 
 // The recordings table's words for a recording: "12.5 s", "VSPC, Load sensing", and its trips,
-// holds and ticks without rows ("trip at 3.2 s (0.4 s)"; "none"). The tooltip lists every span.
+// holds and ticks without rows ("trip at 3.2 s, gaps, hold"; "none"). The tooltip lists every
+// span with its length.
 QString durationText(const io::RecordingSummary& s);
 QString suppliesText(const io::RecordingInfo& info);
 QString eventsText(const io::RecordingSummary& s);

@@ -316,9 +316,8 @@ bool CalibrateDialog::start() {
     stop_ = false;
     results_->setRowCount(0);
     results_->setMinimumHeight(70);
-    summary_->clear();
-    fitTextHeight(summary_);
-    warnings_->clear();
+    summary_->setContent({});
+    warnings_->setContent({});
     warnings_->hide();
     plots_->setCurrentIndex(0);  // the cost curve while fitting
     costPlot_->setTraceData(costTrace_, {});

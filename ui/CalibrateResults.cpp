@@ -188,8 +188,7 @@ void CalibrateDialog::showResult() {
                           supplyTitle(static_cast<int>(lane.supply)),
                           signalList(lane.before, lane.after, running_.compared));
     }
-    summary_->setText(lines.join('\n'));
-    fitTextHeight(summary_);
+    summary_->setContent(lines.join('\n'));
     summary_->setToolTip(QString::fromStdString(r.algorithm + ": " + r.reason));
     setStatus(r.interrupted ? tr("cancelled, best so far") : tr("fit done"));
 
@@ -200,9 +199,8 @@ void CalibrateDialog::showResult() {
         for (const QString& path : recordings()) text.replace(path, QFileInfo(path).fileName());
         warnings << text;
     }
-    warnings_->setText(warnings.isEmpty() ? QString() : tr("Warning: %1").arg(warnings.join(QStringLiteral("\n"))));
+    warnings_->setContent(warnings.isEmpty() ? QString() : tr("Warning: %1").arg(warnings.join(QStringLiteral("\n"))));
     warnings_->setVisible(!warnings.isEmpty());
-    fitTextHeight(warnings_);
     if (!warnings.isEmpty()) {
         setStatus(tr("%1, with %n warning(s) about the recordings", "", static_cast<int>(warnings.size()))
                       .arg(r.interrupted ? tr("cancelled, best so far") : tr("fit done")));
@@ -254,11 +252,10 @@ void CalibrateDialog::showResult() {
         if (flagged) flaggedNotes << QStringLiteral("%1 (%2)").arg(look.label, note);
     }
     if (!flaggedNotes.isEmpty()) {
-        summary_->setText(summary_->text() + '\n' +
+        summary_->setContent(summary_->toPlainText() + '\n' +
                           tr("%n parameter(s) not identifiable from these recordings (highlighted): %1", "",
                              static_cast<int>(flaggedNotes.size()))
                               .arg(flaggedNotes.join(QStringLiteral("; "))));
-        fitTextHeight(summary_);
     }
     fitRowsHeight(results_, kMaxResultRowsShown);
 }

@@ -343,9 +343,12 @@ void MainWindow::buildActions() {
     // Where every rig run is recorded (setting recordings/folder); Calibrate's Add… starts there.
     auto* recordingsAct = file->addAction(tr("Open &recordings folder"), this, [this] {
         const QString dir = recordingsFolder();
-        if (!QDir().mkpath(dir) || !QDesktopServices::openUrl(QUrl::fromLocalFile(dir))) {
-            showError(tr("Recordings folder"), tr("The recordings folder %1 cannot be created or opened (setting "
-                                                  "recordings/folder).").arg(dir));
+        if (!QDir().mkpath(dir)) {
+            showError(tr("Recordings folder"),
+                      tr("The recordings folder %1 cannot be created (setting recordings/folder).").arg(dir));
+        } else if (!QDesktopServices::openUrl(QUrl::fromLocalFile(dir))) {
+            showError(tr("Recordings folder"),
+                      tr("The recordings are in %1; no file manager could be started to show it.").arg(dir));
         }
     });
     recordingsAct->setObjectName("actionOpenRecordingsFolder");

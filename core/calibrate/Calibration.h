@@ -86,14 +86,16 @@ struct FitRecording {
     io::RecordingInfo info;
     std::string backend;  // "sim" or the rig's URL (header run.backend), "" if not recorded
     double duration_s = 0.0;
+    double experiment_s = 0.0;  // the span of its experiment rows (shorter than claimed: ended in a trip)
     bool complete = true;
     std::vector<FitLane> lanes;
     io::RecordingSummary summary;  // its trips, holds and gaps (all lanes)
 };
 // Reads a recording (CSV or MAT). lanes: the supplies to keep (empty: every lane); a lane the
 // recording does not have, a recording shorter than 2 windows (not counting a lane's tripped
-// rows, which the fit leaves out) or whose rows do not match the duration its header claims, or
-// without the columns a fit needs, throws std::invalid_argument naming the file.
+// rows, which the fit leaves out) or whose rows do not match the duration its header claims
+// (shorter is accepted where the run ended in a trip), or without the columns a fit needs,
+// throws std::invalid_argument naming the file.
 FitRecording loadFitRecording(const std::string& path, const std::vector<model::SupplyKind>& lanes = {},
                               double window_s = 0.5);
 

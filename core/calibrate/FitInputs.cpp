@@ -194,11 +194,15 @@ FitRecording loadFitRecording(const std::string& path, const std::vector<model::
         }
     }
     // A complete recording whose experiment rows do not add up to the length its header claims
-    // is not the run it says it is (cut, concatenated or edited).
+    // is not the run it says it is (cut, concatenated or edited), unless its run ended in a trip
+    // (the supervisor stopped it: shorter, its last rows tripped).
     const double claimed = rec.info.experimentDuration_s;
     // The experiment's span (dropped rows of a rig run leave it whole).
     const double held = lastExperiment >= firstExperiment ? lastExperiment - firstExperiment + ts : 0.0;
-    if (rec.complete && claimed > 0.0 && std::abs(held - claimed) > 2.0 * ts + 1e-9) {
+    rec.experiment_s = held;
+    const bool endsTripped = !rec.summary.tripped.empty() &&
+                             rec.summary.tripped.back().firstRow + rec.summary.tripped.back().rows == rec.summary.rows;
+    if (rec.complete && claimed > 0.0 && std::abs(held - claimed) > 2.0 * ts + 1e-9 && !(endsTripped && held < claimed)) {
         throw std::invalid_argument(path + ": its experiment rows last " + model::formatValue(held) +
                                     " s, but its header claims an experiment of " + model::formatValue(claimed) +
                                     " s (experiment_duration_s)");
@@ -218,19 +222,22 @@ FitRecording loadFitRecording(const std::string& path, const std::vector<model::
 
 namespace {
 
+// Seconds to the millisecond (a rig's rows carry the time of a late reply).
+std::string secondsText(double s) { return model::formatValue(std::round(s * 1e3) / 1e3); }
+
 // "at t = 1.2 s for 0.35 s (350 rows)", the first three spans, then how many more and their total.
-std::string spansText(const std::vector<io::RecordingSpan>& spans, const char* what, const char* count) {
+std::string spansText(const std::vector<io::RecordingSpan>& spans, const char* what, const char* one, const char* many) {
     std::string text;
     double total = 0.0;
     for (std::size_t i = 0; i < spans.size(); ++i) {
         total += spans[i].duration_s;
         if (i < 3) {
-            text += std::string(i ? "; " : "") + what + " t = " + model::formatValue(spans[i].t_s) + " s for " +
-                    model::formatValue(spans[i].duration_s) + " s (" + std::to_string(spans[i].rows) + " " + count + ")";
+            text += std::string(i ? "; " : "") + what + " t = " + secondsText(spans[i].t_s) + " s for " +
+                    secondsText(spans[i].duration_s) + " s (" + std::to_string(spans[i].rows) + " " + (spans[i].rows == 1 ? one : many) + ")";
         }
     }
     if (spans.size() > 3) {
-        text += "; and " + std::to_string(spans.size() - 3) + " more, " + model::formatValue(total) + " s in all";
+        text += "; and " + std::to_string(spans.size() - 3) + " more, " + secondsText(total) + " s in all";
     }
     return text;
 }
@@ -241,17 +248,22 @@ std::vector<std::string> fitWarnings(const FitRecording& rec) {
     std::vector<std::string> out;
     const io::RecordingSummary& s = rec.summary;
     if (!s.tripped.empty()) {
-        out.push_back(rec.path + ": tripped " + spansText(s.tripped, "at", "rows") +
+        out.push_back(rec.path + ": tripped " + spansText(s.tripped, "at", "row", "rows") +
                       ": those rows are left out of the fit (the supervisor's safe output, not the plant under control)");
     }
     if (!s.gaps.empty()) {
-        out.push_back(rec.path + ": no rows " + spansText(s.gaps, "after", "ticks missing") +
+        out.push_back(rec.path + ": no rows " + spansText(s.gaps, "after", "tick missing", "ticks missing") +
                       " (a communication fault or skipped ticks): kept, the model integrates over it with the last "
                       "recorded command");
     }
     if (!s.held.empty()) {
-        out.push_back(rec.path + ": paused (hold) " + spansText(s.held, "at", "rows") +
+        out.push_back(rec.path + ": paused (hold) " + spansText(s.held, "at", "row", "rows") +
                       ": kept in the fit (the commands written while holding are recorded)");
+    }
+    const double claimed = rec.info.experimentDuration_s;
+    if (!s.tripped.empty() && claimed > 0.0 && rec.experiment_s < claimed - 2.0 * rec.info.sampleTime_s - 1e-9) {
+        out.push_back(rec.path + ": the run ended in its trip after " + secondsText(rec.experiment_s) + " s of its " +
+                      model::formatValue(claimed) + " s experiment: the rows before the trip are fitted");
     }
     if (!rec.complete) out.push_back(rec.path + ": the recording is cut short (no end marker): its rows up to the cut are fitted");
     return out;

@@ -750,20 +750,20 @@
         <translation>Bereich %1 bis %2%3</translation>
     </message>
     <message>
-        <source>trip at %1 (%2)</source>
-        <translation>Auslösung bei %1 (%2)</translation>
+        <source>trip at %1</source>
+        <translation>Auslösung bei %1</translation>
     </message>
     <message>
         <source>%1 trips</source>
         <translation>%1 Auslösungen</translation>
     </message>
     <message>
-        <source>no data %1</source>
-        <translation>keine Daten %1</translation>
+        <source>gaps</source>
+        <translation>Lücken</translation>
     </message>
     <message>
-        <source>hold at %1</source>
-        <translation>Halten bei %1</translation>
+        <source>hold</source>
+        <translation>Halten</translation>
     </message>
     <message>
         <source>%1 holds</source>
@@ -776,26 +776,6 @@
     <message>
         <source>none</source>
         <translation>keine</translation>
-    </message>
-    <message>
-        <source>tripped at t = %1 for %2 (%3 rows): left out of the fit</source>
-        <translation>ausgelöst bei t = %1 für %2 (%3 Zeilen): von der Anpassung ausgenommen</translation>
-    </message>
-    <message>
-        <source>no rows after t = %1 for %2 (%3 ticks missing: a communication fault or skipped ticks)</source>
-        <translation>keine Zeilen nach t = %1 für %2 (%3 Takte fehlen: ein Kommunikationsfehler oder übersprungene Takte)</translation>
-    </message>
-    <message>
-        <source>paused (hold) at t = %1 for %2: kept in the fit</source>
-        <translation>pausiert (Halten) bei t = %1 für %2: in der Anpassung behalten</translation>
-    </message>
-    <message>
-        <source>cut short: the recording has no end marker</source>
-        <translation>abgeschnitten: der Aufzeichnung fehlt die Endmarke</translation>
-    </message>
-    <message>
-        <source>no trip, hold or missing rows</source>
-        <translation>keine Auslösung, kein Halten, keine fehlenden Zeilen</translation>
     </message>
     <message>
         <source>Bulk modulus</source>
@@ -900,6 +880,38 @@
     <message>
         <source>VSPC valve opening α</source>
         <translation>VSPC-Ventilöffnung α</translation>
+    </message>
+    <message>
+        <source>Tripped (left out of the fit):</source>
+        <translation>Ausgelöst (von der Anpassung ausgenommen):</translation>
+    </message>
+    <message>
+        <source>at t = %1 for %2 (%3 rows)</source>
+        <translation>bei t = %1 für %2 (%3 Zeilen)</translation>
+    </message>
+    <message>
+        <source>Ticks without rows (a communication fault or skipped ticks; kept in the fit):</source>
+        <translation>Takte ohne Zeilen (ein Kommunikationsfehler oder übersprungene Takte; in der Anpassung behalten):</translation>
+    </message>
+    <message>
+        <source>after t = %1 for %2 (%3 ticks)</source>
+        <translation>nach t = %1 für %2 (%3 Takte)</translation>
+    </message>
+    <message>
+        <source>Paused, holding (kept in the fit):</source>
+        <translation>Pausiert, Halten (in der Anpassung behalten):</translation>
+    </message>
+    <message>
+        <source>and %1 more, %2 in all</source>
+        <translation>und %1 weitere, zusammen %2</translation>
+    </message>
+    <message>
+        <source>Cut short: the recording has no end marker.</source>
+        <translation>Abgeschnitten: der Aufzeichnung fehlt die Endmarke.</translation>
+    </message>
+    <message>
+        <source>No trip, hold or missing rows.</source>
+        <translation>Keine Auslösung, kein Halten, keine fehlenden Zeilen.</translation>
     </message>
 </context>
 <context>
@@ -1963,8 +1975,12 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <translation>Aufzeichnungsordner</translation>
     </message>
     <message>
-        <source>The recordings folder %1 cannot be created or opened (setting recordings/folder).</source>
-        <translation>Der Aufzeichnungsordner %1 kann nicht angelegt oder geöffnet werden (Einstellung recordings/folder).</translation>
+        <source>The recordings folder %1 cannot be created (setting recordings/folder).</source>
+        <translation>Der Aufzeichnungsordner %1 kann nicht angelegt werden (Einstellung recordings/folder).</translation>
+    </message>
+    <message>
+        <source>The recordings are in %1; no file manager could be started to show it.</source>
+        <translation>Die Aufzeichnungen liegen in %1; es ließ sich kein Dateimanager starten, um den Ordner zu zeigen.</translation>
     </message>
     <message>
         <source>Show the folder the rig runs are recorded to in the file manager</source>

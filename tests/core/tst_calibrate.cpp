@@ -312,6 +312,24 @@ private slots:
         QCOMPARE(j["recordings"][0]["tripped"][0]["rows"].get<int>(), 300);
         QCOMPARE(j["recordings"][0]["gaps"][0]["rows"].get<int>(), 50);
 
+        // A run stopped by its trip is shorter than its header claims: fitted up to the trip, and
+        // said so; the same length without the trip at its end is refused (cut or edited).
+        io::RecordingInfo longer = info;
+        longer.experimentDuration_s = 5.0;
+        writeLane(path("claims-5s.csv"), longer, lane);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, calibrate::loadFitRecording(path("claims-5s.csv")));
+        std::vector<experiment::Sample> endsTripped = lane;
+        forRows(endsTripped, 2.9, 3.0, [](experiment::Sample& s) { s.flags |= experiment::kSampleTripped; });
+        writeLane(path("ends-tripped.csv"), longer, endsTripped);
+        const auto stopped = calibrate::fitWarnings(calibrate::loadFitRecording(path("ends-tripped.csv")));
+        QCOMPARE(stopped.size(), std::size_t{2});
+        QVERIFY2(stopped[0].find("tripped at t = 1 s for 0.3 s (300 rows); at t = 2.9 s for 0.1 s (100 rows)") !=
+                     std::string::npos,
+                 stopped[0].c_str());
+        QVERIFY2(stopped[1] == path("ends-tripped.csv") + ": the run ended in its trip after 3 s of its 5 s experiment: "
+                                                          "the rows before the trip are fitted",
+                 stopped[1].c_str());
+
         // Too few rows outside the trips for two windows: refused, naming the file.
         forRows(lane, 0.0, 2.8, [](experiment::Sample& s) { s.flags |= experiment::kSampleTripped; });
         writeLane(path("all-tripped.csv"), info, lane);

@@ -11,7 +11,7 @@
 #include <QFileDialog>
 #include <QHeaderView>
 #include <QImage>
-#include <QLabel>
+#include <QTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
@@ -65,15 +65,19 @@ QString recordTruth(const QString& path) {
     return res.ok && rec.rowsWritten() == 3000 ? path : QString();
 }
 
-// recordTruth's run with rows 1.0 to 1.3 s flagged tripped, as a rig recording with a trip
-// (what the rows hold does not matter here: the dialog reads the flags).
+// recordTruth's run as a rig recording with a trip (rows 1.0 to 1.3 s flagged tripped), 50
+// ticks without rows after 2 s and a hold (2.5 to 2.6 s); what the rows hold does not matter
+// here: the dialog reads the flags and the times.
 QString recordWithTrip(const QString& path) {
     const QString truth = recordTruth(path + ".truth.csv");
     if (truth.isEmpty()) return {};
     std::vector<experiment::Sample> lane;
+    auto in = [](double t, double t0, double t1) { return t >= t0 - 1e-9 && t < t1 - 1e-9; };
     const auto r = io::readRecordingSamples(truth.toStdString(), [&](std::span<const experiment::Sample> row) {
         experiment::Sample s = row[0];
-        if (s.t_s >= 1.0 - 1e-9 && s.t_s < 1.3 - 1e-9) s.flags |= experiment::kSampleTripped;
+        if (in(s.t_s, 2.0, 2.05)) return;
+        if (in(s.t_s, 1.0, 1.3)) s.flags |= experiment::kSampleTripped;
+        if (in(s.t_s, 2.5, 2.6)) s.flags |= experiment::kSampleHold;
         lane.push_back(s);
     });
     const std::vector<std::span<const experiment::Sample>> lanes{lane};
@@ -350,8 +354,9 @@ private slots:
         QCOMPARE(list->item(0, 0)->text(), QString("rig-run-tripped.csv"));
         QCOMPARE(list->item(0, 1)->text(), QString("3 s"));
         QCOMPARE(list->item(0, 2)->text(), QString("Load sensing"));
-        QCOMPARE(list->item(0, 3)->text(), QString("trip at 1 s (0.3 s)"));
-        QVERIFY2(list->item(0, 3)->toolTip().contains("tripped at t = 1 s for 0.3 s (300 rows): left out of the fit"),
+        QCOMPARE(list->item(0, 3)->text(), QString("trip at 1 s, gaps, hold"));
+        QVERIFY2(list->item(0, 3)->toolTip().startsWith("Tripped (left out of the fit):\n  at t = 1 s for 300 ms (300 rows)\n"
+                                                        "Ticks without rows"),
                  qPrintable(list->item(0, 3)->toolTip()));
         QCOMPARE(list->item(1, 3)->text(), QString("none"));
         for (int c = 0; c < list->columnCount(); ++c) {  // every column in view, none cut
@@ -376,13 +381,17 @@ private slots:
         QCOMPARE(r.parameters.size(), std::size_t{7});
 
         // The warning: the file, the span, what the fit did with it.
-        auto* warnings = d->findChild<QLabel*>("calibrateWarnings");
+        auto* warnings = d->findChild<QTextEdit*>("calibrateWarnings");
         QVERIFY(warnings && warnings->isVisible());
         QVERIFY2(d->warningText().contains("rig-run-tripped.csv: tripped at t = 1 s for 0.3 s (300 rows): those rows are "
                                            "left out of the fit"),
                  qPrintable(d->warningText()));
+        QVERIFY2(d->warningText().contains("rig-run-tripped.csv: no rows after t = 1.999 s for 0.05 s (50 ticks missing)"),
+                 qPrintable(d->warningText()));
+        QVERIFY2(d->warningText().contains("rig-run-tripped.csv: paused (hold) at t = 2.5 s for 0.1 s (100 rows): kept"),
+                 qPrintable(d->warningText()));
         QVERIFY(!d->warningText().contains("truth.csv"));
-        QVERIFY2(d->statusText().contains("1 warning"), qPrintable(d->statusText()));
+        QVERIFY2(d->statusText().contains("3 warning"), qPrintable(d->statusText()));
 
         QTest::qWait(50);
         const QString dir = qEnvironmentVariable("EHSS_SCREENSHOT_DIR");
