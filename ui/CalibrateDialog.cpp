@@ -6,6 +6,7 @@
 #include <QCheckBox>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -14,7 +15,6 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QDir>
 #include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
@@ -48,9 +48,7 @@ const std::vector<std::string>& typicalKeys() {
 constexpr int kPollMs = 40;  // 25 Hz: the charts redraw once per batch of evaluations
 // Lines the summary and the warnings show each before they scroll.
 constexpr int kReportLines = 4;
-
 }  // namespace
-
 
 CalibrateDialog::CalibrateDialog(MainWindow* window) : QDialog(window), window_(window) {
     setObjectName("calibrateDialog");

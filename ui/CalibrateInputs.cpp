@@ -4,8 +4,10 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QLabel>
 #include <QProgressBar>
+#include <QScopeGuard>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QTabWidget>
@@ -160,7 +162,14 @@ void CalibrateDialog::setMaxEvaluations(int n) { maxEval_->setValue(n); }
 
 void CalibrateDialog::addRecordingRow(const QString& name, const QString& path, const QString& toolTip) {
     io::RecordingInfo info;
-    const io::RecordingSummary summary = io::summarizeRecording(path.toStdString(), &info);  // throws for a bad file
+    io::RecordingSummary summary;
+    {
+        // Read on the GUI thread: about 2 µs a row and lane (a 15 s, 1 kHz recording in 20 ms; an
+        // hour of a rig's one lane in some seconds), under a busy cursor.
+        QGuiApplication::setOverrideCursor(Qt::WaitCursor);
+        const auto restore = qScopeGuard([] { QGuiApplication::restoreOverrideCursor(); });
+        summary = io::summarizeRecording(path.toStdString(), &info);  // throws for a bad file
+    }
     const int row = recordings_->rowCount();
     recordings_->insertRow(row);
     const QString events = eventsText(summary);

@@ -82,7 +82,8 @@ RecordingReader readRecordingSamples(const std::string& path,
 // time t_s the rows carry (negative during the approach, standing still during a hold).
 struct RecordingSpan {
     double t_s = 0.0;         // the span's first row (a gap: the row before it)
-    double duration_s = 0.0;  // its rows x the sample time (a gap: the time without rows)
+    double duration_s = 0.0;  // from its first row to one sample time after its last (a hold, whose
+                              // time stands: rows x sample time; a gap: the time without rows)
     std::size_t firstRow = 0;  // index of its first row (a gap: of the row after it)
     std::size_t rows = 0;      // rows in it (a gap: the ticks missing)
 };
