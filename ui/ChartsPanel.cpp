@@ -4,9 +4,13 @@
 #include <QDoubleSpinBox>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QDateTime>
+#include <QEvent>
 #include <QLabel>
+#include <QMenu>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -35,7 +39,27 @@ constexpr Qt::PenStyle kOverlayStyle = Qt::DashDotLine;
 // Run phases shaded behind the traces (translucent over the white plot area).
 const QColor kApproachBand(0x5d, 0xa5, 0xda, 55);
 const QColor kTrippedBand(0xe0, 0x4b, 0x3c, 60);
+// Round value ticks every chart labels (its minimum height follows from it), and the width a
+// chart needs for its legend and time labels: two columns from twice that.
+constexpr int kValueLabels = 4;
+constexpr int kMinChartWidthPx = 400;
+// The order of the charts in the layout (the residuals beside or under the pressures).
+constexpr std::array<int, ChartsPanel::kChartCount> kLayoutOrder = {
+    ChartsPanel::kPosition, ChartsPanel::kError, ChartsPanel::kPressure,
+    ChartsPanel::kResidual, ChartsPanel::kCommand, ChartsPanel::kFlow};
 }  // namespace
+
+QString ChartsPanel::chartTitle(int chart) {
+    switch (chart) {
+        case kPosition: return tr("Position");
+        case kError: return tr("Tracking error e = x - x_d");
+        case kPressure: return tr("Pressures");
+        case kCommand: return tr("Commands");
+        case kFlow: return tr("Pump flow (all supplies)");
+        case kResidual: return tr("Twin residuals [bar; r_x: 0.1 mm]");
+    }
+    return {};
+}
 
 QString ChartsPanel::chartName(int chart) {
     switch (chart) {
@@ -84,10 +108,11 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     laneBox_->setCurrentIndex(supply_);
     laneBox_->setToolTip(tr("Supply whose signals the position, error, pressure and command charts show"));
     top->addWidget(laneBox_);
-    top->addSpacing(12);
-    top->addWidget(new QLabel(tr("View:")));
+    top->addSpacing(4);
     modeBox_ = new QComboBox;
     modeBox_->setObjectName("viewMode");
+    modeBox_->setToolTip(tr("What the time axis shows: the last seconds (rolling window), the whole run, or "
+                            "the range zoomed to"));
     modeBox_->addItem(tr("Rolling window"));
     modeBox_->addItem(tr("Whole run"));
     modeBox_->addItem(tr("Zoomed (manual)"));
@@ -105,9 +130,32 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     followButton_->setToolTip(tr("Follow the live edge again (or double-click a chart). Wheel: zoom time, "
                                  "Shift+wheel: zoom values, drag: pan"));
     top->addWidget(followButton_);
+    // The charts shown: one entry per chart, kept by the window's settings.
+    chartMenu_ = new QMenu(tr("&Charts"), this);
+    chartMenu_->setObjectName("chartMenu");
+    chartMenu_->setToolTipsVisible(true);
+    chosen_.fill(true);
+    for (int c : kLayoutOrder) {
+        QAction* a = chartMenu_->addAction(chartTitle(c));
+        a->setObjectName("showChart-" + chartName(c));
+        a->setCheckable(true);
+        a->setChecked(true);
+        if (c == kResidual) a->setToolTip(tr("Shown for a run with a shadow twin"));
+        connect(a, &QAction::toggled, this, [this, c](bool on) { chooseChart(c, on); });
+        chooseActions_[static_cast<std::size_t>(c)] = a;
+    }
+    chartButton_ = new QToolButton;
+    chartButton_->setObjectName("chartButton");
+    chartButton_->setText(tr("Charts"));
+    chartButton_->setToolTip(tr("Choose the charts shown; the others make room (kept for the next start)"));
+    chartButton_->setMenu(chartMenu_);
+    chartButton_->setPopupMode(QToolButton::InstantPopup);
+    top->addWidget(chartButton_);
     overlayLabel_ = new QLabel;
     overlayLabel_->setObjectName("overlayLabel");
-    top->addSpacing(12);
+    // The overlay's name takes the room left (the legends name it in full): it never makes the
+    // window wider than 1024 px.
+    overlayLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     top->addWidget(overlayLabel_);
     top->addStretch(1);
     auto* hint = new QLabel(tr("time in s"));
@@ -119,12 +167,10 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     grid_ = new QGridLayout;
     grid_->setContentsMargins(2, 2, 2, 2);
     grid_->setSpacing(2);
-    const QString titles[kChartCount] = {tr("Position"), tr("Tracking error e = x - x_d"), tr("Pressures"),
-                                         tr("Commands"), tr("Pump flow (all supplies)"),
-                                         tr("Twin residuals [bar; r_x: 0.1 mm]")};
     for (int c = 0; c < kChartCount; ++c) {
         Plot* p = makePlot(this);
-        p->setTitle(titles[c]);
+        p->setTitle(chartTitle(c));
+        p->setMinimumValueLabels(kValueLabels);
         // No time-axis title: it costs a text row that small charts need for tick labels; the
         // value axis only names the unit (the chart's title names the quantity). An exported
         // image has both in full (exportChart).
@@ -140,16 +186,6 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
         });
         connect(p, &Plot::cursorLeft, this, [this] { cursorChart_ = -1; });
     }
-    grid_->addWidget(plots_[kPosition]->widget(), 0, 0);
-    grid_->addWidget(plots_[kError]->widget(), 0, 1);
-    grid_->addWidget(plots_[kCommand]->widget(), 2, 0);
-    grid_->addWidget(plots_[kFlow]->widget(), 2, 1);
-    grid_->setRowStretch(0, 1);
-    grid_->setRowStretch(1, 1);
-    grid_->setRowStretch(2, 1);
-    grid_->setColumnStretch(0, 1);
-    grid_->setColumnStretch(1, 1);
-    placeCharts();
 
     // The channels: signals of the core catalogue (experiment/SignalCatalogue.h) with legend,
     // colour and pen; the catalogue gives the unit and the value.
@@ -195,17 +231,20 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     v->setContentsMargins(0, 0, 0, 0);
     v->setSpacing(0);
     v->addLayout(top);
-    // The charts scroll rather than overlap when the window leaves them less than their
-    // minimum height (a trip banner above them at 1024x700).
+    // The charts scroll rather than overlap or shrink below a readable height when the window
+    // leaves them less than their minimum height.
     chartArea_ = new QWidget;
     chartArea_->setObjectName("chartArea");
     chartArea_->setLayout(grid_);
+    for (Plot* p : plots_) grid_->addWidget(p->widget(), 0, 0);  // placed by placeCharts()
     chartScroll_ = new QScrollArea;
     chartScroll_->setObjectName("chartScroll");
     chartScroll_->setWidget(chartArea_);
     chartScroll_->setWidgetResizable(true);
     chartScroll_->setFrameShape(QFrame::NoFrame);
+    chartScroll_->installEventFilter(this);  // the column count follows its width
     v->addWidget(chartScroll_, 1);
+    placeCharts();
     yieldHeight(0);
 
     connect(laneBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
@@ -228,24 +267,113 @@ void ChartsPanel::addTrace(int chart, const Channel& c, int supply, bool overlay
     if (twin) p->setTraceVisible(idx, twin_);
 }
 
-void ChartsPanel::placeCharts() {
-    // With a twin the residuals share the pressures' row (no extra height: 1024x700 fits).
-    QWidget* pressure = plots_[kPressure]->widget();
-    QWidget* residual = plots_[kResidual]->widget();
-    if (residual->parentWidget() != this) residual->setParent(this);  // a child while out of the grid
-    grid_->removeWidget(pressure);
-    grid_->removeWidget(residual);
-    if (twin_) {
-        grid_->addWidget(pressure, 1, 0);
-        grid_->addWidget(residual, 1, 1);
-    } else {
-        grid_->addWidget(pressure, 1, 0, 1, 2);
+bool ChartsPanel::isChartShown(int chart) const {
+    if (chart < 0 || chart >= kChartCount) return false;
+    return chosen_[static_cast<std::size_t>(chart)] && (chart != kResidual || twin_);
+}
+
+QStringList ChartsPanel::defaultShownCharts() {
+    QStringList out;
+    for (int c : kLayoutOrder) out.append(chartName(c));
+    return out;
+}
+
+QStringList ChartsPanel::shownCharts() const {
+    QStringList out;
+    for (int c : kLayoutOrder) {
+        if (chosen_[static_cast<std::size_t>(c)]) out.append(chartName(c));
     }
-    residual->setVisible(twin_);
+    return out;
+}
+
+void ChartsPanel::setShownCharts(const QStringList& names) {
+    std::array<bool, kChartCount> chosen{};
+    bool any = false;
+    for (int c = 0; c < kChartCount; ++c) {
+        chosen[static_cast<std::size_t>(c)] = names.contains(chartName(c));
+        any = any || (chosen[static_cast<std::size_t>(c)] && c != kResidual);
+    }
+    if (!any) chosen.fill(true);
+    if (chosen == chosen_) return;
+    chosen_ = chosen;
+    for (int c = 0; c < kChartCount; ++c) {
+        QAction* a = chooseActions_[static_cast<std::size_t>(c)];
+        const QSignalBlocker block(a);
+        a->setChecked(chosen_[static_cast<std::size_t>(c)]);
+    }
+    chooseChart(-1, false);
+}
+
+// The operator ticked or unticked a chart (-1: the choice was set as a whole). The last chart
+// shown (besides the residuals) cannot be unticked: its entry is disabled.
+void ChartsPanel::chooseChart(int chart, bool shown) {
+    if (chart >= 0) chosen_[static_cast<std::size_t>(chart)] = shown;
+    int left = 0;
+    for (int c = 0; c < kChartCount; ++c) left += (c != kResidual && chosen_[static_cast<std::size_t>(c)]) ? 1 : 0;
+    for (int c = 0; c < kChartCount; ++c) {
+        chooseActions_[static_cast<std::size_t>(c)]->setEnabled(c == kResidual || left > 1 ||
+                                                                !chosen_[static_cast<std::size_t>(c)]);
+    }
+    placeCharts();
+    redraw();
+    emit shownChartsChanged();
+}
+
+int ChartsPanel::columnsFor(int width) const {
+    int shown = 0;
+    for (int c = 0; c < kChartCount; ++c) shown += isChartShown(c) ? 1 : 0;
+    return shown > 1 && width >= 2 * kMinChartWidthPx + grid_->horizontalSpacing() ? 2 : 1;
+}
+
+bool ChartsPanel::eventFilter(QObject* watched, QEvent* e) {
+    if (watched == chartScroll_ && e->type() == QEvent::Resize && columnsFor(chartScroll_->width()) != columns_) {
+        placeCharts();
+    }
+    return QWidget::eventFilter(watched, e);
+}
+
+void ChartsPanel::placeCharts() {
+    // The shown charts in layout order, row by row; the last one of an odd count spans the
+    // row. With a twin and two columns the residuals share the pressures' row.
+    columns_ = columnsFor(chartScroll_ ? chartScroll_->width() : width());
+    for (Plot* p : plots_) grid_->removeWidget(p->widget());
+    int slot = 0;
+    std::vector<int> shown;
+    for (int c : kLayoutOrder) {
+        QWidget* w = plots_[static_cast<std::size_t>(c)]->widget();
+        w->setVisible(isChartShown(c));
+        if (isChartShown(c)) shown.push_back(c);
+    }
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+        QWidget* w = plots_[static_cast<std::size_t>(shown[i])]->widget();
+        const bool alone = columns_ == 2 && slot % 2 == 0 && i + 1 == shown.size();
+        grid_->addWidget(w, slot / columns_, slot % columns_, 1, alone ? 2 : 1);
+        slot += alone ? 2 : 1;
+    }
+    const int rows = (slot + columns_ - 1) / columns_;
+    for (int r = 0; r < std::max(grid_->rowCount(), rows); ++r) grid_->setRowStretch(r, r < rows ? 1 : 0);
+    grid_->setColumnStretch(0, 1);
+    grid_->setColumnStretch(1, columns_ == 2 ? 1 : 0);
+    yieldHeight(yielded_);
+}
+
+QSize ChartsPanel::sizeHint() const {
+    const QSize hint = QWidget::sizeHint();
+    int row = 0;
+    for (const Plot* p : plots_) row = std::max(row, const_cast<Plot*>(p)->widget()->minimumHeight());
+    const int charts = 2 * row + grid_->verticalSpacing() + 4;
+    return {hint.width(), hint.height() - chartScroll_->sizeHint().height() + charts};
 }
 
 void ChartsPanel::yieldHeight(int px) {
-    chartScroll_->setMinimumHeight(std::max(0, chartArea_->minimumSizeHint().height() - std::max(0, px)));
+    // The scroll area asks for one row of charts (the others scroll): the window's size does
+    // not grow with the number of charts shown, and a banner takes px from that row.
+    yielded_ = std::max(0, px);
+    int row = 0;
+    for (int c = 0; c < kChartCount; ++c) {
+        if (isChartShown(c)) row = std::max(row, plots_[static_cast<std::size_t>(c)]->widget()->minimumHeight());
+    }
+    chartScroll_->setMinimumHeight(std::max(0, row + 4 - yielded_));
 }
 
 void ChartsPanel::setTwin(bool twin) {
@@ -254,7 +382,7 @@ void ChartsPanel::setTwin(bool twin) {
     for (const Trace& t : traces_) {
         if (t.twin) plots_[static_cast<std::size_t>(t.chart)]->setTraceVisible(t.index, drawn(t));
     }
-    plots_[kPressure]->setTitle(twin ? tr("Pressures (twin dashed)") : tr("Pressures"));
+    plots_[kPressure]->setTitle(twin ? tr("Pressures (twin dashed)") : chartTitle(kPressure));
     placeCharts();
     redraw();
 }
@@ -288,6 +416,7 @@ void ChartsPanel::setOverlay(const session::SampleStore* overlay, const QString&
         p->setTraceVisible(t.index, overlay != nullptr && drawn(t));
     }
     overlayLabel_->setText(overlay ? tr("overlay: %1").arg(label) : QString());
+    overlayLabel_->setToolTip(overlayLabel_->text());
     redraw();
 }
 
@@ -471,7 +600,7 @@ void ChartsPanel::redraw() {
     for (std::size_t i = 0; i < nt; ++i) {
         const Trace& t = traces_[i];
         const session::SampleStore* src = t.overlay ? overlay_ : store_;
-        const int lane = src && drawn(t) ? src->laneOfSupply(t.supply >= 0 ? t.supply : supply_) : -1;
+        const int lane = src && drawn(t) && chartDrawn(t.chart) ? src->laneOfSupply(t.supply >= 0 ? t.supply : supply_) : -1;
         if (done[i] || lane < 0) continue;
         const int columns = plots_[static_cast<std::size_t>(t.chart)]->plotWidthPx();
         gets.clear();
@@ -479,7 +608,8 @@ void ChartsPanel::redraw() {
         for (std::size_t k = i; k < nt; ++k) {
             const Trace& u = traces_[k];
             const session::SampleStore* usrc = u.overlay ? overlay_ : store_;
-            if (done[k] || !drawn(u) || usrc != src || usrc->laneOfSupply(u.supply >= 0 ? u.supply : supply_) != lane ||
+            if (done[k] || !drawn(u) || !chartDrawn(u.chart) || usrc != src ||
+                usrc->laneOfSupply(u.supply >= 0 ? u.supply : supply_) != lane ||
                 plots_[static_cast<std::size_t>(u.chart)]->plotWidthPx() != columns) {
                 continue;
             }
@@ -549,12 +679,33 @@ void ChartsPanel::updateCursor() {
     plots_[static_cast<std::size_t>(cursorChart_)]->setCursorText(cursorText(cursorChart_, cursorT_));
 }
 
-bool ChartsPanel::exportChart(int chart, const QString& path, double scale) {
+QString ChartsPanel::exportTitle(int chart, const ChartCaption& caption) const {
+    QStringList parts;
+    if (!caption.experiment.isEmpty()) parts.append(caption.experiment);
+    if (!caption.run.isEmpty()) parts.append(caption.run);
+    if (chart != kFlow) parts.append(tr("supply: %1").arg(supplyTitle(supply_)));
+    if (std::isfinite(caption.alpha)) parts.append(tr("alpha = %1").arg(caption.alpha, 0, 'g', 4));
+    parts.append(caption.date.isEmpty() ? QDateTime::currentDateTime().toString("yyyy-MM-dd HH:mm") : caption.date);
+    const QString name = chart == kPressure && twin_ ? tr("Pressures (twin dashed)") : chartTitle(chart);
+    return QStringLiteral("%1 — %2").arg(name, parts.join(QStringLiteral(" · ")));
+}
+
+QStringList ChartsPanel::exportedTexts(int chart) const {
+    if (chart < 0 || chart >= kChartCount) return {};
+    return plots_[static_cast<std::size_t>(chart)]->imageTexts();
+}
+
+bool ChartsPanel::exportChart(int chart, const QString& path, double scale, const ChartCaption& caption) {
     if (chart < 0 || chart >= kChartCount) return false;
     Plot* p = plots_[static_cast<std::size_t>(chart)];
-    p->setAxisTitles(tr("t [s]"), valueTitle(chart));
+    const int width = std::max(kExportWidthPx, p->widget()->width());
+    p->beginImage({QSize(width, width / 2), exportTitle(chart, caption), tr("t [s]"), valueTitle(chart)});
+    exporting_ = chart;
+    redraw();  // decimated for the image's width (and drawn if not shown on screen)
     const bool ok = p->saveImage(path, scale);
-    p->setAxisTitles(QString(), unitOf(chart));
+    exporting_ = -1;
+    p->endImage();
+    redraw();
     return ok;
 }
 

@@ -10,9 +10,16 @@
 // Run phases of the shown lane (approach before the experiment clock, t < 0; tripped by the
 // safety supervisor) are shaded on every chart; a gap in a lane's samples (more than 3 sample
 // periods without one) breaks its lines instead of bridging it.
+// Layout: the charts the operator chose (the Charts menu; the choice is kept in the settings by
+// the window) fill the area in one column, two where it is wide enough; each is never shorter
+// than the height at which its value axis labels 4 round ticks, and the area scrolls when they
+// do not fit (with every chart shown at 1150x730 two are in view at once).
 #include <QList>
 #include <QPointF>
+#include <QStringList>
 #include <QWidget>
+#include <array>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -26,12 +33,23 @@ class QScrollArea;
 class QDoubleSpinBox;
 class QPushButton;
 class QLabel;
+class QMenu;
+class QAction;
+class QToolButton;
 
 namespace ehss::session {
 class SampleStore;
 }
 
 namespace ehss::ui {
+
+// What an exported chart's title line names besides the chart and its supply: the run shown.
+struct ChartCaption {
+    QString experiment;  // experiment id, "harmonic"
+    QString run;         // run label, "run 3"
+    double alpha = std::numeric_limits<double>::quiet_NaN();  // the run's vspc.alpha (NaN: not named)
+    QString date;        // when the run started, "2025-12-22 04:40"
+};
 
 class ChartsPanel : public QWidget {
     Q_OBJECT
@@ -70,11 +88,34 @@ public:
     // The channels a chart draws, in trace order (overlay: those drawn for the overlay run),
     // the twin's among them (drawn only for a run with a twin).
     QList<Channel> channels(int chart, bool overlay = false) const;
-    // PNG or SVG by the suffix, with both axis titles ("t [s]" and the quantity with its unit)
-    // though the charts on screen leave the time title out. scale: device pixels per pixel of
-    // a PNG (1, 2, 4 for print); an SVG is vector and ignores it.
-    bool exportChart(int chart, const QString& path, double scale = 1.0);
+    // PNG or SVG by the suffix, rendered off-screen at kExportWidthPx x half that (or the
+    // width on screen, if wider): a title line (exportTitle), both axis titles ("t [s]" and
+    // the quantity with its unit, though the charts on screen leave the time title out), the
+    // data decimated for that width; a chart not shown on screen is exported all the same.
+    // scale: device pixels per pixel of a PNG (1, 2, 4 for print); an SVG is vector and ignores it.
+    static constexpr int kExportWidthPx = 1200;
+    bool exportChart(int chart, const QString& path, double scale = 1.0, const ChartCaption& caption = {});
+    // "Pressures — harmonic · run 3 · supply: Load sensing · alpha = 0.86 · 2025-12-22 04:40"
+    // (the parts the caption leaves empty left out; the pump flow chart: all supplies).
+    QString exportTitle(int chart, const ChartCaption& caption) const;
+    // The texts the last exported image drew (Plot::imageTexts).
+    QStringList exportedTexts(int chart) const;
     static QString chartName(int chart);
+    static QString chartTitle(int chart);  // "Pressures", as on the chart
+
+    // The charts shown, chosen by the operator (the Charts menu), by chartName(); the twin's
+    // residual chart is shown only for a run with a twin. At least one is always chosen: a
+    // list naming none of them (or only the residuals) chooses the defaults.
+    QStringList shownCharts() const;
+    void setShownCharts(const QStringList& names);
+    static QStringList defaultShownCharts();  // all of them
+    bool isChartShown(int chart) const;
+    // The menu of checkable entries, one per chart (also the panel's Charts button).
+    QMenu* chartMenu() const { return chartMenu_; }
+    // Columns the shown charts are laid out in now (1, or 2 when the area is wide enough).
+    int columns() const { return columns_; }
+    // Room for two rows of charts at their minimum height (the window's first size).
+    QSize sizeHint() const override;
     // The value-axis title of an exported chart, e.g. "pressure [bar]"; on screen the unit.
     static QString valueTitle(int chart);
     static QString unitOf(int chart);
@@ -83,6 +124,11 @@ public:
 
 signals:
     void viewChanged();
+    // The operator chose other charts (shownCharts()).
+    void shownChartsChanged();
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* e) override;
 
 private:
     struct Trace {
@@ -96,7 +142,11 @@ private:
     void addTrace(int chart, const Channel& c, int supply = -1, bool overlay = false, bool twin = false,
                   bool inLegend = true);
     bool drawn(const Trace& t) const { return !t.twin || (twin_ && !t.overlay); }
+    // Decimated for: shown on screen, or being exported.
+    bool chartDrawn(int chart) const { return chart == exporting_ || isChartShown(chart); }
     void placeCharts();
+    int columnsFor(int width) const;
+    void chooseChart(int chart, bool shown);
     void xRange(double& lo, double& hi) const;
     void onUserRange(int chart, double lo, double hi);
     void updateCursor();
@@ -137,6 +187,13 @@ private:
     double manualLo_ = 0.0, manualHi_ = 20.0;
     int supply_ = 2;
     bool twin_ = false;
+    std::array<bool, kChartCount> chosen_{};
+    std::array<QAction*, kChartCount> chooseActions_{};
+    QMenu* chartMenu_ = nullptr;
+    QToolButton* chartButton_ = nullptr;
+    int columns_ = 1;
+    int exporting_ = -1;
+    int yielded_ = 0;  // px of the charts' minimum height given to a banner
     QGridLayout* grid_ = nullptr;
     QWidget* chartArea_ = nullptr;
     QScrollArea* chartScroll_ = nullptr;

@@ -216,6 +216,7 @@ void MainWindow::buildDocks() {
     viewMenu_ = new QMenu(tr("&View"), this);
     for (auto* d : {dSetup, dTune, dAll, dLog, dEnergy}) viewMenu_->addAction(d->toggleViewAction());
     viewMenu_->addSeparator();
+    viewMenu_->addMenu(charts_->chartMenu());
     auto* fullRes = viewMenu_->addAction(tr("Full-resolution &history…"), this, [this] {
         bool ok = false;
         const double s = QInputDialog::getDouble(

@@ -2,6 +2,7 @@
 // carried over), the backend and its recent connections, chart export, recent files, file
 // dialogs that remember their folder, and the settings (layout and last setup).
 #include <QComboBox>
+#include <QDateTime>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
@@ -27,6 +28,7 @@ const char* kState = "window/state";
 const char* kLastSetup = "setup/last";
 const char* kRecent = "files/recent";
 const char* kChartWindow = "charts/window_s";
+const char* kChartsShown = "charts/shown";  // chart names, default ChartsPanel::defaultShownCharts()
 const char* kRecentBackends = "backend/recent";
 const char* kDialogFolder = "dialogs/folder_";  // + kind
 }  // namespace keys
@@ -40,6 +42,20 @@ void pushRecent(QSettings& settings, const char* key, const QString& value, int 
     r.prepend(value);
     while (r.size() > max) r.removeLast();
     settings.setValue(key, r);
+}
+
+// The title line of an exported chart: the run shown (or the setup, before any run).
+ChartCaption chartCaption(const session::RunRecord* run, const experiment::Experiment& setup,
+                          const model::ParameterSet& params) {
+    ChartCaption c;
+    c.experiment = QString::fromStdString(run ? run->experiment.id : setup.id);
+    c.run = run ? QString::fromStdString(run->label) : MainWindow::tr("no run yet");
+    c.alpha = (run ? run->params : params).get("vspc.alpha");
+    if (run && !run->events.empty()) {  // its first event is its start
+        const QDateTime t = QDateTime::fromString(QString::fromStdString(run->events.front().wallTime), Qt::ISODateWithMs);
+        if (t.isValid()) c.date = t.toString("yyyy-MM-dd HH:mm");
+    }
+    return c;
 }
 }  // namespace
 
@@ -344,7 +360,7 @@ bool MainWindow::saveSetupFile(const QString& path) {
 std::vector<double> MainWindow::chartExportScales() { return {1.0, 2.0, 4.0}; }
 
 bool MainWindow::exportChart(int chart, const QString& path, double scale) {
-    if (!charts_->exportChart(chart, path, scale)) {
+    if (!charts_->exportChart(chart, path, scale, chartCaption(shownRun(), experiment_, params_))) {
         showError(tr("Export failed"), tr("%1: cannot write the chart image at %2x").arg(path).arg(scale));
         return false;
     }
@@ -383,6 +399,9 @@ void MainWindow::restoreSettings() {
     }
     restoreState(settings_->value(keys::kState).toByteArray());
     charts_->setWindow(settings_->value(keys::kChartWindow, 20.0).toDouble());
+    charts_->setShownCharts(settings_->value(keys::kChartsShown, ChartsPanel::defaultShownCharts()).toStringList());
+    connect(charts_, &ChartsPanel::shownChartsChanged, this,
+            [this] { settings_->setValue(keys::kChartsShown, charts_->shownCharts()); });
     const QString last = settings_->value(keys::kLastSetup).toString();
     if (last.isEmpty()) return;
     session::Setup s;

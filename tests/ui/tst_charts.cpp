@@ -3,14 +3,22 @@
 // a gap in the samples breaks the lines; the whole-run and rolling views include the approach
 // at t < 0; the error chart plots e = x - x_d; round tick labels (the nice-ticks helper, and
 // the labels the charts show); the overlay style is one no channel has, named by its label;
-// chart export with both axis titles and a resolution factor.
-// EHSS_SHOT_DIR=<dir> saves the grabbed panels there (to look at them).
+// chart export with both axis titles and a resolution factor. In the main window at its first
+// size and at 1024x700 (the issue "The GUI tells the truth", items 8 and 9): every shown value
+// axis labels 4 or more round ticks, nothing drawn is elided (legends included), the operator's
+// choice of charts is kept, and an exported image stands alone (1200 px wide at 1x, a title
+// naming experiment, run, supply, alpha and date, no elided text).
+// EHSS_SHOT_DIR=<dir> saves the grabbed panels and exported images there (to look at them).
 #include <QDir>
 #include <QGraphicsTextItem>
 #include <QGraphicsWidget>
 #include <QGraphicsView>
 #include <QFile>
+#include <QToolButton>
+#include <QMenuBar>
 #include <QMouseEvent>
+#include <QRegularExpression>
+#include <QScrollArea>
 #include <QTemporaryDir>
 #include <QSettings>
 #include <QtTest>
@@ -52,6 +60,35 @@ void fill(session::SampleStore& store, double t0, double t1, const std::function
 void plain(experiment::Sample&) {}
 
 QColor pixelAt(const QImage& img, QPoint p) { return img.pixelColor(p.x(), p.y()); }
+
+bool elided(const QString& text) { return text.contains("...") || text.contains(QChar(0x2026)); }
+
+// The size ehss-lab opens at on a screen large enough for it (MainWindow::restoreSettings: the
+// window's natural size; 1160x776 under Xvfb at 1280x800).
+QSize firstSize(const ui::MainWindow& w) { return w.sizeHint(); }
+
+// Whether an item of a chart's scene belongs to its legend (a graphics widget above it).
+bool inLegend(const QGraphicsItem* item) {
+    for (const QGraphicsItem* p = item->parentItem(); p; p = p->parentItem()) {
+        if (p->isWidget() && QString(static_cast<const QGraphicsWidget*>(p)->metaObject()->className()).contains("Legend")) {
+            return true;
+        }
+    }
+    return false;
+}
+
+// Pixels of the image within 40 levels per channel of colour c.
+int countColour(const QImage& img, QColor c) {
+    int n = 0;
+    for (int y = 0; y < img.height(); ++y) {
+        for (int x = 0; x < img.width(); ++x) {
+            const QColor p = img.pixelColor(x, y);
+            n += std::abs(p.red() - c.red()) <= 40 && std::abs(p.green() - c.green()) <= 40 &&
+                 std::abs(p.blue() - c.blue()) <= 40;
+        }
+    }
+    return n;
+}
 
 }  // namespace
 
@@ -340,57 +377,253 @@ private slots:
         QVERIFY2(!x.contains("8.649") && x.contains("20"), qPrintable(x.join(' ')));
     }
 
-    // What Qt Charts draws, not only the categories asked for: in the main window at 1024x700
-    // and at the default size, no axis label of a chart is "..." (Qt elides a label taller than
-    // height / (n + 1) less its padding; the small charts used to show only ellipses).
-    void noElidedAxisLabels_data() {
+    // Round ticks that fit whatever the data: the range is widened just enough that 4 to `most`
+    // ticks of one 1-2-5 step fall in it (the data keep half the height at worst).
+    void fitRangeGivesFourRoundTicks() {
+        std::uint32_t seed = 12345;
+        auto uniform = [&seed](double a, double b) {
+            seed = seed * 1664525u + 1013904223u;
+            return a + (b - a) * (seed >> 8) / double(1u << 24);
+        };
+        for (int most = 4; most <= 8; ++most) {
+            double worst = 1.0;
+            for (int k = 0; k < 4000; ++k) {
+                const double a = uniform(-200.0, 200.0);
+                const double b = a + std::pow(10.0, uniform(-3.0, 3.0));
+                double lo = a, hi = b;
+                ui::fitRange(lo, hi, 4, most);
+                const ui::NiceTicks t = ui::boundedTicks(lo, hi, 4, most);
+                const QString what = QString("data %1 .. %2, most %3 -> %4 .. %5: %6")
+                                         .arg(a).arg(b).arg(most).arg(lo).arg(hi).arg(t.labels.join(' '));
+                QVERIFY2(lo <= a && hi >= b, qPrintable(what));
+                QVERIFY2(t.values.size() >= 4 && t.values.size() <= most && niceStepOf(t.labels) > 0, qPrintable(what));
+                worst = std::min(worst, (b - a) / (hi - lo));
+            }
+            QVERIFY2(worst >= 0.5, qPrintable(QString("most %1: the data fill %2 of the axis").arg(most).arg(worst)));
+        }
+        // A fixed (zoomed) range: the coarsest step with 4 .. most ticks, else the finest with
+        // at most `most` (none has 4 in [0, 1] with at most 5: 0, 0.5, 1).
+        QCOMPARE(ui::boundedTicks(0.0, 1.0, 4, 6).labels, (QStringList{"0.0", "0.2", "0.4", "0.6", "0.8", "1.0"}));
+        QCOMPARE(ui::boundedTicks(0.0, 1.0, 4, 5).labels, (QStringList{"0.0", "0.5", "1.0"}));
+        QCOMPARE(ui::boundedTicks(-3.0, 17.0, 4, 8).labels, (QStringList{"0", "5", "10", "15"}));
+        QCOMPARE(ui::boundedTicks(0.0, 1.0, 4, 0).values.size(), qsizetype{0});
+        // A taller axis: the count nearest the target (about one per 60 px).
+        QCOMPARE(ui::boundedTicks(0.0, 18.0, 4, 10, 10).labels, (QStringList{"0", "2", "4", "6", "8", "10", "12", "14", "16", "18"}));
+        QCOMPARE(ui::boundedTicks(0.0, 18.0, 4, 10, 5).labels, (QStringList{"0", "5", "10", "15"}));
+    }
+
+    // What Qt Charts draws, not only the categories asked for, in the main window at the size it
+    // opens at and at 1024x700 (and two more): every chart shown labels its value axis with 4
+    // or more round ticks, and no text it draws is elided, legends included (each legend entry
+    // in full, in the header row above the plot). Before a run, after one, and with an overlay
+    // (longer legend entries).
+    void valueAxesReadable_data() {
         QTest::addColumn<QSize>("size");
+        QTest::newRow("first-size") << QSize();
         QTest::newRow("1024x700") << QSize(1024, 700);
         QTest::newRow("1066x774") << QSize(1066, 774);
         QTest::newRow("1280x800") << QSize(1280, 800);
     }
-    // The legend's own entries (QLegend, a graphics widget above them) are not axis labels.
-    static bool inLegend(const QGraphicsItem* item) {
-        for (const QGraphicsItem* p = item->parentItem(); p; p = p->parentItem()) {
-            if (p->isWidget() && QString(static_cast<const QGraphicsWidget*>(p)->metaObject()->className()).contains("Legend")) {
-                return true;
-            }
-        }
-        return false;
-    }
-    void noElidedAxisLabels() {
+    void valueAxesReadable() {
         QFETCH(QSize, size);
         QTemporaryDir dir;
         QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
         ui::MainWindow w(&settings);
         w.setDiscardOnClose(true);
+        if (!size.isValid()) size = firstSize(w);
+        qInfo("window %dx%d", size.width(), size.height());
         w.resize(size);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        for (int pass = 0; pass < 2; ++pass) {  // the empty charts before a run, then a whole run
-            if (pass == 1) {
+        QCOMPARE(w.size(), size);
+        for (int pass = 0; pass < 3; ++pass) {  // the empty charts, a whole run, a run with an overlay
+            if (pass > 0) {
                 w.setSpeed(0.0);
                 QVERIFY(w.startRun());
-                QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 20000);
+                QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->result() != nullptr && !w.bridge()->isActive(), 30000);
             }
+            if (pass == 2) QVERIFY(w.overlayRun(w.runs().at(0).id));
+            QTest::qWait(20);
             w.redrawNow();
             QCoreApplication::processEvents();
+            QCOMPARE(w.size(), size);  // the panel's bar (the overlay named in it) fits
+            int shown = 0;
             for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
-                if (!w.charts()->plot(c)->widget()->isVisible()) continue;  // the residual chart (no twin)
-                auto* view = qobject_cast<QGraphicsView*>(w.charts()->plot(c)->widget());
+                ui::Plot* p = w.charts()->plot(c);
+                QCOMPARE(p->widget()->isVisible(), w.charts()->isChartShown(c));
+                if (!w.charts()->isChartShown(c)) continue;  // the residual chart (no twin)
+                ++shown;
+                const QString where = QString("pass %1, chart %2 (%3x%4)").arg(pass).arg(c).arg(p->widget()->width()).arg(p->widget()->height());
+                const QStringList ticks = p->tickLabels(Qt::Vertical);
+                QVERIFY2(ticks.size() >= 4 && niceStepOf(ticks) > 0, qPrintable(where + ": " + ticks.join(" | ")));
+                auto* view = qobject_cast<QGraphicsView*>(p->widget());
                 QVERIFY(view && view->scene());
+                QStringList legend;
                 int labels = 0;
+                const int plotTop = p->mapToWidget({p->xMin(), p->yMax()}).y();
                 for (QGraphicsItem* item : view->scene()->items()) {
                     auto* text = dynamic_cast<QGraphicsTextItem*>(item);
-                    if (!text || !text->isVisible() || inLegend(text)) continue;
+                    if (!text || !text->isVisible()) continue;
                     const QString t = text->toPlainText();
-                    QVERIFY2(!t.contains("...") && !t.contains(QChar(0x2026)),
-                             qPrintable(QString("chart %1 at %2: '%3'").arg(c).arg(size.height()).arg(t)));
-                    ++labels;
+                    QVERIFY2(!elided(t), qPrintable(QString("%1: '%2'").arg(where, t)));
+                    if (inLegend(text)) {
+                        legend.append(t);
+                        const int bottom = view->mapFromScene(text->sceneBoundingRect().bottomLeft()).y();
+                        QVERIFY2(bottom <= plotTop + 4, qPrintable(QString("%1: legend '%2' at %3, plot from %4").arg(where, t).arg(bottom).arg(plotTop)));
+                    } else {
+                        ++labels;
+                    }
                 }
-                QVERIFY(labels >= 2);  // a value and a time label at least
+                QVERIFY(labels >= 5);  // 4 value labels and a time label at least
+                for (int t = 0; t < p->traceCount(); ++t) {
+                    const ui::TraceStyle st = p->traceStyle(t);
+                    if (!st.inLegend || p->pointCount(t) == 0) continue;  // hidden: overlay, twin
+                    QVERIFY2(legend.contains(st.name), qPrintable(QString("%1: '%2' not in the legend %3").arg(where, st.name, legend.join(", "))));
+                }
+            }
+            QCOMPARE(shown, ChartsPanel::kChartCount - 1);
+        }
+        // Two charts in view at once without scrolling at the first size.
+        auto* scroll = w.findChild<QScrollArea*>("chartScroll");
+        QVERIFY(scroll);
+        const int rowHeight = w.charts()->plot(ChartsPanel::kPosition)->widget()->minimumHeight();
+        qInfo("chart area %dx%d, %d column(s), chart minimum height %d", scroll->viewport()->width(),
+              scroll->viewport()->height(), w.charts()->columns(), rowHeight);
+        if (size == firstSize(w)) QVERIFY(scroll->viewport()->height() >= 2 * rowHeight);
+        const QString shots = qEnvironmentVariable("EHSS_SHOT_DIR");
+        if (!shots.isEmpty()) w.grab().save(QDir(shots).filePath(QString("window-%1x%2.png").arg(size.width()).arg(size.height())));
+    }
+
+    // The operator chooses the charts shown (View > Charts, or the panel's Charts button); the
+    // others make room, and the choice is in the settings for the next window. The last chart
+    // cannot be unticked. A chart not shown is exported all the same, with its data.
+    void chartChoicePersists() {
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+        auto w = std::make_unique<ui::MainWindow>(&settings);
+        w->setDiscardOnClose(true);
+        w->resize(1024, 700);
+        w->show();
+        QVERIFY(QTest::qWaitForWindowExposed(w.get()));
+        ChartsPanel* charts = w->charts();
+        QCOMPARE(charts->shownCharts(), ChartsPanel::defaultShownCharts());
+        // The same menu in the View menu and behind the panel's button.
+        QMenu* menu = charts->chartMenu();
+        bool inViewMenu = false;
+        for (QAction* a : w->menuBar()->actions()) {
+            if (a->menu()) {
+                for (QAction* b : a->menu()->actions()) inViewMenu = inViewMenu || b->menu() == menu;
             }
         }
+        QVERIFY(inViewMenu);
+        QCOMPARE(w->findChild<QToolButton*>("chartButton")->menu(), menu);
+        const int errorHeight = charts->plot(ChartsPanel::kError)->widget()->height();
+        for (const char* name : {"showChart-position", "showChart-commands", "showChart-pump-flow"}) {
+            QAction* a = menu->findChild<QAction*>(name);
+            QVERIFY2(a && a->isChecked() && a->isEnabled(), name);
+            a->trigger();
+        }
+        QCOMPARE(charts->shownCharts(), (QStringList{"tracking-error", "pressures", "twin-residuals"}));
+        QVERIFY(!charts->plot(ChartsPanel::kPosition)->widget()->isVisible());
+        QVERIFY(!charts->plot(ChartsPanel::kFlow)->widget()->isVisible());
+        QCOMPARE(settings.value("charts/shown").toStringList(), charts->shownCharts());
+        // The two left share the height: taller than before, both in view.
+        QTRY_VERIFY(charts->plot(ChartsPanel::kError)->widget()->height() > errorHeight);
+        auto* scroll = w->findChild<QScrollArea*>("chartScroll");
+        QVERIFY(charts->plot(ChartsPanel::kError)->widget()->height() + charts->plot(ChartsPanel::kPressure)->widget()->height() <=
+                scroll->viewport()->height());
+        menu->findChild<QAction*>("showChart-tracking-error")->trigger();
+        QVERIFY(!menu->findChild<QAction*>("showChart-pressures")->isEnabled());  // the last one
+        QCOMPARE(charts->shownCharts(), (QStringList{"pressures", "twin-residuals"}));
+        // A chart not shown: exported with its data (u_d in blue) after a run.
+        w->setSpeed(0.0);
+        QVERIFY(w->startRun());
+        QTRY_VERIFY_WITH_TIMEOUT(w->bridge()->result() != nullptr && !w->bridge()->isActive(), 30000);
+        const QString png = dir.filePath("commands.png");
+        QVERIFY(w->exportChart(ChartsPanel::kCommand, png));
+        const QImage img(png);
+        QVERIFY(img.width() >= ChartsPanel::kExportWidthPx);
+        QVERIFY2(countColour(img, QColor(0x1f, 0x77, 0xb4)) > 500, "no u_d line in the exported commands chart");
+        QCOMPARE(charts->pointCount(ChartsPanel::kCommand, 0), 0);  // and not drawn on screen
+        // The next window (the next start) shows the same charts.
+        w.reset();
+        ui::MainWindow w2(&settings);
+        w2.setDiscardOnClose(true);
+        QCOMPARE(w2.charts()->shownCharts(), (QStringList{"pressures", "twin-residuals"}));
+        QVERIFY(!w2.charts()->chartMenu()->findChild<QAction*>("showChart-position")->isChecked());
+        // A damaged choice (no chart of ours) falls back to the defaults.
+        w2.charts()->setShownCharts({"no-such-chart"});
+        QCOMPARE(w2.charts()->shownCharts(), ChartsPanel::defaultShownCharts());
+    }
+
+    // An exported image stands alone: 1200 px wide at 1x (not the chart's size on screen), a
+    // title line naming the experiment, run, supply, alpha and date, both axis titles, 4 or
+    // more value labels, and no text drawn elided; the chart on screen is as it was.
+    void exportStandsAlone_data() {
+        QTest::addColumn<int>("chart");
+        for (int c = 0; c < ChartsPanel::kChartCount; ++c) {
+            if (c != ChartsPanel::kResidual) QTest::newRow(qPrintable(ChartsPanel::chartName(c))) << c;
+        }
+    }
+    void exportStandsAlone() {
+        QFETCH(int, chart);
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+        ui::MainWindow w(&settings);
+        w.setDiscardOnClose(true);
+        w.resize(1024, 700);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.setSpeed(0.0);
+        QVERIFY(w.startRun());
+        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->result() != nullptr && !w.bridge()->isActive(), 30000);
+        w.redrawNow();
+        ui::Plot* p = w.charts()->plot(chart);
+        const QSize onScreen = p->widget()->size();
+        QVERIFY(onScreen.width() < ChartsPanel::kExportWidthPx);  // the case in point
+        const QStringList ticksBefore = p->tickLabels(Qt::Vertical);
+        const QString png = dir.filePath("chart.png");
+        QVERIFY(w.exportChart(chart, png, 1.0));
+        const QImage img(png);
+        QCOMPARE(img.size(), QSize(ChartsPanel::kExportWidthPx, ChartsPanel::kExportWidthPx / 2));
+        const QStringList texts = w.charts()->exportedTexts(chart);
+        const QString shots = qEnvironmentVariable("EHSS_SHOT_DIR");
+        if (!shots.isEmpty()) img.save(QDir(shots).filePath("export-" + ChartsPanel::chartName(chart) + ".png"));
+        for (const QString& t : texts) QVERIFY2(!elided(t), qPrintable(QString("'%1' in %2").arg(t, texts.join(" | "))));
+        QString title;
+        for (const QString& t : texts) {
+            if (t.startsWith(ChartsPanel::chartTitle(chart) + QString::fromUtf8(" — "))) title = t;
+        }
+        QVERIFY2(!title.isEmpty(), qPrintable(texts.join(" | ")));
+        QVERIFY2(title.contains("harmonic") && title.contains("run 1") && title.contains("alpha = 0.86") &&
+                     title.contains(QRegularExpression("\\d{4}-\\d{2}-\\d{2} \\d{2}:\\d{2}")),
+                 qPrintable(title));
+        QCOMPARE(title.contains("supply: Load sensing"), chart != ChartsPanel::kFlow);  // the flow chart: all
+        QVERIFY(texts.contains("t [s]"));
+        QVERIFY(texts.contains(ChartsPanel::valueTitle(chart)));
+        int values = 0;
+        for (const QString& t : texts) {
+            bool number = false;
+            t.toDouble(&number);
+            values += number;
+        }
+        QVERIFY2(values >= 4 + 5, qPrintable(texts.join(" | ")));  // value and time labels
+        // At 2x: twice the pixels of the same image.
+        QVERIFY(w.exportChart(chart, dir.filePath("chart2.png"), 2.0));
+        QCOMPARE(QImage(dir.filePath("chart2.png")).size(), img.size() * 2);
+        // On screen as before: its title, size and ticks.
+        QCoreApplication::processEvents();
+        QCOMPARE(p->widget()->size(), onScreen);
+        QCOMPARE(p->tickLabels(Qt::Vertical), ticksBefore);
+        auto* view = qobject_cast<QGraphicsView*>(p->widget());
+        bool titled = false;
+        for (QGraphicsItem* item : view->scene()->items()) {
+            if (auto* t = dynamic_cast<QGraphicsSimpleTextItem*>(item); t && t->isVisible()) {
+                QVERIFY(!t->text().contains("run 1"));
+                titled = titled || t->text() == ChartsPanel::chartTitle(chart);
+            }
+        }
+        QVERIFY(titled);
     }
 
     // The overlay is drawn in a colour and dash no channel of any chart has, and its legend
@@ -452,7 +685,8 @@ private slots:
         const QString png = dir.filePath("pressures.png");
         QVERIFY(panel().exportChart(ChartsPanel::kPressure, png, scale));
         const QImage img(png);
-        QCOMPARE(img.size(), p->widget()->size() * scale);
+        const QSize image(ChartsPanel::kExportWidthPx, ChartsPanel::kExportWidthPx / 2);  // not the chart's on screen
+        QCOMPARE(img.size(), image * scale);
         // The same picture as at scale 1, only finer: scaled back down it differs from the
         // 1x export by little more than antialiasing (a double-scaled render is far off).
         const QString one = dir.filePath("one.png");
@@ -481,7 +715,7 @@ private slots:
         // Back on screen: no time title, so the plot area regains its height.
         QTRY_COMPARE(p->plotHeightPx(), heightBefore);
         QVERIFY(panel().exportChart(ChartsPanel::kPressure, dir.filePath("default.png")));  // scale 1
-        QCOMPARE(QImage(dir.filePath("default.png")).size(), p->widget()->size());
+        QCOMPARE(QImage(dir.filePath("default.png")).size(), image);
         QVERIFY(!panel().exportChart(ChartsPanel::kPressure, dir.filePath("bad.png"), 0.0));
     }
 };

@@ -22,7 +22,7 @@ inline double niceStepOf(const QStringList& labels) {
     if (!oneTwoFive) return 0.0;
     for (qsizetype i = 0; i < v.size(); ++i) {
         const double k = v[i] / step;
-        if (std::abs(k - std::round(k)) > 1e-6) return 0.0;
+        if (std::abs(k - std::round(k)) > 1e-6 * std::max(1.0, std::abs(k))) return 0.0;  // 191.8385 / 0.0005
         if (i > 0 && std::abs(v[i] - v[i - 1] - step) > 1e-9 * std::max(1.0, std::abs(step))) return 0.0;
     }
     return step;

@@ -31,4 +31,19 @@ void niceRange(double& lo, double& hi, int target);
 // The label of value k * step with the given decimals: exact zero for k = 0, no "-0".
 QString niceLabel(double value, int decimals);
 
+// Ticks of the fixed range [lo, hi] for an axis that can label at most `most` of them: of the
+// 1-2-5 steps with `fewest` to `most` multiples in the range the one whose count is nearest to
+// `target` (ties: the coarser; target below fewest: the coarsest), else (no step gives that
+// many: most < fewest, or a range whose ladder skips from fewer to more) the finest with at
+// most `most`. Empty when the range is empty or not finite, or most < 1.
+NiceTicks boundedTicks(double lo, double hi, int fewest, int most, int target = 0);
+
+// The value range of data [lo, hi] on an axis that labels at most `most` ticks: [lo, hi]
+// widened as little as possible so that one 1-2-5 step has min(fewest, most) to `most` ticks in
+// it (a step with too few is given more by widening), its ends snapped outwards to a tenth of
+// the span where that keeps the count. With most >= 4 and fewest = 4 the axis shows 4 or more
+// round labels for any data (the widening costs a third of the height at worst, about 5 % on
+// average for most = 5). Unchanged when empty or not finite.
+void fitRange(double& lo, double& hi, int fewest, int most);
+
 }  // namespace ehss::ui

@@ -12,6 +12,7 @@
 #include <QObject>
 #include <QPoint>
 #include <QPointF>
+#include <QSize>
 #include <QString>
 #include <QStringList>
 
@@ -40,6 +41,15 @@ struct PlotBand {
     QColor color;
     QString label;
     bool operator==(const PlotBand&) const = default;
+};
+
+// An image of a chart laid out at its own size, off-screen: the size of a paper figure, not
+// of the chart on screen, with a title line of its own and both axis titles.
+struct PlotImage {
+    QSize size;      // logical pixels (a PNG has scale times as many)
+    QString title;   // the image's title line (the chart's own title when empty)
+    QString xTitle;  // axis titles of the image
+    QString yTitle;
 };
 
 class Plot : public QObject {
@@ -100,6 +110,19 @@ public:
     // (QSvgGenerator, vector: the scale does not apply), chosen by the file suffix. The image
     // shows the chart as it is now, titles included. False on failure.
     virtual bool saveImage(const QString& path, double scale) = 0;
+    // Between beginImage() and endImage() the plot is laid out at the image's size, titles
+    // and ticks included (plotWidthPx() is then the image's: the owner can hand in data
+    // decimated for it), and saveImage() writes that; endImage() puts back the chart on
+    // screen as it was (its size, titles and, if autoscaled, a value range for that size).
+    virtual void beginImage(const PlotImage& image) = 0;
+    virtual void endImage() = 0;
+    // The texts the last saved image drew (titles, legend entries, tick labels), as drawn: a
+    // text Qt Charts had no room for ends in "...".
+    virtual QStringList imageTexts() const = 0;
+    // The widget is never shorter than the height at which the value axis labels `labels`
+    // round ticks (0: no such minimum, the default). Autoscaled, the value range is then
+    // chosen so that at least that many round ticks fall in it (fitRange in NiceTicks.h).
+    virtual void setMinimumValueLabels(int labels) = 0;
 
 signals:
     // The user zoomed or panned the time axis (the owner stops following the live edge).

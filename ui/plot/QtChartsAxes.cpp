@@ -21,6 +21,9 @@ namespace {
 // 4 px label padding, and writes "..." for a label taller than that: as many ticks as fit (one
 // at least, eight at most), so a small chart shows fewer numbers, never ellipses.
 constexpr double kQtLabelPadding = 4.0;
+// A chart asking for value labels (setMinimumValueLabels) gets about one per 60 px when it
+// is taller than that many need (an exported image, a chart shown alone).
+constexpr double kValuePxPerTick = 60.0;
 
 int maxValueLabels(const QRectF& area, const QFont& labels) {
     const double perLabel = QFontMetricsF(labels).height() + 2.0 * kQtLabelPadding + 1.0;
@@ -63,11 +66,19 @@ void QtChartsPlot::setXRange(double lo, double hi) {
 // with the data and the labels keep their values (updateTicks, on the range change).
 void QtChartsPlot::applyXRange(double lo, double hi) { axisX_->setRange(lo, hi); }
 
+int QtChartsPlot::mostValueLabels() const { return maxValueLabels(chart_->plotArea(), axisY_->labelsFont()); }
+
 void QtChartsPlot::updateTicks(QCategoryAxis* axis) {
     const Qt::Orientation o = axis == axisX_ ? Qt::Horizontal : Qt::Vertical;
     const QRectF area = chart_->plotArea();
-    const NiceTicks t = fittingTicks(axis->min(), axis->max(), tickTarget(area, o, axis->labelsFont()),
-                                     o == Qt::Vertical ? maxValueLabels(area, axis->labelsFont()) : 1000);
+    // A chart asked for a number of value labels: the coarsest round step giving that many
+    // that fit (autoscaleY chose the range for it).
+    const NiceTicks t =
+        o == Qt::Vertical && minValueLabels_ > 0
+            ? boundedTicks(axis->min(), axis->max(), minValueLabels_, mostValueLabels(),
+                           static_cast<int>(area.height() / kValuePxPerTick))
+            : fittingTicks(axis->min(), axis->max(), tickTarget(area, o, axis->labelsFont()),
+                           o == Qt::Vertical ? maxValueLabels(area, axis->labelsFont()) : 1000);
     QList<double>& now = o == Qt::Horizontal ? ticksX_ : ticksY_;
     if (t.values == now) return;
     now = t.values;
@@ -170,17 +181,29 @@ void QtChartsPlot::autoscaleY() {
             hi = std::max(hi, p.y());
         }
     }
-    if (!std::isfinite(lo)) return;
-    double span = hi - lo;
-    if (span < 1e-9) span = std::max(std::abs(hi) * 0.1, 1.0);
-    lo -= 0.08 * span;
-    hi += 0.08 * span;
-    // Keep the axis still while the data wobble inside it (no jitter at 30 Hz).
+    const bool labelled = minValueLabels_ > 0;
+    if (!std::isfinite(lo)) {
+        if (!labelled) return;
+        lo = 0.0;  // no data yet: an empty chart labelled with round ticks all the same
+        hi = 1.0;
+    } else {
+        double span = hi - lo;
+        if (span < 1e-9) span = std::max(std::abs(hi) * 0.1, 1.0);
+        lo -= 0.08 * span;
+        hi += 0.08 * span;
+    }
+    // Keep the axis still while the data wobble inside it (no jitter at 30 Hz), as long as the
+    // ticks it has fit the plot area (which a resize may have changed).
     const double curLo = axisY_->min(), curHi = axisY_->max();
     const double curSpan = curHi - curLo;
-    if (lo >= curLo && hi <= curHi && (hi - lo) > 0.6 * curSpan) return;
-    // Ends on round values, to a tenth of the span (a coarser snap would waste height).
-    niceRange(lo, hi, 10);
+    const int most = mostValueLabels();
+    const bool ticksFit = !labelled || (ticksY_.size() >= std::min(minValueLabels_, most) && ticksY_.size() <= most);
+    if (lo >= curLo && hi <= curHi && (hi - lo) > 0.6 * curSpan && ticksFit) return;
+    if (labelled) {
+        fitRange(lo, hi, minValueLabels_, most);  // round ticks, as many as asked for, that fit
+    } else {
+        niceRange(lo, hi, 10);  // ends on round values, to a tenth of the span
+    }
     axisY_->setRange(lo, hi);
 }
 

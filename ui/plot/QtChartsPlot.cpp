@@ -1,6 +1,8 @@
 #include "plot/QtChartsPlot.h"
 
 #include <QCoreApplication>
+#include <QFontMetricsF>
+#include <QGraphicsTextItem>
 #include <QGraphicsLayout>
 #include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
@@ -123,6 +125,14 @@ QtChartsPlot::QtChartsPlot(QObject* parent) : Plot(parent) {
     lf.setPointSizeF(8.5);
     chart_->legend()->setFont(lf);
     chart_->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
+    chart_->legend()->detachFromChart();  // placed by layoutHeader()
+    chart_->legend()->setBackgroundVisible(false);
+    chart_->legend()->setContentsMargins(0, 0, 0, 0);
+    chart_->legend()->layout()->setContentsMargins(0, 0, 0, 0);
+    titleItem_ = new QGraphicsSimpleTextItem(chart_);
+    titleItem_->setFont(title);
+    titleItem_->setBrush(chart_->titleBrush());
+    connect(chart_, &QGraphicsWidget::geometryChanged, this, &QtChartsPlot::layoutHeader);
     axisX_ = new QCategoryAxis;
     axisY_ = new QCategoryAxis;
     for (QCategoryAxis* a : {axisX_, axisY_}) {
@@ -147,7 +157,10 @@ QtChartsPlot::QtChartsPlot(QObject* parent) : Plot(parent) {
     connect(chart_, &QChart::plotAreaChanged, this, [this] {
         updateTicks(axisX_);
         updateTicks(axisY_);
+        // Another height labels another number of ticks: the autoscaled range follows it.
+        if (autoscale_ && minValueLabels_ > 0) autoscaleY();
         layoutBands();
+        fitMinimumHeight();
     });
     view_ = new ChartView(chart_, this);
     useOpenGl_ = openGlUsable();
@@ -173,7 +186,61 @@ QtChartsPlot::~QtChartsPlot() { delete view_.data(); }
 
 QWidget* QtChartsPlot::widget() { return view_; }
 
-void QtChartsPlot::setTitle(const QString& title) { chart_->setTitle(title); }
+void QtChartsPlot::setTitle(const QString& title) {
+    title_ = title;
+    titleItem_->setText(title);
+    layoutHeader();
+}
+
+void QtChartsPlot::layoutHeader() {
+    QLegend* legend = chart_->legend();
+    const QRectF r = chart_->rect();
+    QMargins m = chart_->margins();
+    constexpr double kTop = 3.0, kGap = 14.0;
+    const double left = r.left() + m.left() + 2.0, right = r.right() - 6.0;
+    const double width = std::max(0.0, right - left);
+    const QFontMetricsF tf(titleItem_->font());
+    const double titleW = title_.isEmpty() ? 0.0 : tf.horizontalAdvance(title_);
+    // The width of the legend's entries in one row: LegendMarkerItem::sizeHint (label, its
+    // 3 px margins and 4 px space, a line marker 1.5 times the default 10 px, or the font
+    // height where that is larger) and a few pixels to spare; the row is one entry high.
+    const QFontMetricsF lf(legend->font());
+    const double marker = 1.5 * std::max(10.0, lf.height());
+    double entries = 0.0, widest = 0.0;
+    for (std::size_t i = 0; i < series_.size(); ++i) {  // the entries shown: see setTraceVisible
+        if (series_[i]->isVisible() && styles_[i].inLegend) {
+            const double w = lf.horizontalAdvance(series_[i]->name()) + 2.0 * 3.0 + 4.0 + marker + 4.0;
+            entries += w;
+            widest = std::max(widest, w);
+        }
+    }
+    // A detached legend starts a new row where the entry just placed would not fit once more
+    // (LegendLayout::setDettachedGeometry): its geometry reaches one widest entry further
+    // than the entries do (past the chart's edge; it draws no background).
+    const double slack = widest;
+    const QSizeF want(entries > 0.0 ? entries + 8.0 : 0.0, std::max(lf.height(), 10.0) + 2.0 * 3.0 + 2.0);
+    const bool anyEntry = want.width() > 1.0;
+    double header = 0.0;
+    if (!anyEntry || titleW + kGap + want.width() <= width) {
+        // One row: the title at the left, the legend right-aligned beside it.
+        const double row = std::max(tf.height(), anyEntry ? want.height() : 0.0);
+        titleItem_->setPos(left, r.top() + kTop + (row - tf.height()) / 2.0);
+        if (anyEntry) legend->setGeometry(QRectF(right - want.width(), r.top() + kTop, want.width() + slack, row));
+        header = row;
+    } else {
+        // Two rows: the legend under the title, in as many rows as its entries need.
+        titleItem_->setPos(left, r.top() + kTop);
+        const double rows = std::ceil(want.width() / std::max(width, 1.0));
+        legend->setGeometry(QRectF(left, r.top() + kTop + tf.height(), width + slack, rows * want.height()));
+        header = tf.height() + rows * want.height();
+    }
+    legend->update();
+    const int top = static_cast<int>(std::ceil(kTop + header + 2.0));
+    if (m.top() != top) {
+        m.setTop(top);
+        chart_->setMargins(m);
+    }
+}
 
 void QtChartsPlot::setAxisTitles(const QString& x, const QString& y) {
     axisX_->setTitleText(x);
@@ -221,6 +288,7 @@ int QtChartsPlot::addTrace(const TraceStyle& style) {
     pieces_.emplace_back();
     piecesUsed_.push_back(0);
     data_.emplace_back();
+    layoutHeader();
     return static_cast<int>(series_.size()) - 1;
 }
 
@@ -247,6 +315,7 @@ void QtChartsPlot::setTraceVisible(int trace, bool visible) {
         p->setVisible(visible);
         for (auto* m : chart_->legend()->markers(p)) m->setVisible(false);
     }
+    layoutHeader();
 }
 
 void QtChartsPlot::setTraceName(int trace, const QString& name) {
@@ -254,6 +323,7 @@ void QtChartsPlot::setTraceName(int trace, const QString& name) {
     series_[i]->setName(name);
     styles_[i].name = name;
     for (QLineSeries* p : pieces_[i]) p->setName(name);
+    layoutHeader();
 }
 
 void QtChartsPlot::applyData(std::size_t trace) {
@@ -408,29 +478,98 @@ void QtChartsPlot::setCursorText(const QString& text) {
 
 QString QtChartsPlot::cursorText() const { return cursorText_->isVisible() ? cursorText_->text() : QString(); }
 
-bool QtChartsPlot::saveImage(const QString& path, double scale) {
+void QtChartsPlot::layoutNow() {
     // Titles or labels changed just before (an export sets the axis titles): lay the chart out
-    // now, twice, as the new plot area can change the ticks and so the label widths.
-    for (int pass = 0; pass < 2; ++pass) {
+    // now, a few times, as the new plot area can change the ticks and so the label widths.
+    layoutHeader();
+    for (int pass = 0; pass < 3; ++pass) {
         QCoreApplication::sendPostedEvents(chart_, QEvent::LayoutRequest);
         chart_->layout()->activate();
     }
+}
+
+void QtChartsPlot::setMinimumValueLabels(int labels) {
+    minValueLabels_ = std::max(0, labels);
+    if (minValueLabels_ == 0) view_->setMinimumHeight(120);
+    fitMinimumHeight();
+    if (autoscale_) autoscaleY();
+}
+
+void QtChartsPlot::fitMinimumHeight() {
+    if (minValueLabels_ <= 0 || imaging_ || !view_) return;
+    // Qt Charts elides the value labels beyond maxValueLabels(): a plot area of (n + 1) label
+    // rows holds n. The rest of the chart (title, legend, time labels, margins) is what it
+    // takes now; before the first layout, an estimate from the fonts (corrected after it).
+    const QFontMetricsF labels(axisY_->labelsFont());
+    const double perLabel = labels.height() + 2.0 * 4.0 + 1.0;  // as maxValueLabels()
+    const QRectF area = chart_->plotArea();
+    double rest = 0.0;
+    if (area.height() > 0.0 && chart_->size().height() > area.height()) {
+        rest = chart_->size().height() - area.height() + std::max(0, view_->height() - static_cast<int>(chart_->size().height()));
+    } else {
+        rest = 2.0 * QFontMetricsF(chart_->titleFont()).height() + 2.0 * QFontMetricsF(chart_->legend()->font()).height() +
+               2.0 * labels.height() + 12.0;
+    }
+    const int need = static_cast<int>(std::ceil(rest + (minValueLabels_ + 1) * perLabel + 2.0));
+    if (view_->minimumHeight() != need) view_->setMinimumHeight(need);
+}
+
+QStringList QtChartsPlot::drawnTexts() const {
+    QStringList out;
+    for (const QGraphicsItem* item : chart_->scene()->items(Qt::AscendingOrder)) {
+        if (!item->isVisible()) continue;
+        QString text;
+        if (const auto* t = dynamic_cast<const QGraphicsTextItem*>(item)) text = t->toPlainText();
+        else if (const auto* st = dynamic_cast<const QGraphicsSimpleTextItem*>(item)) text = st->text();
+        if (!text.isEmpty()) out.append(text);
+    }
+    return out;
+}
+
+void QtChartsPlot::beginImage(const PlotImage& image) {
+    if (imaging_) endImage();
+    screen_ = {title_, axisX_->titleText(), axisY_->titleText()};
+    imaging_ = true;
+    if (!image.title.isEmpty()) setTitle(image.title);
+    setAxisTitles(image.xTitle, image.yTitle);
+    // The chart item is laid out at the image's size inside the view's scene; nothing is
+    // painted before endImage() gives it back the view's size.
+    if (!image.size.isEmpty()) chart_->resize(QSizeF(image.size));
+    layoutNow();
+}
+
+void QtChartsPlot::endImage() {
+    if (!imaging_) return;
+    imaging_ = false;
+    setTitle(screen_.title);
+    setAxisTitles(screen_.xTitle, screen_.yTitle);
+    if (view_) chart_->resize(QSizeF(view_->viewport()->size()));  // as QChartView::resizeEvent
+    layoutNow();
+}
+
+bool QtChartsPlot::saveImage(const QString& path, double scale) {
+    layoutNow();
+    // The chart item rendered from the scene, not the widget grabbed: at its own size (that
+    // of the view, or of the image between beginImage and endImage).
+    const QRectF source = chart_->mapRectToScene(chart_->rect());
+    const QSize size = source.size().toSize();
+    imageTexts_ = drawnTexts();
     if (path.endsWith(QLatin1String(".svg"), Qt::CaseInsensitive)) {
         QSvgGenerator gen;
         gen.setFileName(path);
-        gen.setSize(view_->size());
-        gen.setViewBox(QRect(QPoint(0, 0), view_->size()));
-        gen.setTitle(chart_->title());
+        gen.setSize(size);
+        gen.setViewBox(QRect(QPoint(0, 0), size));
+        gen.setTitle(title_);
         QPainter painter;
         if (!painter.begin(&gen)) return false;
-        view_->render(&painter);
+        painter.setRenderHints(QPainter::Antialiasing | QPainter::TextAntialiasing);
+        chart_->scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), source);
         return painter.end();
     }
     if (!(scale >= 1.0) || scale > 8.0) return false;
-    // The scene rendered, not the widget grabbed: painted at `scale` device pixels per pixel
-    // (text and lines sharp, not a screen grab scaled up). QWidget::render onto an image
-    // with a device pixel ratio scales twice in Qt 6.4, the scene's render once.
-    const QSize size = view_->viewport()->size();
+    // Painted at `scale` device pixels per pixel (text and lines sharp, not a screen grab
+    // scaled up). QWidget::render onto an image with a device pixel ratio scales twice in
+    // Qt 6.4, the scene's render once.
     QImage image(size * scale, QImage::Format_ARGB32_Premultiplied);
     image.setDevicePixelRatio(scale);
     image.fill(Qt::white);
@@ -449,8 +588,7 @@ bool QtChartsPlot::saveImage(const QString& path, double scale) {
             ls->setPen(p);
         }
     }
-    const QRectF source = view_->mapToScene(view_->viewport()->rect()).boundingRect();
-    view_->scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), source);
+    chart_->scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), source);
     painter.end();
     for (auto& [ls, pen] : pens) ls->setPen(pen);
     return image.save(path);

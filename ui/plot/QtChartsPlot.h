@@ -9,6 +9,9 @@
 // straight across it. So a trace is a pool of QLineSeries, one per piece between breaks; the
 // first carries the legend entry, the others are kept (empty) for the next frame.
 //
+// Header: Qt Charts puts the title and the legend in two rows; on a small chart that is a row the
+// value labels need. The legend is detached and laid out beside the title instead (layoutHeader).
+//
 // Axes are QCategoryAxis with labels on the values: the tick values and their text come from
 // niceTicks() (exact zero, decimals to the step). QValueAxis' dynamic ticks accumulate the
 // interval (0 drawn as -2.776e-17 with "%.4g", "-0.0" with "%.1f") and applyNiceNumbers()
@@ -73,6 +76,10 @@ public:
     void setCursorText(const QString& text) override;
     QString cursorText() const override;
     bool saveImage(const QString& path, double scale) override;
+    void beginImage(const PlotImage& image) override;
+    void endImage() override;
+    QStringList imageTexts() const override { return imageTexts_; }
+    void setMinimumValueLabels(int labels) override;
 
     // From the view.
     void wheelZoom(double factor, QPointF scenePos, bool valueAxis);
@@ -83,6 +90,16 @@ public:
 
 private:
     void autoscaleY();
+    // The most value labels Qt Charts draws in the plot area now without eliding them.
+    int mostValueLabels() const;
+    // The view's minimum height for minValueLabels_, from the chart as now laid out.
+    void fitMinimumHeight();
+    // Lays the chart out now (titles, ticks and the value range settle in a few passes).
+    void layoutNow();
+    // The title (left) and the legend (right) share the top row where they fit side by side,
+    // else the legend goes under the title; the chart's top margin keeps the row(s) free.
+    void layoutHeader();
+    QStringList drawnTexts() const;
     void applyXRange(double lo, double hi);
     // Hands data_[trace] to its series: one per run of finite points (line traces).
     void applyData(std::size_t trace);
@@ -114,7 +131,15 @@ private:
     bool hovering_ = false;
     std::pair<int, int> hovered_{-1, -1};
     bool autoscale_ = true;
+    int minValueLabels_ = 0;
+    bool imaging_ = false;  // between beginImage() and endImage()
+    struct ScreenState {
+        QString title, xTitle, yTitle;
+    } screen_;
+    QStringList imageTexts_;
     bool useOpenGl_ = false;
+    QString title_;
+    QGraphicsSimpleTextItem* titleItem_ = nullptr;
     QGraphicsLineItem* cursorLine_ = nullptr;
     QGraphicsRectItem* cursorBox_ = nullptr;
     QGraphicsSimpleTextItem* cursorText_ = nullptr;
