@@ -357,11 +357,17 @@ void ChartsPanel::placeCharts() {
     yieldHeight(yielded_);
 }
 
+int ChartsPanel::rowHeight() const {
+    int row = 0;
+    for (int c = 0; c < kChartCount; ++c) {
+        if (isChartShown(c)) row = std::max(row, plots_[static_cast<std::size_t>(c)]->widget()->minimumHeight());
+    }
+    return row;
+}
+
 QSize ChartsPanel::sizeHint() const {
     const QSize hint = QWidget::sizeHint();
-    int row = 0;
-    for (const Plot* p : plots_) row = std::max(row, const_cast<Plot*>(p)->widget()->minimumHeight());
-    const int charts = 2 * row + grid_->verticalSpacing() + 4;
+    const int charts = 2 * rowHeight() + grid_->verticalSpacing() + 4;
     return {hint.width(), hint.height() - chartScroll_->sizeHint().height() + charts};
 }
 
@@ -369,11 +375,7 @@ void ChartsPanel::yieldHeight(int px) {
     // The scroll area asks for one row of charts (the others scroll): the window's size does
     // not grow with the number of charts shown, and a banner takes px from that row.
     yielded_ = std::max(0, px);
-    int row = 0;
-    for (int c = 0; c < kChartCount; ++c) {
-        if (isChartShown(c)) row = std::max(row, plots_[static_cast<std::size_t>(c)]->widget()->minimumHeight());
-    }
-    chartScroll_->setMinimumHeight(std::max(0, row + 4 - yielded_));
+    chartScroll_->setMinimumHeight(std::max(0, rowHeight() + 4 - yielded_));
 }
 
 void ChartsPanel::setTwin(bool twin) {

@@ -13,7 +13,8 @@
 // Layout: the charts the operator chose (the Charts menu; the choice is kept in the settings by
 // the window) fill the area in one column, two where it is wide enough; each is never shorter
 // than the height at which its value axis labels 4 round ticks, and the area scrolls when they
-// do not fit (with every chart shown at 1150x730 two are in view at once).
+// do not fit (all shown, two are in view at once at the first size, 1150x776 on a 1280x800
+// screen, and at 1024x700).
 #include <QList>
 #include <QPointF>
 #include <QStringList>
@@ -146,6 +147,7 @@ private:
     bool chartDrawn(int chart) const { return chart == exporting_ || isChartShown(chart); }
     void placeCharts();
     int columnsFor(int width) const;
+    int rowHeight() const;  // the tallest minimum height of the charts shown
     void chooseChart(int chart, bool shown);
     void xRange(double& lo, double& hi) const;
     void onUserRange(int chart, double lo, double hi);

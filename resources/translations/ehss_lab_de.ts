@@ -678,10 +678,6 @@
         <translation>Versorgung, deren Signale die Diagramme für Position, Fehler, Drücke und Stellgrößen zeigen</translation>
     </message>
     <message>
-        <source>View:</source>
-        <translation>Ansicht:</translation>
-    </message>
-    <message>
         <source>Rolling window</source>
         <translation>Gleitendes Fenster</translation>
     </message>
@@ -860,6 +856,34 @@
     <message>
         <source>Pressures (twin dashed)</source>
         <translation>Drücke (Zwilling gestrichelt)</translation>
+    </message>
+    <message>
+        <source>What the time axis shows: the last seconds (rolling window), the whole run, or the range zoomed to</source>
+        <translation>Was die Zeitachse zeigt: die letzten Sekunden (gleitendes Fenster), den ganzen Lauf oder den gezoomten Bereich</translation>
+    </message>
+    <message>
+        <source>&amp;Charts</source>
+        <translation>&amp;Diagramme</translation>
+    </message>
+    <message>
+        <source>Shown for a run with a shadow twin</source>
+        <translation>Gezeigt für einen Lauf mit Schattenzwilling</translation>
+    </message>
+    <message>
+        <source>Charts</source>
+        <translation>Diagramme</translation>
+    </message>
+    <message>
+        <source>Choose the charts shown; the others make room (kept for the next start)</source>
+        <translation>Die gezeigten Diagramme wählen; die übrigen machen Platz (bleibt für den nächsten Start)</translation>
+    </message>
+    <message>
+        <source>supply: %1</source>
+        <translation>Versorgung: %1</translation>
+    </message>
+    <message>
+        <source>alpha = %1</source>
+        <translation>alpha = %1</translation>
     </message>
 </context>
 <context>
@@ -1703,6 +1727,10 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>twin: %1 more alarm(s) of %2 not listed: a run keeps its first %3 per lane</source>
         <translation>Zwilling: %1 weitere Alarm(e) von %2 nicht aufgeführt: ein Lauf behält die ersten %3 je Spur</translation>
+    </message>
+    <message>
+        <source>no run yet</source>
+        <translation>noch kein Lauf</translation>
     </message>
 </context>
 <context>

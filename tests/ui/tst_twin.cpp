@@ -107,7 +107,8 @@ private slots:
     }
 
     // A simulated run without the twin shows no twin traces and no residual chart; with it
-    // (the model is the plant: residuals near zero) the residual chart shares the pressures' row.
+    // (the model is the plant: residuals near zero) the residual chart comes right after the
+    // pressures: under them at 1024x700 (one column of charts), as wide.
     void residualChartOnlyForARunWithATwin() {
         TempWindow tw({1024, 700});
         ui::MainWindow& w = tw.w;
@@ -133,8 +134,10 @@ private slots:
         QTRY_VERIFY(residual->isVisible());
         QVERIFY(charts->pointCount(ui::ChartsPanel::kResidual, 0) > 0);
         QVERIFY(charts->pointCount(ui::ChartsPanel::kPressure, traceNamed(pressure, "ps twin")) > 0);
-        QTRY_VERIFY(pressure->widget()->width() < widthAlone * 0.7);  // the row is shared
-        QVERIFY(residual->width() > 200 && residual->height() > 80);
+        QCOMPARE(charts->columns(), 1);
+        QTRY_COMPARE(residual->width(), widthAlone);
+        QCOMPARE(residual->y(), pressure->widget()->geometry().bottom() + 1 + 2);  // the grid's spacing
+        QVERIFY(residual->height() >= residual->minimumHeight() && residual->minimumHeight() > 80);
         // Showing the run without a twin again hides them.
         QVERIFY(w.showRun(w.runs().at(0).id));
         QVERIFY(!charts->twin());

@@ -198,7 +198,8 @@ void QtChartsPlot::layoutHeader() {
     QMargins m = chart_->margins();
     constexpr double kTop = 3.0, kGap = 14.0;
     const double left = r.left() + m.left() + 2.0, right = r.right() - 6.0;
-    const double width = std::max(0.0, right - left);
+    const double width = right - left;
+    if (width < 60.0) return;  // not laid out yet (a chart of no width would need rows without end)
     const QFontMetricsF tf(titleItem_->font());
     const double titleW = title_.isEmpty() ? 0.0 : tf.horizontalAdvance(title_);
     // The width of the legend's entries in one row: LegendMarkerItem::sizeHint (label, its
@@ -230,7 +231,7 @@ void QtChartsPlot::layoutHeader() {
     } else {
         // Two rows: the legend under the title, in as many rows as its entries need.
         titleItem_->setPos(left, r.top() + kTop);
-        const double rows = std::ceil(want.width() / std::max(width, 1.0));
+        const double rows = std::min(3.0, std::ceil(want.width() / width));
         legend->setGeometry(QRectF(left, r.top() + kTop + tf.height(), width + slack, rows * want.height()));
         header = tf.height() + rows * want.height();
     }
@@ -503,9 +504,13 @@ void QtChartsPlot::fitMinimumHeight() {
     const QFontMetricsF labels(axisY_->labelsFont());
     const double perLabel = labels.height() + 2.0 * 4.0 + 1.0;  // as maxValueLabels()
     const QRectF area = chart_->plotArea();
+    const double height = chart_->size().height();
     double rest = 0.0;
-    if (area.height() > 0.0 && chart_->size().height() > area.height()) {
-        rest = chart_->size().height() - area.height() + std::max(0, view_->height() - static_cast<int>(chart_->size().height()));
+    if (area.height() > 0.0 && height > area.height()) {
+        // Only from a chart laid out at the view's height (the view may have been resized and
+        // the chart not yet): else a taller minimum would feed on itself.
+        if (std::abs(height - view_->viewport()->height()) > 0.5) return;
+        rest = height - area.height();
     } else {
         rest = 2.0 * QFontMetricsF(chart_->titleFont()).height() + 2.0 * QFontMetricsF(chart_->legend()->font()).height() +
                2.0 * labels.height() + 12.0;
