@@ -6,6 +6,7 @@
 #include <QTimer>
 #include <cstdio>
 #include <memory>
+#include <string>
 
 #include "LabOptions.h"
 #include "LoopBridge.h"
@@ -14,6 +15,19 @@
 #include "ehss/Version.h"
 
 int main(int argc, char** argv) {
+    // --help and --version answer without a display (no QApplication, no platform plugin).
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--") break;
+        if (a == "--help" || a == "-h") {
+            std::fputs(ehss::lab::kLabHelp, stdout);
+            return 0;
+        }
+        if (a == "--version") {
+            std::printf("ehss-lab %s\n", EHSS_VERSION);
+            return 0;
+        }
+    }
     QApplication app(argc, argv);
     QApplication::setOrganizationName("EHSS");
     QApplication::setApplicationName("ehss-lab");

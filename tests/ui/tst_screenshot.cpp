@@ -81,6 +81,30 @@ private slots:
         const QString err = QString::fromUtf8(p.readAllStandardError());
         QVERIFY2(err.contains(mustMention), qPrintable(err));
     }
+
+    // --help and --version need no display: no platform plugin is loaded (an empty
+    // QT_QPA_PLATFORM and no DISPLAY make any QApplication fail).
+    void helpAndVersionWithoutADisplay_data() {
+        QTest::addColumn<QString>("arg");
+        QTest::addColumn<QString>("mustPrint");
+        QTest::newRow("help") << "--help" << "usage: ehss-lab";
+        QTest::newRow("version") << "--version" << "ehss-lab ";
+    }
+    void helpAndVersionWithoutADisplay() {
+        QFETCH(QString, arg);
+        QFETCH(QString, mustPrint);
+        QProcess p;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.remove("DISPLAY");
+        env.remove("WAYLAND_DISPLAY");
+        env.insert("QT_QPA_PLATFORM", "xcb");
+        p.setProcessEnvironment(env);
+        p.start(EHSS_LAB_EXE, {arg});
+        QVERIFY(p.waitForFinished(30000));
+        QCOMPARE(p.exitCode(), 0);
+        const QString out = QString::fromUtf8(p.readAllStandardOutput());
+        QVERIFY2(out.contains(mustPrint), qPrintable(out + QString::fromUtf8(p.readAllStandardError())));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestScreenshot)
