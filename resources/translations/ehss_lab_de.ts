@@ -68,6 +68,61 @@
     </message>
 </context>
 <context>
+    <name>ehss::ui</name>
+    <message>
+        <source>trip at %1</source>
+        <translation>Auslösung bei %1</translation>
+    </message>
+    <message>
+        <source>%1 trips</source>
+        <translation>%1 Auslösungen</translation>
+    </message>
+    <message>
+        <source>gaps</source>
+        <translation>Lücken</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation>Halten</translation>
+    </message>
+    <message>
+        <source>%1 holds</source>
+        <translation>%1 Halte</translation>
+    </message>
+    <message>
+        <source>cut short</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <source>and %1 more, %2 in all</source>
+        <translation>und %1 weitere, %2 insgesamt</translation>
+    </message>
+    <message>
+        <source>Tripped (left out of the fit):</source>
+        <translation>Ausgelöst (nicht angepasst):</translation>
+    </message>
+    <message>
+        <source>Ticks without rows (a communication fault or skipped ticks; kept in the fit):</source>
+        <translation>Takte ohne Zeilen (ein Kommunikationsfehler oder ausgelassene Takte; in der Anpassung behalten):</translation>
+    </message>
+    <message>
+        <source>Paused, holding (kept in the fit):</source>
+        <translation>Angehalten, haltend (in der Anpassung behalten):</translation>
+    </message>
+    <message>
+        <source>Cut short: the recording has no end marker.</source>
+        <translation>Abgebrochen: die Aufzeichnung hat keine Endmarke.</translation>
+    </message>
+    <message>
+        <source>No trip, hold or missing rows.</source>
+        <translation>Keine Auslösung, kein Halten, keine fehlenden Zeilen.</translation>
+    </message>
+</context>
+<context>
     <name>ehss::ui::AboutDialog</name>
     <message>
         <source>%1 (built with %2)</source>
@@ -794,38 +849,6 @@
         <translation>; weggelassen (nicht identifizierbar): %1</translation>
     </message>
     <message>
-        <source>range %1 to %2%3</source>
-        <translation>Bereich %1 bis %2%3</translation>
-    </message>
-    <message>
-        <source>trip at %1</source>
-        <translation>Auslösung bei %1</translation>
-    </message>
-    <message>
-        <source>%1 trips</source>
-        <translation>%1 Auslösungen</translation>
-    </message>
-    <message>
-        <source>gaps</source>
-        <translation>Lücken</translation>
-    </message>
-    <message>
-        <source>hold</source>
-        <translation>Halten</translation>
-    </message>
-    <message>
-        <source>%1 holds</source>
-        <translation>%1-mal Halten</translation>
-    </message>
-    <message>
-        <source>cut short</source>
-        <translation>abgeschnitten</translation>
-    </message>
-    <message>
-        <source>none</source>
-        <translation>keine</translation>
-    </message>
-    <message>
         <source>Bulk modulus</source>
         <translation>Kompressionsmodul</translation>
     </message>
@@ -930,36 +953,12 @@
         <translation>VSPC-Ventilöffnung α</translation>
     </message>
     <message>
-        <source>Tripped (left out of the fit):</source>
-        <translation>Ausgelöst (von der Anpassung ausgenommen):</translation>
-    </message>
-    <message>
         <source>at t = %1 for %2 (%3 rows)</source>
         <translation>bei t = %1 für %2 (%3 Zeilen)</translation>
     </message>
     <message>
-        <source>Ticks without rows (a communication fault or skipped ticks; kept in the fit):</source>
-        <translation>Takte ohne Zeilen (ein Kommunikationsfehler oder übersprungene Takte; in der Anpassung behalten):</translation>
-    </message>
-    <message>
         <source>after t = %1 for %2 (%3 ticks)</source>
         <translation>nach t = %1 für %2 (%3 Takte)</translation>
-    </message>
-    <message>
-        <source>Paused, holding (kept in the fit):</source>
-        <translation>Pausiert, Halten (in der Anpassung behalten):</translation>
-    </message>
-    <message>
-        <source>and %1 more, %2 in all</source>
-        <translation>und %1 weitere, zusammen %2</translation>
-    </message>
-    <message>
-        <source>Cut short: the recording has no end marker.</source>
-        <translation>Abgeschnitten: der Aufzeichnung fehlt die Endmarke.</translation>
-    </message>
-    <message>
-        <source>No trip, hold or missing rows.</source>
-        <translation>Keine Auslösung, kein Halten, keine fehlenden Zeilen.</translation>
     </message>
 </context>
 <context>
@@ -1260,6 +1259,10 @@
     <message>
         <source> (paper-style)</source>
         <translation> (nach Artikel)</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;The experiment has not run (approach to x_d(0)): no energy to compare.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Das Experiment ist nicht gelaufen (Anfahrt auf x_d(0)): keine Energie zu vergleichen.&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
@@ -1624,10 +1627,6 @@
         <translation>Einrichtung nicht übernommen</translation>
     </message>
     <message>
-        <source> — %1 s</source>
-        <translation> — %1 s</translation>
-    </message>
-    <message>
         <source>setup</source>
         <translation>Einrichtung</translation>
     </message>
@@ -1668,14 +1667,6 @@
         <translation>&amp;Entriegeln</translation>
     </message>
     <message>
-        <source>Reset a tripped interlock; the actuator resumes from where it is</source>
-        <translation>Ausgelöste Verriegelung zurücksetzen; der Antrieb fährt von seiner aktuellen Lage weiter</translation>
-    </message>
-    <message>
-        <source>EMERGENCY STOP: safe output latched, press Re-arm to resume</source>
-        <translation>NOT-HALT: sicherer Ausgang verriegelt, zum Fortsetzen Entriegeln drücken</translation>
-    </message>
-    <message>
         <source>Connection…</source>
         <translation>Verbindung…</translation>
     </message>
@@ -1704,20 +1695,8 @@
         <translation> · Modbus %1 Transaktionen, %2 fehlgeschlagen, %3 neu gelesen, Umlaufzeit p50 %4 p99 %5 max %6</translation>
     </message>
     <message>
-        <source>re-armed: control resumes from where the actuator stands</source>
-        <translation>entriegelt: die Regelung setzt an der aktuellen Lage des Antriebs fort</translation>
-    </message>
-    <message>
         <source>Runs</source>
         <translation>Läufe</translation>
-    </message>
-    <message>
-        <source>emergency stop by the operator</source>
-        <translation>Not-Halt durch den Bediener</translation>
-    </message>
-    <message>
-        <source>re-arm requested by the operator</source>
-        <translation>Entriegeln durch den Bediener angefordert</translation>
     </message>
     <message>
         <source>sim (simulated rig) or modbus://HOST:PORT (hardware rig); the list offers the recent rig connections. The window always opens on sim.</source>
@@ -1740,14 +1719,6 @@
         <translation>Backend: %1</translation>
     </message>
     <message>
-        <source>approach to x_d(0)</source>
-        <translation>Anfahren auf x_d(0)</translation>
-    </message>
-    <message>
-        <source>paused, holding the rig</source>
-        <translation>angehalten, Prüfstand wird gehalten</translation>
-    </message>
-    <message>
         <source>TRIPPED: %1</source>
         <translation>AUSGELÖST: %1</translation>
     </message>
@@ -1764,16 +1735,8 @@
         <translation>%1: %2, %3, %4 (%5)</translation>
     </message>
     <message>
-        <source>resumed</source>
-        <translation>fortgesetzt</translation>
-    </message>
-    <message>
         <source>start refused (%1): %2</source>
         <translation>Start verweigert (%1): %2</translation>
-    </message>
-    <message>
-        <source>%1: %2, %3, %4, %5 lane(s), speed %6</source>
-        <translation>%1: %2, %3, %4, %5 Versorgung(en), Geschwindigkeit %6</translation>
     </message>
     <message>
         <source>as fast as possible</source>
@@ -1812,36 +1775,8 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <translation>SICHERHEITSAUSLÖSUNG: %1</translation>
     </message>
     <message>
-        <source>Approach: moving to x_d(0) = %1 mm at up to %2 mm/s; the experiment clock starts at t = 0, in %3 s</source>
-        <translation>Anfahren: Fahrt auf x_d(0) = %1 mm mit bis zu %2 mm/s; die Experimentuhr startet bei t = 0, in %3 s</translation>
-    </message>
-    <message>
         <source>Paused on the rig: the loop keeps running and holds the actuator where the reference stopped. Resume (F5) continues the experiment.</source>
         <translation>Auf dem Prüfstand angehalten: der Regelkreis läuft weiter und hält den Antrieb dort, wo der Sollwert stehen blieb. Fortsetzen (F5) setzt das Experiment fort.</translation>
-    </message>
-    <message>
-        <source>at x_d(0): the experiment clock starts</source>
-        <translation>bei x_d(0): die Experimentuhr startet</translation>
-    </message>
-    <message>
-        <source>paused</source>
-        <translation>angehalten</translation>
-    </message>
-    <message>
-        <source>paused at the breakpoint</source>
-        <translation>am Haltepunkt angehalten</translation>
-    </message>
-    <message>
-        <source>stopped by the operator</source>
-        <translation>durch den Bediener beendet</translation>
-    </message>
-    <message>
-        <source>finished</source>
-        <translation>beendet</translation>
-    </message>
-    <message>
-        <source>run failed: %1</source>
-        <translation>Lauf fehlgeschlagen: %1</translation>
     </message>
     <message>
         <source>no run yet: %1 (the paper&apos;s figures for it)</source>
@@ -1886,10 +1821,6 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>exported %1 rows of %2 to %3 (CSV)</source>
         <translation>%1 Zeilen von %2 nach %3 exportiert (CSV)</translation>
-    </message>
-    <message>
-        <source>t %1 s</source>
-        <translation>t %1 s</translation>
     </message>
     <message>
         <source> (applied at t = %1 s)</source>
@@ -2074,6 +2005,93 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>no run yet</source>
         <translation>noch kein Lauf</translation>
     </message>
+    <message>
+        <source>Acknowledge a trip or emergency stop: a tripped run ends, the next run can start</source>
+        <translation>Auslösung oder Not-Halt quittieren: ein ausgelöster Lauf endet, der nächste kann starten</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: safe output latched; Re-arm acknowledges it</source>
+        <translation>NOT-HALT: sicherer Ausgang verriegelt; Entriegeln quittiert ihn</translation>
+    </message>
+    <message>
+        <source>Re-arm: %1</source>
+        <translation>Entriegeln: %1</translation>
+    </message>
+    <message>
+        <source>Real-time priority refused (%1): the 1 kHz loop competes with the desktop and may trip on overload. Grant this user rtprio 80 and memlock unlimited (/etc/security/limits.conf) or run with CAP_SYS_NICE and CAP_IPC_LOCK.</source>
+        <translation>Echtzeitpriorität verweigert (%1): die 1-kHz-Schleife konkurriert mit dem Desktop und kann wegen Überlast auslösen. Diesem Benutzer rtprio 80 und memlock unlimited gewähren (/etc/security/limits.conf) oder mit CAP_SYS_NICE und CAP_IPC_LOCK starten.</translation>
+    </message>
+    <message>
+        <source>real-time priority refused (%1); memory lock %2</source>
+        <translation>Echtzeitpriorität verweigert (%1); Speichersperre %2</translation>
+    </message>
+    <message>
+        <source>granted</source>
+        <translation>gewährt</translation>
+    </message>
+    <message>
+        <source>refused (%1)</source>
+        <translation>verweigert (%1)</translation>
+    </message>
+    <message>
+        <source>Resume: %1</source>
+        <translation>Fortsetzen: %1</translation>
+    </message>
+    <message>
+        <source>run %1: %2, %3, %4 on %5, speed %6</source>
+        <translation>Lauf %1: %2, %3, %4 auf %5, Geschwindigkeit %6</translation>
+    </message>
+    <message>
+        <source>real time</source>
+        <translation>Echtzeit</translation>
+    </message>
+    <message>
+        <source>%1 (shadow twin, %2 s before the trip)</source>
+        <translation>%1 (Schattenzwilling, %2 s vor der Auslösung)</translation>
+    </message>
+    <message>
+        <source>Approach: %1</source>
+        <translation>Anfahrt: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Pause: %1</source>
+        <translation>Pause: %1</translation>
+    </message>
+    <message>
+        <source>Step: %1</source>
+        <translation>Schritt: %1</translation>
+    </message>
+    <message>
+        <source>Stop: %1</source>
+        <translation>Stopp: %1</translation>
+    </message>
+    <message>
+        <source>Complete: t = 0 - %1 s for every supply.</source>
+        <translation>Vollständig: t = 0 - %1 s für jede Versorgung.</translation>
+    </message>
+    <message>
+        <source>INCOMPLETE (%1): every figure covers t = 0 - %2 s of the planned %3 s, the same interval for every supply.</source>
+        <translation>UNVOLLSTÄNDIG (%1): jede Zahl gilt für t = 0 - %2 s der geplanten %3 s, dasselbe Intervall für jede Versorgung.</translation>
+    </message>
+    <message>
+        <source>t = %1 s (approach)</source>
+        <translation>t = %1 s (Anfahrt)</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::ParameterLook</name>
+    <message>
+        <source>range %1 to %2%3</source>
+        <translation>Bereich %1 bis %2%3</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::RigConnectionDialog</name>
@@ -2169,16 +2187,24 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <translation>Entriegeln</translation>
     </message>
     <message>
-        <source>Reset the interlock once its cause is cleared; the actuator resumes from where it stands</source>
-        <translation>Verriegelung zurücksetzen, sobald die Ursache behoben ist; der Antrieb fährt von seiner aktuellen Lage weiter</translation>
-    </message>
-    <message>
         <source>SAFETY TRIP at t = %1 s: %2</source>
         <translation>SICHERHEITSAUSLÖSUNG bei t = %1 s: %2</translation>
     </message>
     <message>
-        <source>Safe output latched: valve centred, PRV at its minimum, enable off. Clear the cause, then Re-arm: the actuator resumes from where it stands.</source>
-        <translation>Sicherer Ausgang verriegelt: Ventil in Mittelstellung, DBV auf Minimum, Freigabe aus. Ursache beheben, dann Entriegeln: der Antrieb fährt von seiner aktuellen Lage weiter.</translation>
+        <source>Acknowledge the trip once its cause is cleared: the run ends, a new one can start</source>
+        <translation>Die Auslösung quittieren, sobald ihre Ursache behoben ist: der Lauf endet, ein neuer kann starten</translation>
+    </message>
+    <message>
+        <source>SAFETY TRIP: %1</source>
+        <translation>SICHERHEITSAUSLÖSUNG: %1</translation>
+    </message>
+    <message>
+        <source>Likely cause: %1</source>
+        <translation>Wahrscheinliche Ursache: %1</translation>
+    </message>
+    <message>
+        <source>Safe output latched: valve centred, PRV at its minimum, enable off. The run has ended: clear the cause, then Re-arm to acknowledge it and start a new run.</source>
+        <translation>Sicherer Ausgang verriegelt: Ventil in Mittelstellung, PRV auf Minimum, Freigabe aus. Der Lauf ist beendet: die Ursache beheben, dann Entriegeln zum Quittieren und einen neuen Lauf starten.</translation>
     </message>
 </context>
 <context>
@@ -2316,6 +2342,10 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
 (differs between the listed runs)</source>
         <translation>
 (unterscheidet sich zwischen den aufgeführten Läufen)</translation>
+    </message>
+    <message>
+        <source> (incomplete: %1 of %2 s)</source>
+        <translation> (unvollständig: %1 von %2 s)</translation>
     </message>
 </context>
 <context>
