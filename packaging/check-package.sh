@@ -62,7 +62,8 @@ import json, sys, ehss
 assert ehss.__file__.startswith("/usr/lib/python3/dist-packages/ehss/"), ehss.__file__
 r = ehss.run("harmonic")
 cli = json.load(open(sys.argv[1]))
-strip = lambda o: {k: strip(v) for k, v in o.items() if "wall" not in k} if isinstance(o, dict) else o
+strip = lambda o: ({k: strip(v) for k, v in o.items() if "wall" not in k} if isinstance(o, dict)
+                 else [strip(v) for v in o] if isinstance(o, list) else o)  # (the events carry wall times)
 assert strip(r.metrics) == strip(cli), "ehss.run differs from the installed ehss-cli"
 assert r.ticks == 15000 and r.signals["vspc"]["p1_Pa"].shape == (15000,)
 assert callable(ehss._ehss.merge) and callable(ehss._ehss.fit), "the installed _ehss lacks merge/fit (Study.cpp)"

@@ -1,5 +1,7 @@
 #include "HelpBrowser.h"
 
+#include <QKeyEvent>
+
 #include <QDesktopServices>
 #include <QFile>
 #include <QFileInfo>
@@ -202,6 +204,15 @@ void HelpBrowser::onSourceChanged(const QUrl& url) {
             setWindowTitle(tr("EHSS Lab — User guide: %1").arg(contents_->item(i)->text()));
         }
     }
+}
+
+void HelpBrowser::keyPressEvent(QKeyEvent* e) {
+    // Esc closes the guide (the main window declines its emergency-stop shortcut here).
+    if (e->key() == Qt::Key_Escape) {
+        close();
+        return;
+    }
+    QWidget::keyPressEvent(e);
 }
 
 }  // namespace ehss::ui

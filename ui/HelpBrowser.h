@@ -15,6 +15,8 @@ class QListWidget;
 class QTextBrowser;
 class QToolButton;
 
+class QKeyEvent;
+
 namespace ehss::ui {
 
 struct HelpPage {
@@ -65,6 +67,9 @@ private:
     QToolButton* forward_ = nullptr;
     QToolButton* home_ = nullptr;
     QLabel* message_ = nullptr;
+
+protected:
+    void keyPressEvent(QKeyEvent* e) override;  // Esc closes the guide
 };
 
 }  // namespace ehss::ui

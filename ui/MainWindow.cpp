@@ -36,6 +36,7 @@
 #include "CalibrateDialog.h"
 #include "ChartsPanel.h"
 #include "EnergyPanel.h"
+#include "HelpBrowser.h"
 #include "LoopBridge.h"
 #include "RigConnectionDialog.h"
 #include "RunBanner.h"
@@ -132,6 +133,13 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* e) {
     // window's own run shortcuts the override is declined: the shortcut wins, the box keeps
     // its text.
     if (e->type() == QEvent::ShortcutOverride) {
+        // In the user guide Esc closes the guide: the emergency stop declines it there (the
+        // key goes to the guide as a key press).
+        if (auto* w = qobject_cast<QWidget*>(watched); w && help_ && w->window() == help_ &&
+                                                       static_cast<QKeyEvent*>(e)->key() == Qt::Key_Escape) {
+            e->accept();
+            return false;
+        }
         auto* edit = qobject_cast<QLineEdit*>(watched);
         if (edit && isAncestorOf(edit)) {
             const QKeySequence pressed(static_cast<QKeyEvent*>(e)->keyCombination());
@@ -238,7 +246,7 @@ void MainWindow::buildActions() {
     pauseAct_ = new QAction(st->standardIcon(QStyle::SP_MediaPause), tr("&Pause"), this);
     pauseAct_->setObjectName("actionPause");
     pauseAct_->setShortcut(Qt::Key_F6);
-    pauseAct_->setToolTip(tr("Pause the run; the charts keep what was recorded (F6)"));
+    pauseAct_->setToolTip(tr("Pause the run, or resume a paused one; the charts keep what was recorded (F6)"));
     stepAct_ = new QAction(st->standardIcon(QStyle::SP_MediaSeekForward), tr("S&tep"), this);
     stepAct_->setObjectName("actionStep");
     stepAct_->setShortcut(Qt::Key_F10);
@@ -254,6 +262,8 @@ void MainWindow::buildActions() {
     estopAct_ = new QAction(st->standardIcon(QStyle::SP_BrowserStop), tr("&Emergency stop"), this);
     estopAct_->setObjectName("actionEmergencyStop");
     estopAct_->setShortcut(Qt::Key_Escape);
+    // Esc from every window of the console but the user guide (there it closes the guide:
+    // eventFilter).
     estopAct_->setShortcutContext(Qt::ApplicationShortcut);
     estopAct_->setToolTip(tr("Safe output now: valve centred, PRV to minimum, enable off; latches (Esc)"));
     rearmAct_ = new QAction(st->standardIcon(QStyle::SP_DialogResetButton), tr("Re-&arm"), this);
@@ -502,7 +512,7 @@ void MainWindow::updateActions() {
     const bool canStart = bridge_->machine().check(session::RunInput::Start).accepted;
     startAct_->setEnabled((canStart && !active && !bridge_->isStarting() && !isLoadingSweepRun()) || paused);
     startAct_->setText(paused ? tr("&Resume") : tr("&Start"));
-    pauseAct_->setEnabled(st == RunState::Running || st == RunState::Approaching);
+    pauseAct_->setEnabled(st == RunState::Running || st == RunState::Approaching || paused);  // F6 toggles
     // Single ticks are for the simulation: a paused rig is held by the running loop.
     stepAct_->setEnabled(st == RunState::Paused || (st == RunState::Running && !bridge_->machine().hardware()));
     stopAct_->setEnabled(session::isLive(st));

@@ -368,6 +368,12 @@ void MainWindow::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {
 // Refused inputs are logged with their reason by the run state machine; here they also reach
 // the status bar.
 void MainWindow::pauseRun() {
+    // F6 toggles: a paused run resumes.
+    const session::RunState st = bridge_->runState();
+    if (st == session::RunState::Paused || st == session::RunState::Holding) {
+        startRun();
+        return;
+    }
     if (const QString why = bridge_->pause(); !why.isEmpty()) statusBar()->showMessage(tr("Pause: %1").arg(why), 8000);
     updateActions();
 }

@@ -561,6 +561,10 @@ void SetupPanel::setRunning(bool running) {
     profileBox_->setEnabled(!running);
     offerRestore_->setEnabled(!running);  // structural values among them: restored between runs
     twinBox_->setEnabled(!running);  // the twin is built when a run starts
+    // A rig runs in real time: the speed is the simulation's only.
+    speedBox_->setEnabled(!hardware_);
+    speedBox_->setToolTip(hardware_ ? tr("A rig runs in real time (1x); the speed applies to the simulation only")
+                                    : tr("Simulated seconds per wall second"));
 }
 
 void SetupPanel::setHardware(bool hardware) {

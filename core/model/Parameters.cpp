@@ -176,8 +176,11 @@ std::string formatValue(double value) {
     return os.str();
 }
 
+std::string ParameterSpec::unitSuffix() const { return unit == "1" ? std::string() : " " + unit; }
+
 std::string ParameterSpec::rangeText() const {
-    std::string t = "[" + formatValue(min) + ", " + formatValue(max) + "] " + unit;
+    // A dimensionless value has no unit to print (never "[0.05, 1] 1").
+    std::string t = "[" + formatValue(min) + ", " + formatValue(max) + "]" + unitSuffix();
     if (!choices.empty()) t += " (" + choicesText() + ")";
     return t;
 }
@@ -247,8 +250,8 @@ void ParameterSet::set(std::string_view key, double value) {
     else if (value < s.min || value > s.max) problem = " is out of range; allowed range ";
     else if (s.integer && !isIntegral(value)) problem = " must be a whole number in ";
     if (problem) {
-        throw ParameterError("parameter '" + s.key + "' = " + formatValue(value) + " " + s.unit +
-                             problem + s.rangeText());
+        throw ParameterError("parameter '" + s.key + "' = " + formatValue(value) + s.unitSuffix() + problem +
+                             s.rangeText());
     }
     values_[i] = value;
 }
@@ -273,7 +276,8 @@ void ParameterSet::assign(std::string_view assignment) {
                              (st == NumberStatus::OutOfRange ? std::string("is out of range")
                                                              : std::string("is not a number") +
                                                                    (s.choices.empty() ? "" : " or a choice name")) +
-                             "; expected " + s.unit + " in " + s.rangeText());
+                             "; expected " + (s.unit == "1" ? std::string("a number") : s.unit) + " in " +
+                             s.rangeText());
     }
     set(key, value);
 }

@@ -46,6 +46,8 @@ struct ParameterSpec {
     std::string choicesText() const;  // "0 = lumped, 1 = physical" (empty without choices)
 
     std::string group() const { return key.substr(0, key.find('.')); }
+    // " bar", " m/s", ...; empty for a dimensionless value (unit "1").
+    std::string unitSuffix() const;
     std::string rangeText() const;  // "[min, max] unit"
 };
 

@@ -64,9 +64,9 @@ private slots:
         QTest::newRow("unknown command") << QStringList{"fly"} << 2 << "unknown command 'fly'";
         QTest::newRow("unknown experiment") << QStringList{"run", "sine"} << 2 << "unknown experiment 'sine'";
         QTest::newRow("out of range") << QStringList{"run", "harmonic", "--set", "vspc.alpha=2"} << 2
-                                      << "'vspc.alpha' = 2 1 is out of range; allowed range [0.05, 1] 1";
+                                      << "'vspc.alpha' = 2 is out of range; allowed range [0.05, 1]";
         QTest::newRow("overflowing parameter") << QStringList{"run", "harmonic", "--set", "vspc.alpha=1e999"} << 2
-                                               << "parameter 'vspc.alpha' = '1e999' is out of range; expected 1 in [0.05, 1]";
+                                               << "parameter 'vspc.alpha' = '1e999' is out of range; expected a number in [0.05, 1]";
         QTest::newRow("unknown parameter") << QStringList{"run", "harmonic", "--set", "alpha=0.5"} << 2
                                            << "unknown parameter 'alpha' (did you mean 'vspc.alpha'?)";
         QTest::newRow("unknown controller") << QStringList{"run", "harmonic", "--controller", "lqr"} << 2

@@ -48,10 +48,10 @@ private slots:
         QTest::addColumn<double>("value");
         QTest::addColumn<QString>("expected");
         QTest::newRow("below range") << "plant.mass" << -1.0 << "'plant.mass' = -1 kg is out of range; allowed range [0.1, 10000] kg";
-        QTest::newRow("above range") << "vspc.alpha" << 1.5 << "'vspc.alpha' = 1.5 1 is out of range; allowed range [0.05, 1] 1";
+        QTest::newRow("above range") << "vspc.alpha" << 1.5 << "'vspc.alpha' = 1.5 is out of range; allowed range [0.05, 1]";
         QTest::newRow("nan") << "absmc.k1" << std::nan("") << "'absmc.k1' = NaN 1/s is not a finite number";
         QTest::newRow("inf") << "plant.bulk_modulus" << HUGE_VAL << "'plant.bulk_modulus' = Inf Pa is not a finite number";
-        QTest::newRow("not integer") << "valve.check_valve" << 0.5 << "must be a whole number in [0, 1] 1";
+        QTest::newRow("not integer") << "valve.check_valve" << 0.5 << "must be a whole number in [0, 1]";
         QTest::newRow("unknown key") << "plant.masss" << 1.0 << "unknown parameter 'plant.masss'";
         QTest::newRow("unknown with hint") << "absmc.alpha" << 1.0 << "did you mean 'vspc.alpha'";
     }

@@ -320,7 +320,7 @@ private slots:
         QTest::newRow("bad type") << R"({"reference": {"type": "sawtooth"}})" << "unknown type 'sawtooth'";
         QTest::newRow("bad move") << R"({"reference": {"type": "steps", "moves": [[1, 1]]}})" << "moves[0] must be [start_s, duration_s, target_m]";
         QTest::newRow("bad duration") << R"({"reference": {"type": "harmonic"}, "duration_s": -1})" << "duration_s = -1 s: must be > 0";
-        QTest::newRow("bad parameter") << R"({"reference": {"type": "harmonic"}, "parameters": {"vspc.alpha": 3}})" << "'vspc.alpha' = 3 1 is out of range";
+        QTest::newRow("bad parameter") << R"({"reference": {"type": "harmonic"}, "parameters": {"vspc.alpha": 3}})" << "'vspc.alpha' = 3 is out of range";
         QTest::newRow("missing csv") << R"({"reference": {"type": "csv", "file": "nope.csv"}})" << "nope.csv";
     }
     void experimentFiles() {

@@ -57,7 +57,7 @@ private slots:
         QTest::newRow("zero step") << "vspc.alpha=0.5:1.0:0" << "STEP is zero";
         QTest::newRow("wrong sign") << "vspc.alpha=1.0:0.5:0.05" << "wrong sign";
         QTest::newRow("bad number") << "vspc.alpha=0.5:x:0.1" << "'x' is not a number";
-        QTest::newRow("out of range") << "vspc.alpha=0.5,1.2" << "'vspc.alpha' = 1.2 1 is out of range";
+        QTest::newRow("out of range") << "vspc.alpha=0.5,1.2" << "'vspc.alpha' = 1.2 is out of range";
         QTest::newRow("empty item") << "vspc.alpha=0.5,,0.7" << "empty item";
         QTest::newRow("sd not positive") << "vspc.alpha=normal(0.8,0)" << "SD > 0";
         QTest::newRow("uniform reversed") << "vspc.alpha=uniform(0.9,0.7)" << "LO < HI";

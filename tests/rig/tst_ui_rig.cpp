@@ -4,6 +4,7 @@
 // fieldbus figures. Offscreen; every wait bounded. EHSS_SHOT_DIR=DIR saves the dialog and the
 // window during the run as PNGs.
 #include <QAction>
+#include <QCheckBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -343,6 +344,26 @@ private slots:
         QVERIFY(!w.banner()->tripShown());
         QVERIFY(w.shownRun()->result && !w.shownRun()->result->complete);
         QVERIFY2(w.energy()->coverage().contains("INCOMPLETE"), qPrintable(w.energy()->coverage()));
+    }
+
+    // Internal leakage x8 from 2 s: the shadow twin names it (p1 and p2 closer than the twin)
+    // before the following error trips; the trip banner names the twin's diagnosis as the
+    // likely cause, beside the trip's own cause.
+    void twinAlarmBeforeATripIsItsLikelyCause() {
+        auto rigProc = startRig({"--supply", "load_sensing", "--plant-fault", "leakage:8@2"});
+        RigWindow rw(rigProc);
+        ui::MainWindow& w = rw.w;
+        QVERIFY(w.findChild<QCheckBox*>("twinBox")->isChecked());  // on for a rig
+        QVERIFY2(w.startRun(), qPrintable(w.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.banner()->tripShown(), 20000);
+        const QString log = w.eventLogLines().join("\n");
+        const QString banner = w.banner()->text();
+        QVERIFY2(log.contains(" · twin: "), qPrintable(log));  // the twin's alarm came first
+        QVERIFY2(banner.contains("following error"), qPrintable(banner));
+        QVERIFY2(banner.contains("Likely cause: ") && banner.contains("shadow twin") && banner.contains("leakage"),
+                 qPrintable(banner + "\n" + log));
+        w.stopRun();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 5000);
     }
 
     void badConnectionRefused() {

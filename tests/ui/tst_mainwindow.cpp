@@ -6,6 +6,7 @@
 #include <QAbstractScrollArea>
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDockWidget>
 #include <QLabel>
 #include <QProgressBar>
@@ -31,6 +32,7 @@
 #include "session/BackendFactory.h"
 #include "ChartsPanel.h"
 #include "EnergyPanel.h"
+#include "HelpBrowser.h"
 #include "LoopBridge.h"
 #include "MainWindow.h"
 #include "SetupPanel.h"
@@ -263,6 +265,41 @@ private slots:
         for (const QString& line : w.eventLogLines()) {
             QVERIFY2(!line.contains("lane 0") && !line.contains("(ok)"), qPrintable(line));
         }
+    }
+
+    // F6 toggles pause; the Speed box is the simulation's only; Esc in the user guide closes it
+    // and is no emergency stop there (everywhere else it is).
+    void pauseToggleSpeedAndEscInTheGuide() {
+        MainWindow& w = window();
+        w.setSpeed(1.0);
+        QVERIFY(w.startRun());
+        QTRY_VERIFY(w.bridge()->status().ticksDone > 20);
+        auto* pause = w.findChild<QAction*>("actionPause");
+        QCOMPARE(pause->shortcut(), QKeySequence(Qt::Key_F6));
+        pause->trigger();
+        QCOMPARE(state(w), RunState::Paused);
+        QVERIFY(pause->isEnabled());
+        pause->trigger();  // F6 again: resumes
+        QCOMPARE(state(w), RunState::Running);
+        w.stopRun();
+        QTRY_VERIFY(!w.bridge()->isActive());
+        auto* speed = w.findChild<QComboBox*>("speedBox");
+        QVERIFY(speed && speed->isEnabled());
+        QVERIFY(w.setBackendUrl("modbus://127.0.0.1:1502"));
+        QVERIFY(!speed->isEnabled());
+        QVERIFY(w.setBackendUrl("sim"));
+        QVERIFY(speed->isEnabled());
+        QVERIFY(w.showHelp("index.md"));
+        QWidget* guide = w.helpBrowser();
+        QTRY_VERIFY(guide->isVisible());
+        guide->activateWindow();
+        QWidget* focus = guide->focusWidget() ? guide->focusWidget() : guide;
+        QTest::keyClick(focus, Qt::Key_Escape);
+        QTRY_VERIFY(!guide->isVisible());
+        QVERIFY(!w.bridge()->interlockTripped());  // not an emergency stop
+        w.activateWindow();
+        QTest::keyClick(&w, Qt::Key_Escape);  // in the main window it is
+        QTRY_VERIFY(w.bridge()->interlockTripped());
     }
 
     // An emergency stop with no run latches the console: Start is refused until re-armed.
