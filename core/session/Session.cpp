@@ -148,6 +148,7 @@ void Session::start() {
     live_ = std::move(live);
     backend_ = backend;
     buffer_.resize(8192);
+    liveReady_.store(true, std::memory_order_release);  // the controlling thread may use live_ now
 }
 
 std::size_t Session::drain(const SampleConsumer& consumer) {
@@ -269,32 +270,33 @@ void Session::emergencyStop() {
 }
 
 RunClock Session::clock() const {
-    if (!live_) return {};
-    const double te = live_->runner().experimentTime_s();
-    return RunClock{te, te < 0.0 && live_->runner().approachDuration_s() > 0.0};
+    const experiment::LiveRun* live = readyLive();
+    if (!live) return {};
+    const double te = live->runner().experimentTime_s();
+    return RunClock{te, te < 0.0 && live->runner().approachDuration_s() > 0.0};
 }
 
 RunStateMachine::Outcome Session::pause() {
     const auto out = machine_->apply(RunInput::Pause, clock());
-    if (out.accepted && live_) live_->pause();
+    if (out.accepted && readyLive()) readyLive()->pause();
     return out;
 }
 
 RunStateMachine::Outcome Session::resume() {
     const auto out = machine_->apply(RunInput::Resume, clock());
-    if (out.accepted && live_) live_->resume();
+    if (out.accepted && readyLive()) readyLive()->resume();
     return out;
 }
 
 RunStateMachine::Outcome Session::step() {
     const RunState s = machine_->state();
-    if (s == RunState::Paused && live_) {
-        live_->step();
+    if (s == RunState::Paused && readyLive()) {
+        readyLive()->step();
         return {};
     }
     if (s == RunState::Running || s == RunState::Approaching) {
         const auto out = machine_->apply(RunInput::Pause, clock());
-        if (out.accepted && live_) live_->step();  // running: a step is "pause now"
+        if (out.accepted && readyLive()) readyLive()->step();  // running: a step is "pause now"
         return out;
     }
     return machine_->apply(RunInput::Pause, clock());  // refused with its reason
@@ -302,7 +304,7 @@ RunStateMachine::Outcome Session::step() {
 
 RunStateMachine::Outcome Session::stop() {
     const auto out = machine_->apply(RunInput::Stop, clock());
-    if (out.accepted && live_) live_->stop();
+    if (out.accepted && readyLive()) readyLive()->stop();
     return out;
 }
 
@@ -310,7 +312,7 @@ RunStateMachine::Outcome Session::rearm() {
     const bool wasTripped = machine_->state() == RunState::Tripped;
     const auto out = machine_->apply(RunInput::Rearm, clock());
     // A tripped run ends: the loop stops with the safe output it holds (no control resumes).
-    if (out.accepted && wasTripped && live_) live_->stop();
+    if (out.accepted && wasTripped && readyLive()) readyLive()->stop();
     return out;
 }
 

@@ -173,6 +173,10 @@ private:
     // once start() made it (emergencyStop() from the controlling thread reaches it directly).
     std::atomic<bool> estopLatched_{false};
     std::atomic<rig::SafetySupervisor*> supervisorPtr_{nullptr};
+    // start() (maybe on a worker) has set live_: operator inputs from the controlling thread
+    // (emergencyStop, stop while connecting) touch the loop only after it.
+    std::atomic<bool> liveReady_{false};
+    experiment::LiveRun* readyLive() const { return liveReady_.load(std::memory_order_acquire) ? live_.get() : nullptr; }
     std::uint64_t tripsSeen_ = 0;
     std::size_t faultsSeen_ = 0;
 };
