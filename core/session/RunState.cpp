@@ -87,7 +87,7 @@ std::string formatRunClock(const RunClock& c) {
 
 RunStateMachine::Outcome RunStateMachine::check(RunInput in) const {
     const RunState s = state_;
-    const auto refuse = [s](const std::string& why) { return Outcome{false, why}; };
+    const auto refuse = [](const std::string& why) { return Outcome{false, why}; };
     const std::string noRun = "no run in progress";
     const std::string trippedWhy = "the run tripped (" + tripCause_ +
                                    "): it has ended; Stop or Re-arm ends it, then start a new run";
