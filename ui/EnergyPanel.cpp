@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "Channels.h"
+#include "CoreText.h"
 #include "experiment/RunReport.h"
 
 namespace ehss::ui {
@@ -28,7 +29,7 @@ const Segment kSegments[] = {
     {QT_TRANSLATE_NOOP("ehss::ui::EnergyBars", "stored"), QColor(0xd5, 0xdb, 0xdb)},
 };
 
-QString kJ(double j) { return QString::number(j / 1000.0, 'f', 2) + " kJ"; }
+QString kJ(double j) { return num(j / 1000.0, 'f', 2) + " kJ"; }
 
 }  // namespace
 
@@ -59,7 +60,7 @@ void EnergyBars::paintEvent(QPaintEvent*) {
     // Widest (translated) supply title and value text.
     int labelW = 0;
     for (int i = 0; i < 3; ++i) labelW = std::max(labelW, fm.horizontalAdvance(supplyTitle(i)) + 16);
-    const int valueW = fm.horizontalAdvance(QStringLiteral("20.00 kJ") + tr("  (%1 % saved)").arg(100.0, 0, 'f', 1)) + 12;
+    const int valueW = fm.horizontalAdvance(QStringLiteral("20.00 kJ") + tr("  (%1 % saved)").arg(num(100.0, 'f', 1))) + 12;
     const int legendH = fm.height() + 10;
     const QRect area = rect().adjusted(8, 6, -8, -legendH);
     const int barX = area.left() + labelW;
@@ -104,7 +105,7 @@ void EnergyBars::paintEvent(QPaintEvent*) {
             p.setPen(palette().text().color());
             QString value = tr("≈ %1 paper-style estimate").arg(kJ(est));
             if (const double s = experiment::saving(est, fixedJ); i > 0 && std::isfinite(s)) {
-                value += tr("  (%1 % saved)").arg(100.0 * s, 0, 'f', 1);
+                value += tr("  (%1 % saved)").arg(num(100.0 * s, 'f', 1));
             }
             p.drawText(QRect(barX + 6, by, barW + valueW, barH), Qt::AlignVCenter, value);
             paperMarker(i, by, barH);
@@ -134,7 +135,7 @@ void EnergyBars::paintEvent(QPaintEvent*) {
         paperMarker(i, by, barH);
         QString value = kJ(e.supply_J);
         if (const double s = experiment::saving(e.supply_J, fixedJ); i > 0 && std::isfinite(s)) {
-            value += tr("  (%1 % saved)").arg(100.0 * s, 0, 'f', 1);
+            value += tr("  (%1 % saved)").arg(num(100.0 * s, 'f', 1));
         }
         p.setPen(palette().text().color());
         p.drawText(QRect(barX + barW + 8, y, valueW, rowH), Qt::AlignVCenter | Qt::AlignLeft, value);
@@ -260,7 +261,7 @@ void EnergyPanel::update(const std::array<const experiment::Sample*, 3>& last) {
     }
     bars_->setLanes(lanes);
     auto pct = [experimentRan](double v) {
-        return experimentRan && std::isfinite(v) ? QString::number(100 * v, 'f', 1) + " %" : QString("–");
+        return experimentRan && std::isfinite(v) ? num(100 * v, 'f', 1) + " %" : QString("–");
     };
     // A supply the run did not drive counts with its paper-style estimate, marked as such.
     auto energyOf = [&](std::size_t i) { return lanes[i].present ? lanes[i].supply_J : estimate_[i]; };
@@ -277,7 +278,7 @@ void EnergyPanel::update(const std::array<const experiment::Sample*, 3>& last) {
         html += tr("<p>The experiment has not run (approach to x_d(0)): no energy to compare.</p>");
     }
     if (paper_ && !paper_->notes.empty()) {
-        html += "<p style='color:#7f8c8d'>" + QString::fromStdString(paper_->notes).toHtmlEscaped() + "</p>";
+        html += "<p style='color:#7f8c8d'>" + coreText(paper_->notes).toHtmlEscaped() + "</p>";
     }
     latestSummary_ = html;
     showSummary(false);

@@ -1,5 +1,7 @@
 #include "RunBanner.h"
 
+#include "CoreText.h"
+
 #include <cmath>
 
 #include <QHBoxLayout>
@@ -40,8 +42,8 @@ RunBanner::RunBanner(QWidget* parent) : QFrame(parent) {
 
 void RunBanner::showTrip(const QString& cause, double t_s, const QString& likelyCause) {
     tripped_ = true;
-    tripTitle_ = std::isfinite(t_s) ? tr("SAFETY TRIP at t = %1 s: %2").arg(t_s, 0, 'f', 3).arg(cause)
-                                    : tr("SAFETY TRIP: %1").arg(cause);
+    tripTitle_ = std::isfinite(t_s) ? tr("SAFETY TRIP at t = %1 s: %2").arg(num(t_s, 'f', 3), coreText(cause))
+                                    : tr("SAFETY TRIP: %1").arg(coreText(cause));
     tripDetail_.clear();
     if (!likelyCause.isEmpty()) tripDetail_ = tr("Likely cause: %1").arg(likelyCause) + "\n";
     tripDetail_ += tr("Safe output latched: valve centred, PRV at its minimum, enable off. The run has ended: "

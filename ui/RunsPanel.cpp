@@ -1,5 +1,7 @@
 #include "RunsPanel.h"
 
+#include "CoreText.h"
+
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -18,13 +20,13 @@ namespace ehss::ui {
 
 namespace {
 QString num(double v, double scale, int decimals) {
-    return std::isfinite(v) ? QString::number(v * scale, 'f', decimals) : QStringLiteral("–");
+    return std::isfinite(v) ? ui::num(v * scale, 'f', decimals) : QStringLiteral("–");
 }
 const char* const kProfileColumn = "profile";
 
 // The plant a run ran on: its parameters' profile, or the rig's own.
 QString runProfile(const session::RunRecord& run) {
-    return run.hardware() ? RunsPanel::tr("rig") : QString::fromStdString(model::describeProfile(run.params));
+    return run.hardware() ? RunsPanel::tr("rig") : coreText(model::describeProfile(run.params));
 }
 
 QString cellText(const session::RunRecord& run, const std::string& key) {
@@ -193,8 +195,7 @@ void RunsPanel::setRuns(const session::RunHistory& runs, int shownId, int overla
         // A run that ended early says so where it is listed (its figures cover what ran).
         const QString ended = run.result && !run.result->complete
                                   ? tr(" (incomplete: %1 of %2 s)")
-                                        .arg(run.result->duration_s, 0, 'f', 2)
-                                        .arg(run.result->plannedDuration_s, 0, 'f', 1)
+                                        .arg(num(run.result->duration_s, 'f', 2), num(run.result->plannedDuration_s, 'f', 1))
                                   : QString();
         QStringList cells = {QString::fromStdString(run.label) + ended + mark, QString::fromStdString(run.experiment.id),
                              QString::fromStdString(run.controller), QString::fromStdString(run.backend),
@@ -231,7 +232,7 @@ void RunsPanel::setRuns(const session::RunHistory& runs, int shownId, int overla
             addRow(run, supplyTitle(static_cast<int>(l.supply)),
                    {num(l.energy_J, 1e-3, 2),
                     l.supply == model::SupplyKind::Fixed ? QStringLiteral("–")
-                                                         : num(experiment::savingVsFixed(r, l.supply), 100, 1) + " %",
+                                                         : num(experiment::savingVsFixed(r, l.supply), 100.0, 1) + " %",
                     num(m.maxAbsError_m, 1e3, 3), num(m.meanAbsError_m(), 1e3, 3), num(m.rmsError_m(), 1e3, 3),
                     num(m.maxMargin_Pa, 1e-5, 2), num(m.peakPumpFlow_m3_s, 6e4, 1)},
                    false, mark);
@@ -242,7 +243,7 @@ void RunsPanel::setRuns(const session::RunHistory& runs, int shownId, int overla
         }
         if (run.hardware() && !r.lane(model::SupplyKind::Vspc) && r.paperFixed_J > 0) {
             addRow(run, supplyTitle(1) + tr(" (paper-style)"),
-                   {num(r.paperVspc_J, 1e-3, 2), num(experiment::saving(r.paperVspc_J, r.paperFixed_J), 100, 1) + " %"}, true, mark);
+                   {num(r.paperVspc_J, 1e-3, 2), num(experiment::saving(r.paperVspc_J, r.paperFixed_J), 100.0, 1) + " %"}, true, mark);
         }
     }
     if (selected) selectRun(selected);

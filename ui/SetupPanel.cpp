@@ -21,6 +21,7 @@
 #include <cmath>
 
 #include "Channels.h"
+#include "CoreText.h"
 #include "ParameterText.h"
 #include "experiment/Experiment.h"
 #include "model/PlantProfile.h"
@@ -29,6 +30,7 @@ namespace ehss::ui {
 
 namespace {
 enum CustomKind { kBuiltin = 0, kRamp = 1, kSteps = 2, kCsv = 3 };
+constexpr int kProfileName = Qt::UserRole + 1;  // a profile item's own (English) name
 const double kSpeeds[] = {0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0, 0.0};
 }  // namespace
 
@@ -49,14 +51,15 @@ QString experimentDescription(const experiment::Experiment& e, const model::Para
     if (m.hasMatch() && std::abs(m.captured(1).toDouble() - alpha) > 1e-12) {
         title.replace(m.capturedStart(1), m.capturedLength(1), QString::number(alpha, 'g', 4));
     }
-    QStringList facts{QCoreApplication::translate("ehss::ui::SetupPanel", "%1 s").arg(e.duration_s, 0, 'g', 4)};
+    title = coreText(title);
+    QStringList facts{QCoreApplication::translate("ehss::ui::SetupPanel", "%1 s").arg(num(e.duration_s, 'g', 4))};
     if (!m.hasMatch()) facts << parameterText("vspc.alpha", alpha);
     facts << parameterText("supply.p_fix", inForce.get("supply.p_fix"));
     const std::string plant = model::describeProfile(inForce);
     const std::string own = model::describeProfile(e.applyTo(model::ParameterSet{}));
-    facts << (plant == own ? QCoreApplication::translate("ehss::ui::SetupPanel", "plant %1").arg(QString::fromStdString(plant))
+    facts << (plant == own ? QCoreApplication::translate("ehss::ui::SetupPanel", "plant %1").arg(coreText(plant))
                            : QCoreApplication::translate("ehss::ui::SetupPanel", "plant %1 (the experiment's: %2)")
-                                 .arg(QString::fromStdString(plant), QString::fromStdString(own)));
+                                 .arg(coreText(plant), coreText(own)));
     return title.isEmpty() ? facts.join(QStringLiteral(" · ")) : title + '\n' + facts.join(QStringLiteral(" · "));
 }
 
@@ -67,7 +70,7 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
     for (const auto& id : experiment::builtinExperimentIds()) {
         const auto e = experiment::makeBuiltinExperiment(id);
         experimentBox_->addItem(QString::fromStdString(id), kBuiltin);
-        experimentBox_->setItemData(experimentBox_->count() - 1, QString::fromStdString(e.title), Qt::ToolTipRole);
+        experimentBox_->setItemData(experimentBox_->count() - 1, coreText(e.title), Qt::ToolTipRole);
     }
     experimentBox_->addItem(tr("Ramp (custom)"), kRamp);
     experimentBox_->addItem(tr("Step list (custom)"), kSteps);
@@ -185,7 +188,11 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
 
     profileBox_ = new QComboBox;
     profileBox_->setObjectName("profileBox");
-    for (const auto& p : availableProfiles()) profileBox_->addItem(QString::fromStdString(p));
+    // Shown in the GUI's language; the profile's own (English) name is the item's kProfileName.
+    for (const auto& p : availableProfiles()) {
+        profileBox_->addItem(coreText(p));
+        profileBox_->setItemData(profileBox_->count() - 1, QString::fromStdString(p), kProfileName);
+    }
 
     speedBox_ = new QComboBox;
     speedBox_->setObjectName("speedBox");
@@ -339,15 +346,16 @@ QString SetupPanel::description() const { return description_->text(); }
 void SetupPanel::showProfile(const std::string& inForce) {
     filling_ = true;
     const QString custom = QString::fromStdString(inForce);
-    int i = profileBox_->findText(custom);
+    int i = profileBox_->findData(custom, kProfileName);
     // A profile no named one matches ("custom") is shown, never offered as a choice.
     for (int k = profileBox_->count(); k-- > 0;) {
         if (k != i && profileBox_->itemData(k).toString() == QLatin1String("in-force")) profileBox_->removeItem(k);
     }
-    i = profileBox_->findText(custom);
+    i = profileBox_->findData(custom, kProfileName);
     if (i < 0) {
-        profileBox_->addItem(custom, QStringLiteral("in-force"));
+        profileBox_->addItem(coreText(custom), QStringLiteral("in-force"));
         i = profileBox_->count() - 1;
+        profileBox_->setItemData(i, custom, kProfileName);
         if (auto* m = qobject_cast<QStandardItemModel*>(profileBox_->model())) m->item(i)->setEnabled(false);
     }
     profileBox_->setCurrentIndex(i);
@@ -494,7 +502,7 @@ std::vector<model::SupplyKind> SetupPanel::chosenSupplies() const {
     return out;
 }
 
-std::string SetupPanel::profile() const { return profileBox_->currentText().toStdString(); }
+std::string SetupPanel::profile() const { return profileBox_->currentData(kProfileName).toString().toStdString(); }
 
 double SetupPanel::speed() const { return speedBox_->currentData().toDouble(); }
 
@@ -545,7 +553,7 @@ void SetupPanel::apply(const session::Setup& s) {
         if (hardware_) simTicks_[k] = want;  // shown again when back on the simulation
         else supplyBoxes_[k]->setChecked(want);
     }
-    const int p = profileBox_->findText(QString::fromStdString(s.profile));
+    const int p = profileBox_->findData(QString::fromStdString(s.profile), kProfileName);
     if (p >= 0) profileBox_->setCurrentIndex(p);
     twinBox_->setChecked(s.twin);
     filling_ = false;

@@ -37,7 +37,10 @@ void Translations::remove() {
         t->reset();
     }
     language_ = QStringLiteral("en");
-    if (gActive == this) gActive = nullptr;
+    if (gActive == this) {
+        gActive = nullptr;
+        QLocale::setDefault(QLocale::system());
+    }
 }
 
 bool Translations::install(const QString& code, QString* warning) {
@@ -60,6 +63,8 @@ bool Translations::install(const QString& code, QString* warning) {
     app_ = std::move(app);
     language_ = lang;
     gActive = this;
+    // Numbers in the language's form too (German: 1.000,02); value boxes read either form.
+    QLocale::setDefault(locale);
     // Qt's own strings: qtbase_de_AT.qm, then qtbase_de.qm.
     auto qt = std::make_unique<QTranslator>();
     if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), qtDir_)) {

@@ -68,6 +68,597 @@
     </message>
 </context>
 <context>
+    <name>ehss::core</name>
+    <message>
+        <source>start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>Verbindungsaufbau</translation>
+    </message>
+    <message>
+        <source>approach</source>
+        <translation>Anfahrt</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>läuft</translation>
+    </message>
+    <message>
+        <source>pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>resume</source>
+        <translation>Fortsetzen</translation>
+    </message>
+    <message>
+        <source>trip</source>
+        <translation>Abschaltung</translation>
+    </message>
+    <message>
+        <source>fault</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <source>estop</source>
+        <translation>Not-Halt</translation>
+    </message>
+    <message>
+        <source>rearm</source>
+        <translation>Entriegeln</translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation>Stopp</translation>
+    </message>
+    <message>
+        <source>finish</source>
+        <translation>Ende</translation>
+    </message>
+    <message>
+        <source>failure</source>
+        <translation>Ausfall</translation>
+    </message>
+    <message>
+        <source>refused</source>
+        <translation>abgelehnt</translation>
+    </message>
+    <message>
+        <source>activated</source>
+        <translation>aktiviert</translation>
+    </message>
+    <message>
+        <source>activation failed</source>
+        <translation>Aktivierung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>approach done</source>
+        <translation>Anfahrt beendet</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>Not-Halt</translation>
+    </message>
+    <message>
+        <source>re-arm</source>
+        <translation>Entriegeln</translation>
+    </message>
+    <message>
+        <source>ended</source>
+        <translation>beendet</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation>bereit</translation>
+    </message>
+    <message>
+        <source>approaching</source>
+        <translation>Anfahrt</translation>
+    </message>
+    <message>
+        <source>paused</source>
+        <translation>angehalten</translation>
+    </message>
+    <message>
+        <source>holding</source>
+        <translation>haltend</translation>
+    </message>
+    <message>
+        <source>tripped</source>
+        <translation>abgeschaltet</translation>
+    </message>
+    <message>
+        <source>finished (complete)</source>
+        <translation>beendet (vollständig)</translation>
+    </message>
+    <message>
+        <source>finished (incomplete)</source>
+        <translation>beendet (unvollständig)</translation>
+    </message>
+    <message>
+        <source>t = %1 s (approach)</source>
+        <translation>t = %1 s (Anfahrt)</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source>%1 refused: %2</source>
+        <translation>%1 abgelehnt: %2</translation>
+    </message>
+    <message>
+        <source>no run in progress</source>
+        <translation>kein Lauf aktiv</translation>
+    </message>
+    <message>
+        <source>the run tripped (%1): it has ended; Stop or Re-arm ends it, then start a new run</source>
+        <translation>der Lauf wurde abgeschaltet (%1): er ist zu Ende; Stopp oder Entriegeln schließt ihn ab, dann einen neuen Lauf starten</translation>
+    </message>
+    <message>
+        <source>a run is already %1</source>
+        <translation>ein Lauf ist bereits aktiv (%1)</translation>
+    </message>
+    <message>
+        <source>a trip is latched (%1): re-arm before starting</source>
+        <translation>eine Abschaltung ist verriegelt (%1): vor dem Start entriegeln</translation>
+    </message>
+    <message>
+        <source>not connecting</source>
+        <translation>kein Verbindungsaufbau</translation>
+    </message>
+    <message>
+        <source>not approaching</source>
+        <translation>keine Anfahrt</translation>
+    </message>
+    <message>
+        <source>already paused</source>
+        <translation>bereits angehalten</translation>
+    </message>
+    <message>
+        <source>connecting to the rig: nothing to pause yet</source>
+        <translation>Verbindung zum Prüfstand wird aufgebaut: noch nichts anzuhalten</translation>
+    </message>
+    <message>
+        <source>not paused</source>
+        <translation>nicht angehalten</translation>
+    </message>
+    <message>
+        <source>connecting to the rig: nothing to resume</source>
+        <translation>Verbindung zum Prüfstand wird aufgebaut: nichts fortzusetzen</translation>
+    </message>
+    <message>
+        <source>no trip in state %1</source>
+        <translation>keine Abschaltung im Zustand %1</translation>
+    </message>
+    <message>
+        <source>faults are reported while tripped</source>
+        <translation>Fehler werden im abgeschalteten Zustand gemeldet</translation>
+    </message>
+    <message>
+        <source>connecting to the rig: re-arm once the connection is made (it ends tripped)</source>
+        <translation>Verbindung zum Prüfstand wird aufgebaut: entriegeln, sobald die Verbindung steht (sie endet abgeschaltet)</translation>
+    </message>
+    <message>
+        <source>nothing to re-arm: no trip is latched</source>
+        <translation>nichts zu entriegeln: keine Abschaltung verriegelt</translation>
+    </message>
+    <message>
+        <source>the loop is not running</source>
+        <translation>der Regelkreis läuft nicht</translation>
+    </message>
+    <message>
+        <source>unknown input</source>
+        <translation>unbekannte Eingabe</translation>
+    </message>
+    <message>
+        <source>run started</source>
+        <translation>Lauf gestartet</translation>
+    </message>
+    <message>
+        <source>connecting to the rig</source>
+        <translation>Verbindung zum Prüfstand wird aufgebaut</translation>
+    </message>
+    <message>
+        <source>emergency stop pressed while connecting</source>
+        <translation>Not-Halt während des Verbindungsaufbaus gedrückt</translation>
+    </message>
+    <message>
+        <source>emergency stop pressed while connecting: the rig is held at the safe output; no control command was sent</source>
+        <translation>Not-Halt während des Verbindungsaufbaus gedrückt: der Prüfstand wird im sicheren Zustand gehalten; kein Stellbefehl wurde gesendet</translation>
+    </message>
+    <message>
+        <source>stopped by the operator while connecting</source>
+        <translation>vom Bediener während des Verbindungsaufbaus gestoppt</translation>
+    </message>
+    <message>
+        <source>stopped by the operator while connecting: no control command was sent</source>
+        <translation>vom Bediener während des Verbindungsaufbaus gestoppt: kein Stellbefehl wurde gesendet</translation>
+    </message>
+    <message>
+        <source>approach to x_d(0)</source>
+        <translation>Anfahrt nach x_d(0)</translation>
+    </message>
+    <message>
+        <source>the experiment clock starts</source>
+        <translation>die Versuchsuhr startet</translation>
+    </message>
+    <message>
+        <source>at x_d(0): the experiment clock starts</source>
+        <translation>bei x_d(0): die Versuchsuhr startet</translation>
+    </message>
+    <message>
+        <source>connect failed: %1</source>
+        <translation>Verbindung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>connect failed: %1; the emergency stop stays latched: re-arm before starting</source>
+        <translation>Verbindung fehlgeschlagen: %1; der Not-Halt bleibt verriegelt: vor dem Start entriegeln</translation>
+    </message>
+    <message>
+        <source>paused: the loop holds the actuator where the reference stopped</source>
+        <translation>angehalten: der Regelkreis hält den Zylinder dort, wo die Führungsgröße stehen blieb</translation>
+    </message>
+    <message>
+        <source>resumed the approach to x_d(0)</source>
+        <translation>Anfahrt nach x_d(0) fortgesetzt</translation>
+    </message>
+    <message>
+        <source>resumed</source>
+        <translation>fortgesetzt</translation>
+    </message>
+    <message>
+        <source>safety trip: %1; the run has ended, the output is held safe</source>
+        <translation>Sicherheitsabschaltung: %1; der Lauf ist zu Ende, die Ausgänge bleiben sicher</translation>
+    </message>
+    <message>
+        <source>%1 (while tripped)</source>
+        <translation>%1 (im abgeschalteten Zustand)</translation>
+    </message>
+    <message>
+        <source>emergency stop while connecting: latched; once connected the rig is held at the safe output and no control command is sent</source>
+        <translation>Not-Halt während des Verbindungsaufbaus: verriegelt; nach dem Verbinden wird der Prüfstand im sicheren Zustand gehalten und kein Stellbefehl gesendet</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: the safe output is forced; the run has ended</source>
+        <translation>NOT-HALT: die Ausgänge sind sicher geschaltet; der Lauf ist zu Ende</translation>
+    </message>
+    <message>
+        <source>emergency stop: already tripped, the output is safe</source>
+        <translation>Not-Halt: bereits abgeschaltet, die Ausgänge sind sicher</translation>
+    </message>
+    <message>
+        <source>emergency stop latched with no run in progress: re-arm before the next start</source>
+        <translation>Not-Halt ohne aktiven Lauf verriegelt: vor dem nächsten Start entriegeln</translation>
+    </message>
+    <message>
+        <source>trip acknowledged (%1): the run ends incomplete at %2; start a new run when ready</source>
+        <translation>Abschaltung quittiert (%1): der Lauf endet unvollständig bei %2; einen neuen Lauf starten, wenn bereit</translation>
+    </message>
+    <message>
+        <source>trip acknowledged (%1): ready for a new run</source>
+        <translation>Abschaltung quittiert (%1): bereit für einen neuen Lauf</translation>
+    </message>
+    <message>
+        <source>stop requested while connecting: the run ends once the connection is made</source>
+        <translation>Stopp während des Verbindungsaufbaus angefordert: der Lauf endet, sobald die Verbindung steht</translation>
+    </message>
+    <message>
+        <source>stopped after the trip (%1); the trip stays latched until re-armed</source>
+        <translation>nach der Abschaltung gestoppt (%1); die Abschaltung bleibt bis zum Entriegeln verriegelt</translation>
+    </message>
+    <message>
+        <source>stopped by the operator; the run ends incomplete at %1</source>
+        <translation>vom Bediener gestoppt; der Lauf endet unvollständig bei %1</translation>
+    </message>
+    <message>
+        <source>stopped by the operator at %1</source>
+        <translation>vom Bediener gestoppt bei %1</translation>
+    </message>
+    <message>
+        <source>the loop ended after the trip (%1)</source>
+        <translation>der Regelkreis endete nach der Abschaltung (%1)</translation>
+    </message>
+    <message>
+        <source>ended during the approach</source>
+        <translation>während der Anfahrt beendet</translation>
+    </message>
+    <message>
+        <source>ended during the approach: the experiment never started</source>
+        <translation>während der Anfahrt beendet: der Versuch hat nie begonnen</translation>
+    </message>
+    <message>
+        <source>finished: the whole experiment ran (%1)</source>
+        <translation>beendet: der ganze Versuch ist gelaufen (%1)</translation>
+    </message>
+    <message>
+        <source>the run failed at %1: %2</source>
+        <translation>der Lauf ist bei %1 fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>tripped: %1</source>
+        <translation>abgeschaltet: %1</translation>
+    </message>
+    <message>
+        <source>failed: %1</source>
+        <translation>fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>communication loss</source>
+        <translation>Kommunikationsverlust</translation>
+    </message>
+    <message>
+        <source>device fault</source>
+        <translation>Gerätefehler</translation>
+    </message>
+    <message>
+        <source>backend fault</source>
+        <translation>Backend-Fehler</translation>
+    </message>
+    <message>
+        <source>sensor not a number</source>
+        <translation>Sensorwert keine Zahl</translation>
+    </message>
+    <message>
+        <source>sensor out of range</source>
+        <translation>Sensor außerhalb des Messbereichs</translation>
+    </message>
+    <message>
+        <source>sensors frozen</source>
+        <translation>Sensoren eingefroren</translation>
+    </message>
+    <message>
+        <source>position soft limit</source>
+        <translation>Software-Endlage der Position</translation>
+    </message>
+    <message>
+        <source>pressure limit</source>
+        <translation>Druckgrenze</translation>
+    </message>
+    <message>
+        <source>valve command rate</source>
+        <translation>Ventilstellrate</translation>
+    </message>
+    <message>
+        <source>command not a number</source>
+        <translation>Stellbefehl keine Zahl</translation>
+    </message>
+    <message>
+        <source>following error</source>
+        <translation>Schleppfehler</translation>
+    </message>
+    <message>
+        <source>loop overload</source>
+        <translation>Regelkreis überlastet</translation>
+    </message>
+    <message>
+        <source>not tripped</source>
+        <translation>nicht abgeschaltet</translation>
+    </message>
+    <message>
+        <source>%1 (fixed pump)</source>
+        <translation>%1 (Konstantpumpe)</translation>
+    </message>
+    <message>
+        <source>%1 (VSPC)</source>
+        <translation>%1 (VSPC)</translation>
+    </message>
+    <message>
+        <source>%1 (load sensing)</source>
+        <translation>%1 (Load Sensing)</translation>
+    </message>
+    <message>
+        <source>fixed pump</source>
+        <translation>Konstantpumpe</translation>
+    </message>
+    <message>
+        <source>load sensing</source>
+        <translation>Load Sensing</translation>
+    </message>
+    <message>
+        <source>%1: %2 consecutive failed transactions (last: %3) at t = %4 s</source>
+        <translation>%1: %2 aufeinanderfolgende fehlgeschlagene Transaktionen (zuletzt: %3) bei t = %4 s</translation>
+    </message>
+    <message>
+        <source>%1: %2 reads %3 at t = %4 s</source>
+        <translation>%1: %2 liest %3 bei t = %4 s</translation>
+    </message>
+    <message>
+        <source>%1: %2 = %3 %4 at t = %5 s</source>
+        <translation>%1: %2 = %3 %4 bei t = %5 s</translation>
+    </message>
+    <message>
+        <source>%1: every sensor unchanged for %2 cycles at t = %3 s</source>
+        <translation>%1: alle Sensoren seit %2 Takten unverändert bei t = %3 s</translation>
+    </message>
+    <message>
+        <source>%1: %2 V/s (limit %3 V/s) at t = %4 s</source>
+        <translation>%1: %2 V/s (Grenze %3 V/s) bei t = %4 s</translation>
+    </message>
+    <message>
+        <source>%1: %2 command %3 at t = %4 s</source>
+        <translation>%1: Stellbefehl %2 = %3 bei t = %4 s</translation>
+    </message>
+    <message>
+        <source>%1: |x - x_d| = %2 mm above %3 mm for longer than %4 ms at t = %5 s</source>
+        <translation>%1: |x - x_d| = %2 mm über %3 mm länger als %4 ms bei t = %5 s</translation>
+    </message>
+    <message>
+        <source>%1: %2 % of the ticks skipped (limit %3 %); the rig&apos;s reply time %4 ms against the %5 ms control period at t = %6 s</source>
+        <translation>%1: %2 % der Takte übersprungen (Grenze %3 %); Antwortzeit des Prüfstands %4 ms bei %5 ms Regeltakt bei t = %6 s</translation>
+    </message>
+    <message>
+        <source>%1: %2 % of the ticks skipped (limit %3 %); the rig&apos;s reply time %4 ms against the %5 ms control period, so the loop itself is late (machine load or stalls) at t = %6 s</source>
+        <translation>%1: %2 % der Takte übersprungen (Grenze %3 %); Antwortzeit des Prüfstands %4 ms bei %5 ms Regeltakt, also ist der Regelkreis selbst zu spät (Rechnerlast oder Hänger) bei t = %6 s</translation>
+    </message>
+    <message>
+        <source>%1 (%2) at t = %3 s</source>
+        <translation>%1 (%2) bei t = %3 s</translation>
+    </message>
+    <message>
+        <source>%1 at t = %2 s</source>
+        <translation>%1 bei t = %2 s</translation>
+    </message>
+    <message>
+        <source>%1: %2 at t = %3 s. What to do: %4</source>
+        <translation>%1: %2 bei t = %3 s. Abhilfe: %4</translation>
+    </message>
+    <message>
+        <source>the device&apos;s status word (0x%1) reports a fault</source>
+        <translation>das Statuswort des Geräts (0x%1) meldet einen Fehler</translation>
+    </message>
+    <message>
+        <source>Clear the fault on the device (its manual says what the status bits mean; a register map can name them under the status signal&apos;s &quot;bits&quot;), then re-arm.</source>
+        <translation>Den Fehler am Gerät beheben (seine Anleitung erklärt die Statusbits; eine Registerkarte kann sie unter &quot;bits&quot; des Statussignals benennen), dann entriegeln.</translation>
+    </message>
+    <message>
+        <source>status word (%1 register %2) = 0x%3: %4</source>
+        <translation>Statuswort (%1-Register %2) = 0x%3: %4</translation>
+    </message>
+    <message>
+        <source>no bit set</source>
+        <translation>kein Bit gesetzt</translation>
+    </message>
+    <message>
+        <source>not active</source>
+        <translation>nicht aktiv</translation>
+    </message>
+    <message>
+        <source>timeout</source>
+        <translation>Zeitüberschreitung</translation>
+    </message>
+    <message>
+        <source>communication error</source>
+        <translation>Kommunikationsfehler</translation>
+    </message>
+    <message>
+        <source>bad reply</source>
+        <translation>fehlerhafte Antwort</translation>
+    </message>
+    <message>
+        <source>solver failure</source>
+        <translation>Solver-Fehler</translation>
+    </message>
+    <message>
+        <source>modbus://%1: activation failed: %2</source>
+        <translation>modbus://%1: Aktivierung fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>activation failed: %1</source>
+        <translation>Aktivierung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Connection refused</source>
+        <translation>Verbindung abgelehnt</translation>
+    </message>
+    <message>
+        <source>Connection timed out</source>
+        <translation>Zeitüberschreitung beim Verbindungsaufbau</translation>
+    </message>
+    <message>
+        <source>Connection reset by peer</source>
+        <translation>Verbindung von der Gegenstelle zurückgesetzt</translation>
+    </message>
+    <message>
+        <source>No route to host</source>
+        <translation>Keine Route zum Zielrechner</translation>
+    </message>
+    <message>
+        <source>Network is unreachable</source>
+        <translation>Netzwerk nicht erreichbar</translation>
+    </message>
+    <message>
+        <source>Broken pipe</source>
+        <translation>Verbindung unterbrochen</translation>
+    </message>
+    <message>
+        <source>Resource temporarily unavailable</source>
+        <translation>Ressource vorübergehend nicht verfügbar</translation>
+    </message>
+    <message>
+        <source>Operation now in progress</source>
+        <translation>Vorgang läuft bereits</translation>
+    </message>
+    <message>
+        <source>Illegal function</source>
+        <translation>Unzulässige Funktion</translation>
+    </message>
+    <message>
+        <source>Illegal data address</source>
+        <translation>Unzulässige Datenadresse</translation>
+    </message>
+    <message>
+        <source>Illegal data value</source>
+        <translation>Unzulässiger Datenwert</translation>
+    </message>
+    <message>
+        <source>Slave device or server failure</source>
+        <translation>Fehler im Slave-Gerät oder Server</translation>
+    </message>
+    <message>
+        <source>Slave device or server is busy</source>
+        <translation>Slave-Gerät oder Server ist beschäftigt</translation>
+    </message>
+    <message>
+        <source>Invalid data</source>
+        <translation>Ungültige Daten</translation>
+    </message>
+    <message>
+        <source>Too many data</source>
+        <translation>Zu viele Daten</translation>
+    </message>
+    <message>
+        <source>Response not from requested slave</source>
+        <translation>Antwort nicht vom angefragten Slave</translation>
+    </message>
+    <message>
+        <source>Harmonic 0.20 - 0.15 cos(2 pi 0.2 t) m, alpha %1 (paper Figs 4-7, 9)</source>
+        <translation>Harmonisch 0,20 - 0,15 cos(2 pi 0,2 t) m, alpha %1 (Artikel Abb. 4-7, 9)</translation>
+    </message>
+    <message>
+        <source>Harmonic 0.20 - 0.15 cos(2 pi 0.2 t) m, alpha %1 (paper Fig 8)</source>
+        <translation>Harmonisch 0,20 - 0,15 cos(2 pi 0,2 t) m, alpha %1 (Artikel Abb. 8)</translation>
+    </message>
+    <message>
+        <source>Multi-step quintic moves 0.05-0.35 m, alpha %1 (paper Figs 10-12)</source>
+        <translation>Mehrstufige Quintik-Fahrten 0,05-0,35 m, alpha %1 (Artikel Abb. 10-12)</translation>
+    </message>
+    <message>
+        <source>Alpha trade-off study: 0.20 - 0.15 cos(2 pi 0.4 t) m on the non-ideal plant</source>
+        <translation>Alpha-Abwägungsstudie: 0,20 - 0,15 cos(2 pi 0,4 t) m an der nicht idealen Strecke</translation>
+    </message>
+    <message>
+        <source>Figs 4-7, 9: measured on the rig (sensor noise, valve deadband, unstated load).</source>
+        <translation>Abb. 4-7, 9: am Prüfstand gemessen (Sensorrauschen, Ventil-Totzone, nicht angegebene Last).</translation>
+    </message>
+    <message>
+        <source>Fig 8: slightly smaller tracking error than alpha 0.86, more energy; no figures given.</source>
+        <translation>Abb. 8: etwas kleinerer Folgefehler als bei alpha 0,86, mehr Energie; keine Zahlen angegeben.</translation>
+    </message>
+    <message>
+        <source>Figs 10-12: savings &apos;about&apos; 62 % and 90 %; energies derived from them.</source>
+        <translation>Abb. 10-12: Einsparungen „etwa“ 62 % und 90 %; Energien daraus abgeleitet.</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>Referenz</translation>
+    </message>
+    <message>
+        <source>nonideal</source>
+        <translation>nicht ideal</translation>
+    </message>
+    <message>
+        <source>custom</source>
+        <translation>benutzerdefiniert</translation>
+    </message>
+</context>
+<context>
     <name>ehss::ui</name>
     <message>
         <source>trip at %1</source>
@@ -1403,10 +1994,6 @@
         <translation>&amp;Pause</translation>
     </message>
     <message>
-        <source>Pause the run; the charts keep what was recorded (F6)</source>
-        <translation>Lauf anhalten; die Diagramme behalten das Aufgezeichnete (F6)</translation>
-    </message>
-    <message>
         <source>S&amp;tep</source>
         <translation>&amp;Einzelschritt</translation>
     </message>
@@ -2085,6 +2672,10 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>t = %1 s</source>
         <translation>t = %1 s</translation>
     </message>
+    <message>
+        <source>Pause the run, or resume a paused one; the charts keep what was recorded (F6)</source>
+        <translation>Lauf anhalten oder einen angehaltenen fortsetzen; die Diagramme behalten das Aufgezeichnete (F6)</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::ParameterLook</name>
@@ -2561,6 +3152,14 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>The experiment started from its own parameters; these values from before are not applied unless restored.</source>
         <translation>Das Experiment beginnt mit seinen eigenen Parametern; diese früheren Werte gelten erst, wenn sie wiederhergestellt werden.</translation>
+    </message>
+    <message>
+        <source>A rig runs in real time (1x); the speed applies to the simulation only</source>
+        <translation>Ein Prüfstand läuft in Echtzeit (1x); die Geschwindigkeit gilt nur für die Simulation</translation>
+    </message>
+    <message>
+        <source>Simulated seconds per wall second</source>
+        <translation>Simulierte Sekunden je Sekunde Echtzeit</translation>
     </message>
 </context>
 <context>

@@ -18,6 +18,7 @@
 #include <QTextBrowser>
 #include <QTextDocument>
 #include <QtTest>
+#include <QRegularExpression>
 #include <memory>
 
 #include "HelpBrowser.h"
@@ -25,6 +26,10 @@
 #include "MainWindow.h"
 #include "Translations.h"
 #include "TwinCauses.h"
+#include "CoreText.h"
+#include "plot/NiceTicks.h"
+#include "rig/SafetySupervisor.h"
+#include "session/RunState.h"
 #include "rig/ResidualMonitor.h"
 
 using ehss::ui::HelpBrowser;
@@ -33,6 +38,12 @@ using ehss::ui::Translations;
 using ehss::ui::twinCauseSources;
 using ehss::ui::twinCauseText;
 namespace rig = ehss::rig;
+namespace session = ehss::session;
+using ehss::ui::coreTemplates;
+using ehss::ui::coreText;
+using ehss::ui::localNumber;
+using ehss::ui::niceLabel;
+using ehss::ui::num;
 using namespace ehss::test;
 
 namespace {
@@ -117,6 +128,91 @@ private slots:
             const QString de = twinCauseText(cause);
             QVERIFY2(!de.isEmpty() && de != QString::fromUtf8(cause), cause);
         }
+    }
+
+    // Item 16: core's messages (Qt-free, English) are shown in German by template. Every
+    // template has its German text (a few read the same in German: listed), and a text built
+    // from a template is matched by its own template, none hiding another.
+    void everyCoreTemplateIsGermanAndMatchesItsOwnText() {
+        Translations t;
+        QVERIFY(t.install("de"));
+        const QStringList sameInGerman{"t = %1 s", "%1 (VSPC)", "modbus://%1: activation failed: %2"};
+        static const QRegularExpression placeholder("%([1-9])");
+        int checked = 0;
+        for (const QString& tmpl : coreTemplates()) {
+            const QString de = QCoreApplication::translate("ehss::core", tmpl.toUtf8().constData());
+            if (!sameInGerman.contains(tmpl)) QVERIFY2(de != tmpl, qPrintable("no German for: " + tmpl));
+            // Variable parts no template matches (upper-case tokens).
+            auto fill = [](QString s) {
+                for (int n = 1; n <= 9; ++n) s.replace(QStringLiteral("%%1").arg(n), QStringLiteral("QX%1Q").arg(n));
+                return s;
+            };
+            const QString english = fill(tmpl);
+            QCOMPARE(coreText(english), fill(de));
+            ++checked;
+        }
+        QVERIFY(checked > 100);
+    }
+
+    // What core really writes, translated: a run that trips on following error on its VSPC
+    // lane and is re-armed; German words, German numbers, no English left.
+    void runEventsAndTripsReadInGerman() {
+        Translations t;
+        QVERIFY(t.install("de"));
+        rig::TripInfo trip;
+        trip.cause = rig::TripCause::FollowingError;
+        trip.lane = 1;
+        trip.value = 5.27e-3;
+        trip.limit = 5e-3;
+        trip.limitTime_s = 0.1;
+        trip.experimentTime_s = 5.828;
+        const std::string cause = trip.describe({"fixed pump", "VSPC", "load sensing"});
+        QCOMPARE(coreText(cause), QString("Schleppfehler: |x - x_d| = 5,3 mm über 5,0 mm länger als 100 ms bei "
+                                          "t = 5,828 s (VSPC)"));
+        session::RunStateMachine m(true);
+        session::RunClock c;
+        c.experimentTime_s = -1.25;
+        c.approach = true;
+        QVERIFY(m.apply(session::RunInput::Start, c).accepted);
+        QVERIFY(m.apply(session::RunInput::Activated, c).accepted);
+        QVERIFY(!m.apply(session::RunInput::Resume, c).accepted);  // refused: not paused
+        QVERIFY(m.apply(session::RunInput::ApproachDone, c).accepted);
+        c.experimentTime_s = 5.828;
+        c.approach = false;
+        QVERIFY(m.apply(session::RunInput::Pause, c).accepted);
+        QVERIFY(m.apply(session::RunInput::Trip, c, cause).accepted);
+        QVERIFY(m.apply(session::RunInput::Fault, c, "communication loss (timeout) at t = 5.830 s").accepted);
+        QVERIFY(m.apply(session::RunInput::Rearm, c).accepted);
+        QVERIFY(m.events().size() >= 8);
+        if (qEnvironmentVariableIsSet("EHSS_SHOW")) {
+            for (const auto& e : m.events()) qInfo("%s | %s", qPrintable(coreText(e.kind)), qPrintable(coreText(e.text)));
+        }
+        static const QRegularExpression english("\\b(the|run|trip|at|stop|while|rig|approach)\\b");
+        for (const auto& e : m.events()) {
+            const QString de = coreText(e.text);
+            QVERIFY2(!english.match(de).hasMatch(), qPrintable(QString::fromStdString(e.text) + " -> " + de));
+            QVERIFY2(coreText(e.kind) != QString::fromStdString(e.kind) || e.kind == "start" || e.kind == "pause",
+                     e.kind.c_str());
+            QVERIFY2(!de.contains(QRegularExpression("\\d\\.\\d")), qPrintable(de));  // no English decimal point
+        }
+        QCOMPARE(coreText(m.incompleteReason()), coreText(std::string("tripped: ") + m.tripCause()));
+        QVERIFY(coreText(m.incompleteReason()).startsWith("abgeschaltet: Schleppfehler"));
+        // Connect failures carry the C library's text.
+        QCOMPARE(coreText(std::string("connect failed: Connection refused")),
+                 QString("Verbindung fehlgeschlagen: Verbindung abgelehnt"));
+        // Numbers the GUI writes itself (axis ticks, parameters) follow the locale too.
+        QCOMPARE(niceLabel(1000.25, 2), QString("1.000,25"));
+        QCOMPARE(num(0.86), QString("0,86"));
+        QCOMPARE(localNumber("1502"), QString("1502"));  // whole numbers (ports, years) keep no separator
+        // A text no template knows stays as it is.
+        QCOMPARE(coreText(std::string("rig says: 3.5 bar")), QString("rig says: 3.5 bar"));
+    }
+
+    // In English nothing changes: core's text is shown as written.
+    void englishShowsCoreTextAsWritten() {
+        QCOMPARE(coreText(std::string("safety trip: following error at t = 5.828 s; the run has ended, the output is held safe")),
+                 QString("safety trip: following error at t = 5.828 s; the run has ended, the output is held safe"));
+        QCOMPARE(niceLabel(1000.25, 2), QString("1000.25"));
     }
 
     // Without qtbase_de.qm the application is German, Qt's buttons English, and the warning

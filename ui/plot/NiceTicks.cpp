@@ -1,5 +1,7 @@
 #include "plot/NiceTicks.h"
 
+#include "CoreText.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -82,7 +84,7 @@ QString niceLabel(double value, int decimals) {
         std::all_of(s.cbegin() + 1, s.cend(), [](QChar c) { return c == QLatin1Char('0') || c == QLatin1Char('.'); })) {
         s.remove(0, 1);
     }
-    return s;
+    return localNumber(s);
 }
 
 NiceTicks niceTicks(double lo, double hi, int target) {
