@@ -1,8 +1,10 @@
 #include "TuningPanel.h"
 
+#include "ParameterText.h"
+#include "ParameterUndo.h"
+
 #include <QAction>
 #include <QEvent>
-#include <QFormLayout>
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -37,6 +39,18 @@ QString structuralText(const std::string& key) {
     return QObject::tr("%1 is structural: it is read when a run starts and cannot change during the run; stop the "
                        "run to change it")
         .arg(QString::fromStdString(key));
+}
+
+// The values that differ from their defaults and may change now (structural ones not during a run).
+std::vector<std::pair<std::string, double>> toDefaults(const model::ParameterSet& params,
+                                                       const model::ParameterSet& defaults, bool running) {
+    std::vector<std::pair<std::string, double>> out;
+    const auto& specs = model::ParameterRegistry::instance().specs();
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        if ((running && !specs[i].liveTunable) || params.at(i) == defaults.at(i)) continue;
+        out.emplace_back(specs[i].key, defaults.at(i));
+    }
+    return out;
 }
 }  // namespace
 
@@ -191,7 +205,12 @@ void TuningPanel::buildRows() {
     restoreAll->setObjectName("restoreAllDefaults");
     restoreAll->setToolTip(tr("Every parameter back to the experiment's default (logged as edits; structural "
                               "parameters stay during a run)"));
-    connect(restoreAll, &QPushButton::clicked, this, [this] { restoreAllDefaults(); });
+    undo_ = new ParameterUndo(this, {[this](const ParameterUndo::Values& v) { return applyValues(v); },
+                                     [this](const std::string& key) { return params_.get(key); },
+                                     [](const std::string& key, double v) { return parameterText(key, v); },
+                                     [this](const QString& text) { refuse(text); }});
+    for (auto& r : rows_) undo_->watch(r.edit);
+    connect(restoreAll, &QPushButton::clicked, this, [this] { askRestoreAllDefaults(); });
     auto* bottom = new QHBoxLayout;
     bottom->setContentsMargins(6, 0, 6, 4);
     bottom->addStretch(1);
@@ -287,7 +306,7 @@ void TuningPanel::showTableMenu(const QPoint& pos) {
                                        this, [this, key] { restoreDefault(key); });
     a->setObjectName("restoreDefaultRow");
     a->setEnabled(!(running_ && !spec(key).liveTunable));
-    tableMenu_->addAction(tr("Restore all defaults"), this, [this] { restoreAllDefaults(); });
+    tableMenu_->addAction(tr("Restore all defaults…"), this, [this] { askRestoreAllDefaults(); });
     tableMenu_->popup(table_->viewport()->mapToGlobal(pos));
 }
 
@@ -322,35 +341,48 @@ bool TuningPanel::refuseIfStructural(const std::string& key) {
 }
 
 bool TuningPanel::restoreDefault(const std::string& key) {
-    if (!model::ParameterRegistry::instance().find(key)) {
-        refuse(tr("unknown parameter '%1'").arg(QString::fromStdString(key)));
-        return false;
-    }
-    return apply(key, defaults_.get(key));
+    if (model::ParameterRegistry::instance().find(key)) return apply(key, defaults_.get(key));
+    refuse(tr("unknown parameter '%1'").arg(QString::fromStdString(key)));
+    return false;
 }
 
 int TuningPanel::restoreAllDefaults() {
-    model::ParameterSet next = params_;
-    std::vector<std::size_t> changed;
-    const auto& specs = model::ParameterRegistry::instance().specs();
-    for (std::size_t i = 0; i < specs.size(); ++i) {
-        if (running_ && !specs[i].liveTunable) continue;
-        if (next.at(i) == defaults_.at(i)) continue;
-        next.set(specs[i].key, defaults_.at(i));
-        changed.push_back(i);
+    const auto values = toDefaults(params_, defaults_, running_);
+    return applyValues(values) ? static_cast<int>(values.size()) : -1;
+}
+
+QMessageBox* TuningPanel::askRestoreAllDefaults() {
+    const auto values = toDefaults(params_, defaults_, running_);
+    if (values.empty()) {
+        refuse(tr("Every parameter that may change now is at its default already."));
+        return nullptr;
     }
+    return askToApply(this, tr("Restore all defaults"), tr("Restore"), values, params_, [this] { restoreAllDefaults(); });
+}
+
+bool TuningPanel::applyValues(const std::vector<std::pair<std::string, double>>& values) {
+    model::ParameterSet next = params_;
     try {
+        for (const auto& [key, value] : values) {
+            if (refuseIfStructural(key)) return false;
+            next.set(key, value);
+        }
         next.validate();
     } catch (const std::exception& e) {
-        refuse(tr("defaults not restored: %1").arg(QString::fromUtf8(e.what())));
-        return -1;
+        refuse(tr("not applied: %1").arg(QString::fromUtf8(e.what())));
+        return false;
     }
     const model::ParameterSet before = params_;
     params_ = next;
     message_->hide();
-    for (std::size_t i : changed) refresh(specs[i].key);
-    for (std::size_t i : changed) emit parameterEdited(QString::fromStdString(specs[i].key), before.at(i), next.at(i));
-    return static_cast<int>(changed.size());
+    std::vector<ParameterChange> changes;
+    for (const auto& [key, value] : values) {
+        refresh(key);
+        if (before.get(key) != value) changes.push_back({key, before.get(key), value});
+    }
+    for (const auto& c : changes) emit parameterEdited(QString::fromStdString(c.key), c.before, c.after);
+    undo_->record(changes);
+    return true;
 }
 
 void TuningPanel::setController(control::ControllerKind kind) {
@@ -413,12 +445,10 @@ void TuningPanel::refuse(const QString& text) {
     message_->setText(text);
     message_->show();
 }
-
 QString TuningPanel::message() const { return message_->isVisible() ? message_->text() : QString(); }
 
 bool TuningPanel::enter(const std::string& key, const QString& displayText) {
-    const auto* idx = &model::ParameterRegistry::instance();
-    if (!idx->find(key)) {
+    if (!model::ParameterRegistry::instance().find(key)) {
         refuse(tr("unknown parameter '%1'").arg(QString::fromStdString(key)));
         return false;
     }
@@ -462,6 +492,7 @@ bool TuningPanel::apply(const std::string& key, double value) {
     message_->hide();
     refresh(key);
     emit parameterEdited(QString::fromStdString(key), old, value);
+    undo_->record({{key, old, value}});
     return true;
 }
 

@@ -6,7 +6,8 @@
 // An entry that does not validate is refused: the message names key, value, unit and range,
 // and the previous value stays. During a run the structural parameters (liveTunable false)
 // are greyed out and refused. Each row and table row can be restored to its default (context
-// menu), all at once with "Restore all defaults"; restored values are edits like any other.
+// menu), all at once with "Restore all defaults" (asks first); restored values are edits like any
+// other, and every edit can be undone (Ctrl+Z, ParameterUndo).
 //
 // Layout: the rows scroll; each has a slider of at least kMinSliderWidth px and a value box
 // wide enough for six significant digits, on one line when there is room and on two (name
@@ -23,6 +24,7 @@ class QAction;
 class QLabel;
 class QLineEdit;
 class QMenu;
+class QMessageBox;
 class QPushButton;
 class QScrollArea;
 class QSlider;
@@ -32,6 +34,8 @@ class QGridLayout;
 class QGroupBox;
 
 namespace ehss::ui {
+
+class ParameterUndo;
 
 class TuningPanel : public QWidget {
     Q_OBJECT
@@ -53,6 +57,14 @@ public:
     // Every parameter that may change now back to its default; returns how many changed, -1
     // if refused (the combination does not validate).
     int restoreAllDefaults();
+    // "Restore all defaults" as the button and the table menu do it: asks first (window-modal
+    // question "restoreAllDialog" listing what changes; returns at once, Restore restores) and
+    // returns the dialog; nullptr, with a message, when every value is at its default already.
+    QMessageBox* askRestoreAllDefaults();
+    // Sets several values as one edit (validated together; refused as a whole, with a message,
+    // if one does not validate or is structural during a run). One undo step.
+    bool applyValues(const std::vector<std::pair<std::string, double>>& values);
+    ParameterUndo* undoHistory() const { return undo_; }
     QString message() const;
     QTableWidget* table() const { return table_; }
     QWidget* allParametersWidget() const { return allPage_; }
@@ -105,6 +117,7 @@ private:
     std::map<std::string, int> tableRow_;
     bool updating_ = false;
     bool running_ = false;
+    ParameterUndo* undo_ = nullptr;
 };
 
 }  // namespace ehss::ui

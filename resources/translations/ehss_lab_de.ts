@@ -2685,6 +2685,77 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     </message>
 </context>
 <context>
+    <name>ehss::ui::ParameterUndo</name>
+    <message>
+        <source>&amp;Undo parameter edit</source>
+        <translation>Parameteränderung &amp;rückgängig</translation>
+    </message>
+    <message>
+        <source>&amp;Redo parameter edit</source>
+        <translation>Parameteränderung &amp;wiederholen</translation>
+    </message>
+    <message>
+        <source>nothing to undo</source>
+        <translation>nichts rückgängig zu machen</translation>
+    </message>
+    <message>
+        <source>nothing to redo</source>
+        <translation>nichts zu wiederholen</translation>
+    </message>
+    <message>
+        <source>%1 was changed since (now %2, this step left it at %3): not %4</source>
+        <translation>%1 wurde seitdem geändert (jetzt %2, dieser Schritt hinterließ %3): nicht %4</translation>
+    </message>
+    <message>
+        <source>undone</source>
+        <translation>rückgängig gemacht</translation>
+    </message>
+    <message>
+        <source>redone</source>
+        <translation>wiederholt</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n more</source>
+        <translation>
+            <numerusform>%n weiterer</numerusform>
+            <numerusform>%n weitere</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 -&gt; %2</source>
+        <translation>%1 -&gt; %2</translation>
+    </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Rückgängig: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>&amp;Wiederholen: %1</translation>
+    </message>
+    <message>
+        <source>Undo the last parameter edit (Ctrl+Z); logged as an edit</source>
+        <translation>Letzte Parameteränderung rückgängig machen (Strg+Z); als Änderung protokolliert</translation>
+    </message>
+    <message>
+        <source>Redo the parameter edit last undone (Ctrl+Shift+Z)</source>
+        <translation>Zuletzt rückgängig gemachte Parameteränderung wiederholen (Strg+Umschalt+Z)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Set %n parameter(s) as follows? The change is logged as edits and can be undone (Ctrl+Z).</source>
+        <translation>
+            <numerusform>%n Parameter wie folgt setzen? Die Änderung wird als Änderung protokolliert und kann rückgängig gemacht werden (Strg+Z).</numerusform>
+            <numerusform>%n Parameter wie folgt setzen? Die Änderungen werden als Änderungen protokolliert und können rückgängig gemacht werden (Strg+Z).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>
+… and %1 more</source>
+        <translation>
+… und %1 weitere</translation>
+    </message>
+</context>
+<context>
     <name>ehss::ui::RigConnectionDialog</name>
     <message>
         <source>Rig connection</source>
@@ -3238,8 +3309,20 @@ Schieberegler: logarithmisch</translation>
         <translation>Voreinstellung von %1 wiederherstellen (%2 %3)</translation>
     </message>
     <message>
-        <source>defaults not restored: %1</source>
-        <translation>Voreinstellungen nicht wiederhergestellt: %1</translation>
+        <source>Restore all defaults…</source>
+        <translation>Alle auf Voreinstellung…</translation>
+    </message>
+    <message>
+        <source>Every parameter that may change now is at its default already.</source>
+        <translation>Jeder Parameter, der sich jetzt ändern darf, steht bereits auf seiner Voreinstellung.</translation>
+    </message>
+    <message>
+        <source>Restore</source>
+        <translation>Zurücksetzen</translation>
+    </message>
+    <message>
+        <source>not applied: %1</source>
+        <translation>nicht übernommen: %1</translation>
     </message>
 </context>
 </TS>

@@ -20,11 +20,13 @@
 #include <QTableWidget>
 #include <QToolBar>
 #include <QToolButton>
+#include <QMessageBox>
 #include <QtTest>
 
 #include <cmath>
 
 #include "ElidedLabel.h"
+#include "ParameterUndo.h"
 #include "EnergyPanel.h"
 #include "RunsPanel.h"
 #include "session/SetupFile.h"
@@ -221,6 +223,21 @@ private slots:
         const auto edits = w.events().size();
         QVERIFY(w.tuning()->enter("vspc.sigma2", "0.2"));
         w.findChild<QPushButton*>("restoreAllDefaults")->click();
+        // It asks first, naming what changes; Cancel keeps every value.
+        auto* ask = w.tuning()->findChild<QMessageBox*>("restoreAllDialog");
+        QVERIFY(ask && ask->isVisible());
+        QVERIFY2(ask->informativeText().contains("k1 123 1/s -> k1 100 1/s") && ask->informativeText().contains("sigma2"),
+                 qPrintable(ask->informativeText().replace('\n', " | ")));
+        QCOMPARE(ask->text(), QString("Set 2 parameter(s) as follows? The change is logged as edits and can be undone "
+                                      "(Ctrl+Z)."));
+        ask->button(QMessageBox::Cancel)->click();
+        QCOMPARE(w.events().size(), edits + 1);
+        QCOMPARE(w.parameters().get("absmc.k1"), 123.0);
+        QTRY_VERIFY(!w.tuning()->findChild<QMessageBox*>("restoreAllDialog"));
+        w.findChild<QPushButton*>("restoreAllDefaults")->click();
+        ask = w.tuning()->findChild<QMessageBox*>("restoreAllDialog");
+        QVERIFY(ask);
+        ask->findChild<QPushButton*>("restoreAllConfirm")->click();
         QCOMPARE(w.events().size(), edits + 1 + 2);  // k1 and sigma2 back
         QCOMPARE(w.parameters().get("absmc.k1"), w.tuning()->defaults().get("absmc.k1"));
         QVERIFY(w.eventLogLines().last().contains("edit: absmc.k1") || w.eventLogLines().last().contains("edit: vspc.sigma2"));
@@ -259,6 +276,49 @@ private slots:
 
     // Item 16: Ctrl+E exports while a tuning box or the table's editor has focus; file
     // dialogs start in the folder last used for their kind.
+    // Item 17: every parameter edit can be undone with Ctrl+Z (and redone), the restore-all
+    // as one step; an undo is an edit (logged, validated) and refuses to undo over a value
+    // changed since by something else.
+    void parameterEditsUndoWithCtrlZ() {
+        MainWindow& w = window();
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const double alpha = w.parameters().get("vspc.alpha");
+        const double k1 = w.parameters().get("absmc.k1");
+        QVERIFY(w.tuning()->enter("vspc.alpha", "0.7"));
+        QTest::qWait(static_cast<int>(ui::ParameterUndo::kMergeWindow_s * 1000) + 50);  // a separate step
+        QVERIFY(w.tuning()->enter("absmc.k1", "150"));
+        QVERIFY(w.tuning()->restoreAllDefaults() == 2);
+        QCOMPARE(w.parameters().get("absmc.k1"), k1);
+        auto* undo = w.findChild<QAction*>("undoParameterEdit");
+        QVERIFY(undo && undo->isEnabled());
+        QVERIFY2(undo->text().contains("alpha 0.86 -> alpha 0.7"), qPrintable(undo->text()));
+        const auto edits = w.events().size();
+        // From a value box (where an operator types): after Enter it has nothing of its own to undo.
+        auto* box = w.findChild<QLineEdit*>("edit-vspc.sigma1");
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        box->setFocus();
+        QTest::keyClick(box, Qt::Key_Z, Qt::ControlModifier);  // undoes the restore: both values back
+        QCOMPARE(w.parameters().get("vspc.alpha"), 0.7);
+        QCOMPARE(w.parameters().get("absmc.k1"), 150.0);
+        QCOMPARE(w.events().size(), edits + 2);  // logged as edits
+        QTest::keyClick(box, Qt::Key_Z, Qt::ControlModifier);  // k1 150 -> its default
+        QCOMPARE(w.parameters().get("absmc.k1"), k1);
+        QTest::keyClick(box, Qt::Key_Z, Qt::ShiftModifier | Qt::ControlModifier);  // redo: k1 150 again
+        QCOMPARE(w.parameters().get("absmc.k1"), 150.0);
+        QVERIFY(w.tuning()->undoHistory()->undo());
+        QVERIFY(w.tuning()->undoHistory()->undo());  // alpha 0.7 -> 0.86
+        QCOMPARE(w.parameters().get("vspc.alpha"), alpha);
+        QVERIFY(!undo->isEnabled());
+        // Changed since by something else: not undone over it, the message says why.
+        QVERIFY(w.tuning()->enter("vspc.alpha", "0.75"));
+        QVERIFY(w.applyFittedParameters({{"vspc.alpha", 0.8}}, "test fit"));
+        QVERIFY(!w.tuning()->undoHistory()->undo());
+        QVERIFY2(w.tuning()->message().contains("vspc.alpha was changed since"), qPrintable(w.tuning()->message()));
+        QCOMPARE(w.parameters().get("vspc.alpha"), 0.8);
+    }
+
     void exportShortcutFromValueBoxAndDialogFolders() {
         MainWindow& w = window();
         QVERIFY(runToEnd(w));
