@@ -20,6 +20,7 @@
 #include "session/SampleStore.h"
 #include "model/PlantParams.h"
 #include "plot/NiceTicks.h"
+#include "CoreText.h"
 #include "plot/Plot.h"
 
 namespace ehss::ui {
@@ -31,7 +32,6 @@ const QColor kRed(0xd6, 0x27, 0x28);
 const QColor kPurple(0x94, 0x67, 0xbd);
 const QColor kTeal(0x17, 0xbe, 0xcf);
 const QColor kGrey(0xa0, 0xa8, 0xae);
-constexpr double kResidualXPerM = 1e4;  // r_x on the residual chart in 0.1 mm
 // The overlay run: near-black, half transparent, dash-dot (no channel draws dash-dot, and the
 // margin's purple dots stay distinct from it).
 const QColor kOverlay(0x20, 0x20, 0x20, 150);
@@ -56,7 +56,7 @@ QString ChartsPanel::chartTitle(int chart) {
         case kPressure: return tr("Pressures");
         case kCommand: return tr("Commands");
         case kFlow: return tr("Pump flow (all supplies)");
-        case kResidual: return tr("Twin residuals [bar; r_x: 0.1 mm]");
+        case kResidual: return tr("Twin residuals relative to their alarm thresholds");
     }
     return {};
 }
@@ -77,8 +77,8 @@ QString ChartsPanel::unitOf(int chart) {
     switch (chart) {
         case kPosition:
         case kError: return QStringLiteral("mm");
-        case kPressure:
-        case kResidual: return QStringLiteral("bar");
+        case kPressure: return QStringLiteral("bar");
+        case kResidual: return tr("x threshold");
         case kCommand: return QStringLiteral("V");
         case kFlow: return QStringLiteral("L/min");
     }
@@ -92,7 +92,7 @@ QString ChartsPanel::valueTitle(int chart) {
         case kPressure: return tr("pressure [bar]");
         case kCommand: return tr("command [V]");
         case kFlow: return tr("pump flow [L/min]");
-        case kResidual: return tr("r = measured - twin [bar; r_x in 0.1 mm]");
+        case kResidual: return tr("(measured - twin) / threshold");
     }
     return {};
 }
@@ -207,18 +207,24 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     addTrace(kPressure, chartChannel(SignalId::TwinP1, tr("p1 twin"), kBlue, Qt::DashLine), -1, false, true, false);
     addTrace(kPressure, chartChannel(SignalId::TwinP2, tr("p2 twin"), kTeal, Qt::DashLine), -1, false, true, false);
     addTrace(kPressure, chartChannel(SignalId::TwinPs, tr("ps twin"), kRed, Qt::DashLine), -1, false, true, false);
-    // Residuals: the pressures in bar (an alarm's default threshold is 2 bar RMS) and r_x in
-    // 0.1 mm, whose default threshold (0.2 mm) then sits at the same height.
-    // r_x (grey, under the pressures: it is the noisiest) first.
-    {
-        Channel rx = chartChannel(SignalId::ResidualPosition, tr("r_x"), kGrey);
-        rx.unit = QStringLiteral("0.1 mm");
-        rx.get = [](const experiment::Sample& s) { return s.rx_m * kResidualXPerM; };
-        addTrace(kResidual, rx, -1, false, true);
-    }
+    // Residuals, each divided by its alarm threshold (setResidualThresholds): +-1 is where the
+    // moving RMS raises an alarm, so a residual near its threshold stands out whatever its unit.
+    // r_x (grey, the noisiest) first, under the pressures.
+    addTrace(kResidual, chartChannel(SignalId::ResidualPosition, tr("r_x"), kGrey), -1, false, true);
     addTrace(kResidual, chartChannel(SignalId::ResidualP1, tr("r_p1"), kBlue), -1, false, true);
     addTrace(kResidual, chartChannel(SignalId::ResidualP2, tr("r_p2"), kTeal), -1, false, true);
     addTrace(kResidual, chartChannel(SignalId::ResidualPs, tr("r_ps"), kRed), -1, false, true);
+    for (double level : {1.0, -1.0}) {
+        Channel c;
+        c.signal = SignalId::ResidualP1;
+        c.name = tr("threshold");
+        c.color = kDark;
+        c.style = Qt::DashLine;
+        c.get = level > 0 ? SampleGetter([](const experiment::Sample&) { return 1.0; })
+                          : SampleGetter([](const experiment::Sample&) { return -1.0; });
+        addTrace(kResidual, c, -1, false, true, level > 0);
+    }
+    setResidualThresholds(rig::MonitorConfig{}.threshold);
     addTrace(kCommand, chartChannel(SignalId::Valve, tr("u_d"), kBlue));
     addTrace(kCommand, chartChannel(SignalId::Prv, tr("u_rv"), kRed));
     addTrace(kCommand, chartChannel(SignalId::Valve, tr("u_d"), kOverlay, kOverlayStyle), -1, true);
@@ -263,7 +269,7 @@ void ChartsPanel::addTrace(int chart, const Channel& c, int supply, bool overlay
     st.inLegend = inLegend;
     Plot* p = plots_[static_cast<std::size_t>(chart)];
     const int idx = p->addTrace(st);
-    traces_.push_back({chart, idx, c, supply, overlay, twin});
+    traces_.push_back({chart, idx, c, supply, overlay, twin, 1.0});
     if (twin) p->setTraceVisible(idx, twin_);
 }
 
@@ -392,7 +398,7 @@ void ChartsPanel::setTwin(bool twin) {
 QList<Channel> ChartsPanel::channels(int chart, bool overlay) const {
     QList<Channel> out;
     for (const Trace& t : traces_) {
-        if (t.chart == chart && t.overlay == overlay) out.push_back(t.channel);
+        if (t.chart == chart && t.overlay == overlay && !thresholdLine(t)) out.push_back(t.channel);
     }
     return out;
 }
@@ -644,7 +650,13 @@ void ChartsPanel::redraw() {
     for (std::size_t i = 0; i < nt; ++i) {
         Plot* p = plots_[static_cast<std::size_t>(traces_[i].chart)];
         simplifyForDisplay(*p, lo, hi, tracePoints_[i]);
-        p->setTraceData(traces_[i].index, tracePoints_[i]);
+        if (const double k = traces_[i].scale; k != 1.0) {
+            QList<QPointF> scaled = tracePoints_[i];
+            for (QPointF& q : scaled) q.setY(q.y() * k);
+            p->setTraceData(traces_[i].index, scaled);
+        } else {
+            p->setTraceData(traces_[i].index, tracePoints_[i]);
+        }
     }
     syncing_ = true;  // the range change is ours, not the user's
     for (Plot* p : plots_) p->endUpdate();
@@ -670,7 +682,14 @@ QString ChartsPanel::cursorText(int chart, double t) const {
         if (!s || std::abs(s->t_s - t) > 0.5) continue;
         // A difference of equal values can come out as 1e-13 mm: far below any sensor, shown as 0.
         const double v = tr.channel.get(*s);
-        text += QStringLiteral("\n%1 = %2 %3").arg(traceLabel(tr)).arg(std::abs(v) < 1e-9 ? 0.0 : v, 0, 'g', 5).arg(tr.channel.unit);
+        const QString value = QStringLiteral("%1 %2").arg(num(std::abs(v) < 1e-9 ? 0.0 : v, 'g', 5), tr.channel.unit).trimmed();
+        if (tr.scale != 1.0 && !tr.channel.unit.isEmpty()) {
+            text += QStringLiteral("\n") + ChartsPanel::tr("%1 = %2 x threshold (%3)").arg(traceLabel(tr), num(v * tr.scale, 'f', 2), value);
+        } else if (thresholdLine(tr)) {
+            continue;
+        } else {
+            text += QStringLiteral("\n%1 = %2").arg(traceLabel(tr), value);
+        }
         any = true;
     }
     return any ? text : QString();
@@ -709,6 +728,21 @@ bool ChartsPanel::exportChart(int chart, const QString& path, double scale, cons
     p->endImage();
     redraw();
     return ok;
+}
+
+void ChartsPanel::setResidualThresholds(const std::array<double, rig::kTwinSignals>& threshold) {
+    // x, v, p1, p2, ps in SI; the residual traces are in their display units (mm, bar).
+    thresholds_ = threshold;
+    for (Trace& t : traces_) {
+        if (t.chart != kResidual || thresholdLine(t)) continue;
+        const bool position = t.channel.signal == experiment::SignalId::ResidualPosition;
+        const double thr = position ? threshold[0] * 1e3
+                                    : threshold[t.channel.signal == experiment::SignalId::ResidualP1   ? 2
+                                                : t.channel.signal == experiment::SignalId::ResidualP2 ? 3
+                                                                                           : 4] * 1e-5;
+        t.scale = thr > 0.0 && std::isfinite(thr) ? 1.0 / thr : 1.0;
+    }
+    redraw();
 }
 
 }  // namespace ehss::ui

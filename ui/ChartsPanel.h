@@ -27,6 +27,7 @@
 #include "Channels.h"
 #include "Decimate.h"
 #include "plot/Plot.h"
+#include "rig/ResidualMonitor.h"
 
 class QComboBox;
 class QGridLayout;
@@ -70,6 +71,11 @@ public:
     void setDuration(double duration_s) { duration_ = duration_s; }
     // The shown run has a shadow twin: its traces and the residual chart are shown.
     void setTwin(bool twin);
+    // The alarm thresholds of the shown run's residual monitor (SI: x, v, p1, p2, ps; built-in
+    // rig::MonitorConfig's until set): the residual chart draws each residual divided by its
+    // threshold, +-1 dashed, and its read-out gives both ("r_p1 = 0.42 x threshold (0.84 bar)").
+    void setResidualThresholds(const std::array<double, rig::kTwinSignals>& threshold);
+    const std::array<double, rig::kTwinSignals>& residualThresholds() const { return thresholds_; }
     // A banner above the charts takes px of the window's height: the charts give up to that
     // much of their minimum height and scroll, rather than overlap or make the window taller.
     void yieldHeight(int px);
@@ -139,10 +145,13 @@ private:
         int supply;      // -1: the shown supply
         bool overlay;
         bool twin;       // the shadow twin's: drawn only for a run with one
+        double scale;    // drawn as value x scale (a residual over its threshold)
     };
     void addTrace(int chart, const Channel& c, int supply = -1, bool overlay = false, bool twin = false,
                   bool inLegend = true);
     bool drawn(const Trace& t) const { return !t.twin || (twin_ && !t.overlay); }
+    // The residual chart's +-1 lines (no unit: not a channel of the catalogue).
+    static bool thresholdLine(const Trace& t) { return t.chart == kResidual && t.channel.unit.isEmpty(); }
     // Decimated for: shown on screen, or being exported.
     bool chartDrawn(int chart) const { return chart == exporting_ || isChartShown(chart); }
     void placeCharts();
@@ -188,6 +197,7 @@ private:
     double duration_ = 15.0;
     double manualLo_ = 0.0, manualHi_ = 20.0;
     int supply_ = 2;
+    std::array<double, rig::kTwinSignals> thresholds_{};
     bool twin_ = false;
     std::array<bool, kChartCount> chosen_{};
     std::array<QAction*, kChartCount> chooseActions_{};

@@ -1714,14 +1714,6 @@
         <translation>t [s]</translation>
     </message>
     <message>
-        <source>r = measured - twin [bar; r_x in 0.1 mm]</source>
-        <translation>r = Messung - Zwilling [bar; r_x in 0,1 mm]</translation>
-    </message>
-    <message>
-        <source>Twin residuals [bar; r_x: 0.1 mm]</source>
-        <translation>Residuen des Zwillings [bar; r_x: 0,1 mm]</translation>
-    </message>
-    <message>
         <source>x twin</source>
         <translation>x Zwilling</translation>
     </message>
@@ -1784,6 +1776,26 @@
     <message>
         <source>alpha = %1</source>
         <translation>alpha = %1</translation>
+    </message>
+    <message>
+        <source>Twin residuals relative to their alarm thresholds</source>
+        <translation>Zwillingsresiduen relativ zu ihren Alarmschwellen</translation>
+    </message>
+    <message>
+        <source>x threshold</source>
+        <translation>x Schwelle</translation>
+    </message>
+    <message>
+        <source>(measured - twin) / threshold</source>
+        <translation>(gemessen - Zwilling) / Schwelle</translation>
+    </message>
+    <message>
+        <source>threshold</source>
+        <translation>Schwelle</translation>
+    </message>
+    <message>
+        <source>%1 = %2 x threshold (%3)</source>
+        <translation>%1 = %2 x Schwelle (%3)</translation>
     </message>
 </context>
 <context>

@@ -260,7 +260,7 @@ private slots:
     // The charts' channels are catalogue signals: each shows its catalogue value in the chart's
     // display unit; the set is what the GUI has always drawn (e = x - x_d on the error chart),
     // and the shadow twin's (its traces and the residual chart, drawn for a run with a twin;
-    // r_x on the residual chart in 0.1 mm beside the pressures in bar).
+    // the residuals in mm and bar, drawn over their thresholds).
     void chartChannelsComeFromTheCatalogue() {
         using experiment::SignalId;
         MainWindow& w = window();
@@ -288,17 +288,18 @@ private slots:
             for (qsizetype i = 0; i < channels.size(); ++i) {
                 const ui::Channel& ch = channels[i];
                 QCOMPARE(ch.signal, expected[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)]);
-                if (c == ui::ChartsPanel::kResidual && ch.signal == SignalId::ResidualPosition) {
-                    QCOMPARE(ch.unit, QString("0.1 mm"));
-                    QCOMPARE(ch.get(s), 0.5);  // 50 um
-                    continue;
+                if (c == ui::ChartsPanel::kResidual) {
+                    // Each in its own unit; the chart draws it over its threshold.
+                    QCOMPARE(ch.unit, ch.signal == SignalId::ResidualPosition ? QString("mm") : QString("bar"));
+                } else {
+                    QCOMPARE(ch.unit, ui::ChartsPanel::unitOf(c));
                 }
-                QCOMPARE(ch.unit, ui::ChartsPanel::unitOf(c));
                 const auto& d = experiment::signal(ch.signal);
                 QCOMPARE(ch.get(s), d.get(s) * ui::displayUnit(d.unit).scale);
             }
         }
         QCOMPARE(charts->channels(ui::ChartsPanel::kResidual)[3].get(s), -10.0);  // r_ps in bar
+        QCOMPARE(charts->channels(ui::ChartsPanel::kResidual)[0].get(s), 0.05);  // r_x in mm
         QCOMPARE(charts->channels(ui::ChartsPanel::kPosition)[2].get(s), 124.95);  // x - r_x in mm
         QCOMPARE(charts->channels(ui::ChartsPanel::kError)[0].get(s), 25.0);  // (x - x_d) in mm
         QCOMPARE(charts->channels(ui::ChartsPanel::kPressure)[0].get(s), 30.0);  // bar

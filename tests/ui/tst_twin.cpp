@@ -13,6 +13,7 @@
 #include <QtTest>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <fstream>
 
@@ -136,6 +137,15 @@ private slots:
         QVERIFY(charts->pointCount(ui::ChartsPanel::kPressure, traceNamed(pressure, "ps twin")) > 0);
         QCOMPARE(charts->columns(), 1);
         QTRY_COMPARE(residual->width(), widthAlone);
+        // Item 11: each residual over its threshold, the +-1 lines dashed: on this clean run
+        // (the model is the plant) every residual stays well inside them, whatever its unit.
+        ui::Plot* rp = charts->plot(ui::ChartsPanel::kResidual);
+        const int upper = traceNamed(rp, "threshold");
+        QVERIFY(upper >= 0 && charts->pointCount(ui::ChartsPanel::kResidual, upper) > 0);
+        QVERIFY2(rp->yMin() <= -1.0 && rp->yMax() >= 1.0 && rp->yMin() > -3.0 && rp->yMax() < 3.0,
+                 qPrintable(QString("%1 .. %2").arg(rp->yMin()).arg(rp->yMax())));
+        QCOMPARE(charts->residualThresholds(), rig::MonitorConfig{}.threshold);
+
         QCOMPARE(residual->y(), pressure->widget()->geometry().bottom() + 1 + 2);  // the grid's spacing
         QVERIFY(residual->height() >= residual->minimumHeight() && residual->minimumHeight() > 80);
         // Showing the run without a twin again hides them.
@@ -210,8 +220,28 @@ private slots:
         ui::Plot* res = charts->plot(ui::ChartsPanel::kResidual);
         QVERIFY(res->widget()->isVisible());
         QVERIFY(traceNamed(res, "r_p1") >= 0);
-        for (int i = 0; i < res->traceCount(); ++i) QVERIFY2(charts->pointCount(ui::ChartsPanel::kResidual, i) > 10, qPrintable(QString::number(i)));
-        QVERIFY2(res->yMax() > 2.0, qPrintable(QString::number(res->yMax())));  // the axis reaches the offset
+        for (int i = 0; i < res->traceCount(); ++i) {
+            const bool line = res->traceStyle(i).name == "threshold";  // +-1: a straight line, two points
+            QVERIFY2(charts->pointCount(ui::ChartsPanel::kResidual, i) > (line ? 1 : 10), qPrintable(QString::number(i)));
+        }
+        // Item 11: drawn over its 2 bar threshold, the 3 bar offset rises above the +1 line (to
+        // about 1.5); over a threshold twice as high it stays under it.
+        const int rp1 = traceNamed(res, "r_p1");
+        auto highestPx = [&] {  // the top of the r_p1 trace, in pixels (smaller is higher)
+            int top = std::numeric_limits<int>::max();
+            for (int i = 0; i < charts->pointCount(ui::ChartsPanel::kResidual, rp1); ++i) {
+                const QPoint p = res->pointPosition(rp1, i);
+                if (p.y() >= 0) top = std::min(top, p.y());  // (a gap's break point maps nowhere)
+            }
+            return top;
+        };
+        auto levelPx = [&](double y) { return res->mapToWidget(QPointF(2.0, y)).y(); };
+        QVERIFY2(highestPx() < levelPx(1.4), qPrintable(QString("%1 vs %2").arg(highestPx()).arg(levelPx(1.4))));
+        const auto threshold = charts->residualThresholds();
+        charts->setResidualThresholds({threshold[0], threshold[1], 2 * threshold[2], threshold[3], threshold[4]});
+        QTest::qWait(50);  // the chart lays its series out again
+        QVERIFY2(highestPx() > levelPx(1.0), qPrintable(QString("%1 vs %2").arg(highestPx()).arg(levelPx(1.0))));
+        charts->setResidualThresholds(threshold);
         const auto& samples = w.store().lane(0);
         double before = 0.0, after = 0.0;
         int nAfter = 0;
