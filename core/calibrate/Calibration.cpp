@@ -81,6 +81,7 @@ public:
         } catch (const std::exception&) {
             e.failed = true;
             e.cost = kFailedResidual * kFailedResidual;
+            for (auto& w : e.windows) w.failed = true;  // refused parameters: no window simulates
             if (residuals) residuals->assign(residualCount_, kFailedResidual);
             return e;
         }
@@ -243,6 +244,9 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
     nlopt::result nres = nlopt::SUCCESS;
     std::string phase;
     bool stopped = false;
+    // An exception inside the objective: NLopt would report it as "nlopt failure"; its own
+    // message is kept and rethrown once NLopt has returned.
+    std::string objectiveError;
     auto objective = [&](const std::vector<double>& z) -> double {
         if (stop && stop->load()) {
             stopped = true;
@@ -250,7 +254,13 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
         }
         std::vector<double> v(np);
         for (std::size_t i = 0; i < np; ++i) v[i] = toValue(o.parameters[i], std::clamp(z[i], 0.0, 1.0));
-        const Evaluation e = problem.evaluate(problem.paramsAt(v), nullptr);
+        Evaluation e;
+        try {
+            e = problem.evaluate(problem.paramsAt(v), nullptr);
+        } catch (const std::exception& ex) {
+            objectiveError = ex.what();
+            throw nlopt::forced_stop();
+        }
         ++res.evaluations;
         if (e.cost < bestCost) {
             bestCost = e.cost;
@@ -286,7 +296,10 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
             nres = nlopt::ROUNDOFF_LIMITED;
         } catch (const std::runtime_error& e) {
             if (stopped) nres = nlopt::FORCED_STOP;
-            else throw;
+            else if (objectiveError.empty()) throw;
+        }
+        if (!objectiveError.empty()) {
+            throw std::runtime_error("fit: evaluating the model (" + phase + " search) failed: " + objectiveError);
         }
     };
     if (np > 0) {
@@ -316,8 +329,16 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
     const auto afterRms = problem.laneResiduals(after);
     for (std::size_t i = 0; i < res.residuals.size(); ++i) res.residuals[i].after = afterRms[i].after;
 
-    const std::size_t n = r0.size();
+    std::size_t n = r0.size();
     Eigen::MatrixXd J(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(np));
+    // A window whose simulation fails at the fitted point or at a probe has residuals of
+    // kFailedResidual there: its column would be huge and the interval would look identified
+    // where the model breaks down. Such windows are left out of the intervals and reported.
+    const auto& ws = problem.windows();
+    std::vector<std::string> failedAt(ws.size());
+    for (std::size_t i = 0; i < ws.size(); ++i) {
+        if (after.windows[i].failed) failedAt[i] = "at the fitted values";
+    }
     if (np > 0 && !stopped) {
         phase = "confidence";
         for (std::size_t j = 0; j < np; ++j) {
@@ -325,12 +346,48 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
             const double h = z + 1e-3 <= 1.0 ? 1e-3 : -1e-3;
             std::vector<double> v = best;
             v[j] = toValue(o.parameters[j], z + h);
-            std::vector<double> rj;
-            problem.evaluate(problem.paramsAt(v), &rj);
+            std::vector<double> rj, rb;
+            const Evaluation probe = problem.evaluate(problem.paramsAt(v), &rj);
             for (std::size_t i = 0; i < n; ++i) J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = (rj[i] - r0[i]) / h;
+            // Where the forward probe fails, the backward one (if inside the bounds) gives the column.
+            const bool anyFailed = std::any_of(probe.windows.begin(), probe.windows.end(), [](const WindowOut& w) { return w.failed; });
+            Evaluation back;
+            if (anyFailed && z - h >= 0.0 && z - h <= 1.0) {
+                std::vector<double> vb = best;
+                vb[j] = toValue(o.parameters[j], z - h);
+                back = problem.evaluate(problem.paramsAt(vb), &rb);
+            }
+            for (std::size_t i = 0; i < ws.size() && anyFailed; ++i) {
+                if (!probe.windows[i].failed) continue;
+                if (!back.windows.empty() && !back.windows[i].failed) {
+                    const std::size_t from = ws[i].residualOffset, to = from + (ws[i].end - ws[i].begin) * o.compared.size();
+                    for (std::size_t k = from; k < to; ++k) {
+                        J(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = (rb[k] - r0[k]) / -h;
+                    }
+                } else if (failedAt[i].empty()) {
+                    failedAt[i] = "with " + o.parameters[j].key + " = " + model::formatValue(v[j]) + " (the interval's probe)";
+                }
+            }
             if (progress) progress({res.evaluations, res.costAfter, res.costAfter, phase.c_str()});
         }
     }
+    std::size_t excluded = 0;
+    for (std::size_t i = 0; i < ws.size(); ++i) {
+        if (failedAt[i].empty()) continue;
+        const auto& w = ws[i];
+        const auto rows = static_cast<Eigen::Index>((w.end - w.begin) * o.compared.size());
+        const auto off = static_cast<Eigen::Index>(w.residualOffset);
+        J.middleRows(off, rows).setZero();
+        std::fill(r0.begin() + off, r0.begin() + off + rows, 0.0);
+        n -= static_cast<std::size_t>(rows);
+        ++excluded;
+        const auto& lane = recordings[w.recording].lanes[w.lane];
+        res.warnings.push_back(recordings[w.recording].path + " (" + model::supplyTitle(lane.supply) + ") t = " +
+                               model::formatValue(lane.t[w.begin]) + " - " + model::formatValue(lane.t[w.end - 1]) +
+                               " s: the model's simulation failed " + failedAt[i] +
+                               "; the window is left out of the intervals");
+    }
+    res.excludedWindows = excluded;
     // Residual variance, and the AR(1) inflation for residuals that are correlated in time.
     double ssr = 0.0, lag = 0.0, lagBase = 0.0;
     for (const auto& w : problem.windows()) {
@@ -371,7 +428,6 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
         // jitter), clusters are taken as independent; with few clusters the interval uses
         // Student's t with C - P degrees of freedom instead of the normal 1.96.
         Eigen::MatrixXd meat = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(np), static_cast<Eigen::Index>(np));
-        const auto& ws = problem.windows();
         Eigen::VectorXd g = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(np));
         std::size_t clusters = 0;
         for (std::size_t i = 0; i < ws.size(); ++i) {
@@ -417,6 +473,10 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
             fp.stderr_ = kInf;
             fp.identifiable = false;
             fp.note = "no interval: the fit was stopped";
+        } else if (excluded == ws.size()) {
+            fp.stderr_ = kInf;
+            fp.identifiable = false;
+            fp.note = "no interval: the model's simulation fails in every window";
         } else if (!determined[j]) {
             fp.stderr_ = kInf;
             fp.identifiable = false;

@@ -174,6 +174,7 @@ struct FitResult {
     std::size_t evaluations = 0;           // cost evaluations
     std::size_t residualCount = 0;         // compared values per evaluation
     std::size_t windowCount = 0;           // windows (simulations) per evaluation
+    std::size_t excludedWindows = 0;       // left out of the intervals: their simulation failed (warnings name them)
     double wall_s = 0.0, simulation_s = 0.0, optimizer_s = 0.0;  // simulation_s: thread time summed
     std::string algorithm;
     bool converged = false;

@@ -72,6 +72,7 @@ nlohmann::json fitResultJson(const FitResult& r, const FitOptions& o, const std:
     j["simulations"] = r.simulations;
     j["residual_count"] = r.residualCount;
     j["windows"] = r.windowCount;
+    j["excluded_windows"] = r.excludedWindows;  // their simulation failed: left out of the intervals
     j["wall_s"] = r.wall_s;
     j["simulation_thread_s"] = r.simulation_s;
     j["optimizer_s"] = r.optimizer_s;

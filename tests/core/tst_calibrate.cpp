@@ -14,6 +14,7 @@
 
 #include "CliProcess.h"
 #include "calibrate/Calibration.h"
+#include "calibrate/FitWindows.h"
 #include "experiment/Experiment.h"
 #include "experiment/ExperimentRunner.h"
 #include "io/Recorder.h"
@@ -341,6 +342,33 @@ private slots:
                          std::string::npos,
                      e.what());
         }
+    }
+
+    // Issue 20 item 3: where the interval's forward probe leaves the model's validity (here
+    // absmc.theta2_min one step above theta2_init: the parameters are refused, every window
+    // fails), its residuals are not a derivative. The backward probe gives the column instead:
+    // theta2_min, which the replay does not depend on, is reported not identifiable (with the
+    // failed probe's 1e4 residuals its column was huge and its interval looked sharp).
+    void failedProbesAreNotDerivatives() {
+        const auto rec = calibrate::loadFitRecording(path("short.csv"));
+        calibrate::FitOptions o;
+        o.base = model::ParameterSet{};
+        for (const auto& [k, v] : kTruth) o.base.set(k, v);
+        o.base.set("absmc.theta2_min", 29.99);  // theta2_init is 30
+        o.parameters.push_back(calibrate::parseFitParameter("absmc.theta2_min=0:40", o.base));
+        calibrate::FitResult r;
+        try {
+            r = calibrate::fit({rec}, o);
+        } catch (const std::exception& e) {
+            QFAIL(e.what());
+        }
+        QCOMPARE(r.parameters.size(), std::size_t{1});
+        const auto& p = r.parameters[0];
+        qInfo("%s: %.6g [%.6g, %.6g] stderr %g %s", p.key.c_str(), p.value, p.ci95Lo, p.ci95Hi, p.stderr_, p.note.c_str());
+        QCOMPARE(p.value, 29.99);  // a flat cost: the start
+        QVERIFY2(!p.identifiable && p.note.find("not identifiable") != std::string::npos, p.note.c_str());
+        QCOMPARE(r.excludedWindows, std::size_t{0});  // the backward probe was valid everywhere
+        QVERIFY(calibrate::fitResultJson(r, o, {rec}).contains("excluded_windows"));
     }
 
     void badInput_data() {
