@@ -22,6 +22,7 @@ extern "C" void onFitSigint(int) { gFitStop.store(true); }
 constexpr const char* kHelp =
     "usage: ehss-cli fit RECORDING.mat|.csv [RECORDING2 ...] --fit KEY[=LO:HI] [--fit KEY...]\n"
     "         [--lane SUPPLY] [--signals x,p1,p2,ps] [--weights x=1,p1=1,...] [--window S]\n"
+    "         [--command-delay MS|fit[:LO:HI]]\n"
     "         [--method local|global] [--max-evals N] [--jobs N] [--params FILE] [--set KEY=VALUE]\n"
     "         [--start recording|nominal] [--validate RECORDING] [--json] [--out FITTED.json]\n"
     "  Estimates the --fit parameters (any continuous key of 'ehss-cli list'; bounds default to\n"
@@ -36,6 +37,10 @@ constexpr const char* kHelp =
     "  flags parameters the data cannot determine, the cost and RMS residuals before and after;\n"
     "  warns (stderr, and \"warnings\" in --json) of trips, holds and ticks without rows in a\n"
     "  recording, naming the time span; tripped rows are left out of the fit.\n"
+    "  --command-delay: from a row's measurement to its command acting on the plant (default: one\n"
+    "  sample time on a hardware lane, 0 on a simulated one); 'fit' makes it a coordinate of the\n"
+    "  fit (within LO..HI ms, default 0 to 4 sample times), reported with its interval: every\n"
+    "  other interval then carries its uncertainty.\n"
     "  --validate recordings are only evaluated (cross-validation). --out writes the fitted values\n"
     "  as a parameter file (run --params, ehss-virtual-rig --params, the GUI). Ctrl-C stops with\n"
     "  the best point so far. Exit 0 converged, 1 not converged or stopped, 2 bad input.";
@@ -87,6 +92,13 @@ void printText(const calibrate::FitResult& r, const calibrate::FitOptions& o) {
         std::printf("%-28s %12s %12s %27s  %s%s%s\n", p.key.c_str(), formatSi(p.start).c_str(), formatSi(p.value).c_str(),
                     ci.c_str(), p.unit.c_str(), p.note.empty() ? "" : "  ", p.note.c_str());
     }
+    {
+        const auto& d = r.commandDelay;
+        const std::string ci = "[" + formatSi(d.ci95Lo * 1e3) + ", " + formatSi(d.ci95Hi * 1e3) + "]";
+        std::printf("%-28s %12s %12s %27s  %s%s%s\n", "command delay", formatSi(d.start * 1e3).c_str(),
+                    formatSi(d.value * 1e3).c_str(), r.commandDelayFitted ? ci.c_str() : "(not fitted)", "ms",
+                    d.note.empty() ? "" : "  ", d.note.c_str());
+    }
     std::printf("cost %.6g -> %.6g (%s)\n", r.costBefore, r.costAfter, r.reason.c_str());
     auto rms = [&](const std::vector<calibrate::LaneResidual>& rs, const char* title) {
         for (const auto& lr : rs) {
@@ -136,7 +148,23 @@ int runFit(Args& args) {
         } else if (opt == "--window") {
             o.window_s = parseNumber(opt, args.value(opt), 0.01, 60.0, "s");
         } else if (opt == "--command-delay") {
-            o.commandDelay_s = 1e-3 * parseNumber(opt, args.value(opt), 0.0, 10.0, "ms");
+            // MS, or fit[:LO:HI] (ms): a coordinate of the fit, from the automatic (or --command-delay MS given
+            // before) value within LO..HI (default 0 to 4 sample times).
+            const std::string v = args.value(opt);
+            if (v == "fit" || v.rfind("fit:", 0) == 0) {
+                o.fitCommandDelay = true;
+                if (v.size() > 3) {
+                    const std::string b = v.substr(4);
+                    const auto colon = b.find(':');
+                    if (colon == std::string::npos) {
+                        throw UsageError("--command-delay = '" + model::quoteCapped(v) + "': expected fit or fit:LO:HI in ms");
+                    }
+                    o.commandDelayLo_s = 1e-3 * parseNumber(opt, b.substr(0, colon), 0.0, 100.0, "ms");
+                    o.commandDelayHi_s = 1e-3 * parseNumber(opt, b.substr(colon + 1), 0.0, 100.0, "ms");
+                }
+            } else {
+                o.commandDelay_s = 1e-3 * parseNumber(opt, v, 0.0, 10.0, "ms");
+            }
         } else if (opt == "--method") {
             const std::string m = args.value(opt);
             if (m == "local") o.method = calibrate::FitMethod::Local;

@@ -67,13 +67,21 @@ public:
 
     model::ParameterSet paramsAt(const std::vector<double>& values) const {
         model::ParameterSet p = o_.base;
-        for (std::size_t i = 0; i < values.size(); ++i) p.set(o_.parameters[i].key, values[i]);
+        for (std::size_t i = 0; i < o_.parameters.size(); ++i) p.set(o_.parameters[i].key, values[i]);
         return p;
     }
 
     // residuals (may be null): resized to residualCount() and filled.
-    Evaluation evaluate(const model::ParameterSet& params, std::vector<double>* residuals) {
+    // delay_s: the command delay of this evaluation (NaN: the options').
+    Evaluation evaluate(const model::ParameterSet& params, std::vector<double>* residuals,
+                        double delay_s = std::numeric_limits<double>::quiet_NaN()) {
         const auto t0 = Clock::now();
+        FitOptions delayed;
+        if (std::isfinite(delay_s)) {
+            delayed = o_;
+            delayed.commandDelay_s = delay_s;
+        }
+        const FitOptions& o = std::isfinite(delay_s) ? delayed : o_;
         Evaluation e;
         e.windows.resize(windows_.size());
         try {
@@ -92,7 +100,7 @@ public:
             windows_.size(),
             [&](std::size_t i) {
                 const Window& w = windows_[i];
-                simulateWindow(recs_[w.recording].lanes[w.lane], w, params, recs_[w.recording].info.sampleTime_s, o_,
+                simulateWindow(recs_[w.recording].lanes[w.lane], w, params, recs_[w.recording].info.sampleTime_s, o,
                                e.windows[i], residuals ? residuals->data() + w.residualOffset : nullptr, nullptr);
             },
             po);
@@ -224,15 +232,38 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
                                         model::formatValue(o.parameters[i].hi) + "]");
         }
     }
-    const std::size_t np = o.parameters.size();
+    // The search's coordinates: the model's parameters, then the command delay when it is fitted.
+    std::vector<FitParameter> coords = o.parameters;
+    const double ts0 = recordings.front().info.sampleTime_s;
+    double delayStart = recordings.front().lanes.empty() ? 0.0 : fitCommandDelay(o, recordings.front().lanes.front(), ts0);
+    if (o.fitCommandDelay) {
+        FitParameter d;
+        d.key = kCommandDelayKey;
+        d.lo = o.commandDelayLo_s;
+        d.hi = std::isnan(o.commandDelayHi_s) ? 4.0 * ts0 : o.commandDelayHi_s;
+        if (!(d.lo >= 0.0 && d.hi > d.lo && d.hi <= 0.1)) {
+            throw std::invalid_argument("--command-delay fit:" + model::formatValue(d.lo * 1e3) + ":" +
+                                        model::formatValue(d.hi * 1e3) + " ms: the bounds must satisfy 0 <= LO < HI <= 100 ms");
+        }
+        delayStart = std::clamp(delayStart, d.lo, d.hi);
+        coords.push_back(d);
+    }
+    const std::size_t np = coords.size();
+    const std::size_t nModel = o.parameters.size();
     Problem problem(recordings, o);
+    // One evaluation at a point of the search (the model's values, then the delay if fitted).
+    auto evaluateAt = [&](const std::vector<double>& v, std::vector<double>* residuals) {
+        return problem.evaluate(problem.paramsAt(v), residuals,
+                                o.fitCommandDelay ? v.back() : std::numeric_limits<double>::quiet_NaN());
+    };
     FitResult res;
     res.residualCount = problem.residualCount();
     res.windowCount = problem.windowCount();
 
     std::vector<double> startValues(np), best(np);
-    for (std::size_t i = 0; i < np; ++i) startValues[i] = o.base.get(o.parameters[i].key);
-    const Evaluation before = problem.evaluate(o.base, nullptr);
+    for (std::size_t i = 0; i < nModel; ++i) startValues[i] = o.base.get(o.parameters[i].key);
+    if (o.fitCommandDelay) startValues.back() = delayStart;
+    const Evaluation before = evaluateAt(startValues, nullptr);
     res.costBefore = before.cost;
     res.residuals = problem.laneResiduals(before);
     for (auto& lr : res.residuals) lr.before = lr.after;
@@ -253,10 +284,10 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
             throw nlopt::forced_stop();
         }
         std::vector<double> v(np);
-        for (std::size_t i = 0; i < np; ++i) v[i] = toValue(o.parameters[i], std::clamp(z[i], 0.0, 1.0));
+        for (std::size_t i = 0; i < np; ++i) v[i] = toValue(coords[i], std::clamp(z[i], 0.0, 1.0));
         Evaluation e;
         try {
-            e = problem.evaluate(problem.paramsAt(v), nullptr);
+            e = evaluateAt(v, nullptr);
         } catch (const std::exception& ex) {
             objectiveError = ex.what();
             throw nlopt::forced_stop();
@@ -285,7 +316,7 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
         if (alg == nlopt::GN_CRS2_LM) opt.set_population(static_cast<unsigned>(10 * (np + 1)));
         else opt.set_initial_step(std::vector<double>(np, 0.05));
         std::vector<double> z(np);
-        for (std::size_t i = 0; i < np; ++i) z[i] = std::clamp(toScaled(o.parameters[i], from[i]), 0.0, 1.0);
+        for (std::size_t i = 0; i < np; ++i) z[i] = std::clamp(toScaled(coords[i], from[i]), 0.0, 1.0);
         double f = 0.0;
         res.algorithm += std::string(res.algorithm.empty() ? "" : " + ") + opt.get_algorithm_name();
         try {
@@ -324,7 +355,7 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
     // The best point: its residuals and the Jacobian of the normalised residuals there.
     res.fitted = problem.paramsAt(best);
     std::vector<double> r0;
-    const Evaluation after = problem.evaluate(res.fitted, &r0);
+    const Evaluation after = evaluateAt(best, &r0);
     res.costAfter = after.cost;
     const auto afterRms = problem.laneResiduals(after);
     for (std::size_t i = 0; i < res.residuals.size(); ++i) res.residuals[i].after = afterRms[i].after;
@@ -342,20 +373,20 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
     if (np > 0 && !stopped) {
         phase = "confidence";
         for (std::size_t j = 0; j < np; ++j) {
-            const double z = toScaled(o.parameters[j], best[j]);
+            const double z = toScaled(coords[j], best[j]);
             const double h = z + 1e-3 <= 1.0 ? 1e-3 : -1e-3;
             std::vector<double> v = best;
-            v[j] = toValue(o.parameters[j], z + h);
+            v[j] = toValue(coords[j], z + h);
             std::vector<double> rj, rb;
-            const Evaluation probe = problem.evaluate(problem.paramsAt(v), &rj);
+            const Evaluation probe = evaluateAt(v, &rj);
             for (std::size_t i = 0; i < n; ++i) J(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = (rj[i] - r0[i]) / h;
             // Where the forward probe fails, the backward one (if inside the bounds) gives the column.
             const bool anyFailed = std::any_of(probe.windows.begin(), probe.windows.end(), [](const WindowOut& w) { return w.failed; });
             Evaluation back;
             if (anyFailed && z - h >= 0.0 && z - h <= 1.0) {
                 std::vector<double> vb = best;
-                vb[j] = toValue(o.parameters[j], z - h);
-                back = problem.evaluate(problem.paramsAt(vb), &rb);
+                vb[j] = toValue(coords[j], z - h);
+                back = evaluateAt(vb, &rb);
             }
             for (std::size_t i = 0; i < ws.size() && anyFailed; ++i) {
                 if (!probe.windows[i].failed) continue;
@@ -365,7 +396,7 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
                         J(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = (rb[k] - r0[k]) / -h;
                     }
                 } else if (failedAt[i].empty()) {
-                    failedAt[i] = "with " + o.parameters[j].key + " = " + model::formatValue(v[j]) + " (the interval's probe)";
+                    failedAt[i] = "with " + coords[j].key + " = " + model::formatValue(v[j]) + " (the interval's probe)";
                 }
             }
             if (progress) progress({res.evaluations, res.costAfter, res.costAfter, phase.c_str()});
@@ -459,15 +490,14 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
         }
     }
     for (std::size_t j = 0; j < np; ++j) {
-        const auto& spec = model::ParameterRegistry::instance().spec(o.parameters[j].key);
         FittedParameter fp;
-        fp.key = o.parameters[j].key;
-        fp.unit = spec.unit;
+        fp.key = coords[j].key;
+        fp.unit = j < nModel ? model::ParameterRegistry::instance().spec(coords[j].key).unit : "s";
         fp.start = startValues[j];
         fp.value = best[j];
-        fp.lo = o.parameters[j].lo;
-        fp.hi = o.parameters[j].hi;
-        const double z = toScaled(o.parameters[j], best[j]);
+        fp.lo = coords[j].lo;
+        fp.hi = coords[j].hi;
+        const double z = toScaled(coords[j], best[j]);
         fp.atBound = z < 1e-3 || z > 1.0 - 1e-3;
         if (stopped) {
             fp.stderr_ = kInf;
@@ -483,7 +513,7 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
             fp.note = "not identifiable: the residuals do not change with it (flat cost)";
         } else {
             const auto jj = static_cast<Eigen::Index>(j);
-            fp.stderr_ = std::abs(dValue_dZ(o.parameters[j], best[j])) * std::sqrt(std::max(0.0, covZ(jj, jj)));
+            fp.stderr_ = std::abs(dValue_dZ(coords[j], best[j])) * std::sqrt(std::max(0.0, covZ(jj, jj)));
             if (2.0 * 1.96 * fp.stderr_ >= fp.hi - fp.lo) {
                 fp.identifiable = false;
                 fp.note = "not identifiable: its 95 % interval is wider than its bounds";
@@ -492,12 +522,22 @@ FitResult fit(const std::vector<FitRecording>& recordings, const FitOptions& opt
         fp.ci95Lo = std::isfinite(fp.stderr_) ? std::max(fp.lo, fp.value - 1.96 * fp.stderr_) : fp.lo;
         fp.ci95Hi = std::isfinite(fp.stderr_) ? std::min(fp.hi, fp.value + 1.96 * fp.stderr_) : fp.hi;
         if (fp.atBound && fp.note.empty()) fp.note = "ended on a bound: widen the bounds if it is physical";
-        res.parameters.push_back(fp);
+        if (j < nModel) res.parameters.push_back(fp);
+        else res.commandDelay = fp;
+    }
+    res.commandDelayFitted = o.fitCommandDelay;
+    if (!o.fitCommandDelay) {
+        res.commandDelay.key = kCommandDelayKey;
+        res.commandDelay.unit = "s";
+        res.commandDelay.start = res.commandDelay.value = res.commandDelay.ci95Lo = res.commandDelay.ci95Hi = delayStart;
+        res.commandDelay.lo = res.commandDelay.hi = delayStart;
+        res.commandDelay.note = std::isnan(o.commandDelay_s) ? "fixed: automatic (one sample time on a hardware lane)" : "fixed";
     }
     if (!validation.empty()) {
         Problem vp(validation, o);
-        const Evaluation vb = vp.evaluate(o.base, nullptr);
-        const Evaluation va = vp.evaluate(res.fitted, nullptr);
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const Evaluation vb = vp.evaluate(o.base, nullptr, o.fitCommandDelay ? delayStart : nan);
+        const Evaluation va = vp.evaluate(res.fitted, nullptr, o.fitCommandDelay ? res.commandDelay.value : nan);
         res.validation = vp.laneResiduals(vb);
         const auto a = vp.laneResiduals(va);
         for (std::size_t i = 0; i < res.validation.size(); ++i) {

@@ -118,6 +118,13 @@ struct FitOptions {
     // delay). NaN: automatic, one sample time for a hardware lane (ehss-lab's Modbus cycle sends
     // a tick's command with the next tick's read), 0 for a simulated one.
     double commandDelay_s = std::numeric_limits<double>::quiet_NaN();
+    // Fit the delay too (--command-delay fit[:LO:HI]): one continuous coordinate for every lane,
+    // from commandDelay_s (or the automatic value) within [commandDelayLo_s, commandDelayHi_s]
+    // (NaN: 4 sample times of the first recording). Its value and interval are
+    // FitResult::commandDelay; every parameter's interval then carries its uncertainty.
+    bool fitCommandDelay = false;
+    double commandDelayLo_s = 0.0;
+    double commandDelayHi_s = std::numeric_limits<double>::quiet_NaN();
     FitMethod method = FitMethod::Local;
     int jobs = 0;             // threads; 0 = every core
     int maxEvaluations = 0;   // 0: 100 per parameter + 100 (local), 400 more per parameter (global)
@@ -139,6 +146,10 @@ double fitCommandDelay(const FitOptions& options, const FitLane& lane, double ts
 void setFitModel(FitOptions& options, const std::vector<FitRecording>& recordings,
                  const std::vector<std::string>& fitKeys, const std::string& paramsFile,
                  const std::vector<std::string>& sets, bool startNominal);
+
+// The name the fitted command delay is reported under (not a model parameter: it is how the
+// recording's commands are replayed).
+inline constexpr const char* kCommandDelayKey = "rig.command_delay";
 
 struct FitProgress {
     std::size_t evaluation = 0;
@@ -181,6 +192,10 @@ struct FitResult {
     bool interrupted = false;  // stopped by the stop flag: the best point so far
     std::string reason;        // NLopt's (or the stop's) reason
     std::vector<std::string> warnings;  // fitWarnings of the recordings, then of the validation ones
+    // The command delay the fit used (key kCommandDelayKey, unit s): fitted with its interval
+    // when commandDelayFitted, else the fixed (or automatic, first lane's) value.
+    FittedParameter commandDelay;
+    bool commandDelayFitted = false;
 };
 
 // Runs the fit. stop (may be null): set from another thread (Ctrl-C, Cancel) ends it at the

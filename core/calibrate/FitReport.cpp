@@ -31,8 +31,15 @@ nlohmann::json fitResultJson(const FitResult& r, const FitOptions& o, const std:
     nlohmann::json j;
     j["formulation"] = "output error on windows re-initialised from the measured state";
     j["window_s"] = o.window_s;
-    j["command_delay"] = std::isnan(o.commandDelay_s) ? nlohmann::json("auto: one sample time on hardware lanes, 0 on simulated")
-                                                      : nlohmann::json(o.commandDelay_s);
+    if (r.commandDelayFitted) {
+        const auto& d = r.commandDelay;
+        j["command_delay"] = {{"fitted", true}, {"start_s", d.start}, {"value_s", d.value}, {"lo_s", d.lo}, {"hi_s", d.hi},
+                              {"stderr_s", numberOrNull(d.stderr_)}, {"ci95_s", {d.ci95Lo, d.ci95Hi}},
+                              {"identifiable", d.identifiable}, {"note", d.note}};
+    } else {
+        j["command_delay"] = std::isnan(o.commandDelay_s) ? nlohmann::json("auto: one sample time on hardware lanes, 0 on simulated")
+                                                          : nlohmann::json(o.commandDelay_s);
+    }
     j["method"] = o.method == FitMethod::Global ? "global" : "local";
     j["algorithm"] = r.algorithm;
     for (const auto s : o.compared) {
@@ -49,7 +56,8 @@ nlohmann::json fitResultJson(const FitResult& r, const FitOptions& o, const std:
         }
         for (const auto& l : rec.lanes) {
             rj["lanes"].push_back(model::supplyName(l.supply));
-            rj["command_delay_s"].push_back(fitCommandDelay(o, l, rec.info.sampleTime_s));
+            rj["command_delay_s"].push_back(r.commandDelayFitted ? r.commandDelay.value
+                                                                 : fitCommandDelay(o, l, rec.info.sampleTime_s));
         }
         j["recordings"].push_back(rj);
     }

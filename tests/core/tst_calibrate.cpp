@@ -371,6 +371,55 @@ private slots:
         QVERIFY(calibrate::fitResultJson(r, o, {rec}).contains("excluded_windows"));
     }
 
+    // Issue 20 item 2: the command delay as a coordinate of the fit. The recording's commands
+    // are moved one row earlier (each acted one sample time, 1 ms, after the row it is written
+    // in); with the delay fixed at the simulated lane's 0 the fitted bulk modulus is 3.8 % low
+    // (7.22e8 against 7.5e8); fitted, the delay comes out at 1 ms with the truth inside
+    // its interval, and bulk modulus within 1 % with the truth inside its interval.
+    void commandDelayIsFitted() {
+        calibrate::FitRecording rec = calibrate::loadFitRecording(path("short.csv"));
+        auto& lane = rec.lanes[0];
+        const double ts = rec.info.sampleTime_s;
+        QVERIFY(ts > 0.0);
+        const std::size_t n = lane.t.size();
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            lane.valve_V[i] = lane.valve_V[i + 1];
+            lane.prv_V[i] = lane.prv_V[i + 1];
+        }
+        calibrate::FitOptions o;  // bulk modulus and flow gain from nominal; friction and load force known
+        for (const char* key : {"plant.bulk_modulus", "valve.flow_gain"}) {
+            o.parameters.push_back(calibrate::parseFitParameter(key, model::ParameterSet{}));
+        }
+        o.base.set("plant.coulomb_friction", kTruth.at("plant.coulomb_friction"));
+        o.base.set("plant.load_force", kTruth.at("plant.load_force"));
+        const double truth = kTruth.at("plant.bulk_modulus");
+        const auto fixed = calibrate::fit({rec}, o);
+        const auto& bf = fixed.parameters[0];
+        qInfo("delay fixed at 0: bulk modulus %.6g [%.6g, %.6g]", bf.value, bf.ci95Lo, bf.ci95Hi);
+        QVERIFY(!fixed.commandDelayFitted);
+        QVERIFY2(std::abs(bf.value / truth - 1.0) > 0.02, "a wrong delay fitted the truth");
+        o.fitCommandDelay = true;
+        const auto r = calibrate::fit({rec}, o);
+        qInfo("fitted: cost %g -> %g, %zu evaluations, %s", r.costBefore, r.costAfter, r.evaluations, r.reason.c_str());
+        QVERIFY2(r.converged, r.reason.c_str());
+        QVERIFY(r.commandDelayFitted);
+        const auto& d = r.commandDelay;
+        qInfo("command delay %.4g ms [%.4g, %.4g] (bounds %.3g-%.3g ms)", d.value * 1e3, d.ci95Lo * 1e3, d.ci95Hi * 1e3,
+              d.lo * 1e3, d.hi * 1e3);
+        QCOMPARE(d.key, std::string(calibrate::kCommandDelayKey));
+        QVERIFY(std::abs(d.value - ts) < 0.15 * ts);  // 0.92 ms
+        QVERIFY(d.identifiable && d.ci95Lo <= ts && ts <= d.ci95Hi);
+        const auto& b = r.parameters[0];
+        qInfo("bulk modulus %.6g [%.6g, %.6g]", b.value, b.ci95Lo, b.ci95Hi);
+        QCOMPARE(b.key, std::string("plant.bulk_modulus"));
+        QVERIFY(std::abs(b.value / truth - 1.0) < 0.01);
+        QVERIFY(b.ci95Lo <= truth && truth <= b.ci95Hi);
+        const auto j = calibrate::fitResultJson(r, o, {rec});
+        QCOMPARE(j["command_delay"]["fitted"].get<bool>(), true);
+        QCOMPARE(j["command_delay"]["value_s"].get<double>(), d.value);
+        QVERIFY(!calibrate::fittedParameterFile(r).contains(calibrate::kCommandDelayKey));  // not a model parameter
+    }
+
     void badInput_data() {
         QTest::addColumn<QStringList>("args");
         QTest::addColumn<int>("code");
