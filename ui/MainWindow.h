@@ -6,34 +6,28 @@
 //
 // Every run (live, hardware, a sweep point) is a RunRecord in the history (the last 10): the
 // charts, the energy panel and exports show one of them with its own parameters, setup and
-// events, whatever the setup has become since. Run control and the run history live in
-// MainWindowRun.cpp; the event log takes lines from anywhere through logEvent().
+// events, whatever the setup has become since. The window composes its parts (WindowParts.h:
+// run control, the run history, exports, the event log, the status bar, the trip display, the
+// setup); it builds the docks, menus and toolbar and forwards its public API to them.
 #include <QMainWindow>
 #include <QPointer>
 #include <functional>
 #include <limits>
-#include <memory>
-#include <atomic>
 #include <string>
-#include <thread>
 #include <utility>
 #include <vector>
 
+#include "RunController.h"
+#include "WindowParts.h"
 #include "session/RunHistory.h"
-#include "session/RunState.h"
 #include "session/SampleStore.h"
 #include "session/SetupFile.h"
 #include "experiment/ExperimentRunner.h"
 
 class QAction;
-class QComboBox;
 class QFileDialog;
-class QLabel;
-class QListWidget;
 class QMenu;
-class QProgressBar;
 class QSettings;
-class QTabWidget;
 
 namespace ehss::ui {
 
@@ -41,7 +35,6 @@ class AboutDialog;
 class AlphaExplorer;
 class CalibrateDialog;
 class ChartsPanel;
-class ElidedLabel;
 class EnergyPanel;
 class HelpBrowser;
 class LoopBridge;
@@ -65,8 +58,8 @@ public:
     // its Start button starts the run.
     bool startRun();
     // Skips that question for this session (tests; ehss-lab --autostart on a rig).
-    void confirmHardwareStart() { hardwareConfirmed_ = true; }
-    RunBanner* banner() const { return banner_; }
+    void confirmHardwareStart();
+    RunBanner* banner() const { return parts_.banner; }
     void pauseRun();
     void stopRun();
     // Discards the shown run (stopping it if live) and gets ready for a new one. An unexported
@@ -80,12 +73,12 @@ public:
     bool setBackendUrl(const QString& url);
     QStringList recentBackends() const;
     // The next run pauses by itself at this simulated time (infinity: none).
-    void setBreakpoint(double t_s) { breakpoint_s_ = t_s; }
-    QString backendUrl() const { return backendUrl_; }
+    void setBreakpoint(double t_s);
+    QString backendUrl() const;
     // Register map, reply timeout and unit id of a modbus backend; false (error dialog, the
     // previous settings kept) if a field is out of range or the map does not load.
     bool setRigConnection(const session::RigConnection& connection);
-    const session::RigConnection& rigConnection() const { return rig_; }
+    const session::RigConnection& rigConnection() const;
     // Opens the rig connection dialog (window-modal, returns at once); OK applies it.
     RigConnectionDialog* openRigConnectionDialog();
 
@@ -96,8 +89,8 @@ public:
     bool saveSetupFile(const QString& path);
     session::Setup currentSetup() const;
     bool applySetup(const session::Setup& s, const QString& source);
-    const experiment::Experiment& experiment() const { return experiment_; }
-    const model::ParameterSet& parameters() const { return params_; }
+    const experiment::Experiment& experiment() const;
+    const model::ParameterSet& parameters() const;
     // Sets values (SI) into the parameters as edits (the event log names each key old -> new,
     // a live run picks them up), with one "calibrate" line naming source. Refused (error
     // dialog, nothing changed) if one does not validate, or is structural while a run is active.
@@ -111,7 +104,8 @@ public:
     CalibrateDialog* calibrateDialog() const;  // nullptr until first opened
 
     // Exports the shown run (.csv or .mat) with its own parameters and events; refused with a
-    // message if there is no run with samples.
+    // message if there is no run with samples. The File menu's dialogs offer a name with the
+    // run's experiment, alpha, number and start time (RunExporter::defaultFileName).
     bool exportCsv(const QString& path);
     bool exportRun(int runId, const QString& path);
     // scale: 1, 2 or 4 times the on-screen resolution (chartExportScales(), the menu's entries).
@@ -119,11 +113,11 @@ public:
     static std::vector<double> chartExportScales();
 
     // The runs of the session; one is shown (charts, energy), another may be overlaid.
-    const session::RunHistory& runs() const { return runs_; }
-    const session::RunRecord* shownRun() const { return runs_.find(shownId_); }
+    const session::RunHistory& runs() const;
+    const session::RunRecord* shownRun() const;
     bool showRun(int runId);     // refused while a live run is active
     bool overlayRun(int runId);  // 0: no overlay
-    RunsPanel* runsPanel() const { return runsPanel_; }
+    RunsPanel* runsPanel() const { return parts_.runsPanel; }
 
     // One line in the event log with wall time and the experiment clock (NaN: the live run's,
     // if any; negative and labelled during the approach); it also goes to the live run's own
@@ -148,23 +142,26 @@ public:
     // history; setting charts/full_resolution_s, kFullResolutionMin_s..Max_s, default 120 s);
     // older samples are kept as a min/max history, the full rate only in a recording. Applies
     // from the next run; a value outside the range is refused (false).
-    static constexpr double kFullResolutionMin_s = 10.0;
-    static constexpr double kFullResolutionMax_s = 3600.0;
+    static constexpr double kFullResolutionMin_s = RunController::kFullResolutionMin_s;
+    static constexpr double kFullResolutionMax_s = RunController::kFullResolutionMax_s;
     double fullResolutionWindow_s() const;
     bool setFullResolutionWindow_s(double seconds);
-    bool isLoadingSweepRun() const { return sweepLoad_.joinable(); }
+    bool isLoadingSweepRun() const;
 
-    bool hasUnsavedRecording() const { return runs_.unexportedCount() > 0; }
-    void setDiscardOnClose(bool discard) { discardOnClose_ = discard; }
-    QString lastError() const { return lastError_; }
-    const std::vector<session::ParameterEvent>& events() const { return events_; }
+    bool hasUnsavedRecording() const;
+    // Quit with unexported runs asks first (dialog "unsavedDialog", naming each such run: its
+    // number, experiment, alpha and start time; Save exports the shown run); true: never asks
+    // (neither does Reset).
+    void setDiscardOnClose(bool discard);
+    QString lastError() const;
+    const std::vector<session::ParameterEvent>& events() const;
 
-    ChartsPanel* charts() const { return charts_; }
-    EnergyPanel* energy() const { return energy_; }
-    TuningPanel* tuning() const { return tuning_; }
-    AlphaExplorer* explorer() const { return explorer_; }
-    SetupPanel* setupPanel() const { return setup_; }
-    LoopBridge* bridge() const { return bridge_; }
+    ChartsPanel* charts() const { return parts_.charts; }
+    EnergyPanel* energy() const { return parts_.energy; }
+    TuningPanel* tuning() const { return parts_.tuning; }
+    AlphaExplorer* explorer() const { return parts_.explorer; }
+    SetupPanel* setupPanel() const { return parts_.setup; }
+    LoopBridge* bridge() const { return parts_.bridge; }
     // The shown run's samples (an empty store with the setup's lanes before any run).
     const session::SampleStore& store() const;
     // Redraw charts and energy now (normally once per drained batch).
@@ -189,155 +186,22 @@ protected:
     bool eventFilter(QObject* watched, QEvent* e) override;
 
 private:
-    void buildActions();
     void buildDocks();
-    void buildStatusBar();
+    void buildActions();
     void buildHelpMenu();
     // A context-menu action "Help: <title>" on panel (and its children that have no menu of
     // their own) opening page.
     void addContextHelp(QWidget* panel, const QString& page);
-    void updateActions();
-    void updateStatus();
-    void onBatch();
-    void redrawFrame();  // one streaming frame (the energy summary may lag by <= 250 ms)
-    void onParameterEdited(const QString& key, double oldValue, double newValue);
-    void onApplied(quint64 version, quint64 tick, double t_s);
-    // Run control internals (MainWindowRun.cpp).
-    void onRunStateChanged(int state);
-    // An event of the run state machine: the log line, the run's own events, the banner.
-    void onRunEvent(const session::RunStateEvent& e);
-    void showTrip(const QString& cause, double t_s);
-    void onTwinAlarm(int supply, const rig::TwinAlarm& alarm);  // event log and status bar
-    bool askHardwareStart();
-    void onRunEnded(bool ok, const QString& message);
-    void discardShownRun();
-    void displayRun(session::RunRecord* run);  // charts, energy panel, caption (nullptr: no run)
-    void refreshRuns();
-    // Adds to the history; the run dropped to keep the last 10 is let go of safely first.
-    session::RunRecord& addRun(std::unique_ptr<session::RunRecord> run);
-    session::RunRecord* recordingRun() { return runs_.find(recordingId_); }
-    void askDiscard(const QString& objectName, const QString& title, const QString& text,
-                    std::function<void()> discard, std::function<void()> save = {});
-    QString runCaption(const session::RunRecord& run) const;
-    // Setup internals (MainWindowSetup.cpp).
-    model::ParameterSet experimentDefaults() const;
-    QStringList differingFromDefaults() const;
-    // ownParameters: the experiment's own parameters replace the setup's (what the setup left
-    // had changed is offered in the setup dock, never applied).
-    bool applySetup(const session::Setup& s, const QString& source, bool ownParameters);
-    // The setup dock after the parameters changed: the profile and description in force, the
-    // differences from the experiment's defaults.
-    void showSetupState();
-    void restoreOfferedValues();  // the setup dock's offer, accepted: each value an edit
-    bool applyParameterValues(const std::vector<std::pair<std::string, double>>& values, const QString& source,
-                              const QString& kind);
-    void rememberBackend(const QString& url);
-    void rebuildBackendBox();
-    void onBackendChanged();
-    void onExperimentChanged();
-    void onControllerChanged();
-    void showError(const QString& title, const QString& text, const char* objectName = "errorDialog");
-    void addRecent(const QString& path);
-    void rebuildRecentMenu();
     void saveSettings();
     void restoreSettings();
-    void refreshEventLog();
-    experiment::RunnerConfig runnerConfig() const;
-
-    // One event log line; edits carry their run and snapshot version to show when applied.
-    struct LogLine {
-        QString wallTime;  // hh:mm:ss.zzz
-        double t_s;        // the experiment clock (NaN: none)
-        bool approach = false;  // t_s is on the approach, before the experiment's t = 0
-        QString kind;
-        QString text;
-        int runId = 0;
-        std::uint64_t version = 0;
-        double appliedAt_s = std::numeric_limits<double>::quiet_NaN();
-    };
-    QString logText(const LogLine& l) const;
 
     QSettings* settings_;
-    session::RunHistory runs_;
-    session::SampleStore idleStore_;  // shown before any run: the setup's lanes, no samples
-    int shownId_ = 0;
-    int overlayId_ = 0;
-    int recordingId_ = 0;  // the live run receiving samples and events (0: none)
-    int lastLiveId_ = 0;   // the last live run started (others shown are "review")
-    std::vector<LogLine> log_;
-    LoopBridge* bridge_ = nullptr;
-    ChartsPanel* charts_ = nullptr;
-    EnergyPanel* energy_ = nullptr;
-    TuningPanel* tuning_ = nullptr;
-    AlphaExplorer* explorer_ = nullptr;
-    SetupPanel* setup_ = nullptr;
-    RunsPanel* runsPanel_ = nullptr;
-    QListWidget* eventLog_ = nullptr;
-    QTabWidget* centralTabs_ = nullptr;
-    RunBanner* banner_ = nullptr;
-    bool hardwareConfirmed_ = false;
-    // A rig's start under way (LoopBridge::isStarting): its record, the busy indicator.
-    std::unique_ptr<session::RunRecord> pendingRun_;
-    QProgressBar* connectingBar_ = nullptr;  // busy: a rig connecting, a sweep point loading
-    void showConnecting(bool on);
-    void showBusy(const QString& text);  // empty: hide
-    // Where every rig run is recorded at full rate: the setting recordings/folder, by default
-    // the application's data folder + /recordings; a new rig-run-DATE-TIME.mat in it, or empty
-    // (after the error dialog) when the folder cannot be made.
-    QString hardwareRecordingPath();
-    // The sweep point being re-run (loadSweepRun): its worker, joined when its result is taken
-    // on the GUI thread (finishSweepLoad) or by the destructor.
-    std::thread sweepLoad_;
-    std::atomic<bool> sweepLoadStop_{false};  // the window closes: the loading point's run ends
-    void finishSweepLoad(std::shared_ptr<session::RunRecord> run, double alpha, bool asOverlay, QString error);
-    void onRigStarted();
-    void onRigStartFailed(const QString& message);
-    void refuseStart(const QString& message, bool unavailable);
-    void finishStart(std::unique_ptr<session::RunRecord> run);
-    // The run being started (inside bridge_->begin(), or while a rig connects): the machine's
-    // events are its own before it joins the history.
-    session::RunRecord* startingRun_ = nullptr;
-    bool realtimeReported_ = false;  // the live run's refused real-time request was named
-    // The live run's last shadow-twin alarm: a trip within kTwinCauseWindow_s after it names it.
-    static constexpr double kTwinCauseWindow_s = 5.0;
-    double lastTwinAlarm_s_ = std::numeric_limits<double>::quiet_NaN();
-    QString lastTwinAlarmText_;
-    QComboBox* backendBox_ = nullptr;
-    QComboBox* speedBox_ = nullptr;
-    ElidedLabel* backendLabel_ = nullptr;
-    ElidedLabel* stateLabel_ = nullptr;
-    ElidedLabel* twinLabel_ = nullptr;  // the last twin alarm of the live run (hidden: none)
-    QLabel* timeLabel_ = nullptr;
-    QLabel* rtfLabel_ = nullptr;
-    ElidedLabel* loopLabel_ = nullptr;
-    QAction* startAct_ = nullptr;
-    QAction* pauseAct_ = nullptr;
-    QAction* stopAct_ = nullptr;
-    QAction* resetAct_ = nullptr;
-    QAction* stepAct_ = nullptr;
-    QAction* estopAct_ = nullptr;
-    QAction* rearmAct_ = nullptr;
+    WindowParts parts_;
     QAction* exportAct_ = nullptr;
-    QMenu* recentMenu_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     HelpBrowser* help_ = nullptr;
     QPointer<AboutDialog> about_;
     QPointer<CalibrateDialog> calibrate_;  // a child: destroyed (its fit stopped) with the window
-
-    nlohmann::json experimentSpec_;
-    experiment::Experiment experiment_;
-    model::ParameterSet params_;
-    control::ControllerKind controller_ = control::ControllerKind::Absmc;
-    QString backendUrl_ = "sim";
-    session::RigConnection rig_;
-    double speed_ = 1.0;
-    double breakpoint_s_ = std::numeric_limits<double>::infinity();
-    std::vector<session::ParameterEvent> events_;
-    std::uint64_t submitted_ = 0;  // snapshot versions submitted to the current run
-    bool discardOnClose_ = false;
-    QString lastError_;
-    QString currentSetupPath_;
-    QString setupOrigin_;  // where the setup's parameters came from: "the last session", a file name, or empty
 };
 
 }  // namespace ehss::ui

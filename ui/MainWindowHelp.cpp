@@ -51,10 +51,10 @@ void MainWindow::buildHelpMenu() {
     aboutQt->setMenuRole(QAction::AboutQtRole);
 
     // Context help: right-click a panel, or the "?" beside the centre tabs.
-    addContextHelp(charts_, QStringLiteral("charts.md"));
-    addContextHelp(explorer_, QStringLiteral("alpha.md"));
-    addContextHelp(energy_, QStringLiteral("supplies.md"));
-    addContextHelp(tuning_, QStringLiteral("controllers.md"));
+    addContextHelp(parts_.charts, QStringLiteral("charts.md"));
+    addContextHelp(parts_.explorer, QStringLiteral("alpha.md"));
+    addContextHelp(parts_.energy, QStringLiteral("supplies.md"));
+    addContextHelp(parts_.tuning, QStringLiteral("controllers.md"));
     auto* corner = new QToolButton;
     corner->setObjectName("contextHelpButton");
     corner->setText(QStringLiteral("?"));
@@ -62,13 +62,13 @@ void MainWindow::buildHelpMenu() {
     corner->setToolTip(tr("Help on this page"));
     corner->setProperty("helpPage", QStringLiteral("charts.md"));
     auto cornerPage = [this] {
-        return centralTabs_->currentWidget()->isAncestorOf(explorer_) ? QStringLiteral("alpha.md") : QStringLiteral("charts.md");
+        return parts_.centralTabs->currentWidget()->isAncestorOf(parts_.explorer) ? QStringLiteral("alpha.md") : QStringLiteral("charts.md");
     };
-    connect(centralTabs_, &QTabWidget::currentChanged, corner, [corner, cornerPage] {
+    connect(parts_.centralTabs, &QTabWidget::currentChanged, corner, [corner, cornerPage] {
         corner->setProperty("helpPage", cornerPage());
     });
     connect(corner, &QToolButton::clicked, this, [this, cornerPage] { showHelp(cornerPage()); });
-    centralTabs_->setCornerWidget(corner, Qt::TopRightCorner);
+    parts_.centralTabs->setCornerWidget(corner, Qt::TopRightCorner);
 }
 
 void MainWindow::addContextHelp(QWidget* panel, const QString& page) {

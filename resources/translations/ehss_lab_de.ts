@@ -357,6 +357,29 @@
     </message>
 </context>
 <context>
+    <name>ehss::ui::BackendSettings</name>
+    <message>
+        <source>sim (simulated rig) or modbus://HOST:PORT (hardware rig); the list offers the recent rig connections. The window always opens on sim.</source>
+        <translation>sim (simulierter Prüfstand) oder modbus://HOST:PORT (realer Prüfstand); die Liste bietet die letzten Prüfstandsverbindungen. Das Fenster öffnet immer mit sim.</translation>
+    </message>
+    <message>
+        <source>Rig connection</source>
+        <translation>Prüfstandsverbindung</translation>
+    </message>
+    <message>
+        <source>Backend</source>
+        <translation>Backend</translation>
+    </message>
+    <message>
+        <source>hardware backend &apos;%1&apos; is not available in this build; runs will refuse to start</source>
+        <translation>Hardware-Backend &apos;%1&apos; ist in diesem Build nicht verfügbar; Läufe werden nicht starten</translation>
+    </message>
+    <message>
+        <source>recent rig connection</source>
+        <translation>letzte Prüfstandsverbindung</translation>
+    </message>
+</context>
+<context>
     <name>ehss::ui::CalibrateDialog</name>
     <message>
         <source>Calibrate the model to recordings</source>
@@ -1266,6 +1289,25 @@
     </message>
 </context>
 <context>
+    <name>ehss::ui::EventLog</name>
+    <message>
+        <source>t = %1 s (approach)</source>
+        <translation>t = %1 s (Anfahrt)</translation>
+    </message>
+    <message>
+        <source>t = %1 s</source>
+        <translation>t = %1 s</translation>
+    </message>
+    <message>
+        <source> (applied at t = %1 s)</source>
+        <translation> (übernommen bei t = %1 s)</translation>
+    </message>
+    <message>
+        <source> (pending)</source>
+        <translation> (ausstehend)</translation>
+    </message>
+</context>
+<context>
     <name>ehss::ui::HelpBrowser</name>
     <message>
         <source>User guide</source>
@@ -1339,22 +1381,6 @@
         <translation>EHSS Lab — energiesparender elektrohydraulischer Servoantrieb</translation>
     </message>
     <message>
-        <source>Run failed</source>
-        <translation>Lauf fehlgeschlagen</translation>
-    </message>
-    <message>
-        <source>run finished</source>
-        <translation>Lauf beendet</translation>
-    </message>
-    <message>
-        <source>Profile</source>
-        <translation>Profil</translation>
-    </message>
-    <message>
-        <source>plant profile: %1</source>
-        <translation>Streckenprofil: %1</translation>
-    </message>
-    <message>
         <source>defaults</source>
         <translation>Voreinstellungen</translation>
     </message>
@@ -1391,46 +1417,6 @@
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <source>&amp;Start</source>
-        <translation>&amp;Start</translation>
-    </message>
-    <message>
-        <source>Start or resume the run (F5)</source>
-        <translation>Lauf starten oder fortsetzen (F5)</translation>
-    </message>
-    <message>
-        <source>&amp;Pause</source>
-        <translation>&amp;Pause</translation>
-    </message>
-    <message>
-        <source>Pause the run; the charts keep what was recorded (F6)</source>
-        <translation>Lauf anhalten; die Diagramme behalten das Aufgezeichnete (F6)</translation>
-    </message>
-    <message>
-        <source>S&amp;tep</source>
-        <translation>&amp;Einzelschritt</translation>
-    </message>
-    <message>
-        <source>One control tick while paused (F10)</source>
-        <translation>Ein Regeltakt, während angehalten (F10)</translation>
-    </message>
-    <message>
-        <source>St&amp;op</source>
-        <translation>St&amp;opp</translation>
-    </message>
-    <message>
-        <source>Stop the run, safe output (Shift+F5)</source>
-        <translation>Lauf beenden, sicherer Ausgang (Umschalt+F5)</translation>
-    </message>
-    <message>
-        <source>&amp;Reset</source>
-        <translation>&amp;Zurücksetzen</translation>
-    </message>
-    <message>
-        <source>Discard the run and get ready for a new one (Ctrl+R)</source>
-        <translation>Lauf verwerfen und einen neuen vorbereiten (Strg+R)</translation>
-    </message>
-    <message>
         <source>Run</source>
         <translation>Lauf</translation>
     </message>
@@ -1443,64 +1429,8 @@
         <translation>&amp;Datei</translation>
     </message>
     <message>
-        <source>&amp;Open setup…</source>
-        <translation>Einrichtung ö&amp;ffnen…</translation>
-    </message>
-    <message>
-        <source>Open setup</source>
-        <translation>Einrichtung öffnen</translation>
-    </message>
-    <message>
-        <source>Setup (*.json)</source>
-        <translation>Einrichtung (*.json)</translation>
-    </message>
-    <message>
-        <source>&amp;Save setup…</source>
-        <translation>Einrichtung &amp;speichern…</translation>
-    </message>
-    <message>
-        <source>Save setup</source>
-        <translation>Einrichtung speichern</translation>
-    </message>
-    <message>
-        <source>Save setup &amp;as…</source>
-        <translation>Einrichtung speichern &amp;unter…</translation>
-    </message>
-    <message>
-        <source>Recent setups</source>
-        <translation>Zuletzt verwendete Einrichtungen</translation>
-    </message>
-    <message>
-        <source>Import CSV reference…</source>
-        <translation>CSV-Sollwertverlauf importieren…</translation>
-    </message>
-    <message>
-        <source>CSV reference</source>
-        <translation>CSV-Sollwertverlauf</translation>
-    </message>
-    <message>
-        <source>&amp;Export run (CSV)…</source>
-        <translation>Lauf &amp;exportieren (CSV)…</translation>
-    </message>
-    <message>
         <source>Export run</source>
         <translation>Lauf exportieren</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv);;MAT (*.mat)</source>
-        <translation>CSV (*.csv);;MAT (*.mat)</translation>
-    </message>
-    <message>
-        <source>Export chart (PNG/SVG)</source>
-        <translation>Diagramm exportieren (PNG/SVG)</translation>
-    </message>
-    <message>
-        <source>Export chart</source>
-        <translation>Diagramm exportieren</translation>
-    </message>
-    <message>
-        <source>PNG (*.png);;SVG (*.svg)</source>
-        <translation>PNG (*.png);;SVG (*.svg)</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
@@ -1509,86 +1439,6 @@
     <message>
         <source>&amp;Run</source>
         <translation>&amp;Lauf</translation>
-    </message>
-    <message>
-        <source>Cannot start</source>
-        <translation>Start nicht möglich</translation>
-    </message>
-    <message>
-        <source>Select at least one supply (fixed, VSPC, load sensing).</source>
-        <translation>Mindestens eine Versorgung wählen (Konstantpumpe, VSPC, Load Sensing).</translation>
-    </message>
-    <message>
-        <source>Hardware backend not available</source>
-        <translation>Hardware-Backend nicht verfügbar</translation>
-    </message>
-    <message>
-        <source>Cannot start the run</source>
-        <translation>Der Lauf kann nicht gestartet werden</translation>
-    </message>
-    <message>
-        <source>Backend</source>
-        <translation>Backend</translation>
-    </message>
-    <message>
-        <source>hardware backend &apos;%1&apos; is not available in this build; runs will refuse to start</source>
-        <translation>Hardware-Backend &apos;%1&apos; ist in diesem Build nicht verfügbar; Läufe werden nicht starten</translation>
-    </message>
-    <message>
-        <source>Run in progress</source>
-        <translation>Lauf aktiv</translation>
-    </message>
-    <message>
-        <source>Stop the live run before loading a sweep point.</source>
-        <translation>Den laufenden Lauf beenden, bevor ein Studienpunkt geladen wird.</translation>
-    </message>
-    <message>
-        <source>Sweep point</source>
-        <translation>Studienpunkt</translation>
-    </message>
-    <message>
-        <source>loaded sweep run %1%2</source>
-        <translation>Studienlauf %1%2 geladen</translation>
-    </message>
-    <message>
-        <source> as overlay</source>
-        <translation> als Überlagerung</translation>
-    </message>
-    <message>
-        <source>&amp;Resume</source>
-        <translation>&amp;Fortsetzen</translation>
-    </message>
-    <message>
-        <source>ready</source>
-        <translation>bereit</translation>
-    </message>
-    <message>
-        <source>review %1</source>
-        <translation>Ansicht %1</translation>
-    </message>
-    <message>
-        <source>t = %1 / %2 s</source>
-        <translation>t = %1 / %2 s</translation>
-    </message>
-    <message>
-        <source>RTF %1x</source>
-        <translation>RTF %1x</translation>
-    </message>
-    <message>
-        <source> · late p50 %1 p99 %2 p99.9 %3 max %4</source>
-        <translation> · Verspätung p50 %1 p99 %2 p99.9 %3 max %4</translation>
-    </message>
-    <message>
-        <source> · drops %1</source>
-        <translation> · verworfen %1</translation>
-    </message>
-    <message>
-        <source> · FIFO</source>
-        <translation> · FIFO</translation>
-    </message>
-    <message>
-        <source> · FIFO refused (errno %1)</source>
-        <translation> · FIFO verweigert (errno %1)</translation>
     </message>
     <message>
         <source>&amp;Help</source>
@@ -1615,58 +1465,6 @@
         <translation>Hilfe: %1</translation>
     </message>
     <message>
-        <source>Experiment</source>
-        <translation>Experiment</translation>
-    </message>
-    <message>
-        <source>controller</source>
-        <translation>Regler</translation>
-    </message>
-    <message>
-        <source>Setup not applied</source>
-        <translation>Einrichtung nicht übernommen</translation>
-    </message>
-    <message>
-        <source>setup</source>
-        <translation>Einrichtung</translation>
-    </message>
-    <message>
-        <source>Cannot load setup</source>
-        <translation>Einrichtung kann nicht geladen werden</translation>
-    </message>
-    <message>
-        <source>loaded %1</source>
-        <translation>%1 geladen</translation>
-    </message>
-    <message>
-        <source>Cannot save setup</source>
-        <translation>Einrichtung kann nicht gespeichert werden</translation>
-    </message>
-    <message>
-        <source>saved %1</source>
-        <translation>%1 gespeichert</translation>
-    </message>
-    <message>
-        <source>Export failed</source>
-        <translation>Export fehlgeschlagen</translation>
-    </message>
-    <message>
-        <source>ticks %1 · skipped %2 · slips %3 · overruns %4</source>
-        <translation>Takte %1 · übersprungen %2 · Verzüge %3 · Überläufe %4</translation>
-    </message>
-    <message>
-        <source>&amp;Emergency stop</source>
-        <translation>&amp;Not-Halt</translation>
-    </message>
-    <message>
-        <source>Safe output now: valve centred, PRV to minimum, enable off; latches (Esc)</source>
-        <translation>Sofort sicherer Ausgang: Ventil in Mittelstellung, DBV auf Minimum, Freigabe aus; verriegelt (Esc)</translation>
-    </message>
-    <message>
-        <source>Re-&amp;arm</source>
-        <translation>&amp;Entriegeln</translation>
-    </message>
-    <message>
         <source>Connection…</source>
         <translation>Verbindung…</translation>
     </message>
@@ -1675,227 +1473,12 @@
         <translation>Prüfstandsverbindung: Host, Port, Unit-ID, Antwortzeitlimit, Registerkarte</translation>
     </message>
     <message>
-        <source>Rig connection</source>
-        <translation>Prüfstandsverbindung</translation>
-    </message>
-    <message>
-        <source> · map %1 · timeout %2 ms · unit %3</source>
-        <translation> · Karte %1 · Zeitlimit %2 ms · Unit %3</translation>
-    </message>
-    <message>
-        <source>built-in</source>
-        <translation>eingebaut</translation>
-    </message>
-    <message>
-        <source>from map</source>
-        <translation>aus der Karte</translation>
-    </message>
-    <message>
-        <source> · modbus %1 transactions, %2 failed, %3 re-read, round trip p50 %4 p99 %5 max %6</source>
-        <translation> · Modbus %1 Transaktionen, %2 fehlgeschlagen, %3 neu gelesen, Umlaufzeit p50 %4 p99 %5 max %6</translation>
-    </message>
-    <message>
         <source>Runs</source>
         <translation>Läufe</translation>
     </message>
     <message>
-        <source>sim (simulated rig) or modbus://HOST:PORT (hardware rig); the list offers the recent rig connections. The window always opens on sim.</source>
-        <translation>sim (simulierter Prüfstand) oder modbus://HOST:PORT (realer Prüfstand); die Liste bietet die letzten Prüfstandsverbindungen. Das Fenster öffnet immer mit sim.</translation>
-    </message>
-    <message>
-        <source>CSV (*.csv);;All files (*)</source>
-        <translation>CSV (*.csv);;Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <source>Export %1</source>
-        <translation>%1 exportieren</translation>
-    </message>
-    <message>
-        <source>%1x resolution</source>
-        <translation>%1-fache Auflösung</translation>
-    </message>
-    <message>
-        <source>backend: %1</source>
-        <translation>Backend: %1</translation>
-    </message>
-    <message>
-        <source>TRIPPED: %1</source>
-        <translation>AUSGELÖST: %1</translation>
-    </message>
-    <message>
-        <source>state: %1</source>
-        <translation>Zustand: %1</translation>
-    </message>
-    <message>
-        <source>last run</source>
-        <translation>letzter Lauf</translation>
-    </message>
-    <message>
-        <source>%1: %2, %3, %4 (%5)</source>
-        <translation>%1: %2, %3, %4 (%5)</translation>
-    </message>
-    <message>
-        <source>start refused (%1): %2</source>
-        <translation>Start verweigert (%1): %2</translation>
-    </message>
-    <message>
-        <source>as fast as possible</source>
-        <translation>so schnell wie möglich</translation>
-    </message>
-    <message>
-        <source>the built-in register map</source>
-        <translation>die eingebaute Registerkarte</translation>
-    </message>
-    <message>
-        <source>Start on the rig</source>
-        <translation>Start auf dem Prüfstand</translation>
-    </message>
-    <message>
-        <source>Start %1 on the rig at %2 (%3, unit id %4)?
-
-The actuator will move: first to x_d(0) = %5 mm at up to %6 mm/s if it rests elsewhere, then through the experiment. Esc is the emergency stop.</source>
-        <translation>%1 auf dem Prüfstand unter %2 starten (%3, Unit-ID %4)?
-
-Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, falls er woanders steht, dann durch das Experiment. Esc ist der Not-Halt.</translation>
-    </message>
-    <message>
-        <source>from the map</source>
-        <translation>aus der Karte</translation>
-    </message>
-    <message>
-        <source>hardware start on %1 cancelled by the operator</source>
-        <translation>Hardware-Start auf %1 durch den Bediener abgebrochen</translation>
-    </message>
-    <message>
-        <source>hardware start on %1 confirmed by the operator</source>
-        <translation>Hardware-Start auf %1 durch den Bediener bestätigt</translation>
-    </message>
-    <message>
-        <source>SAFETY TRIP: %1</source>
-        <translation>SICHERHEITSAUSLÖSUNG: %1</translation>
-    </message>
-    <message>
-        <source>Paused on the rig: the loop keeps running and holds the actuator where the reference stopped. Resume (F5) continues the experiment.</source>
-        <translation>Auf dem Prüfstand angehalten: der Regelkreis läuft weiter und hält den Antrieb dort, wo der Sollwert stehen blieb. Fortsetzen (F5) setzt das Experiment fort.</translation>
-    </message>
-    <message>
-        <source>no run yet: %1 (the paper&apos;s figures for it)</source>
-        <translation>noch kein Lauf: %1 (die Werte des Artikels dazu)</translation>
-    </message>
-    <message>
-        <source>run %1 is no longer kept (the last %2 runs are)</source>
-        <translation>Lauf %1 wird nicht mehr aufbewahrt (nur die letzten %2 Läufe)</translation>
-    </message>
-    <message>
-        <source>Stop the live run before showing another one.</source>
-        <translation>Den laufenden Lauf beenden, bevor ein anderer angezeigt wird.</translation>
-    </message>
-    <message>
-        <source>showing %1</source>
-        <translation>zeige %1</translation>
-    </message>
-    <message>
-        <source>Discard the run?</source>
-        <translation>Lauf verwerfen?</translation>
-    </message>
-    <message>
-        <source>%1 has not been exported. Reset discards it.</source>
-        <translation>%1 wurde nicht exportiert. Zurücksetzen verwirft ihn.</translation>
-    </message>
-    <message>
-        <source>%1 discarded</source>
-        <translation>%1 verworfen</translation>
-    </message>
-    <message>
-        <source>Nothing to export</source>
-        <translation>Nichts zu exportieren</translation>
-    </message>
-    <message>
-        <source>There is no run with samples to export (start a run, or show one in the Runs panel).</source>
-        <translation>Es gibt keinen Lauf mit Messwerten zum Exportieren (einen Lauf starten oder einen im Bereich Läufe anzeigen).</translation>
-    </message>
-    <message>
-        <source>exported %1 ticks of %2 to %3 (MAT)</source>
-        <translation>%1 Takte von %2 nach %3 exportiert (MAT)</translation>
-    </message>
-    <message>
-        <source>exported %1 rows of %2 to %3 (CSV)</source>
-        <translation>%1 Zeilen von %2 nach %3 exportiert (CSV)</translation>
-    </message>
-    <message>
-        <source> (applied at t = %1 s)</source>
-        <translation> (übernommen bei t = %1 s)</translation>
-    </message>
-    <message>
-        <source> (pending)</source>
-        <translation> (ausstehend)</translation>
-    </message>
-    <message>
         <source>Unexported runs</source>
         <translation>Nicht exportierte Läufe</translation>
-    </message>
-    <message numerus="yes">
-        <source>%n run(s) of this session have not been exported. Export the shown run before quitting?</source>
-        <translation>
-            <numerusform>%n Lauf dieser Sitzung wurde nicht exportiert. Den angezeigten Lauf vor dem Beenden exportieren?</numerusform>
-            <numerusform>%n Läufe dieser Sitzung wurden nicht exportiert. Den angezeigten Lauf vor dem Beenden exportieren?</numerusform>
-        </translation>
-    </message>
-    <message>
-        <source>recent rig connection</source>
-        <translation>letzte Prüfstandsverbindung</translation>
-    </message>
-    <message>
-        <source>%1: cannot write the chart image at %2x</source>
-        <translation>%1: Diagrammbild in %2-facher Auflösung kann nicht geschrieben werden</translation>
-    </message>
-    <message>
-        <source>chart exported to %1 (%2x)</source>
-        <translation>Diagramm nach %1 exportiert (%2x)</translation>
-    </message>
-    <message>
-        <source>opened on the simulation; the last rig connection %1 is in the backend list (not connected)</source>
-        <translation>mit der Simulation geöffnet; die letzte Prüfstandsverbindung %1 steht in der Backend-Liste (nicht verbunden)</translation>
-    </message>
-    <message>
-        <source>restored from the last session (differ from the defaults): %1</source>
-        <translation>aus der letzten Sitzung wiederhergestellt (abweichend von der Voreinstellung): %1</translation>
-    </message>
-    <message>
-        <source>A sweep point is loading; start when it is shown.</source>
-        <translation>Ein Studienpunkt wird geladen; starten Sie, sobald er angezeigt wird.</translation>
-    </message>
-    <message>
-        <source>Connecting to %1 ...</source>
-        <translation>Verbinde mit %1 ...</translation>
-    </message>
-    <message>
-        <source>recording the run at full rate to %1</source>
-        <translation>Lauf wird mit voller Rate aufgezeichnet nach %1</translation>
-    </message>
-    <message>
-        <source>The recordings folder %1 cannot be created; every rig run is recorded there (setting recordings/folder).</source>
-        <translation>Der Aufzeichnungsordner %1 kann nicht angelegt werden; jeder Prüfstandslauf wird dort aufgezeichnet (Einstellung recordings/folder).</translation>
-    </message>
-    <message>
-        <source>recorded %1 rows to %2 (%3 samples dropped)</source>
-        <translation>%1 Zeilen nach %2 aufgezeichnet (%3 Abtastwerte verworfen)</translation>
-    </message>
-    <message>
-        <source>The recording %1 is incomplete: %2 (%3 rows are on disk).</source>
-        <translation>Die Aufzeichnung %1 ist unvollständig: %2 (%3 Zeilen sind auf der Festplatte).</translation>
-    </message>
-    <message>
-        <source>Recording failed</source>
-        <translation>Aufzeichnung fehlgeschlagen</translation>
-    </message>
-    <message>
-        <source>a sweep point is loading; try again when it is shown</source>
-        <translation>ein Studienpunkt wird geladen; erneut versuchen, sobald er angezeigt wird</translation>
-    </message>
-    <message>
-        <source>Loading sweep point %1 ...</source>
-        <translation>Lade Studienpunkt %1 ...</translation>
     </message>
     <message>
         <source>Full-resolution &amp;history…</source>
@@ -1918,70 +1501,6 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <translation>Strecken- und Versorgungsparameter an Aufzeichnungen anpassen und ins Modell übernehmen</translation>
     </message>
     <message>
-        <source>charts keep %1 s at full resolution from the next run</source>
-        <translation>Diagramme behalten ab dem nächsten Lauf %1 s in voller Auflösung</translation>
-    </message>
-    <message>
-        <source>Parameters not applied</source>
-        <translation>Parameter nicht übernommen</translation>
-    </message>
-    <message>
-        <source>%1: every value already as fitted</source>
-        <translation>%1: alle Werte schon wie angepasst</translation>
-    </message>
-    <message>
-        <source>%1 applied: %2</source>
-        <translation>%1 übernommen: %2</translation>
-    </message>
-    <message>
-        <source>Load &amp;parameters…</source>
-        <translation>&amp;Parameter laden…</translation>
-    </message>
-    <message>
-        <source>Load parameters</source>
-        <translation>Parameter laden</translation>
-    </message>
-    <message>
-        <source>Parameter files (*.json);;All files (*)</source>
-        <translation>Parameterdateien (*.json);;Alle Dateien (*)</translation>
-    </message>
-    <message>
-        <source>Parameters not loaded</source>
-        <translation>Parameter nicht geladen</translation>
-    </message>
-    <message>
-        <source>%1 residual (%2) above its threshold from t = %7 s: moving RMS %3 %4, threshold %5 %4, mean %6 %4: %8</source>
-        <translation>Residuum %1 (%2) über seiner Schwelle ab t = %7 s: gleitender Effektivwert %3 %4, Schwelle %5 %4, Mittelwert %6 %4: %8</translation>
-    </message>
-    <message>
-        <source>twin warning: %1 residual at t = %2 s: %3</source>
-        <translation>Warnung des Zwillings: Residuum %1 bei t = %2 s: %3</translation>
-    </message>
-    <message>
-        <source>twin: %1 more alarm(s) of %2 not listed: a run keeps its first %3 per lane</source>
-        <translation>Zwilling: %1 weitere Alarm(e) von %2 nicht aufgeführt: ein Lauf behält die ersten %3 je Spur</translation>
-    </message>
-    <message>
-        <source>%1 (%2)</source>
-        <translation>%1 (%2)</translation>
-    </message>
-    <message>
-        <source>experiment %1: its own parameters</source>
-        <translation>Experiment %1: seine eigenen Parameter</translation>
-    </message>
-    <message>
-        <source>experiment %1: its own parameters; not applied, offered in the setup: %2 from %3</source>
-        <translation>Experiment %1: seine eigenen Parameter; nicht übernommen, im Aufbau angeboten: %2 aus %3</translation>
-    </message>
-    <message>
-        <source>values of %1</source>
-        <translation>Werte aus %1</translation>
-    </message>
-    <message>
-        <source>the last session</source>
-        <translation>letzte Sitzung</translation>
-    </message>
-    <message>
         <source>Open &amp;recordings folder</source>
         <translation>&amp;Aufzeichnungsordner öffnen</translation>
     </message>
@@ -2001,89 +1520,16 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>Show the folder the rig runs are recorded to in the file manager</source>
         <translation>Den Ordner, in den die Prüfstandsläufe aufgezeichnet werden, im Dateimanager zeigen</translation>
     </message>
-    <message>
-        <source>no run yet</source>
-        <translation>noch kein Lauf</translation>
+    <message numerus="yes">
+        <source>%n run(s) of this session have not been exported:</source>
+        <translation>
+            <numerusform>%n Lauf dieser Sitzung wurde nicht exportiert:</numerusform>
+            <numerusform>%n Läufe dieser Sitzung wurden nicht exportiert:</numerusform>
+        </translation>
     </message>
     <message>
-        <source>Acknowledge a trip or emergency stop: a tripped run ends, the next run can start</source>
-        <translation>Auslösung oder Not-Halt quittieren: ein ausgelöster Lauf endet, der nächste kann starten</translation>
-    </message>
-    <message>
-        <source>EMERGENCY STOP: safe output latched; Re-arm acknowledges it</source>
-        <translation>NOT-HALT: sicherer Ausgang verriegelt; Entriegeln quittiert ihn</translation>
-    </message>
-    <message>
-        <source>Re-arm: %1</source>
-        <translation>Entriegeln: %1</translation>
-    </message>
-    <message>
-        <source>Real-time priority refused (%1): the 1 kHz loop competes with the desktop and may trip on overload. Grant this user rtprio 80 and memlock unlimited (/etc/security/limits.conf) or run with CAP_SYS_NICE and CAP_IPC_LOCK.</source>
-        <translation>Echtzeitpriorität verweigert (%1): die 1-kHz-Schleife konkurriert mit dem Desktop und kann wegen Überlast auslösen. Diesem Benutzer rtprio 80 und memlock unlimited gewähren (/etc/security/limits.conf) oder mit CAP_SYS_NICE und CAP_IPC_LOCK starten.</translation>
-    </message>
-    <message>
-        <source>real-time priority refused (%1); memory lock %2</source>
-        <translation>Echtzeitpriorität verweigert (%1); Speichersperre %2</translation>
-    </message>
-    <message>
-        <source>granted</source>
-        <translation>gewährt</translation>
-    </message>
-    <message>
-        <source>refused (%1)</source>
-        <translation>verweigert (%1)</translation>
-    </message>
-    <message>
-        <source>Resume: %1</source>
-        <translation>Fortsetzen: %1</translation>
-    </message>
-    <message>
-        <source>run %1: %2, %3, %4 on %5, speed %6</source>
-        <translation>Lauf %1: %2, %3, %4 auf %5, Geschwindigkeit %6</translation>
-    </message>
-    <message>
-        <source>real time</source>
-        <translation>Echtzeit</translation>
-    </message>
-    <message>
-        <source>%1 (shadow twin, %2 s before the trip)</source>
-        <translation>%1 (Schattenzwilling, %2 s vor der Auslösung)</translation>
-    </message>
-    <message>
-        <source>Approach: %1</source>
-        <translation>Anfahrt: %1</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>Pause: %1</source>
-        <translation>Pause: %1</translation>
-    </message>
-    <message>
-        <source>Step: %1</source>
-        <translation>Schritt: %1</translation>
-    </message>
-    <message>
-        <source>Stop: %1</source>
-        <translation>Stopp: %1</translation>
-    </message>
-    <message>
-        <source>Complete: t = 0 - %1 s for every supply.</source>
-        <translation>Vollständig: t = 0 - %1 s für jede Versorgung.</translation>
-    </message>
-    <message>
-        <source>INCOMPLETE (%1): every figure covers t = 0 - %2 s of the planned %3 s, the same interval for every supply.</source>
-        <translation>UNVOLLSTÄNDIG (%1): jede Zahl gilt für t = 0 - %2 s der geplanten %3 s, dasselbe Intervall für jede Versorgung.</translation>
-    </message>
-    <message>
-        <source>t = %1 s (approach)</source>
-        <translation>t = %1 s (Anfahrt)</translation>
-    </message>
-    <message>
-        <source>t = %1 s</source>
-        <translation>t = %1 s</translation>
+        <source>Export the shown run before quitting?</source>
+        <translation>Den angezeigten Lauf vor dem Beenden exportieren?</translation>
     </message>
 </context>
 <context>
@@ -2181,6 +1627,77 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     </message>
 </context>
 <context>
+    <name>ehss::ui::RunActions</name>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Start</translation>
+    </message>
+    <message>
+        <source>Start or resume the run (F5)</source>
+        <translation>Lauf starten oder fortsetzen (F5)</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>&amp;Pause</translation>
+    </message>
+    <message>
+        <source>Pause the run, or resume a paused one; the charts keep what was recorded (F6)</source>
+        <translation>Lauf anhalten oder einen angehaltenen fortsetzen; die Diagramme behalten das Aufgezeichnete (F6)</translation>
+    </message>
+    <message>
+        <source>S&amp;tep</source>
+        <translation>&amp;Einzelschritt</translation>
+    </message>
+    <message>
+        <source>One control tick while paused (F10)</source>
+        <translation>Ein Regeltakt, während angehalten (F10)</translation>
+    </message>
+    <message>
+        <source>St&amp;op</source>
+        <translation>St&amp;opp</translation>
+    </message>
+    <message>
+        <source>Stop the run, safe output (Shift+F5)</source>
+        <translation>Lauf beenden, sicherer Ausgang (Umschalt+F5)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset</source>
+        <translation>&amp;Zurücksetzen</translation>
+    </message>
+    <message>
+        <source>Discard the run and get ready for a new one (Ctrl+R)</source>
+        <translation>Lauf verwerfen und einen neuen vorbereiten (Strg+R)</translation>
+    </message>
+    <message>
+        <source>&amp;Emergency stop</source>
+        <translation>&amp;Not-Halt</translation>
+    </message>
+    <message>
+        <source>Safe output now: valve centred, PRV to minimum, enable off; latches (Esc)</source>
+        <translation>Sofort sicherer Ausgang: Ventil in Mittelstellung, DBV auf Minimum, Freigabe aus; verriegelt (Esc)</translation>
+    </message>
+    <message>
+        <source>Re-&amp;arm</source>
+        <translation>&amp;Entriegeln</translation>
+    </message>
+    <message>
+        <source>Acknowledge a trip or emergency stop: a tripped run ends, the next run can start</source>
+        <translation>Auslösung oder Not-Halt quittieren: ein ausgelöster Lauf endet, der nächste kann starten</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP: safe output latched; Re-arm acknowledges it</source>
+        <translation>NOT-HALT: sicherer Ausgang verriegelt; Entriegeln quittiert ihn</translation>
+    </message>
+    <message>
+        <source>Re-arm: %1</source>
+        <translation>Entriegeln: %1</translation>
+    </message>
+    <message>
+        <source>&amp;Resume</source>
+        <translation>&amp;Fortsetzen</translation>
+    </message>
+</context>
+<context>
     <name>ehss::ui::RunBanner</name>
     <message>
         <source>Re-arm</source>
@@ -2205,6 +1722,255 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>Safe output latched: valve centred, PRV at its minimum, enable off. The run has ended: clear the cause, then Re-arm to acknowledge it and start a new run.</source>
         <translation>Sicherer Ausgang verriegelt: Ventil in Mittelstellung, PRV auf Minimum, Freigabe aus. Der Lauf ist beendet: die Ursache beheben, dann Entriegeln zum Quittieren und einen neuen Lauf starten.</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::RunController</name>
+    <message>
+        <source>Resume: %1</source>
+        <translation>Fortsetzen: %1</translation>
+    </message>
+    <message>
+        <source>Cannot start</source>
+        <translation>Start nicht möglich</translation>
+    </message>
+    <message>
+        <source>A sweep point is loading; start when it is shown.</source>
+        <translation>Ein Studienpunkt wird geladen; starten Sie, sobald er angezeigt wird.</translation>
+    </message>
+    <message>
+        <source>Select at least one supply (fixed, VSPC, load sensing).</source>
+        <translation>Mindestens eine Versorgung wählen (Konstantpumpe, VSPC, Load Sensing).</translation>
+    </message>
+    <message>
+        <source>run %1: %2, %3, %4 on %5, speed %6</source>
+        <translation>Lauf %1: %2, %3, %4 auf %5, Geschwindigkeit %6</translation>
+    </message>
+    <message>
+        <source>real time</source>
+        <translation>Echtzeit</translation>
+    </message>
+    <message>
+        <source>as fast as possible</source>
+        <translation>so schnell wie möglich</translation>
+    </message>
+    <message>
+        <source>Connecting to %1 ...</source>
+        <translation>Verbinde mit %1 ...</translation>
+    </message>
+    <message>
+        <source>start refused (%1): %2</source>
+        <translation>Start verweigert (%1): %2</translation>
+    </message>
+    <message>
+        <source>Hardware backend not available</source>
+        <translation>Hardware-Backend nicht verfügbar</translation>
+    </message>
+    <message>
+        <source>Cannot start the run</source>
+        <translation>Der Lauf kann nicht gestartet werden</translation>
+    </message>
+    <message>
+        <source>recording the run at full rate to %1</source>
+        <translation>Lauf wird mit voller Rate aufgezeichnet nach %1</translation>
+    </message>
+    <message>
+        <source>charts keep %1 s at full resolution from the next run</source>
+        <translation>Diagramme behalten ab dem nächsten Lauf %1 s in voller Auflösung</translation>
+    </message>
+    <message>
+        <source>The recordings folder %1 cannot be created; every rig run is recorded there (setting recordings/folder).</source>
+        <translation>Der Aufzeichnungsordner %1 kann nicht angelegt werden; jeder Prüfstandslauf wird dort aufgezeichnet (Einstellung recordings/folder).</translation>
+    </message>
+    <message>
+        <source>the built-in register map</source>
+        <translation>die eingebaute Registerkarte</translation>
+    </message>
+    <message>
+        <source>Start on the rig</source>
+        <translation>Start auf dem Prüfstand</translation>
+    </message>
+    <message>
+        <source>Start %1 on the rig at %2 (%3, unit id %4)?
+
+The actuator will move: first to x_d(0) = %5 mm at up to %6 mm/s if it rests elsewhere, then through the experiment. Esc is the emergency stop.</source>
+        <translation>%1 auf dem Prüfstand unter %2 starten (%3, Unit-ID %4)?
+
+Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, falls er woanders steht, dann durch das Experiment. Esc ist der Not-Halt.</translation>
+    </message>
+    <message>
+        <source>from the map</source>
+        <translation>aus der Karte</translation>
+    </message>
+    <message>
+        <source>hardware start on %1 cancelled by the operator</source>
+        <translation>Hardware-Start auf %1 durch den Bediener abgebrochen</translation>
+    </message>
+    <message>
+        <source>hardware start on %1 confirmed by the operator</source>
+        <translation>Hardware-Start auf %1 durch den Bediener bestätigt</translation>
+    </message>
+    <message>
+        <source>Pause: %1</source>
+        <translation>Pause: %1</translation>
+    </message>
+    <message>
+        <source>Step: %1</source>
+        <translation>Schritt: %1</translation>
+    </message>
+    <message>
+        <source>Stop: %1</source>
+        <translation>Stopp: %1</translation>
+    </message>
+    <message>
+        <source>twin: %1 more alarm(s) of %2 not listed: a run keeps its first %3 per lane</source>
+        <translation>Zwilling: %1 weitere Alarm(e) von %2 nicht aufgeführt: ein Lauf behält die ersten %3 je Spur</translation>
+    </message>
+    <message>
+        <source>recorded %1 rows to %2 (%3 samples dropped)</source>
+        <translation>%1 Zeilen nach %2 aufgezeichnet (%3 Abtastwerte verworfen)</translation>
+    </message>
+    <message>
+        <source>The recording %1 is incomplete: %2 (%3 rows are on disk).</source>
+        <translation>Die Aufzeichnung %1 ist unvollständig: %2 (%3 Zeilen sind auf der Festplatte).</translation>
+    </message>
+    <message>
+        <source>Run failed</source>
+        <translation>Lauf fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Recording failed</source>
+        <translation>Aufzeichnung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>run finished</source>
+        <translation>Lauf beendet</translation>
+    </message>
+    <message>
+        <source>Discard the run?</source>
+        <translation>Lauf verwerfen?</translation>
+    </message>
+    <message>
+        <source>%1 has not been exported. Reset discards it.</source>
+        <translation>%1 wurde nicht exportiert. Zurücksetzen verwirft ihn.</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::RunExporter</name>
+    <message>
+        <source>no run yet</source>
+        <translation>noch kein Lauf</translation>
+    </message>
+    <message>
+        <source>&amp;Export run (CSV)…</source>
+        <translation>Lauf &amp;exportieren (CSV)…</translation>
+    </message>
+    <message>
+        <source>Export %1</source>
+        <translation>%1 exportieren</translation>
+    </message>
+    <message>
+        <source>Export chart (PNG/SVG)</source>
+        <translation>Diagramm exportieren (PNG/SVG)</translation>
+    </message>
+    <message>
+        <source>%1x resolution</source>
+        <translation>%1-fache Auflösung</translation>
+    </message>
+    <message>
+        <source>Export chart</source>
+        <translation>Diagramm exportieren</translation>
+    </message>
+    <message>
+        <source>PNG (*.png);;SVG (*.svg)</source>
+        <translation>PNG (*.png);;SVG (*.svg)</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;MAT (*.mat)</source>
+        <translation>CSV (*.csv);;MAT (*.mat)</translation>
+    </message>
+    <message>
+        <source>Nothing to export</source>
+        <translation>Nichts zu exportieren</translation>
+    </message>
+    <message>
+        <source>There is no run with samples to export (start a run, or show one in the Runs panel).</source>
+        <translation>Es gibt keinen Lauf mit Messwerten zum Exportieren (einen Lauf starten oder einen im Bereich Läufe anzeigen).</translation>
+    </message>
+    <message>
+        <source>exported %1 ticks of %2 to %3 (MAT)</source>
+        <translation>%1 Takte von %2 nach %3 exportiert (MAT)</translation>
+    </message>
+    <message>
+        <source>exported %1 rows of %2 to %3 (CSV)</source>
+        <translation>%1 Zeilen von %2 nach %3 exportiert (CSV)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>%1: cannot write the chart image at %2x</source>
+        <translation>%1: Diagrammbild in %2-facher Auflösung kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>chart exported to %1 (%2x)</source>
+        <translation>Diagramm nach %1 exportiert (%2x)</translation>
+    </message>
+    <message>
+        <source>%1: %2, alpha %3</source>
+        <translation>%1: %2, alpha %3</translation>
+    </message>
+    <message>
+        <source>%1, started %2</source>
+        <translation>%1, gestartet %2</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::RunLibrary</name>
+    <message>
+        <source>last run</source>
+        <translation>letzter Lauf</translation>
+    </message>
+    <message>
+        <source>%1: %2, %3, %4 (%5)</source>
+        <translation>%1: %2, %3, %4 (%5)</translation>
+    </message>
+    <message>
+        <source>%1 discarded</source>
+        <translation>%1 verworfen</translation>
+    </message>
+    <message>
+        <source>Complete: t = 0 - %1 s for every supply.</source>
+        <translation>Vollständig: t = 0 - %1 s für jede Versorgung.</translation>
+    </message>
+    <message>
+        <source>INCOMPLETE (%1): every figure covers t = 0 - %2 s of the planned %3 s, the same interval for every supply.</source>
+        <translation>UNVOLLSTÄNDIG (%1): jede Zahl gilt für t = 0 - %2 s der geplanten %3 s, dasselbe Intervall für jede Versorgung.</translation>
+    </message>
+    <message>
+        <source>no run yet: %1 (the paper&apos;s figures for it)</source>
+        <translation>noch kein Lauf: %1 (die Werte des Artikels dazu)</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Läufe</translation>
+    </message>
+    <message>
+        <source>run %1 is no longer kept (the last %2 runs are)</source>
+        <translation>Lauf %1 wird nicht mehr aufbewahrt (nur die letzten %2 Läufe)</translation>
+    </message>
+    <message>
+        <source>Run in progress</source>
+        <translation>Lauf aktiv</translation>
+    </message>
+    <message>
+        <source>Stop the live run before showing another one.</source>
+        <translation>Den laufenden Lauf beenden, bevor ein anderer angezeigt wird.</translation>
+    </message>
+    <message>
+        <source>showing %1</source>
+        <translation>zeige %1</translation>
     </message>
 </context>
 <context>
@@ -2346,6 +2112,148 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source> (incomplete: %1 of %2 s)</source>
         <translation> (unvollständig: %1 von %2 s)</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::SetupController</name>
+    <message>
+        <source>Experiment</source>
+        <translation>Experiment</translation>
+    </message>
+    <message>
+        <source>controller</source>
+        <translation>Regler</translation>
+    </message>
+    <message>
+        <source>Setup not applied</source>
+        <translation>Einrichtung nicht übernommen</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>experiment %1: its own parameters</source>
+        <translation>Experiment %1: seine eigenen Parameter</translation>
+    </message>
+    <message>
+        <source>experiment %1: its own parameters; not applied, offered in the setup: %2 from %3</source>
+        <translation>Experiment %1: seine eigenen Parameter; nicht übernommen, im Aufbau angeboten: %2 aus %3</translation>
+    </message>
+    <message>
+        <source>Profile</source>
+        <translation>Profil</translation>
+    </message>
+    <message>
+        <source>plant profile: %1</source>
+        <translation>Streckenprofil: %1</translation>
+    </message>
+    <message>
+        <source>values of %1</source>
+        <translation>Werte aus %1</translation>
+    </message>
+    <message>
+        <source>setup</source>
+        <translation>Einrichtung</translation>
+    </message>
+    <message>
+        <source>Parameters not loaded</source>
+        <translation>Parameter nicht geladen</translation>
+    </message>
+    <message>
+        <source>Parameters not applied</source>
+        <translation>Parameter nicht übernommen</translation>
+    </message>
+    <message>
+        <source>%1: every value already as fitted</source>
+        <translation>%1: alle Werte schon wie angepasst</translation>
+    </message>
+    <message>
+        <source>%1 applied: %2</source>
+        <translation>%1 übernommen: %2</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::SetupFiles</name>
+    <message>
+        <source>Setup (*.json)</source>
+        <translation>Einrichtung (*.json)</translation>
+    </message>
+    <message>
+        <source>&amp;Open setup…</source>
+        <translation>Einrichtung ö&amp;ffnen…</translation>
+    </message>
+    <message>
+        <source>Open setup</source>
+        <translation>Einrichtung öffnen</translation>
+    </message>
+    <message>
+        <source>Save setup</source>
+        <translation>Einrichtung speichern</translation>
+    </message>
+    <message>
+        <source>&amp;Save setup…</source>
+        <translation>Einrichtung &amp;speichern…</translation>
+    </message>
+    <message>
+        <source>Save setup &amp;as…</source>
+        <translation>Einrichtung speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <source>Recent setups</source>
+        <translation>Zuletzt verwendete Einrichtungen</translation>
+    </message>
+    <message>
+        <source>CSV reference</source>
+        <translation>CSV-Sollwertverlauf</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv);;All files (*)</source>
+        <translation>CSV (*.csv);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Import CSV reference…</source>
+        <translation>CSV-Sollwertverlauf importieren…</translation>
+    </message>
+    <message>
+        <source>Load &amp;parameters…</source>
+        <translation>&amp;Parameter laden…</translation>
+    </message>
+    <message>
+        <source>Load parameters</source>
+        <translation>Parameter laden</translation>
+    </message>
+    <message>
+        <source>Parameter files (*.json);;All files (*)</source>
+        <translation>Parameterdateien (*.json);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Cannot load setup</source>
+        <translation>Einrichtung kann nicht geladen werden</translation>
+    </message>
+    <message>
+        <source>loaded %1</source>
+        <translation>%1 geladen</translation>
+    </message>
+    <message>
+        <source>Cannot save setup</source>
+        <translation>Einrichtung kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <source>saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>the last session</source>
+        <translation>letzte Sitzung</translation>
+    </message>
+    <message>
+        <source>opened on the simulation; the last rig connection %1 is in the backend list (not connected)</source>
+        <translation>mit der Simulation geöffnet; die letzte Prüfstandsverbindung %1 steht in der Backend-Liste (nicht verbunden)</translation>
+    </message>
+    <message>
+        <source>restored from the last session (differ from the defaults): %1</source>
+        <translation>aus der letzten Sitzung wiederhergestellt (abweichend von der Voreinstellung): %1</translation>
     </message>
 </context>
 <context>
@@ -2562,6 +2470,128 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>The experiment started from its own parameters; these values from before are not applied unless restored.</source>
         <translation>Das Experiment beginnt mit seinen eigenen Parametern; diese früheren Werte gelten erst, wenn sie wiederhergestellt werden.</translation>
     </message>
+    <message>
+        <source>A rig runs in real time (1x); the speed applies to the simulation only</source>
+        <translation>Ein Prüfstand läuft in Echtzeit (1x); die Geschwindigkeit gilt nur für die Simulation</translation>
+    </message>
+    <message>
+        <source>Simulated seconds per wall second</source>
+        <translation>Simulierte Sekunden je Sekunde Echtzeit</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::StatusView</name>
+    <message>
+        <source> · map %1 · timeout %2 ms · unit %3</source>
+        <translation> · Karte %1 · Zeitlimit %2 ms · Unit %3</translation>
+    </message>
+    <message>
+        <source>built-in</source>
+        <translation>eingebaut</translation>
+    </message>
+    <message>
+        <source>from map</source>
+        <translation>aus der Karte</translation>
+    </message>
+    <message>
+        <source>backend: %1</source>
+        <translation>Backend: %1</translation>
+    </message>
+    <message>
+        <source>review %1</source>
+        <translation>Ansicht %1</translation>
+    </message>
+    <message>
+        <source>ready</source>
+        <translation>bereit</translation>
+    </message>
+    <message>
+        <source>TRIPPED: %1</source>
+        <translation>AUSGELÖST: %1</translation>
+    </message>
+    <message>
+        <source>state: %1</source>
+        <translation>Zustand: %1</translation>
+    </message>
+    <message>
+        <source>t = %1 / %2 s</source>
+        <translation>t = %1 / %2 s</translation>
+    </message>
+    <message>
+        <source>RTF %1x</source>
+        <translation>RTF %1x</translation>
+    </message>
+    <message>
+        <source>ticks %1 · skipped %2 · slips %3 · overruns %4</source>
+        <translation>Takte %1 · übersprungen %2 · Verzüge %3 · Überläufe %4</translation>
+    </message>
+    <message>
+        <source> · late p50 %1 p99 %2 p99.9 %3 max %4</source>
+        <translation> · Verspätung p50 %1 p99 %2 p99.9 %3 max %4</translation>
+    </message>
+    <message>
+        <source> · drops %1</source>
+        <translation> · verworfen %1</translation>
+    </message>
+    <message>
+        <source> · FIFO</source>
+        <translation> · FIFO</translation>
+    </message>
+    <message>
+        <source> · FIFO refused (errno %1)</source>
+        <translation> · FIFO verweigert (errno %1)</translation>
+    </message>
+    <message>
+        <source>Real-time priority refused (%1): the 1 kHz loop competes with the desktop and may trip on overload. Grant this user rtprio 80 and memlock unlimited (/etc/security/limits.conf) or run with CAP_SYS_NICE and CAP_IPC_LOCK.</source>
+        <translation>Echtzeitpriorität verweigert (%1): die 1-kHz-Schleife konkurriert mit dem Desktop und kann wegen Überlast auslösen. Diesem Benutzer rtprio 80 und memlock unlimited gewähren (/etc/security/limits.conf) oder mit CAP_SYS_NICE und CAP_IPC_LOCK starten.</translation>
+    </message>
+    <message>
+        <source>real-time priority refused (%1); memory lock %2</source>
+        <translation>Echtzeitpriorität verweigert (%1); Speichersperre %2</translation>
+    </message>
+    <message>
+        <source>granted</source>
+        <translation>gewährt</translation>
+    </message>
+    <message>
+        <source>refused (%1)</source>
+        <translation>verweigert (%1)</translation>
+    </message>
+    <message>
+        <source> · modbus %1 transactions, %2 failed, %3 re-read, round trip p50 %4 p99 %5 max %6</source>
+        <translation> · Modbus %1 Transaktionen, %2 fehlgeschlagen, %3 neu gelesen, Umlaufzeit p50 %4 p99 %5 max %6</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::SweepLoader</name>
+    <message>
+        <source>Run in progress</source>
+        <translation>Lauf aktiv</translation>
+    </message>
+    <message>
+        <source>Stop the live run before loading a sweep point.</source>
+        <translation>Den laufenden Lauf beenden, bevor ein Studienpunkt geladen wird.</translation>
+    </message>
+    <message>
+        <source>a sweep point is loading; try again when it is shown</source>
+        <translation>ein Studienpunkt wird geladen; erneut versuchen, sobald er angezeigt wird</translation>
+    </message>
+    <message>
+        <source>Loading sweep point %1 ...</source>
+        <translation>Lade Studienpunkt %1 ...</translation>
+    </message>
+    <message>
+        <source>Sweep point</source>
+        <translation>Studienpunkt</translation>
+    </message>
+    <message>
+        <source>loaded sweep run %1%2</source>
+        <translation>Studienlauf %1%2 geladen</translation>
+    </message>
+    <message>
+        <source> as overlay</source>
+        <translation> als Überlagerung</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::Translations</name>
@@ -2572,6 +2602,37 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>Qt&apos;s own translation qtbase_%1.qm is not in &apos;%2&apos;; Qt&apos;s standard buttons and dialogs stay in English</source>
         <translation>Qts eigene Übersetzung qtbase_%1.qm liegt nicht in &apos;%2&apos;; Qts Standardschaltflächen und -dialoge bleiben auf Englisch (English)</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::TripDisplay</name>
+    <message>
+        <source>Approach: %1</source>
+        <translation>Anfahrt: %1</translation>
+    </message>
+    <message>
+        <source>Paused on the rig: the loop keeps running and holds the actuator where the reference stopped. Resume (F5) continues the experiment.</source>
+        <translation>Auf dem Prüfstand angehalten: der Regelkreis läuft weiter und hält den Antrieb dort, wo der Sollwert stehen blieb. Fortsetzen (F5) setzt das Experiment fort.</translation>
+    </message>
+    <message>
+        <source>%1 (shadow twin, %2 s before the trip)</source>
+        <translation>%1 (Schattenzwilling, %2 s vor der Auslösung)</translation>
+    </message>
+    <message>
+        <source>SAFETY TRIP: %1</source>
+        <translation>SICHERHEITSAUSLÖSUNG: %1</translation>
+    </message>
+    <message>
+        <source>%1 residual (%2) above its threshold from t = %7 s: moving RMS %3 %4, threshold %5 %4, mean %6 %4: %8</source>
+        <translation>Residuum %1 (%2) über seiner Schwelle ab t = %7 s: gleitender Effektivwert %3 %4, Schwelle %5 %4, Mittelwert %6 %4: %8</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>twin warning: %1 residual at t = %2 s: %3</source>
+        <translation>Warnung des Zwillings: Residuum %1 bei t = %2 s: %3</translation>
     </message>
 </context>
 <context>

@@ -13,6 +13,10 @@
 #include <QPushButton>
 #include <QTimer>
 #include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QRegularExpression>
 #include <QImage>
 #include <QLineEdit>
 #include <QMouseEvent>
@@ -25,6 +29,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
 #include <fstream>
 #include <memory>
 
@@ -35,6 +40,7 @@
 #include "HelpBrowser.h"
 #include "LoopBridge.h"
 #include "MainWindow.h"
+#include "RunExporter.h"
 #include "SetupPanel.h"
 #include "TuningPanel.h"
 #include "WindowFixture.h"
@@ -576,6 +582,99 @@ private slots:
         auto* box = w.findChild<QMessageBox*>("unsavedDialog");
         box->button(QMessageBox::Discard)->click();
         QTRY_VERIFY(!w.isVisible());
+    }
+
+    // Item 17: the quit question names each unexported run (number, experiment, alpha, start
+    // time), and only those: an exported run is not in it.
+    void quitQuestionNamesTheUnexportedRuns() {
+        MainWindow& w = window();
+        QVERIFY(runToEnd(w));
+        QVERIFY(w.tuning()->enter("vspc.alpha", "0.7"));
+        QVERIFY(runToEnd(w));
+        const QRegularExpression started(QStringLiteral("started \\d{4}-\\d{2}-\\d{2} \\d{2}:\\d{2}"));
+        QVERIFY(!w.close());
+        QTRY_VERIFY(w.findChild<QMessageBox*>("unsavedDialog") != nullptr);
+        auto* box = w.findChild<QMessageBox*>("unsavedDialog");
+        QString text = box->text();
+        QVERIFY2(text.contains("2 run(s)"), qPrintable(text));
+        QVERIFY2(text.contains("run 1: harmonic, alpha 0.86, started "), qPrintable(text));
+        QVERIFY2(text.contains("run 2: harmonic, alpha 0.7, started "), qPrintable(text));
+        QVERIFY2(text.contains(started), qPrintable(text));
+        box->button(QMessageBox::Cancel)->click();
+        QTRY_VERIFY(w.findChild<QMessageBox*>("unsavedDialog") == nullptr);
+        QVERIFY(w.exportCsv(tmp("second.csv")));  // the shown run: run 2
+        QVERIFY(!w.close());
+        QTRY_VERIFY(w.findChild<QMessageBox*>("unsavedDialog") != nullptr);
+        box = w.findChild<QMessageBox*>("unsavedDialog");
+        text = box->text();
+        QVERIFY2(text.contains("1 run(s)") && text.contains("run 1: harmonic"), qPrintable(text));
+        QVERIFY2(!text.contains("run 2"), qPrintable(text));
+        box->button(QMessageBox::Discard)->click();
+        QTRY_VERIFY(!w.isVisible());
+    }
+
+    // Item 17: the default export name carries experiment, alpha, run and time, file-system safe.
+    void defaultExportName_data() {
+        QTest::addColumn<QString>("experiment");
+        QTest::addColumn<QString>("label");
+        QTest::addColumn<QString>("what");
+        QTest::addColumn<QString>("ext");
+        QTest::addColumn<QString>("expected");
+        QTest::newRow("live run csv") << "harmonic" << "run 2" << "" << "csv" << "harmonic-alpha0.86-run2-2026-12-22-0812.csv";
+        QTest::newRow("sweep point mat") << "multistep" << "alpha = 0.86" << "" << "mat"
+                                         << "multistep-alpha0.86-sweep-2026-12-22-0812.mat";
+        QTest::newRow("chart") << "harmonic" << "run 2" << "Pressures" << "png"
+                               << "harmonic-alpha0.86-run2-2026-12-22-0812-pressures.png";
+        QTest::newRow("unsafe characters") << "../my ref: a/b*c?" << "run 2" << "x/y z" << "svg"
+                                           << "my-ref-a-b-c-alpha0.86-run2-2026-12-22-0812-x-y-z.svg";
+    }
+    void defaultExportName() {
+        QFETCH(QString, experiment);
+        QFETCH(QString, label);
+        QFETCH(QString, what);
+        QFETCH(QString, ext);
+        QFETCH(QString, expected);
+        session::RunRecord run;
+        run.id = 2;
+        run.label = label.toStdString();
+        run.experiment.id = experiment.toStdString();
+        run.events.push_back({"2026-12-22T08:12:05.250", std::nan(""), "start", "run 2"});
+        const experiment::Experiment none;
+        QCOMPARE(ui::RunExporter::defaultFileName(&run, none, 0.5, what, ext), expected);
+    }
+
+    // The File menu's dialogs offer that name: the shown run's, or the setup's before any run.
+    void exportDialogsOfferTheDefaultName() {
+        MainWindow& w = window();
+        auto offered = [&w](const char* kind) {
+            const QString name = QStringLiteral("fileDialog-%1").arg(kind);
+            QFileDialog* d = nullptr;
+            if (!QTest::qWaitFor([&] { return (d = w.findChild<QFileDialog*>(name)) != nullptr; })) return QString();
+            const QString file = QFileInfo(d->selectedFiles().value(0)).fileName();
+            d->reject();
+            if (!QTest::qWaitFor([&] { return w.findChild<QFileDialog*>(name) == nullptr; })) return QString();
+            return file;
+        };
+        auto chartAction = [&w] {
+            auto* menu = w.findChild<QMenu*>("exportChartMenu");
+            return menu->actions().at(ui::ChartsPanel::kPressure)->menu()->actions().at(0);
+        };
+        chartAction()->trigger();
+        const QString before = offered("chart");
+        QVERIFY2(QRegularExpression(QStringLiteral("^harmonic-alpha0\\.86-\\d{4}-\\d{2}-\\d{2}-\\d{4}-.+\\.png$"))
+                     .match(before)
+                     .hasMatch(),
+                 qPrintable(before));
+        QVERIFY(runToEnd(w));
+        w.findChild<QAction*>("actionExportRun")->trigger();
+        const QString run = offered("export");
+        QVERIFY2(QRegularExpression(QStringLiteral("^harmonic-alpha0\\.86-run1-\\d{4}-\\d{2}-\\d{2}-\\d{4}\\.csv$"))
+                     .match(run)
+                     .hasMatch(),
+                 qPrintable(run));
+        chartAction()->trigger();
+        const QString chart = offered("chart");
+        QVERIFY2(chart.startsWith(run.chopped(4) + '-') && chart.endsWith(".png"), qPrintable(chart));
     }
 };
 

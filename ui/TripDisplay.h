@@ -1,0 +1,48 @@
+#pragma once
+// What the operator must not miss: the banner above the charts follows the run state machine
+// (a trip and its cause, the approach, a held rig; a re-arm clears it), the run's trips are
+// shaded on its charts, and the shadow twin's alarms go to the event log and the status bar. A
+// twin alarm shortly before a trip is named in the banner as its likely cause. Parts read:
+// bridge, banner, charts, library, log, messages, status.
+#include <QObject>
+#include <QString>
+#include <limits>
+
+#include "WindowParts.h"
+
+namespace ehss::rig {
+struct TwinAlarm;
+}
+namespace ehss::session {
+struct RunStateEvent;
+}
+
+namespace ehss::ui {
+
+class ElidedLabel;
+
+class TripDisplay : public QObject {
+    Q_OBJECT
+public:
+    // twinLabel: the status bar's (StatusView::twinLabel()).
+    TripDisplay(const WindowParts& parts, ElidedLabel* twinLabel, QObject* parent);
+    // A run is about to start: no trip, no twin warning, no phase shown.
+    void clearForStart();
+    // The run joined the history: a trip names only its own twin alarms.
+    void runStarted() { lastTwinAlarm_s_ = std::numeric_limits<double>::quiet_NaN(); }
+
+    // A trip within this time after a twin alarm names the alarm as its likely cause.
+    static constexpr double kTwinCauseWindow_s = 5.0;
+
+private:
+    void onRunEvent(const session::RunStateEvent& e);
+    void showTrip(const QString& cause, double t_s);
+    void onTwinAlarm(int supply, const rig::TwinAlarm& alarm);
+
+    const WindowParts& parts_;
+    ElidedLabel* twinLabel_;
+    double lastTwinAlarm_s_ = std::numeric_limits<double>::quiet_NaN();
+    QString lastTwinAlarmText_;
+};
+
+}  // namespace ehss::ui
