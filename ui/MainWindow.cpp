@@ -76,8 +76,8 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     p.energy = new EnergyPanel;
     p.runsPanel = new RunsPanel;
     p.banner = new RunBanner;
-    // The parts; each connects to the bridge itself, in this order: the event log takes a run
-    // state machine's event first, then the banner, then the status bar.
+    // The parts; each connects to the bridge itself (in this order: an event of the run state
+    // machine is logged before the banner shows it).
     p.messages = new WindowMessages(this, settings);
     p.library = new RunLibrary(p, this);
     p.log = new EventLog(p, this);

@@ -43,7 +43,9 @@ StatusView::StatusView(const WindowParts& parts, QStatusBar* bar) : QObject(bar)
     rtfLabel_ = mk(new QLabel, "statusRtf", 80, 0);
     loopLabel_ = mk(new ElidedLabel, "statusLoop", 0, 2);
     loopLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    // The loop's figures as they come, and the state after each event of the run state machine.
     connect(parts_.bridge, &LoopBridge::statusUpdated, this, &StatusView::update);
+    connect(parts_.bridge, &LoopBridge::runEvent, this, &StatusView::update);
 }
 
 void StatusView::showBusy(const QString& text) {

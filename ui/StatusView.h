@@ -1,7 +1,8 @@
 #pragma once
 // The status bar: backend, run state (a latched trip in red), the shadow twin's last warning,
 // the clock, the real-time factor and the loop's statistics, and a busy bar (a rig connecting,
-// a sweep point loading). It follows the bridge's status and the run state machine's events;
+// a sweep point loading). It follows the bridge's status and the run state machine's events
+// (LoopBridge::statusUpdated, runEvent);
 // a refused real-time request of the live run is named once. Parts read: bridge, library,
 // backend, setupCtl, log, messages.
 #include <QObject>

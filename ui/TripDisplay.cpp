@@ -9,7 +9,6 @@
 #include "LoopBridge.h"
 #include "RunBanner.h"
 #include "RunLibrary.h"
-#include "StatusView.h"
 #include "TwinCauses.h"
 #include "WindowMessages.h"
 
@@ -50,7 +49,6 @@ void TripDisplay::onRunEvent(const session::RunStateEvent& e) {
     } else if (e.from != e.to) {
         parts_.banner->showPhase({});
     }
-    parts_.status->update();
 }
 
 void TripDisplay::showTrip(const QString& cause, double t_s) {
@@ -68,7 +66,6 @@ void TripDisplay::showTrip(const QString& cause, double t_s) {
     }
     parts_.banner->showTrip(cause, t_s, likely);
     parts_.messages->showStatus(tr("SAFETY TRIP: %1").arg(cause), 15000);
-    parts_.status->update();
 }
 
 void TripDisplay::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {

@@ -3,7 +3,7 @@
 // (a trip and its cause, the approach, a held rig; a re-arm clears it), the run's trips are
 // shaded on its charts, and the shadow twin's alarms go to the event log and the status bar. A
 // twin alarm shortly before a trip is named in the banner as its likely cause. Parts read:
-// bridge, banner, charts, library, log, messages, status.
+// bridge, banner, charts, library, log, messages.
 #include <QObject>
 #include <QString>
 #include <limits>
