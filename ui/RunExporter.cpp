@@ -55,8 +55,9 @@ QString RunExporter::defaultFileName(const session::RunRecord* run, const experi
     const double alpha = run ? run->params.get("vspc.alpha") : setupAlpha;
     if (std::isfinite(alpha)) parts << QStringLiteral("alpha") + QString::number(alpha, 'g', 3);
     if (run) {
-        const bool live = QString::fromStdString(run->label).startsWith(QLatin1String("run"));
-        parts << (live ? QStringLiteral("run%1").arg(run->id) : QStringLiteral("sweep"));
+        // A run's own label is "run N" (RunHistory); a sweep point's names its alpha.
+        const bool numbered = QString::fromStdString(run->label) == QStringLiteral("run %1").arg(run->id);
+        parts << (numbered ? QStringLiteral("run%1").arg(run->id) : QStringLiteral("sweep"));
     }
     QDateTime t = run ? startTime(*run) : QDateTime();
     if (!t.isValid()) t = QDateTime::currentDateTime();
