@@ -239,18 +239,14 @@ QString translateDepth(const QString& english, int depth) {
 QString localNumber(const QString& text) {
     static const QRegularExpression fixed(QStringLiteral("^[-+]?\\d+(?:\\.(\\d+))?$"));
     static const QRegularExpression exponent(QStringLiteral("^[-+]?\\d+(?:\\.(\\d+))?[eE][-+]?\\d+$"));
-    const QLocale locale;
-    if (locale.decimalPoint() == QLatin1String(".") && locale.groupSeparator() == QLatin1String(",")) {
-        // English-style locales write numbers as core does; "1000" keeps no separator either.
-        return text;
-    }
+    QLocale locale;
+    locale.setNumberOptions(locale.numberOptions() | QLocale::OmitGroupSeparator);  // as num()
+    if (locale.decimalPoint() == QLatin1String(".")) return text;  // written as core does
     bool ok = false;
     const double v = text.toDouble(&ok);
     if (!ok) return text;
     if (const auto m = fixed.match(text); m.hasMatch()) {
-        QLocale l = locale;
-        if (m.captured(1).isEmpty()) l.setNumberOptions(QLocale::OmitGroupSeparator);  // 1502, 2026: no "1.502"
-        return l.toString(v, 'f', static_cast<int>(m.captured(1).size()));
+        return locale.toString(v, 'f', static_cast<int>(m.captured(1).size()));
     }
     if (const auto m = exponent.match(text); m.hasMatch()) {
         return locale.toString(v, 'g', static_cast<int>(m.captured(1).size()) + 1);
@@ -260,7 +256,13 @@ QString localNumber(const QString& text) {
 
 QString coreText(const QString& english) { return translateDepth(english, 0); }
 
-QString num(double v, char format, int precision) { return QLocale().toString(v, format, precision); }
+QString num(double v, char format, int precision) {
+    // No group separators: 12482,2 (German) and 12482.2 (English) read the same as core's text
+    // and as a value box takes them.
+    QLocale l;
+    l.setNumberOptions(l.numberOptions() | QLocale::OmitGroupSeparator);
+    return l.toString(v, format, precision);
+}
 
 QStringList coreTemplates() {
     QStringList out;

@@ -8,7 +8,7 @@
 // "ehss::core", translated in resources/translations/*.ts like every other string). A text is
 // matched against the templates, most specific (longest fixed text) first; each variable part
 // is itself translated (the trip cause inside "safety trip: %1; ...") and a variable part that
-// is a number is written in the locale (German: "1.000,02", "t = 5,828 s"). A text that no
+// is a number is written in the locale (German: "1000,02", "t = 5,828 s"; no group separators). A text that no
 // template matches is shown as it is: never dropped, never garbled.
 #include <QString>
 #include <QStringList>
@@ -23,7 +23,7 @@ inline QString coreText(const std::string& english) { return coreText(QString::f
 // same number of decimals; anything else unchanged.
 QString localNumber(const QString& text);
 
-// A number the GUI writes itself, in the locale's form (QLocale().toString).
+// A number the GUI writes itself, in the locale's form (QLocale().toString, no group separators).
 QString num(double v, char format = 'g', int precision = 6);
 
 // The English templates (tests: each has a translation, none hides another).

@@ -1,5 +1,7 @@
 #include "EventLog.h"
 
+#include "CoreText.h"
+
 #include <QDateTime>
 #include <QListWidget>
 #include <cmath>
@@ -74,11 +76,13 @@ void EventLog::adoptStartingRun(int runId) {
 QString EventLog::text(const Line& l) const {
     // Wall time, then the experiment clock (labelled during the approach, before its t = 0).
     const QString t = !std::isfinite(l.t_s) ? QStringLiteral("t –")
-                      : l.approach          ? tr("t = %1 s (approach)").arg(l.t_s, 0, 'f', 3)
-                                            : tr("t = %1 s").arg(l.t_s, 0, 'f', 3);
-    QString out = QStringLiteral("%1 · %2 · %3: %4").arg(l.wallTime, t, l.kind, l.text);
+                      : l.approach          ? tr("t = %1 s (approach)").arg(num(l.t_s, 'f', 3))
+                                            : tr("t = %1 s").arg(num(l.t_s, 'f', 3));
+    // Core's kinds and texts (the run state machine's) in the GUI's language (CoreText.h); the
+    // run's own events keep core's English for its exports.
+    QString out = QStringLiteral("%1 · %2 · %3: %4").arg(l.wallTime, t, coreText(l.kind), coreText(l.text));
     if (l.version) {
-        out += std::isfinite(l.appliedAt_s) ? tr(" (applied at t = %1 s)").arg(l.appliedAt_s, 0, 'f', 3) : tr(" (pending)");
+        out += std::isfinite(l.appliedAt_s) ? tr(" (applied at t = %1 s)").arg(num(l.appliedAt_s, 'f', 3)) : tr(" (pending)");
     }
     return out;
 }

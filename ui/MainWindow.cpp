@@ -1,4 +1,5 @@
 #include "MainWindow.h"
+#include "ParameterUndo.h"
 
 #include <QAction>
 #include <QApplication>
@@ -262,6 +263,10 @@ void MainWindow::buildActions() {
     file->addSeparator();
     auto* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcut(QKeySequence::Quit);
+    // Parameter edits undo and redo (Ctrl+Z, Ctrl+Shift+Z), whichever panel made them.
+    auto* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(tuning()->undoHistory()->undoAction());
+    edit->addAction(tuning()->undoHistory()->redoAction());
     auto* run = menuBar()->addMenu(tr("&Run"));
     for (QAction* a : actions.runGroup()) run->addAction(a);
     run->addSeparator();

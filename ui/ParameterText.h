@@ -3,11 +3,11 @@
 // significant digits), its short label ("alpha" for vspc.alpha, "p_fix" for supply.p_fix; the
 // full key where two groups share a name) and which keys differ between two parameter sets.
 // The setup dock's difference list, the runs table's columns and the overlay labels use these.
-#include <QLocale>
 #include <QString>
 #include <string>
 #include <vector>
 
+#include "CoreText.h"
 #include "model/Parameters.h"
 
 namespace ehss::ui {
@@ -17,7 +17,7 @@ inline QString displayUnit(const model::ParameterSpec& spec) {
 }
 
 inline QString displayValue(const model::ParameterSpec& spec, double si) {
-    return QLocale().toString(si * spec.displayScale, 'g', 6);
+    return num(si * spec.displayScale, 'g', 6);
 }
 
 // The value and its unit ("80 bar", "0.75"); a switch by its choice name ("physical").

@@ -1,5 +1,7 @@
 #include "RunController.h"
 
+#include "CoreText.h"
+
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
@@ -78,6 +80,7 @@ bool RunController::startRun() {
     // The shadow twin: its model is the run's parameters (a loaded parameter file among them).
     req.runner.twin.enabled = parts_.setup->twin();
     run->twin = req.runner.twin.enabled;  // exports carry the residual columns
+    run->twinThresholds = req.runner.twin.monitor.threshold;
     req.backendUrl = run->backend;
     req.rig = parts_.backend->rig();
     req.speed = setup.speed();
@@ -214,8 +217,8 @@ bool RunController::askHardwareStart() {
            "at up to %6 mm/s if it rests elsewhere, then through the experiment. Esc is the emergency stop.")
             .arg(QString::fromStdString(setup.experiment().id), url, map,
                  rig.unitId < 0 ? tr("from the map") : QString::number(rig.unitId))
-            .arg(x0, 0, 'f', 1)
-            .arg(setup.parameters().get("safety.approach_speed") * 1e3, 0, 'g', 3),
+            .arg(num(x0, 'f', 1))
+            .arg(num(setup.parameters().get("safety.approach_speed") * 1e3, 'g', 3)),
         QMessageBox::NoButton, parts_.window);
     box->setObjectName("hardwareStartDialog");
     auto* go = box->addButton(tr("Start on the rig"), QMessageBox::AcceptRole);

@@ -1,5 +1,7 @@
 #include "RunExporter.h"
 
+#include "CoreText.h"
+
 #include <QAction>
 #include <QDateTime>
 #include <QMenu>
@@ -158,7 +160,7 @@ QStringList RunExporter::unexportedRuns() const {
         if (!r.hasSamples() || r.exported) continue;
         const QString what = tr("%1: %2, alpha %3")
                                  .arg(QString::fromStdString(r.label), QString::fromStdString(r.experiment.id))
-                                 .arg(r.params.get("vspc.alpha"), 0, 'g', 3);
+                                 .arg(num(r.params.get("vspc.alpha"), 'g', 3));
         const QDateTime t = startTime(r);
         out << (t.isValid() ? tr("%1, started %2").arg(what, t.toString("yyyy-MM-dd HH:mm")) : what);
     }

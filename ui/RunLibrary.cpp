@@ -1,5 +1,7 @@
 #include "RunLibrary.h"
 
+#include "CoreText.h"
+
 #include <QTabWidget>
 #include <algorithm>
 #include <array>
@@ -103,6 +105,8 @@ void RunLibrary::displayRun(session::RunRecord* run) {
     charts.setStore(run ? &run->store : &idleStore_);
     charts.setTripIntervals(run ? run->trips : std::vector<std::pair<double, double>>{});
     charts.setTwin(run && run->twin);
+    // The residual chart over the thresholds the run's monitor judged by.
+    charts.setResidualThresholds(run ? run->twinThresholds : rig::MonitorConfig{}.threshold);
     charts.setOverlay(overlay ? &overlay->store : nullptr, overlay ? overlayLabel(*overlay, run) : QString());
     energy.clear();
     if (run) {
@@ -119,14 +123,13 @@ void RunLibrary::displayRun(session::RunRecord* run) {
         // Every figure covers what ran, the same interval for every supply; an early end says so.
         if (const auto& r = run->result) {
             if (r->complete) {
-                energy.setCoverage(tr("Complete: t = 0 - %1 s for every supply.").arg(r->duration_s, 0, 'f', 2), false);
+                energy.setCoverage(tr("Complete: t = 0 - %1 s for every supply.").arg(num(r->duration_s, 'f', 2)), false);
             } else {
                 energy.setCoverage(
                     tr("INCOMPLETE (%1): every figure covers t = 0 - %2 s of the planned %3 s, the same interval "
                        "for every supply.")
-                        .arg(QString::fromStdString(r->incompleteReason))
-                        .arg(std::max(0.0, r->duration_s), 0, 'f', 2)
-                        .arg(r->plannedDuration_s, 0, 'f', 1),
+                        .arg(coreText(r->incompleteReason), num(std::max(0.0, r->duration_s), 'f', 2),
+                             num(r->plannedDuration_s, 'f', 1)),
                     true);
             }
         } else {

@@ -1,5 +1,7 @@
 #include "SetupController.h"
 
+#include "CoreText.h"
+
 #include <QDateTime>
 #include <QFileInfo>
 #include <algorithm>
@@ -223,7 +225,7 @@ QStringList SetupController::differingFromDefaults() const {
         if (v == d.get(s.key)) continue;
         out << QStringLiteral("%1 = %2 %3")
                    .arg(QString::fromStdString(s.key))
-                   .arg(v * s.displayScale, 0, 'g', 6)
+                   .arg(num(v * s.displayScale, 'g', 6))
                    .arg(QString::fromStdString(s.displayUnit == "1" ? "" : s.displayUnit))
                    .trimmed();
     }
@@ -302,8 +304,8 @@ bool SetupController::applyParameterValues(const std::vector<std::pair<std::stri
         const auto& spec = registry.spec(key);
         changes << QStringLiteral("%1 %2 -> %3 %4")
                        .arg(QString::fromStdString(key))
-                       .arg(before * spec.displayScale, 0, 'g', 6)
-                       .arg(value * spec.displayScale, 0, 'g', 6)
+                       .arg(num(before * spec.displayScale, 'g', 6))
+                       .arg(num(value * spec.displayScale, 'g', 6))
                        .arg(QString::fromStdString(spec.displayUnit == "1" ? "" : spec.displayUnit))
                        .trimmed();
     }
@@ -343,8 +345,8 @@ void SetupController::onParameterEdited(const QString& key, double oldValue, dou
     EventLog::Line l{EventLog::wallTimeNow(), e.t_s, false, QStringLiteral("edit"),
                      QStringLiteral("%1: %2 → %3 %4")
                          .arg(key)
-                         .arg(oldValue * sc, 0, 'g', 6)
-                         .arg(newValue * sc, 0, 'g', 6)
+                         .arg(num(oldValue * sc, 'g', 6))
+                         .arg(num(newValue * sc, 'g', 6))
                          .arg(QString::fromStdString(spec.displayUnit == "1" ? "" : spec.displayUnit))
                          .trimmed()};
     if (e.version) {

@@ -1,5 +1,7 @@
 #include "StatusView.h"
 
+#include "CoreText.h"
+
 #include <QFileInfo>
 #include <QProgressBar>
 #include <QStatusBar>
@@ -17,7 +19,7 @@
 namespace ehss::ui {
 
 namespace {
-QString us(double s) { return QString::number(s * 1e6, 'f', 0) + QStringLiteral(" µs"); }
+QString us(double s) { return num(s * 1e6, 'f', 0) + QStringLiteral(" µs"); }
 }  // namespace
 
 StatusView::StatusView(const WindowParts& parts, QStatusBar* bar) : QObject(bar), parts_(parts), bar_(bar) {
@@ -71,7 +73,7 @@ void StatusView::update() {
         details += tr(" · map %1 · timeout %2 ms · unit %3")
                        .arg(rig.registerMapFile.empty() ? tr("built-in")
                                                         : QFileInfo(QString::fromStdString(rig.registerMapFile)).fileName())
-                       .arg(rig.replyTimeout_s * 1e3, 0, 'g', 4)
+                       .arg(num(rig.replyTimeout_s * 1e3, 'g', 4))
                        .arg(rig.unitId < 0 ? tr("from map") : QString::number(rig.unitId));
     }
     backendLabel_->setFullText(tr("backend: %1").arg(url), details);
@@ -96,8 +98,8 @@ void StatusView::update() {
         t = shown->store.endTime_s();
         dur = shown->experiment.duration_s;
     }
-    timeLabel_->setText(tr("t = %1 / %2 s").arg(t, 0, 'f', 2).arg(dur, 0, 'f', 1));
-    rtfLabel_->setText(tr("RTF %1x").arg(st.realTimeFactor, 0, 'f', 2));
+    timeLabel_->setText(tr("t = %1 / %2 s").arg(num(t, 'f', 2)).arg(num(dur, 'f', 1)));
+    rtfLabel_->setText(tr("RTF %1x").arg(num(st.realTimeFactor, 'f', 2)));
     QString loop = tr("ticks %1 · skipped %2 · slips %3 · overruns %4")
                        .arg(st.ticksDone).arg(st.ticksSkipped).arg(st.clockSlips).arg(st.overruns);
     if (st.lateness.count > 0) {

@@ -1,5 +1,7 @@
 #include "TripDisplay.h"
 
+#include "CoreText.h"
+
 #include <cmath>
 
 #include "Channels.h"
@@ -62,7 +64,7 @@ void TripDisplay::showTrip(const QString& cause, double t_s) {
     QString likely;
     if (std::isfinite(lastTwinAlarm_s_) && std::isfinite(t_s) && t_s - lastTwinAlarm_s_ <= kTwinCauseWindow_s &&
         t_s >= lastTwinAlarm_s_ - 1e-9) {
-        likely = tr("%1 (shadow twin, %2 s before the trip)").arg(lastTwinAlarmText_).arg(t_s - lastTwinAlarm_s_, 0, 'f', 2);
+        likely = tr("%1 (shadow twin, %2 s before the trip)").arg(lastTwinAlarmText_).arg(num(t_s - lastTwinAlarm_s_, 'f', 2));
     }
     parts_.banner->showTrip(cause, t_s, likely);
     parts_.messages->showStatus(tr("SAFETY TRIP: %1").arg(cause), 15000);
@@ -81,11 +83,11 @@ void TripDisplay::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {
     const QString text = tr("%1 residual (%2) above its threshold from t = %7 s: moving RMS %3 %4, threshold %5 %4, "
                             "mean %6 %4: %8")
                              .arg(name, supplyTitle(supply))
-                             .arg(alarm.statistic * unit.scale, 0, 'g', 3)
+                             .arg(num(alarm.statistic * unit.scale, 'g', 3))
                              .arg(u)
-                             .arg(alarm.threshold * unit.scale, 0, 'g', 3)
-                             .arg(alarm.mean * unit.scale, 0, 'g', 3)
-                             .arg(alarm.t_s, 0, 'f', 2)
+                             .arg(num(alarm.threshold * unit.scale, 'g', 3))
+                             .arg(num(alarm.mean * unit.scale, 'g', 3))
+                             .arg(num(alarm.t_s, 'f', 2))
                              .arg(twinCauseText(alarm.cause));
     parts_.log->logEvent(QStringLiteral("twin"), text, alarm.t_s);
     lastTwinAlarm_s_ = alarm.t_s;
@@ -94,7 +96,7 @@ void TripDisplay::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {
     // safety trips only.
     twinLabel_->setFullText(tr("twin warning: %1 residual at t = %2 s: %3")
                                 .arg(name)
-                                .arg(alarm.t_s, 0, 'f', 2)
+                                .arg(num(alarm.t_s, 'f', 2))
                                 .arg(twinCauseText(alarm.cause)),
                             text);
     twinLabel_->show();

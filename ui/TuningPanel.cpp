@@ -1,5 +1,6 @@
 #include "TuningPanel.h"
 
+#include "CoreText.h"
 #include "ParameterText.h"
 #include "ParameterUndo.h"
 
@@ -84,7 +85,7 @@ TuningPanel::TuningPanel(QWidget* parent) : QWidget(parent) {
 
 QString TuningPanel::displayText(const std::string& key, double si) const {
     const auto& s = spec(key);
-    return QLocale().toString(si * s.displayScale, 'g', 6);
+    return num(si * s.displayScale, 'g', 6);
 }
 
 int TuningPanel::sliderPos(const Row& r, double v) const {

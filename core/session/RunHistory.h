@@ -4,6 +4,7 @@
 // its start, experiment / controller / backend / profile, the parameter edits applied during
 // it and its own run events, and its result once it ended. Exports, the energy panel and the
 // runs table read a run from here, never the window's current setup (which moves on). Qt-free.
+#include <array>
 #include <cstddef>
 #include <deque>
 #include <limits>
@@ -47,6 +48,8 @@ struct RunRecord {
     // empty; the store above keeps a bounded window and history only (SampleStore.h).
     std::string recordingPath;
     bool twin = false;  // the lanes carry shadow-twin residuals (exports record them)
+    // The alarm thresholds its residual monitor judged by (SI: x, v, p1, p2, ps).
+    std::array<double, rig::kTwinSignals> twinThresholds = rig::MonitorConfig{}.threshold;
 
     bool hardware() const { return backend != "sim"; }
     bool hasSamples() const { return store.totalSamples() > 0; }

@@ -2134,6 +2134,10 @@
         <source>Export the shown run before quitting?</source>
         <translation>Den angezeigten Lauf vor dem Beenden exportieren?</translation>
     </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::ParameterLook</name>

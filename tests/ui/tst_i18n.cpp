@@ -201,9 +201,10 @@ private slots:
         QCOMPARE(coreText(std::string("connect failed: Connection refused")),
                  QString("Verbindung fehlgeschlagen: Verbindung abgelehnt"));
         // Numbers the GUI writes itself (axis ticks, parameters) follow the locale too.
-        QCOMPARE(niceLabel(1000.25, 2), QString("1.000,25"));
+        QCOMPARE(niceLabel(1000.25, 2), QString("1000,25"));
         QCOMPARE(num(0.86), QString("0,86"));
-        QCOMPARE(localNumber("1502"), QString("1502"));  // whole numbers (ports, years) keep no separator
+        QCOMPARE(localNumber("1502"), QString("1502"));  // no group separators (ports, years)
+        QCOMPARE(num(12482.2), QString("12482,2"));
         // A text no template knows stays as it is.
         QCOMPARE(coreText(std::string("rig says: 3.5 bar")), QString("rig says: 3.5 bar"));
     }

@@ -12,6 +12,10 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTimer>
+#include <QToolBar>
+#include <QToolButton>
+#include <QWidgetAction>
+#include <QMenuBar>
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -84,6 +88,40 @@ private slots:
         QCOMPARE(w.findChild<QLineEdit*>("edit-supply.p_margin")->text(), QString("14"));
         QVERIFY(w.findChild<QSlider*>("slider-absmc.k1")->isVisible());
         QVERIFY(!w.findChild<QSlider*>("slider-pid.kp")->isVisible());
+    }
+
+    // Item 17: every toolbar button and box says what it does (a tooltip that is more than its
+    // label), and the Edit menu holds the parameter undo and redo.
+    void toolbarButtonsHaveTooltips() {
+        MainWindow& w = window();
+        const auto bars = w.findChildren<QToolBar*>();
+        QVERIFY(!bars.isEmpty());
+        int checked = 0;
+        for (QToolBar* tb : bars) {
+            for (QAction* a : tb->actions()) {
+                if (a->isSeparator()) continue;
+                QString tip = a->toolTip();
+                if (auto* wa = qobject_cast<QWidgetAction*>(a)) {
+                    QWidget* wd = tb->widgetForAction(wa);
+                    if (qobject_cast<QLabel*>(wd)) continue;  // a label beside a box
+                    tip = wd ? wd->toolTip() : QString();
+                } else if (QWidget* wd = tb->widgetForAction(a); wd && !qobject_cast<QToolButton*>(wd)) {
+                    tip = wd->toolTip();  // a box added with addWidget
+                    if (qobject_cast<QLabel*>(wd)) continue;
+                }
+                const QString label = a->text().remove('&').remove(QStringLiteral("…"));
+                QVERIFY2(!tip.isEmpty() && tip.remove('&') != label, qPrintable(a->objectName() + " / " + a->text()));
+                ++checked;
+            }
+        }
+        QVERIFY(checked >= 9);  // start, pause, step, stop, reset, e-stop, re-arm, backend, connection
+        auto* undo = w.findChild<QAction*>("undoParameterEdit");
+        QVERIFY(undo);
+        bool inEditMenu = false;
+        for (QAction* m : w.menuBar()->actions()) {
+            if (m->menu() && m->menu()->actions().contains(undo)) inEditMenu = m->text().remove('&') == "Edit";
+        }
+        QVERIFY(inEditMenu);
     }
 
     void startFillsChartsAndEnergyBars() {
