@@ -1,6 +1,7 @@
 #include "TripDisplay.h"
 
 #include "CoreText.h"
+#include "EnergyPanel.h"
 
 #include <cmath>
 
@@ -67,7 +68,15 @@ void TripDisplay::showTrip(const QString& cause, double t_s) {
         likely = tr("%1 (shadow twin, %2 s before the trip)").arg(lastTwinAlarmText_).arg(num(t_s - lastTwinAlarm_s_, 'f', 2));
     }
     parts_.banner->showTrip(cause, t_s, likely);
-    parts_.messages->showStatus(tr("SAFETY TRIP: %1").arg(cause), 15000);
+    parts_.messages->showStatus(tr("SAFETY TRIP: %1").arg(coreText(cause)), 15000);
+    // The run has ended at the trip: the energy panel says so at once, not only after Stop.
+    if (const session::RunRecord* rec = library.recordingRun(); rec && rec->id == library.shownId() && std::isfinite(t_s)) {
+        parts_.energy->setCoverage(tr("TRIPPED (%1): the run has ended; every figure covers t = 0 - %2 s of the planned "
+                                      "%3 s, the same interval for every supply.")
+                                       .arg(coreText(cause), num(std::max(0.0, t_s), 'f', 2),
+                                            num(rec->experiment.duration_s, 'f', 1)),
+                                   true);
+    }
 }
 
 void TripDisplay::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {

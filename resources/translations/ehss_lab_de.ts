@@ -3312,6 +3312,10 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>twin warning: %1 residual at t = %2 s: %3</source>
         <translation>Warnung des Zwillings: Residuum %1 bei t = %2 s: %3</translation>
     </message>
+    <message>
+        <source>TRIPPED (%1): the run has ended; every figure covers t = 0 - %2 s of the planned %3 s, the same interval for every supply.</source>
+        <translation>ABGESCHALTET (%1): der Lauf ist zu Ende; jede Zahl deckt t = 0 - %2 s der geplanten %3 s ab, dasselbe Intervall für jede Versorgung.</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::TuningPanel</name>

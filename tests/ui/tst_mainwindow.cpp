@@ -293,6 +293,10 @@ private slots:
         QVERIFY(last.flags & experiment::kSampleTripped);  // the trip's own tick, safe output
         QCOMPARE(last.u_V, 0.0);
         QCOMPARE(last.urv_V, 0.0);
+        // The energy panel says at once that the run has ended, with the interval it covers.
+        QVERIFY2(w.energy()->coverage().startsWith("TRIPPED (emergency stop)") &&
+                     w.energy()->coverage().contains(QString("covers t = 0 - %1 s of the planned 15.0 s").arg(tTrip, 0, 'f', 2)),
+                 qPrintable(w.energy()->coverage() + " / " + QString::number(tTrip)));
         w.startRun();  // Resume of a tripped run: refused, with the reason in the log
         QCOMPARE(state(w), RunState::Tripped);
         QVERIFY(w.eventLogLines().last().contains("refused"));
