@@ -17,6 +17,7 @@
 #include <limits>
 
 #include "Decimate.h"
+#include "ElidedLabel.h"
 #include "session/SampleStore.h"
 #include "model/PlantParams.h"
 #include "plot/NiceTicks.h"
@@ -107,6 +108,9 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     for (int s = 0; s < model::kSupplyCount; ++s) laneBox_->addItem(supplyTitle(s), s);
     laneBox_->setCurrentIndex(supply_);
     laneBox_->setToolTip(tr("Supply whose signals the position, error, pressure and command charts show"));
+    // The row's boxes may get narrower than their longest entry (German "Gleitendes Fenster"):
+    // the row never makes the window wider than 1024 px.
+    laneBox_->setMinimumWidth(64);
     top->addWidget(laneBox_);
     top->addSpacing(4);
     modeBox_ = new QComboBox;
@@ -116,6 +120,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     modeBox_->addItem(tr("Rolling window"));
     modeBox_->addItem(tr("Whole run"));
     modeBox_->addItem(tr("Zoomed (manual)"));
+    modeBox_->setMinimumWidth(64);
     top->addWidget(modeBox_);
     windowBox_ = new QDoubleSpinBox;
     windowBox_->setObjectName("windowSeconds");
@@ -158,9 +163,12 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     overlayLabel_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
     top->addWidget(overlayLabel_);
     top->addStretch(1);
-    auto* hint = new QLabel(tr("time in s"));
+    auto* hint = new ElidedLabel;
+    hint->setFullText(tr("time in s"));
+    hint->setMinimumWidth(12);  // a hint: the first thing to give way
     hint->setStyleSheet("color: #7f8c8d;");
-    hint->setToolTip(tr("Wheel: zoom time · Shift+wheel: zoom values · drag: pan · hover: read-out · "
+    hint->setToolTip(tr("time in s") + QStringLiteral("\n") +
+                     tr("Wheel: zoom time · Shift+wheel: zoom values · drag: pan · hover: read-out · "
                         "double-click: follow the live edge"));
     top->addWidget(hint);
 

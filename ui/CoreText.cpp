@@ -171,6 +171,9 @@ const char* const kTemplates[] = {
     QT_TRANSLATE_NOOP("ehss::core", "Fig 8: slightly smaller tracking error than alpha 0.86, more energy; no figures "
                                     "given."),
     QT_TRANSLATE_NOOP("ehss::core", "Figs 10-12: savings 'about' 62 % and 90 %; energies derived from them."),
+    // A run's own label (core/session/RunHistory.cpp) and a sweep point's.
+    QT_TRANSLATE_NOOP("ehss::core", "run %1"),
+    QT_TRANSLATE_NOOP("ehss::core", "alpha = %1"),
     // Plant profiles (core/model/PlantProfile.cpp).
     QT_TRANSLATE_NOOP("ehss::core", "reference"),
     QT_TRANSLATE_NOOP("ehss::core", "nonideal"),
@@ -192,10 +195,13 @@ const std::vector<Compiled>& compiled() {
             QString re = QStringLiteral("^");
             int fixed = 0, at = 0;
             auto it = placeholder.globalMatch(s);
+            // A run's label ("run 3"): its number only, so that no other "run ..." text matches.
+            const bool numeric = s == QLatin1String("run %1");
             while (it.hasNext()) {
                 const auto m = it.next();
                 const QString literal = s.mid(at, m.capturedStart() - at);
-                re += QRegularExpression::escape(literal) + QStringLiteral("(?<p") + m.captured(1) + QStringLiteral(">.+?)");
+                re += QRegularExpression::escape(literal) + QStringLiteral("(?<p") + m.captured(1) +
+                      (numeric ? QStringLiteral(">\\d+)") : QStringLiteral(">.+?)"));
                 fixed += static_cast<int>(literal.size());
                 at = static_cast<int>(m.capturedEnd());
             }

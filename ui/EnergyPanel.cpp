@@ -173,7 +173,6 @@ EnergyPanel::EnergyPanel(QWidget* parent) : QWidget(parent) {
     coverage_->setObjectName("energyCoverage");
     coverage_->setTextFormat(Qt::PlainText);
     coverage_->setWordWrap(true);
-    coverage_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
     coverage_->hide();
     summary_ = new QLabel;
     summary_->setObjectName("energySummary");
@@ -186,16 +185,23 @@ EnergyPanel::EnergyPanel(QWidget* parent) : QWidget(parent) {
     connect(summaryTimer_, &QTimer::timeout, this, [this] { showSummary(true); });
     caption_->setWordWrap(true);
     caption_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Maximum);
-    auto* h = new QHBoxLayout(this);
-    h->setContentsMargins(4, 4, 4, 4);
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(4, 4, 4, 4);
+    outer->setSpacing(2);
+    auto* h = new QHBoxLayout;
+    h->setContentsMargins(0, 0, 0, 0);
     h->addWidget(bars_, 3);
     // The caption heads the summary column: no extra row under the charts.
     auto* v = new QVBoxLayout;
     v->setSpacing(2);
     v->addWidget(caption_);
-    v->addWidget(coverage_);
     v->addWidget(summary_, 1);
     h->addLayout(v, 1);
+    outer->addLayout(h, 1);
+    // What the figures cover (complete, incomplete, tripped) spans the panel: never squeezed
+    // into the summary column, never cut.
+    coverage_->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Minimum);
+    outer->addWidget(coverage_);
     clear();
 }
 

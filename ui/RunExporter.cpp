@@ -23,7 +23,7 @@ ChartCaption chartCaption(const session::RunRecord* run, const experiment::Exper
                           const model::ParameterSet& params) {
     ChartCaption c;
     c.experiment = QString::fromStdString(run ? run->experiment.id : setup.id);
-    c.run = run ? QString::fromStdString(run->label) : RunExporter::tr("no run yet");
+    c.run = run ? coreText(run->label) : RunExporter::tr("no run yet");
     c.alpha = (run ? run->params : params).get("vspc.alpha");
     if (run) {
         if (const QDateTime t = RunExporter::startTime(*run); t.isValid()) c.date = t.toString("yyyy-MM-dd HH:mm");
@@ -127,7 +127,7 @@ bool RunExporter::exportRun(int runId, const QString& path) {
     try {
         const auto rows = mat ? session::exportRunMat(path.toStdString(), *run) : session::exportRunCsv(path.toStdString(), *run);
         const QString what = mat ? tr("exported %1 ticks of %2 to %3 (MAT)") : tr("exported %1 rows of %2 to %3 (CSV)");
-        const QString text = what.arg(rows).arg(QString::fromStdString(run->label), path);
+        const QString text = what.arg(rows).arg(coreText(run->label), path);
         parts_.messages->showStatus(text, 8000);
         run->exported = true;
         // The run's own event (not the live run's, if another one is live).
@@ -159,7 +159,7 @@ QStringList RunExporter::unexportedRuns() const {
         const session::RunRecord& r = runs.at(i);
         if (!r.hasSamples() || r.exported) continue;
         const QString what = tr("%1: %2, alpha %3")
-                                 .arg(QString::fromStdString(r.label), QString::fromStdString(r.experiment.id))
+                                 .arg(coreText(r.label), QString::fromStdString(r.experiment.id))
                                  .arg(num(r.params.get("vspc.alpha"), 'g', 3));
         const QDateTime t = startTime(r);
         out << (t.isValid() ? tr("%1, started %2").arg(what, t.toString("yyyy-MM-dd HH:mm")) : what);

@@ -40,10 +40,10 @@ void RunLibrary::setIdleLanes(const std::vector<model::SupplyKind>& supplies) {
 
 QString RunLibrary::runCaption(const session::RunRecord& run) const {
     const session::RunRecord* latest = runs_.empty() ? nullptr : &runs_.at(runs_.size() - 1);
-    const QString who = latest == &run ? tr("last run") : QString::fromStdString(run.label);
+    const QString who = latest == &run ? tr("last run") : coreText(run.label);
     return tr("%1: %2, %3, %4 (%5)")
         .arg(who, QString::fromStdString(run.experiment.id), QString::fromStdString(run.controller).toUpper(),
-             QString::fromStdString(run.backend), QString::fromStdString(run.label));
+             QString::fromStdString(run.backend), coreText(run.label));
 }
 
 session::RunRecord& RunLibrary::addRun(std::unique_ptr<session::RunRecord> run) {

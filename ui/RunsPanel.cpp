@@ -197,7 +197,7 @@ void RunsPanel::setRuns(const session::RunHistory& runs, int shownId, int overla
                                   ? tr(" (incomplete: %1 of %2 s)")
                                         .arg(num(run.result->duration_s, 'f', 2), num(run.result->plannedDuration_s, 'f', 1))
                                   : QString();
-        QStringList cells = {QString::fromStdString(run.label) + ended + mark, QString::fromStdString(run.experiment.id),
+        QStringList cells = {coreText(run.label) + ended + mark, QString::fromStdString(run.experiment.id),
                              QString::fromStdString(run.controller), QString::fromStdString(run.backend),
                              cellText(run, "vspc.alpha"), supply};
         cells += values;

@@ -87,7 +87,7 @@ void StatusView::update() {
         state = tr("ready");
     }
     const bool tripped = bridge.interlockTripped();
-    if (tripped) state = tr("TRIPPED: %1").arg(bridge.interlockCause());
+    if (tripped) state = tr("TRIPPED: %1").arg(coreText(bridge.interlockCause()));
     stateLabel_->setStyleSheet(tripped ? QStringLiteral("color: #c0392b; font-weight: bold;") : QString());
     stateLabel_->setFullText(tr("state: %1").arg(state));
     double t = st.experimentTime_s;

@@ -657,6 +657,14 @@
         <source>custom</source>
         <translation>benutzerdefiniert</translation>
     </message>
+    <message>
+        <source>run %1</source>
+        <translation>Lauf %1</translation>
+    </message>
+    <message>
+        <source>alpha = %1</source>
+        <translation>alpha = %1</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui</name>

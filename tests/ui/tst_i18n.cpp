@@ -6,6 +6,7 @@
 // German links are crawled by tst_ui_help's linksResolveAndAreFollowed); the tabified docks'
 // tab titles are not elided.
 #include <QAbstractButton>
+#include <QAction>
 #include <QDockWidget>
 #include <QDir>
 #include <QFileDialog>
@@ -21,7 +22,10 @@
 #include <QRegularExpression>
 #include <memory>
 
+#include "ChartsPanel.h"
+#include "EnergyPanel.h"
 #include "HelpBrowser.h"
+#include "LoopBridge.h"
 #include "HelpMarkdown.h"
 #include "MainWindow.h"
 #include "Translations.h"
@@ -136,7 +140,7 @@ private slots:
     void everyCoreTemplateIsGermanAndMatchesItsOwnText() {
         Translations t;
         QVERIFY(t.install("de"));
-        const QStringList sameInGerman{"t = %1 s", "%1 (VSPC)", "modbus://%1: activation failed: %2"};
+        const QStringList sameInGerman{"t = %1 s", "%1 (VSPC)", "modbus://%1: activation failed: %2", "alpha = %1"};
         static const QRegularExpression placeholder("%([1-9])");
         int checked = 0;
         for (const QString& tmpl : coreTemplates()) {
@@ -147,6 +151,11 @@ private slots:
                 for (int n = 1; n <= 9; ++n) s.replace(QStringLiteral("%%1").arg(n), QStringLiteral("QX%1Q").arg(n));
                 return s;
             };
+            if (tmpl == "run %1") {  // a number only
+                QCOMPARE(coreText(QString("run 3")), QString("Lauf 3"));
+                QCOMPARE(coreText(QString("run QX1Q")), QString("run QX1Q"));
+                continue;
+            }
             const QString english = fill(tmpl);
             QCOMPARE(coreText(english), fill(de));
             ++checked;
@@ -320,6 +329,38 @@ private slots:
         // MainWindow::buildDocks gives the tabified docks' column the width of their tabs (it
         // was 167 px at the first-start size, and both languages elided).
         QVERIFY2(elided.isEmpty(), qPrintable(elided.join(", ")));
+    }
+
+    // Item 8/16: in German the window still fits 1024x700 after a trip (the banner, the energy
+    // panel's TRIPPED line and the status bar's cause are the longest texts it shows).
+    void germanTripFitsAt1024x700() {
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath("settings.ini"), QSettings::IniFormat);
+        Translations t;
+        QVERIFY(t.install("de"));
+        MainWindow w(&settings);
+        w.setDiscardOnClose(true);
+        w.resize(1024, 700);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.setSpeed(0.0);
+        QVERIFY(w.startRun());
+        QTRY_VERIFY(w.bridge()->status().experimentTime_s > 1.0);
+        w.findChild<QAction*>("actionEmergencyStop")->trigger();
+        QTRY_VERIFY(!w.energy()->coverage().isEmpty());
+        QVERIFY(w.energy()->coverage().startsWith("ABGESCHALTET (Not-Halt)"));
+        QTest::qWait(100);
+        QStringList wide;
+        for (QWidget* c : w.findChildren<QWidget*>()) {
+            // (on failure: the docks, the central widget and the chart row's widgets, with their minimum widths)
+            if (c->isVisible() && (qobject_cast<QDockWidget*>(c) || c == w.centralWidget() || c->parentWidget() == w.charts())) {
+                wide << QString("%1(%2) %3").arg(c->metaObject()->className(), c->objectName()).arg(c->minimumSizeHint().width());
+            }
+        }
+        QVERIFY2(w.minimumSizeHint().width() <= 1024 && w.width() <= 1024,
+                 qPrintable(QString("window %1 (min %2): ").arg(w.width()).arg(w.minimumSizeHint().width()) + wide.join(", ")));
+        w.findChild<QAction*>("actionRearm")->trigger();
+        QTRY_VERIFY(!w.bridge()->isActive());
     }
 
     // A page with no German version shows in English while German is active, and its links
