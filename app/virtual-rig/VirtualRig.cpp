@@ -74,10 +74,14 @@ bool stiffIntegratorNeeded(const std::vector<PlantFault>& faults) {
 
 }  // namespace
 
-VirtualRig::VirtualRig(const VirtualRigConfig& config) : config_(config), rng_(config.seed) {
+VirtualRig::VirtualRig(const VirtualRigConfig& config)
+    : config_(config), rng_(config.seed), delayed_(config.commandDelay_s) {
+    transmitters_.configure(config_.transmitters, config_.seed);
+    std::sort(config_.stallAt_s.begin(), config_.stallAt_s.end());
     rig::SimulatedBackendConfig bc;
     bc.params = config_.params;
     bc.supply = config_.supply;
+    bc.friction = config_.friction;
     // 5 RK4 substeps per 1 ms; the chamber-leakage eigenvalue beta Ci (1/V1 + 1/V2) of a
     // leakage fault beyond x10 leaves RK4's stability region at 0.2 ms (x50 at mid stroke:
     // 1.9e4 1/s, h lambda = 3.7 > 2.8), so such a rig integrates with CVODE (BDF) instead.
@@ -167,9 +171,12 @@ void VirtualRig::publishSensorsLocked() {
     const bool freeze = inj & rig::kInjectFreeze;
     const bool oor = inj & rig::kInjectOutOfRange;
     // Transmitter faults act on the measurement, after the sensor model, before encoding.
-    const double values[rig::kSensorCount] = {plantFaults_.measured(0, y_.position_m), y_.velocity_m_s,
-                                              plantFaults_.measured(1, y_.p1_Pa), plantFaults_.measured(2, y_.p2_Pa),
-                                              plantFaults_.measured(3, y_.ps_Pa)};
+    // Then the transmitters' noise and ADC (UnlikeModel.h).
+    auto transmitter = [&](int signal, double y) {
+        return transmitters_.read(signal, plantFaults_.measured(signal, y));
+    };
+    const double values[rig::kSensorCount] = {transmitter(0, y_.position_m), y_.velocity_m_s, transmitter(1, y_.p1_Pa),
+                                              transmitter(2, y_.p2_Pa), transmitter(3, y_.ps_Pa)};
     std::uniform_int_distribution<int> noise(-static_cast<int>(config_.noiseLsb), static_cast<int>(config_.noiseLsb));
     for (int i = 0; i < rig::kSensorCount; ++i) {
         const SignalMap& s = config_.map.entries[static_cast<std::size_t>(i)];
@@ -202,6 +209,14 @@ void VirtualRig::advanceLocked(double now_s) {
     // After a stall: the true elapsed time, in sub-steps of at most 1 ms.
     while (simTime_ < target - 1e-9 && plant_->state() == rig::BackendState::Active) {
         double next = std::min(simTime_ + 1e-3, target);
+        if (!delayed_.empty()) {
+            // A delayed command acts from its exact instant on.
+            if (delayed_.nextDue_s() <= simTime_ + 1e-12) {
+                plant_->write(delayed_.pop());
+                continue;
+            }
+            next = std::min(next, delayed_.nextDue_s());
+        }
         if (enabledAt_s_ >= 0.0 && nextFault_ < pendingFaults_.size()) {
             // A step ends at a fault's start, so the fault acts from its exact instant on.
             const double start = enabledAt_s_ + pendingFaults_[nextFault_].at_s;
@@ -226,6 +241,7 @@ void VirtualRig::advanceLocked(double now_s) {
     }
     if (enableCoil_ && !watchdogFault_ && now_s - lastHeartbeatChange_s_ > config_.watchdog_s) {
         watchdogFault_ = true;
+        delayed_.clear();  // the rig's own safe state: at once
         plant_->write({0.0, 0.0, false});
         std::printf("watchdog: heartbeat unchanged for %.1f ms (limit %.1f ms) at t = %.3f s -> safe state\n",
                     (now_s - lastHeartbeatChange_s_) * 1e3, config_.watchdog_s * 1e3, simTime_);
@@ -322,9 +338,25 @@ void VirtualRig::applyCommandsLocked(double now_s) {
                     simTime_, reg(SignalId::Valve), reg(SignalId::Prv), enable ? "on" : "off");
         std::fflush(stdout);
     }
-    if (enableCoil_ && !watchdogFault_) plant_->write({reg(SignalId::Valve), reg(SignalId::Prv), true});
-    else plant_->write({0.0, 0.0, false});
+    if (enableCoil_ && !watchdogFault_) commandLocked({reg(SignalId::Valve), reg(SignalId::Prv), true}, now_s);
+    else if (watchdogFault_) plant_->write({0.0, 0.0, false});  // held there since the trip
+    else commandLocked({0.0, 0.0, false}, now_s);
     publishSensorsLocked();
+}
+
+void VirtualRig::commandLocked(const model::ActuatorCommands& cmd, double now_s) {
+    if (delayed_.delay_s() <= 0.0) {
+        plant_->write(cmd);
+        return;
+    }
+    delayed_.push(now_s - t0_, cmd);  // acts in advanceLocked's step loop at its due time
+}
+
+bool VirtualRig::stallDueLocked() {
+    if (config_.stallReply_ms <= 0 || enabledAt_s_ < 0.0 || nextStall_ >= config_.stallAt_s.size()) return false;
+    if (simTime_ - enabledAt_s_ < config_.stallAt_s[nextStall_]) return false;
+    ++nextStall_;
+    return true;
 }
 
 void VirtualRig::plantLoop() {
@@ -417,6 +449,26 @@ int VirtualRig::run() {
             }
             firstReplyDone_ = true;
             advanceLocked(now());
+            if (isControl && stallDueLocked()) {
+                // Served now, sent later: the reply goes to a socket pair first.
+                int pair[2];
+                if (socketpair(AF_UNIX, SOCK_STREAM, 0, pair) == 0) {
+                    modbus_set_socket(ctx_, pair[0]);
+                    const int n = modbus_reply(ctx_, query, rc, mapping_);
+                    applyCommandsLocked(now());
+                    std::uint8_t reply[MODBUS_TCP_MAX_ADU_LENGTH];
+                    const ssize_t got = n > 0 ? recv(pair[1], reply, sizeof reply, MSG_DONTWAIT) : 0;
+                    ::close(pair[0]);
+                    ::close(pair[1]);
+                    std::printf("stall: reply held %d ms at t = %.3f s after the first enable\n",
+                                config_.stallReply_ms, simTime_ - enabledAt_s_);
+                    std::fflush(stdout);
+                    lock.unlock();
+                    std::this_thread::sleep_for(std::chrono::milliseconds(config_.stallReply_ms));
+                    if (got > 0) (void)send(fd, reply, static_cast<std::size_t>(got), MSG_NOSIGNAL);
+                    continue;
+                }
+            }
             modbus_reply(ctx_, query, rc, mapping_);
             applyCommandsLocked(now());
         }

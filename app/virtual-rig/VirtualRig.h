@@ -26,6 +26,13 @@
 // register fault starts when plant_fault_kind is written (write signal and value first); the
 // rig then sets plant_fault_kind back to 0, or to 65535 if it refused the fault (message on
 // stderr). The status word does not announce plant faults: detecting them is the client's job.
+//
+// Unlike the model (issue 20, UnlikeModel.h): a spool lag (profile.spool_time_constant) and a
+// friction law the nominal model does not have, transmitter noise and ADC quantisation per
+// sensor, a command delay (a command acts D after it arrived, D any fraction of the 1 ms step).
+// Reply stalls (--stall-reply-ms N at --stall-at-ms T after the first enable): the rig serves
+// the request when it arrives (sensors sampled, commands taken) and sends the reply N ms later,
+// as a client preempted between its request and reading the reply would see it.
 #include <atomic>
 #include <cstdint>
 #include <memory>
@@ -36,6 +43,7 @@
 
 #include "model/Parameters.h"
 #include "PlantFaults.h"
+#include "UnlikeModel.h"
 #include "model/PlantParams.h"
 #include "rig/RegisterMap.h"
 #include "rig/SimulatedBackend.h"
@@ -60,6 +68,11 @@ struct VirtualRigConfig {
     double injectAfter_s = 0.0;     // command-line faults start this long after start
     int firstReplyDelay_ms = 0;     // the rig's first reply is this late (a rig still booting)
     std::vector<PlantFault> plantFaults;  // at_s from the first enable (any order)
+    TransmitterDeviations transmitters;   // noise and ADC quantisation per sensor
+    double commandDelay_s = 0.0;          // commands act this long after they arrive
+    model::FrictionLaw friction;          // the plant's friction law (default: the model's)
+    int stallReply_ms = 0;                // a reply held this long ...
+    std::vector<double> stallAt_s;        // ... at these times after the first enable
     bool verbose = false;
 };
 
@@ -82,6 +95,8 @@ private:
     // Starts a fault now; throws model::ParameterError (state unchanged) if a faulted
     // parameter leaves its range.
     void startPlantFaultLocked(const PlantFault& fault);
+    void commandLocked(const model::ActuatorCommands& cmd, double now_s);  // through the delay
+    bool stallDueLocked();  // a reply stall is due now (consumes it)
     std::uint16_t injectionLocked(double now_s) const;
     bool isControlRequest(const std::uint8_t* q, int len) const;
     double now() const;
@@ -111,6 +126,9 @@ private:
     std::size_t nextFault_ = 0;
     double enabledAt_s_ = -1.0;  // simulation time of the first enable; < 0: never enabled
     std::mt19937 rng_;
+    Transmitters transmitters_;
+    CommandDelay delayed_;
+    std::size_t nextStall_ = 0;
 };
 
 }  // namespace ehss::vrig

@@ -1,5 +1,6 @@
 // ehss-virtual-rig: the simulated rig behind Modbus TCP (see VirtualRig.h). Exit codes: 0 on
 // SIGINT/SIGTERM, 2 bad usage (message on stderr), 1 runtime failure.
+#include <array>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -40,6 +41,29 @@ const char* kHelp =
     "                                                 within the signal's sensor span\n"
     "                              gain:SIGNAL:F      transmitter gain, 0.1..10\n"
     "                            e.g. --plant-fault leakage:20@5 --plant-fault offset:p1:2e5@1\n"
+    "Unlike the model (the console's twin and fit assume the nominal plant; these make the rig differ):\n"
+    "  --spool-lag-ms T          valve spool first-order lag T, 0..100 ms (sets profile.spool_time_constant,\n"
+    "                            after --profile, --params and --set; the nominal model has none)\n"
+    "  --noise-x-mm S            Gaussian noise of standard deviation S on the position, 0..10 mm\n"
+    "  --noise-p-bar S           the same on p1, p2 and ps, 0..50 bar; --noise-p1-bar, --noise-p2-bar,\n"
+    "                            --noise-ps-bar set one pressure (0..50 bar, they win over --noise-p-bar)\n"
+    "  --quantise-x-mm Q         ADC step of the position, 0..10 mm (0: only the register's LSB)\n"
+    "  --quantise-p-bar Q        ADC step of p1, p2 and ps, 0..50 bar; noise first, then the step;\n"
+    "                            both after a transmitter --plant-fault, before the register encoding.\n"
+    "                            Seeded by --seed. Add --noise-lsb 0 for noise of exactly S.\n"
+    "  --command-delay-ms D      a command acts D after it arrives, 0..100 ms; any fraction of the 1 ms\n"
+    "                            step (the plant is integrated to that instant)\n"
+    "  --friction LAW            friction law of the plant: model (F_c tanh(v/v_s), default),\n"
+    "                            coulomb-viscous: F_C tanh(v/v_s) + B_f v, or\n"
+    "                            stribeck: (F_C + (F_S - F_C) exp(-(v/v_St)^2)) tanh(v/v_s) + B_f v\n"
+    "                            (v_s = plant.friction_velocity; B_f adds to plant.viscous_damping)\n"
+    "  --friction-coulomb-n F_C  0..100000 N (default 100)\n"
+    "  --friction-static-n F_S   stribeck only, F_C..100000 N (default 250)\n"
+    "  --friction-stribeck-mm-s V   stribeck only, 0.01..1000 mm/s (default 10)\n"
+    "  --friction-viscous-n-s-per-m B_f   0..1000000 N s/m (default 500)\n"
+    "  --stall-reply-ms N        hold a control reply N ms, 1..10000 ms, served when it arrived (sensors\n"
+    "  --stall-at-ms T           sampled, commands taken): a client preempted between request and reply;\n"
+    "                            at T ms after the first enable, repeatable; the two go together\n"
     "  --verbose                 log connections\n"
     "At run time a client may set the fault_injection register (bits: 1 drop, 2 freeze,\n"
     "4 out-of-range, 8 disconnect pulse of 500 ms) and fault_latency_ms, and start a plant fault\n"
@@ -72,6 +96,15 @@ int main(int argc, char** argv) {
         std::vector<std::string> sets;
         std::string paramsFile;
         std::vector<std::string> plantFaults;
+        double spoolLag_s = -1.0;  // < 0: as the profile and parameters have it
+        double noiseP_Pa = 0.0;
+        std::array<double, 3> noisePressure_Pa{-1.0, -1.0, -1.0};  // p1, p2, ps; < 0: noiseP_Pa
+        std::string friction = "model";
+        double frictionCoulomb_N = 100.0, frictionStatic_N = 250.0, frictionStribeck_m_s = 0.01,
+               frictionViscous_N_s_m = 500.0;
+        auto number = [](const std::string& opt, const std::string& v, const char* unit, double lo, double hi) {
+            return model::parseNumber<Usage>(v, opt, unit, lo, hi);
+        };
         for (int i = 1; i < argc; ++i) {
             std::string opt = argv[i];
             std::string val;
@@ -135,6 +168,36 @@ int main(int argc, char** argv) {
                 cfg.injectAfter_s = 1e-3 * static_cast<double>(parseLong(opt, value(), 0, 86400000, "ms"));
             } else if (opt == "--plant-fault") {
                 plantFaults.push_back(value());  // parsed below, against the final register map
+            } else if (opt == "--spool-lag-ms") {
+                spoolLag_s = 1e-3 * number(opt, value(), "ms", 0.0, 100.0);
+            } else if (opt == "--noise-x-mm") {
+                cfg.transmitters.noise[0] = 1e-3 * number(opt, value(), "mm", 0.0, 10.0);
+            } else if (opt == "--noise-p-bar") {
+                noiseP_Pa = 1e5 * number(opt, value(), "bar", 0.0, 50.0);
+            } else if (opt == "--noise-p1-bar" || opt == "--noise-p2-bar" || opt == "--noise-ps-bar") {
+                const std::size_t k = opt == "--noise-p1-bar" ? 0 : opt == "--noise-p2-bar" ? 1 : 2;
+                noisePressure_Pa[k] = 1e5 * number(opt, value(), "bar", 0.0, 50.0);
+            } else if (opt == "--quantise-x-mm") {
+                cfg.transmitters.step[0] = 1e-3 * number(opt, value(), "mm", 0.0, 10.0);
+            } else if (opt == "--quantise-p-bar") {
+                const double q = 1e5 * number(opt, value(), "bar", 0.0, 50.0);
+                cfg.transmitters.step[1] = cfg.transmitters.step[2] = cfg.transmitters.step[3] = q;
+            } else if (opt == "--command-delay-ms") {
+                cfg.commandDelay_s = 1e-3 * number(opt, value(), "ms", 0.0, 100.0);
+            } else if (opt == "--friction") {
+                friction = value();
+            } else if (opt == "--friction-coulomb-n") {
+                frictionCoulomb_N = number(opt, value(), "N", 0.0, 1e5);
+            } else if (opt == "--friction-static-n") {
+                frictionStatic_N = number(opt, value(), "N", 0.0, 1e5);
+            } else if (opt == "--friction-stribeck-mm-s") {
+                frictionStribeck_m_s = 1e-3 * number(opt, value(), "mm/s", 0.01, 1000.0);
+            } else if (opt == "--friction-viscous-n-s-per-m") {
+                frictionViscous_N_s_m = number(opt, value(), "N s/m", 0.0, 1e6);
+            } else if (opt == "--stall-reply-ms") {
+                cfg.stallReply_ms = static_cast<int>(parseLong(opt, value(), 1, 10000, "ms"));
+            } else if (opt == "--stall-at-ms") {
+                cfg.stallAt_s.push_back(1e-3 * static_cast<double>(parseLong(opt, value(), 0, 86400000, "ms")));
             } else if (opt == "--verbose") {
                 cfg.verbose = true;
             } else {
@@ -146,7 +209,17 @@ int main(int argc, char** argv) {
         model::applyProfile(cfg.params, model::parsePlantProfile(profile));
         if (!paramsFile.empty()) cfg.params.loadFile(paramsFile);
         for (const auto& s : sets) cfg.params.assign(s);
+        if (spoolLag_s >= 0.0) cfg.params.set("profile.spool_time_constant", spoolLag_s);
         cfg.params.validate();
+        for (std::size_t k = 0; k < 3; ++k) {
+            cfg.transmitters.noise[k + 1] = noisePressure_Pa[k] >= 0.0 ? noisePressure_Pa[k] : noiseP_Pa;
+        }
+        cfg.friction = vrig::makeFrictionLaw(friction, frictionCoulomb_N, frictionStatic_N, frictionStribeck_m_s,
+                                             frictionViscous_N_s_m);
+        if ((cfg.stallReply_ms > 0) != !cfg.stallAt_s.empty()) {
+            throw Usage(cfg.stallReply_ms > 0 ? "--stall-reply-ms needs --stall-at-ms T (when to stall)"
+                                              : "--stall-at-ms needs --stall-reply-ms N (how long to stall)");
+        }
         for (const auto& f : plantFaults) cfg.plantFaults.push_back(vrig::parsePlantFault(f, cfg.map));
         vrig::VirtualRig rig(cfg);
         const int port = rig.listen();
@@ -157,6 +230,16 @@ int main(int argc, char** argv) {
         std::printf("listening on %s:%d (supply %s, profile %s, watchdog %.0f ms, map '%s')\n", cfg.host.c_str(),
                     port, model::supplyName(cfg.supply), profile.c_str(), cfg.watchdog_s * 1e3,
                     cfg.map.device.c_str());
+        if (cfg.params.get("profile.spool_time_constant") > 0.0 || cfg.transmitters.any() || cfg.commandDelay_s > 0.0 ||
+            cfg.friction.replacesModel) {
+            const auto& n = cfg.transmitters.noise;
+            const auto& q = cfg.transmitters.step;
+            std::printf("unlike the model: spool lag %g ms; noise x %g mm, p1 %g p2 %g ps %g bar; ADC step x %g mm, "
+                        "p %g bar; command delay %g ms; friction %s\n",
+                        cfg.params.get("profile.spool_time_constant") * 1e3, n[0] * 1e3, n[1] * 1e-5, n[2] * 1e-5,
+                        n[3] * 1e-5, q[0] * 1e3, q[1] * 1e-5, cfg.commandDelay_s * 1e3,
+                        vrig::describeFrictionLaw(cfg.friction).c_str());
+        }
         std::fflush(stdout);
         return rig.run();
     } catch (const Usage& e) {

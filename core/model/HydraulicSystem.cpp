@@ -121,7 +121,8 @@ int HydraulicSystem::calcDerivatives(double t, std::span<const double> x,
     const double h1 = p_.beta / V1, h2 = p_.beta / V2;
     const double load = loadForce(t);
 
-    const double friction = p_.coulombForce * std::tanh(v / p_.frictionVelocity);
+    const double friction = options_.friction.replacesModel ? options_.friction.force(v, p_.frictionVelocity)
+                                                            : p_.coulombForce * std::tanh(v / p_.frictionVelocity);
     const double stop = endStopForce(pos, v);
     const double leak1 = p_.Ct * p1 - p_.Ci * p2;  // flow lost from chamber 1
     const double leak2 = p_.Ct * p2 - p_.Ci * p1;
@@ -184,13 +185,15 @@ int HydraulicSystem::calcJacobian(double /*t*/, std::span<const double> x,
     at(kX, kV) = 1.0;
     // v'
     const double sech = 1.0 / std::cosh(v / p_.frictionVelocity);
+    const double dFriction_dv = options_.friction.replacesModel ? options_.friction.slope(v, p_.frictionVelocity)
+                                                                : p_.coulombForce * sech * sech / p_.frictionVelocity;
     double dStop_dx = 0.0, dStop_dv = 0.0;
     if (endStopForce(pos, v) != 0.0) {
         dStop_dx = -p_.stopStiffness;
         dStop_dv = -p_.stopDamping;
     }
     at(kV, kX) = dStop_dx / p_.mass;
-    at(kV, kV) = (-p_.Bc - p_.coulombForce * sech * sech / p_.frictionVelocity + dStop_dv) / p_.mass;
+    at(kV, kV) = (-p_.Bc - dFriction_dv + dStop_dv) / p_.mass;
     at(kV, kP1) = p_.A1 / p_.mass;
     at(kV, kP2) = -p_.A2 / p_.mass;
     // p1'

@@ -13,6 +13,8 @@
 //   section 7): u_s' = (u - u_s) / tau_v, and the flows use u_s instead of u. It sits after
 //   the supply states, so the layout [x, v, p1, p2, supply...] is unchanged.
 //   F_L(t) = plant.load_force + LoadProfile (step or sine), plant side only.
+//   PlantOptions::friction may replace F_c tanh(v / v_s) by a Stribeck + viscous law (plant
+//   side only: the virtual rig's plant that is not the model).
 //
 // c = kq kx sqrt(2/rho), r = signedRoot (Orifice.h); a check valve keeps Q_P >= 0.
 // End stops at 0 and L are a stiff spring-damper contact that only pushes.

@@ -90,6 +90,20 @@ double LoadProfile::extraForce(double t) const noexcept {
     }
 }
 
+double FrictionLaw::force(double v, double vs) const noexcept {
+    const double r = v / stribeckVelocity_m_s;
+    return (coulomb_N + (static_N - coulomb_N) * std::exp(-r * r)) * std::tanh(v / vs) + viscous_N_s_m * v;
+}
+
+double FrictionLaw::slope(double v, double vs) const noexcept {
+    const double r = v / stribeckVelocity_m_s;
+    const double e = std::exp(-r * r);
+    const double g = coulomb_N + (static_N - coulomb_N) * e;
+    const double dg = (static_N - coulomb_N) * e * (-2.0 * r / stribeckVelocity_m_s);
+    const double sech = 1.0 / std::cosh(v / vs);
+    return dg * std::tanh(v / vs) + g * sech * sech / vs + viscous_N_s_m;
+}
+
 PlantOptions PlantOptions::fromSet(const ParameterSet& s) {
     PlantOptions o;
     o.spoolTimeConstant_s = s.get("profile.spool_time_constant");

@@ -39,10 +39,26 @@ struct LoadProfile {
     double extraForce(double t_s) const noexcept;  // N, positive opposing extension
 };
 
+// A friction law of the plant other than eq (4)'s F_c tanh(v / v_s) (ehss-virtual-rig
+// --friction, issue 20: a plant that is not the model the twin and the fit assume). Stribeck
+// plus viscous friction, with the sign smoothed as in eq (4) (v_s = plant.friction_velocity):
+//   F_f = (F_C + (F_S - F_C) exp(-(v / v_St)^2)) tanh(v / v_s) + B_f v
+// F_S = F_C is Coulomb + viscous friction. B_f adds to plant.viscous_damping (Bc).
+struct FrictionLaw {
+    bool replacesModel = false;  // false: eq (4)'s F_c tanh(v / v_s)
+    double coulomb_N = 0.0;
+    double static_N = 0.0;
+    double stribeckVelocity_m_s = 0.01;
+    double viscous_N_s_m = 0.0;
+    double force(double v_m_s, double smoothing_m_s) const noexcept;
+    double slope(double v_m_s, double smoothing_m_s) const noexcept;  // dF_f/dv, N s/m
+};
+
 // Plant-side options that are not part of the controller's model.
 struct PlantOptions {
     double spoolTimeConstant_s = 0.0;  // 0: ideal valve (no spool state)
     LoadProfile load;
+    FrictionLaw friction;  // not in the parameter set: set by the simulated backend's owner
     static PlantOptions fromSet(const ParameterSet& set);
 };
 

@@ -41,7 +41,7 @@ SimulatedBackend::SimulatedBackend(const SimulatedBackendConfig& config) : confi
                                     " m is outside the stroke [0, " + model::formatValue(plant.stroke) + "] m");
     }
     system_ = std::make_unique<model::HydraulicSystem>(plant, model::makeSupply(config_.supply, supply),
-                                                      model::PlantOptions::fromSet(config_.params));
+                                                      plantOptions(config_.params));
     sensors_.setParams(model::SensorParams::fromSet(config_.params));
     valve_.set(config_.params.get("profile.valve_deadband"), config_.params.get("profile.valve_hysteresis"));
     integrator_ = sim::makeIntegrator(config_.integrator);
@@ -83,10 +83,16 @@ void SimulatedBackend::deactivate() {
 void SimulatedBackend::setParameters(const model::ParameterSet& params) noexcept {
     system_->setPlantParams(model::truePlantParams(params));
     system_->setSupplyParams(model::SupplyParams::fromSet(params));  // supply.model: fixed at construction
-    system_->setOptions(model::PlantOptions::fromSet(params));
+    system_->setOptions(plantOptions(params));
     sensors_.setParams(model::SensorParams::fromSet(params));
     valve_.set(params.get("profile.valve_deadband"), params.get("profile.valve_hysteresis"));
     integrator_->notifyInputJump();
+}
+
+model::PlantOptions SimulatedBackend::plantOptions(const model::ParameterSet& params) const noexcept {
+    model::PlantOptions o = model::PlantOptions::fromSet(params);
+    o.friction = config_.friction;
+    return o;
 }
 
 void SimulatedBackend::setError(const char* text) noexcept {

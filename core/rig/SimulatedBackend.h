@@ -22,6 +22,9 @@ struct SimulatedBackendConfig {
     double initialPosition_m = 0.05;
     // Supply pressure at rest; NaN = p_fix for fixed, p_m for vspc and load_sensing.
     double initialSupplyPressure_Pa = std::numeric_limits<double>::quiet_NaN();
+    // A friction law other than eq (4)'s (the virtual rig's --friction); kept over every
+    // parameter snapshot. Default: the model's.
+    model::FrictionLaw friction;
 };
 
 class SimulatedBackend final : public Backend {
@@ -52,6 +55,7 @@ public:
 
 private:
     void setError(const char* text) noexcept;
+    model::PlantOptions plantOptions(const model::ParameterSet& params) const noexcept;
     void updateTruth() noexcept;
 
     SimulatedBackendConfig config_;

@@ -166,6 +166,40 @@ private slots:
         qInfo("max relative error %.3g (%s)", worst, qPrintable(where));
         QVERIFY2(worst <= kRelTol, qPrintable(QString("relative error %1 at %2").arg(worst).arg(where)));
     }
+
+    void stribeckFrictionSlopeMatchesCentralDifferences_data() {
+        QTest::addColumn<double>("v_m_s");
+        // Around the Stribeck velocity (10 mm/s), in its dip, through zero and beyond.
+        for (double v : {-0.05, -0.01, -0.003, 0.0005, 0.004, 0.01, 0.02, 0.08}) {
+            QTest::newRow(qPrintable(QString("v = %1 mm/s").arg(v * 1e3))) << v;
+        }
+    }
+    void stribeckFrictionSlopeMatchesCentralDifferences() {
+        // The friction law of the virtual rig's --friction stribeck (PlantOptions::friction):
+        // d v' / d v of calcJacobian against central differences of calcDerivatives.
+        QFETCH(double, v_m_s);
+        model::ParameterSet p;
+        model::PlantOptions opts;
+        opts.friction = {true, 150.0, 400.0, 0.01, 1000.0};
+        HydraulicSystem sys(model::PlantParams::fromSet(p),
+                            model::makeSupply(model::SupplyKind::Fixed, model::SupplyParams::fromSet(p)), opts);
+        sys.setInputs(3.0, 4.0);
+        const int n = sys.stateSize();
+        std::vector<double> x = {0.2, v_m_s, 20e5, 8e5, 30e5}, J(n * n), fp(n), fm(n), q(sys.quadratureSize());
+        QCOMPARE(static_cast<int>(x.size()), n);
+        QCOMPARE(sys.calcJacobian(0.0, x, J), 0);
+        const double h = 1e-7;
+        auto xp = x, xm = x;
+        xp[model::kV] += h;
+        xm[model::kV] -= h;
+        QCOMPARE(sys.calcDerivatives(0.0, xp, fp, q), 0);
+        QCOMPARE(sys.calcDerivatives(0.0, xm, fm, q), 0);
+        const double fd = (fp[model::kV] - fm[model::kV]) / (2.0 * h);
+        const double an = J[model::kV * n + model::kV];
+        qInfo("d v'/d v: analytic %.8g, central difference %.8g 1/s", an, fd);
+        // h = 1e-7 m/s against the law's scales (v_s = 5 mm/s): truncation ~ (h / v_s)^2 = 4e-10.
+        QVERIFY2(std::abs(an - fd) <= 1e-6 * std::abs(fd), qPrintable(QString::number(an - fd)));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestJacobian)

@@ -19,12 +19,17 @@ add_dependencies(tst_fit_rig ehss-virtual-rig ehss-cli)
 ehss_add_test(NAME tst_plant_faults SOURCES tst_plant_faults.cpp RigTestSupport.h
               LIBS ehss_rig PkgConfig::MODBUS LABELS rig TIMEOUT 120)
 add_dependencies(tst_plant_faults ehss-virtual-rig)
+# The virtual rig unlike the model (issue 20): each option changes the plant as its help says.
+ehss_add_test(NAME tst_unlike_model SOURCES tst_unlike_model.cpp RigTestSupport.h
+              LIBS ehss_rig PkgConfig::MODBUS LABELS rig TIMEOUT 180)
+add_dependencies(tst_unlike_model ehss-virtual-rig)
 # The shadow twin on the rig: 77 s of clean runs without alarm, each plant fault detected.
 ehss_add_test(NAME tst_twin_rig SOURCES tst_twin_rig.cpp RigTestSupport.h
               LIBS nlohmann_json::nlohmann_json PkgConfig::MODBUS LABELS rig TIMEOUT 480)
 add_dependencies(tst_twin_rig ehss-virtual-rig ehss-cli)
 # Real-time runs against a real-time child process: not beside other CPU-heavy tests on 2 vCPUs.
-set_tests_properties(tst_modbus_rig tst_rig_safety tst_fit_rig tst_plant_faults tst_twin_rig PROPERTIES RUN_SERIAL TRUE)
+set_tests_properties(tst_modbus_rig tst_rig_safety tst_fit_rig tst_plant_faults tst_twin_rig tst_unlike_model
+                     PROPERTIES RUN_SERIAL TRUE)
 # The GUI on the hardware backend against ehss-virtual-rig (offscreen).
 if(EHSS_BUILD_GUI)
   ehss_add_test(NAME tst_ui_rig SOURCES tst_ui_rig.cpp RigTestSupport.h
