@@ -6,6 +6,7 @@
 
 #include "experiment/SignalCatalogue.h"
 #include "io/RecordFormat.h"
+#include "model/JsonFile.h"
 
 namespace ehss::io {
 
@@ -28,6 +29,10 @@ void validateRecordPath(const std::string& path) {
         throw std::invalid_argument("--record '" + path + "': directory '" + dir.string() + "' does not exist");
     }
     if (fs::is_directory(p, ec)) throw std::invalid_argument("--record '" + path + "' is a directory");
+    // A new path or a regular file to replace: a named pipe would block the open() for ever.
+    if (const std::string bad = model::notRegularFileProblem(path, model::NewPath::Allowed); !bad.empty()) {
+        throw std::invalid_argument("--record '" + path + "' " + bad + "; give a new file or a regular one to replace");
+    }
 }
 
 Recorder::Recorder(const std::string& path, const RecordingInfo& info, RingFullPolicy policy)

@@ -11,6 +11,7 @@
 #include "experiment/ExperimentRunner.h"
 #include "experiment/SignalCatalogue.h"
 #include "io/RecordFormat.h"
+#include "model/JsonFile.h"
 
 namespace ehss::io {
 
@@ -184,6 +185,10 @@ namespace {
 RecordingReader readChecked(const std::string& path, const std::function<void(const RecordingReader&)>& onChecked,
                             const RowCallback& onRow) {
     if (!std::filesystem::exists(path)) throw std::invalid_argument(path + ": no such recording");
+    // Before open(): a named pipe would block it until a writer comes, a device never ends.
+    if (const std::string bad = model::notRegularFileProblem(path, model::NewPath::Refused); !bad.empty()) {
+        throw std::invalid_argument(path + ": cannot read the recording: it " + bad);
+    }
     RecordingReader r;
     const auto ext = std::filesystem::path(path).extension().string();
     // The header and the columns are checked before the first row reaches onRow.

@@ -96,10 +96,35 @@ nlohmann::json parseJsonText(std::string_view text, const std::string& sourceNam
     }
 }
 
+std::string notRegularFileProblem(const std::string& path, NewPath newPath) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);  // follows symbolic links
+    if (st.type() == fs::file_type::not_found) {
+        return newPath == NewPath::Allowed ? std::string() : "does not exist";
+    }
+    const char* kind = nullptr;
+    switch (st.type()) {
+        case fs::file_type::regular: return {};
+        case fs::file_type::fifo: kind = "a named pipe (FIFO)"; break;
+        case fs::file_type::socket: kind = "a socket"; break;
+        case fs::file_type::character: kind = "a character device"; break;
+        case fs::file_type::block: kind = "a block device"; break;
+        case fs::file_type::directory: kind = "a directory"; break;
+        default: kind = ec ? nullptr : "not a file"; break;
+    }
+    if (!kind) return "cannot be examined: " + ec.message();
+    return std::string("is ") + kind + ", not a regular file";
+}
+
 std::string readTextFile(const std::string& path, const std::string& what, std::size_t maxBytes) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) {
         throw JsonError(path + ": cannot read the " + what + ": it is a directory");
+    }
+    // Before open(): a named pipe would block it until a writer comes.
+    if (std::string p = notRegularFileProblem(path, NewPath::Allowed); !p.empty()) {
+        throw JsonError(path + ": cannot read the " + what + ": it " + p);
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw JsonError(path + ": cannot open the " + what + " for reading: " + std::strerror(errno));

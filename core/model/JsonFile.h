@@ -37,8 +37,17 @@ std::string quoteJson(const nlohmann::json& value);
 // is refused at this size instead of filling memory.
 constexpr std::size_t kMaxTextFileBytes = std::size_t{256} << 20;
 
+// "" when path is a regular file (after symbolic links), or names nothing yet and newPath is
+// Allowed; else why not, to follow "PATH ": "is a named pipe (FIFO), not a regular file" (a
+// socket, a character or block device, a directory), "does not exist": open() on a pipe
+// blocks until a writer comes, a device reads without end. The files the command line reads
+// and records go through it.
+enum class NewPath { Refused, Allowed };
+std::string notRegularFileProblem(const std::string& path, NewPath newPath);
+
 // A whole file as text; what names the kind of file. JsonError "PATH: ..." (std::invalid_argument)
-// when it is missing, a directory, unreadable (the reason from errno) or larger than maxBytes.
+// when it is missing, not a regular file, unreadable (the reason from errno) or larger than
+// maxBytes.
 std::string readTextFile(const std::string& path, const std::string& what, std::size_t maxBytes = kMaxTextFileBytes);
 
 // Reads and parses a whole file; what names the kind of file ("parameter file"). Throws

@@ -1,12 +1,16 @@
 // ehss-cli end to end: exit codes (0 ok, 2 bad usage or input, 1 run failure), the JSON
 // report, and error messages that name the field, value, unit and range.
 #include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
 #include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include <QFile>
+
+#include <sys/stat.h>
 
 #include "CliProcess.h"
 #include "ScopedTmpfs.h"
@@ -166,13 +170,14 @@ private slots:
                                              << "vspc.alpha";
         QTest::newRow("shard is a directory") << "s.json" << QByteArray("<dir>") << merge
                                               << "cannot read the sweep document: it is a directory";
-        // A file without end: read up to the cap, then refused (not read until memory runs out).
+        // A file without end (a link to a device): refused before it is read, not read until
+        // memory runs out (issue 20 item 15: anything that is not a regular file).
         QTest::newRow("params is /dev/zero") << "z.json" << QByteArray("<zero>") << params
-                                             << "the parameter file is larger than 256 MB, the most that is read";
+                                             << "cannot read the parameter file: it is a character device, not a regular file";
         QTest::newRow("csv recording is /dev/zero") << "z.csv" << QByteArray("<zero>") << QStringList{"replay", "%1"}
-                                                    << "a line longer than 16 MB (not a CSV recording)";
+                                                    << "cannot read the recording: it is a character device, not a regular file";
         QTest::newRow("mat recording is /dev/zero") << "z.mat" << QByteArray("<zero>") << QStringList{"replay", "%1"}
-                                                    << "no MAT v5 endian indicator at byte 126";
+                                                    << "cannot read the recording: it is a character device, not a regular file";
     }
     void badFiles() {
         QFETCH(QString, name);
@@ -196,6 +201,41 @@ private slots:
         const QString err = QString::fromUtf8(r.err);
         QVERIFY2(err.contains(path + ": ") && err.contains(message), r.err.constData());
         QVERIFY2(!err.contains("json.exception") && err.size() < 600, r.err.constData());
+    }
+
+    // Issue 20 item 15: a named pipe blocked open() for ever (no writer ever comes). Every file
+    // the CLI reads or records is refused with exit 2 unless it is a regular file (or, for
+    // --record, a new path); each row would hang without the check (killed after 2 min: -1).
+    void namedPipesAreRefused_data() {
+        QTest::addColumn<QString>("name");
+        QTest::addColumn<QStringList>("args");  // "%1": the pipe
+        QTest::addColumn<QString>("message");   // "%1": the pipe
+        QTest::newRow("--record") << "r.csv" << QStringList{"run", "harmonic", "--record", "%1"}
+                                  << "--record '%1' is a named pipe (FIFO), not a regular file";
+        QTest::newRow("--record .mat") << "r.mat" << QStringList{"run", "harmonic", "--record", "%1"}
+                                       << "--record '%1' is a named pipe (FIFO), not a regular file";
+        QTest::newRow("replay input") << "r.csv" << QStringList{"replay", "%1"}
+                                      << "%1: cannot read the recording: it is a named pipe (FIFO), not a regular file";
+        QTest::newRow("reference CSV") << "t.csv" << QStringList{"run", "%1"}
+                                       << "%1: cannot read the CSV reference file: it is a named pipe (FIFO)";
+        QTest::newRow("--params") << "p.json" << QStringList{"run", "harmonic", "--params", "%1"}
+                                  << "%1: cannot read the parameter file: it is a named pipe (FIFO)";
+    }
+    void namedPipesAreRefused() {
+        QFETCH(QString, name);
+        QFETCH(QStringList, args);
+        QFETCH(QString, message);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(name);
+        QCOMPARE(::mkfifo(path.toLocal8Bit().constData(), 0600), 0);
+        args.replaceInStrings("%1", path);
+        QElapsedTimer clock;
+        clock.start();
+        const Result r = cli(args);
+        qInfo("exit %d after %lld ms", r.exitCode, static_cast<long long>(clock.elapsed()));
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(QString::fromUtf8(r.err).contains(message.arg(path)), r.err.constData());
+        QVERIFY(QFileInfo(path).exists() && !QFileInfo(path).isFile());  // the pipe is left alone
     }
 
     // A setup saved by ehss-lab runs the run it describes: the same figures as the equivalent
