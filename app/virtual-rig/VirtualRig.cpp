@@ -193,6 +193,13 @@ void VirtualRig::publishSensorsLocked() {
         std::uint16_t* table = s.type == RegisterType::Holding ? mapping_->tab_registers : mapping_->tab_input_registers;
         s.encode(raw, table + s.address);
     }
+    // The rig's clock when it sampled (also while the transmitters are frozen: the ADC runs on).
+    const SignalMap& ts = config_.map[SignalId::SampleTime];
+    if (ts.present) {
+        const double span = std::fabs(ts.eng1 - ts.eng0);
+        std::uint16_t* table = ts.type == RegisterType::Holding ? mapping_->tab_registers : mapping_->tab_input_registers;
+        ts.encode(ts.toRaw(ts.eng0 + std::fmod(simTime_, span)), table + ts.address);
+    }
     const SignalMap& st = config_.map[SignalId::Status];
     if (st.present) {
         std::uint16_t w = 0;
@@ -423,6 +430,11 @@ int VirtualRig::run() {
             }
             if (rc == 0) continue;
             std::unique_lock<std::mutex> lock(mutex_);
+            if (config_.noFunction23 && rc > 7 && query[7] == 23) {
+                // A device without read/write multiple registers (--no-fc23).
+                modbus_reply_exception(ctx_, query, MODBUS_EXCEPTION_ILLEGAL_FUNCTION);
+                continue;
+            }
             const bool control = isControlRequest(query, rc);
             if (control && std::find(controlClients_.begin(), controlClients_.end(), fd) == controlClients_.end()) {
                 controlClients_.push_back(fd);

@@ -67,6 +67,7 @@ struct VirtualRigConfig {
     int latency_ms = 0;
     double injectAfter_s = 0.0;     // command-line faults start this long after start
     int firstReplyDelay_ms = 0;     // the rig's first reply is this late (a rig still booting)
+    bool noFunction23 = false;      // answer FC23 with exception 01 (a device without it)
     std::vector<PlantFault> plantFaults;  // at_s from the first enable (any order)
     TransmitterDeviations transmitters;   // noise and ADC quantisation per sensor
     double commandDelay_s = 0.0;          // commands act this long after they arrive

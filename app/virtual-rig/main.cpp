@@ -64,6 +64,9 @@ const char* kHelp =
     "  --stall-reply-ms N        hold a control reply N ms, 1..10000 ms, served when it arrived (sensors\n"
     "  --stall-at-ms T           sampled, commands taken): a client preempted between request and reply;\n"
     "                            at T ms after the first enable, repeatable; the two go together\n"
+    "  --no-fc23                 answer function 23 (read/write multiple registers) with exception 01\n"
+    "                            (illegal function), as a device without it; a client's map then needs\n"
+    "                            \"function_23\": false (FC16 + FC3)\n"
     "  --verbose                 log connections\n"
     "At run time a client may set the fault_injection register (bits: 1 drop, 2 freeze,\n"
     "4 out-of-range, 8 disconnect pulse of 500 ms) and fault_latency_ms, and start a plant fault\n"
@@ -198,6 +201,8 @@ int main(int argc, char** argv) {
                 cfg.stallReply_ms = static_cast<int>(parseLong(opt, value(), 1, 10000, "ms"));
             } else if (opt == "--stall-at-ms") {
                 cfg.stallAt_s.push_back(1e-3 * static_cast<double>(parseLong(opt, value(), 0, 86400000, "ms")));
+            } else if (opt == "--no-fc23") {
+                cfg.noFunction23 = true;
             } else if (opt == "--verbose") {
                 cfg.verbose = true;
             } else {

@@ -202,7 +202,12 @@ FitRecording loadFitRecording(const std::string& path, const std::vector<model::
     rec.experiment_s = held;
     const bool endsTripped = !rec.summary.tripped.empty() &&
                              rec.summary.tripped.back().firstRow + rec.summary.tripped.back().rows == rec.summary.rows;
-    if (rec.complete && claimed > 0.0 && std::abs(held - claimed) > 2.0 * ts + 1e-9 && !(endsTripped && held < claimed)) {
+    // A rig's rows carry the times their samples were taken, which precede their ticks by a
+    // period, or by a stall of the client between request and reply (bounded by the reply
+    // timeout, at most 1 s): the span may come up short by that much.
+    const bool hardware = std::any_of(rec.lanes.begin(), rec.lanes.end(), [](const auto& l) { return l.hardware; });
+    const double slack = 2.0 * ts + (hardware ? 1.0 : 0.0);
+    if (rec.complete && claimed > 0.0 && std::abs(held - claimed) > slack + 1e-9 && !(endsTripped && held < claimed)) {
         throw std::invalid_argument(path + ": its experiment rows last " + model::formatValue(held) +
                                     " s, but its header claims an experiment of " + model::formatValue(claimed) +
                                     " s (experiment_duration_s)");

@@ -247,6 +247,14 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
             tel = te + rate_ * (tl - t_s);
         }
         ReferenceSample rl = referenceAt(lane, tel, rate_, rateDot);  // the reference this lane's controller sees
+        // A rig's read-ahead sample describes the instant its request went out, before this
+        // tick (by a period, or by a stall of the loop between that request and its reply):
+        // the row, hence the metrics, pairs it with the reference of that instant, so a late
+        // tick is not booked as tracking error. The controller keeps the tick's reference (and
+        // the guard its time: a valve rate over time stamps that step back would be garbage).
+        const bool earlier = st == rig::IoStatus::Ok && y.t_s < tl - kLateMeasurement_s;
+        const double tem = earlier ? tel + rate_ * (y.t_s - tl) : tel;
+        rig::ReferenceOffset rowOffset;
         const double dt = tick_ == 0 ? sampleTime_ : tl - lane.lastTime_s;
         lane.lastTime_s = tl;
         rig::TwinSample twin;
@@ -281,6 +289,7 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
                 rl.velocity_m_s += off.velocity_m_s;
                 rl.accel_m_s2 += off.accel_m_s2;
                 rl.jerk_m_s3 += off.jerk_m_s3;
+                rowOffset = off;
                 if (v == rig::GuardVerdict::Rearm) {
                     lane.controller->reset(y, rl);
                     lane.lastValve_V = 0.0;
@@ -311,9 +320,14 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
         s.tick = tick_;
         s.lane = static_cast<std::int32_t>(i);
         s.supply = static_cast<std::int32_t>(lane.supply);
-        s.t_s = tel;
+        s.t_s = tem;
         s.xd_m = rl.position_m;
         s.xdDot_m_s = rl.velocity_m_s;
+        if (earlier) {
+            const ReferenceSample rm = referenceAt(lane, tem, rate_, rateDot);
+            s.xd_m = rm.position_m + rowOffset.position_m;
+            s.xdDot_m_s = rm.velocity_m_s + rowOffset.velocity_m_s;
+        }
         s.x_m = y.position_m;
         s.v_m_s = y.velocity_m_s;
         s.p1_Pa = y.p1_Pa;

@@ -83,8 +83,11 @@ public:
     virtual void deactivate() = 0;
 
     // Sensors at time t_s (the simulated plant integrates up to t_s with the commands held).
-    // out.t_s is the time the values describe: t_s, or later when the read itself had to wait
-    // for the device (hardware); the runner then works that lane's tick at out.t_s.
+    // out.t_s is the time the values describe: t_s (simulation); on hardware the time the
+    // sample's request went out: just after t_s when the read itself asked the device (the
+    // runner then works that lane's tick at out.t_s), before t_s for a sample read ahead by the
+    // last write() (the runner books the row, i.e. the metrics, at out.t_s; the controller
+    // works at t_s).
     virtual IoStatus read(double t_s, model::Measurement& out) noexcept = 0;
     virtual IoStatus write(const model::ActuatorCommands& cmd) noexcept = 0;
 

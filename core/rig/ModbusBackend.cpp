@@ -132,6 +132,8 @@ bool ModbusBackend::connect(double timeout_s) noexcept {
     }
     connected_ = true;
     enableSent_ = -1;
+    haveDeviceTime_ = false;  // a device that restarted restarts its clock
+    deviceWraps_s_ = 0.0;
     return true;
 }
 
@@ -161,6 +163,7 @@ IoStatus ModbusBackend::fail(IoStatus st) noexcept {
 IoStatus ModbusBackend::transact(std::uint8_t fc, const std::uint8_t* pdu, int pduLen,
                                  int expectData) noexcept {
     if (!connected_) return fail(IoStatus::CommError);
+    lastException_ = 0;
     // MBAP header: transaction id, protocol 0, length (unit + function + data), unit id.
     tid_ = static_cast<std::uint16_t>(tid_ + 1);
     const int len = 2 + pduLen;
@@ -228,8 +231,16 @@ IoStatus ModbusBackend::transact(std::uint8_t fc, const std::uint8_t* pdu, int p
                          config_.host.c_str(), config_.port, v.transaction, v.protocol, v.unit, tid_, req_[6]);
                 break;
             case ReplyCheck::Exception:
-                setError("modbus://%s:%d: function %u answered with exception %d (%s)", config_.host.c_str(),
-                         config_.port, fc, v.exceptionCode, exceptionName(v.exceptionCode));
+                lastException_ = v.exceptionCode;
+                if (fc == static_cast<std::uint8_t>(Fc::ReadWrite) && v.exceptionCode == 1) {
+                    setError("modbus://%s:%d: function 23 (read/write multiple registers) answered with exception 1 "
+                             "(illegal function): the device has no function 23; set \"function_23\": false in the "
+                             "register map (%s) to drive it with FC16 + FC3",
+                             config_.host.c_str(), config_.port, config_.map.sourceName.c_str());
+                } else {
+                    setError("modbus://%s:%d: function %u answered with exception %d (%s)", config_.host.c_str(),
+                             config_.port, fc, v.exceptionCode, exceptionName(v.exceptionCode));
+                }
                 return fail(IoStatus::BadReply);  // a well-formed answer: nothing to drain
             case ReplyCheck::WrongFunction:
                 setError("modbus://%s:%d: reply has function %d, expected %u", config_.host.c_str(), config_.port,
@@ -356,6 +367,8 @@ void ModbusBackend::decodeSensors(double t) noexcept {
         const std::uint16_t* img = (holding ? holding_.data() : input_.data()) + (s.address - b.start);
         return std::pair<double, const std::uint16_t*>(s.toEngineering(s.decode(img)), img);
     };
+    const double reply = nowSeconds();
+    if (m.has(SignalId::SampleTime)) t = deviceSampleTime(value(SignalId::SampleTime).first, t, reply);
     last_.position_m = value(SignalId::Position).first;
     last_.p1_Pa = value(SignalId::P1).first;
     last_.p2_Pa = value(SignalId::P2).first;
@@ -374,10 +387,28 @@ void ModbusBackend::decodeSensors(double t) noexcept {
         last_.velocity_m_s = velocityEstimate_;
     }
     lastSampleTime_s_ = t;
-    lastReplyTime_s_ = nowSeconds();
+    lastReplyTime_s_ = reply;
     lastPosition_m_ = last_.position_m;
     if (m.has(SignalId::Status)) status_ = *value(SignalId::Status).second;
     last_.deviceStatus = status_;  // with the reading: a device-fault trip names its bits
+}
+
+double ModbusBackend::deviceSampleTime(double device_s, double request_s, double reply_s) noexcept {
+    // A counter wraps after its span (a uint32 of microseconds: 71.6 min).
+    const SignalMap& s = config_.map[SignalId::SampleTime];
+    const double span = std::fabs(s.eng1 - s.eng0);
+    if (haveDeviceTime_ && device_s + 0.5 * span < lastDevice_s_) deviceWraps_s_ += span;
+    lastDevice_s_ = device_s;
+    const double d = device_s + deviceWraps_s_;
+    // The device sampled after the request went out: our clock minus its clock is at least
+    // request - d for every sample. The largest such bound, relaxed by 100 ppm of the time
+    // since (clock drift), maps its times onto ours as exactly as the quickest round trip.
+    const double bound = request_s - d;
+    deviceOffset_s_ = haveDeviceTime_ ? std::max(deviceOffset_s_ - 1e-4 * (request_s - deviceOffsetAt_s_), bound)
+                                      : bound;
+    deviceOffsetAt_s_ = request_s;
+    haveDeviceTime_ = true;
+    return std::clamp(d + deviceOffset_s_, request_s, reply_s);
 }
 
 IoStatus ModbusBackend::read(double t_s, model::Measurement& out) noexcept {
@@ -389,19 +420,24 @@ IoStatus ModbusBackend::read(double t_s, model::Measurement& out) noexcept {
     IoStatus st = fresh_ ? lastStatus_ : cycle(false);
     fresh_ = false;
     // The loop stalled after the reply came (preempted between its write and this read):
-    // sample again rather than act on values from before the stall. The age counts from the
-    // reply, not the request: a slow rig's reply is as old as its round trip however often it
-    // is read, and a re-read would only add another slow transaction (a rig that cannot keep
-    // the period is the supervisor's loop-overload trip). Once at most.
+    // sample again rather than act on values from before the stall. The re-read counts the age
+    // from the reply, not the request: a slow rig's reply is as old as its round trip however
+    // often it is read, and a re-read would only add another slow transaction (a rig that
+    // cannot keep the period is the supervisor's loop-overload trip). Once at most. The time
+    // stamp, though, is the request's (below).
     if (st == IoStatus::Ok && nowSeconds() - lastReplyTime_s_ > config_.maxSampleAge_s) {
         sampleRereads_.fetch_add(1, std::memory_order_relaxed);
         st = cycle(false);
     }
     out = last_;  // on a failure: the last good values (the supervisor decides)
-    // A sample read inside this call may be as new as its reply (a server that stalled answers
-    // with its state after the stall): stamped that much after t_s, and the runner works the
-    // tick at that time. A read-ahead sample (replied before this call) keeps t_s.
-    out.t_s = st == IoStatus::Ok ? t_s + std::max(0.0, lastReplyTime_s_ - entered_s) : t_s;
+    // A sample is stamped with the device's time stamp (sample_time) on the caller's clock (t_s
+    // at entered_s), or without one with the time its request went out: a read-ahead sample,
+    // requested by the last write(), lies before t_s, by a period or by however long this
+    // thread stalled between that request and decoding its reply; the runner books the row at
+    // that time, so the stall is not taken for a tracking error. A sample read inside this call
+    // lies after t_s. (Without a time stamp: the device samples somewhere between request and
+    // reply; the request is the bound a stalled client cannot move, a slow device can.)
+    out.t_s = st == IoStatus::Ok ? t_s + (lastSampleTime_s_ - entered_s) : t_s;
     return st;
 }
 
@@ -455,6 +491,8 @@ void ModbusBackend::activate() {
     while (Clock::now() < until) {
         st = write({0.0, 0.0, false});
         if (st == IoStatus::Ok) break;
+        // Illegal function: the device will not learn it by being asked again.
+        if (st == IoStatus::BadReply && lastException_ == 1) break;
         if (st == IoStatus::CommError && !connected_) connect(0.05);
         struct timespec ts{0, 2'000'000};
         nanosleep(&ts, nullptr);

@@ -7,13 +7,17 @@
 // One transaction per cycle. write() sends the commands and the incremented heartbeat and,
 // in the same function-23 (read/write multiple registers) request, reads the sensors and the
 // status word; the next read() returns those values. If the map keeps sensors in input
-// registers (FC23 reads holding registers only) write() falls back to FC16 + FC4 (+ FC3).
+// registers (FC23 reads holding registers only) write() falls back to FC16 + FC4 (+ FC3), and
+// to FC16 + FC3 for a map with "function_23": false (a device without it). An exception 01
+// (illegal function) to FC23 names that map option, and activate() does not retry it.
 // read() performs its own read-only transaction when no write() came before it (the first
 // read after activate()) and when the read-ahead values' reply is older than maxSampleAge: a
 // loop that woke up late (preempted between its write and its next read) must not act on a
 // position sampled before the stall under the time stamp of after it. A slow reply is never
-// re-read (it would be as slow again). An enable coil is
-// written (FC5) only when it changes.
+// re-read (it would be as slow again). Every sample is stamped (Measurement::t_s, on the
+// caller's clock) with the device's own time stamp where the map has one (sample_time), else
+// with the time its request went out: a read-ahead sample lies before the read's t_s, and the
+// runner books it there. An enable coil is written (FC5) only when it changes.
 //
 // Fast path (read/write): noexcept, no allocation, no lock; every transaction is bounded by
 // the reply timeout (default 20 ms). Garbage, short or foreign replies are rejected (BadReply)
@@ -101,6 +105,8 @@ private:
     IoStatus readBlock(RegisterType table) noexcept;
     IoStatus writeCoil(bool on) noexcept;
     void decodeSensors(double sampled_s) noexcept;  // steady-clock time the request went out
+    // The device's sample_time (s, as decoded) on the steady clock, within [request, reply].
+    double deviceSampleTime(double device_s, double request_s, double reply_s) noexcept;
     bool connect(double timeout_s) noexcept;
     bool ensureConnected() noexcept;  // rate-limited reconnect
     void disconnect() noexcept;
@@ -132,10 +138,14 @@ private:
     model::Measurement last_{};
     bool fresh_ = false;
     IoStatus lastStatus_ = IoStatus::NotActive;
+    int lastException_ = 0;  // Modbus exception code of the last transaction (0: none)
     std::uint16_t status_ = 0;
-    double lastSampleTime_s_ = 0.0;   // steady clock: request of the last good sample (age, velocity)
-    double lastReplyTime_s_ = 0.0;    // steady clock: its reply (time stamp of a blocking read)
+    double lastSampleTime_s_ = 0.0;   // steady clock: request of the last good sample (time stamp, velocity)
+    double lastReplyTime_s_ = 0.0;    // steady clock: its reply (the re-read's age)
     double lastPosition_m_ = 0.0;
+    // sample_time: the device's clock minus ours (lower bound), its wraps, its last value.
+    bool haveDeviceTime_ = false;
+    double deviceOffset_s_ = 0.0, deviceOffsetAt_s_ = 0.0, deviceWraps_s_ = 0.0, lastDevice_s_ = 0.0;
     double velocityEstimate_ = 0.0;
     bool haveVelocityHistory_ = false;
 
@@ -143,7 +153,7 @@ private:
     std::atomic<std::uint64_t> badReplies_{0}, staleReplies_{0}, reconnects_{0}, deviceFaults_{0};
     std::atomic<std::uint64_t> sampleRereads_{0};
     DurationHistogram roundTrip_;
-    std::array<char, 256> error_{};
+    std::array<char, 512> error_{};
 };
 
 }  // namespace ehss::rig

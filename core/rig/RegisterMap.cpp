@@ -24,9 +24,9 @@ using nlohmann::json;
 constexpr const char* kNames[kSignalCount] = {
     "position", "velocity", "p1", "p2", "ps", "valve", "prv",
     "enable", "heartbeat", "status", "fault_injection", "fault_latency_ms",
-    "plant_fault_kind", "plant_fault_signal", "plant_fault_value"};
+    "plant_fault_kind", "plant_fault_signal", "plant_fault_value", "sample_time"};
 
-enum class Kind { Length, Speed, Pressure, Voltage, Bits, Word };
+enum class Kind { Length, Speed, Pressure, Voltage, Time, Bits, Word };
 
 Kind kindOf(SignalId id) {
     switch (id) {
@@ -38,6 +38,7 @@ Kind kindOf(SignalId id) {
         case SignalId::Valve:
         case SignalId::Prv: return Kind::Voltage;
         case SignalId::Enable: return Kind::Bits;
+        case SignalId::SampleTime: return Kind::Time;
         default: return Kind::Word;
     }
 }
@@ -51,7 +52,8 @@ constexpr UnitDef kUnits[] = {
     {"m", Kind::Length, 1.0},      {"mm", Kind::Length, 1e-3},    {"m/s", Kind::Speed, 1.0},
     {"mm/s", Kind::Speed, 1e-3},   {"Pa", Kind::Pressure, 1.0},   {"kPa", Kind::Pressure, 1e3},
     {"bar", Kind::Pressure, 1e5},  {"MPa", Kind::Pressure, 1e6},  {"V", Kind::Voltage, 1.0},
-    {"mV", Kind::Voltage, 1e-3},
+    {"mV", Kind::Voltage, 1e-3},   {"s", Kind::Time, 1.0},        {"ms", Kind::Time, 1e-3},
+    {"us", Kind::Time, 1e-6},
 };
 
 std::string allowedUnits(Kind k) {
@@ -115,6 +117,7 @@ bool allowedType(SignalId id, RegisterType t) {
         case SignalId::P1:
         case SignalId::P2:
         case SignalId::Ps:
+        case SignalId::SampleTime:
         case SignalId::Status: return t == RegisterType::Holding || t == RegisterType::Input;
         case SignalId::Enable: return t == RegisterType::Coil || t == RegisterType::Holding;
         default: return t == RegisterType::Holding;
@@ -128,6 +131,7 @@ const char* allowedTypeText(SignalId id) {
         case SignalId::P1:
         case SignalId::P2:
         case SignalId::Ps:
+        case SignalId::SampleTime:
         case SignalId::Status: return "holding, input";
         case SignalId::Enable: return "coil, holding";
         default: return "holding (the driver writes it)";
@@ -440,7 +444,7 @@ RegisterMap::Block RegisterMap::readBlock(RegisterType table) const {
     b.type = table;
     int lo = 65536, hi = -1;
     for (SignalId id : {SignalId::Position, SignalId::Velocity, SignalId::P1, SignalId::P2, SignalId::Ps,
-                        SignalId::Status}) {
+                        SignalId::Status, SignalId::SampleTime}) {
         const SignalMap& s = (*this)[id];
         if (!s.present || s.type != table) continue;
         lo = std::min(lo, s.address);
@@ -472,10 +476,11 @@ RegisterMap::Block RegisterMap::writeBlock() const {
 RegisterMap RegisterMap::fromJson(const json& j, const std::string& src) {
     if (!j.is_object()) fail(src, "expected a JSON object with 'signals', got " + std::string(j.type_name()));
     for (auto it = j.begin(); it != j.end(); ++it) {
-        static const char* kTop[] = {"format", "version", "device", "unit_id", "signals", "safety", "description"};
+        static const char* kTop[] = {"format", "version", "device", "unit_id", "function_23", "signals", "safety",
+                                     "description"};
         if (std::find(std::begin(kTop), std::end(kTop), it.key()) == std::end(kTop)) {
             fail(src, "unknown top-level key '" + model::quoteCapped(it.key()) +
-                          "'; allowed: format, version, device, unit_id, signals, safety, description");
+                          "'; allowed: format, version, device, unit_id, function_23, signals, safety, description");
         }
     }
     if (j.contains("format") && j["format"] != "ehss-register-map") {
@@ -489,6 +494,13 @@ RegisterMap RegisterMap::fromJson(const json& j, const std::string& src) {
     if (j.contains("device")) {
         if (!j["device"].is_string()) fail(src, "'device' must be a string");
         m.device = j["device"].get<std::string>();
+    }
+    if (j.contains("function_23")) {
+        if (!j["function_23"].is_boolean()) {
+            fail(src, "'function_23' must be true or false, got " + model::quoteJson(j["function_23"]) +
+                          " (false: a device without function 23 is driven with FC16 + FC3)");
+        }
+        m.function23 = j["function_23"].get<bool>();
     }
     if (j.contains("unit_id")) {
         const double u = number(j["unit_id"], src, "unit_id");
@@ -583,9 +595,9 @@ RegisterMap RegisterMap::loadFile(const std::string& path) {
 }
 
 // The default map is resources/register-maps/virtual-rig.json itself, compiled in. All
-// per-cycle sensors sit in holding registers 0..5 and the commands in 16..18, so one
-// function-23 transaction reads and writes everything (the way a WAGO 750-352 mirrors its
-// input process image into the holding-register space).
+// per-cycle sensors sit in holding registers 0..7 (status 5, the sample time 6-7) and the
+// commands in 16..18, so one function-23 transaction reads and writes everything (the way a
+// WAGO 750-352 mirrors its input process image into the holding-register space).
 RegisterMap RegisterMap::defaultMap() {
     const std::string src = "built-in register map register-maps/virtual-rig.json";
     return fromJson(model::parseJsonText(model::embeddedFile("register-maps/virtual-rig.json"), src), src);
@@ -597,6 +609,7 @@ json RegisterMap::toJson() const {
     j["version"] = 1;
     j["device"] = device;
     j["unit_id"] = unitId;
+    if (!function23) j["function_23"] = false;
     json sig = json::object();
     for (int i = 0; i < kSignalCount; ++i) {
         const SignalMap& s = entries[i];

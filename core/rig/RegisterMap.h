@@ -8,6 +8,7 @@
 //   {
 //     "format": "ehss-register-map", "version": 1,
 //     "device": "EHSS virtual rig", "unit_id": 1,
+//     "function_23": true,         // optional; false: FC16 + FC3 for a device without FC23
 //     "signals": {
 //       "p1": {"type": "holding", "address": 2, "format": "uint16",
 //              "raw": [0, 32760], "eng": [0, 250], "unit": "bar"},      // 4-20 mA, 0-250 bar
@@ -34,6 +35,9 @@
 //
 // Required: position, p1, p2, ps (sensors), valve, prv (commands), heartbeat. Optional:
 // velocity (else the driver differentiates the position), enable (coil or holding), status,
+// sample_time (the device's clock when it sampled the sensors, holding or input, unit s, ms or
+// us, e.g. a uint32 of microseconds that wraps after its span: the driver stamps each sample
+// with it, mapped onto its own clock; without it, with the time the request went out),
 // and the virtual rig's fault-injection registers fault_injection and fault_latency_ms and its
 // plant-fault registers plant_fault_kind, plant_fault_signal (one holding register each) and
 // plant_fault_value (a float32 in two holding registers, SI units; optional "word_order").
@@ -74,6 +78,7 @@ enum class SignalId : int {
     Enable, Heartbeat, Status,                // housekeeping
     FaultInjection, FaultLatency,             // virtual rig only
     PlantFaultKind, PlantFaultSignal, PlantFaultValue,  // virtual rig only: plant faults
+    SampleTime,                               // the device's time stamp of its sensors (s)
     Count
 };
 inline constexpr int kSignalCount = static_cast<int>(SignalId::Count);
@@ -147,6 +152,9 @@ struct StatusWordMeaning {
 struct RegisterMap {
     std::string device = "unnamed device";
     int unitId = 1;
+    // "function_23": false for a device without function 23 (read/write multiple registers):
+    // each cycle is then FC16 (commands) + FC3 (holding sensors) (+ FC4 for input registers).
+    bool function23 = true;
     std::array<SignalMap, kSignalCount> entries{};
     std::string sourceName = "register map";
     // The "safety" object of the file, kept verbatim for SafetySupervisor (may be null).
@@ -171,8 +179,8 @@ struct RegisterMap {
     // The per-cycle write: valve, prv, heartbeat (+ enable if it is a holding register).
     Block writeBlock() const;
     // True if one function-23 transaction per cycle serves the map (every per-cycle read
-    // is a holding register).
-    bool supportsReadWrite() const { return readBlock(RegisterType::Input).count == 0; }
+    // is a holding register, and the map does not turn function 23 off).
+    bool supportsReadWrite() const { return function23 && readBlock(RegisterType::Input).count == 0; }
 
     // Parses and validates; throws RegisterMapError naming signal, field, value and range.
     static RegisterMap fromJson(const nlohmann::json& j, const std::string& sourceName);

@@ -36,25 +36,30 @@ struct HardwareRun {
     // wrap: the guard installed instead of the supervisor (a test's wrapper that forwards to
     // the supervisor it is given and outlives the run).
     using GuardWrap = std::function<rig::TickGuard*(rig::SafetySupervisor&)>;
+    // registerMapFile: the rig's map (empty: the built-in one).
     HardwareRun(const std::string& url, const experiment::RunnerConfig& cfg,
-                const experiment::LiveRunConfig& loop = hardwareLoop(), const GuardWrap& wrap = {})
-        : supervisor(limitsFor(url, cfg)) {
-        auto backends = session::makeBackends(request(url, cfg));
+                const experiment::LiveRunConfig& loop = hardwareLoop(), const GuardWrap& wrap = {},
+                const std::string& registerMapFile = {})
+        : supervisor(limitsFor(url, cfg, registerMapFile)) {
+        auto backends = session::makeBackends(request(url, cfg, registerMapFile));
         modbus = dynamic_cast<rig::ModbusBackend*>(backends.front().get());
         auto runner = std::make_unique<experiment::ExperimentRunner>(cfg, std::move(backends));
         runner->setTickGuard(wrap ? wrap(supervisor) : &supervisor);
         live = std::make_unique<experiment::LiveRun>(std::move(runner), loop);
         live->start();
     }
-    static session::BackendRequest request(const std::string& url, const experiment::RunnerConfig& cfg) {
+    static session::BackendRequest request(const std::string& url, const experiment::RunnerConfig& cfg,
+                                           const std::string& registerMapFile = {}) {
         session::BackendRequest o;
         o.url = session::BackendUrl::parse(url);
+        o.rig.registerMapFile = registerMapFile;
         o.supplies = cfg.supplies;
         o.params = cfg.experiment.applyTo(cfg.params);
         return o;
     }
-    static rig::SafetyLimits limitsFor(const std::string& url, const experiment::RunnerConfig& cfg) {
-        return session::safetyLimitsFor(request(url, cfg));
+    static rig::SafetyLimits limitsFor(const std::string& url, const experiment::RunnerConfig& cfg,
+                                       const std::string& registerMapFile = {}) {
+        return session::safetyLimitsFor(request(url, cfg, registerMapFile));
     }
 };
 

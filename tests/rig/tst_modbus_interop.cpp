@@ -3,6 +3,7 @@
 // works against a pymodbus 3.0 server (both the FC23 map and an input-register map); a raw
 // TCP server answering with junk never crashes the client, which recovers when the server
 // answers properly again. Loopback only, free ports, bounded waits.
+#include <QElapsedTimer>
 #include <QtTest>
 
 #include <arpa/inet.h>
@@ -308,6 +309,63 @@ private slots:
         QThread::msleep(150);
         QCOMPARE(b.write({0.0, 0.0, false}), IoStatus::Ok);
         QCOMPARE(b.stats().staleReplies, std::uint64_t{1});
+    }
+
+    void deviceWithoutFunction23_data() {
+        QTest::addColumn<bool>("function23");
+        QTest::newRow("map with FC23: refused at once, naming the map option") << true;
+        QTest::newRow("map with \"function_23\": false: FC16 + FC3") << false;
+    }
+    void deviceWithoutFunction23() {
+        // Issue 20 item 17: a device without function 23 answers exception 01; the console
+        // retried it for the whole connect timeout (445 times) and refused without saying why.
+        QFETCH(bool, function23);
+        auto rigProc = startRig({"--no-fc23", "--noise-lsb", "0"});
+        rig::RegisterMap map = rig::RegisterMap::defaultMap();
+        if (!function23) {
+            nlohmann::json j = map.toJson();
+            j["function_23"] = false;
+            map = rig::RegisterMap::fromJson(j, "holding-only.json");
+            QVERIFY(!map.supportsReadWrite());
+        }
+        rig::ModbusBackendConfig c = configFor(rigProc.port(), map);
+        c.connectTimeout_s = 3.0;
+        rig::ModbusBackend b(c);
+        QElapsedTimer clock;
+        clock.start();
+        if (function23) {
+            try {
+                b.activate();
+                QFAIL("activated a device without function 23 with an FC23 map");
+            } catch (const std::runtime_error& e) {
+                const QString msg(e.what());
+                qInfo("refused after %lld ms, %llu transactions: %s", static_cast<long long>(clock.elapsed()),
+                      static_cast<unsigned long long>(b.stats().transactions), e.what());
+                QVERIFY2(msg.contains("function 23 (read/write multiple registers) answered with exception 1 "
+                                      "(illegal function)") &&
+                             msg.contains("set \"function_23\": false in the register map (built-in register map "
+                                          "register-maps/virtual-rig.json) to drive it with FC16 + FC3"),
+                         e.what());
+                QVERIFY(b.stats().transactions <= 2);  // the enable coil off, FC23 once: not retried
+                QVERIFY(clock.elapsed() < 1000);                    // not the 3 s connect timeout
+            }
+            return;
+        }
+        b.activate();
+        model::Measurement y;
+        const auto before = b.stats().transactions;
+        for (int k = 0; k < 20; ++k) {
+            QCOMPARE(b.write({0.0, 0.0, true}), IoStatus::Ok);
+            QCOMPARE(b.read(0.0, y), IoStatus::Ok);
+        }
+        // Two transactions a cycle (FC16 commands, FC3 sensors; the enable coil once).
+        const auto per = static_cast<double>(b.stats().transactions - before) / 20.0;
+        qInfo("%.2f transactions per cycle; x %.2f mm, ps %.2f bar", per, y.position_m * 1e3, y.ps_Pa * 1e-5);
+        QVERIFY2(per >= 2.0 && per <= 2.1, qPrintable(QString::number(per)));
+        QVERIFY(std::fabs(y.position_m - 0.05) < 2e-3);
+        QVERIFY(y.ps_Pa > 10e5);
+        QVERIFY(rigProc.output().contains("command: first enabled"));  // the FC16 commands arrived
+        b.deactivate();
     }
 
     void connectFailureNamesTheAddress() {

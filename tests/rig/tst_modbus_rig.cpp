@@ -139,10 +139,83 @@ private slots:
         QVERIFY(mon.writeHolding(rig::RegisterMap::defaultMap()[rig::SignalId::FaultLatency].address, 0));
         QCOMPARE(b.write(open), rig::IoStatus::Ok);
         QCOMPARE(b.read(2.0, y), rig::IoStatus::Ok);
-        // Fast again: the read-ahead sample keeps the tick's time (a re-read, if this thread was
-        // preempted, adds only its round trip).
-        QVERIFY2(y.t_s >= 2.0 && y.t_s < 2.002, qPrintable(QString::number(y.t_s - 2.0)));
+        // Fast again: the read-ahead sample is stamped with its request, sent by the write just
+        // before, so its round trip before the read's time (less than the 20 ms reply
+        // timeout); a re-read, if this thread was preempted, with its own, just after it.
+        QVERIFY2(y.t_s > 2.0 - 0.020 && y.t_s < 2.002, qPrintable(QString::number(y.t_s - 2.0)));
         b.deactivate();
+    }
+
+    void stalledReplyIsNotBookedAsTrackingError_data() {
+        QTest::addColumn<bool>("rigTimeStamp");
+        QTest::newRow("the rig's time stamp (sample_time)") << true;
+        QTest::newRow("the request's time (a map without sample_time)") << false;
+    }
+    void stalledReplyIsNotBookedAsTrackingError() {
+        // Issue 20 item 1: a client preempted between its request and reading the reply decodes
+        // the rig's state from before the stall, and its next tick is late by the stall. The
+        // rig serves these requests when they arrive and holds the replies 10 ms (under the
+        // 20 ms reply timeout), five times while the harmonic moves at up to 188 mm/s. Booked at
+        // the tick's time, such a row is off by v times the stall (up to 1.9 mm) against the
+        // rows beside it: a one-row spike in e = x - x_d. Stamped with the rig's time stamp, or
+        // without one with its request's time, it is paired with the reference of that
+        // instant. The check looks at the rows beside a gap of more than 6 ms in the row times
+        // (the stalls, and the loop's own on this VM), at the spike against the neighbours
+        // interpolated in time: the booking, not the control (the controller's real response
+        // to a late tick, it acts on the stale sample, changes e over several rows). Measured:
+        // spikes of 1.0-2.3 mm booked at the tick's time, 0.05 mm with either stamp; allowed
+        // 0.4 mm. (Without a time stamp a rig slow to serve, not to reply, still makes spikes:
+        // its sample is newer than the request; the test rows beside gaps avoid most of those.)
+        QFETCH(bool, rigTimeStamp);
+        QTemporaryDir dir;
+        QString mapFile;
+        QStringList args{"--supply", "load_sensing", "--stall-reply-ms", "10"};
+        for (const char* at : {"1000", "1600", "2200", "2800", "3400"}) args << "--stall-at-ms" << at;
+        if (!rigTimeStamp) {
+            nlohmann::json j = rig::RegisterMap::defaultMap().toJson();
+            j["signals"].erase("sample_time");
+            mapFile = dir.filePath("no-sample-time.json");
+            std::ofstream(mapFile.toStdString()) << j.dump(2);
+            args << "--register-map" << mapFile;
+        }
+        auto rigProc = startRig(args);
+        const auto cfg = harmonic(4.0);
+        HardwareRun hw(rigProc.url(), cfg, hardwareLoop(), {}, mapFile.toStdString());
+        QCOMPARE(hw.modbus->map().has(rig::SignalId::SampleTime), rigTimeStamp);
+        QVERIFY(waitFor([&] { return hw.live->isEnded() || hw.supervisor.tripped(); }, 30000));
+        QVERIFY2(!hw.supervisor.tripped(), hw.supervisor.tripInfo().describe().c_str());
+        const experiment::RunResult res = hw.live->result();
+        QVERIFY2(res.ok, res.error.c_str());
+        std::vector<experiment::Sample> rows;
+        for (experiment::Sample r; hw.live->samples().pop(r);) {
+            if ((r.flags & experiment::kSampleNotExperiment) == 0) rows.push_back(r);
+        }
+        QVERIFY2(rows.size() > 3000, qPrintable(QString::number(rows.size())));
+        QCOMPARE(hw.live->samples().dropped(), std::uint64_t{0});
+        double spike = 0.0, spikeAt = 0.0;
+        int gaps = 0;
+        auto e = [&](std::size_t i) { return rows[i].x_m - rows[i].xd_m; };
+        for (std::size_t k = 1; k + 1 < rows.size(); ++k) {
+            const double t0 = rows[k - 1].t_s, t1 = rows[k].t_s, t2 = rows[k + 1].t_s;
+            if (t1 - t0 <= 0.006 && t2 - t1 <= 0.006) continue;
+            ++gaps;
+            const double d = std::fabs(e(k) - (e(k - 1) + (e(k + 1) - e(k - 1)) * (t1 - t0) / (t2 - t0)));
+            if (d > spike) {
+                spike = d;
+                spikeAt = t1;
+            }
+        }
+        const auto* h = res.lane(model::SupplyKind::LoadSensing);
+        QVERIFY(h);
+        const rig::ModbusStats ms = hw.modbus->stats();
+        const int stalls = static_cast<int>(rigProc.output().count(QStringLiteral("stall: reply held 10 ms")));
+        qInfo("%d stalls, %d rows beside a gap; largest spike of e there %.3f mm at t = %.3f s; max |e| %.3f mm; "
+              "round trip max %.1f ms",
+              stalls, gaps, spike * 1e3, spikeAt, h->metrics.maxAbsError_m * 1e3, ms.roundTrip.max_s * 1e3);
+        QCOMPARE(stalls, 5);
+        QVERIFY2(gaps >= 5, qPrintable(QString::number(gaps)));
+        QVERIFY2(ms.roundTrip.max_s >= 0.010, qPrintable(QString::number(ms.roundTrip.max_s)));
+        QVERIFY2(spike < 0.4e-3, qPrintable(QString::number(spike * 1e3)));
     }
 
     void cliJsonHasTheKeysOfASimulatedRun() {

@@ -63,7 +63,7 @@ private slots:
         // defaultMap() is the shipped file compiled in (tst_runner checks the bytes).
         const RegisterMap file = RegisterMap::defaultMap();
         QVERIFY(file.supportsReadWrite());  // one function-23 transaction per cycle
-        QCOMPARE(file.readBlock(rig::RegisterType::Holding).count, 6);
+        QCOMPARE(file.readBlock(rig::RegisterType::Holding).count, 8);  // sensors, status, sample time
         QCOMPARE(file.writeBlock().start, 16);
         QCOMPARE(file.writeBlock().count, 3);
         // 4-20 mA transmitter, 0-250 bar on 0..32760: full scale is 250 bar in Pa.
@@ -111,11 +111,31 @@ private slots:
 
     void inputRegistersNeedTwoTransactions() {
         json j = defaultJson();
-        for (const char* s : {"position", "velocity", "p1", "p2", "ps", "status"}) j["signals"][s]["type"] = "input";
+        for (const char* s : {"position", "velocity", "p1", "p2", "ps", "status", "sample_time"}) {
+            j["signals"][s]["type"] = "input";
+        }
         const RegisterMap m = RegisterMap::fromJson(j, "test");
         QVERIFY(!m.supportsReadWrite());
-        QCOMPARE(m.readBlock(rig::RegisterType::Input).count, 6);
+        QCOMPARE(m.readBlock(rig::RegisterType::Input).count, 8);
         QCOMPARE(m.readBlock(rig::RegisterType::Holding).count, 0);
+    }
+
+    void function23CanBeTurnedOff() {
+        json j = defaultJson();
+        QVERIFY(RegisterMap::fromJson(j, "test").supportsReadWrite());
+        j["function_23"] = false;
+        const RegisterMap m = RegisterMap::fromJson(j, "test");
+        QVERIFY(!m.function23);
+        QVERIFY(!m.supportsReadWrite());  // holding registers only, FC16 + FC3
+        QCOMPARE(m.readBlock(rig::RegisterType::Holding).count, 8);
+        QVERIFY(!RegisterMap::fromJson(m.toJson(), "round trip").function23);
+        j["function_23"] = "no";
+        try {
+            RegisterMap::fromJson(j, "test");
+            QFAIL("accepted a string");
+        } catch (const rig::RegisterMapError& e) {
+            QVERIFY2(QString(e.what()).contains("'function_23' must be true or false, got \"no\""), e.what());
+        }
     }
 
     void encodings_data() {
