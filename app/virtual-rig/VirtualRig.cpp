@@ -18,6 +18,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "ehss/Version.h"
+
 namespace ehss::vrig {
 
 namespace {
@@ -366,6 +368,27 @@ bool VirtualRig::stallDueLocked() {
     return true;
 }
 
+void VirtualRig::sendDeviceIdentification(int fd, const std::uint8_t* q) {
+    // Read Device Identification (FC43/14), the basic objects at once whatever was asked:
+    // 0 vendor name, 1 product code, 2 revision.
+    const std::string objects[] = {"EHSS Lab", "ehss-virtual-rig", EHSS_VERSION};
+    std::uint8_t r[MODBUS_TCP_MAX_ADU_LENGTH];
+    int n = 0;
+    for (int i = 0; i < 7; ++i) r[n++] = q[i];  // MBAP header: the request's, length set below
+    for (std::uint8_t b : {std::uint8_t{0x2B}, std::uint8_t{0x0E}, q[9], std::uint8_t{0x01}, std::uint8_t{0x00},
+                           std::uint8_t{0x00}, std::uint8_t{3}}) {
+        r[n++] = b;  // function, MEI type, read code, conformity basic, no more, next 0, 3 objects
+    }
+    for (std::size_t k = 0; k < 3; ++k) {
+        r[n++] = static_cast<std::uint8_t>(k);
+        r[n++] = static_cast<std::uint8_t>(objects[k].size());
+        for (char c : objects[k]) r[n++] = static_cast<std::uint8_t>(c);
+    }
+    r[4] = static_cast<std::uint8_t>((n - 6) >> 8);
+    r[5] = static_cast<std::uint8_t>((n - 6) & 0xFF);
+    (void)send(fd, r, static_cast<std::size_t>(n), MSG_NOSIGNAL);
+}
+
 void VirtualRig::plantLoop() {
     double next = now();
     while (!stop_.load()) {
@@ -433,6 +456,19 @@ int VirtualRig::run() {
             if (config_.noFunction23 && rc > 7 && query[7] == 23) {
                 // A device without read/write multiple registers (--no-fc23).
                 modbus_reply_exception(ctx_, query, MODBUS_EXCEPTION_ILLEGAL_FUNCTION);
+                continue;
+            }
+            if (rc >= 8 && query[7] == 0x2B) {
+                // Read Device Identification: libmodbus 3.1 frames FC43 requests without their
+                // data (it does not know the function); the MBAP length tells what is left.
+                const int rest = std::clamp(((query[4] << 8) | query[5]) - 2, 0, MODBUS_TCP_MAX_ADU_LENGTH - rc);
+                for (int got = 0; got < rest;) {
+                    const ssize_t k = recv(fd, query + rc + got, static_cast<std::size_t>(rest - got), 0);
+                    if (k <= 0) break;
+                    got += static_cast<int>(k);
+                }
+                if (!config_.noDeviceId && rest >= 3 && query[8] == 0x0E) sendDeviceIdentification(fd, query);
+                else modbus_reply_exception(ctx_, query, MODBUS_EXCEPTION_ILLEGAL_FUNCTION);
                 continue;
             }
             const bool control = isControlRequest(query, rc);

@@ -68,6 +68,7 @@ struct VirtualRigConfig {
     double injectAfter_s = 0.0;     // command-line faults start this long after start
     int firstReplyDelay_ms = 0;     // the rig's first reply is this late (a rig still booting)
     bool noFunction23 = false;      // answer FC23 with exception 01 (a device without it)
+    bool noDeviceId = false;        // answer FC43/14 (device identification) with exception 01
     std::vector<PlantFault> plantFaults;  // at_s from the first enable (any order)
     TransmitterDeviations transmitters;   // noise and ADC quantisation per sensor
     double commandDelay_s = 0.0;          // commands act this long after they arrive
@@ -102,6 +103,7 @@ private:
     bool isControlRequest(const std::uint8_t* q, int len) const;
     double now() const;
     void closeClient(int fd);
+    void sendDeviceIdentification(int fd, const std::uint8_t* query);
 
     VirtualRigConfig config_;
     std::unique_ptr<rig::SimulatedBackend> plant_;

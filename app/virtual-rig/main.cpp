@@ -67,6 +67,8 @@ const char* kHelp =
     "  --no-fc23                 answer function 23 (read/write multiple registers) with exception 01\n"
     "                            (illegal function), as a device without it; a client's map then needs\n"
     "                            \"function_23\": false (FC16 + FC3)\n"
+    "  --no-device-id            answer device identification (FC43/14) with exception 01; without it\n"
+    "                            the rig reports vendor 'EHSS Lab', product 'ehss-virtual-rig', its version\n"
     "  --verbose                 log connections\n"
     "At run time a client may set the fault_injection register (bits: 1 drop, 2 freeze,\n"
     "4 out-of-range, 8 disconnect pulse of 500 ms) and fault_latency_ms, and start a plant fault\n"
@@ -201,6 +203,8 @@ int main(int argc, char** argv) {
                 cfg.stallReply_ms = static_cast<int>(parseLong(opt, value(), 1, 10000, "ms"));
             } else if (opt == "--stall-at-ms") {
                 cfg.stallAt_s.push_back(1e-3 * static_cast<double>(parseLong(opt, value(), 0, 86400000, "ms")));
+            } else if (opt == "--no-device-id") {
+                cfg.noDeviceId = true;
             } else if (opt == "--no-fc23") {
                 cfg.noFunction23 = true;
             } else if (opt == "--verbose") {

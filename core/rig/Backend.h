@@ -71,6 +71,14 @@ struct LinkStats {
     double roundTripMean_s = 0.0;
 };
 
+// What a hardware backend drives, for reports (the run JSON): the register map by its name and
+// source, and the device as it identifies itself (empty when it does not).
+struct RigIdentity {
+    std::string mapDevice;  // the map's "device" field
+    std::string mapSource;  // its file, or the built-in map
+    std::string device;     // the device's own identification (Modbus FC43/14), "" if none
+};
+
 class Backend {
 public:
     virtual ~Backend() = default;
@@ -100,6 +108,9 @@ public:
 
     // Fieldbus figures (thread-safe); false for backends without a link (the simulation).
     virtual bool linkStats(LinkStats& /*out*/) const noexcept { return false; }
+
+    // The rig's identity (hardware); false for the simulation.
+    virtual bool identity(RigIdentity& /*out*/) const { return false; }
 
     // Exact energies where the backend knows them; nullptr otherwise.
     virtual const EnergyTruth* truth() const noexcept { return nullptr; }

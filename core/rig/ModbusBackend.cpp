@@ -4,6 +4,7 @@
 
 #include <arpa/inet.h>
 #include <netdb.h>
+#include <poll.h>
 #include <sys/socket.h>
 
 #include <modbus.h>
@@ -107,10 +108,59 @@ ModbusBackend::~ModbusBackend() {
 }
 
 std::string ModbusBackend::name() const {
-    std::string n = "modbus://" + config_.host + ":" + std::to_string(config_.port) + " (" +
-                    config_.map.device;
-    if (!config_.label.empty()) n += ", " + config_.label;
+    // The map names what it was written for; the device, if it says, what answered.
+    std::string n = "modbus://" + config_.host + ":" + std::to_string(config_.port) + " (";
+    if (!config_.label.empty()) n += config_.label + "; ";
+    n += "map '" + config_.map.device + "'";
+    if (!deviceId_.empty()) n += "; device '" + deviceId_ + "'";
     return n + ")";
+}
+
+bool ModbusBackend::identity(RigIdentity& out) const {
+    out.mapDevice = config_.map.device;
+    out.mapSource = config_.map.sourceName;
+    out.device = deviceId_;
+    return true;
+}
+
+void ModbusBackend::readDeviceIdentification() {
+    // Read Device Identification (FC43, MEI type 14), basic objects from 0: vendor name,
+    // product code, revision. A device without it answers exception 01 or nothing. libmodbus
+    // does not frame FC43 replies: the bytes are read here, bounded by the reply timeout.
+    deviceId_.clear();
+    const int sock = modbus_get_socket(ctx_);
+    if (!connected_ || sock < 0) return;
+    tid_ = static_cast<std::uint16_t>(tid_ + 1);
+    const std::uint8_t req[] = {static_cast<std::uint8_t>(tid_ >> 8), static_cast<std::uint8_t>(tid_), 0, 0, 0, 5,
+                                static_cast<std::uint8_t>(config_.map.unitId), 0x2B, 0x0E, 0x01, 0x00};
+    if (send(sock, req, sizeof req, MSG_NOSIGNAL) != static_cast<ssize_t>(sizeof req)) return;
+    std::uint8_t rsp[MODBUS_TCP_MAX_ADU_LENGTH];
+    int n = 0, want = 7;  // the MBAP header first, then as many bytes as it announces
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(std::max(config_.replyTimeout_s, 0.05)));
+    while (n < want && Clock::now() < deadline) {
+        pollfd p{sock, POLLIN, 0};
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+        if (poll(&p, 1, static_cast<int>(std::max<long long>(1, left))) <= 0) continue;
+        const ssize_t got = recv(sock, rsp + n, static_cast<std::size_t>(want - n), MSG_DONTWAIT);
+        if (got <= 0) break;
+        n += static_cast<int>(got);
+        if (n >= 7 && want == 7) want = std::min<int>(sizeof rsp, 6 + ((rsp[4] << 8) | rsp[5]));
+    }
+    const bool ours = n == want && n >= 14 && rsp[0] == req[0] && rsp[1] == req[1] && rsp[7] == 0x2B && rsp[8] == 0x0E;
+    if (!ours) {
+        drain();  // an exception, or a late answer that must not meet the next transaction
+        return;
+    }
+    int at = 14;
+    for (int k = 0; k < rsp[13] && at + 2 <= n; ++k) {
+        const int len = rsp[at + 1];
+        if (at + 2 + len > n) break;
+        std::string v(reinterpret_cast<const char*>(rsp + at + 2), static_cast<std::size_t>(len));
+        v.erase(std::remove_if(v.begin(), v.end(), [](char c) { return c < 0x20 || c > 0x7E; }), v.end());
+        if (!v.empty()) deviceId_ += (deviceId_.empty() ? "" : " ") + v;
+        at += 2 + len;
+    }
 }
 
 void ModbusBackend::setError(const char* fmt, ...) noexcept {
@@ -482,6 +532,7 @@ void ModbusBackend::activate() {
         throw std::runtime_error(error_.data());
     }
     state_ = BackendState::Active;
+    readDeviceIdentification();
     // Safe output with the enable off; a rig with a latched fault (its watchdog) clears it on
     // the enable's falling edge. Wait for a clean status word.
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(

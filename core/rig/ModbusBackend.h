@@ -92,6 +92,10 @@ public:
     // Thread-safe snapshot (counters are atomics).
     ModbusStats stats() const noexcept;
     bool linkStats(LinkStats& out) const noexcept override;
+    bool identity(RigIdentity& out) const override;
+    // The device's identification as read by activate() (FC43/14: vendor, product, revision),
+    // "" when it does not answer it.
+    const std::string& deviceIdentification() const { return deviceId_; }
     void resetStats() noexcept;
     // Raw status word of the last good transaction.
     std::uint16_t statusWord() const noexcept { return status_; }
@@ -111,6 +115,7 @@ private:
     bool ensureConnected() noexcept;  // rate-limited reconnect
     void disconnect() noexcept;
     void drain() noexcept;
+    void readDeviceIdentification();  // activate(): FC43/14 once, not on the fast path
     void setError(const char* fmt, ...) noexcept __attribute__((format(printf, 2, 3)));
     IoStatus fail(IoStatus st) noexcept;
 
@@ -139,6 +144,7 @@ private:
     bool fresh_ = false;
     IoStatus lastStatus_ = IoStatus::NotActive;
     int lastException_ = 0;  // Modbus exception code of the last transaction (0: none)
+    std::string deviceId_;   // FC43/14 answer of the last activation
     std::uint16_t status_ = 0;
     double lastSampleTime_s_ = 0.0;   // steady clock: request of the last good sample (time stamp, velocity)
     double lastReplyTime_s_ = 0.0;    // steady clock: its reply (the re-read's age)

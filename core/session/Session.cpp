@@ -387,6 +387,12 @@ nlohmann::json Session::hardwareJson() const {
                             {"samples_dropped_by_recorder", recorder_->dropped()},
                             {"error", nullIfEmpty(recordError_)}};
     }
+    // Which rig: the register map by name and source, the device as it identifies itself.
+    rig::RigIdentity id;
+    if (backend_ && backend_->identity(id)) {
+        hwj["register_map"] = {{"device", id.mapDevice}, {"source", id.mapSource}};
+        hwj["device"] = nullIfEmpty(id.device);
+    }
     rig::LinkStats ls;
     if (backend_ && backend_->linkStats(ls)) {
         hwj["modbus"] = {{"transactions", ls.transactions}, {"failures", ls.failures},

@@ -271,8 +271,9 @@ private slots:
     }
     void junkNeverCrashesTheClient() {
         QFETCH(QString, mode);
-        // Activation takes 3 requests (coil off, FC23, FC3 of the first read); then junk.
-        JunkServer server(mode, 3, 4);
+        // Activation takes 4 requests (device identification FC43, which this server answers
+        // with a short echo the client ignores, coil off, FC23, FC3 of the first read); then junk.
+        JunkServer server(mode, 4, 4);
         rig::ModbusBackend b(configFor(server.port()));
         b.activate();
         model::Measurement y;
@@ -298,9 +299,9 @@ private slots:
     }
 
     void lateReplyIsSkippedNotTaken() {
-        // The reply to request 4 arrives 100 ms late, after its 20 ms timeout: cycle 4 times out; cycle 5 skips
-        // the stale reply by its transaction id and takes its own.
-        JunkServer server("late reply", 3, 1);
+        // The reply to request 5 (after FC43, coil off, FC23, FC3) arrives 100 ms late, after its 20 ms
+        // timeout: that cycle times out; the next skips the stale reply by its transaction id and takes its own.
+        JunkServer server("late reply", 4, 1);
         rig::ModbusBackend b(configFor(server.port()));
         b.activate();
         model::Measurement y;

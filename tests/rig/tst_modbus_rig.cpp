@@ -13,6 +13,7 @@
 
 #include "HardwareRunSupport.h"
 #include "RigTestSupport.h"
+#include "ehss/Version.h"
 #include "experiment/LiveRun.h"
 #include "experiment/RunReport.h"
 #include "session/BackendFactory.h"
@@ -216,6 +217,59 @@ private slots:
         QVERIFY2(gaps >= 5, qPrintable(QString::number(gaps)));
         QVERIFY2(ms.roundTrip.max_s >= 0.010, qPrintable(QString::number(ms.roundTrip.max_s)));
         QVERIFY2(spike < 0.4e-3, qPrintable(QString::number(spike * 1e3)));
+    }
+
+    void runJsonNamesTheMapAndTheDevice_data() {
+        QTest::addColumn<bool>("ownMap");
+        QTest::addColumn<bool>("deviceReports");
+        QTest::newRow("built-in map, the device identifies itself") << false << true;
+        QTest::newRow("a map file, a device that does not identify itself") << true << false;
+    }
+    void runJsonNamesTheMapAndTheDevice() {
+        // Issue 20 item 18: the run JSON called every rig "EHSS virtual rig" (the default map's
+        // device field). It names the map (its device field and its source) and, where the
+        // device answers Read Device Identification (FC43/14), the device.
+        QFETCH(bool, ownMap);
+        QFETCH(bool, deviceReports);
+        QTemporaryDir dir;
+        const QString exp = dir.filePath("short.json");
+        std::ofstream(exp.toStdString()) << R"({"id": "harmonic-1s", "duration_s": 1,
+            "reference": {"type": "builtin", "id": "harmonic"}})";
+        QStringList rigArgs;
+        QStringList cliArgs{"run", exp, "--json", "--no-rt", "--supply", "load_sensing"};
+        const QString mapFile = dir.filePath("bench-2.json");
+        if (ownMap) {
+            nlohmann::json j = rig::RegisterMap::defaultMap().toJson();
+            j["device"] = "test bench 2, WAGO 750-352";
+            std::ofstream(mapFile.toStdString()) << j.dump(2);
+            rigArgs << "--register-map" << mapFile;
+            cliArgs << "--register-map" << mapFile;
+        }
+        if (!deviceReports) rigArgs << "--no-device-id";
+        auto rigProc = startRig(rigArgs);
+        QProcess cli;
+        cli.start(cliPath(), cliArgs + QStringList{"--backend", QString::fromStdString(rigProc.url())});
+        QVERIFY(cli.waitForFinished(30000));
+        QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+        const auto j = nlohmann::json::parse(cli.readAllStandardOutput().toStdString());
+        const auto& hwj = j["hardware"];
+        const std::string backend = j["supplies"]["load_sensing"]["backend"].get<std::string>();
+        qInfo("backend: %s; register_map %s; device %s", backend.c_str(), hwj["register_map"].dump().c_str(),
+              hwj["device"].dump().c_str());
+        const std::string mapDevice = ownMap ? "test bench 2, WAGO 750-352" : "EHSS virtual rig";
+        QCOMPARE(hwj["register_map"]["device"].get<std::string>(), mapDevice);
+        QCOMPARE(QString::fromStdString(hwj["register_map"]["source"].get<std::string>()),
+                 ownMap ? mapFile : QString("built-in register map register-maps/virtual-rig.json"));
+        QVERIFY(backend.find("map '" + mapDevice + "'") != std::string::npos);
+        if (deviceReports) {
+            const std::string id = std::string("EHSS Lab ehss-virtual-rig ") + EHSS_VERSION;
+            QVERIFY2(hwj["device"].is_string(), hwj["device"].dump().c_str());
+            QCOMPARE(hwj["device"].get<std::string>(), id);
+            QVERIFY(backend.find("device '" + id + "'") != std::string::npos);
+        } else {
+            QVERIFY(hwj["device"].is_null());
+            QVERIFY(backend.find("device '") == std::string::npos);
+        }
     }
 
     void cliJsonHasTheKeysOfASimulatedRun() {
