@@ -63,10 +63,25 @@ Registry& registry() {
 
 }  // namespace
 
+namespace {
+
+// kBackendUrlForms and every other scheme registered at run time.
+std::string allowedBackendForms() {
+    std::string forms = kBackendUrlForms;
+    auto& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    for (const auto& [scheme, factory] : r.factories) {
+        if (scheme != "sim" && scheme != "modbus") forms += ", " + scheme + "://...";
+    }
+    return forms;
+}
+
+}  // namespace
+
 BackendUrl BackendUrl::parse(const std::string& text) {
     const auto bad = [&](const std::string& why) {
         return std::invalid_argument("backend '" + model::quoteCapped(text) + "': " + why + "; allowed: " +
-                                     kBackendUrlForms);
+                                     allowedBackendForms());
     };
     BackendUrl u;
     u.text = text;
@@ -77,8 +92,14 @@ BackendUrl BackendUrl::parse(const std::string& text) {
     const auto sep = text.find("://");
     if (sep == std::string::npos || sep == 0) throw bad("not a URL");
     u.scheme = text.substr(0, sep);
-    if (u.scheme != "modbus") throw bad("unknown scheme '" + model::quoteCapped(u.scheme) + "'");
-    const std::string rest = text.substr(sep + 3);
+    u.address = text.substr(sep + 3);
+    if (u.scheme == "sim") throw bad("the simulation takes no address");
+    if (u.scheme != "modbus") {
+        // The registry decides: a factory registered for the scheme parses its own address.
+        if (!isBackendSchemeAvailable(u.scheme)) throw bad("unknown scheme '" + model::quoteCapped(u.scheme) + "'");
+        return u;
+    }
+    const std::string& rest = u.address;
     const auto colon = rest.rfind(':');
     if (colon == std::string::npos || colon == 0) throw bad("missing HOST:PORT");
     u.host = rest.substr(0, colon);
@@ -90,6 +111,14 @@ BackendUrl BackendUrl::parse(const std::string& text) {
     }
     u.port = std::stoi(port);
     return u;
+}
+
+bool BackendUrl::namesSimulation(const std::string& text) noexcept {
+    try {
+        return parse(text).simulated();
+    } catch (...) {
+        return false;
+    }
 }
 
 void registerBackendScheme(const std::string& scheme, BackendListFactory factory) {

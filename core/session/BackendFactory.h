@@ -4,8 +4,11 @@
 //   "sim" (or "sim://")     one SimulatedBackend per requested supply (lockstep lanes)
 //   "modbus://HOST:PORT"    one ModbusBackend driving ONE real supply (a rig has one pump)
 // The factories sit in a registry by scheme: registerBackendScheme() replaces (or, with an empty
-// factory, removes) one at run time; a known scheme without a factory means "not available in
-// this build" (BackendUnavailable). Building a backend does no I/O: connecting is activate()'s.
+// factory, removes) one at run time, and BackendUrl::parse accepts every registered scheme
+// ("SCHEME://ADDRESS", the factory reads the address); "modbus" without a factory means "not
+// available in this build" (BackendUnavailable). Whether a backend string is the simulation
+// is asked of the parsed URL (BackendUrl::namesSimulation), never by comparing it with "sim".
+// Building a backend does no I/O: connecting is activate()'s.
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -25,13 +28,20 @@ namespace ehss::session {
 inline constexpr const char* kBackendUrlForms = "sim, modbus://HOST:PORT (PORT 1..65535)";
 
 struct BackendUrl {
-    std::string text;    // as given
-    std::string scheme;  // "sim" | "modbus"
-    std::string host;    // modbus only
-    int port = 0;        // modbus only
+    std::string text;     // as given
+    std::string scheme;   // "sim" | "modbus" | a scheme registered with registerBackendScheme
+    std::string address;  // what follows "SCHEME://" ("" for sim); a registered scheme's factory parses it
+    std::string host;     // modbus only
+    int port = 0;         // modbus only
     bool simulated() const { return scheme == "sim"; }
-    // Throws std::invalid_argument "backend 'TEXT': REASON; allowed: sim, modbus://HOST:PORT ...".
+    // Throws std::invalid_argument "backend 'TEXT': REASON; allowed: sim, modbus://HOST:PORT ..."
+    // (and every other registered scheme as SCHEME://...). "sim" and "modbus" are always parsed
+    // (a build without a Modbus factory refuses it in makeBackends, BackendUnavailable); any
+    // other scheme parses while a factory is registered for it.
     static BackendUrl parse(const std::string& text);
+    // True when text parses as the simulation ("sim", "sim://"); false for anything else,
+    // including text that does not parse (a recording's or a history's backend string).
+    static bool namesSimulation(const std::string& text) noexcept;
 };
 
 // Connection settings of a hardware rig besides host and port (GUI dialog, ehss-lab and

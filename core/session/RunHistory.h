@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "session/BackendFactory.h"
 #include "session/SampleStore.h"
 #include "session/SetupFile.h"
 #include "experiment/ExperimentRunner.h"
@@ -48,7 +49,7 @@ struct RunRecord {
     std::string recordingPath;
     bool twin = false;  // the lanes carry shadow-twin residuals (exports record them)
 
-    bool hardware() const { return backend != "sim"; }
+    bool hardware() const { return !BackendUrl::namesSimulation(backend); }
     bool hasSamples() const { return store.totalSamples() > 0; }
     // "run 3: harmonic, absmc, sim"
     std::string describe() const;

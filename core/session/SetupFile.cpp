@@ -117,7 +117,7 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
                 throw SetupError(src + ": key 'speed' = " + model::quoteJson(j["speed"]) + " x is out of range; allowed [0.1, 10] or 0");
             }
         }
-        s.twin = s.backend != "sim";  // the default of a file without the key (older setups)
+        s.twin = !BackendUrl::namesSimulation(s.backend);  // the default of a file without the key (older setups)
         if (j.contains("twin")) {
             if (!j["twin"].is_boolean()) throw SetupError(src + ": key 'twin' must be true or false, got " + model::quoteJson(j["twin"]));
             s.twin = j["twin"].get<bool>();

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "io/Replay.h"
+#include "session/RunHistory.h"
 #include "session/RunInputs.h"
 #include "session/Session.h"
 #include "session/SetupFile.h"
@@ -80,6 +81,55 @@ private slots:
             QVERIFY2(m.contains(reason), qPrintable(m));
             QVERIFY2(m.endsWith("; allowed: sim, modbus://HOST:PORT (PORT 1..65535)"), qPrintable(m));
         }
+    }
+
+    void registeredSchemeParses() {
+        // Issue 20 item 8: the registry can be extended; the URL parser follows it.
+        auto refused = [](const std::string& text) {
+            try {
+                session::BackendUrl::parse(text);
+                return std::string();
+            } catch (const std::invalid_argument& e) {
+                return std::string(e.what());
+            }
+        };
+        QVERIFY(refused("replay://runs/a.mat").find("unknown scheme 'replay'") != std::string::npos);
+        session::registerBackendScheme("replay", [](const session::BackendRequest&) {
+            return std::vector<std::unique_ptr<rig::Backend>>{};
+        });
+        const auto u = session::BackendUrl::parse("replay://runs/a.mat");
+        QCOMPARE(QString::fromStdString(u.scheme), QString("replay"));
+        QCOMPARE(QString::fromStdString(u.address), QString("runs/a.mat"));
+        QVERIFY(!u.simulated());
+        QVERIFY(!session::BackendUrl::namesSimulation("replay://runs/a.mat"));
+        // Every message lists the registered schemes.
+        const std::string m = refused("tcp://rig:502");
+        QVERIFY2(m.find("; allowed: sim, modbus://HOST:PORT (PORT 1..65535), replay://...") != std::string::npos, m.c_str());
+        session::registerBackendScheme("replay", {});
+        QVERIFY(refused("replay://runs/a.mat").find("unknown scheme 'replay'") != std::string::npos);
+        QVERIFY(refused("sim://elsewhere").find("the simulation takes no address") != std::string::npos);
+    }
+
+    void simulationIsAskedOfTheParsedUrl_data() {
+        QTest::addColumn<QString>("backend");
+        QTest::addColumn<bool>("simulation");
+        QTest::newRow("sim") << "sim" << true;
+        QTest::newRow("sim://") << "sim://" << true;  // compared with "sim", this was a rig
+        QTest::newRow("modbus") << "modbus://127.0.0.1:1502" << false;
+        QTest::newRow("not a URL") << "simulated" << false;
+        QTest::newRow("empty") << "" << false;
+    }
+    void simulationIsAskedOfTheParsedUrl() {
+        QFETCH(QString, backend);
+        QFETCH(bool, simulation);
+        QCOMPARE(session::BackendUrl::namesSimulation(backend.toStdString()), simulation);
+        session::RunRecord r;
+        r.backend = backend.toStdString();
+        QCOMPARE(r.hardware(), !simulation);
+        if (backend.isEmpty() || backend == "simulated") return;  // a setup file refuses these
+        // A setup file without "twin" gets the twin for a rig only.
+        const auto setup = session::setupFromJson(nlohmann::json{{"backend", backend.toStdString()}}, "s.json", ".");
+        QCOMPARE(setup.twin, !simulation);
     }
 
     void oneSupplyRule_data() {
