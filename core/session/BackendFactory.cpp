@@ -12,6 +12,8 @@ namespace ehss::session {
 
 namespace {
 
+std::string checkRigFields(const RigConnection& c);  // reply timeout and unit id, no file
+
 std::vector<std::unique_ptr<rig::Backend>> makeSimulated(const BackendRequest& r) {
     std::vector<std::unique_ptr<rig::Backend>> out;
     for (const auto supply : r.supplies) {
@@ -31,13 +33,20 @@ std::vector<std::unique_ptr<rig::Backend>> makeModbus(const BackendRequest& r) {
                                     std::to_string(r.supplies.size()) +
                                     " requested; choose one of fixed, vspc, load_sensing");
     }
-    if (const std::string bad = checkRigConnection(r.rig); !bad.empty()) {
+    std::shared_ptr<const rig::RegisterMap> map = r.registerMap;
+    if (!map) {
+        try {
+            map = loadRigConnection(r.rig);
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument("backend '" + r.url.text + "': " + e.what());
+        }
+    } else if (const std::string bad = checkRigFields(r.rig); !bad.empty()) {
         throw std::invalid_argument("backend '" + r.url.text + "': " + bad);
     }
     rig::ModbusBackendConfig mc;
     mc.host = r.url.host;
     mc.port = r.url.port;
-    mc.map = registerMapFor(r.rig);
+    mc.map = *map;
     if (r.rig.unitId != -1) mc.map.unitId = r.rig.unitId;
     mc.replyTimeout_s = r.rig.replyTimeout_s;
     // Two control periods: a loop that wakes up later than that re-reads its sensors.
@@ -138,7 +147,23 @@ rig::RegisterMap registerMapFor(const RigConnection& c) {
     return c.registerMapFile.empty() ? rig::RegisterMap::defaultMap() : rig::RegisterMap::loadFile(c.registerMapFile);
 }
 
+std::shared_ptr<const rig::RegisterMap> loadRigConnection(const RigConnection& c) {
+    if (const std::string bad = checkRigFields(c); !bad.empty()) throw std::invalid_argument(bad);
+    return std::make_shared<const rig::RegisterMap>(registerMapFor(c));
+}
+
 std::string checkRigConnection(const RigConnection& c) {
+    try {
+        loadRigConnection(c);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return {};
+}
+
+namespace {
+
+std::string checkRigFields(const RigConnection& c) {
     char buf[200];
     if (!(c.replyTimeout_s >= 0.001 && c.replyTimeout_s <= 1.0)) {
         std::snprintf(buf, sizeof buf, "reply timeout = %g ms is out of range; allowed [1, 1000] ms",
@@ -150,15 +175,10 @@ std::string checkRigConnection(const RigConnection& c) {
                       c.unitId);
         return buf;
     }
-    if (!c.registerMapFile.empty()) {
-        try {
-            registerMapFor(c);
-        } catch (const std::exception& e) {
-            return e.what();
-        }
-    }
     return {};
 }
+
+}  // namespace
 
 std::vector<std::unique_ptr<rig::Backend>> makeBackends(const BackendRequest& request) {
     if (request.supplies.empty()) throw std::invalid_argument("backend '" + request.url.text + "': no supply requested");
@@ -177,7 +197,10 @@ std::vector<std::unique_ptr<rig::Backend>> makeBackends(const BackendRequest& re
 }
 
 rig::SafetyLimits safetyLimitsFor(const BackendRequest& request) {
-    if (!request.url.simulated()) return rig::SafetyLimits::fromMap(registerMapFor(request.rig), request.params);
+    if (!request.url.simulated()) {
+        return rig::SafetyLimits::fromMap(request.registerMap ? *request.registerMap : registerMapFor(request.rig),
+                                          request.params);
+    }
     rig::SafetyLimits l = rig::SafetyLimits::defaults(request.params);
     l.frozenCycles = 0;  // a noiseless simulated plant at rest may legitimately repeat itself
     return l;

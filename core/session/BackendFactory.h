@@ -57,10 +57,17 @@ struct RigConnection {
 std::string checkRigConnection(const RigConnection& connection);
 // The register map a connection uses (its file, or the built-in map).
 rig::RegisterMap registerMapFor(const RigConnection& connection);
+// checkRigConnection and registerMapFor in one: the map read once, for the backend and the
+// safety limits of a run (BackendRequest::registerMap). Throws std::invalid_argument with
+// checkRigConnection's message.
+std::shared_ptr<const rig::RegisterMap> loadRigConnection(const RigConnection& connection);
 
 struct BackendRequest {
     BackendUrl url;
     RigConnection rig;           // modbus only
+    // The register map of rig, read once (loadRigConnection); null: makeBackends and
+    // safetyLimitsFor each read rig.registerMapFile.
+    std::shared_ptr<const rig::RegisterMap> registerMap;
     model::ParameterSet params;  // effective parameters (experiment overrides applied)
     std::vector<model::SupplyKind> supplies = {model::SupplyKind::LoadSensing};
     sim::IntegratorConfig integrator = sim::defaultIntegratorConfig(sim::IntegratorKind::Rk4);

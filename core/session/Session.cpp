@@ -75,8 +75,11 @@ Session::Session(RunRequest request, RunStateMachine* machine)
     if (hardware()) {
         request_.runner.supplies = hardwareSupplies(request_.runner.supplies, request_.suppliesChosen);
         request_.speed = 1.0;  // a rig runs in real time
-        if (const std::string bad = checkRigConnection(request_.rig); !bad.empty()) {
-            throw std::invalid_argument("rig connection: " + bad);
+        // The register map, read once: the backend and the safety limits share it.
+        try {
+            registerMap_ = loadRigConnection(request_.rig);
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument(std::string("rig connection: ") + e.what());
         }
     } else if (request_.runner.supplies.empty()) {
         throw std::invalid_argument("a run needs at least one supply; allowed fixed, vspc, load_sensing");
@@ -118,6 +121,7 @@ void Session::start() {
     BackendRequest br;
     br.url = url_;
     br.rig = request_.rig;
+    br.registerMap = registerMap_;
     br.params = params_;
     br.supplies = request_.runner.supplies;
     br.integrator = request_.integrator;

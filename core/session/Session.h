@@ -159,6 +159,7 @@ private:
     std::unique_ptr<io::Recorder> recorder_;
     // Declared before live_: the loop thread uses the supervisor until live_ is destroyed.
     std::unique_ptr<rig::SafetySupervisor> supervisor_;
+    std::shared_ptr<const rig::RegisterMap> registerMap_;  // a rig's map, read once by the constructor
     std::unique_ptr<experiment::LiveRun> live_;
     const rig::Backend* backend_ = nullptr;
     std::vector<experiment::Sample> buffer_;

@@ -4,6 +4,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <fstream>
 #include <limits>
 
 #include "io/Replay.h"
@@ -172,6 +173,41 @@ private slots:
             QCOMPARE(s.request().speed, 1.0);  // a rig runs at 1x
             QVERIFY(s.hardware());
         }
+    }
+
+    void registerMapReadOncePerStart() {
+        // Issue 20 item 10: the map file was read up to four times per start (the session's
+        // check, the factory's check and load, the safety limits). Read once when the session
+        // is built: a file gone before start() changes nothing; start() fails at the connect
+        // (port 1 on loopback refuses it), not at a map file that is no longer there.
+        QTemporaryDir dir;
+        const QString mapFile = dir.filePath("rig.json");
+        {
+            nlohmann::json j = rig::RegisterMap::defaultMap().toJson();
+            j["device"] = "read once";
+            std::ofstream(mapFile.toStdString()) << j.dump();
+        }
+        session::RunRequest r = harmonic(0.1);
+        r.backendUrl = "modbus://127.0.0.1:1";
+        r.rig.registerMapFile = mapFile.toStdString();
+        session::Session s(r);
+        QVERIFY(QFile::remove(mapFile));
+        try {
+            s.start();
+            QFAIL("started against a closed port");
+        } catch (const std::exception& e) {
+            const QString m(e.what());
+            QVERIFY2(m.contains("connect failed") && !m.contains("rig.json"), e.what());
+        }
+        // The factory takes the map it is given, and the safety limits the same.
+        session::BackendRequest br;
+        br.url = session::BackendUrl::parse("modbus://127.0.0.1:1");
+        br.rig.registerMapFile = mapFile.toStdString();  // gone
+        br.registerMap = std::make_shared<const rig::RegisterMap>(rig::RegisterMap::defaultMap());
+        QCOMPARE(session::makeBackends(br).size(), std::size_t{1});
+        (void)session::safetyLimitsFor(br);
+        br.registerMap.reset();
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, session::makeBackends(br));
     }
 
     void badRequestsRefused_data() {
