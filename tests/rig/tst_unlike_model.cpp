@@ -106,12 +106,19 @@ class TestUnlikeModel : public QObject {
 
 private slots:
     void initTestCase() {
-        auto rigProc = startRig(fixedSupply({}));
-        const Trace tr = valveStep(rigProc, 1.5, 260);
-        onsetNominal_s_ = motionOnset_s(tr);
-        qInfo("nominal rig: motion onset %.3f ms after the step, speed %.1f mm/s", onsetNominal_s_ * 1e3,
-              fitPosition(tr, 0.10, 0.25).b * 1e3);
-        QVERIFY(fitPosition(tr, 0.10, 0.25).b > 0.02);  // the valve really moves it
+        // The nominal onset scatters by about 0.5 ms from run to run (the client's time stamps):
+        // the median of three rigs is the reference every row is measured against.
+        std::vector<double> onsets;
+        for (int k = 0; k < 3; ++k) {
+            auto rigProc = startRig(fixedSupply({}));
+            const Trace tr = valveStep(rigProc, 1.5, 260);
+            onsets.push_back(motionOnset_s(tr));
+            QVERIFY(fitPosition(tr, 0.10, 0.25).b > 0.02);  // the valve really moves it
+        }
+        std::sort(onsets.begin(), onsets.end());
+        onsetNominal_s_ = onsets[1];
+        qInfo("nominal rig: motion onset %.3f ms after the step (of %.3f, %.3f, %.3f ms)", onsetNominal_s_ * 1e3,
+              onsets[0] * 1e3, onsets[1] * 1e3, onsets[2] * 1e3);
     }
 
     void optionDelaysTheResponse_data() {
@@ -120,12 +127,13 @@ private slots:
         QTest::addColumn<double>("tolerance_s");
         // A first-order spool lag tau delays a ramp by tau (x(t) -> x(t - tau) once the lag has
         // settled); a command delay D by D. Tolerances: the rows' client time stamps jitter by
-        // up to a few ms under load, the fit over ~150 rows averages it to about 0.1 ms; the
+        // up to a few ms under load, the fit over ~150 rows averages it, but one run's onset
+        // still scatters by about 0.5 ms (measured 2.4-3.2 ms for 2.5 ms): 1.2 ms allowed; the
         // lag's 25 % covers the pressure transient the lag reshapes.
         QTest::newRow("spool lag 20 ms") << QStringList{"--spool-lag-ms", "20"} << 20e-3 << 5e-3;
-        QTest::newRow("command delay 6 ms") << QStringList{"--command-delay-ms", "6"} << 6e-3 << 1.0e-3;
+        QTest::newRow("command delay 6 ms") << QStringList{"--command-delay-ms", "6"} << 6e-3 << 1.2e-3;
         QTest::newRow("command delay 2.5 ms (not a whole step)")
-            << QStringList{"--command-delay-ms", "2.5"} << 2.5e-3 << 0.8e-3;
+            << QStringList{"--command-delay-ms", "2.5"} << 2.5e-3 << 1.2e-3;
     }
     void optionDelaysTheResponse() {
         QFETCH(QStringList, args);
