@@ -71,6 +71,14 @@ struct LinkStats {
     double roundTripMean_s = 0.0;
 };
 
+// What a hardware backend drives, for reports (the run JSON): the register map by its name and
+// source, and the device as it identifies itself (empty when it does not).
+struct RigIdentity {
+    std::string mapDevice;  // the map's "device" field
+    std::string mapSource;  // its file, or the built-in map
+    std::string device;     // the device's own identification (Modbus FC43/14), "" if none
+};
+
 class Backend {
 public:
     virtual ~Backend() = default;
@@ -83,8 +91,11 @@ public:
     virtual void deactivate() = 0;
 
     // Sensors at time t_s (the simulated plant integrates up to t_s with the commands held).
-    // out.t_s is the time the values describe: t_s, or later when the read itself had to wait
-    // for the device (hardware); the runner then works that lane's tick at out.t_s.
+    // out.t_s is the time the values describe: t_s (simulation); on hardware the time the
+    // sample's request went out: just after t_s when the read itself asked the device (the
+    // runner then works that lane's tick at out.t_s), before t_s for a sample read ahead by the
+    // last write() (the runner books the row, i.e. the metrics, at out.t_s; the controller
+    // works at t_s).
     virtual IoStatus read(double t_s, model::Measurement& out) noexcept = 0;
     virtual IoStatus write(const model::ActuatorCommands& cmd) noexcept = 0;
 
@@ -97,6 +108,9 @@ public:
 
     // Fieldbus figures (thread-safe); false for backends without a link (the simulation).
     virtual bool linkStats(LinkStats& /*out*/) const noexcept { return false; }
+
+    // The rig's identity (hardware); false for the simulation.
+    virtual bool identity(RigIdentity& /*out*/) const { return false; }
 
     // Exact energies where the backend knows them; nullptr otherwise.
     virtual const EnergyTruth* truth() const noexcept { return nullptr; }

@@ -4,6 +4,7 @@
 
 #include <arpa/inet.h>
 #include <netdb.h>
+#include <poll.h>
 #include <sys/socket.h>
 
 #include <modbus.h>
@@ -107,10 +108,59 @@ ModbusBackend::~ModbusBackend() {
 }
 
 std::string ModbusBackend::name() const {
-    std::string n = "modbus://" + config_.host + ":" + std::to_string(config_.port) + " (" +
-                    config_.map.device;
-    if (!config_.label.empty()) n += ", " + config_.label;
+    // The map names what it was written for; the device, if it says, what answered.
+    std::string n = "modbus://" + config_.host + ":" + std::to_string(config_.port) + " (";
+    if (!config_.label.empty()) n += config_.label + "; ";
+    n += "map '" + config_.map.device + "'";
+    if (!deviceId_.empty()) n += "; device '" + deviceId_ + "'";
     return n + ")";
+}
+
+bool ModbusBackend::identity(RigIdentity& out) const {
+    out.mapDevice = config_.map.device;
+    out.mapSource = config_.map.sourceName;
+    out.device = deviceId_;
+    return true;
+}
+
+void ModbusBackend::readDeviceIdentification() {
+    // Read Device Identification (FC43, MEI type 14), basic objects from 0: vendor name,
+    // product code, revision. A device without it answers exception 01 or nothing. libmodbus
+    // does not frame FC43 replies: the bytes are read here, bounded by the reply timeout.
+    deviceId_.clear();
+    const int sock = modbus_get_socket(ctx_);
+    if (!connected_ || sock < 0) return;
+    tid_ = static_cast<std::uint16_t>(tid_ + 1);
+    const std::uint8_t req[] = {static_cast<std::uint8_t>(tid_ >> 8), static_cast<std::uint8_t>(tid_), 0, 0, 0, 5,
+                                static_cast<std::uint8_t>(config_.map.unitId), 0x2B, 0x0E, 0x01, 0x00};
+    if (send(sock, req, sizeof req, MSG_NOSIGNAL) != static_cast<ssize_t>(sizeof req)) return;
+    std::uint8_t rsp[MODBUS_TCP_MAX_ADU_LENGTH];
+    int n = 0, want = 7;  // the MBAP header first, then as many bytes as it announces
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(std::max(config_.replyTimeout_s, 0.05)));
+    while (n < want && Clock::now() < deadline) {
+        pollfd p{sock, POLLIN, 0};
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+        if (poll(&p, 1, static_cast<int>(std::max<long long>(1, left))) <= 0) continue;
+        const ssize_t got = recv(sock, rsp + n, static_cast<std::size_t>(want - n), MSG_DONTWAIT);
+        if (got <= 0) break;
+        n += static_cast<int>(got);
+        if (n >= 7 && want == 7) want = std::min<int>(sizeof rsp, 6 + ((rsp[4] << 8) | rsp[5]));
+    }
+    const bool ours = n == want && n >= 14 && rsp[0] == req[0] && rsp[1] == req[1] && rsp[7] == 0x2B && rsp[8] == 0x0E;
+    if (!ours) {
+        drain();  // an exception, or a late answer that must not meet the next transaction
+        return;
+    }
+    int at = 14;
+    for (int k = 0; k < rsp[13] && at + 2 <= n; ++k) {
+        const int len = rsp[at + 1];
+        if (at + 2 + len > n) break;
+        std::string v(reinterpret_cast<const char*>(rsp + at + 2), static_cast<std::size_t>(len));
+        v.erase(std::remove_if(v.begin(), v.end(), [](char c) { return c < 0x20 || c > 0x7E; }), v.end());
+        if (!v.empty()) deviceId_ += (deviceId_.empty() ? "" : " ") + v;
+        at += 2 + len;
+    }
 }
 
 void ModbusBackend::setError(const char* fmt, ...) noexcept {
@@ -132,6 +182,8 @@ bool ModbusBackend::connect(double timeout_s) noexcept {
     }
     connected_ = true;
     enableSent_ = -1;
+    haveDeviceTime_ = false;  // a device that restarted restarts its clock
+    deviceWraps_s_ = 0.0;
     return true;
 }
 
@@ -161,6 +213,7 @@ IoStatus ModbusBackend::fail(IoStatus st) noexcept {
 IoStatus ModbusBackend::transact(std::uint8_t fc, const std::uint8_t* pdu, int pduLen,
                                  int expectData) noexcept {
     if (!connected_) return fail(IoStatus::CommError);
+    lastException_ = 0;
     // MBAP header: transaction id, protocol 0, length (unit + function + data), unit id.
     tid_ = static_cast<std::uint16_t>(tid_ + 1);
     const int len = 2 + pduLen;
@@ -228,8 +281,16 @@ IoStatus ModbusBackend::transact(std::uint8_t fc, const std::uint8_t* pdu, int p
                          config_.host.c_str(), config_.port, v.transaction, v.protocol, v.unit, tid_, req_[6]);
                 break;
             case ReplyCheck::Exception:
-                setError("modbus://%s:%d: function %u answered with exception %d (%s)", config_.host.c_str(),
-                         config_.port, fc, v.exceptionCode, exceptionName(v.exceptionCode));
+                lastException_ = v.exceptionCode;
+                if (fc == static_cast<std::uint8_t>(Fc::ReadWrite) && v.exceptionCode == 1) {
+                    setError("modbus://%s:%d: function 23 (read/write multiple registers) answered with exception 1 "
+                             "(illegal function): the device has no function 23; set \"function_23\": false in the "
+                             "register map (%s) to drive it with FC16 + FC3",
+                             config_.host.c_str(), config_.port, config_.map.sourceName.c_str());
+                } else {
+                    setError("modbus://%s:%d: function %u answered with exception %d (%s)", config_.host.c_str(),
+                             config_.port, fc, v.exceptionCode, exceptionName(v.exceptionCode));
+                }
                 return fail(IoStatus::BadReply);  // a well-formed answer: nothing to drain
             case ReplyCheck::WrongFunction:
                 setError("modbus://%s:%d: reply has function %d, expected %u", config_.host.c_str(), config_.port,
@@ -356,6 +417,8 @@ void ModbusBackend::decodeSensors(double t) noexcept {
         const std::uint16_t* img = (holding ? holding_.data() : input_.data()) + (s.address - b.start);
         return std::pair<double, const std::uint16_t*>(s.toEngineering(s.decode(img)), img);
     };
+    const double reply = nowSeconds();
+    if (m.has(SignalId::SampleTime)) t = deviceSampleTime(value(SignalId::SampleTime).first, t, reply);
     last_.position_m = value(SignalId::Position).first;
     last_.p1_Pa = value(SignalId::P1).first;
     last_.p2_Pa = value(SignalId::P2).first;
@@ -374,10 +437,28 @@ void ModbusBackend::decodeSensors(double t) noexcept {
         last_.velocity_m_s = velocityEstimate_;
     }
     lastSampleTime_s_ = t;
-    lastReplyTime_s_ = nowSeconds();
+    lastReplyTime_s_ = reply;
     lastPosition_m_ = last_.position_m;
     if (m.has(SignalId::Status)) status_ = *value(SignalId::Status).second;
     last_.deviceStatus = status_;  // with the reading: a device-fault trip names its bits
+}
+
+double ModbusBackend::deviceSampleTime(double device_s, double request_s, double reply_s) noexcept {
+    // A counter wraps after its span (a uint32 of microseconds: 71.6 min).
+    const SignalMap& s = config_.map[SignalId::SampleTime];
+    const double span = std::fabs(s.eng1 - s.eng0);
+    if (haveDeviceTime_ && device_s + 0.5 * span < lastDevice_s_) deviceWraps_s_ += span;
+    lastDevice_s_ = device_s;
+    const double d = device_s + deviceWraps_s_;
+    // The device sampled after the request went out: our clock minus its clock is at least
+    // request - d for every sample. The largest such bound, relaxed by 100 ppm of the time
+    // since (clock drift), maps its times onto ours as exactly as the quickest round trip.
+    const double bound = request_s - d;
+    deviceOffset_s_ = haveDeviceTime_ ? std::max(deviceOffset_s_ - 1e-4 * (request_s - deviceOffsetAt_s_), bound)
+                                      : bound;
+    deviceOffsetAt_s_ = request_s;
+    haveDeviceTime_ = true;
+    return std::clamp(d + deviceOffset_s_, request_s, reply_s);
 }
 
 IoStatus ModbusBackend::read(double t_s, model::Measurement& out) noexcept {
@@ -389,19 +470,24 @@ IoStatus ModbusBackend::read(double t_s, model::Measurement& out) noexcept {
     IoStatus st = fresh_ ? lastStatus_ : cycle(false);
     fresh_ = false;
     // The loop stalled after the reply came (preempted between its write and this read):
-    // sample again rather than act on values from before the stall. The age counts from the
-    // reply, not the request: a slow rig's reply is as old as its round trip however often it
-    // is read, and a re-read would only add another slow transaction (a rig that cannot keep
-    // the period is the supervisor's loop-overload trip). Once at most.
+    // sample again rather than act on values from before the stall. The re-read counts the age
+    // from the reply, not the request: a slow rig's reply is as old as its round trip however
+    // often it is read, and a re-read would only add another slow transaction (a rig that
+    // cannot keep the period is the supervisor's loop-overload trip). Once at most. The time
+    // stamp, though, is the request's (below).
     if (st == IoStatus::Ok && nowSeconds() - lastReplyTime_s_ > config_.maxSampleAge_s) {
         sampleRereads_.fetch_add(1, std::memory_order_relaxed);
         st = cycle(false);
     }
     out = last_;  // on a failure: the last good values (the supervisor decides)
-    // A sample read inside this call may be as new as its reply (a server that stalled answers
-    // with its state after the stall): stamped that much after t_s, and the runner works the
-    // tick at that time. A read-ahead sample (replied before this call) keeps t_s.
-    out.t_s = st == IoStatus::Ok ? t_s + std::max(0.0, lastReplyTime_s_ - entered_s) : t_s;
+    // A sample is stamped with the device's time stamp (sample_time) on the caller's clock (t_s
+    // at entered_s), or without one with the time its request went out: a read-ahead sample,
+    // requested by the last write(), lies before t_s, by a period or by however long this
+    // thread stalled between that request and decoding its reply; the runner books the row at
+    // that time, so the stall is not taken for a tracking error. A sample read inside this call
+    // lies after t_s. (Without a time stamp: the device samples somewhere between request and
+    // reply; the request is the bound a stalled client cannot move, a slow device can.)
+    out.t_s = st == IoStatus::Ok ? t_s + (lastSampleTime_s_ - entered_s) : t_s;
     return st;
 }
 
@@ -446,6 +532,7 @@ void ModbusBackend::activate() {
         throw std::runtime_error(error_.data());
     }
     state_ = BackendState::Active;
+    readDeviceIdentification();
     // Safe output with the enable off; a rig with a latched fault (its watchdog) clears it on
     // the enable's falling edge. Wait for a clean status word.
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -455,6 +542,8 @@ void ModbusBackend::activate() {
     while (Clock::now() < until) {
         st = write({0.0, 0.0, false});
         if (st == IoStatus::Ok) break;
+        // Illegal function: the device will not learn it by being asked again.
+        if (st == IoStatus::BadReply && lastException_ == 1) break;
         if (st == IoStatus::CommError && !connected_) connect(0.05);
         struct timespec ts{0, 2'000'000};
         nanosleep(&ts, nullptr);

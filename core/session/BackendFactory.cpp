@@ -12,6 +12,8 @@ namespace ehss::session {
 
 namespace {
 
+std::string checkRigFields(const RigConnection& c);  // reply timeout and unit id, no file
+
 std::vector<std::unique_ptr<rig::Backend>> makeSimulated(const BackendRequest& r) {
     std::vector<std::unique_ptr<rig::Backend>> out;
     for (const auto supply : r.supplies) {
@@ -31,13 +33,20 @@ std::vector<std::unique_ptr<rig::Backend>> makeModbus(const BackendRequest& r) {
                                     std::to_string(r.supplies.size()) +
                                     " requested; choose one of fixed, vspc, load_sensing");
     }
-    if (const std::string bad = checkRigConnection(r.rig); !bad.empty()) {
+    std::shared_ptr<const rig::RegisterMap> map = r.registerMap;
+    if (!map) {
+        try {
+            map = loadRigConnection(r.rig);
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument("backend '" + r.url.text + "': " + e.what());
+        }
+    } else if (const std::string bad = checkRigFields(r.rig); !bad.empty()) {
         throw std::invalid_argument("backend '" + r.url.text + "': " + bad);
     }
     rig::ModbusBackendConfig mc;
     mc.host = r.url.host;
     mc.port = r.url.port;
-    mc.map = registerMapFor(r.rig);
+    mc.map = *map;
     if (r.rig.unitId != -1) mc.map.unitId = r.rig.unitId;
     mc.replyTimeout_s = r.rig.replyTimeout_s;
     // Two control periods: a loop that wakes up later than that re-reads its sensors.
@@ -63,10 +72,25 @@ Registry& registry() {
 
 }  // namespace
 
+namespace {
+
+// kBackendUrlForms and every other scheme registered at run time.
+std::string allowedBackendForms() {
+    std::string forms = kBackendUrlForms;
+    auto& r = registry();
+    std::lock_guard<std::mutex> lock(r.mutex);
+    for (const auto& [scheme, factory] : r.factories) {
+        if (scheme != "sim" && scheme != "modbus") forms += ", " + scheme + "://...";
+    }
+    return forms;
+}
+
+}  // namespace
+
 BackendUrl BackendUrl::parse(const std::string& text) {
     const auto bad = [&](const std::string& why) {
         return std::invalid_argument("backend '" + model::quoteCapped(text) + "': " + why + "; allowed: " +
-                                     kBackendUrlForms);
+                                     allowedBackendForms());
     };
     BackendUrl u;
     u.text = text;
@@ -77,8 +101,14 @@ BackendUrl BackendUrl::parse(const std::string& text) {
     const auto sep = text.find("://");
     if (sep == std::string::npos || sep == 0) throw bad("not a URL");
     u.scheme = text.substr(0, sep);
-    if (u.scheme != "modbus") throw bad("unknown scheme '" + model::quoteCapped(u.scheme) + "'");
-    const std::string rest = text.substr(sep + 3);
+    u.address = text.substr(sep + 3);
+    if (u.scheme == "sim") throw bad("the simulation takes no address");
+    if (u.scheme != "modbus") {
+        // The registry decides: a factory registered for the scheme parses its own address.
+        if (!isBackendSchemeAvailable(u.scheme)) throw bad("unknown scheme '" + model::quoteCapped(u.scheme) + "'");
+        return u;
+    }
+    const std::string& rest = u.address;
     const auto colon = rest.rfind(':');
     if (colon == std::string::npos || colon == 0) throw bad("missing HOST:PORT");
     u.host = rest.substr(0, colon);
@@ -90,6 +120,14 @@ BackendUrl BackendUrl::parse(const std::string& text) {
     }
     u.port = std::stoi(port);
     return u;
+}
+
+bool BackendUrl::namesSimulation(const std::string& text) noexcept {
+    try {
+        return parse(text).simulated();
+    } catch (...) {
+        return false;
+    }
 }
 
 void registerBackendScheme(const std::string& scheme, BackendListFactory factory) {
@@ -109,7 +147,23 @@ rig::RegisterMap registerMapFor(const RigConnection& c) {
     return c.registerMapFile.empty() ? rig::RegisterMap::defaultMap() : rig::RegisterMap::loadFile(c.registerMapFile);
 }
 
+std::shared_ptr<const rig::RegisterMap> loadRigConnection(const RigConnection& c) {
+    if (const std::string bad = checkRigFields(c); !bad.empty()) throw std::invalid_argument(bad);
+    return std::make_shared<const rig::RegisterMap>(registerMapFor(c));
+}
+
 std::string checkRigConnection(const RigConnection& c) {
+    try {
+        loadRigConnection(c);
+    } catch (const std::exception& e) {
+        return e.what();
+    }
+    return {};
+}
+
+namespace {
+
+std::string checkRigFields(const RigConnection& c) {
     char buf[200];
     if (!(c.replyTimeout_s >= 0.001 && c.replyTimeout_s <= 1.0)) {
         std::snprintf(buf, sizeof buf, "reply timeout = %g ms is out of range; allowed [1, 1000] ms",
@@ -121,15 +175,10 @@ std::string checkRigConnection(const RigConnection& c) {
                       c.unitId);
         return buf;
     }
-    if (!c.registerMapFile.empty()) {
-        try {
-            registerMapFor(c);
-        } catch (const std::exception& e) {
-            return e.what();
-        }
-    }
     return {};
 }
+
+}  // namespace
 
 std::vector<std::unique_ptr<rig::Backend>> makeBackends(const BackendRequest& request) {
     if (request.supplies.empty()) throw std::invalid_argument("backend '" + request.url.text + "': no supply requested");
@@ -148,7 +197,10 @@ std::vector<std::unique_ptr<rig::Backend>> makeBackends(const BackendRequest& re
 }
 
 rig::SafetyLimits safetyLimitsFor(const BackendRequest& request) {
-    if (!request.url.simulated()) return rig::SafetyLimits::fromMap(registerMapFor(request.rig), request.params);
+    if (!request.url.simulated()) {
+        return rig::SafetyLimits::fromMap(request.registerMap ? *request.registerMap : registerMapFor(request.rig),
+                                          request.params);
+    }
     rig::SafetyLimits l = rig::SafetyLimits::defaults(request.params);
     l.frozenCycles = 0;  // a noiseless simulated plant at rest may legitimately repeat itself
     return l;

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "session/BackendFactory.h"
 #include "session/SampleStore.h"
 #include "session/SetupFile.h"
 #include "experiment/ExperimentRunner.h"
@@ -51,7 +52,7 @@ struct RunRecord {
     // The alarm thresholds its residual monitor judged by (SI: x, v, p1, p2, ps).
     std::array<double, rig::kTwinSignals> twinThresholds = rig::MonitorConfig{}.threshold;
 
-    bool hardware() const { return backend != "sim"; }
+    bool hardware() const { return !BackendUrl::namesSimulation(backend); }
     bool hasSamples() const { return store.totalSamples() > 0; }
     // "run 3: harmonic, absmc, sim"
     std::string describe() const;

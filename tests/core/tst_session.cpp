@@ -4,9 +4,11 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <fstream>
 #include <limits>
 
 #include "io/Replay.h"
+#include "session/RunHistory.h"
 #include "session/RunInputs.h"
 #include "session/Session.h"
 #include "session/SetupFile.h"
@@ -82,6 +84,55 @@ private slots:
         }
     }
 
+    void registeredSchemeParses() {
+        // Issue 20 item 8: the registry can be extended; the URL parser follows it.
+        auto refused = [](const std::string& text) {
+            try {
+                session::BackendUrl::parse(text);
+                return std::string();
+            } catch (const std::invalid_argument& e) {
+                return std::string(e.what());
+            }
+        };
+        QVERIFY(refused("replay://runs/a.mat").find("unknown scheme 'replay'") != std::string::npos);
+        session::registerBackendScheme("replay", [](const session::BackendRequest&) {
+            return std::vector<std::unique_ptr<rig::Backend>>{};
+        });
+        const auto u = session::BackendUrl::parse("replay://runs/a.mat");
+        QCOMPARE(QString::fromStdString(u.scheme), QString("replay"));
+        QCOMPARE(QString::fromStdString(u.address), QString("runs/a.mat"));
+        QVERIFY(!u.simulated());
+        QVERIFY(!session::BackendUrl::namesSimulation("replay://runs/a.mat"));
+        // Every message lists the registered schemes.
+        const std::string m = refused("tcp://rig:502");
+        QVERIFY2(m.find("; allowed: sim, modbus://HOST:PORT (PORT 1..65535), replay://...") != std::string::npos, m.c_str());
+        session::registerBackendScheme("replay", {});
+        QVERIFY(refused("replay://runs/a.mat").find("unknown scheme 'replay'") != std::string::npos);
+        QVERIFY(refused("sim://elsewhere").find("the simulation takes no address") != std::string::npos);
+    }
+
+    void simulationIsAskedOfTheParsedUrl_data() {
+        QTest::addColumn<QString>("backend");
+        QTest::addColumn<bool>("simulation");
+        QTest::newRow("sim") << "sim" << true;
+        QTest::newRow("sim://") << "sim://" << true;  // compared with "sim", this was a rig
+        QTest::newRow("modbus") << "modbus://127.0.0.1:1502" << false;
+        QTest::newRow("not a URL") << "simulated" << false;
+        QTest::newRow("empty") << "" << false;
+    }
+    void simulationIsAskedOfTheParsedUrl() {
+        QFETCH(QString, backend);
+        QFETCH(bool, simulation);
+        QCOMPARE(session::BackendUrl::namesSimulation(backend.toStdString()), simulation);
+        session::RunRecord r;
+        r.backend = backend.toStdString();
+        QCOMPARE(r.hardware(), !simulation);
+        if (backend.isEmpty() || backend == "simulated") return;  // a setup file refuses these
+        // A setup file without "twin" gets the twin for a rig only.
+        const auto setup = session::setupFromJson(nlohmann::json{{"backend", backend.toStdString()}}, "s.json", ".");
+        QCOMPARE(setup.twin, !simulation);
+    }
+
     void oneSupplyRule_data() {
         using V = std::vector<SupplyKind>;
         QTest::addColumn<V>("requested");
@@ -122,6 +173,41 @@ private slots:
             QCOMPARE(s.request().speed, 1.0);  // a rig runs at 1x
             QVERIFY(s.hardware());
         }
+    }
+
+    void registerMapReadOncePerStart() {
+        // Issue 20 item 10: the map file was read up to four times per start (the session's
+        // check, the factory's check and load, the safety limits). Read once when the session
+        // is built: a file gone before start() changes nothing; start() fails at the connect
+        // (port 1 on loopback refuses it), not at a map file that is no longer there.
+        QTemporaryDir dir;
+        const QString mapFile = dir.filePath("rig.json");
+        {
+            nlohmann::json j = rig::RegisterMap::defaultMap().toJson();
+            j["device"] = "read once";
+            std::ofstream(mapFile.toStdString()) << j.dump();
+        }
+        session::RunRequest r = harmonic(0.1);
+        r.backendUrl = "modbus://127.0.0.1:1";
+        r.rig.registerMapFile = mapFile.toStdString();
+        session::Session s(r);
+        QVERIFY(QFile::remove(mapFile));
+        try {
+            s.start();
+            QFAIL("started against a closed port");
+        } catch (const std::exception& e) {
+            const QString m(e.what());
+            QVERIFY2(m.contains("connect failed") && !m.contains("rig.json"), e.what());
+        }
+        // The factory takes the map it is given, and the safety limits the same.
+        session::BackendRequest br;
+        br.url = session::BackendUrl::parse("modbus://127.0.0.1:1");
+        br.rig.registerMapFile = mapFile.toStdString();  // gone
+        br.registerMap = std::make_shared<const rig::RegisterMap>(rig::RegisterMap::defaultMap());
+        QCOMPARE(session::makeBackends(br).size(), std::size_t{1});
+        (void)session::safetyLimitsFor(br);
+        br.registerMap.reset();
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, session::makeBackends(br));
     }
 
     void badRequestsRefused_data() {
