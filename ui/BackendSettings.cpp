@@ -88,12 +88,8 @@ bool BackendSettings::setUrl(const QString& url) {
 }
 
 void BackendSettings::applied() {
-    bool hardware = false;
-    try {
-        hardware = session::BackendUrl::parse(url_.toStdString()).scheme != "sim";
-    } catch (const std::exception&) {
-        // validated where it was set
-    }
+    // Asked of the parsed URL (sim:// is the simulation too); validated where it was set.
+    const bool hardware = !session::BackendUrl::namesSimulation(url_.toStdString());
     if (hardware) rememberBackend(url_);
     if (box_ && box_->currentText() != url_) box_->setCurrentText(url_);
     parts_.setup->setHardware(hardware);

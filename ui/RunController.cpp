@@ -61,7 +61,7 @@ bool RunController::startRun() {
         return false;
     }
     const QString url = parts_.backend->url();
-    if (url != QLatin1String("sim") && !hardwareConfirmed_) return askHardwareStart();
+    if (!session::BackendUrl::namesSimulation(url.toStdString()) && !hardwareConfirmed_) return askHardwareStart();
     const SetupController& setup = *parts_.setupCtl;
     const auto cfg = setup.runnerConfig();
     if (cfg.supplies.empty()) {

@@ -113,12 +113,13 @@ void SetupFiles::restoreLastSetup() {
     // Never silently back on a rig: the first F5 after a launch must not drive hardware. The
     // last connection is offered in the backend box instead.
     const QString lastBackend = QString::fromStdString(s.backend);
+    const bool lastWasRig = !session::BackendUrl::namesSimulation(s.backend);
     s.backend = "sim";
-    if (lastBackend != "sim") s.twin = false;  // the simulation's default, like the backend
+    if (lastWasRig) s.twin = false;  // the simulation's default, like the backend
     if (!parts_.setupCtl->applySetup(s, "setup-file")) return;
     parts_.setupCtl->setOrigin(tr("the last session"));
     QStringList notes;
-    if (lastBackend != "sim") {
+    if (lastWasRig) {
         parts_.backend->rememberBackend(lastBackend);
         notes << tr("opened on the simulation; the last rig connection %1 is in the backend list (not connected)")
                      .arg(lastBackend);
