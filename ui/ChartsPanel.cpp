@@ -102,15 +102,18 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     setObjectName("chartsPanel");
     auto* top = new QHBoxLayout;
     top->setContentsMargins(6, 4, 6, 0);
-    top->addWidget(new QLabel(tr("Lane:")));
+    auto* laneLabel = new ElidedLabel;
+    laneLabel->setFullText(tr("Lane:"));
+    laneLabel->setMinimumWidth(12);  // gives way before the boxes do
+    top->addWidget(laneLabel);
     laneBox_ = new QComboBox;
     laneBox_->setObjectName("laneSelector");
     for (int s = 0; s < model::kSupplyCount; ++s) laneBox_->addItem(supplyTitle(s), s);
     laneBox_->setCurrentIndex(supply_);
     laneBox_->setToolTip(tr("Supply whose signals the position, error, pressure and command charts show"));
-    // The row's boxes may get narrower than their longest entry (German "Gleitendes Fenster"):
-    // the row never makes the window wider than 1024 px.
-    laneBox_->setMinimumWidth(64);
+    // The row's boxes may get a little narrower than their longest entry (German "Gleitendes
+    // Fenster"), so that the row never makes the window wider than 1024 px.
+    laneBox_->setMinimumWidth(std::min(laneBox_->minimumSizeHint().width(), 100));
     top->addWidget(laneBox_);
     top->addSpacing(4);
     modeBox_ = new QComboBox;
@@ -120,7 +123,7 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     modeBox_->addItem(tr("Rolling window"));
     modeBox_->addItem(tr("Whole run"));
     modeBox_->addItem(tr("Zoomed (manual)"));
-    modeBox_->setMinimumWidth(64);
+    modeBox_->setMinimumWidth(std::min(modeBox_->minimumSizeHint().width(), 110));
     top->addWidget(modeBox_);
     windowBox_ = new QDoubleSpinBox;
     windowBox_->setObjectName("windowSeconds");

@@ -6,6 +6,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <cmath>
+#include <vector>
 
 #include "Channels.h"
 #include "CoreText.h"
@@ -61,7 +62,32 @@ void EnergyBars::paintEvent(QPaintEvent*) {
     int labelW = 0;
     for (int i = 0; i < 3; ++i) labelW = std::max(labelW, fm.horizontalAdvance(supplyTitle(i)) + 16);
     const int valueW = fm.horizontalAdvance(QStringLiteral("20.00 kJ") + tr("  (%1 % saved)").arg(num(100.0, 'f', 1))) + 12;
-    const int legendH = fm.height() + 10;
+    // The legend (segments, then the paper's marker) wraps onto more rows where the panel is
+    // narrow: never cut.
+    QFont sf = f;
+    sf.setPointSizeF(8);
+    const QFontMetrics sfm(sf);
+    struct LegendEntry {
+        QString text;
+        int width;
+        int segment;  // -1: the paper's figure
+    };
+    std::vector<LegendEntry> legend;
+    for (int i = 0; i < 6; ++i) {
+        const QString t = tr(kSegments[i].name);
+        legend.push_back({t, 16 + sfm.horizontalAdvance(t) + 14, i});
+    }
+    legend.push_back({tr("paper's figure"), 6 + sfm.horizontalAdvance(tr("paper's figure")) + 4, -1});
+    const int legendLeft = 8, legendRight = width() - 8, legendRowH = sfm.height() + 4;
+    int legendRows = 1;
+    for (int x = legendLeft; const auto& e : legend) {
+        if (x > legendLeft && x + e.width > legendRight) {
+            ++legendRows;
+            x = legendLeft;
+        }
+        x += e.width;
+    }
+    const int legendH = legendRows * legendRowH + 6;
     const QRect area = rect().adjusted(8, 6, -8, -legendH);
     const int barX = area.left() + labelW;
     const int barW = std::max(40, area.width() - labelW - valueW);
@@ -141,24 +167,28 @@ void EnergyBars::paintEvent(QPaintEvent*) {
         p.drawText(QRect(barX + barW + 8, y, valueW, rowH), Qt::AlignVCenter | Qt::AlignLeft, value);
     }
     // Legend
-    int lx = area.left();
-    const int ly = rect().bottom() - legendH + 4;
-    QFont sf = f;
-    sf.setPointSizeF(8);
     p.setFont(sf);
-    const QFontMetrics sfm(sf);
-    for (const auto& s : kSegments) {
-        p.setPen(Qt::NoPen);
-        p.setBrush(s.color);
-        p.drawRect(QRect(lx, ly + 2, 12, 10));
-        p.setPen(palette().text().color());
-        p.drawText(QPoint(lx + 16, ly + 11), tr(s.name));
-        lx += 16 + sfm.horizontalAdvance(tr(s.name)) + 14;
+    int lx = legendLeft;
+    int ly = rect().bottom() - legendH + 4;
+    for (const auto& e : legend) {
+        if (lx > legendLeft && lx + e.width > legendRight) {
+            lx = legendLeft;
+            ly += legendRowH;
+        }
+        if (e.segment >= 0) {
+            p.setPen(Qt::NoPen);
+            p.setBrush(kSegments[e.segment].color);
+            p.drawRect(QRect(lx, ly + 2, 12, 10));
+            p.setPen(palette().text().color());
+            p.drawText(QPoint(lx + 16, ly + 11), e.text);
+        } else {
+            p.setPen(QPen(QColor(0x2c, 0x3e, 0x50), 2, Qt::DashLine));
+            p.drawLine(lx, ly + 1, lx, ly + 13);
+            p.setPen(palette().text().color());
+            p.drawText(QPoint(lx + 6, ly + 11), e.text);
+        }
+        lx += e.width;
     }
-    p.setPen(QPen(QColor(0x2c, 0x3e, 0x50), 2, Qt::DashLine));
-    p.drawLine(lx, ly + 1, lx, ly + 13);
-    p.setPen(palette().text().color());
-    p.drawText(QPoint(lx + 6, ly + 11), tr("paper's figure"));
 }
 
 EnergyPanel::EnergyPanel(QWidget* parent) : QWidget(parent) {

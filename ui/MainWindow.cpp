@@ -1,6 +1,10 @@
 #include "MainWindow.h"
 #include "ParameterUndo.h"
 
+#include <QResizeEvent>
+
+#include <QTimer>
+
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
@@ -277,6 +281,23 @@ void MainWindow::buildActions() {
     calibrate->setToolTip(tr("Fit plant and supply parameters to recordings and apply them to the model"));
     menuBar()->addMenu(viewMenu_);
     buildHelpMenu();
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e) {
+    QMainWindow::resizeEvent(e);
+    if (e->oldSize().isValid() && e->size().width() >= e->oldSize().width()) return;  // (first show: check too)
+    QTimer::singleShot(0, this, [this] {
+        QWidget* centre = centralWidget();
+        int deficit = centre ? charts()->sizeHint().width() - centre->width() : 0;
+        for (const char* name : {"dockTuning", "dockSetup"}) {
+            auto* d = findChild<QDockWidget*>(name);
+            if (deficit <= 0 || !d || !d->isVisible() || d->isFloating()) continue;
+            const int give = std::min(deficit, d->width() - d->minimumSizeHint().width());
+            if (give <= 0) continue;
+            resizeDocks({d}, {d->width() - give}, Qt::Horizontal);
+            deficit -= give;
+        }
+    });
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

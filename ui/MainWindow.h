@@ -182,6 +182,9 @@ signals:
 
 protected:
     void closeEvent(QCloseEvent* e) override;
+    // A narrower window takes the width from the side docks (down to their minimum) before the
+    // charts get less than their row needs (QMainWindow alone shrinks the centre first).
+    void resizeEvent(QResizeEvent* e) override;
     // Lets the window's own shortcuts (Ctrl+E) win over a focused value box's editing keys.
     bool eventFilter(QObject* watched, QEvent* e) override;
 

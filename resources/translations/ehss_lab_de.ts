@@ -3034,7 +3034,7 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     </message>
     <message>
         <source>Speed</source>
-        <translation>Geschwindigkeit</translation>
+        <translation>Tempo</translation>
     </message>
     <message>
         <source>A rig drives the load-sensing supply only: the fixed pump and VSPC are paper-style estimates from its ps trace, not runs.</source>
