@@ -45,6 +45,44 @@ Proc run(const QStringList& args, int timeoutMs) {
 class TestFitRig : public QObject {
     Q_OBJECT
 private slots:
+    // Issue 20 item 2 against a plant that is not the model's timing: the rig applies each
+    // command 0.4 ms after it arrives (on top of the console's one-tick cycle). With the delay
+    // fitted, bulk modulus comes out close to the rig's 1.3e9 Pa with the truth inside its
+    // interval, and the delay near 1.4 ms.
+    void fitsTheRigsCommandDelay() {
+        const double truth = 1.3e9;
+        auto rigProc = startRig({"--set", "plant.bulk_modulus=1.3e9", "--command-delay-ms", "0.4"});
+        QTemporaryDir dir;
+        const QString h = dir.filePath("harmonic.mat");
+        const Proc r = run({"run", "harmonic", "--backend", QString::fromStdString(rigProc.url()), "--no-rt", "--record", h,
+                            "--json"},
+                           90000);
+        QVERIFY2(r.code == 0, r.err.constData());
+        const Proc f = run({"fit", h, "--json", "--fit", "plant.bulk_modulus", "--command-delay", "fit"}, 240000);
+        QVERIFY2(f.code == 0, f.err.constData());
+        const auto j = nlohmann::json::parse(f.out.toStdString());
+        const auto& d = j["command_delay"];
+        qInfo("command delay %.4g ms [%.4g, %.4g]", d["value_s"].get<double>() * 1e3, d["ci95_s"][0].get<double>() * 1e3,
+              d["ci95_s"][1].get<double>() * 1e3);
+        QVERIFY2(d["fitted"].get<bool>(), d.dump().c_str());
+        QVERIFY2(std::abs(d["value_s"].get<double>() - 1.4e-3) < 0.3e-3, d.dump().c_str());
+        const auto& p = j["parameters"][0];
+        const double value = p["value"], lo = p["ci95"][0], hi = p["ci95"][1];
+        qInfo("bulk modulus %.6g [%.6g, %.6g], truth %.6g", value, lo, hi, truth);
+        // Within 1 % on a quiet machine; the rig's plant runs on the wall clock, so tick jitter
+        // under load makes the delay vary (measured +0.4, -1.3, +2.2, +0.7 % at load 3 on 2 cores,
+        // the truth inside the interval every time; with the delay fixed at one tick: -3.9 %,
+        // the interval [1.217e9, 1.282e9] excluding it).
+        QVERIFY2(std::abs(value / truth - 1.0) < 0.03, p.dump().c_str());
+        QVERIFY2(lo <= truth && truth <= hi, p.dump().c_str());
+        // For the record: the same fit with the delay fixed at the automatic one tick.
+        const Proc fixed = run({"fit", h, "--json", "--fit", "plant.bulk_modulus"}, 240000);
+        QVERIFY2(fixed.code == 0 || fixed.code == 1, fixed.err.constData());
+        const auto jf = nlohmann::json::parse(fixed.out.toStdString())["parameters"][0];
+        qInfo("delay fixed at 1 ms: bulk modulus %.6g [%.6g, %.6g]", jf["value"].get<double>(), jf["ci95"][0].get<double>(),
+              jf["ci95"][1].get<double>());
+    }
+
     void recoversTheRigsParameters() {
         QStringList rigArgs;
         for (const auto& [k, v] : kTruth) rigArgs << "--set" << QString::fromStdString(k) + "=" + QString::number(v, 'g', 12);
