@@ -36,6 +36,7 @@ const char* const kTemplates[] = {
     QT_TRANSLATE_NOOP("ehss::core", "approach done"),
     QT_TRANSLATE_NOOP("ehss::core", "emergency stop"),
     QT_TRANSLATE_NOOP("ehss::core", "re-arm"),
+    QT_TRANSLATE_NOOP("ehss::core", "step"),
     QT_TRANSLATE_NOOP("ehss::core", "ended"),
     QT_TRANSLATE_NOOP("ehss::core", "failed"),
     QT_TRANSLATE_NOOP("ehss::core", "idle"),

@@ -121,7 +121,7 @@ QString LoopBridge::resume() {
 }
 QString LoopBridge::step() {
     if (auto* s = liveSession()) return reasonOf(s->step());
-    return reasonOf(machine_.apply(session::RunInput::Pause));
+    return reasonOf(machine_.apply(session::RunInput::Pause, {}, {}, "step"));
 }
 QString LoopBridge::stop() {
     if (auto* s = liveSession()) return reasonOf(s->stop());

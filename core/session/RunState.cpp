@@ -153,12 +153,14 @@ void RunStateMachine::finish(RunState to, const std::string& reason) {
     incompleteReason_ = to == RunState::FinishedIncomplete ? reason : std::string();
 }
 
-RunStateMachine::Outcome RunStateMachine::apply(RunInput in, const RunClock& clock, const std::string& detail) {
+RunStateMachine::Outcome RunStateMachine::apply(RunInput in, const RunClock& clock, const std::string& detail,
+                                                const char* operatorName) {
     const Outcome ok = check(in);
     const RunState from = state_;
     if (!ok.accepted) {
         if (!internalInput(in)) {
-            record("refused", std::string(runInputName(in)) + " refused: " + ok.reason, clock, from);
+            record("refused", std::string(operatorName ? operatorName : runInputName(in)) + " refused: " + ok.reason,
+                   clock, from);
         }
         return ok;
     }

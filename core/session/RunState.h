@@ -102,7 +102,10 @@ public:
 
     // Applies an input; a refused input changes nothing and is logged as a "refused" event.
     // detail: the trip's or failure's cause, a start's description, the connect error.
-    Outcome apply(RunInput input, const RunClock& clock = {}, const std::string& detail = {});
+    // operatorName: what the operator asked for, where it is another input's (a Step is a Pause
+    // for the machine): a refusal reads "step refused: ...", never "pause refused".
+    Outcome apply(RunInput input, const RunClock& clock = {}, const std::string& detail = {},
+                  const char* operatorName = nullptr);
     // Whether apply(input) would be accepted, and why not (no event).
     Outcome check(RunInput input) const;
 

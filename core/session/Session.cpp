@@ -303,7 +303,7 @@ RunStateMachine::Outcome Session::step() {
         if (out.accepted && readyLive()) readyLive()->step();  // running: a step is "pause now"
         return out;
     }
-    return machine_->apply(RunInput::Pause, clock());  // refused with its reason
+    return machine_->apply(RunInput::Pause, clock(), {}, "step");  // refused with its reason, as a step
 }
 
 RunStateMachine::Outcome Session::stop() {

@@ -665,6 +665,10 @@
         <source>alpha = %1</source>
         <translation>alpha = %1</translation>
     </message>
+    <message>
+        <source>step</source>
+        <translation>Einzelschritt</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui</name>

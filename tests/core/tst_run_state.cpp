@@ -253,6 +253,16 @@ private slots:
         QVERIFY(!idle.apply(RunInput::Start).accepted);
     }
 
+    // A Step is a Pause for the machine; refused, it reads as the step the operator asked for.
+    void refusedStepNamesTheStep() {
+        session::RunStateMachine m;
+        QVERIFY(!m.apply(session::RunInput::Pause, {}, {}, "step").accepted);
+        QCOMPARE(m.events().back().kind, std::string("refused"));
+        QCOMPARE(m.events().back().text, std::string("step refused: no run in progress"));
+        QVERIFY(!m.apply(session::RunInput::Pause).accepted);
+        QCOMPARE(m.events().back().text, std::string("pause refused: no run in progress"));
+    }
+
     // Pause during the approach resumes the approach, not the experiment.
     void resumeReturnsWhereItPaused() {
         RunStateMachine m = reach(RunState::Approaching, true);
