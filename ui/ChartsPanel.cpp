@@ -227,13 +227,13 @@ ChartsPanel::ChartsPanel(QWidget* parent) : QWidget(parent) {
     addTrace(kResidual, chartChannel(SignalId::ResidualPs, tr("r_ps"), kRed), -1, false, true);
     for (double level : {1.0, -1.0}) {
         Channel c;
-        c.signal = SignalId::ResidualP1;
         c.name = tr("threshold");
         c.color = kDark;
         c.style = Qt::DashLine;
         c.get = level > 0 ? SampleGetter([](const experiment::Sample&) { return 1.0; })
                           : SampleGetter([](const experiment::Sample&) { return -1.0; });
         addTrace(kResidual, c, -1, false, true, level > 0);
+        traces_.back().thresholdLine = true;
     }
     setResidualThresholds(rig::MonitorConfig{}.threshold);
     addTrace(kCommand, chartChannel(SignalId::Valve, tr("u_d"), kBlue));
@@ -409,7 +409,7 @@ void ChartsPanel::setTwin(bool twin) {
 QList<Channel> ChartsPanel::channels(int chart, bool overlay) const {
     QList<Channel> out;
     for (const Trace& t : traces_) {
-        if (t.chart == chart && t.overlay == overlay && !thresholdLine(t)) out.push_back(t.channel);
+        if (t.chart == chart && t.overlay == overlay && !t.thresholdLine) out.push_back(t.channel);
     }
     return out;
 }
@@ -694,9 +694,9 @@ QString ChartsPanel::cursorText(int chart, double t) const {
         // A difference of equal values can come out as 1e-13 mm: far below any sensor, shown as 0.
         const double v = tr.channel.get(*s);
         const QString value = QStringLiteral("%1 %2").arg(num(std::abs(v) < 1e-9 ? 0.0 : v, 'g', 5), tr.channel.unit).trimmed();
-        if (tr.scale != 1.0 && !tr.channel.unit.isEmpty()) {
+        if (tr.scale != 1.0) {
             text += QStringLiteral("\n") + ChartsPanel::tr("%1 = %2 x threshold (%3)").arg(traceLabel(tr), num(v * tr.scale, 'f', 2), value);
-        } else if (thresholdLine(tr)) {
+        } else if (tr.thresholdLine) {
             continue;
         } else {
             text += QStringLiteral("\n%1 = %2").arg(traceLabel(tr), value);
@@ -745,7 +745,7 @@ void ChartsPanel::setResidualThresholds(const std::array<double, rig::kTwinSigna
     // x, v, p1, p2, ps in SI; the residual traces are in their display units (mm, bar).
     thresholds_ = threshold;
     for (Trace& t : traces_) {
-        if (t.chart != kResidual || thresholdLine(t)) continue;
+        if (t.chart != kResidual || t.thresholdLine) continue;
         const bool position = t.channel.signal == experiment::SignalId::ResidualPosition;
         const double thr = position ? threshold[0] * 1e3
                                     : threshold[t.channel.signal == experiment::SignalId::ResidualP1   ? 2

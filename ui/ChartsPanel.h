@@ -146,12 +146,11 @@ private:
         bool overlay;
         bool twin;       // the shadow twin's: drawn only for a run with one
         double scale;    // drawn as value x scale (a residual over its threshold)
+        bool thresholdLine = false;  // the residual chart's +-1 lines: not a catalogue channel
     };
     void addTrace(int chart, const Channel& c, int supply = -1, bool overlay = false, bool twin = false,
                   bool inLegend = true);
     bool drawn(const Trace& t) const { return !t.twin || (twin_ && !t.overlay); }
-    // The residual chart's +-1 lines (no unit: not a channel of the catalogue).
-    static bool thresholdLine(const Trace& t) { return t.chart == kResidual && t.channel.unit.isEmpty(); }
     // Decimated for: shown on screen, or being exported.
     bool chartDrawn(int chart) const { return chart == exporting_ || isChartShown(chart); }
     void placeCharts();
