@@ -412,7 +412,12 @@ RunResult ExperimentRunner::finish() {
     res.error = failure_;
     res.plannedDuration_s = config_.experiment.duration_s;
     res.tripped = frozen_;
-    res.complete = res.ok && !frozen_ && experimentTicksDone_ >= experimentTicks_;
+    // Complete: the experiment clock reached its last tick. A paced run that skipped late
+    // deadlines on the way (counted as skipped ticks) still ran to its end.
+    const bool reachedEnd = experimentTicksDone_ >= experimentTicks_ ||
+                            (experimentTicksDone_ > 0 && lastExperimentTime_ + 1.5 * sampleTime_ >=
+                                                             static_cast<double>(experimentTicks_) * sampleTime_);
+    res.complete = res.ok && !frozen_ && reachedEnd;
     const double tEnd = res.duration_s;
     for (auto& lane : lanes_) {
         LaneResult lr;

@@ -3,7 +3,9 @@
 // assertions: pacing quality is measured by the GUI benchmark, not asserted here.
 #include <QtTest>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <memory>
 #include <vector>
 
@@ -251,6 +253,35 @@ private slots:
         const auto st = live.status();
         QCOMPARE(st.state, LiveState::Finished);
         QCOMPARE(st.ticksDone + st.ticksSkipped, st.ticksExpected);
+    }
+
+    // A paced run whose loop stalls (a sink that blocks 30 ms once, as a loaded machine does)
+    // skips the deadlines it missed, yet runs to the end of its experiment: it is complete, as
+    // its state (Finished) says, and its skipped ticks are counted.
+    void skippedTicksStillComplete() {
+        struct Stall : experiment::SampleSink {
+            bool done = false;
+            void onSample(const experiment::Sample& s) noexcept override {
+                if (!done && s.tick == 200) {
+                    done = true;
+                    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+                }
+            }
+        } stall;
+        auto runner = makeRunner(0.5);
+        runner->addSink(&stall);
+        LiveRunConfig cfg;
+        cfg.speed = 1.0;
+        LiveRun live(std::move(runner), cfg);
+        live.start();
+        QVERIFY(live.waitEnded(30.0));
+        const auto st = live.status();
+        QCOMPARE(st.state, LiveState::Finished);
+        QVERIFY2(st.ticksSkipped >= 10, qPrintable(QString::number(st.ticksSkipped)));
+        QCOMPARE(st.ticksDone + st.ticksSkipped, st.ticksExpected);
+        QVERIFY(live.result().ok);
+        QVERIFY(live.result().complete);
+        QVERIFY(live.result().ticks < st.ticksExpected);
     }
 
     void badSpeedRefused_data() {
