@@ -1,5 +1,7 @@
 #include "BackendSettings.h"
 
+#include "TwinCommissioning.h"
+
 #include <QComboBox>
 #include <QMainWindow>
 #include <QSettings>
@@ -93,6 +95,7 @@ void BackendSettings::applied() {
     if (hardware) rememberBackend(url_);
     if (box_ && box_->currentText() != url_) box_->setCurrentText(url_);
     parts_.setup->setHardware(hardware);
+    if (parts_.twin) parts_.twin->refresh();  // the twin's commissioning on this rig
     if (!parts_.library->shownRun() && !parts_.bridge->isActive()) parts_.library->setIdleLanes(parts_.setup->supplies());
     parts_.status->update();
 }

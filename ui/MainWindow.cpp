@@ -49,6 +49,7 @@
 #include "SweepLoader.h"
 #include "TripDisplay.h"
 #include "TuningPanel.h"
+#include "TwinCommissioning.h"
 #include "WindowMessages.h"
 
 static void initEhssResources() { Q_INIT_RESOURCE(ehss_lab); }
@@ -95,6 +96,7 @@ MainWindow::MainWindow(QSettings* settings, QWidget* parent) : QMainWindow(paren
     p.backend = new BackendSettings(p, this);
     p.setupCtl = new SetupController(p, this);
     p.setupFiles = new SetupFiles(p, this);
+    p.twin = new TwinCommissioning(p, this);
     buildDocks();
     buildActions();
     connect(p.banner, &RunBanner::rearmRequested, p.actions->rearm(), &QAction::trigger);
@@ -277,6 +279,9 @@ void MainWindow::buildActions() {
     for (QAction* a : actions.safetyGroup()) run->addAction(a);
     run->addSeparator();
     auto* calibrate = run->addAction(tr("&Calibrate…"), this, [this] { openCalibrateDialog(); });
+    auto* commission = run->addAction(tr("Commission &twin…"), this, [this] { parts_.twin->openDialog(); });
+    commission->setObjectName("commissionTwinAction");
+    commission->setToolTip(tr("The shadow twin's alarm thresholds from clean runs recorded on the rig in force"));
     calibrate->setObjectName("actionCalibrate");
     calibrate->setToolTip(tr("Fit plant and supply parameters to recordings and apply them to the model"));
     menuBar()->addMenu(viewMenu_);

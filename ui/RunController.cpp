@@ -1,5 +1,7 @@
 #include "RunController.h"
 
+#include "TwinCommissioning.h"
+
 #include "CoreText.h"
 
 #include <QCoreApplication>
@@ -79,6 +81,9 @@ bool RunController::startRun() {
     req.runner = cfg;
     // The shadow twin: its model is the run's parameters (a loaded parameter file among them).
     req.runner.twin.enabled = parts_.setup->twin();
+    // On a rig, the thresholds it was commissioned with (TwinCommissioning), else the built-in
+    // ones, and the twin says it is uncommissioned.
+    if (run->hardware()) parts_.twin->applyTo(url, req.runner.twin);
     run->twin = req.runner.twin.enabled;  // exports carry the residual columns
     run->twinThresholds = req.runner.twin.monitor.threshold;
     req.backendUrl = run->backend;
@@ -95,6 +100,9 @@ bool RunController::startRun() {
         req.recordPath = run->recordingPath = path.toStdString();
     }
     parts_.trips->clearForStart();
+    if (run->hardware() && run->twin) {
+        parts_.trips->setTwinCommissioning(parts_.twin->describe(url), req.runner.twin.baseline.empty());
+    }
     session::SampleStore::Limits limits = run->store.limits();
     limits.recentSamples =
         session::SampleStore::samplesFor(fullResolutionWindow_s(), cfg.params.get("control.sample_time"));

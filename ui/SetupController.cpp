@@ -1,5 +1,7 @@
 #include "SetupController.h"
 
+#include "TwinCommissioning.h"
+
 #include "CoreText.h"
 
 #include <QDateTime>
@@ -101,6 +103,7 @@ session::Setup SetupController::currentSetup() const {
     s.rig = parts_.backend->rig();
     s.speed = speed_;
     s.twin = parts_.setup->twin();
+    s.twinBaseline = parts_.twin ? parts_.twin->baselineFor(parts_.backend->url()) : nullptr;  // kept with the rig's setup
     s.params = params_;
     s.events = events_;
     return s;
@@ -142,6 +145,8 @@ bool SetupController::applySetup(const session::Setup& s, const QString& source,
     controller_ = kind;
     speed_ = s.speed;
     parts_.backend->assign(QString::fromStdString(s.backend), s.rig);
+    // A setup commissioned on its rig brings the baseline (validated when it was read).
+    if (!s.twinBaseline.is_null() && parts_.twin) parts_.twin->keep(QString::fromStdString(s.backend), s.twinBaseline);
     events_ = s.events;
     panel.apply(s);
     parts_.backend->applied();

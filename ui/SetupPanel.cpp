@@ -212,6 +212,13 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("Controller"), controllerBox_);
     form->addRow(tr("Supplies"), supplies);
     form->addRow(tr("Twin"), twinBox_);
+    twinNote_ = new QLabel;
+    twinNote_->setObjectName("twinNote");
+    twinNote_->setWordWrap(true);
+    twinNote_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);  // wraps, never widens
+    twinNote_->setToolTip(tr("Run > Commission twin… computes the twin's alarm thresholds from clean runs on this rig"));
+    twinNote_->hide();
+    form->addRow(twinNote_);
     form->addRow(tr("Profile"), profileBox_);
     form->addRow(tr("Speed"), speedBox_);
     // What differs from the experiment's defaults: a marker always in view, the list under the form.
@@ -332,6 +339,15 @@ void SetupPanel::setSpeed(double speed) {
 }
 
 bool SetupPanel::twin() const { return twinBox_->isChecked(); }
+
+void SetupPanel::setTwinNote(const QString& text, bool warn) {
+    twinNote_->setText(text);
+    twinNote_->setStyleSheet(warn ? QStringLiteral("color: #b9770e; font-weight: bold;")
+                                  : QStringLiteral("color: #7f8c8d; font-style: italic;"));
+    twinNote_->setVisible(!text.isEmpty());
+}
+
+QString SetupPanel::twinNote() const { return twinNote_->isVisible() ? twinNote_->text() : QString(); }
 
 void SetupPanel::setTwin(bool on) {
     filling_ = true;

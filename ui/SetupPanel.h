@@ -79,6 +79,10 @@ public:
     // (setHardware) checks it, back to the simulation unchecks it; the user may change it.
     bool twin() const;
     void setTwin(bool on);  // shows it (no signal)
+    // The note under the twin box: the twin's commissioning on the rig in force (warn: amber,
+    // uncommissioned); empty: hidden (the simulation: its twin is the model).
+    void setTwinNote(const QString& text, bool warn);
+    QString twinNote() const;
 
 signals:
     void experimentChanged();
@@ -105,6 +109,7 @@ private:
     QCheckBox* supplyBoxes_[3] = {};
     QComboBox* profileBox_ = nullptr;
     QCheckBox* twinBox_ = nullptr;
+    QLabel* twinNote_ = nullptr;
     QComboBox* speedBox_ = nullptr;
     QLabel* description_ = nullptr;
     QLabel* hardwareNote_ = nullptr;

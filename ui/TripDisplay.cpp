@@ -28,7 +28,17 @@ void TripDisplay::clearForStart() {
     // already show its approach.
     parts_.banner->clearTrip();
     twinLabel_->hide();
+    uncommissioned_.clear();
     parts_.banner->showPhase({});
+}
+
+void TripDisplay::setTwinCommissioning(const QString& text, bool uncommissioned) {
+    uncommissioned_ = uncommissioned ? text : QString();
+    parts_.log->logEvent(QStringLiteral("twin"), tr("shadow twin %1").arg(text));
+    if (!uncommissioned) return;
+    twinLabel_->setFullText(tr("twin uncommissioned: built-in thresholds"),
+                            tr("The shadow twin %1. Run > Commission twin… after clean runs on this rig.").arg(text));
+    twinLabel_->show();
 }
 
 void TripDisplay::onRunEvent(const session::RunStateEvent& e) {
@@ -97,16 +107,18 @@ void TripDisplay::onTwinAlarm(int supply, const rig::TwinAlarm& alarm) {
                              .arg(num(alarm.threshold * unit.scale, 'g', 3))
                              .arg(num(alarm.mean * unit.scale, 'g', 3))
                              .arg(num(alarm.t_s, 'f', 2))
-                             .arg(twinCauseText(alarm.cause));
+                             .arg(twinCauseText(alarm.cause)) +
+                         (uncommissioned_.isEmpty() ? QString() : tr(" (uncommissioned twin: built-in thresholds)"));
     parts_.log->logEvent(QStringLiteral("twin"), text, alarm.t_s);
     lastTwinAlarm_s_ = alarm.t_s;
     lastTwinAlarmText_ = tr("%1: %2").arg(name, twinCauseText(alarm.cause));
     // A warning in the status bar (the whole alarm in its tooltip); the red banner is for
     // safety trips only.
     twinLabel_->setFullText(tr("twin warning: %1 residual at t = %2 s: %3")
-                                .arg(name)
-                                .arg(num(alarm.t_s, 'f', 2))
-                                .arg(twinCauseText(alarm.cause)),
+                                    .arg(name)
+                                    .arg(num(alarm.t_s, 'f', 2))
+                                    .arg(twinCauseText(alarm.cause)) +
+                                (uncommissioned_.isEmpty() ? QString() : tr(" (uncommissioned)")),
                             text);
     twinLabel_->show();
 }

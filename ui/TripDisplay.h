@@ -30,6 +30,10 @@ public:
     void clearForStart();
     // The run joined the history: a trip names only its own twin alarms.
     void runStarted() { lastTwinAlarm_s_ = std::numeric_limits<double>::quiet_NaN(); }
+    // A rig run with a twin starts: its commissioning (TwinCommissioning::describe). An
+    // uncommissioned twin says so in the status bar for the whole run, in the event log, and in
+    // each alarm it raises.
+    void setTwinCommissioning(const QString& text, bool uncommissioned);
 
     // A trip within this time after a twin alarm names the alarm as its likely cause.
     static constexpr double kTwinCauseWindow_s = 5.0;
@@ -43,6 +47,7 @@ private:
     ElidedLabel* twinLabel_;
     double lastTwinAlarm_s_ = std::numeric_limits<double>::quiet_NaN();
     QString lastTwinAlarmText_;
+    QString uncommissioned_;  // the note of an uncommissioned twin in this run, else empty
 };
 
 }  // namespace ehss::ui

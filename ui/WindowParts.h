@@ -15,6 +15,7 @@
 //   BackendSettings  the backend URL, the rig connection, the backend box, recent connections
 //   SetupController  experiment, controller, parameters and their edits, the setup dock's offers
 //   SetupFiles       setup files, recent setups, the last session's setup
+//   TwinCommissioning  the shadow twin's baseline per rig, the commissioning dialog
 //
 // Filled by MainWindow before any part is used; a part never outlives the window.
 class QMainWindow;
@@ -42,6 +43,7 @@ class StatusView;
 class SweepLoader;
 class TripDisplay;
 class TuningPanel;
+class TwinCommissioning;
 class WindowMessages;
 
 struct WindowParts {
@@ -70,6 +72,7 @@ struct WindowParts {
     BackendSettings* backend = nullptr;
     SetupController* setupCtl = nullptr;
     SetupFiles* setupFiles = nullptr;
+    TwinCommissioning* twin = nullptr;
 };
 
 }  // namespace ehss::ui

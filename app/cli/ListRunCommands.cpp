@@ -194,7 +194,12 @@ int runRun(Args& args) {
             tp.validate();
             req.runner.twin.params = tp;
         }
-        if (!twinBaseline.empty()) req.runner.twin.monitor = rig::loadTwinBaseline(twinBaseline);
+        if (!twinBaseline.empty()) {
+            req.runner.twin.monitor = rig::loadTwinBaseline(twinBaseline);
+            req.runner.twin.baseline = twinBaseline;
+        } else if (url && !session::BackendUrl::namesSimulation(*url)) {
+            std::cerr << "ehss-cli: shadow twin " << rig::kUncommissionedTwinNote << " (--twin-baseline FILE)\n";
+        }
     }
     return runSession(req, json);
 }

@@ -6,7 +6,7 @@
 
 #include "experiment/Sample.h"
 #include "model/JsonFile.h"
-#include "rig/ShadowTwin.h"
+#include "rig/TwinWatch.h"
 
 namespace ehss::calibrate {
 
@@ -18,8 +18,6 @@ static_assert(kFitSignalCount == rig::kTwinSignals,
 // loadFitRecording's shortest recording is two fit windows; the baseline has its own test (a
 // counted row), so the window it is given is below any sample time: two rows at least.
 constexpr double kAnyLength_s = 1e-9;
-// A step between rows longer than this many sample times is a gap (rows a rig run skipped).
-constexpr double kGapSamples = 1.5;
 constexpr std::uint32_t kNotCounted = experiment::kSampleNotExperiment | experiment::kSampleTripped;
 
 std::string lanesText(const std::vector<model::SupplyKind>& lanes) {
@@ -85,29 +83,22 @@ TwinBaselineSource replay(const TwinBaselineRecording& in, std::size_t index,
     tc.params.set("control.sample_time", ts);
     tc.supply = lane.supply;
     tc.hardware = delay >= 1;  // ShadowTwin's own one-sample delay
-    rig::ShadowTwin twin(tc);
-    rig::ResidualMonitor monitor(mc);
+    rig::TwinWatch watch(tc, mc);
     const auto lag =
         static_cast<std::size_t>(std::max(0, delay - 1));  // rows on top of the twin's own
 
-    double sinceAnchor_s = 0.0;
     for (std::size_t k = 0; k < src.rows; ++k) {
         const model::Measurement y{lane.t[k],           lane.measured[0][k], lane.measured[1][k],
                                    lane.measured[2][k], lane.measured[3][k], lane.measured[4][k]};
-        const double dt = k == 0 ? 0.0 : lane.t[k] - lane.t[k - 1];
-        if (k == 0 || dt > kGapSamples * ts) {
-            twin.reset(y);
-            monitor.reset();
-            sinceAnchor_s = 0.0;
+        if (k == 0) {
+            watch.anchor(y);
         } else {
-            const rig::TwinSample s = twin.observe(y);
-            monitor.update(lane.t[k], s, dt);
-            // A solver failure re-anchors (settles again); an irregular tick only has no residual.
-            sinceAnchor_s = s.reanchored ? 0.0 : sinceAnchor_s + dt;
-            if (s.valid && sinceAnchor_s >= mc.settle_s - 1e-12 &&
-                (in.flags[k] & kNotCounted) == 0) {
+            // The live rule (rig::TwinWatch): a recording's rows are at their measurement times.
+            watch.observe(y);
+            watch.judge(lane.t[k], lane.t[k], (in.flags[k] & kNotCounted) == 0);
+            if (watch.counted()) {
                 ++src.rowsUsed;
-                const auto& rms = monitor.movingRms();
+                const auto& rms = watch.monitor().movingRms();
                 for (std::size_t i = 0; i < rig::kTwinSignals; ++i) {
                     if (rms[i] > result.largest[i]) {
                         result.largest[i] = rms[i];
@@ -119,7 +110,7 @@ TwinBaselineSource replay(const TwinBaselineRecording& in, std::size_t index,
         }
         if (k >= lag) {
             const std::size_t c = k - lag;
-            twin.command({lane.valve_V[c], lane.prv_V[c], true});
+            watch.command({lane.valve_V[c], lane.prv_V[c], true});
         }
     }
     if (src.rowsUsed == 0) {

@@ -11,11 +11,11 @@
 // commands act from the next read (TwinConfig::hardware = true), a simulated lane's at once; a
 // delay of n > 1 sample times hands the twin each command n - 1 rows late on top of that.
 //
-// Counted rows: the largest moving RMS is taken over experiment rows only, from settle_s (the
-// monitor's settle time) after the twin was anchored. Approach, hold and tripped rows are
-// replayed (the twin runs through them as it does live) but not counted; a gap (rows a rig run
-// skipped: a step of more than 1.5 sample times) re-anchors the twin and restarts the monitor,
-// so the settle time applies again.
+// Counted rows: the rule of the live monitor, in one place (rig::TwinWatch): experiment rows
+// that did not trip, with a residual, once the twin has settled (the monitor's settle time of
+// valid rows after its anchor). Approach, hold and tripped rows are replayed (the twin runs
+// through them as it does live) but not judged; an irregular interval has no residual, and a gap
+// of more than 20 sample times re-anchors the twin (the settle time applies again), as live.
 //
 // Files are read by calibrate::loadFitRecording (signals, commands, row flags, the checks a
 // fit makes), once.

@@ -82,9 +82,8 @@ void ExperimentRunner::start() {
             tc.params.set("control.sample_time", active_.get("control.sample_time"));
             tc.supply = lane.supply;
             tc.hardware = !lane.backend->isSimulated();
-            lane.twin = std::make_unique<rig::ShadowTwin>(tc);
-            lane.monitor = std::make_unique<rig::ResidualMonitor>(config_.twin.monitor);
-            lane.twin->reset(y);
+            lane.twin = std::make_unique<rig::TwinWatch>(tc, config_.twin.monitor);
+            lane.twin->anchor(y);
         }
     }
     // The approach: every lane moves from where it rests to x_d(0) in the same time, set by the
@@ -258,10 +257,7 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
         const double dt = tick_ == 0 ? sampleTime_ : tl - lane.lastTime_s;
         lane.lastTime_s = tl;
         rig::TwinSample twin;
-        if (lane.twin && st == rig::IoStatus::Ok) {
-            twin = lane.twin->observe(y);
-            lane.monitor->update(tel, twin, dt);
-        }
+        if (lane.twin && st == rig::IoStatus::Ok) twin = lane.twin->observe(y);  // judged with its row below
         std::uint32_t flags = phaseFlags;
         model::ActuatorCommands cmd{0.0, 0.0, false};
         control::ControllerOutput out{};
@@ -369,6 +365,11 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
         s.theta1 = out.theta1;
         s.theta2 = out.theta2;
         s.flags = flags | (out.saturated ? kSampleSaturated : 0u);
+        // The twin's monitor judges experiment rows that did not trip (TwinWatch's rule), on
+        // loop time; an alarm reports the row's experiment time.
+        if (lane.twin && st == rig::IoStatus::Ok) {
+            lane.twin->judge(tl, tem, (flags & (kSampleNotExperiment | kSampleTripped)) == 0);
+        }
         if (twin.valid) {
             s.rx_m = twin.residual[0];
             s.rv_m_s = twin.residual[1];
@@ -438,11 +439,14 @@ RunResult ExperimentRunner::finish() {
         if (const sim::IntegratorStats* solver = lane.backend->solverStats()) lr.solver = *solver;
         if (lane.twin) {
             lr.twin = true;
-            lr.twinCommandDelay_s = lane.twin->commandDelay_s();
-            lane.monitor->flushPending();  // a trip or the end came before a cause was read
-            lr.twinStats = lane.monitor->stats();
-            for (std::size_t a = 0; a < lane.monitor->alarmCount(); ++a) lr.twinAlarms.push_back(lane.monitor->alarm(a));
-            lr.twinAlarmsDropped = lane.monitor->alarmsDropped();
+            lr.twinCommandDelay_s = lane.twin->twin().commandDelay_s();
+            rig::ResidualMonitor& monitor = lane.twin->monitor();
+            lr.twinBaseline = config_.twin.baseline;
+            lr.twinThresholds = monitor.config().threshold;
+            monitor.flushPending();  // a trip or the end came before a cause was read
+            lr.twinStats = monitor.stats();
+            for (std::size_t a = 0; a < monitor.alarmCount(); ++a) lr.twinAlarms.push_back(monitor.alarm(a));
+            lr.twinAlarmsDropped = monitor.alarmsDropped();
         }
         res.lanes.push_back(lr);
     }

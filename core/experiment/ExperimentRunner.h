@@ -23,6 +23,7 @@
 #include "rig/Backend.h"
 #include "rig/ResidualMonitor.h"
 #include "rig/ShadowTwin.h"
+#include "rig/TwinWatch.h"
 #include "rig/TickGuard.h"
 #include "sim/Integrator.h"
 
@@ -34,6 +35,10 @@ struct TwinOptions {
     bool enabled = false;
     std::optional<model::ParameterSet> params;  // the calibrated model; else the run's parameters
     rig::MonitorConfig monitor;
+    // Where monitor's thresholds come from: a twin baseline of this rig (its file, or what the
+    // setup kept); empty: the built-in ones (rig::MonitorConfig's), which fit only a rig that is
+    // the model: the twin is uncommissioned and says so.
+    std::string baseline;
 };
 
 struct RunnerConfig {
@@ -56,6 +61,8 @@ struct LaneResult {
     // The shadow twin, when the run had one: residual figures (SI, x v p1 p2 ps) and alarms.
     bool twin = false;
     double twinCommandDelay_s = 0.0;
+    std::string twinBaseline;  // TwinOptions::baseline (empty: uncommissioned)
+    std::array<double, rig::kTwinSignals> twinThresholds{};
     rig::ResidualStats twinStats;
     std::vector<rig::TwinAlarm> twinAlarms;
     std::uint64_t twinAlarmsDropped = 0;
@@ -144,7 +151,9 @@ public:
     rig::Backend& backend(std::size_t lane) { return *lanes_[lane].backend; }
     // The residual monitor of a lane's shadow twin (nullptr: no twin); after start(). Its
     // alarms may be read from any thread while the loop runs (ResidualMonitor.h).
-    const rig::ResidualMonitor* twinMonitor(std::size_t lane) const { return lanes_[lane].monitor.get(); }
+    const rig::ResidualMonitor* twinMonitor(std::size_t lane) const {
+        return lanes_[lane].twin ? &lanes_[lane].twin->monitor() : nullptr;
+    }
     std::size_t laneCount() const { return lanes_.size(); }
     const std::string& failure() const { return failure_; }
 
@@ -176,8 +185,7 @@ private:
         // The energies when a trip stopped the clock: the run's figures end there.
         rig::EnergyTruth truthAtTrip;
         bool haveTruthAtTrip = false;
-        std::unique_ptr<rig::ShadowTwin> twin;  // with its monitor, when config.twin.enabled
-        std::unique_ptr<rig::ResidualMonitor> monitor;
+        std::unique_ptr<rig::TwinWatch> twin;  // the twin and its monitor, when config.twin.enabled
     };
     void applyPending() noexcept;
     // The reference of lane at experiment time te (the approach quintic before 0, then the

@@ -47,6 +47,12 @@ nlohmann::json twinJson(const LaneResult& l) {
     t["alarms_dropped"] = l.twinAlarmsDropped;
     t["ticks"] = l.twinStats.count;
     t["command_delay_s"] = l.twinCommandDelay_s;
+    t["commissioned"] = !l.twinBaseline.empty();
+    t["baseline"] = l.twinBaseline.empty() ? nlohmann::json() : nlohmann::json(l.twinBaseline);
+    if (l.twinBaseline.empty()) t["note"] = std::string(rig::kUncommissionedTwinNote);
+    for (std::size_t i = 0; i < rig::kTwinSignals; ++i) {
+        t["thresholds"][rig::twinSignalName(static_cast<rig::TwinSignal>(i))] = l.twinThresholds[i];
+    }
     return t;
 }
 

@@ -74,6 +74,8 @@ void ShadowTwin::reset(const model::Measurement& y) noexcept {
     havePending_ = false;
     setInputs(inEffect_);
     anchored_ = true;
+    anchorX_m_ = state_[model::kX];
+    anchorV_m_s_ = state_[model::kV];
     lastSeen_s_ = y.t_s;
     lastRegular_ = false;
     anchorTicksLeft_ = kAnchorTicks;
@@ -109,7 +111,18 @@ TwinSample ShadowTwin::observe(const model::Measurement& y) noexcept {
     bool ok = true;
     if (y.t_s > integrator_->time()) ok = integrator_->advanceTo(y.t_s).ok;
     const auto x = integrator_->state();
-    const std::array<double, kTwinSignals> predicted{x[model::kX], x[model::kV], x[model::kP1], x[model::kP2],
+    // The position is the integral of the measured velocity (trapezoidal over the interval
+    // from the anchor), not of the model's: a model whose acceleration differs from the rig's
+    // (other friction, a spool lag) would shift it by that difference times dt^2 / 2 every tick,
+    // a steady offset of that over the position gain (about 2 mm for a 100 N friction mismatch
+    // at 15 kg), which is not a position transmitter fault (the velocity residual shows it).
+    // A model's velocity is no straight line within a tick (friction flips within
+    // plant.friction_velocity at a reversal), so it is not used to correct this either. For a
+    // perfect model the residual is the trapezoidal rule's error, jerk dt^3 / 12 a tick, held
+    // by the position correction: about 0.1 um on the paper's harmonic.
+    const double stroke = system_->plantParams().stroke;
+    const double xPredicted = std::clamp(anchorX_m_ + 0.5 * (anchorV_m_s_ + y.velocity_m_s) * interval, 0.0, stroke);
+    const std::array<double, kTwinSignals> predicted{xPredicted, x[model::kV], x[model::kP1], x[model::kP2],
                                                      system_->supplyPressure(x)};
     ok = ok && std::all_of(predicted.begin(), predicted.end(), [](double v) { return std::isfinite(v); });
     if (!ok) {
@@ -128,10 +141,11 @@ TwinSample ShadowTwin::observe(const model::Measurement& y) noexcept {
     // Anchor: the velocity from the rig, position and pressures the twin's own, corrected slowly
     // (in full while anchoring).
     std::copy(x.begin(), x.end(), state_.begin());
-    const double stroke = system_->plantParams().stroke;
     const double xGain = anchoring ? 1.0 : positionGain_;
-    state_[model::kX] = std::clamp(state_[model::kX] + xGain * (y.position_m - state_[model::kX]), 0.0, stroke);
+    state_[model::kX] = std::clamp(xPredicted + xGain * (y.position_m - xPredicted), 0.0, stroke);
     state_[model::kV] = y.velocity_m_s;
+    anchorX_m_ = state_[model::kX];
+    anchorV_m_s_ = y.velocity_m_s;
     const double gain = anchoring ? 1.0 : correctionGain_;  // looked up once: observe() runs every tick
     const auto ps = static_cast<std::size_t>(model::kSupplyStates + system_->supply().pressureIndex());
     for (const auto& [i, measuredPa] : {std::pair{static_cast<std::size_t>(model::kP1), y.p1_Pa},

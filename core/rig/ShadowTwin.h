@@ -11,7 +11,8 @@
 // noise a closed valve integrates nor copies the measurement; a fault faster than the
 // correction shows in full: a transmitter offset is a residual that decays with that time
 // constant). The twin's position is thus the integral of the measured velocity, held to the
-// measured position over positionCorrection_s: a position transmitter offset or gain error
+// measured position over positionCorrection_s (the trapezoidal rule over the measured velocities
+// of the interval: a model with other friction or a spool lag does not shift it; observe()): a position transmitter offset or gain error
 // shows, while the rig's sampling-time jitter (a reply sampled a few milliseconds from its
 // time stamp) costs only v times the jitter, once, instead of accumulating. From that state it
 // integrates to the next measurement's time with the commands in effect, and the residuals are
@@ -100,6 +101,7 @@ private:
     model::ActuatorCommands inEffect_{0.0, 0.0, false}, pending_{0.0, 0.0, false};
     bool anchored_ = false, havePending_ = false;
     double sampleTime_s_ = 1e-3, lastSeen_s_ = 0.0;
+    double anchorX_m_ = 0.0, anchorV_m_s_ = 0.0;  // the position and measured velocity anchored last
     bool lastRegular_ = false;  // the previous interval was regular
     int anchorTicksLeft_ = 0;   // > 0: anchoring (see observe); regular ticks still to see
 };

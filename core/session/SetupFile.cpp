@@ -1,5 +1,7 @@
 #include "session/SetupFile.h"
 
+#include "rig/ResidualMonitor.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +9,7 @@
 #include "control/Controller.h"
 #include "experiment/Experiment.h"
 #include "model/JsonFile.h"
+#include "rig/ResidualMonitor.h"
 #include "session/Session.h"
 
 namespace ehss::session {
@@ -32,6 +35,7 @@ nlohmann::json setupToJson(const Setup& s) {
                 {"unit_id", s.rig.unitId}};
     j["speed"] = s.speed;
     j["twin"] = s.twin;
+    if (!s.twinBaseline.is_null()) j["twin_baseline"] = s.twinBaseline;
     j["parameters"] = s.params.toJson();
     nlohmann::json ev = nlohmann::json::array();
     for (const auto& e : s.events) {
@@ -49,14 +53,14 @@ nlohmann::json setupToJson(const Setup& s) {
 Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::string& baseDir) {
     if (!j.is_object()) throw SetupError(src + ": a setup must be a JSON object");
     static const char* kKeys[] = {"format", "version", "experiment", "controller", "supplies", "profile",
-                                  "backend", "rig", "speed", "twin", "parameters", "events"};
+                                  "backend", "rig", "speed", "twin", "twin_baseline", "parameters", "events"};
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool known = false;
         for (const char* k : kKeys) known = known || it.key() == k;
         if (!known) {
             throw SetupError(src + ": unknown key '" + model::quoteCapped(it.key()) +
                              "'; allowed: format, version, experiment, controller, supplies, profile, backend, "
-                             "rig, speed, twin, parameters, events");
+                             "rig, speed, twin, twin_baseline, parameters, events");
         }
     }
     if (j.contains("format") && (!j["format"].is_string() || j["format"].get<std::string>() != kFormat)) {
@@ -121,6 +125,14 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
         if (j.contains("twin")) {
             if (!j["twin"].is_boolean()) throw SetupError(src + ": key 'twin' must be true or false, got " + model::quoteJson(j["twin"]));
             s.twin = j["twin"].get<bool>();
+        }
+        if (j.contains("twin_baseline") && !j["twin_baseline"].is_null()) {
+            try {
+                rig::twinBaselineFromJson(j["twin_baseline"], src + ": key 'twin_baseline'");
+            } catch (const std::invalid_argument& e) {
+                throw SetupError(e.what());
+            }
+            s.twinBaseline = j["twin_baseline"];
         }
         if (j.contains("supplies")) {
             if (!j["supplies"].is_array() || j["supplies"].empty()) {
@@ -209,6 +221,10 @@ RunRequest requestFromSetup(const Setup& s, const std::string& src, const std::s
     r.rig = s.rig;
     r.speed = s.speed;
     r.runner.twin.enabled = s.twin;  // the twin's model: the run's parameters
+    if (!s.twinBaseline.is_null()) {
+        r.runner.twin.monitor = rig::twinBaselineFromJson(s.twinBaseline, src + ": key 'twin_baseline'");
+        r.runner.twin.baseline = src + " (twin_baseline)";
+    }
     return r;
 }
 

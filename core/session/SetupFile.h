@@ -43,6 +43,10 @@ struct Setup {
     // The shadow twin beside each lane (residual alarms, warnings only): "twin": true|false.
     // A file without the key (older setups) gets the GUI's default: on for a rig, off for "sim".
     bool twin = false;
+    // The twin's commissioning on this setup's rig: a twin baseline object ("twin_baseline", as
+    // ehss-cli twin-baseline --out writes it); null: none (the built-in thresholds, and the twin
+    // says it is uncommissioned).
+    nlohmann::json twinBaseline;
     model::ParameterSet params;  // effective (experiment overrides applied, then the user's)
     std::vector<ParameterEvent> events;
 };

@@ -23,14 +23,6 @@
 <context>
     <name>TwinCause</name>
     <message>
-        <source>a steady offset on x alone: position transmitter drift</source>
-        <translation>ein stetiger Versatz nur auf x: Drift des Wegaufnehmers</translation>
-    </message>
-    <message>
-        <source>a steady offset on v alone: velocity transmitter drift</source>
-        <translation>ein stetiger Versatz nur auf v: Drift des Geschwindigkeitsaufnehmers</translation>
-    </message>
-    <message>
         <source>a steady offset on p1 alone: p1 transmitter drift</source>
         <translation>ein stetiger Versatz nur auf p1: Drift des p1-Druckaufnehmers</translation>
     </message>
@@ -47,16 +39,8 @@
         <translation>Versorgungsdruck unter dem des Zwillings bei gleichem Befehl: Fehler an Pumpe oder DBV</translation>
     </message>
     <message>
-        <source>p1 and p2 closer to each other than the twin: internal leakage up</source>
-        <translation>p1 und p2 näher beieinander als beim Zwilling: innere Leckage gestiegen</translation>
-    </message>
-    <message>
         <source>p1 and p2 both below the twin: external leakage up or a pressure loss</source>
         <translation>p1 und p2 beide unter dem Zwilling: äußere Leckage gestiegen oder ein Druckverlust</translation>
-    </message>
-    <message>
-        <source>motion differs from the twin at the same command: valve flow gain (worn spool) or friction</source>
-        <translation>Bewegung weicht bei gleichem Befehl vom Zwilling ab: Durchflussverstärkung des Ventils (verschlissener Schieber) oder Reibung</translation>
     </message>
     <message>
         <source>supply pressure differs from the twin: pump, PRV or ps transmitter</source>
@@ -65,6 +49,22 @@
     <message>
         <source>chamber pressure differs from the twin: load, leakage or transmitter</source>
         <translation>Kammerdruck weicht vom Zwilling ab: Last, Leckage oder Aufnehmer</translation>
+    </message>
+    <message>
+        <source>a steady offset on x alone: position transmitter drift (or a velocity transmitter offset)</source>
+        <translation>gleichbleibender Versatz nur auf x: Drift des Wegaufnehmers (oder ein Versatz des Geschwindigkeitsaufnehmers)</translation>
+    </message>
+    <message>
+        <source>p1 and p2 closer to each other than the twin: internal leakage up or valve flow gain down (worn spool)</source>
+        <translation>p1 und p2 näher beieinander als beim Zwilling: innere Leckage gestiegen oder Durchflussverstärkung des Ventils gesunken (verschlissener Schieber)</translation>
+    </message>
+    <message>
+        <source>p1 and p2 pushed apart or both up against the twin: a load force the twin does not have</source>
+        <translation>p1 und p2 auseinandergedrückt oder beide über dem Zwilling: eine Lastkraft, die der Zwilling nicht hat</translation>
+    </message>
+    <message>
+        <source>motion differs from the twin with the chamber pressures as the twin&apos;s: friction or a load force</source>
+        <translation>Bewegung weicht vom Zwilling ab, die Kammerdrücke wie beim Zwilling: Reibung oder eine Lastkraft</translation>
     </message>
 </context>
 <context>

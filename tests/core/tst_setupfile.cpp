@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "session/Session.h"
 #include "session/SetupFile.h"
 
 using namespace ehss;
@@ -33,6 +34,9 @@ private slots:
         e.appliedAt_s = 1.501;
         e.appliedTick = 1501;
         s.events.push_back(e);
+        // The twin's commissioning on this rig travels with the setup and reaches its runs.
+        s.twinBaseline = {{"format", "ehss-lab twin baseline 1"}, {"window_s", 0.25}, {"factor", 3.0},
+                          {"thresholds", {{"x", 3e-4}, {"v", 0.02}, {"p1", 1.9e5}, {"p2", 1.5e5}, {"ps", 6.5e4}}}};
         QTemporaryDir dir;
         const std::string path = dir.filePath("s.json").toStdString();
         session::saveSetup(s, path);
@@ -42,6 +46,10 @@ private slots:
         QCOMPARE(r.events.size(), std::size_t{1});
         QCOMPARE(r.events[0].appliedTick, std::uint64_t{1501});
         QVERIFY(r.rig == s.rig);
+        QCOMPARE(r.twinBaseline, s.twinBaseline);
+        const session::RunRequest req = session::requestFromSetup(r, "s.json", dir.path().toStdString());
+        QCOMPARE(req.runner.twin.monitor.threshold[3], 1.5e5);
+        QVERIFY(!req.runner.twin.baseline.empty());  // commissioned
     }
 
     // fuzz_setup found it: a reply timeout of 26 ms saved as 26.000000000000004 ms after a
@@ -69,6 +77,10 @@ private slots:
         QTest::newRow("bad-speed") << R"({"speed": 50})" << "speed";
         QTest::newRow("bad-supply") << R"({"supplies": ["hydrogen"]})" << "hydrogen";
         QTest::newRow("not-object") << "[1, 2]" << "object";
+        QTest::newRow("twin-baseline-threshold") << R"({"twin_baseline": {"format": "ehss-lab twin baseline 1",
+            "thresholds": {"x": 3e-4, "v": 0.02, "p1": -1, "p2": 1.5e5, "ps": 6.5e4}}})"
+                                                 << "key 'twin_baseline': 'thresholds.p1' must be a positive number, got -1";
+        QTest::newRow("twin-baseline-format") << R"({"twin_baseline": {"thresholds": {}}})" << "not a twin baseline";
         QTest::newRow("rig-timeout") << R"({"rig": {"reply_timeout_ms": 5000}})" << "reply timeout = 5000 ms is out of range; allowed [1, 1000] ms";
         QTest::newRow("rig-unit") << R"({"rig": {"unit_id": 300}})" << "unit id = 300 is out of range";
         QTest::newRow("rig-unit-type") << R"({"rig": {"unit_id": "one"}})" << "rig.unit_id";

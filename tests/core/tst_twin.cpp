@@ -68,13 +68,6 @@ Outcome runWithTwin(model::SupplyKind supply,
     return o;
 }
 
-const rig::TwinAlarm* firstAlarm(const Outcome& o, rig::TwinSignal s) {
-    for (const auto& a : o.alarms) {
-        if (a.signal == s) return &a;
-    }
-    return nullptr;
-}
-
 void report(const char* what, const Outcome& o) {
     qInfo("%s: residual RMS x %.3g m, v %.3g m/s, p1 %.3g Pa, p2 %.3g Pa, ps %.3g Pa; %zu alarms", what,
           o.stats.rms(0), o.stats.rms(1), o.stats.rms(2), o.stats.rms(3), o.stats.rms(4), o.alarms.size());
@@ -101,40 +94,88 @@ private slots:
         report("clean", o);
         QVERIFY(o.alarms.empty());
         for (std::size_t i = 2; i < rig::kTwinSignals; ++i) QVERIFY2(o.stats.maxAbs[i] < 1.0, qPrintable(QString::number(i)));
-        QVERIFY(o.stats.maxAbs[0] < 1e-9);
+        // The position integrates the measured velocity by the trapezoidal rule: its error
+        // (jerk dt^3 / 12 a tick, held by the 1 s position correction; largest in the loop's
+        // start-up transient, 1.44 um on the load-sensing lane) is below 1 % of the default band.
+        QVERIFY2(o.stats.maxAbs[0] < 0.01 * rig::MonitorConfig{}.threshold[0], qPrintable(QString::number(o.stats.maxAbs[0])));
     }
 
+    // Each cause with a fault that produces it, and what it must not be called. The first
+    // alarm on any signal is the one an operator reads: its cause is decided on the evidence of
+    // every residual over the evidence window, so a leak first seen in the motion is still a
+    // leak, and pressures pushed apart (a load) are not taken for a leak.
     void faultsAreDetectedAndToldApart_data() {
         QTest::addColumn<QString>("fault");
-        QTest::addColumn<int>("signal");
         QTest::addColumn<QString>("cause");
-        QTest::newRow("leakage x20") << "leakage" << static_cast<int>(rig::TwinSignal::P1) << "internal leakage up";
-        QTest::newRow("p1 offset 3 bar") << "offset" << static_cast<int>(rig::TwinSignal::P1) << "p1 transmitter drift";
-        QTest::newRow("supply deficit 10 bar") << "deficit" << static_cast<int>(rig::TwinSignal::Ps) << "pump or PRV fault";
+        QTest::addColumn<QString>("mustNot");
+        QTest::newRow("leakage x20") << "leakage" << "internal leakage up" << "transmitter";
+        QTest::newRow("p1 offset 3 bar") << "offset_p1" << "p1 transmitter drift" << "leakage";
+        QTest::newRow("p2 offset -3 bar") << "offset_p2" << "p2 transmitter drift" << "leakage";
+        QTest::newRow("x offset 1 mm") << "offset_x" << "position transmitter drift" << "leakage";
+        QTest::newRow("supply deficit 10 bar") << "deficit" << "pump or PRV fault" << "leakage";
+        QTest::newRow("load +3 kN") << "load" << "a load force the twin does not have" << "leakage";
+        QTest::newRow("worn spool, flow gain 0.5") << "flow_gain" << "valve flow gain" << "transmitter";
     }
     void faultsAreDetectedAndToldApart() {
         QFETCH(QString, fault);
-        QFETCH(int, signal);
         QFETCH(QString, cause);
+        QFETCH(QString, mustNot);
         bool applied = false;
         const auto o = runWithTwin(model::SupplyKind::LoadSensing, [&](double t, model::ParameterSet& p, model::Measurement& y) {
             if (t < 5.0) return false;
-            if (fault == "offset") {
-                y.p1_Pa += 3e5;
-                return false;
-            }
-            if (applied) return false;
+            if (fault == "offset_p1") y.p1_Pa += 3e5;
+            if (fault == "offset_p2") y.p2_Pa -= 3e5;
+            if (fault == "offset_x") y.position_m += 1e-3;
+            if (fault.startsWith("offset") || applied) return false;
             applied = true;
             if (fault == "leakage") p.set("plant.leakage_internal", 20.0 * p.get("plant.leakage_internal"));
+            else if (fault == "load") p.set("plant.load_force", p.get("plant.load_force") + 3000.0);
+            else if (fault == "flow_gain") p.set("profile.flow_gain_factor", 0.5);
             else p.set("supply.p_margin", p.get("supply.p_margin") - 1e6);
             return true;
         });
         report(qPrintable(fault), o);
-        const auto* a = firstAlarm(o, static_cast<rig::TwinSignal>(signal));
-        QVERIFY2(a, "no alarm on the affected signal");
-        QVERIFY2(a->t_s >= 5.0 && a->t_s < 7.0, qPrintable(QString::number(a->t_s)));
-        QVERIFY2(QString(a->cause).contains(cause), a->cause);
-        for (const auto& other : o.alarms) QVERIFY(other.t_s >= 5.0);  // nothing before the fault
+        QVERIFY2(!o.alarms.empty(), "no alarm");
+        const rig::TwinAlarm& a = o.alarms.front();
+        QVERIFY2(a.t_s >= 5.0 && a.t_s < 7.0, qPrintable(QString::number(a.t_s)));
+        QVERIFY2(QString(a.cause).contains(cause), a.cause);
+        for (const auto& other : o.alarms) {
+            QVERIFY(other.t_s >= 5.0);  // nothing before the fault
+            QVERIFY2(!QString(other.cause).contains(mustNot), other.cause);
+        }
+    }
+
+    // The monitor judges on loop time: an alarm's cause is read classify_s of loop time after
+    // its crossing even while the run is held (rows not judged, the experiment clock stopped),
+    // and those rows change no statistic. Known answer: a p1 residual of 3 bar (threshold 2 bar)
+    // from 1 s crosses after 0.147 s (the moving RMS of a step, 3 bar sqrt(1 - e^(-t / 0.25 s))
+    // > 2 bar from t = 0.25 s ln(9/5)); a hold from 1.3 s: the alarm still rises at the crossing + 0.4 s of loop time,
+    // with the crossing's experiment time, and the moving RMS is what it was at the hold.
+    void causeIsReadOnLoopTimeThroughAHold() {
+        rig::ResidualMonitor monitor;
+        rig::TwinSample s;
+        s.valid = true;
+        const double dt = 1e-3;
+        double crossedLoop = -1.0, crossedExperiment = -1.0, rmsAtHold = 0.0;
+        for (int k = 1; k <= 3000; ++k) {
+            const double loop = k * dt;
+            const bool held = loop >= 1.3;
+            const double experiment = held ? 1.3 : loop;
+            s.residual = {0.0, 0.0, loop >= 1.0 ? 3e5 : 0.0, 0.0, 0.0};
+            if (loop >= 1.3 - 1e-9 && loop < 1.3 + 0.5e-3) rmsAtHold = monitor.movingRms()[2];
+            monitor.update(rig::TwinTick{loop, experiment, dt, !held}, s);
+            if (crossedLoop < 0.0 && monitor.movingRms()[2] > 2e5) {
+                crossedLoop = loop;
+                crossedExperiment = experiment;
+            }
+            if (held) QCOMPARE(monitor.movingRms()[2], rmsAtHold);
+            if (loop < crossedLoop + 0.4 - 1e-9 || crossedLoop < 0.0) QCOMPARE(monitor.alarmCount(), std::size_t{0});
+        }
+        QVERIFY2(crossedLoop > 1.14 && crossedLoop < 1.16, qPrintable(QString::number(crossedLoop)));
+        QCOMPARE(monitor.alarmCount(), std::size_t{1});
+        const rig::TwinAlarm& a = monitor.alarm(0);
+        QCOMPARE(a.t_s, crossedExperiment);
+        QVERIFY2(QString(a.cause).contains("p1 transmitter drift"), a.cause);
     }
 
     // Irregular ticks give no residual, and a gap of readings (a communication loss) re-anchors

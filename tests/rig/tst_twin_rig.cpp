@@ -14,6 +14,7 @@
 #include <QtTest>
 
 #include <fstream>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -141,6 +142,59 @@ private slots:
         QVERIFY2(delay < 2.0, qPrintable(QString::number(delay)));
         QVERIFY2(QString::fromStdString((*first)["cause"].get<std::string>()).contains(cause),
                  (*first)["cause"].get<std::string>().c_str());
+    }
+
+    // A rig unlike the model (issue 20, item 4): a 3 ms spool lag the model does not have,
+    // Stribeck friction instead of the model's tanh, sensor noise (0.005 mm on x, 0.2 bar on
+    // the pressures), each run with its own noise seed. Commissioned on it (one clean recorded
+    // harmonic, ehss-cli twin-baseline), the twin raises no alarm on 10 clean runs, and still
+    // detects internal leakage x4 and a p2 transmitter offset of +2.5 bar within 2 s with the
+    // right cause. Uncommissioned, it says so in the run's JSON.
+    void commissionedTwinOnARigUnlikeTheModel() {
+        const QStringList unlike{"--spool-lag-ms", "3", "--friction", "stribeck", "--noise-x-mm", "0.005",
+                                 "--noise-p-bar", "0.2"};
+        const QString rec = dir_.filePath("unlike-clean.csv"), baseline = dir_.filePath("unlike-baseline.json");
+        const auto c = twinRun("harmonic", unlike + QStringList{"--seed", "100"}, {"--record", rec});
+        QVERIFY2(c.value("ok", false), c.dump().substr(0, 600).c_str());
+        const auto& ct = c.at("supplies").at("load_sensing").at("twin");
+        QCOMPARE(ct.at("commissioned").get<bool>(), false);
+        QVERIFY2(ct.at("note").get<std::string>().find("uncommissioned") == 0, ct.dump().c_str());
+        report("uncommissioned, unlike the model", ct);
+        QProcess p;
+        p.start(cliPath(), {"twin-baseline", rec, "--out", baseline, "--json"});
+        QVERIFY(p.waitForFinished(60000));
+        QVERIFY2(p.exitCode() == 0, p.readAllStandardError().constData());
+        qInfo("commissioned thresholds: %s",
+              nlohmann::json::parse(p.readAllStandardOutput().toStdString()).at("thresholds").dump().c_str());
+        int alarms = 0;
+        for (int seed = 1; seed <= 10; ++seed) {
+            const auto j = twinRun(shortHarmonic_, unlike + QStringList{"--seed", QString::number(seed)},
+                                   {"--twin-baseline", baseline});
+            const auto& twin = j.at("supplies").at("load_sensing").at("twin");
+            QCOMPARE(twin.at("commissioned").get<bool>(), true);
+            QVERIFY(twin.at("ticks").get<double>() > 5000);
+            report(QString("clean run, seed %1").arg(seed), twin);
+            alarms += static_cast<int>(twin.at("alarms").size());
+        }
+        qInfo("COMMISSIONED: %d alarm(s) on 10 clean runs of a rig unlike the model", alarms);
+        QCOMPARE(alarms, 0);
+        for (const auto& [fault, affected, cause] :
+             {std::tuple{QString("leakage:4@5"), QStringList{"x", "v", "p1", "p2"}, QString("internal leakage up")},
+              std::tuple{QString("offset:p2:2.5e5@5"), QStringList{"p2"}, QString("p2 transmitter drift")}}) {
+            const auto j = twinRun(shortHarmonic_, unlike + QStringList{"--plant-fault", fault},
+                                   {"--twin-baseline", baseline});
+            const auto& twin = j.at("supplies").at("load_sensing").at("twin");
+            report(fault, twin);
+            QVERIFY2(!twin.at("alarms").empty(), qPrintable(fault));
+            const auto& a = twin.at("alarms").front();
+            const double delay = a["t_s"].get<double>() - 5.0;
+            qInfo("DETECTED on a rig unlike the model %s: %s after %.3f s, cause: %s", qPrintable(fault),
+                  a["signal"].get<std::string>().c_str(), delay, a["cause"].get<std::string>().c_str());
+            QVERIFY2(delay >= 0.0 && delay < 2.0, qPrintable(QString::number(delay)));
+            QVERIFY(affected.contains(QString::fromStdString(a["signal"].get<std::string>())));
+            QVERIFY2(QString::fromStdString(a["cause"].get<std::string>()).contains(cause),
+                     a["cause"].get<std::string>().c_str());
+        }
     }
 };
 

@@ -5,6 +5,12 @@
 // cause (a p1 transmitter offset). Offscreen, every wait bounded. The window of the fault run is saved as
 // tests/ui/twin-gui-fault.png in the build directory (look at it: a blank chart is a failure).
 #include <QCheckBox>
+#include <QAction>
+#include <QTreeWidget>
+#include <QTableWidget>
+#include <QPushButton>
+#include <QDialog>
+#include <QLabel>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QSettings>
@@ -25,6 +31,7 @@
 #include "RunBanner.h"
 #include "SetupPanel.h"
 #include "plot/Plot.h"
+#include "rig/ResidualMonitor.h"
 #include "session/SetupFile.h"
 
 using namespace ehss;
@@ -267,6 +274,77 @@ private slots:
             QVERIFY2(charts->pointCount(ui::ChartsPanel::kPressure, traceNamed(pr, n)) > 10, n);
             QCOMPARE(pr->traceStyle(traceNamed(pr, n)).style, Qt::DashLine);
         }
+    }
+
+    // Issue 20, item 4: commissioning in the GUI on a rig unlike the model (a 3 ms spool lag,
+    // Stribeck friction, sensor noise). Uncommissioned, the twin says so under the setup dock's
+    // twin box, in the status bar for the whole run and in the event log. A clean run (6 s of the
+    // harmonic) is recorded, ticked in Run > Commission twin…, computed (ehss-cli twin-baseline's
+    // code) and kept: the note says commissioned, the setup carries the baseline, and the next
+    // run on the rig judges by its thresholds. Screenshots of the dialog and of the commissioned
+    // run: tests/ui/twin-commission-dialog.png, twin-commissioned-run.png.
+    void commissioningInTheGuiIsUsedByTheNextRun() {
+        auto rigProc = rigtest::startRig({"--supply", "load_sensing", "--spool-lag-ms", "3", "--friction", "stribeck",
+                                          "--noise-x-mm", "0.005", "--noise-p-bar", "0.2"});
+        TempWindow tw({1366, 860});
+        ui::MainWindow& w = tw.w;
+        const QString url = QString::fromStdString(rigProc.url());
+        QVERIFY(w.setBackendUrl(url));
+        auto* note = w.findChild<QLabel*>("twinNote");
+        QVERIFY(note && note->isVisible());
+        QVERIFY2(note->text().startsWith("uncommissioned"), qPrintable(note->text()));
+        session::Setup s = w.currentSetup();
+        QVERIFY(s.twinBaseline.is_null());
+        s.experiment = {{"id", "harmonic-6s"}, {"duration_s", 6.0}, {"reference", {{"type", "builtin"}, {"id", "harmonic"}}}};
+        QVERIFY(w.applySetup(s, "test"));
+        w.confirmHardwareStart();
+        QVERIFY2(w.startRun(), qPrintable(w.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->isActive(), 10000);
+        auto* status = w.findChild<ui::ElidedLabel*>("statusTwin");
+        QVERIFY(status && status->isVisible());
+        QVERIFY2(status->fullText().contains("uncommissioned"), qPrintable(status->fullText()));
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 30000);
+        QVERIFY(w.eventLogLines().join("\n").contains("shadow twin uncommissioned"));
+        const session::RunRecord* clean = w.shownRun();
+        QVERIFY(clean && clean->hardware() && !clean->recordingPath.empty());
+        QVERIFY2(clean->result && clean->result->complete, "the commissioning run did not run to its end");
+
+        w.findChild<QAction*>("commissionTwinAction")->trigger();
+        QDialog* dlg = nullptr;
+        QTRY_VERIFY((dlg = w.findChild<QDialog*>("twinCommissionDialog")) && dlg->isVisible());
+        auto* runs = dlg->findChild<QTreeWidget*>("twinCommissionRuns");
+        QCOMPARE(runs->topLevelItemCount(), 1);
+        QCOMPARE(runs->topLevelItem(0)->checkState(0), Qt::Checked);  // clean: ticked
+        auto* keep = dlg->findChild<QPushButton*>("twinCommissionKeep");
+        QVERIFY(!keep->isEnabled());
+        dlg->findChild<QPushButton*>("twinCommissionCompute")->click();
+        auto* result = dlg->findChild<QTableWidget*>("twinCommissionResult");
+        QVERIFY2(keep->isEnabled(), qPrintable(dlg->findChild<QLabel*>("twinCommissionStatus")->text()));
+        for (int r = 0; r < 5; ++r) QVERIFY(result->item(r, 1) && !result->item(r, 1)->text().isEmpty());
+        QVERIFY(dlg->grab().save(QStringLiteral(EHSS_BINARY_DIR "/tests/ui/twin-commission-dialog.png")));
+        keep->click();
+        QTRY_VERIFY(!w.findChild<QDialog*>("twinCommissionDialog"));
+        QVERIFY2(note->text().startsWith("commissioned on 1 clean run"), qPrintable(note->text()));
+        const session::Setup kept = w.currentSetup();
+        QVERIFY(!kept.twinBaseline.is_null());  // saved with the rig's setup
+        const auto thresholds = ehss::rig::twinBaselineFromJson(kept.twinBaseline, "setup").threshold;
+        QVERIFY(thresholds != ehss::rig::MonitorConfig{}.threshold);
+
+        // The next run on the rig: commissioned, judged by the kept thresholds.
+        QVERIFY2(w.startRun(), qPrintable(w.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->isActive(), 10000);
+        QElapsedTimer t;
+        t.start();
+        while (w.bridge()->status().experimentTime_s < 3.0 && w.bridge()->isActive() && t.elapsed() < 20000) QTest::qWait(50);
+        QVERIFY(!status->isVisible() || !status->fullText().contains("uncommissioned"));
+        w.redrawNow();
+        QVERIFY(w.grab().save(QStringLiteral(EHSS_BINARY_DIR "/tests/ui/twin-commissioned-run.png")));
+        w.stopRun();
+        QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 5000);
+        const session::RunRecord* next = w.shownRun();
+        QVERIFY(next && next != clean && next->twin);
+        QCOMPARE(next->twinThresholds, thresholds);
+        QVERIFY(w.eventLogLines().join("\n").contains("shadow twin commissioned on 1 clean run"));
     }
 };
 
