@@ -140,6 +140,11 @@ int VirtualRig::listen() {
 
 void VirtualRig::closeClient(int fd) {
     ::close(fd);
+    if (fd == masterFd_) {
+        masterFd_ = -1;
+        std::printf("master: client fd %d disconnected; the rig takes a new master\n", fd);
+        std::fflush(stdout);
+    }
     clients_.erase(std::remove(clients_.begin(), clients_.end(), fd), clients_.end());
     controlClients_.erase(std::remove(controlClients_.begin(), controlClients_.end(), fd), controlClients_.end());
 }
@@ -166,6 +171,32 @@ bool VirtualRig::isControlRequest(const std::uint8_t* q, int len) const {
         count = (q[14] << 8) | q[15];
     }
     return start >= 0 && hb >= start && hb < start + count;
+}
+
+bool VirtualRig::writesOutputs(const std::uint8_t* q, int len) const {
+    if (len < 12) return false;
+    const int fc = q[7];
+    int start = -1, count = 0;
+    bool coils = false;
+    if (fc == 5 || fc == 6) {
+        start = (q[8] << 8) | q[9];
+        count = 1;
+        coils = fc == 5;
+    } else if (fc == 15 || fc == 16) {
+        start = (q[8] << 8) | q[9];
+        count = (q[10] << 8) | q[11];
+        coils = fc == 15;
+    } else if (fc == 23 && len >= 16) {
+        start = (q[12] << 8) | q[13];
+        count = (q[14] << 8) | q[15];
+    }
+    if (start < 0) return false;
+    for (SignalId id : {SignalId::Valve, SignalId::Prv, SignalId::Heartbeat, SignalId::Enable}) {
+        const SignalMap& s = config_.map[id];
+        if (!s.present || (s.type == RegisterType::Coil) != coils) continue;
+        if (s.address < start + count && s.address + s.width() > start) return true;
+    }
+    return false;
 }
 
 void VirtualRig::publishSensorsLocked() {
@@ -213,11 +244,30 @@ void VirtualRig::publishSensorsLocked() {
     }
 }
 
+void VirtualRig::watchdogTripLocked(double at_s, double unchanged_s) {
+    watchdogFault_ = true;
+    delayed_.clear();  // the rig's own safe state: at once
+    plant_->write({0.0, 0.0, false});
+    std::printf("watchdog: heartbeat unchanged for %.1f ms (limit %.1f ms) at t = %.3f s -> safe state\n",
+                unchanged_s * 1e3, config_.watchdog_s * 1e3, at_s);
+    std::fflush(stdout);
+}
+
 void VirtualRig::advanceLocked(double now_s) {
     const double target = now_s - t0_;
     // After a stall: the true elapsed time, in sub-steps of at most 1 ms.
     while (simTime_ < target - 1e-9 && plant_->state() == rig::BackendState::Active) {
         double next = std::min(simTime_ + 1e-3, target);
+        if (enableCoil_ && !watchdogFault_) {
+            // A gap (this process stalled) is not replayed with the last command past the
+            // watchdog time: a step ends there, and the rest of the gap runs with the valve safe.
+            const double due = lastHeartbeatChange_s_ + config_.watchdog_s - t0_;
+            if (due <= simTime_ + 1e-12) {
+                watchdogTripLocked(simTime_, simTime_ + t0_ - lastHeartbeatChange_s_);
+                continue;
+            }
+            next = std::min(next, due);
+        }
         if (!delayed_.empty()) {
             // A delayed command acts from its exact instant on.
             if (delayed_.nextDue_s() <= simTime_ + 1e-12) {
@@ -249,12 +299,7 @@ void VirtualRig::advanceLocked(double now_s) {
         simTime_ = next;
     }
     if (enableCoil_ && !watchdogFault_ && now_s - lastHeartbeatChange_s_ > config_.watchdog_s) {
-        watchdogFault_ = true;
-        delayed_.clear();  // the rig's own safe state: at once
-        plant_->write({0.0, 0.0, false});
-        std::printf("watchdog: heartbeat unchanged for %.1f ms (limit %.1f ms) at t = %.3f s -> safe state\n",
-                    (now_s - lastHeartbeatChange_s_) * 1e3, config_.watchdog_s * 1e3, simTime_);
-        std::fflush(stdout);
+        watchdogTripLocked(simTime_, now_s - lastHeartbeatChange_s_);
     }
     publishSensorsLocked();
 }
@@ -470,6 +515,23 @@ int VirtualRig::run() {
                 if (!config_.noDeviceId && rest >= 3 && query[8] == 0x0E) sendDeviceIdentification(fd, query);
                 else modbus_reply_exception(ctx_, query, MODBUS_EXCEPTION_ILLEGAL_FUNCTION);
                 continue;
+            }
+            if (!config_.anyMaster && writesOutputs(query, rc)) {
+                if (masterFd_ < 0) {
+                    masterFd_ = fd;
+                    if (config_.verbose) std::printf("master: client fd %d controls the rig\n", fd);
+                } else if (masterFd_ != fd) {
+                    // One controlling client: another's writes of outputs are refused, served never.
+                    modbus_reply_exception(ctx_, query, MODBUS_EXCEPTION_SLAVE_OR_SERVER_BUSY);
+                    if (refusedFd_ != fd) {
+                        refusedFd_ = fd;
+                        std::printf("master: refused function %d of client fd %d with exception 06 (server device "
+                                    "busy): client fd %d controls the rig\n",
+                                    query[7], fd, masterFd_);
+                        std::fflush(stdout);
+                    }
+                    continue;
+                }
             }
             const bool control = isControlRequest(query, rc);
             if (control && std::find(controlClients_.begin(), controlClients_.end(), fd) == controlClients_.end()) {

@@ -10,7 +10,15 @@
 //
 // Rig-side watchdog: while the enable coil is on, a heartbeat register unchanged for longer
 // than watchdog_s puts the rig in its safe state (valve centred, PRV zero) and sets the
-// watchdog bit of the status word until the enable is switched off and on again.
+// watchdog bit of the status word until the enable is switched off and on again. A gap (the
+// rig itself stalled, e.g. 3 s stopped) is caught up with the last command up to the watchdog
+// time only, then with the valve safe: the watchdog cuts in watchdog_s into any gap.
+//
+// One master: the first client to write an output (valve, PRV, heartbeat or enable) controls
+// the rig until its connection closes; another client's writes of outputs are refused with
+// exception 06 (server device busy), its reads and its writes of the fault-injection
+// registers served (a monitor). --any-master serves every client's writes (a rig that does
+// not arbitrate).
 //
 // Fault injection (command line or the fault_injection register of the map, at run time):
 // dropped replies, added latency (fault_latency_ms register), frozen sensors, out-of-range
@@ -75,6 +83,7 @@ struct VirtualRigConfig {
     model::FrictionLaw friction;          // the plant's friction law (default: the model's)
     int stallReply_ms = 0;                // a reply held this long ...
     std::vector<double> stallAt_s;        // ... at these times after the first enable
+    bool anyMaster = false;               // serve every client's writes (no arbitration)
     bool verbose = false;
 };
 
@@ -101,6 +110,8 @@ private:
     bool stallDueLocked();  // a reply stall is due now (consumes it)
     std::uint16_t injectionLocked(double now_s) const;
     bool isControlRequest(const std::uint8_t* q, int len) const;
+    bool writesOutputs(const std::uint8_t* q, int len) const;  // valve, PRV, heartbeat or enable
+    void watchdogTripLocked(double at_s, double unchanged_s);   // simulation time, heartbeat age
     double now() const;
     void closeClient(int fd);
     void sendDeviceIdentification(int fd, const std::uint8_t* query);
@@ -112,6 +123,8 @@ private:
     int listenFd_ = -1;
     std::vector<int> clients_;
     std::vector<int> controlClients_;
+    int masterFd_ = -1;       // the controlling client; -1: none
+    int refusedFd_ = -1;      // the last client refused (logged once per client)
     std::mutex mutex_;  // plant + mapping (rig side, never the client's fast path)
     std::atomic<bool> stop_{false};
     double t0_ = 0.0;

@@ -69,6 +69,10 @@ const char* kHelp =
     "                            \"function_23\": false (FC16 + FC3)\n"
     "  --no-device-id            answer device identification (FC43/14) with exception 01; without it\n"
     "                            the rig reports vendor 'EHSS Lab', product 'ehss-virtual-rig', its version\n"
+    "  --any-master              take every client's writes (a rig that does not arbitrate); by default\n"
+    "                            the first client to write an output (valve, PRV, heartbeat, enable)\n"
+    "                            controls the rig until it disconnects, and the others' writes of\n"
+    "                            outputs are refused with exception 06 (server device busy)\n"
     "  --verbose                 log connections\n"
     "At run time a client may set the fault_injection register (bits: 1 drop, 2 freeze,\n"
     "4 out-of-range, 8 disconnect pulse of 500 ms) and fault_latency_ms, and start a plant fault\n"
@@ -207,6 +211,8 @@ int main(int argc, char** argv) {
                 cfg.noDeviceId = true;
             } else if (opt == "--no-fc23") {
                 cfg.noFunction23 = true;
+            } else if (opt == "--any-master") {
+                cfg.anyMaster = true;
             } else if (opt == "--verbose") {
                 cfg.verbose = true;
             } else {
