@@ -269,6 +269,7 @@ TickStatus ExperimentRunner::tick(double t_s) noexcept {
         control::SupplyCommand sc{};
         bool control = true;
         if (guard_) {
+            if (st != rig::IoStatus::Ok) guard_->onBackendError(i, lane.backend->lastError());
             rig::ReferenceOffset off;
             const rig::GuardVerdict v = guard_->afterRead(
                 i, tl, st, y, {rl.position_m, rl.velocity_m_s, rl.accel_m_s2, rl.jerk_m_s3}, off);

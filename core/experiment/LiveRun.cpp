@@ -204,9 +204,12 @@ void LiveRun::countLoad(std::uint64_t k, std::uint64_t skipped, double t_s) noex
                     skippedSum += bucketSkipped_[static_cast<std::size_t>(b)];
                 }
                 rig::LinkStats link;
-                const double reply = runner_->backend(0).linkStats(link) ? link.roundTripP50_s : 0.0;
+                rig::RecentReplies replies;
+                if (runner_->backend(0).linkStats(link)) {
+                    replies = {link.recentRoundTripP50_s, link.recentRoundTripMax_s, link.recentRoundTrips};
+                }
                 const double ts = runner_->sampleTime_s();
-                guard->onLoopLoad(t_s, skippedSum, scheduledSum, static_cast<double>(scheduledSum) * ts, reply, ts);
+                guard->onLoopLoad(t_s, skippedSum, scheduledSum, static_cast<double>(scheduledSum) * ts, replies, ts);
             }
             bucketScheduled_[bucket] = 0;
             bucketSkipped_[bucket] = 0;

@@ -32,7 +32,9 @@
 namespace ehss::rig {
 
 enum class BackendState { Unconfigured, Inactive, Active, Error };
-enum class IoStatus { Ok, NotActive, Timeout, CommError, BadReply, DeviceFault, SolverFailure };
+// OtherMaster: another client controls the rig (it refused a write with Modbus exception 06,
+// server device busy, or its outputs read back other than this console wrote them).
+enum class IoStatus { Ok, NotActive, Timeout, CommError, BadReply, DeviceFault, SolverFailure, OtherMaster };
 
 const char* stateText(BackendState state);
 const char* statusText(IoStatus status);
@@ -69,6 +71,11 @@ struct LinkStats {
     std::uint64_t deviceFaults = 0;   // cycles with a fault bit in the status word
     double roundTripP50_s = 0.0, roundTripP99_s = 0.0, roundTripP999_s = 0.0, roundTripMax_s = 0.0;
     double roundTripMean_s = 0.0;
+    // The last kRecentRoundTrips exchanges (fewer at the start): what the link does now, not
+    // over the whole run (a rig that slowed down mid-run).
+    static constexpr int kRecentRoundTrips = 100;
+    int recentRoundTrips = 0;
+    double recentRoundTripP50_s = 0.0, recentRoundTripMax_s = 0.0;
 };
 
 // What a hardware backend drives, for reports (the run JSON): the register map by its name and

@@ -27,6 +27,9 @@ double nowSeconds() noexcept {
     return std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
 }
 
+// What an operator does about a rig another client controls.
+constexpr const char* kOtherMasterAdvice = "stop the other client's run or wait for it to end, then start again";
+
 const char* exceptionName(int code) noexcept {
     switch (code) {
         case 1: return "illegal function";
@@ -82,7 +85,12 @@ ModbusBackend::ModbusBackend(const ModbusBackendConfig& config) : config_(config
         throw std::invalid_argument("modbus maximum sample age = " + std::to_string(config_.maxSampleAge_s) +
                                     " s is out of range; allowed [0.0001, 10] s");
     }
+    if (!(config_.masterCheckInterval_s >= 0.0 && config_.masterCheckInterval_s <= 10.0)) {
+        throw std::invalid_argument("modbus master check interval = " + std::to_string(config_.masterCheckInterval_s) +
+                                    " s is out of range; allowed [0, 10] s (0: off)");
+    }
     config_.host = resolveIpv4(config_.host, config_.port);
+    address_ = "modbus://" + config_.host + ":" + std::to_string(config_.port);
     const RegisterMap& m = config_.map;
     holdingBlock_ = m.readBlock(RegisterType::Holding);
     inputBlock_ = m.readBlock(RegisterType::Input);
@@ -182,6 +190,7 @@ bool ModbusBackend::connect(double timeout_s) noexcept {
     }
     connected_ = true;
     enableSent_ = -1;
+    sentValid_ = false;  // what the device holds is not known until we write again
     haveDeviceTime_ = false;  // a device that restarted restarts its clock
     deviceWraps_s_ = 0.0;
     return true;
@@ -205,7 +214,7 @@ void ModbusBackend::drain() noexcept {
 IoStatus ModbusBackend::fail(IoStatus st) noexcept {
     failures_.fetch_add(1, std::memory_order_relaxed);
     if (st == IoStatus::Timeout) timeouts_.fetch_add(1, std::memory_order_relaxed);
-    else if (st == IoStatus::BadReply) badReplies_.fetch_add(1, std::memory_order_relaxed);
+    else if (st == IoStatus::BadReply || st == IoStatus::OtherMaster) badReplies_.fetch_add(1, std::memory_order_relaxed);
     else commErrors_.fetch_add(1, std::memory_order_relaxed);
     return st;
 }
@@ -282,6 +291,13 @@ IoStatus ModbusBackend::transact(std::uint8_t fc, const std::uint8_t* pdu, int p
                 break;
             case ReplyCheck::Exception:
                 lastException_ = v.exceptionCode;
+                if (v.exceptionCode == 6) {
+                    // A rig that serves one controlling client refuses the others' writes so.
+                    setError("modbus://%s:%d: another client controls the rig: function %u refused with exception 6 "
+                             "(server device busy)",
+                             config_.host.c_str(), config_.port, fc);
+                    return fail(IoStatus::OtherMaster);
+                }
                 if (fc == static_cast<std::uint8_t>(Fc::ReadWrite) && v.exceptionCode == 1) {
                     setError("modbus://%s:%d: function 23 (read/write multiple registers) answered with exception 1 "
                              "(illegal function): the device has no function 23; set \"function_23\": false in the "
@@ -310,7 +326,7 @@ IoStatus ModbusBackend::transact(std::uint8_t fc, const std::uint8_t* pdu, int p
             return fail(IoStatus::BadReply);
         }
         rspLen_ = rc;
-        roundTrip_.record(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count());
+        recordRoundTrip(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count());
         return IoStatus::Ok;
     }
     setError("modbus://%s:%d: too many stale replies", config_.host.c_str(), config_.port);
@@ -378,6 +394,8 @@ IoStatus ModbusBackend::cycle(bool withWrite) noexcept {
         }
         st = transact(static_cast<std::uint8_t>(Fc::ReadWrite), pdu, 9 + 2 * w.count, 2 * r.count);
         if (st == IoStatus::Ok) decodeRegisters(rsp_.data(), r.count, holding_.data());
+        sentValid_ = st == IoStatus::Ok;
+        if (sentValid_) sent_ = outputs_;
     } else {
         if (withWrite) {
             std::uint8_t pdu[5 + 2 * 128];
@@ -393,6 +411,8 @@ IoStatus ModbusBackend::cycle(bool withWrite) noexcept {
             }
             st = transact(static_cast<std::uint8_t>(Fc::WriteMultiple), pdu, 5 + 2 * w.count, -1);
             sampled_s = nowSeconds();
+            sentValid_ = st == IoStatus::Ok;
+            if (sentValid_) sent_ = outputs_;
         }
         if (st == IoStatus::Ok) st = readBlock(RegisterType::Holding);
         if (st == IoStatus::Ok) st = readBlock(RegisterType::Input);
@@ -508,22 +528,128 @@ IoStatus ModbusBackend::write(const model::ActuatorCommands& cmd) noexcept {
     heartbeat_ = static_cast<std::uint16_t>(heartbeat_ + 1);
     put(SignalId::Heartbeat, heartbeat_);
     put(SignalId::Enable, on ? 1.0 : 0.0);
-    IoStatus st = IoStatus::Ok;
     if (!ensureConnected()) {
         lastStatus_ = fail(IoStatus::CommError);
         fresh_ = true;
         return lastStatus_;
     }
     const bool coilChange = enableIsCoil_ && enableSent_ != (on ? 1 : 0);
-    if (coilChange && !on) st = writeCoil(false);  // off first, then the centred outputs
-    if (st == IoStatus::Ok) st = cycle(true);
-    if (coilChange && on && (st == IoStatus::Ok)) {
-        const IoStatus c = writeCoil(true);
-        if (c != IoStatus::Ok) st = c;
+    IoStatus st = IoStatus::Ok;
+    if (!on) {
+        st = writeSafeOutput(coilChange);
+    } else {
+        st = checkOutputsReadBack();
+        if (st == IoStatus::Ok) st = cycle(true);
+        if (coilChange && st == IoStatus::Ok) st = writeCoil(true);  // the commands first, then the enable
     }
     lastStatus_ = st;
     fresh_ = true;
     return st;
+}
+
+IoStatus ModbusBackend::writeSafeOutput(bool coilChange) noexcept {
+    // The enable coil off first, then the centred commands, the second whatever the first did:
+    // a coil write that timed out must not leave the valve register at its last command.
+    const IoStatus coil = coilChange ? writeCoil(false) : IoStatus::Ok;
+    std::array<char, 256> coilError{};
+    if (coil != IoStatus::Ok) std::snprintf(coilError.data(), coilError.size(), "%s", errorDetail());
+    const IoStatus commands = cycle(true);
+    if (coil == IoStatus::Ok) return commands;
+    if (coil == IoStatus::OtherMaster) {  // the rig serves another client: that is the news, once
+        setError("%s: %s", address_.c_str(), coilError.data());
+        return coil;
+    }
+    if (commands == IoStatus::Ok || commands == IoStatus::DeviceFault) {
+        setError("%s: safe output: the enable coil off failed (%s: %s); the valve and PRV commands at 0 were written",
+                 address_.c_str(), statusText(coil), coilError.data());
+        return coil;
+    }
+    std::array<char, 256> commandError{};
+    std::snprintf(commandError.data(), commandError.size(), "%s", errorDetail());
+    setError("%s: safe output: the enable coil off failed (%s: %s); the valve and PRV commands at 0 failed (%s: %s)",
+             address_.c_str(), statusText(coil), coilError.data(), statusText(commands), commandError.data());
+    return commands;
+}
+
+const char* ModbusBackend::errorDetail() const noexcept {
+    const std::size_t n = address_.size();
+    if (std::strncmp(error_.data(), address_.c_str(), n) == 0 && error_[n] == ':' && error_[n + 1] == ' ') {
+        return error_.data() + n + 2;
+    }
+    return error_.data();
+}
+
+void ModbusBackend::recordRoundTrip(std::int64_t ns) noexcept {
+    roundTrip_.record(ns);
+    const std::uint64_t k = roundTripsRecorded_.load(std::memory_order_relaxed);
+    recentRoundTrips_ns_[k % recentRoundTrips_ns_.size()].store(ns, std::memory_order_relaxed);
+    roundTripsRecorded_.store(k + 1, std::memory_order_release);
+}
+
+IoStatus ModbusBackend::readOutputs(std::uint16_t* out) noexcept {
+    const RegisterMap::Block& b = writeBlock_;
+    const std::uint8_t pdu[4] = {static_cast<std::uint8_t>(b.start >> 8), static_cast<std::uint8_t>(b.start),
+                                 static_cast<std::uint8_t>(b.count >> 8), static_cast<std::uint8_t>(b.count)};
+    const IoStatus st = transact(static_cast<std::uint8_t>(Fc::ReadHolding), pdu, 4, 2 * b.count);
+    if (st == IoStatus::Ok) decodeRegisters(rsp_.data(), b.count, out);
+    // A device that keeps its outputs write-only (illegal function or address) cannot be checked.
+    if (st == IoStatus::BadReply && (lastException_ == 1 || lastException_ == 2)) outputsReadable_ = false;
+    return st;
+}
+
+IoStatus ModbusBackend::checkOutputsReadBack() noexcept {
+    if (!(config_.masterCheckInterval_s > 0.0) || !sentValid_ || !outputsReadable_ || writeBlock_.count == 0) {
+        return IoStatus::Ok;
+    }
+    const double now = nowSeconds();
+    if (now - lastMasterCheck_s_ < config_.masterCheckInterval_s) return IoStatus::Ok;
+    lastMasterCheck_s_ = now;
+    // Before this cycle's write: the registers hold what we wrote a period ago, unless another
+    // client has written them since.
+    std::array<std::uint16_t, 128> held{};
+    const IoStatus st = readOutputs(held.data());
+    if (st != IoStatus::Ok) return outputsReadable_ ? st : IoStatus::Ok;
+    for (int i = 0; i < writeBlock_.count; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (held[k] == sent_[k]) continue;
+        const char* what = "no signal";
+        for (SignalId id : {SignalId::Valve, SignalId::Prv, SignalId::Heartbeat, SignalId::Enable}) {
+            const SignalMap& m = config_.map[id];
+            if (m.present && m.type == RegisterType::Holding && writeBlock_.start + i >= m.address &&
+                writeBlock_.start + i < m.address + m.width()) {
+                what = signalName(id);
+            }
+        }
+        setError("%s: another client writes the rig's outputs: holding register %d (%s) reads 0x%04x, this console "
+                 "wrote 0x%04x",
+                 address_.c_str(), writeBlock_.start + i, what, static_cast<unsigned>(held[k]),
+                 static_cast<unsigned>(sent_[k]));
+        return fail(IoStatus::OtherMaster);
+    }
+    return IoStatus::Ok;
+}
+
+void ModbusBackend::refuseIfAnotherMasterRuns() {
+    const SignalMap& hb = config_.map[SignalId::Heartbeat];
+    if (!(config_.masterCheckInterval_s > 0.0) || !hb.present || hb.type != RegisterType::Holding) return;
+    // A master writes its heartbeat every cycle: two reads 50 ms apart that differ mean a live
+    // one (a rig that does not arbitrate would take both consoles' commands).
+    std::array<std::uint16_t, 128> first{}, second{};
+    if (readOutputs(first.data()) != IoStatus::Ok) return;  // nothing to judge by; the activation goes on
+    struct timespec ts{0, 50'000'000};
+    nanosleep(&ts, nullptr);
+    if (readOutputs(second.data()) != IoStatus::Ok) return;
+    const auto at = static_cast<std::size_t>(hb.address - writeBlock_.start);
+    if (first[at] == second[at]) return;
+    char buf[256];
+    std::snprintf(buf, sizeof buf,
+                  "another client writes the rig's outputs: its heartbeat (holding register %d) went from %u to %u "
+                  "within 50 ms without this console",
+                  hb.address, static_cast<unsigned>(first[at]), static_cast<unsigned>(second[at]));
+    disconnect();
+    state_ = BackendState::Error;
+    throw std::runtime_error(address_ + ": " + statusText(IoStatus::OtherMaster) + ": " + buf + "; " +
+                             kOtherMasterAdvice);
 }
 
 void ModbusBackend::activate() {
@@ -533,6 +659,7 @@ void ModbusBackend::activate() {
     }
     state_ = BackendState::Active;
     readDeviceIdentification();
+    refuseIfAnotherMasterRuns();
     // Safe output with the enable off; a rig with a latched fault (its watchdog) clears it on
     // the enable's falling edge. Wait for a clean status word.
     const auto until = Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -544,12 +671,15 @@ void ModbusBackend::activate() {
         if (st == IoStatus::Ok) break;
         // Illegal function: the device will not learn it by being asked again.
         if (st == IoStatus::BadReply && lastException_ == 1) break;
+        if (st == IoStatus::OtherMaster) break;  // nor will another client's run end for asking
         if (st == IoStatus::CommError && !connected_) connect(0.05);
         struct timespec ts{0, 2'000'000};
         nanosleep(&ts, nullptr);
     }
     if (st != IoStatus::Ok) {
-        std::string why = std::string(statusText(st)) + ": " + error_.data();
+        // Once "modbus://HOST:PORT", once "activation failed" (the caller says that).
+        std::string why = std::string(statusText(st)) + ": " + errorDetail();
+        if (st == IoStatus::OtherMaster) why += std::string("; ") + kOtherMasterAdvice;
         if (st == IoStatus::DeviceFault) {
             // Off the fast path: the status word's set bits by the map's names, and their remedies.
             if (const auto sw = config_.map.statusMeaning()) {
@@ -559,8 +689,7 @@ void ModbusBackend::activate() {
         }
         disconnect();
         state_ = BackendState::Error;
-        throw std::runtime_error("modbus://" + config_.host + ":" + std::to_string(config_.port) +
-                                 ": activation failed: " + why);
+        throw std::runtime_error(address_ + ": " + why);
     }
     fresh_ = false;  // the runner's first read() takes a fresh sample
     haveVelocityHistory_ = false;
@@ -586,6 +715,17 @@ ModbusStats ModbusBackend::stats() const noexcept {
     s.reconnects = reconnects_.load(std::memory_order_relaxed);
     s.deviceFaults = deviceFaults_.load(std::memory_order_relaxed);
     s.roundTrip = roundTrip_.stats();
+    // The recent ones: a median and a maximum of at most kRecentRoundTrips values, on the stack.
+    const std::uint64_t recorded = roundTripsRecorded_.load(std::memory_order_acquire);
+    const auto n = static_cast<std::size_t>(std::min<std::uint64_t>(recorded, recentRoundTrips_ns_.size()));
+    std::array<std::int64_t, LinkStats::kRecentRoundTrips> v{};
+    for (std::size_t i = 0; i < n; ++i) v[i] = recentRoundTrips_ns_[i].load(std::memory_order_relaxed);
+    if (n > 0) {
+        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n / 2), v.begin() + static_cast<std::ptrdiff_t>(n));
+        s.recentRoundTripP50_s = static_cast<double>(v[n / 2]) * 1e-9;
+        s.recentRoundTripMax_s = static_cast<double>(*std::max_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(n))) * 1e-9;
+    }
+    s.recentRoundTrips = static_cast<int>(n);
     return s;
 }
 
@@ -605,6 +745,9 @@ bool ModbusBackend::linkStats(LinkStats& out) const noexcept {
     out.roundTripP999_s = s.roundTrip.p999_s;
     out.roundTripMax_s = s.roundTrip.max_s;
     out.roundTripMean_s = s.roundTrip.mean_s;
+    out.recentRoundTrips = s.recentRoundTrips;
+    out.recentRoundTripP50_s = s.recentRoundTripP50_s;
+    out.recentRoundTripMax_s = s.recentRoundTripMax_s;
     return true;
 }
 
@@ -614,6 +757,7 @@ void ModbusBackend::resetStats() noexcept {
         a->store(0);
     }
     roundTrip_.reset();
+    roundTripsRecorded_.store(0);
 }
 
 }  // namespace ehss::rig

@@ -22,8 +22,15 @@
 // Fast path (read/write): noexcept, no allocation, no lock; every transaction is bounded by
 // the reply timeout (default 20 ms). Garbage, short or foreign replies are rejected (BadReply)
 // and the socket drained; a closed connection is re-opened at most every reconnectInterval.
+// One master per rig: an exception 06 (server device busy: the rig serves another controlling
+// client) is OtherMaster, and so are outputs that read back other than this console wrote
+// them (every masterCheckInterval; a rig that does not arbitrate); activate() refuses a rig
+// that answers 06 or whose heartbeat register changes without us. The safe output (enable
+// off) writes the coil off and the centred commands independently: each is attempted whatever
+// the other did, each failure named.
+//
 // read() returns the status of the transaction that produced its values: Ok, Timeout,
-// CommError (no connection), BadReply (malformed, Modbus exception) or DeviceFault (the status
+// CommError (no connection), BadReply (malformed, Modbus exception), OtherMaster or DeviceFault (the status
 // word has a fault bit; the measurement is still filled in, its deviceStatus the raw status
 // word, which the supervisor's trip names bit by bit). The comm-loss decision (N
 // consecutive failures) belongs to the SafetySupervisor, not to the driver.
@@ -54,6 +61,11 @@ struct ModbusBackendConfig {
     double connectTimeout_s = 3.0;
     double reconnectInterval_s = 0.1;    // fast-path reconnect attempts after a lost link
     double velocityFilter_s = 0.002;     // when the map has no velocity signal
+    // One master per rig: how often a running write() reads the outputs back (FC3 of the write
+    // block, before its own write) to see whether another client wrote them; activate() also
+    // refuses a rig whose heartbeat register changes without us (50 ms apart). 0: neither check
+    // (a device that cannot read its outputs back). [0, 10] s.
+    double masterCheckInterval_s = 0.1;
     std::string label;                   // e.g. the supply it drives, shown in name()
 };
 
@@ -68,6 +80,9 @@ struct ModbusStats {
     std::uint64_t reconnects = 0;
     std::uint64_t deviceFaults = 0;       // cycles with a fault bit in the status word
     DurationHistogram::Stats roundTrip;   // send to matching reply
+    // The last LinkStats::kRecentRoundTrips round trips (fewer at the start).
+    int recentRoundTrips = 0;
+    double recentRoundTripP50_s = 0.0, recentRoundTripMax_s = 0.0;
 };
 
 class ModbusBackend final : public Backend {
@@ -108,6 +123,18 @@ private:
     IoStatus transact(std::uint8_t fc, const std::uint8_t* pdu, int pduLen, int expectData) noexcept;
     IoStatus readBlock(RegisterType table) noexcept;
     IoStatus writeCoil(bool on) noexcept;
+    // The write block as the device holds it (FC3), into out; Ok or the transaction's status.
+    IoStatus readOutputs(std::uint16_t* out) noexcept;
+    // Every masterCheckInterval: the outputs read back as this console last wrote them, else
+    // OtherMaster naming the register. Ok when the check is off or not due.
+    IoStatus checkOutputsReadBack() noexcept;
+    // activate(): a heartbeat register that changes without us (a live master); throws.
+    void refuseIfAnotherMasterRuns();
+    // The safe output (enable off): the coil off and the centred commands, each attempted.
+    IoStatus writeSafeOutput(bool coilChange) noexcept;
+    // error_ without its "modbus://HOST:PORT: " prefix.
+    const char* errorDetail() const noexcept;
+    void recordRoundTrip(std::int64_t ns) noexcept;
     void decodeSensors(double sampled_s) noexcept;  // steady-clock time the request went out
     // The device's sample_time (s, as decoded) on the steady clock, within [request, reply].
     double deviceSampleTime(double device_s, double request_s, double reply_s) noexcept;
@@ -159,6 +186,14 @@ private:
     std::atomic<std::uint64_t> badReplies_{0}, staleReplies_{0}, reconnects_{0}, deviceFaults_{0};
     std::atomic<std::uint64_t> sampleRereads_{0};
     DurationHistogram roundTrip_;
+    std::array<std::atomic<std::int64_t>, LinkStats::kRecentRoundTrips> recentRoundTrips_ns_{};
+    std::atomic<std::uint64_t> roundTripsRecorded_{0};
+    // The outputs of the last successful write (what a read-back must show) and the last check.
+    std::array<std::uint16_t, 128> sent_{};
+    bool sentValid_ = false;
+    bool outputsReadable_ = true;  // false once the device refused FC3 of the write block
+    double lastMasterCheck_s_ = 0.0;
+    std::string address_;  // modbus://HOST:PORT
     std::array<char, 512> error_{};
 };
 

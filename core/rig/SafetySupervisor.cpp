@@ -30,6 +30,16 @@ bool isCommFailure(IoStatus st) noexcept {
     return st == IoStatus::Timeout || st == IoStatus::CommError || st == IoStatus::BadReply;
 }
 
+template <std::size_t N>
+void copyText(std::array<char, N>& to, const char* from) noexcept {
+    std::snprintf(to.data(), N, "%s", from ? from : "");
+}
+
+// Whether a trip of this cause carries the backend's words for the failure.
+bool carriesDetail(TripCause c) noexcept {
+    return c == TripCause::CommLoss || c == TripCause::OtherMaster || c == TripCause::BackendFault;
+}
+
 }  // namespace
 
 const char* tripCauseName(TripCause c) {
@@ -48,6 +58,7 @@ const char* tripCauseName(TripCause c) {
         case TripCause::CommandNotFinite: return "command not a number";
         case TripCause::FollowingError: return "following error";
         case TripCause::Overload: return "loop overload";
+        case TripCause::OtherMaster: return "rig in use by another master";
     }
     return "?";
 }
@@ -90,6 +101,24 @@ std::string TripInfo::describe(const std::vector<std::string>& laneNames) const 
                                   ? " (" + laneNames[static_cast<std::size_t>(lane)] + ")"
                                   : std::string();
     if (cause == TripCause::DeviceFault) return describeDeviceFault(*this) + where;
+    char at[48];
+    std::snprintf(at, sizeof at, " at t = %.3f s", experimentTime_s);
+    const std::string said = detail.data();
+    const std::string first = firstDetail.data();
+    if (cause == TripCause::CommLoss && !said.empty()) {
+        // The socket's error and the libmodbus text, not only "communication error": the first
+        // failure of the run (what broke) where the last one is something else (the reconnects).
+        char head[96];
+        std::snprintf(head, sizeof head, "%s: %g consecutive failed transactions (", tripCauseName(cause), value);
+        const std::string last = std::string(statusText(static_cast<IoStatus>(ioStatus))) + ": " + said;
+        const std::string what = first.empty() || first == said ? "last: " + last : "first: " + first + "; last: " + last;
+        return head + what + ")" + at + where;
+    }
+    if (carriesDetail(cause) && !said.empty()) {
+        std::string head = tripCauseName(cause);
+        if (cause == TripCause::BackendFault) head += std::string(" (") + statusText(static_cast<IoStatus>(ioStatus)) + ")";
+        return head + at + ": " + said + where;
+    }
     char buf[384];
     const char* sig = signal >= 0 ? signalName(static_cast<SignalId>(signal)) : "";
     const double t = experimentTime_s;
@@ -128,10 +157,12 @@ std::string TripInfo::describe(const std::vector<std::string>& laneNames) const 
                           tripCauseName(cause), value * 1e3, limit * 1e3, limitTime_s * 1e3, t);
             break;
         case TripCause::Overload:
+            // The rig's recent replies (a rig that slowed down mid-run), not the run's median.
             std::snprintf(buf, sizeof buf,
-                          "%s: %.0f %% of the ticks skipped (limit %.0f %%); the rig's reply time %.2f ms against the "
-                          "%.2f ms control period%s at t = %.3f s",
-                          tripCauseName(cause), value * 100.0, limit * 100.0, replyTime_s * 1e3, period_s * 1e3,
+                          "%s: %.0f %% of the ticks skipped (limit %.0f %%); the rig's reply time %.2f ms (median of "
+                          "the last %d exchanges, longest %.2f ms) against the %.2f ms control period%s at t = %.3f s",
+                          tripCauseName(cause), value * 100.0, limit * 100.0, replyTime_s * 1e3, replyCount,
+                          replyMax_s * 1e3, period_s * 1e3,
                           replyTime_s > period_s ? "" : ", so the loop itself is late (machine load or stalls)", t);
             break;
         default:
@@ -260,8 +291,13 @@ void SafetySupervisor::onTick(double experimentTime_s, bool approach) noexcept {
     approach_ = approach;
 }
 
+void SafetySupervisor::onBackendError(std::size_t lane, const char* text) noexcept {
+    copyText(lanes_[std::min(lane, kMaxLanes - 1)].error, text);
+}
+
 void SafetySupervisor::onLoopLoad(double t_s, std::uint64_t skipped, std::uint64_t scheduled, double window_s,
-                                  double replyTime_s, double period_s) noexcept {
+                                  const RecentReplies& replies, double period_s) noexcept {
+    const double replyTime_s = replies.median_s;
     if (scheduled == 0 || tripped_.load(std::memory_order_acquire)) return;
     // A rig whose median reply takes longer than the control period cannot serve the rate at
     // all: judged once the counts cover 0.2 s, so it is named before its consequences (a
@@ -273,6 +309,8 @@ void SafetySupervisor::onLoopLoad(double t_s, std::uint64_t skipped, std::uint64
     const double fraction = static_cast<double>(skipped) / static_cast<double>(scheduled);
     if (fraction <= limits_.overloadFraction) return;
     tripReply_.store(replyTime_s, std::memory_order_relaxed);
+    tripReplyMax_.store(replies.max_s, std::memory_order_relaxed);
+    tripReplyCount_.store(replies.count, std::memory_order_relaxed);
     tripPeriod_.store(period_s, std::memory_order_relaxed);
     trip(TripCause::Overload, 0, t_s, -1, fraction, IoStatus::Ok, limits_.overloadFraction);
 }
@@ -290,6 +328,10 @@ TripInfo SafetySupervisor::tripInfo() const noexcept {
     t.replyTime_s = tripReply_.load(std::memory_order_relaxed);
     t.period_s = tripPeriod_.load(std::memory_order_relaxed);
     t.limitTime_s = tripLimitTime_.load(std::memory_order_relaxed);
+    t.replyMax_s = tripReplyMax_.load(std::memory_order_relaxed);
+    t.replyCount = tripReplyCount_.load(std::memory_order_relaxed);
+    t.detail = tripDetail_;
+    t.firstDetail = tripFirstDetail_;
     if (t.cause == TripCause::DeviceFault) t.deviceStatus = limits_.statusWord;
     return t;
 }
@@ -304,8 +346,13 @@ void SafetySupervisor::trip(TripCause cause, std::size_t lane, double t_s, int s
                          std::memory_order_relaxed);
     if (cause != TripCause::Overload) {  // onLoopLoad() has stored them
         tripReply_.store(0.0, std::memory_order_relaxed);
+        tripReplyMax_.store(0.0, std::memory_order_relaxed);
+        tripReplyCount_.store(0, std::memory_order_relaxed);
         tripPeriod_.store(0.0, std::memory_order_relaxed);
     }
+    const LaneState& from = lanes_[std::min(lane, kMaxLanes - 1)];
+    copyText(tripDetail_, carriesDetail(cause) ? from.error.data() : "");
+    copyText(tripFirstDetail_, cause == TripCause::CommLoss ? from.firstError.data() : "");
     tripTime_.store(t_s, std::memory_order_relaxed);
     signal_.store(signal, std::memory_order_relaxed);
     tripValue_.store(value, std::memory_order_relaxed);
@@ -335,6 +382,10 @@ void SafetySupervisor::reportLater(TripCause cause, std::size_t lane, double t_s
     t.value = value;
     t.ioStatus = static_cast<int>(st);
     t.experimentTime_s = haveExperimentTime_ ? experimentTime_s_ : t_s;
+    const LaneState& from = lanes_[std::min(lane, kMaxLanes - 1)];
+    copyText(t.detail, carriesDetail(cause) ? from.error.data() : "");
+    copyText(t.firstDetail, cause == TripCause::CommLoss ? from.firstError.data() : "");
+    if (cause == TripCause::DeviceFault) t.deviceStatus = limits_.statusWord;  // its bits by name, as a trip's
     laterCount_.store(n + 1, std::memory_order_release);
 }
 
@@ -344,6 +395,7 @@ TripCause SafetySupervisor::check(LaneState& ls, IoStatus st, const model::Measu
     value = 0.0;
     if (isCommFailure(st)) {
         ++ls.failures;
+        if (ls.failures == 1) ls.firstError = ls.error;  // what broke, before the reconnects
         if (!tripped_.load(std::memory_order_relaxed)) {  // the run of failures that tripped, not after
             maxFailures_.store(std::max(maxFailures_.load(std::memory_order_relaxed), ls.failures),
                                std::memory_order_relaxed);
@@ -352,6 +404,7 @@ TripCause SafetySupervisor::check(LaneState& ls, IoStatus st, const model::Measu
         return ls.failures >= limits_.commLossTransactions ? TripCause::CommLoss : TripCause::None;
     }
     ls.failures = 0;
+    if (st == IoStatus::OtherMaster) return TripCause::OtherMaster;  // at once: someone else drives the valve
     if (st == IoStatus::DeviceFault) {
         value = y.deviceStatus;  // TripInfo::describe() names its bits
         return TripCause::DeviceFault;

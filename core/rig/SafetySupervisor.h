@@ -5,6 +5,8 @@
 //
 // Interlocks (any lane trips all lanes):
 //   emergency stop     requestEmergencyStop() from any thread, effective at the next tick
+//   other master       another client controls the rig (IoStatus::OtherMaster: the rig refused
+//                      a write with exception 06, or the outputs read back as another wrote them)
 //   comm loss          N consecutive failed or timed-out transactions (default 3); fewer are
 //                      held over (the last command is repeated). Only failed transactions
 //                      count: a late wake-up of the client is not a comm loss.
@@ -77,7 +79,7 @@ struct SafetyLimits {
 
 enum class TripCause {
     None = 0, EmergencyStop, CommLoss, DeviceFault, BackendFault, SensorNaN, SensorRange,
-    SensorFrozen, PositionLimit, PressureLimit, ValveRate, CommandNotFinite, FollowingError, Overload
+    SensorFrozen, PositionLimit, PressureLimit, ValveRate, CommandNotFinite, FollowingError, Overload, OtherMaster
 };
 const char* tripCauseName(TripCause cause);
 
@@ -94,8 +96,16 @@ struct TripInfo {
     double experimentTime_s = 0.0;
     double limit = 0.0;        // the limit it crossed (SI), where there is one
     double limitTime_s = 0.0;  // following error: how long the error may stay above the limit
-    double replyTime_s = 0.0;  // overload: the rig's median transaction time
+    double replyTime_s = 0.0;  // overload: the rig's median transaction time, recent exchanges
+    double replyMax_s = 0.0;   // overload: the longest of them
+    int replyCount = 0;        // overload: how many (the last LinkStats::kRecentRoundTrips)
     double period_s = 0.0;     // overload: the control period
+    // The backend's own words (lastError()) for the failure that tripped (communication loss:
+    // the last of the run of failures; another master; backend fault), "" where none; and the
+    // first failure of that run (communication loss: the socket's error before the reconnects).
+    static constexpr std::size_t kDetailSize = 320;
+    std::array<char, kDetailSize> detail{};
+    std::array<char, kDetailSize> firstDetail{};
     // Device fault: the map's status word (value holds its raw value); null without one.
     std::shared_ptr<const StatusWordMeaning> deviceStatus;
     // Plain words, the values in mm, mm/s or bar; laneNames (the supplies, in lane order) name
@@ -113,8 +123,9 @@ public:
     bool beforeWrite(std::size_t lane, double t_s, const model::ActuatorCommands& cmd) noexcept override;
     std::string checkStart(std::size_t lane, const model::Measurement& y) const override;
     void onTick(double experimentTime_s, bool approach) noexcept override;
-    void onLoopLoad(double t_s, std::uint64_t skipped, std::uint64_t scheduled, double window_s, double replyTime_s,
-                    double period_s) noexcept override;
+    void onLoopLoad(double t_s, std::uint64_t skipped, std::uint64_t scheduled, double window_s,
+                    const RecentReplies& replies, double period_s) noexcept override;
+    void onBackendError(std::size_t lane, const char* text) noexcept override;
     bool latched() const noexcept override { return tripped(); }
 
     // Any thread; effective within one cycle.
@@ -157,6 +168,9 @@ private:
         double blendStart_s = 0.0, blendDuration_s = 0.0, blendFrom_m = 0.0;
         // While tripped: the cause found in this lane's last reading (the latched one at first).
         TripCause lastFound = TripCause::None;
+        // The backend's words for this reading's failure and for the first of the current run.
+        std::array<char, TripInfo::kDetailSize> error{};
+        std::array<char, TripInfo::kDetailSize> firstError{};
     };
     void trip(TripCause cause, std::size_t lane, double t_s, int signal, double value, IoStatus st,
               double limit = 0.0) noexcept;
@@ -174,7 +188,10 @@ private:
     std::atomic<std::uint64_t> tripCount_{0}, held_{0}, rearms_{0};
     std::atomic<int> maxFailures_{0};
     std::atomic<double> tripExperimentTime_{0.0}, tripLimit_{0.0}, tripReply_{0.0}, tripPeriod_{0.0};
-    std::atomic<double> tripLimitTime_{0.0};
+    std::atomic<double> tripLimitTime_{0.0}, tripReplyMax_{0.0};
+    std::atomic<int> tripReplyCount_{0};
+    // Written before cause_ is released (trip()), read after it is acquired (tripInfo()).
+    std::array<char, TripInfo::kDetailSize> tripDetail_{}, tripFirstDetail_{};
     std::size_t laneCount_ = 1;
     std::array<TripInfo, kMaxLaterFaults> later_{};
     std::atomic<std::size_t> laterCount_{0};

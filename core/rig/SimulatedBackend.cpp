@@ -27,6 +27,7 @@ const char* statusText(IoStatus s) {
         case IoStatus::BadReply: return "bad reply";
         case IoStatus::DeviceFault: return "device fault";
         case IoStatus::SolverFailure: return "solver failure";
+        case IoStatus::OtherMaster: return "rig in use by another master";
     }
     return "?";
 }

@@ -27,6 +27,14 @@ struct ReferenceOffset {
     double jerk_m_s3 = 0.0;
 };
 
+// A backend's recent replies (the last LinkStats::kRecentRoundTrips exchanges), for a
+// loop-overload verdict: what the link does now, not over the run. Zero without a link.
+struct RecentReplies {
+    double median_s = 0.0;
+    double max_s = 0.0;
+    int count = 0;
+};
+
 class TickGuard {
 public:
     virtual ~TickGuard() = default;
@@ -52,10 +60,12 @@ public:
     virtual void onTick(double /*experimentTime_s*/, bool /*approach*/) noexcept {}
     // From the paced loop (LiveRun), a few times per overload window: of the `scheduled` ticks
     // of the last window_s (at most the window; less at the start of a run), `skipped` were
-    // skipped; replyTime_s is the backend's median transaction time (0 if it has no link) and
-    // period_s the control period.
+    // skipped; replies are the backend's recent transaction times and period_s the control period.
     virtual void onLoopLoad(double /*t_s*/, std::uint64_t /*skipped*/, std::uint64_t /*scheduled*/,
-                            double /*window_s*/, double /*replyTime_s*/, double /*period_s*/) noexcept {}
+                            double /*window_s*/, const RecentReplies& /*replies*/, double /*period_s*/) noexcept {}
+    // After a lane's read() that failed, before afterRead(): the backend's own words for it
+    // (lastError(); a fixed buffer the guard copies, never keeps).
+    virtual void onBackendError(std::size_t /*lane*/, const char* /*text*/) noexcept {}
     // A trip is latched: the runner stops the experiment clock and pushes no samples (the run
     // has ended; the loop only holds the safe output) until the guard re-arms.
     virtual bool latched() const noexcept { return false; }

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <random>
 #include <thread>
 
@@ -61,6 +62,11 @@ public:
         ::close(fd_);
     }
     int port() const { return port_; }
+    // Every request received so far (MBAP header and PDU), in order.
+    std::vector<std::vector<std::uint8_t>> requests() const {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return requests_;
+    }
 
 private:
     static bool readN(int c, std::uint8_t* buf, int n, std::atomic<bool>& stop) {
@@ -104,6 +110,10 @@ private:
                 if (!readN(c, q, 7, stop_)) break;
                 const int len = (q[4] << 8) | q[5];
                 if (len < 2 || len > 254 || !readN(c, q + 7, len - 1, stop_)) break;
+                {
+                    std::lock_guard<std::mutex> lock(mutex_);
+                    requests_.emplace_back(q, q + 6 + len);
+                }
                 auto r = goodReply(q);
                 const bool junk = served >= good_ && served < good_ + junk_;
                 ++served;
@@ -158,6 +168,8 @@ private:
     int port_ = 0;
     std::atomic<bool> stop_{false};
     std::thread thread_;
+    mutable std::mutex mutex_;
+    std::vector<std::vector<std::uint8_t>> requests_;
 };
 
 rig::ModbusBackendConfig configFor(int port, const rig::RegisterMap& map = rig::RegisterMap::defaultMap()) {
@@ -166,8 +178,10 @@ rig::ModbusBackendConfig configFor(int port, const rig::RegisterMap& map = rig::
     c.map = map;
     c.connectTimeout_s = 2.0;
     // These tests count requests (the junk server answers request N with junk): a late read
-    // must not add one. The re-read of late samples is tested in tst_modbus_rig.
+    // must not add one. The re-read of late samples is tested in tst_modbus_rig, the master
+    // checks (output read-back, the heartbeat watched at activation) in tst_modbus_rig.
     c.maxSampleAge_s = 10.0;
+    c.masterCheckInterval_s = 0.0;
     return c;
 }
 
@@ -312,6 +326,47 @@ private slots:
         QCOMPARE(b.stats().staleReplies, std::uint64_t{1});
     }
 
+    void safeOutputIsWrittenWhenTheCoilWriteTimesOut() {
+        // Issue 20 item 13: the enable coil's off write times out (the server never answers
+        // request 7); the centred valve and PRV commands must still be written (FC23, request
+        // 8), not skipped with the valve register left at its last command, and both named.
+        // Requests: FC43, coil off, FC23, FC3 (activation, first read); FC23 + coil on (enable);
+        // coil off (silent), FC23.
+        JunkServer server("silence", 6, 1);
+        rig::ModbusBackend b(configFor(server.port()));
+        b.activate();
+        model::Measurement y;
+        QCOMPARE(b.read(0.0, y), IoStatus::Ok);
+        QCOMPARE(b.write({1.0, 2.0, true}), IoStatus::Ok);
+        QCOMPARE(b.read(0.0, y), IoStatus::Ok);
+        const IoStatus st = b.write({1.0, 2.0, false});
+        qInfo("%s: %s", rig::statusText(st), b.lastError());
+        QCOMPARE(st, IoStatus::Timeout);
+        const QString err(b.lastError());
+        QVERIFY2(err.contains("safe output: the enable coil off failed (timeout: no reply to function 5 within") &&
+                     err.contains("the valve and PRV commands at 0 were written"),
+                 b.lastError());
+        const auto reqs = server.requests();
+        QCOMPARE(reqs.size(), std::size_t{8});
+        const rig::RegisterMap& map = rig::RegisterMap::defaultMap();
+        const int wstart = map.writeBlock().start;
+        auto written = [&](const std::vector<std::uint8_t>& q, rig::SignalId id) {
+            const int at = 17 + 2 * (map[id].address - wstart);  // FC23: write data after the byte count
+            return (q[static_cast<std::size_t>(at)] << 8) | q[static_cast<std::size_t>(at) + 1];
+        };
+        QCOMPARE(int(reqs[4][7]), 23);
+        QVERIFY(written(reqs[4], rig::SignalId::Valve) != 0);  // 1 V: raw 3200
+        QCOMPARE(int(reqs[6][7]), 5);
+        QCOMPARE(int(reqs[6][10]), 0x00);  // coil off
+        QCOMPARE(int(reqs[7][7]), 23);
+        QCOMPARE(written(reqs[7], rig::SignalId::Valve), 0);  // the valve centred
+        QCOMPARE(written(reqs[7], rig::SignalId::Prv), 0);
+        // The coil off is attempted again at the next write (its state is unknown).
+        QCOMPARE(b.write({0.0, 0.0, false}), IoStatus::Ok);
+        const auto again = server.requests();
+        QCOMPARE(int(again[8][7]), 5);
+    }
+
     void deviceWithoutFunction23_data() {
         QTest::addColumn<bool>("function23");
         QTest::newRow("map with FC23: refused at once, naming the map option") << true;
@@ -378,8 +433,11 @@ private slots:
             b.activate();
             QFAIL("activated against a silent server");
         } catch (const std::runtime_error& e) {
+            // The address once and no "activation failed" (its caller says that, once).
             const QString msg(e.what());
-            QVERIFY2(msg.contains(QString("127.0.0.1:%1").arg(server.port())) && msg.contains("timeout"), e.what());
+            QVERIFY2(msg.count(QString("127.0.0.1:%1").arg(server.port())) == 1 && msg.contains("timeout") &&
+                         !msg.contains("activation failed"),
+                     e.what());
         }
     }
 };

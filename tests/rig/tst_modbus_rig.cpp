@@ -6,8 +6,11 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +26,24 @@
 using namespace ehss;
 using namespace ehss::rigtest;
 using rig::TripCause;
+
+namespace {
+
+// Why a console with the default configuration refuses to activate on the rig at port ("" if
+// it activates).
+QString activationRefusal(int port) {
+    rig::ModbusBackendConfig c;
+    c.port = port;
+    rig::ModbusBackend b(c);
+    try {
+        b.activate();
+    } catch (const std::runtime_error& e) {
+        return e.what();
+    }
+    return {};
+}
+
+}  // namespace
 
 class TestModbusRig : public QObject {
     Q_OBJECT
@@ -359,12 +380,119 @@ private slots:
         rigProc.kill();
         QVERIFY(waitFor([&] { return hw.supervisor.tripped(); }, 3000));
         const rig::TripInfo trip = hw.supervisor.tripInfo();
-        qInfo("%s", trip.describe().c_str());
+        const QString text = QString::fromStdString(trip.describe());
+        qInfo("%s", qPrintable(text));
         QCOMPARE(trip.cause, TripCause::CommLoss);
         QCOMPARE(trip.value, 3.0);  // within 3 failed transactions
         QCOMPARE(hw.supervisor.maxConsecutiveFailures(), 3);
+        // Issue 20 item 14: not only "communication error": the socket's error in the C
+        // library's words, the first failure (the connection lost) and the last (a reconnect).
+        QVERIFY2(text.contains(QString("127.0.0.1:%1").arg(rigProc.port())) &&
+                     (text.contains("connection lost: ") || text.contains("send failed: ")),
+                 qPrintable(text));
+        QVERIFY2(text.contains("Connection reset by peer") || text.contains("Broken pipe") ||
+                     text.contains("Connection refused"),
+                 qPrintable(text));
         hw.live->stop();
         QVERIFY(hw.live->waitEnded(5.0));
+    }
+
+    void secondConsoleIsRefused() {
+        // Issue 20 item 12: a second ehss-cli run against a rig in use was accepted, and both
+        // drove the valve. The rig serves one controlling client: the second console's first
+        // write (its enable coil off) is refused with exception 06, and it refuses to start,
+        // saying why, once; the first run goes on untouched (its enable still on).
+        auto rigProc = startRig({"--supply", "load_sensing"});
+        HardwareRun hw(rigProc.url(), harmonic(15.0));
+        Monitor mon(rigProc.port());
+        const rig::RegisterMap& map = rig::RegisterMap::defaultMap();
+        const int statusReg = map[rig::SignalId::Status].address;
+        QVERIFY(waitFor([&] { return hw.live->status().ticksDone > 500 || hw.supervisor.tripped(); }, 10000));
+        QProcess second;
+        second.start(cliPath(), {"run", "harmonic", "--backend", QString::fromStdString(rigProc.url()), "--no-rt"});
+        QVERIFY(second.waitForFinished(30000));
+        const QString err = QString::fromUtf8(second.readAllStandardError());
+        qInfo("second console: exit %d: %s", second.exitCode(), qPrintable(err.trimmed()));
+        QCOMPARE(second.exitCode(), 1);
+        QString failed;  // the run's last word (the event stream before it says "connect failed: ...")
+        for (const QString& line : err.split('\n')) {
+            if (line.contains("run failed:")) failed = line;
+        }
+        // The first run's heartbeat is going: seen before the second console writes anything.
+        QVERIFY2(failed.contains("rig in use by another master: another client writes the rig's outputs: its "
+                                 "heartbeat (holding register 18) went from ") &&
+                     failed.count("activation failed") == 1 && failed.count("modbus://127.0.0.1") == 1,
+                 qPrintable(err));
+        // A monitor's write of an output is refused the same way; its reads are served.
+        errno = 0;
+        QVERIFY(!mon.writeHolding(map[rig::SignalId::Valve].address, 1000));
+        QCOMPARE(errno, EMBXSBUSY);
+        QVERIFY(mon.readHolding(statusReg) & rig::kStatusEnabled);
+        QVERIFY2(!hw.supervisor.tripped(), hw.supervisor.tripInfo().describe().c_str());
+        hw.live->stop();
+        QVERIFY(hw.live->waitEnded(5.0));
+        // Its loop ended but its connection holds the rig (no heartbeat now): the next
+        // console's first write, the enable coil off, is refused with exception 06.
+        const QString msg = activationRefusal(rigProc.port());
+        qInfo("third console: %s", qPrintable(msg));
+        QVERIFY2(msg.contains("rig in use by another master: another client controls the rig: function 5 refused with "
+                              "exception 6 (server device busy); stop the other client's run or wait for it to end, "
+                              "then start again") &&
+                     msg.count("modbus://127.0.0.1") == 1,
+                 qPrintable(msg));
+        QVERIFY(rigProc.output().contains("master: refused function 5"));
+    }
+
+    void anotherMasterDuringARunTrips() {
+        // A rig that does not arbitrate (--any-master) takes a second client's writes: the
+        // console sees its outputs read back as another client wrote them (here: that client's
+        // heartbeat) and trips, naming the register, within its 100 ms check interval.
+        auto rigProc = startRig({"--supply", "load_sensing", "--any-master"});
+        HardwareRun hw(rigProc.url(), harmonic(15.0));
+        QVERIFY(waitFor([&] { return hw.live->status().ticksDone > 500 || hw.supervisor.tripped(); }, 10000));
+        QVERIFY2(!hw.supervisor.tripped(), hw.supervisor.tripInfo().describe().c_str());
+        Monitor other(rigProc.port());
+        const int heartbeat = rig::RegisterMap::defaultMap()[rig::SignalId::Heartbeat].address;
+        QVERIFY(waitFor(
+            [&] {
+                for (int k = 0; k < 20; ++k) other.writeHolding(heartbeat, 0xBEEF);
+                return hw.supervisor.tripped();
+            },
+            5000));
+        const rig::TripInfo trip = hw.supervisor.tripInfo();
+        const std::string text = trip.describe();
+        qInfo("%s", text.c_str());
+        QCOMPARE(trip.cause, TripCause::OtherMaster);
+        QVERIFY2(text.find("rig in use by another master at t = ") == 0 &&
+                     text.find("another client writes the rig's outputs: holding register 18 (heartbeat) reads 0xbeef, "
+                               "this console wrote 0x") != std::string::npos,
+                 text.c_str());
+        hw.live->stop();
+        QVERIFY(hw.live->waitEnded(5.0));
+    }
+
+    void liveHeartbeatOfAnotherMasterRefusesTheStart() {
+        // The same rig, a console that is not arbitrated against: another client writing its
+        // heartbeat (a live master) is seen before this console writes anything.
+        auto rigProc = startRig({"--supply", "load_sensing", "--any-master"});
+        std::atomic<bool> stop{false};
+        std::thread otherMaster([&] {
+            Monitor m(rigProc.port());
+            const int heartbeat = rig::RegisterMap::defaultMap()[rig::SignalId::Heartbeat].address;
+            for (int k = 1; !stop.load(); ++k) {
+                m.writeHolding(heartbeat, k & 0xFFFF);
+                QThread::msleep(2);
+            }
+        });
+        const QString msg = activationRefusal(rigProc.port());
+        stop.store(true);
+        otherMaster.join();
+        qInfo("%s", qPrintable(msg));
+        QVERIFY2(msg.contains("rig in use by another master: another client writes the rig's outputs: its heartbeat "
+                              "(holding register 18) went from ") &&
+                     msg.contains("stop the other client's run or wait for it to end, then start again"),
+                 qPrintable(msg));
+        QVERIFY(!rigProc.output().contains("command: first enabled"));  // this console sent nothing
     }
 
     void injectedFaultTripsItsInterlock_data() {

@@ -7,6 +7,8 @@
 // ports; every wait bounded.
 #include <QtTest>
 
+#include <signal.h>
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -20,6 +22,10 @@ using namespace ehss::rigtest;
 using rig::TripCause;
 
 namespace {
+
+// The valve command of the rig-stall test: a few tens of mm/s, so that 2 s of it stays within
+// the stroke from mid-stroke.
+constexpr double kStallValve_V = 1.5;
 
 // Drains the run's ring into v until pred() or timeoutMs.
 template <typename Pred>
@@ -56,10 +62,11 @@ public:
     model::ActuatorCommands safeOutput() const noexcept override { return sup_.safeOutput(); }
     std::string checkStart(std::size_t lane, const model::Measurement& y) const override { return sup_.checkStart(lane, y); }
     void onTick(double experimentTime_s, bool approach) noexcept override { sup_.onTick(experimentTime_s, approach); }
-    void onLoopLoad(double t_s, std::uint64_t skipped, std::uint64_t scheduled, double window_s, double replyTime_s,
-                    double period_s) noexcept override {
-        sup_.onLoopLoad(t_s, skipped, scheduled, window_s, replyTime_s, period_s);
+    void onLoopLoad(double t_s, std::uint64_t skipped, std::uint64_t scheduled, double window_s,
+                    const rig::RecentReplies& replies, double period_s) noexcept override {
+        sup_.onLoopLoad(t_s, skipped, scheduled, window_s, replies, period_s);
     }
+    void onBackendError(std::size_t lane, const char* text) noexcept override { sup_.onBackendError(lane, text); }
 
 private:
     rig::SafetySupervisor& sup_;
@@ -223,6 +230,81 @@ private slots:
                  qPrintable(QString::number(hw.modbus->stats().sampleRereads)));
         hw.live->stop();
         QVERIFY(hw.live->waitEnded(5.0));
+    }
+
+    void rigSlowedMidRunIsNamedWithItsRecentReplies() {
+        // Issue 20 item 14: a rig that slows to 5 ms per reply after 1.5 s of fast ones was
+        // blamed on "the loop itself is late (machine load)" with the run-wide median (0.10 ms).
+        // The trip names the recent replies (about the injected latency, the last 100 exchanges).
+        auto rigProc = startRig({"--supply", "load_sensing"});
+        HardwareRun hw(rigProc.url(), harmonic(15.0));
+        Monitor mon(rigProc.port());
+        std::vector<experiment::Sample> v;
+        v.reserve(40000);
+        QVERIFY(collect(hw, v, [&] { return hw.live->status().ticksDone > 1500 || hw.supervisor.tripped(); }, 10000));
+        QVERIFY2(!hw.supervisor.tripped(), hw.supervisor.tripInfo().describe().c_str());
+        QVERIFY(mon.writeHolding(rig::RegisterMap::defaultMap()[rig::SignalId::FaultLatency].address, 5));
+        QVERIFY(collect(hw, v, [&] { return hw.supervisor.tripped(); }, 10000));
+        const rig::TripInfo trip = hw.supervisor.tripInfo();
+        const std::string text = trip.describe();
+        qInfo("%s", text.c_str());
+        QCOMPARE(trip.cause, TripCause::Overload);
+        QVERIFY2(trip.replyTime_s >= 4.5e-3, qPrintable(QString::number(trip.replyTime_s)));  // 5 ms injected
+        QVERIFY(trip.replyMax_s >= trip.replyTime_s);
+        QCOMPARE(trip.replyCount, rig::LinkStats::kRecentRoundTrips);
+        QVERIFY2(text.find("(median of the last 100 exchanges, longest ") != std::string::npos &&
+                     text.find("the loop itself is late") == std::string::npos,
+                 text.c_str());
+        QVERIFY(mon.writeHolding(rig::RegisterMap::defaultMap()[rig::SignalId::FaultLatency].address, 0));
+        hw.live->stop();
+        QVERIFY(hw.live->waitEnded(5.0));
+    }
+
+    void watchdogCutsInWhenTheRigItselfStalls() {
+        // Issue 20 item 13: after a stall of the rig's own process (here 2 s stopped) the rig
+        // replayed the whole gap with the last valve command before it looked at its watchdog
+        // (the rod ran to its end stop). Its 100 ms watchdog cuts in 100 ms into the gap: the
+        // rod moves about 0.1 s worth at the commanded speed, then stops.
+        auto rigProc = startRig({"--supply", "load_sensing", "--watchdog-ms", "100", "--initial-position-mm", "200",
+                                 "--noise-lsb", "0"});
+        rig::ModbusBackendConfig c;
+        c.port = rigProc.port();
+        c.replyTimeout_s = 0.5;  // no timing checked here: slack for a busy machine
+        rig::ModbusBackend b(c);
+        b.activate();
+        model::Measurement y;
+        QElapsedTimer clock;
+        clock.start();
+        double x0 = 0.0, t0 = 0.0, x1 = 0.0, t1 = 0.0;
+        while (clock.elapsed() < 600) {  // the valve open at a constant command, heartbeat going
+            QCOMPARE(b.write({kStallValve_V, 4.0, true}), rig::IoStatus::Ok);
+            QCOMPARE(b.read(0.0, y), rig::IoStatus::Ok);
+            if (x0 == 0.0 && clock.elapsed() >= 300) {
+                x0 = y.position_m;
+                t0 = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+            }
+            x1 = y.position_m;
+            t1 = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+            QThread::msleep(1);
+        }
+        const double speed = (x1 - x0) / (t1 - t0);  // over the last 0.3 s, steady
+        const pid_t pid = static_cast<pid_t>(rigProc.process().processId());
+        QCOMPARE(::kill(pid, SIGSTOP), 0);
+        QThread::msleep(2000);
+        QCOMPARE(::kill(pid, SIGCONT), 0);
+        QThread::msleep(300);
+        const rig::IoStatus st = b.read(0.0, y);
+        const double moved = y.position_m - x1;
+        qInfo("speed %.1f mm/s before the stall; moved %.2f mm over the 2 s stall (%.2f mm at the speed for 0.1 s); "
+              "read %s, status 0x%04x",
+              speed * 1e3, moved * 1e3, speed * 0.1 * 1e3, rig::statusText(st), y.deviceStatus);
+        QVERIFY(waitFor([&] { return rigProc.output().contains("watchdog: heartbeat unchanged"); }, 2000));
+        QVERIFY2(std::fabs(speed) > 0.01, qPrintable(QString::number(speed)));  // the valve moved the rod
+        QCOMPARE(st, rig::IoStatus::DeviceFault);
+        QVERIFY(y.deviceStatus & rig::kStatusWatchdog);
+        // 0.1 s at the speed, 0.4 s of slack (a late last heartbeat, a freeze of this machine);
+        // the gap replayed would be 2 s worth (or the end stop, 200 mm away).
+        QVERIFY2(std::fabs(moved) < 0.5 * std::fabs(speed), qPrintable(QString::number(moved)));
     }
 
     void leakyRigTripsOnFollowingError() {

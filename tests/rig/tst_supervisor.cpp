@@ -315,16 +315,17 @@ private slots:
         sup.onStart(1, 0.0);
         sup.onTick(3.25, false);
         // Counts over less than 0.2 s are not judged; a window at the limit (25 %) does not trip.
-        sup.onLoopLoad(0.1, 90, 100, 0.1, 0.005, 0.001);
-        sup.onLoopLoad(1.0, 225, 900, 0.9, 0.005, 0.001);
+        sup.onLoopLoad(0.1, 90, 100, 0.1, {0.005, 0.006, 100}, 0.001);
+        sup.onLoopLoad(1.0, 225, 900, 0.9, {0.005, 0.006, 100}, 0.001);
         QVERIFY(!sup.tripped());
-        sup.onLoopLoad(1.1, 560, 900, 0.9, 0.0052, 0.001);
+        sup.onLoopLoad(1.1, 560, 900, 0.9, {0.0052, 0.0055, 100}, 0.001);
         QVERIFY(sup.tripped());
         const rig::TripInfo t = sup.tripInfo();
         QCOMPARE(t.cause, TripCause::Overload);
         const std::string text = t.describe();
-        QVERIFY2(text.find("loop overload: 62 % of the ticks skipped (limit 25 %); the rig's reply time 5.20 ms against "
-                           "the 1.00 ms control period at t = 3.250 s") != std::string::npos,
+        QVERIFY2(text.find("loop overload: 62 % of the ticks skipped (limit 25 %); the rig's reply time 5.20 ms (median "
+                           "of the last 100 exchanges, longest 5.50 ms) against the 1.00 ms control period at t = "
+                           "3.250 s") != std::string::npos,
                  text.c_str());
         rig::ReferenceOffset off;
         QCOMPARE(sup.afterRead(0, 1.2, IoStatus::Ok, rest(), {0.1, 0, 0, 0}, off), GuardVerdict::Safe);
@@ -336,10 +337,10 @@ private slots:
         // and the message says that the loop, not the rig, is late.
         rig::SafetySupervisor sup(limits());
         sup.onStart(1, 0.0);
-        sup.onLoopLoad(0.5, 400, 500, 0.5, 1e-4, 0.001);
-        sup.onLoopLoad(0.9, 800, 900, 0.9, 1e-4, 0.001);
+        sup.onLoopLoad(0.5, 400, 500, 0.5, {1e-4, 3e-4, 100}, 0.001);
+        sup.onLoopLoad(0.9, 800, 900, 0.9, {1e-4, 3e-4, 100}, 0.001);
         QVERIFY(!sup.tripped());
-        sup.onLoopLoad(1.0, 300, 1000, 1.0, 1e-4, 0.001);
+        sup.onLoopLoad(1.0, 300, 1000, 1.0, {1e-4, 3e-4, 100}, 0.001);
         QVERIFY(sup.tripped());
         const std::string text = sup.tripInfo().describe();
         QVERIFY2(text.find("30 % of the ticks skipped") != std::string::npos &&
@@ -382,6 +383,72 @@ private slots:
         QVERIFY2(raw.find("status word (0x0006) reports a fault at t = 5.828 s") != std::string::npos &&
                      raw.find("What to do: Clear the fault on the device") != std::string::npos,
                  raw.c_str());
+    }
+
+    void commLossNamesTheBackendsWords() {
+        // Issue 20 item 14: "communication loss ... (last: communication error)" said nothing of
+        // the socket. The trip names the first failure of the run (what broke) and the last.
+        Drive d;
+        d.sup.onStart(1, 0.0);
+        d.sup.onTick(2.5, false);
+        QCOMPARE(d.ok(), GuardVerdict::Proceed);
+        d.sup.onBackendError(0, "modbus://127.0.0.1:1502: connection lost: Connection reset by peer");
+        QCOMPARE(d.read(IoStatus::CommError, rest()), GuardVerdict::Hold);
+        d.sup.onBackendError(0, "modbus://127.0.0.1:1502: not connected (next attempt within 100 ms)");
+        QCOMPARE(d.read(IoStatus::CommError, rest()), GuardVerdict::Hold);
+        d.sup.onBackendError(0, "modbus://127.0.0.1:1502: connect failed: Connection refused");
+        QCOMPARE(d.read(IoStatus::CommError, rest()), GuardVerdict::Safe);
+        const std::string text = d.sup.tripInfo().describe();
+        qInfo("%s", text.c_str());
+        QCOMPARE(text, std::string("communication loss: 3 consecutive failed transactions (first: "
+                                   "modbus://127.0.0.1:1502: connection lost: Connection reset by peer; last: "
+                                   "communication error: modbus://127.0.0.1:1502: connect failed: Connection refused) "
+                                   "at t = 2.500 s"));
+        // One failure's words once where first and last are the same failure.
+        Drive one;
+        one.sup.onStart(1, 0.0);
+        for (int k = 0; k < 3; ++k) {
+            one.sup.onBackendError(0, "modbus://127.0.0.1:1502: no reply to function 23 within 20.0 ms");
+            one.read(IoStatus::Timeout, rest());
+        }
+        QVERIFY2(one.sup.tripInfo().describe().find("(last: timeout: modbus://127.0.0.1:1502: no reply to function 23 "
+                                                    "within 20.0 ms) at t = ") != std::string::npos,
+                 one.sup.tripInfo().describe().c_str());
+    }
+
+    void otherMasterTripsAtOnce() {
+        // Issue 20 item 12: another client controls the rig: a trip at the first sign (not held
+        // over as a transient failure), naming the backend's evidence.
+        Drive d;
+        d.sup.onStart(1, 0.0);
+        d.sup.onTick(1.25, false);
+        QCOMPARE(d.ok(), GuardVerdict::Proceed);
+        d.sup.onBackendError(0, "modbus://127.0.0.1:1502: another client controls the rig: function 23 refused with "
+                                "exception 6 (server device busy)");
+        QCOMPARE(d.read(IoStatus::OtherMaster, rest()), GuardVerdict::Safe);
+        const rig::TripInfo t = d.sup.tripInfo();
+        QCOMPARE(t.cause, TripCause::OtherMaster);
+        QCOMPARE(t.describe(), std::string("rig in use by another master at t = 1.250 s: modbus://127.0.0.1:1502: "
+                                           "another client controls the rig: function 23 refused with exception 6 "
+                                           "(server device busy)"));
+    }
+
+    void laterDeviceFaultNamesItsBits() {
+        // A device fault found while tripped (the rig's watchdog after a comm-loss trip) is
+        // named bit by bit like a trip's, not as a bare status word.
+        rig::SafetyLimits l = limits();
+        l.statusWord = rig::SafetyLimits::fromMap(rig::RegisterMap::defaultMap(), model::ParameterSet{}).statusWord;
+        rig::SafetySupervisor sup(l);
+        sup.onStart(1, 0.0);
+        rig::ReferenceOffset off;
+        for (int k = 0; k < 3; ++k) sup.afterRead(0, 1e-3 * k, IoStatus::Timeout, rest(), {0.1, 0, 0, 0}, off);
+        QCOMPARE(sup.tripInfo().cause, TripCause::CommLoss);
+        model::Measurement y = rest(1);
+        y.deviceStatus = rig::kStatusWatchdog;
+        sup.afterRead(0, 0.01, IoStatus::DeviceFault, y, {0.1, 0, 0, 0}, off);
+        QCOMPARE(sup.laterFaultCount(), std::size_t{1});
+        const std::string text = sup.laterFault(0).describe();
+        QVERIFY2(text.find("bit 1 watchdog: heartbeat not changing") != std::string::npos, text.c_str());
     }
 
     void nonFiniteCommandIsNamedAsSuch() {
