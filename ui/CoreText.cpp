@@ -113,6 +113,7 @@ const char* const kTemplates[] = {
     QT_TRANSLATE_NOOP("ehss::core", "command not a number"),
     QT_TRANSLATE_NOOP("ehss::core", "following error"),
     QT_TRANSLATE_NOOP("ehss::core", "loop overload"),
+    QT_TRANSLATE_NOOP("ehss::core", "rig in use by another master"),
     QT_TRANSLATE_NOOP("ehss::core", "not tripped"),
     QT_TRANSLATE_NOOP("ehss::core", "%1 (fixed pump)"),
     QT_TRANSLATE_NOOP("ehss::core", "%1 (VSPC)"),
@@ -120,17 +121,21 @@ const char* const kTemplates[] = {
     QT_TRANSLATE_NOOP("ehss::core", "fixed pump"),
     QT_TRANSLATE_NOOP("ehss::core", "load sensing"),
     QT_TRANSLATE_NOOP("ehss::core", "%1: %2 consecutive failed transactions (last: %3) at t = %4 s"),
+    QT_TRANSLATE_NOOP("ehss::core", "%1: %2 consecutive failed transactions (first: %3; last: %4) at t = %5 s"),
+    QT_TRANSLATE_NOOP("ehss::core", "%1 at t = %2 s: %3"),
+    QT_TRANSLATE_NOOP("ehss::core", "%1 (%2) at t = %3 s: %4"),
     QT_TRANSLATE_NOOP("ehss::core", "%1: %2 reads %3 at t = %4 s"),
     QT_TRANSLATE_NOOP("ehss::core", "%1: %2 = %3 %4 at t = %5 s"),
     QT_TRANSLATE_NOOP("ehss::core", "%1: every sensor unchanged for %2 cycles at t = %3 s"),
     QT_TRANSLATE_NOOP("ehss::core", "%1: %2 V/s (limit %3 V/s) at t = %4 s"),
     QT_TRANSLATE_NOOP("ehss::core", "%1: %2 command %3 at t = %4 s"),
     QT_TRANSLATE_NOOP("ehss::core", "%1: |x - x_d| = %2 mm above %3 mm for longer than %4 ms at t = %5 s"),
-    QT_TRANSLATE_NOOP("ehss::core", "%1: %2 % of the ticks skipped (limit %3 %); the rig's reply time %4 ms against "
-                                    "the %5 ms control period at t = %6 s"),
-    QT_TRANSLATE_NOOP("ehss::core", "%1: %2 % of the ticks skipped (limit %3 %); the rig's reply time %4 ms against "
-                                    "the %5 ms control period, so the loop itself is late (machine load or stalls) at "
-                                    "t = %6 s"),
+    QT_TRANSLATE_NOOP("ehss::core", "%1: %2 % of the ticks skipped (limit %3 %); the rig's reply time %4 ms (median "
+                                    "of the last %5 exchanges, longest %6 ms) against the %7 ms control period at t = "
+                                    "%8 s"),
+    QT_TRANSLATE_NOOP("ehss::core", "%1: %2 % of the ticks skipped (limit %3 %); the rig's reply time %4 ms (median "
+                                    "of the last %5 exchanges, longest %6 ms) against the %7 ms control period, so the "
+                                    "loop itself is late (machine load or stalls) at t = %8 s"),
     QT_TRANSLATE_NOOP("ehss::core", "%1 (%2) at t = %3 s"),
     QT_TRANSLATE_NOOP("ehss::core", "%1 at t = %2 s"),
     QT_TRANSLATE_NOOP("ehss::core", "%1: %2 at t = %3 s. What to do: %4"),
@@ -144,7 +149,21 @@ const char* const kTemplates[] = {
     QT_TRANSLATE_NOOP("ehss::core", "communication error"),
     QT_TRANSLATE_NOOP("ehss::core", "bad reply"),
     QT_TRANSLATE_NOOP("ehss::core", "solver failure"),
-    QT_TRANSLATE_NOOP("ehss::core", "modbus://%1: activation failed: %2"),
+    QT_TRANSLATE_NOOP("ehss::core", "modbus://%1: %2"),
+    // One master per rig and the safe output (core/rig/ModbusBackend.cpp).
+    QT_TRANSLATE_NOOP("ehss::core", "rig in use by another master: %1; stop the other client's run or wait for it to "
+                                    "end, then start again"),
+    QT_TRANSLATE_NOOP("ehss::core", "rig in use by another master: %1"),
+    QT_TRANSLATE_NOOP("ehss::core", "another client controls the rig: function %1 refused with exception 6 (server "
+                                    "device busy)"),
+    QT_TRANSLATE_NOOP("ehss::core", "another client writes the rig's outputs: holding register %1 (%2) reads 0x%3, "
+                                    "this console wrote 0x%4"),
+    QT_TRANSLATE_NOOP("ehss::core", "another client writes the rig's outputs: its heartbeat (holding register %1) went "
+                                    "from %2 to %3 within 50 ms without this console"),
+    QT_TRANSLATE_NOOP("ehss::core", "safe output: the enable coil off failed (%1); the valve and PRV commands at 0 were "
+                                    "written"),
+    QT_TRANSLATE_NOOP("ehss::core", "safe output: the enable coil off failed (%1); the valve and PRV commands at 0 "
+                                    "failed (%2)"),
     QT_TRANSLATE_NOOP("ehss::core", "activation failed: %1"),
     // The C library's and libmodbus's error texts a connect or a transaction reports.
     QT_TRANSLATE_NOOP("ehss::core", "Connection refused"),

@@ -490,14 +490,6 @@
         <translation>%1: |x - x_d| = %2 mm über %3 mm länger als %4 ms bei t = %5 s</translation>
     </message>
     <message>
-        <source>%1: %2 % of the ticks skipped (limit %3 %); the rig&apos;s reply time %4 ms against the %5 ms control period at t = %6 s</source>
-        <translation>%1: %2 % der Takte übersprungen (Grenze %3 %); Antwortzeit des Prüfstands %4 ms bei %5 ms Regeltakt bei t = %6 s</translation>
-    </message>
-    <message>
-        <source>%1: %2 % of the ticks skipped (limit %3 %); the rig&apos;s reply time %4 ms against the %5 ms control period, so the loop itself is late (machine load or stalls) at t = %6 s</source>
-        <translation>%1: %2 % der Takte übersprungen (Grenze %3 %); Antwortzeit des Prüfstands %4 ms bei %5 ms Regeltakt, also ist der Regelkreis selbst zu spät (Rechnerlast oder Hänger) bei t = %6 s</translation>
-    </message>
-    <message>
         <source>%1 (%2) at t = %3 s</source>
         <translation>%1 (%2) bei t = %3 s</translation>
     </message>
@@ -544,10 +536,6 @@
     <message>
         <source>solver failure</source>
         <translation>Solver-Fehler</translation>
-    </message>
-    <message>
-        <source>modbus://%1: activation failed: %2</source>
-        <translation>modbus://%1: Aktivierung fehlgeschlagen: %2</translation>
     </message>
     <message>
         <source>activation failed: %1</source>
@@ -668,6 +656,62 @@
     <message>
         <source>step</source>
         <translation>Einzelschritt</translation>
+    </message>
+    <message>
+        <source>rig in use by another master</source>
+        <translation>Prüfstand von einem anderen Master belegt</translation>
+    </message>
+    <message>
+        <source>%1: %2 consecutive failed transactions (first: %3; last: %4) at t = %5 s</source>
+        <translation>%1: %2 aufeinanderfolgende fehlgeschlagene Transaktionen (zuerst: %3; zuletzt: %4) bei t = %5 s</translation>
+    </message>
+    <message>
+        <source>%1 at t = %2 s: %3</source>
+        <translation>%1 bei t = %2 s: %3</translation>
+    </message>
+    <message>
+        <source>%1 (%2) at t = %3 s: %4</source>
+        <translation>%1 (%2) bei t = %3 s: %4</translation>
+    </message>
+    <message>
+        <source>%1: %2 % of the ticks skipped (limit %3 %); the rig&apos;s reply time %4 ms (median of the last %5 exchanges, longest %6 ms) against the %7 ms control period at t = %8 s</source>
+        <translation>%1: %2 % der Takte übersprungen (Grenze %3 %); Antwortzeit des Prüfstands %4 ms (Median der letzten %5 Transaktionen, längste %6 ms) bei %7 ms Regeltakt bei t = %8 s</translation>
+    </message>
+    <message>
+        <source>%1: %2 % of the ticks skipped (limit %3 %); the rig&apos;s reply time %4 ms (median of the last %5 exchanges, longest %6 ms) against the %7 ms control period, so the loop itself is late (machine load or stalls) at t = %8 s</source>
+        <translation>%1: %2 % der Takte übersprungen (Grenze %3 %); Antwortzeit des Prüfstands %4 ms (Median der letzten %5 Transaktionen, längste %6 ms) bei %7 ms Regeltakt, also ist der Regelkreis selbst zu spät (Rechnerlast oder Hänger) bei t = %8 s</translation>
+    </message>
+    <message>
+        <source>modbus://%1: %2</source>
+        <translation>modbus://%1: %2</translation>
+    </message>
+    <message>
+        <source>rig in use by another master: %1; stop the other client&apos;s run or wait for it to end, then start again</source>
+        <translation>Prüfstand von einem anderen Master belegt: %1; den Lauf des anderen Clients beenden oder sein Ende abwarten, dann neu starten</translation>
+    </message>
+    <message>
+        <source>rig in use by another master: %1</source>
+        <translation>Prüfstand von einem anderen Master belegt: %1</translation>
+    </message>
+    <message>
+        <source>another client controls the rig: function %1 refused with exception 6 (server device busy)</source>
+        <translation>ein anderer Client steuert den Prüfstand: Funktion %1 mit Ausnahme 6 abgelehnt (Gerät beschäftigt)</translation>
+    </message>
+    <message>
+        <source>another client writes the rig&apos;s outputs: holding register %1 (%2) reads 0x%3, this console wrote 0x%4</source>
+        <translation>ein anderer Client schreibt die Ausgänge des Prüfstands: Holding-Register %1 (%2) liest 0x%3, diese Konsole schrieb 0x%4</translation>
+    </message>
+    <message>
+        <source>another client writes the rig&apos;s outputs: its heartbeat (holding register %1) went from %2 to %3 within 50 ms without this console</source>
+        <translation>ein anderer Client schreibt die Ausgänge des Prüfstands: sein Lebenszeichen (Holding-Register %1) ging ohne diese Konsole innerhalb von 50 ms von %2 auf %3</translation>
+    </message>
+    <message>
+        <source>safe output: the enable coil off failed (%1); the valve and PRV commands at 0 were written</source>
+        <translation>sicherer Ausgang: Abschalten der Freigabe (Coil) fehlgeschlagen (%1); Ventil- und PRV-Befehl 0 wurden geschrieben</translation>
+    </message>
+    <message>
+        <source>safe output: the enable coil off failed (%1); the valve and PRV commands at 0 failed (%2)</source>
+        <translation>sicherer Ausgang: Abschalten der Freigabe (Coil) fehlgeschlagen (%1); Ventil- und PRV-Befehl 0 fehlgeschlagen (%2)</translation>
     </message>
 </context>
 <context>

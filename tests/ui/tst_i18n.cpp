@@ -137,10 +137,38 @@ private slots:
     // Item 16: core's messages (Qt-free, English) are shown in German by template. Every
     // template has its German text (a few read the same in German: listed), and a text built
     // from a template is matched by its own template, none hiding another.
+    // Issue 20 items 12-14: the new trip texts as core writes them read in German end to end.
+    void rigTripsWithTheBackendsWordsAreGerman() {
+        Translations t;
+        QVERIFY(t.install("de"));
+        rig::TripInfo other;
+        other.cause = rig::TripCause::OtherMaster;
+        other.experimentTime_s = 1.25;
+        std::snprintf(other.detail.data(), other.detail.size(), "%s",
+                      "modbus://127.0.0.1:1502: another client controls the rig: function 23 refused with exception 6 "
+                      "(server device busy)");
+        QCOMPARE(coreText(QString::fromStdString(other.describe())),
+                 QString("Prüfstand von einem anderen Master belegt bei t = 1,250 s: modbus://127.0.0.1:1502: ein "
+                         "anderer Client steuert den Prüfstand: Funktion 23 mit Ausnahme 6 abgelehnt (Gerät "
+                         "beschäftigt)"));
+        rig::TripInfo slow;
+        slow.cause = rig::TripCause::Overload;
+        slow.experimentTime_s = 1.902;
+        slow.value = 0.31;
+        slow.limit = 0.25;
+        slow.replyTime_s = 5.14e-3;
+        slow.replyMax_s = 5.32e-3;
+        slow.replyCount = 100;
+        slow.period_s = 1e-3;
+        QCOMPARE(coreText(QString::fromStdString(slow.describe())),
+                 QString("Regelkreis überlastet: 31 % der Takte übersprungen (Grenze 25 %); Antwortzeit des Prüfstands 5,14 ms "
+                         "(Median der letzten 100 Transaktionen, längste 5,32 ms) bei 1,00 ms Regeltakt bei t = 1,902 s"));
+    }
+
     void everyCoreTemplateIsGermanAndMatchesItsOwnText() {
         Translations t;
         QVERIFY(t.install("de"));
-        const QStringList sameInGerman{"t = %1 s", "%1 (VSPC)", "modbus://%1: activation failed: %2", "alpha = %1"};
+        const QStringList sameInGerman{"t = %1 s", "%1 (VSPC)", "modbus://%1: %2", "alpha = %1"};
         static const QRegularExpression placeholder("%([1-9])");
         int checked = 0;
         for (const QString& tmpl : coreTemplates()) {
