@@ -137,6 +137,32 @@ private slots:
     // Item 16: core's messages (Qt-free, English) are shown in German by template. Every
     // template has its German text (a few read the same in German: listed), and a text built
     // from a template is matched by its own template, none hiding another.
+    void everyCoreTemplateIsGermanAndMatchesItsOwnText() {
+        Translations t;
+        QVERIFY(t.install("de"));
+        const QStringList sameInGerman{"t = %1 s", "%1 (VSPC)", "modbus://%1: %2", "alpha = %1"};
+        static const QRegularExpression placeholder("%([1-9])");
+        int checked = 0;
+        for (const QString& tmpl : coreTemplates()) {
+            const QString de = QCoreApplication::translate("ehss::core", tmpl.toUtf8().constData());
+            if (!sameInGerman.contains(tmpl)) QVERIFY2(de != tmpl, qPrintable("no German for: " + tmpl));
+            // Variable parts no template matches (upper-case tokens).
+            auto fill = [](QString s) {
+                for (int n = 1; n <= 9; ++n) s.replace(QStringLiteral("%%1").arg(n), QStringLiteral("QX%1Q").arg(n));
+                return s;
+            };
+            if (tmpl == "run %1") {  // a number only
+                QCOMPARE(coreText(QString("run 3")), QString("Lauf 3"));
+                QCOMPARE(coreText(QString("run QX1Q")), QString("run QX1Q"));
+                continue;
+            }
+            const QString english = fill(tmpl);
+            QCOMPARE(coreText(english), fill(de));
+            ++checked;
+        }
+        QVERIFY(checked > 100);
+    }
+
     // Issue 20 items 12-14: the new trip texts as core writes them read in German end to end.
     void rigTripsWithTheBackendsWordsAreGerman() {
         Translations t;
@@ -163,32 +189,6 @@ private slots:
         QCOMPARE(coreText(QString::fromStdString(slow.describe())),
                  QString("Regelkreis überlastet: 31 % der Takte übersprungen (Grenze 25 %); Antwortzeit des Prüfstands 5,14 ms "
                          "(Median der letzten 100 Transaktionen, längste 5,32 ms) bei 1,00 ms Regeltakt bei t = 1,902 s"));
-    }
-
-    void everyCoreTemplateIsGermanAndMatchesItsOwnText() {
-        Translations t;
-        QVERIFY(t.install("de"));
-        const QStringList sameInGerman{"t = %1 s", "%1 (VSPC)", "modbus://%1: %2", "alpha = %1"};
-        static const QRegularExpression placeholder("%([1-9])");
-        int checked = 0;
-        for (const QString& tmpl : coreTemplates()) {
-            const QString de = QCoreApplication::translate("ehss::core", tmpl.toUtf8().constData());
-            if (!sameInGerman.contains(tmpl)) QVERIFY2(de != tmpl, qPrintable("no German for: " + tmpl));
-            // Variable parts no template matches (upper-case tokens).
-            auto fill = [](QString s) {
-                for (int n = 1; n <= 9; ++n) s.replace(QStringLiteral("%%1").arg(n), QStringLiteral("QX%1Q").arg(n));
-                return s;
-            };
-            if (tmpl == "run %1") {  // a number only
-                QCOMPARE(coreText(QString("run 3")), QString("Lauf 3"));
-                QCOMPARE(coreText(QString("run QX1Q")), QString("run QX1Q"));
-                continue;
-            }
-            const QString english = fill(tmpl);
-            QCOMPARE(coreText(english), fill(de));
-            ++checked;
-        }
-        QVERIFY(checked > 100);
     }
 
     // What core really writes, translated: a run that trips on following error on its VSPC
