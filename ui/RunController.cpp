@@ -141,7 +141,9 @@ void RunController::onRigStartFailed(const QString& message) {
     // The rig never ran: its recording (opened before the connect) holds no row; remove it.
     if (pendingRun_ && !pendingRun_->recordingPath.empty()) QFile::remove(QString::fromStdString(pendingRun_->recordingPath));
     pendingRun_.reset();
-    refuseStart(message, false);
+    // Core's words ("modbus://HOST:PORT: ..."), said to have failed the activation once, as
+    // ehss-cli and the run JSON say it, in the GUI's language.
+    refuseStart(coreText(QStringLiteral("activation failed: ") + message), false);
     parts_.actions->update();
 }
 

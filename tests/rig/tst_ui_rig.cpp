@@ -103,7 +103,8 @@ private slots:
         QVERIFY2(beatsWhileConnecting >= 5, qPrintable(QString::number(beatsWhileConnecting)));
         QVERIFY(!busy->isVisible());
         QVERIFY(w.findChild<QAction*>("actionStart")->isEnabled());
-        QVERIFY(w.findChild<QMessageBox*>("errorDialog")->text().contains("activation failed"));
+        const QString refusal = w.findChild<QMessageBox*>("errorDialog")->text();
+        QVERIFY2(refusal.count("activation failed") == 1 && refusal.count(url) == 1, qPrintable(refusal));  // once each
         QVERIFY(w.eventLogLines().join("\n").contains("start refused"));
         // The recording opened before the connect held nothing: it is not left behind.
         QVERIFY(QDir(dir.filePath("recordings")).exists());
