@@ -538,9 +538,11 @@ IoStatus ModbusBackend::write(const model::ActuatorCommands& cmd) noexcept {
     if (!on) {
         st = writeSafeOutput(coilChange);
     } else {
-        st = checkOutputsReadBack();
-        if (st == IoStatus::Ok) st = cycle(true);
+        st = cycle(true);
         if (coilChange && st == IoStatus::Ok) st = writeCoil(true);  // the commands first, then the enable
+        // After the cycle, not before it: an extra transaction ahead of the FC23 would move
+        // the sample's request time (the row's time stamp) by a round trip every check.
+        if (st == IoStatus::Ok) st = checkOutputsReadBack();
     }
     lastStatus_ = st;
     fresh_ = true;
@@ -604,11 +606,11 @@ IoStatus ModbusBackend::checkOutputsReadBack() noexcept {
     const double now = nowSeconds();
     if (now - lastMasterCheck_s_ < config_.masterCheckInterval_s) return IoStatus::Ok;
     lastMasterCheck_s_ = now;
-    // Before this cycle's write: the registers hold what we wrote a period ago, unless another
-    // client has written them since.
+    // Just after this cycle's write: the registers hold what we wrote, unless another client
+    // has written them since (a master writing as often as we do is caught within a few checks).
+    // A check that fails is counted (stats) but does not fail the cycle: its sample is good.
     std::array<std::uint16_t, 128> held{};
-    const IoStatus st = readOutputs(held.data());
-    if (st != IoStatus::Ok) return outputsReadable_ ? st : IoStatus::Ok;
+    if (readOutputs(held.data()) != IoStatus::Ok) return IoStatus::Ok;
     for (int i = 0; i < writeBlock_.count; ++i) {
         const auto k = static_cast<std::size_t>(i);
         if (held[k] == sent_[k]) continue;

@@ -62,7 +62,7 @@ struct ModbusBackendConfig {
     double reconnectInterval_s = 0.1;    // fast-path reconnect attempts after a lost link
     double velocityFilter_s = 0.002;     // when the map has no velocity signal
     // One master per rig: how often a running write() reads the outputs back (FC3 of the write
-    // block, before its own write) to see whether another client wrote them; activate() also
+    // block, just after its own write) to see whether another client wrote them; activate() also
     // refuses a rig whose heartbeat register changes without us (50 ms apart). 0: neither check
     // (a device that cannot read its outputs back). [0, 10] s.
     double masterCheckInterval_s = 0.1;

@@ -446,7 +446,8 @@ private slots:
     void anotherMasterDuringARunTrips() {
         // A rig that does not arbitrate (--any-master) takes a second client's writes: the
         // console sees its outputs read back as another client wrote them (here: that client's
-        // heartbeat) and trips, naming the register, within its 100 ms check interval.
+        // heartbeat, written back to back) and trips, naming the register, at one of its checks
+        // (every 100 ms, just after its own write).
         auto rigProc = startRig({"--supply", "load_sensing", "--any-master"});
         HardwareRun hw(rigProc.url(), harmonic(15.0));
         QVERIFY(waitFor([&] { return hw.live->status().ticksDone > 500 || hw.supervisor.tripped(); }, 10000));
@@ -455,10 +456,10 @@ private slots:
         const int heartbeat = rig::RegisterMap::defaultMap()[rig::SignalId::Heartbeat].address;
         QVERIFY(waitFor(
             [&] {
-                for (int k = 0; k < 20; ++k) other.writeHolding(heartbeat, 0xBEEF);
+                for (int k = 0; k < 200; ++k) other.writeHolding(heartbeat, 0xBEEF);
                 return hw.supervisor.tripped();
             },
-            5000));
+            10000));
         const rig::TripInfo trip = hw.supervisor.tripInfo();
         const std::string text = trip.describe();
         qInfo("%s", text.c_str());
