@@ -2194,6 +2194,14 @@
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
+    <message>
+        <source>Commission &amp;twin…</source>
+        <translation>&amp;Zwilling in Betrieb nehmen…</translation>
+    </message>
+    <message>
+        <source>The shadow twin&apos;s alarm thresholds from clean runs recorded on the rig in force</source>
+        <translation>Die Alarmschwellen des Schattenzwillings aus sauberen Läufen, die auf dem aktiven Prüfstand aufgezeichnet wurden</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::ParameterLook</name>
@@ -3212,6 +3220,10 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>Simulated seconds per wall second</source>
         <translation>Simulierte Sekunden je Sekunde Echtzeit</translation>
     </message>
+    <message>
+        <source>Run &gt; Commission twin… computes the twin&apos;s alarm thresholds from clean runs on this rig</source>
+        <translation>Lauf &gt; Zwilling in Betrieb nehmen… berechnet die Alarmschwellen des Zwillings aus sauberen Läufen auf diesem Prüfstand</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::StatusView</name>
@@ -3372,6 +3384,26 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>TRIPPED (%1): the run has ended; every figure covers t = 0 - %2 s of the planned %3 s, the same interval for every supply.</source>
         <translation>ABGESCHALTET (%1): der Lauf ist zu Ende; jede Zahl deckt t = 0 - %2 s der geplanten %3 s ab, dasselbe Intervall für jede Versorgung.</translation>
     </message>
+    <message>
+        <source>shadow twin %1</source>
+        <translation>Schattenzwilling %1</translation>
+    </message>
+    <message>
+        <source>twin uncommissioned: built-in thresholds</source>
+        <translation>Zwilling nicht in Betrieb genommen: eingebaute Schwellen</translation>
+    </message>
+    <message>
+        <source>The shadow twin %1. Run &gt; Commission twin… after clean runs on this rig.</source>
+        <translation>Der Schattenzwilling: %1. Nach sauberen Läufen auf diesem Prüfstand: Lauf &gt; Zwilling in Betrieb nehmen….</translation>
+    </message>
+    <message>
+        <source> (uncommissioned twin: built-in thresholds)</source>
+        <translation> (Zwilling nicht in Betrieb genommen: eingebaute Schwellen)</translation>
+    </message>
+    <message>
+        <source> (uncommissioned)</source>
+        <translation> (nicht in Betrieb genommen)</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::TuningPanel</name>
@@ -3452,6 +3484,139 @@ Schieberegler: logarithmisch</translation>
     <message>
         <source>not applied: %1</source>
         <translation>nicht übernommen: %1</translation>
+    </message>
+</context>
+<context>
+    <name>ehss::ui::TwinCommissioning</name>
+    <message>
+        <source>commissioned in ehss-lab: </source>
+        <translation>in ehss-lab in Betrieb genommen: </translation>
+    </message>
+    <message>
+        <source>uncommissioned: built-in thresholds, which fit only a rig that is the model</source>
+        <translation>nicht in Betrieb genommen: eingebaute Schwellen, die nur zu einem Prüfstand passen, der das Modell ist</translation>
+    </message>
+    <message numerus="yes">
+        <source>commissioned on %n clean run(s), factor %1%2</source>
+        <translation>
+            <numerusform>in Betrieb genommen auf %n sauberen Lauf, Faktor %1%2</numerusform>
+            <numerusform>in Betrieb genommen auf %n sauberen Läufen, Faktor %1%2</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>, %1</source>
+        <translation>, %1</translation>
+    </message>
+    <message>
+        <source>Commission the shadow twin</source>
+        <translation>Den Schattenzwilling in Betrieb nehmen</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;The twin&apos;s alarm thresholds from clean runs on this rig: each signal&apos;s threshold is the factor times the largest moving RMS its residual reached over the ticked runs (the computation of &lt;tt&gt;ehss-cli twin-baseline&lt;/tt&gt;). Kept for this rig and saved with its setup; every run on it uses them. Now: %2.</source>
+        <translation>&lt;b&gt;%1&lt;/b&gt;&lt;br&gt;Die Alarmschwellen des Zwillings aus sauberen Läufen auf diesem Prüfstand: die Schwelle jedes Signals ist der Faktor mal dem größten gleitenden Effektivwert, den sein Residuum in den angehakten Läufen erreichte (die Berechnung von &lt;tt&gt;ehss-cli twin-baseline&lt;/tt&gt;). Für diesen Prüfstand behalten und mit seinem Setup gespeichert; jeder Lauf auf ihm verwendet sie. Jetzt: %2.</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Lauf</translation>
+    </message>
+    <message>
+        <source>Experiment</source>
+        <translation>Experiment</translation>
+    </message>
+    <message>
+        <source>Length</source>
+        <translation>Dauer</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Zustand</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>recording missing</source>
+        <translation>Aufzeichnung fehlt</translation>
+    </message>
+    <message>
+        <source>tripped</source>
+        <translation>abgeschaltet</translation>
+    </message>
+    <message>
+        <source>incomplete</source>
+        <translation>unvollständig</translation>
+    </message>
+    <message>
+        <source>clean</source>
+        <translation>sauber</translation>
+    </message>
+    <message>
+        <source>Recorded runs on this rig (tick the clean ones):</source>
+        <translation>Aufgezeichnete Läufe auf diesem Prüfstand (die sauberen anhaken):</translation>
+    </message>
+    <message>
+        <source>Threshold = factor x the clean runs&apos; largest moving RMS (at least the floor); allowed [%1, %2]: below 1 a threshold is under the clean runs&apos; own level</source>
+        <translation>Schwelle = Faktor x größter gleitender Effektivwert der sauberen Läufe (mindestens die Untergrenze); erlaubt [%1, %2]: unter 1 liegt eine Schwelle unter dem eigenen Niveau der sauberen Läufe</translation>
+    </message>
+    <message>
+        <source>Factor</source>
+        <translation>Faktor</translation>
+    </message>
+    <message>
+        <source>Largest moving RMS</source>
+        <translation>Größter gleitender Effektivwert</translation>
+    </message>
+    <message>
+        <source>Threshold</source>
+        <translation>Schwelle</translation>
+    </message>
+    <message>
+        <source>Built-in</source>
+        <translation>Eingebaut</translation>
+    </message>
+    <message>
+        <source>Unit</source>
+        <translation>Einheit</translation>
+    </message>
+    <message>
+        <source>r_%1</source>
+        <translation>r_%1</translation>
+    </message>
+    <message>
+        <source>Compute</source>
+        <translation>Berechnen</translation>
+    </message>
+    <message>
+        <source>Keep for this rig</source>
+        <translation>Für diesen Prüfstand behalten</translation>
+    </message>
+    <message>
+        <source>Forget (built-in thresholds)</source>
+        <translation>Verwerfen (eingebaute Schwellen)</translation>
+    </message>
+    <message>
+        <source>Tick at least one clean run recorded on this rig (record one first: every rig run is recorded).</source>
+        <translation>Mindestens einen sauberen, auf diesem Prüfstand aufgezeichneten Lauf anhaken (zuerst einen aufzeichnen: jeder Prüfstandslauf wird aufgezeichnet).</translation>
+    </message>
+    <message>
+        <source>Not computed: %1</source>
+        <translation>Nicht berechnet: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Computed from %n run(s), %1 rows judged. Keep it to use it for this rig.</source>
+        <translation>
+            <numerusform>Aus %n Lauf berechnet, %1 Zeilen bewertet. Behalten, um sie für diesen Prüfstand zu verwenden.</numerusform>
+            <numerusform>Aus %n Läufen berechnet, %1 Zeilen bewertet. Behalten, um sie für diesen Prüfstand zu verwenden.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>twin %1 (%2)</source>
+        <translation>Zwilling %1 (%2)</translation>
+    </message>
+    <message>
+        <source>twin baseline of %1 forgotten: %2</source>
+        <translation>Zwillingsbasis von %1 verworfen: %2</translation>
     </message>
 </context>
 </TS>

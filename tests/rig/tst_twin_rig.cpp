@@ -111,7 +111,8 @@ private slots:
         QTest::addColumn<QString>("fault");
         QTest::addColumn<QStringList>("affected");  // the affected signals: the alarm names one
         QTest::addColumn<QString>("cause");        // what the alarm's cause must say
-        QTest::newRow("internal leakage x5") << "leakage:5@5" << QStringList{"p1", "p2"} << "internal leakage up";
+        // Seen first in the motion or the chambers; the cause is read from all of them.
+        QTest::newRow("internal leakage x5") << "leakage:5@5" << QStringList{"p1", "p2", "x", "v"} << "internal leakage up";
         QTest::newRow("p1 transmitter +3 bar") << "offset:p1:3e5@5" << QStringList{"p1"} << "p1 transmitter drift";
         QTest::newRow("ps transmitter -3 bar") << "offset:ps:-3e5@5" << QStringList{"ps"} << "ps transmitter drift";
         QTest::newRow("x transmitter +1 mm") << "offset:x:1e-3@5" << QStringList{"x"} << "position transmitter drift";
@@ -151,10 +152,21 @@ private slots:
     // detects internal leakage x4 and a p2 transmitter offset of +2.5 bar within 2 s with the
     // right cause. Uncommissioned, it says so in the run's JSON.
     void commissionedTwinOnARigUnlikeTheModel() {
+        // Slack for a loaded machine (this test checks the twin, not the interlocks): the valve
+        // rate limit of the map x4 (noisy pressures in the ABSMC's law under late ticks), half
+        // the ticks may be skipped.
+        const QString map = dir_.filePath("slack-map.json");
+        {
+            nlohmann::json m = nlohmann::json::parse(std::ifstream(EHSS_SOURCE_DIR "/resources/register-maps/virtual-rig.json"));
+            QVERIFY(m.contains("safety") && m["safety"].contains("valve_rate_max_V_per_s"));
+            m["safety"]["valve_rate_max_V_per_s"] = 40000;
+            std::ofstream(map.toStdString()) << m.dump(2);
+        }
         const QStringList unlike{"--spool-lag-ms", "3", "--friction", "stribeck", "--noise-x-mm", "0.005",
-                                 "--noise-p-bar", "0.2"};
+                                 "--noise-p-bar", "0.2", "--register-map", map};
+        const QStringList slack{"--register-map", map, "--set", "safety.overload_fraction=0.5"};
         const QString rec = dir_.filePath("unlike-clean.csv"), baseline = dir_.filePath("unlike-baseline.json");
-        const auto c = twinRun("harmonic", unlike + QStringList{"--seed", "100"}, {"--record", rec});
+        const auto c = twinRun("harmonic", unlike + QStringList{"--seed", "100"}, slack + QStringList{"--record", rec});
         QVERIFY2(c.value("ok", false), c.dump().substr(0, 600).c_str());
         const auto& ct = c.at("supplies").at("load_sensing").at("twin");
         QCOMPARE(ct.at("commissioned").get<bool>(), false);
@@ -169,10 +181,10 @@ private slots:
         int alarms = 0;
         for (int seed = 1; seed <= 10; ++seed) {
             const auto j = twinRun(shortHarmonic_, unlike + QStringList{"--seed", QString::number(seed)},
-                                   {"--twin-baseline", baseline});
+                                   slack + QStringList{"--twin-baseline", baseline});
             const auto& twin = j.at("supplies").at("load_sensing").at("twin");
             QCOMPARE(twin.at("commissioned").get<bool>(), true);
-            QVERIFY(twin.at("ticks").get<double>() > 5000);
+            QVERIFY2(twin.at("ticks").get<double>() > 5000, j.at("hardware").at("safety").dump().c_str());
             report(QString("clean run, seed %1").arg(seed), twin);
             alarms += static_cast<int>(twin.at("alarms").size());
         }
@@ -182,7 +194,7 @@ private slots:
              {std::tuple{QString("leakage:4@5"), QStringList{"x", "v", "p1", "p2"}, QString("internal leakage up")},
               std::tuple{QString("offset:p2:2.5e5@5"), QStringList{"p2"}, QString("p2 transmitter drift")}}) {
             const auto j = twinRun(shortHarmonic_, unlike + QStringList{"--plant-fault", fault},
-                                   {"--twin-baseline", baseline});
+                                   slack + QStringList{"--twin-baseline", baseline});
             const auto& twin = j.at("supplies").at("load_sensing").at("twin");
             report(fault, twin);
             QVERIFY2(!twin.at("alarms").empty(), qPrintable(fault));
