@@ -31,6 +31,7 @@ const char* const kTemplates[] = {
     QT_TRANSLATE_NOOP("ehss::core", "finish"),
     QT_TRANSLATE_NOOP("ehss::core", "failure"),
     QT_TRANSLATE_NOOP("ehss::core", "refused"),
+    QT_TRANSLATE_NOOP("ehss::core", "warning"),
     QT_TRANSLATE_NOOP("ehss::core", "activated"),
     QT_TRANSLATE_NOOP("ehss::core", "activation failed"),
     QT_TRANSLATE_NOOP("ehss::core", "approach done"),
@@ -100,6 +101,10 @@ const char* const kTemplates[] = {
     QT_TRANSLATE_NOOP("ehss::core", "the run failed at %1: %2"),
     QT_TRANSLATE_NOOP("ehss::core", "tripped: %1"),
     QT_TRANSLATE_NOOP("ehss::core", "failed: %1"),
+    // A failed recording (core/session/Session.cpp): the trip's cause, or the warning of a run
+    // that goes on (FILE: what failed: strerror (errno N) stays as the C library words it).
+    QT_TRANSLATE_NOOP("ehss::core", "recording failed: %1"),
+    QT_TRANSLATE_NOOP("ehss::core", "%1; the run goes on unrecorded (recording.on_failure = continue)"),
     // Trips (core/rig/SafetySupervisor.cpp): causes and their descriptions, a lane's supply.
     QT_TRANSLATE_NOOP("ehss::core", "communication loss"),
     QT_TRANSLATE_NOOP("ehss::core", "device fault"),
@@ -113,6 +118,7 @@ const char* const kTemplates[] = {
     QT_TRANSLATE_NOOP("ehss::core", "command not a number"),
     QT_TRANSLATE_NOOP("ehss::core", "following error"),
     QT_TRANSLATE_NOOP("ehss::core", "loop overload"),
+    QT_TRANSLATE_NOOP("ehss::core", "recording failed"),
     QT_TRANSLATE_NOOP("ehss::core", "not tripped"),
     QT_TRANSLATE_NOOP("ehss::core", "%1 (fixed pump)"),
     QT_TRANSLATE_NOOP("ehss::core", "%1 (VSPC)"),

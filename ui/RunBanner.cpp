@@ -61,6 +61,11 @@ void RunBanner::showPhase(const QString& text) {
     refresh();
 }
 
+void RunBanner::showWarning(const QString& text) {
+    warning_ = text.isEmpty() ? QString() : coreText(text);
+    refresh();
+}
+
 QString RunBanner::text() const {
     return isHidden() ? QString() : title_->text() + "\n" + detail_->text();
 }
@@ -77,6 +82,15 @@ void RunBanner::refresh() {
         return;
     }
     rearm_->hide();
+    if (!warning_.isEmpty()) {
+        setStyleSheet("#runBanner { background: #f9e79f; border: 2px solid #b7950b; }"
+                      "#runBanner QLabel { color: #4d3800; }");
+        title_->setText(tr("WARNING: %1").arg(warning_));
+        detail_->setText(phase_);
+        detail_->setVisible(!phase_.isEmpty());
+        show();
+        return;
+    }
     if (phase_.isEmpty()) {
         hide();
         return;

@@ -2,7 +2,9 @@
 // The banner above the charts that an operator cannot miss: a safety trip (red: the cause, the
 // time and the value as the supervisor words them, what the rig does now, and Re-arm), and
 // the run phases that are not the experiment (blue: the approach to x_d(0); grey: a paused
-// hardware run holding its position). A trip stays until it is re-armed or a new run starts.
+// hardware run holding its position), and between them a warning the run goes on with (amber:
+// its recording failed). A trip stays until it is re-armed or a new run starts; a warning until
+// a new run starts.
 #include <QFrame>
 
 class QLabel;
@@ -22,6 +24,10 @@ public:
     // An informational phase line (approach, hold); empty text hides it. A trip takes
     // precedence while it lasts.
     void showPhase(const QString& text);
+    // What the operator must know while the run goes on (text as the event words it, English
+    // core text: translated here); empty text clears it. Over a phase, under a trip.
+    void showWarning(const QString& text);
+    bool warningShown() const { return !warning_.isEmpty(); }
     bool tripShown() const { return tripped_; }
     QString text() const;
 
@@ -34,7 +40,7 @@ private:
     QLabel* detail_ = nullptr;
     QPushButton* rearm_ = nullptr;
     bool tripped_ = false;
-    QString tripTitle_, tripDetail_, phase_;
+    QString tripTitle_, tripDetail_, phase_, warning_;
 };
 
 }  // namespace ehss::ui

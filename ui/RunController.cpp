@@ -93,6 +93,7 @@ bool RunController::startRun() {
         const QString path = hardwareRecordingPath();
         if (path.isEmpty()) return false;  // refused, the folder named
         req.recordPath = run->recordingPath = path.toStdString();
+        req.onRecordFailure = parts_.setup->recordOnFailure();  // stop: a safety trip; continue: a banner
     }
     parts_.trips->clearForStart();
     session::SampleStore::Limits limits = run->store.limits();

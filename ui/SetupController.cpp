@@ -101,6 +101,7 @@ session::Setup SetupController::currentSetup() const {
     s.rig = parts_.backend->rig();
     s.speed = speed_;
     s.twin = parts_.setup->twin();
+    s.recordOnFailure = parts_.setup->recordOnFailure();
     s.params = params_;
     s.events = events_;
     return s;

@@ -186,6 +186,16 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
                             "is the run's parameters (File > Load parameters for a calibrated set). On by default for "
                             "a rig, off for the simulation."));
 
+    recordFailureBox_ = new QComboBox;
+    recordFailureBox_->setObjectName("recordFailureBox");
+    recordFailureBox_->addItem(tr("on failure: stop the run"), static_cast<int>(session::RecordingFailure::Stop));
+    recordFailureBox_->addItem(tr("on failure: continue unrecorded"), static_cast<int>(session::RecordingFailure::Continue));
+    recordFailureBox_->setToolTip(tr("Every rig run is recorded. If the recording fails (a full disk, an I/O error), "
+                                     "stop ends the run at once through a safety trip (valve to safe); continue "
+                                     "lets the run go on unrecorded with a warning banner. Saved with the setup "
+                                     "(recording.on_failure)."));
+    recordFailureLabel_ = new QLabel(tr("Recording"));
+
     profileBox_ = new QComboBox;
     profileBox_->setObjectName("profileBox");
     // Shown in the GUI's language; the profile's own (English) name is the item's kProfileName.
@@ -200,7 +210,7 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
     speedBox_->setCurrentIndex(3);
 
     // Narrow enough for 1024 px windows: the boxes elide their text, the list shows it whole.
-    for (QComboBox* b : {experimentBox_, controllerBox_, profileBox_, speedBox_}) {
+    for (QComboBox* b : {experimentBox_, controllerBox_, profileBox_, speedBox_, recordFailureBox_}) {
         b->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
         b->setMinimumContentsLength(9);
     }
@@ -212,6 +222,9 @@ SetupPanel::SetupPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("Controller"), controllerBox_);
     form->addRow(tr("Supplies"), supplies);
     form->addRow(tr("Twin"), twinBox_);
+    form->addRow(recordFailureLabel_, recordFailureBox_);
+    recordFailureLabel_->hide();  // a rig's (setHardware)
+    recordFailureBox_->hide();
     form->addRow(tr("Profile"), profileBox_);
     form->addRow(tr("Speed"), speedBox_);
     // What differs from the experiment's defaults: a marker always in view, the list under the form.
@@ -332,6 +345,10 @@ void SetupPanel::setSpeed(double speed) {
 }
 
 bool SetupPanel::twin() const { return twinBox_->isChecked(); }
+
+session::RecordingFailure SetupPanel::recordOnFailure() const {
+    return static_cast<session::RecordingFailure>(recordFailureBox_->currentData().toInt());
+}
 
 void SetupPanel::setTwin(bool on) {
     filling_ = true;
@@ -556,6 +573,7 @@ void SetupPanel::apply(const session::Setup& s) {
     const int p = profileBox_->findData(QString::fromStdString(s.profile), kProfileName);
     if (p >= 0) profileBox_->setCurrentIndex(p);
     twinBox_->setChecked(s.twin);
+    recordFailureBox_->setCurrentIndex(std::max(0, recordFailureBox_->findData(static_cast<int>(s.recordOnFailure))));
     filling_ = false;
     setSpeed(s.speed);
 }
@@ -569,6 +587,7 @@ void SetupPanel::setRunning(bool running) {
     profileBox_->setEnabled(!running);
     offerRestore_->setEnabled(!running);  // structural values among them: restored between runs
     twinBox_->setEnabled(!running);  // the twin is built when a run starts
+    recordFailureBox_->setEnabled(!running);
     // A rig runs in real time: the speed is the simulation's only.
     speedBox_->setEnabled(!hardware_);
     speedBox_->setToolTip(hardware_ ? tr("A rig runs in real time (1x); the speed applies to the simulation only")
@@ -594,6 +613,8 @@ void SetupPanel::setHardware(bool hardware) {
         supplyBoxes_[s]->setFont(f);
     }
     hardwareNote_->setVisible(hardware);
+    recordFailureLabel_->setVisible(hardware);
+    recordFailureBox_->setVisible(hardware);
     twinBox_->setChecked(hardware);  // the default of the backend; the user may change it
     filling_ = false;
     setRunning(running_);

@@ -79,6 +79,9 @@ public:
     // (setHardware) checks it, back to the simulation unchecks it; the user may change it.
     bool twin() const;
     void setTwin(bool on);  // shows it (no signal)
+    // What a rig run does when its recording fails (every rig run is recorded): stop (the
+    // default: a safety trip) or continue unrecorded with a warning. Shown for a rig only.
+    session::RecordingFailure recordOnFailure() const;
 
 signals:
     void experimentChanged();
@@ -105,6 +108,8 @@ private:
     QCheckBox* supplyBoxes_[3] = {};
     QComboBox* profileBox_ = nullptr;
     QCheckBox* twinBox_ = nullptr;
+    QComboBox* recordFailureBox_ = nullptr;
+    QLabel* recordFailureLabel_ = nullptr;
     QComboBox* speedBox_ = nullptr;
     QLabel* description_ = nullptr;
     QLabel* hardwareNote_ = nullptr;

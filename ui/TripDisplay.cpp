@@ -27,6 +27,7 @@ void TripDisplay::clearForStart() {
     // A new run starts untripped and without twin alarms; its first drain (inside begin) may
     // already show its approach.
     parts_.banner->clearTrip();
+    parts_.banner->showWarning({});
     twinLabel_->hide();
     parts_.banner->showPhase({});
 }
@@ -34,8 +35,12 @@ void TripDisplay::clearForStart() {
 void TripDisplay::onRunEvent(const session::RunStateEvent& e) {
     using session::RunState;
     RunLibrary& library = *parts_.library;
-    // The banner follows the state: a trip (its cause), the approach, a held rig.
-    if (e.to == RunState::Tripped && e.from != RunState::Tripped) {
+    // The banner follows the state: a trip (its cause), the approach, a held rig; a warning the
+    // run goes on with (a failed recording) stays beside them until the next run.
+    if (e.kind == "warning") {
+        parts_.banner->showWarning(QString::fromStdString(e.text));
+        parts_.messages->showStatus(tr("WARNING: %1").arg(coreText(QString::fromStdString(e.text))), 15000);
+    } else if (e.to == RunState::Tripped && e.from != RunState::Tripped) {
         showTrip(QString::fromStdString(parts_.bridge->machine().tripCause()), e.clock.experimentTime_s);
     } else if (e.kind == "rearm") {
         if (session::RunRecord* r = library.find(library.lastLiveId());

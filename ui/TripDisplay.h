@@ -1,6 +1,7 @@
 #pragma once
 // What the operator must not miss: the banner above the charts follows the run state machine
-// (a trip and its cause, the approach, a held rig; a re-arm clears it), the run's trips are
+// (a trip and its cause, the approach, a held rig; a re-arm clears it; a warning the run goes
+// on with, e.g. its recording failed, until the next run), the run's trips are
 // shaded on its charts, and the shadow twin's alarms go to the event log and the status bar. A
 // twin alarm shortly before a trip is named in the banner as its likely cause. Parts read:
 // bridge, banner, charts, library, log, messages.

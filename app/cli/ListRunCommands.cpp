@@ -43,6 +43,10 @@ const char* kRunHelp =
     "  --profile reference|nonideal   plant profile (MODEL.md section 7; default: the experiment's)\n"
     "  --record FILE.csv|FILE.mat     record every signal at the control rate (any backend;\n"
     "                           'ehss-cli replay FILE' evaluates it)\n"
+    "  --on-record-failure stop|continue   when the recording fails (full disk, I/O error): stop\n"
+    "                           ends the run at once, a rig through a safety trip (default; a setup's\n"
+    "                           recording.on_failure), continue runs on unrecorded with a warning;\n"
+    "                           either way the run fails (exit 1, ok false) naming the file and errno\n"
     "  --twin                   run the shadow twin beside each lane: the model driven by the same\n"
     "                           commands, residuals measured - twin and mismatch alarms in the JSON\n"
     "                           ('twin': residuals.{x,v,p1,p2,ps}.{rms,max}, alarms[]); warnings only\n"
@@ -101,6 +105,7 @@ int runRun(Args& args) {
     std::optional<std::string> url, registerMap;
     std::optional<double> replyTimeout_s;
     std::optional<int> unitId;
+    std::optional<session::RecordingFailure> onRecordFailure;
     sim::IntegratorConfig integ = defaultIntegrator();
     std::string experimentName, setupFile, paramsFile, profileText, recordPath;
     std::vector<std::string> sets;
@@ -149,6 +154,8 @@ int runRun(Args& args) {
         } else if (opt == "--record") {
             recordPath = args.value(opt);
             io::validateRecordPath(recordPath);
+        } else if (opt == "--on-record-failure") {
+            onRecordFailure = session::parseRecordingFailure(args.value(opt), opt);
         } else if (parseIntegratorOption(opt, args, integ)) {
         } else if (!opt.empty() && opt[0] == '-') {
             throw UsageError("run: unknown option '" + model::quoteCapped(opt) + "' (see ehss-cli run --help)");
@@ -186,6 +193,7 @@ int runRun(Args& args) {
     req.speed = 1.0;  // a simulation runs batch, as fast as possible; a rig at 1x
     req.realtimePriority = req.lockMemory = realtime;  // the rig's loop thread only
     req.recordPath = recordPath;
+    if (onRecordFailure) req.onRecordFailure = *onRecordFailure;
     if (twin) {
         req.runner.twin.enabled = true;
         if (!twinParams.empty()) {

@@ -10,6 +10,7 @@
 #include "CliArgs.h"
 #include "Commands.h"
 #include "ehss/Version.h"
+#include "io/Recorder.h"
 #include "model/JsonFile.h"
 
 namespace {
@@ -56,6 +57,7 @@ std::string helpText() {
 
 int main(int argc, char** argv) {
     using namespace ehss::cli;
+    ehss::io::ignoreFileSizeSignal();  // a file size limit fails a recording, it does not kill a rig run
     if (argc < 2) {
         std::fputs(helpText().c_str(), stderr);
         return 2;

@@ -13,6 +13,7 @@
 #include "MainWindow.h"
 #include "Translations.h"
 #include "ehss/Version.h"
+#include "io/Recorder.h"
 
 int main(int argc, char** argv) {
     // --help and --version answer without a display (no QApplication, no platform plugin).
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
         }
     }
     QApplication app(argc, argv);
+    ehss::io::ignoreFileSizeSignal();  // a file size limit fails a rig recording, it does not kill the run
     QApplication::setOrganizationName("EHSS");
     QApplication::setApplicationName("ehss-lab");
     QApplication::setApplicationVersion(EHSS_VERSION);

@@ -5,6 +5,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include "io/RecordFormat.h"
 #include "model/JsonFile.h"
 #include "model/Number.h"
@@ -21,8 +24,7 @@ public:
         : path_(path) {
         f_ = std::fopen(path.c_str(), "w");
         if (!f_) {
-            throw std::invalid_argument("--record '" + path + "': cannot create file (" +
-                                        std::strerror(errno) + ")");
+            throw std::invalid_argument("--record '" + path + "': cannot create file: " + errnoText(errno));
         }
         try {
             std::istringstream lines(header.dump(1));
@@ -48,12 +50,15 @@ public:
                 put(buf, static_cast<std::size_t>(n));
             }
             put("\n", 1);
+            rowEnds_.push_back(written_);
         }
         rows_ += rows;
     }
     void flush() override {
         errno = 0;
-        if (std::fflush(f_) != 0) fail("flush failed");
+        if (!f_ || std::fflush(f_) != 0) fail("flush failed");
+        flushed_ = written_;
+        rowEnds_.clear();
     }
     void finish() override {
         put("# end: " + std::to_string(rows_) + " rows\n");
@@ -67,16 +72,39 @@ public:
 private:
     void put(const char* p, std::size_t n) {
         errno = 0;
-        if (std::fwrite(p, 1, n, f_) != n) fail("write failed");
+        if (!f_ || std::fwrite(p, 1, n, f_) != n) fail("write failed");
+        written_ += n;
     }
     void put(const std::string& s) { put(s.data(), s.size()); }
-    [[noreturn]] void fail(const char* what) const {
-        throw std::runtime_error(path_ + ": " + what + " (" + std::strerror(errno ? errno : EIO) + ")");
+    // The first failed write ends the file: closed (what stdio still buffers may land), then cut
+    // back to the end of the last whole row on disk, so the file holds the header and whole rows
+    // only (a write cut short by a full disk or a file size limit leaves no partial row behind,
+    // and no row that reached the disk is lost). A failure before the header was flushed leaves
+    // the file as it is (the constructor refuses it).
+    [[noreturn]] void fail(const char* what) {
+        const int err = errno ? errno : EIO;
+        if (f_) {
+            std::fclose(f_);
+            f_ = nullptr;
+            struct stat st {};
+            if (flushed_ > 0 && ::stat(path_.c_str(), &st) == 0) {
+                const auto size = static_cast<std::size_t>(st.st_size);
+                std::size_t cut = flushed_;
+                for (const std::size_t end : rowEnds_) {
+                    if (end <= size) cut = end;
+                }
+                if (cut < size) static_cast<void>(::truncate(path_.c_str(), static_cast<off_t>(cut)));
+            }
+        }
+        throw std::runtime_error(path_ + ": " + what + ": " + errnoText(err));
     }
 
     std::string path_;
     std::FILE* f_ = nullptr;
     std::size_t rows_ = 0;
+    std::size_t written_ = 0;  // bytes handed to stdio without error
+    std::size_t flushed_ = 0;  // bytes on disk at the last successful flush
+    std::vector<std::size_t> rowEnds_;  // where each row written since then ends
 };
 
 }  // namespace

@@ -77,7 +77,7 @@ void write(mat_t* mat, matvar_t* var, const std::string& path, const char* what)
     noteErrno();
     if (rc != 0) {
         throw std::runtime_error(path + ": matio failed to write '" + std::string(what) + "'" +
-                                 (gFirstErrno ? " (" + std::string(std::strerror(gFirstErrno)) + ")" : ""));
+                                 (gFirstErrno ? ": " + errnoText(gFirstErrno) : std::string()));
     }
 }
 
@@ -96,7 +96,7 @@ ElementWalk walkElements(const std::string& path, std::uint64_t from) {
     ElementWalk w;
     w.end = from;
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw std::runtime_error(path + ": cannot reopen to verify (" + std::strerror(errno) + ")");
+    if (fd < 0) throw std::runtime_error(path + ": cannot reopen to verify: " + errnoText(errno));
     struct stat st {};
     if (::fstat(fd, &st) == 0) w.size = static_cast<std::uint64_t>(st.st_size);
     while (w.end + 8 <= w.size) {
@@ -118,8 +118,8 @@ std::uint64_t verifyElements(const std::string& path, std::uint64_t from, const 
     std::size_t whole = 0;
     while (whole < w.bytes.size() && whole < minBytes.size() && w.bytes[whole] >= minBytes[whole]) ++whole;
     if (whole == minBytes.size() && w.bytes.size() == minBytes.size() && w.end == w.size) return w.end;
-    const std::string reason = gFirstErrno ? std::strerror(gFirstErrno) : "the file on disk is shorter than written";
-    throw std::runtime_error(path + ": write failed (" + reason + "): " + std::to_string(whole) + " of " +
+    const std::string reason = gFirstErrno ? errnoText(gFirstErrno) : "the file on disk is shorter than written";
+    throw std::runtime_error(path + ": write failed: " + reason + ": " + std::to_string(whole) + " of " +
                              std::to_string(minBytes.size()) + " variables complete on disk");
 }
 
@@ -176,7 +176,7 @@ void writeAll(int fd, const unsigned char* p, std::size_t n, const std::string& 
         if (w <= 0) {
             const int err = w < 0 ? errno : ENOSPC;
             if (gFirstErrno == 0) gFirstErrno = err;
-            throw std::runtime_error(path + ": cannot write '" + what + "' (" + std::strerror(err) + ")");
+            throw std::runtime_error(path + ": cannot write '" + what + "': " + errnoText(err));
         }
         p += w;
         n -= static_cast<std::size_t>(w);
@@ -192,7 +192,7 @@ struct ChunkPlace {
 std::vector<ChunkPlace> chunkPlaces(const std::string& path, std::uint64_t from, std::uint64_t end, std::size_t cols) {
     std::vector<ChunkPlace> out;
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw std::runtime_error(path + ": cannot reopen for consolidation (" + std::strerror(errno) + ")");
+    if (fd < 0) throw std::runtime_error(path + ": cannot reopen for consolidation: " + errnoText(errno));
     std::uint64_t at = from;
     while (at < end) {
         // tag [0, 1], array flags [2, 5], dimensions [6, 9] (rows, cols at 8, 9), name tag [10, 11]
@@ -315,7 +315,7 @@ public:
         gFirstErrno = 0;
         file_.mat = Mat_CreateVer(path.c_str(), "ehss-lab recording (MAT v5, chunked while running)", MAT_FT_MAT5);
         if (!file_.mat) {
-            throw std::invalid_argument("--record '" + path + "': cannot create MAT file (" + std::strerror(errno) + ")");
+            throw std::invalid_argument("--record '" + path + "': cannot create MAT file: " + errnoText(errno));
         }
         try {
             writeHeaderVars(file_.mat, path_, header_, columns_);
@@ -323,13 +323,13 @@ public:
             errno = 0;
             const int rc = file_.close();
             noteErrno();
-            if (rc != 0) throw std::runtime_error(path_ + ": close failed (" + std::strerror(gFirstErrno ? gFirstErrno : EIO) + ")");
+            if (rc != 0) throw std::runtime_error(path_ + ": close failed: " + errnoText(gFirstErrno ? gFirstErrno : EIO));
             verified_ = verifyElements(path_, verified_, pending_);
             headerEnd_ = verified_;
             pending_.clear();
             // The chunks go straight to the file (appendMatrixElement), one write(2) each.
             fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-            if (fd_ < 0) throw std::runtime_error(path_ + ": cannot reopen to append (" + std::strerror(errno) + ")");
+            if (fd_ < 0) throw std::runtime_error(path_ + ": cannot reopen to append: " + errnoText(errno));
         } catch (const std::runtime_error& e) {
             throw std::invalid_argument("--record '" + path + "': cannot write the file: " + e.what());
         }
@@ -377,7 +377,7 @@ public:
     // synced. On any failure the temp file is removed and the chunked FILE kept.
     void finish() override {
         flush();
-        if (!closeFd()) throw std::runtime_error(path_ + ": close failed (" + std::strerror(gFirstErrno) + ")");
+        if (!closeFd()) throw std::runtime_error(path_ + ": close failed: " + errnoText(gFirstErrno));
         const std::string tmp = path_ + ".tmp";
         try {
             consolidate(tmp);
@@ -426,12 +426,12 @@ private:
         {
             MatFile out;
             out.mat = Mat_CreateVer(tmp.c_str(), "ehss-lab recording (MAT v5)", MAT_FT_MAT5);
-            if (!out.mat) throw std::runtime_error(tmp + ": cannot create (" + std::strerror(errno) + ")");
+            if (!out.mat) throw std::runtime_error(tmp + ": cannot create: " + errnoText(errno));
             writeHeaderVars(out.mat, tmp, header_, columns_);
             errno = 0;
             const int rc = out.close();
             noteErrno();
-            if (rc != 0) throw std::runtime_error(tmp + ": close failed (" + std::strerror(gFirstErrno ? gFirstErrno : EIO) + ")");
+            if (rc != 0) throw std::runtime_error(tmp + ": close failed: " + errnoText(gFirstErrno ? gFirstErrno : EIO));
         }
         std::vector<std::uint64_t> minBytes = headerMinBytes(header_, columns_);
         const int in = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
@@ -444,7 +444,7 @@ private:
             return ok;
         };
         try {
-            if (in < 0 || out < 0) throw std::runtime_error((in < 0 ? path_ : tmp) + ": cannot open (" + std::strerror(errno) + ")");
+            if (in < 0 || out < 0) throw std::runtime_error((in < 0 ? path_ : tmp) + ": cannot open: " + errnoText(errno));
             std::vector<unsigned char> buf;
             constexpr std::size_t kBuffer = 1 << 20;
             for (std::size_t c = 0; c < columns_.size(); ++c) {
@@ -472,13 +472,13 @@ private:
             closeBoth();
             throw;
         }
-        if (!closeBoth()) throw std::runtime_error(tmp + ": close failed (" + std::strerror(gFirstErrno) + ")");
+        if (!closeBoth()) throw std::runtime_error(tmp + ": close failed: " + errnoText(gFirstErrno));
         verifyElements(tmp, kMatHeaderBytes, minBytes);
         const int fd = ::open(tmp.c_str(), O_RDONLY | O_CLOEXEC);
         if (fd < 0 || ::fsync(fd) != 0) {
             const int err = errno;
             if (fd >= 0) ::close(fd);
-            throw std::runtime_error(tmp + ": fsync failed (" + std::strerror(err) + ")");
+            throw std::runtime_error(tmp + ": fsync failed: " + errnoText(err));
         }
         ::close(fd);
     }

@@ -35,6 +35,9 @@ void readCsvRecording(const std::string& path, bool& complete, const HeaderCallb
 void readMatRecording(const std::string& path, bool& complete, const HeaderCallback& onHeader,
                       const RowCallback& onRow);
 
+// errno in words and by number, as a failed write reports it: "No space left on device (errno 28)".
+std::string errnoText(int err);
+
 // text, or its first max characters and "..." (file contents quoted in error messages).
 std::string clipForMessage(const std::string& text, std::size_t max = 80);
 

@@ -1,6 +1,7 @@
 #include "io/Recorder.h"
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <vector>
 
@@ -15,6 +16,8 @@ constexpr std::size_t kRingCapacity = 1 << 14;  // samples (~4 MB)
 constexpr auto kFlushPeriod = std::chrono::milliseconds(50);
 constexpr std::size_t kChunkRows = 4096;        // rows written per call at most
 }  // namespace
+
+void ignoreFileSizeSignal() { std::signal(SIGXFSZ, SIG_IGN); }
 
 void validateRecordPath(const std::string& path) {
     namespace fs = std::filesystem;

@@ -6,7 +6,8 @@
 // by the ring and one chunk of rows, whatever the run's length.
 //
 // CSV: '#' JSON header block, a row of column names, rows of numbers (%.9g), and at close()
-// the trailer "# end: N rows" (a file without it was cut short: replay says incomplete).
+// the trailer "# end: N rows" (a file without it was cut short: replay says incomplete). A
+// failed write cuts the file back to its last whole row on disk (no partial row is left).
 // MAT v5: while running, header_json, signal_names, params (struct; written by matio) and one
 // double matrix chunk_NNNNNN (rows x columns) per flush (appended with write(2): no state per
 // chunk stays in memory); close() consolidates into one column variable per signal (name
@@ -48,6 +49,12 @@ public:
     // empty when the recording is complete.
     std::string closeReportingError() noexcept;
 
+    // The writer stopped on an I/O error (a full disk, a file size limit): any thread, never
+    // the 1 kHz path. The recording is over from then on (the file as at its last whole row or
+    // chunk, see above); error() names the file, what failed and errno; close() throws it.
+    bool failed() const noexcept { return failed_.load(std::memory_order_acquire); }
+    const std::string& error() const noexcept { return error_; }  // valid once failed()
+
     std::uint64_t dropped() const noexcept { return ring_.dropped(); }
     std::uint64_t rowsWritten() const noexcept { return rows_.load(); }  // flushed without error
     const std::string& path() const noexcept { return path_; }
@@ -67,6 +74,12 @@ private:
     std::thread writer_;
     bool closed_ = false;
 };
+
+// A file size limit (RLIMIT_FSIZE, `ulimit -f`) kills a process with SIGXFSZ by default, in the
+// middle of a rig run; ignored, the write fails with EFBIG and the recorder reports it like a
+// full disk (the run then stops safely or goes on, as its setup says). The programs that record
+// (ehss-cli, ehss-lab) call this once at start.
+void ignoreFileSizeSignal();
 
 // Checks that path can be recorded to (extension, directory exists and is writable).
 void validateRecordPath(const std::string& path);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -104,6 +105,10 @@ nlohmann::json headerJson(const RecordingInfo& info, const nlohmann::json& extra
         }
     }
     return j;
+}
+
+std::string errnoText(int err) {
+    return std::string(std::strerror(err)) + " (errno " + std::to_string(err) + ")";
 }
 
 std::string clipForMessage(const std::string& text, std::size_t max) {

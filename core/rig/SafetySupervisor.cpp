@@ -48,6 +48,7 @@ const char* tripCauseName(TripCause c) {
         case TripCause::CommandNotFinite: return "command not a number";
         case TripCause::FollowingError: return "following error";
         case TripCause::Overload: return "loop overload";
+        case TripCause::RecordingFailed: return "recording failed";
     }
     return "?";
 }
@@ -419,6 +420,9 @@ GuardVerdict SafetySupervisor::afterRead(std::size_t lane, double t_s, IoStatus 
     offset = ReferenceOffset{};
     if (estopRequested_.exchange(false, std::memory_order_acq_rel)) {
         trip(TripCause::EmergencyStop, lane, t_s, -1, 0.0, st);
+    }
+    if (recordingTripRequested_.exchange(false, std::memory_order_acq_rel)) {
+        trip(TripCause::RecordingFailed, lane, t_s, -1, 0.0, st);
     }
     int signal = -1;
     double value = 0.0;

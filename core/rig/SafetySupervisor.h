@@ -23,6 +23,8 @@
 //                      not during the approach to x_d(0)
 //   loop overload      more than safety.overload_fraction of the ticks of the last
 //                      safety.overload_window skipped (the loop or the rig cannot keep the period)
+//   recording failed   requestRecordingTrip() from any thread (the session, when the run's
+//                      recording fails and its setup says stop), effective at the next tick
 // A run may not start from a position that is unknown (not finite) or outside the soft
 // limits (checkStart).
 // A trip latches the cause; the safe output is written every tick until requestReset(). The
@@ -77,7 +79,8 @@ struct SafetyLimits {
 
 enum class TripCause {
     None = 0, EmergencyStop, CommLoss, DeviceFault, BackendFault, SensorNaN, SensorRange,
-    SensorFrozen, PositionLimit, PressureLimit, ValveRate, CommandNotFinite, FollowingError, Overload
+    SensorFrozen, PositionLimit, PressureLimit, ValveRate, CommandNotFinite, FollowingError, Overload,
+    RecordingFailed
 };
 const char* tripCauseName(TripCause cause);
 
@@ -119,6 +122,8 @@ public:
 
     // Any thread; effective within one cycle.
     void requestEmergencyStop() noexcept { estopRequested_.store(true, std::memory_order_release); }
+    // Any thread; effective within one cycle: the run's recording failed (the session words it).
+    void requestRecordingTrip() noexcept { recordingTripRequested_.store(true, std::memory_order_release); }
     // Any thread: the operator's reset; effective at the next clean reading.
     void requestReset() noexcept { resetRequested_.store(true, std::memory_order_release); }
 
@@ -168,6 +173,7 @@ private:
     std::array<LaneState, kMaxLanes> lanes_{};
     std::atomic<bool> tripped_{false};
     std::atomic<bool> estopRequested_{false};
+    std::atomic<bool> recordingTripRequested_{false};
     std::atomic<bool> resetRequested_{false};
     std::atomic<int> cause_{0}, lane_{-1}, signal_{-1}, ioStatus_{0};
     std::atomic<double> tripTime_{0.0}, tripValue_{0.0};

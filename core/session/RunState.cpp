@@ -31,7 +31,8 @@ bool inLoop(RunState s) {
 // Inputs that come from the loop, not the operator: refusing them is not news for the log.
 bool internalInput(RunInput in) {
     return in == RunInput::Activated || in == RunInput::ActivationFailed || in == RunInput::ApproachDone ||
-           in == RunInput::Trip || in == RunInput::Fault || in == RunInput::Ended || in == RunInput::Failed;
+           in == RunInput::Trip || in == RunInput::Fault || in == RunInput::Ended || in == RunInput::Failed ||
+           in == RunInput::Warning;
 }
 
 }  // namespace
@@ -74,6 +75,7 @@ const char* runInputName(RunInput in) {
         case RunInput::Stop: return "stop";
         case RunInput::Ended: return "ended";
         case RunInput::Failed: return "failed";
+        case RunInput::Warning: return "warning";
     }
     return "?";
 }
@@ -131,6 +133,8 @@ RunStateMachine::Outcome RunStateMachine::check(RunInput in) const {
         case RunInput::Ended:
         case RunInput::Failed:
             return isLive(s) && s != RunState::Connecting ? Outcome{} : refuse("the loop is not running");
+        case RunInput::Warning:
+            return {};  // in every state
     }
     return refuse("unknown input");
 }
@@ -292,6 +296,9 @@ RunStateMachine::Outcome RunStateMachine::apply(RunInput in, const RunClock& clo
         case RunInput::Failed:
             finish(RunState::FinishedIncomplete, "failed: " + detail);
             record("failure", "the run failed at " + at + ": " + detail, clock, from);
+            break;
+        case RunInput::Warning:
+            record("warning", detail, clock, from);
             break;
     }
     return ok;

@@ -68,6 +68,8 @@ enum class RunInput : int {
     Stop,              // the operator ends the run
     Ended,             // the loop ended by itself at the end of the experiment
     Failed,            // the loop ended on a failure (detail: why)
+    Warning,           // something the operator must know, no transition (detail: what), in any
+                       // state: a recording that failed while the run goes on
 };
 const char* runInputName(RunInput input);
 
@@ -80,7 +82,7 @@ struct RunClock {
 
 struct RunStateEvent {
     std::string kind;       // start, connecting, approach, running, pause, resume, trip, fault, estop,
-                            // rearm, stop, finish, failure, refused
+                            // rearm, stop, finish, failure, warning, refused
     std::string text;       // plain words, for the operator
     std::string wallTime;   // local wall time, ISO 8601 with milliseconds
     double wallTime_s = 0;  // seconds since the epoch

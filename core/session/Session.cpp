@@ -51,6 +51,25 @@ void addPaperStyleSupplies(nlohmann::json& j, const experiment::RunResult& r) {
 
 nlohmann::json nullIfEmpty(const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); }
 
+// A batch run's last sink: the caller's interrupt, or a failed recording whose setup says stop,
+// ends the run at the next tick (runSimulation's stop flag; the loop thread is this thread).
+class BatchStop final : public experiment::SampleSink {
+public:
+    BatchStop(const io::Recorder* recorder, const std::atomic<bool>* interrupt)
+        : recorder_(recorder), interrupt_(interrupt) {}
+    void onSample(const experiment::Sample&) noexcept override {
+        if ((recorder_ && recorder_->failed()) || (interrupt_ && interrupt_->load(std::memory_order_relaxed))) {
+            stop_.store(true, std::memory_order_relaxed);
+        }
+    }
+    const std::atomic<bool>* flag() const { return &stop_; }
+
+private:
+    const io::Recorder* recorder_;
+    const std::atomic<bool>* interrupt_;
+    std::atomic<bool> stop_{false};
+};
+
 }  // namespace
 
 std::vector<model::SupplyKind> hardwareSupplies(const std::vector<model::SupplyKind>& requested, bool chosen) {
@@ -178,6 +197,7 @@ std::size_t Session::finish(const SampleConsumer& consumer) {
     const std::size_t n = drain(consumer);  // what the loop pushed after the last drain
     finished_ = true;
     if (recorder_) recordError_ = recorder_->closeReportingError();
+    checkRecording();  // a failure only close() found: its event
     result_ = live_->result();
     finalStatus_ = live_->status();
     if (hardware()) result_.wallTime_s = finalStatus_.wallRunning_s;  // the approach included
@@ -190,21 +210,29 @@ void Session::runToEnd(const std::atomic<bool>* interrupt, const std::vector<exp
     begin(request_.runner.experiment.id + ", " + control::controllerName(request_.runner.controller) + ", " + supplies +
           " on " + url_.text);
     if (!hardware()) {
+        const bool stopOnFailure = request_.onRecordFailure == RecordingFailure::Stop;
+        BatchStop batchStop(stopOnFailure ? recorder_.get() : nullptr, interrupt);
         std::vector<experiment::SampleSink*> sinks;
         if (recorder_) sinks.push_back(recorder_.get());
         sinks.insert(sinks.end(), extraSinks.begin(), extraSinks.end());
+        sinks.push_back(&batchStop);
         machine_->apply(RunInput::Activated, RunClock{0.0, false});
-        result_ = experiment::runSimulation(request_.runner, request_.integrator, sinks, interrupt);
+        result_ = experiment::runSimulation(request_.runner, request_.integrator, sinks, batchStop.flag());
         finished_ = true;
         interrupted_ = interrupt && interrupt->load() && !result_.ok;
+        const bool recordStopped = !interrupted_ && !result_.ok && recorder_ && recorder_->failed() && stopOnFailure;
+        // A failed recording (full disk, I/O error) fails the run for the caller.
+        if (recorder_) recordError_ = recorder_->closeReportingError();
+        if (!recordError_.empty()) recordFailure_ = "recording failed: " + recordError_;
         if (interrupted_) result_.error = "interrupted by the operator";
+        else if (recordStopped) result_.error = recordFailure_;
         const RunClock end{result_.duration_s, false};
+        if (!recordFailure_.empty() && !recordStopped) machine_->apply(RunInput::Warning, end, recordFailure_);
         if (interrupted_) machine_->apply(RunInput::Stop, end);
         else if (!result_.ok) machine_->apply(RunInput::Failed, end, result_.error);
         else machine_->apply(RunInput::Ended, end);
         settleResult();
-        // A failed recording (full disk, I/O error) fails the run for the caller.
-        if (recorder_) recordError_ = recorder_->closeReportingError();
+        failForRecording();
         return;
     }
     const SampleConsumer toSinks = [&extraSinks](const experiment::Sample* samples, std::size_t count) {
@@ -232,7 +260,7 @@ void Session::runToEnd(const std::atomic<bool>* interrupt, const std::vector<exp
     }
     if (supervisor_->tripped()) {
         result_.ok = false;
-        result_.error = "safety trip: " + supervisor_->tripInfo().describe(laneNames());
+        result_.error = "safety trip: " + tripText(supervisor_->tripInfo());
     } else if (interrupted_) {
         result_.ok = false;
         result_.error = "interrupted by the operator";
@@ -322,12 +350,13 @@ RunStateMachine::Outcome Session::rearm() {
 
 void Session::pollLoop() {
     if (!live_) return;
+    checkRecording();  // before the trips: a recording trip is worded from it
     const rig::SafetySupervisor& sup = *supervisor_;
     if (const std::uint64_t trips = sup.tripCount(); trips != tripsSeen_) {
         tripsSeen_ = trips;
         const rig::TripInfo info = sup.tripInfo();
         const bool approach = info.experimentTime_s < 0.0 && live_->runner().approachDuration_s() > 0.0;
-        machine_->apply(RunInput::Trip, RunClock{info.experimentTime_s, approach}, info.describe(laneNames()));
+        machine_->apply(RunInput::Trip, RunClock{info.experimentTime_s, approach}, tripText(info));
     }
     for (const std::size_t n = sup.laterFaultCount(); faultsSeen_ < n; ++faultsSeen_) {
         const rig::TripInfo& f = sup.laterFault(faultsSeen_);
@@ -351,8 +380,38 @@ std::size_t Session::poll(const SampleConsumer& consumer) {
         else if (result_.complete) machine_->apply(RunInput::Ended, end);
         else machine_->apply(RunInput::Ended, clock());
         settleResult();
+        failForRecording();
     }
     return n;
+}
+
+std::string Session::tripText(const rig::TripInfo& info) const {
+    if (info.cause == rig::TripCause::RecordingFailed && !recordFailure_.empty()) return recordFailure_;
+    return info.describe(laneNames());
+}
+
+void Session::checkRecording() {
+    if (!recorder_ || !recordFailure_.empty()) return;
+    const bool writerFailed = recorder_->failed();
+    if (!writerFailed && recordError_.empty()) return;
+    recordFailure_ = "recording failed: " + (writerFailed ? recorder_->error() : recordError_);
+    const RunState state = machine_->state();
+    const bool loopRuns = live_ && !finished_ && !live_->isEnded();
+    if (loopRuns && state == RunState::Tripped) {
+        machine_->apply(RunInput::Fault, clock(), recordFailure_);  // the output is held safe already
+    } else if (loopRuns && isLive(state) && request_.onRecordFailure == RecordingFailure::Stop) {
+        supervisor_->requestRecordingTrip();  // the trip event follows in pollLoop (tripText)
+    } else {
+        machine_->apply(RunInput::Warning, clock(),
+                        loopRuns ? recordFailure_ + "; the run goes on unrecorded (recording.on_failure = continue)"
+                                 : recordFailure_);
+    }
+}
+
+void Session::failForRecording() {
+    if (recordFailure_.empty() || !result_.ok) return;
+    result_.ok = false;
+    result_.error = recordFailure_;
 }
 
 void Session::settleResult() {
@@ -380,7 +439,7 @@ nlohmann::json Session::hardwareJson() const {
     hwj["realtime"] = {{"fifo_granted", st.fifoGranted}, {"mlock_granted", st.mlockGranted}};
     hwj["safety"] = {{"tripped", supervisor_->tripped()},
                      {"cause", rig::tripCauseName(trip.cause)},
-                     {"detail", trip.describe(laneNames())},
+                     {"detail", tripText(trip)},
                      {"trips", supervisor_->tripCount()},
                      {"held_ticks", supervisor_->heldTicks()},
                      {"max_consecutive_failures", supervisor_->maxConsecutiveFailures()}};
@@ -389,6 +448,7 @@ nlohmann::json Session::hardwareJson() const {
                             {"rows", recorder_->rowsWritten()},
                             {"samples_dropped_by_loop_ring", st.samplesDropped},
                             {"samples_dropped_by_recorder", recorder_->dropped()},
+                            {"on_failure", recordingFailureName(request_.onRecordFailure)},
                             {"error", nullIfEmpty(recordError_)}};
     }
     // Which rig: the register map by name and source, the device as it identifies itself.
@@ -445,6 +505,7 @@ nlohmann::json Session::resultJson() const {
     if (recorder_) {
         j["recording"] = {{"path", request_.recordPath},
                           {"rows", recorder_->rowsWritten()},
+                          {"on_failure", recordingFailureName(request_.onRecordFailure)},
                           {"error", nullIfEmpty(recordError_)}};
     }
     return j;

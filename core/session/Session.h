@@ -32,6 +32,7 @@
 #include "experiment/LiveRun.h"
 #include "rig/SafetySupervisor.h"
 #include "session/BackendFactory.h"
+#include "session/RecordingPolicy.h"
 #include "session/RunState.h"
 #include "sim/Integrator.h"
 
@@ -51,6 +52,9 @@ struct RunRequest {
     bool lockMemory = false;          // mlockall
     double pauseAt_s = std::numeric_limits<double>::infinity();  // breakpoint (LiveRun::pauseAt)
     std::string recordPath;           // FILE.csv | FILE.mat, or empty: no recording
+    // A recording that fails: the run stops (a rig: a safety trip) or goes on with a warning
+    // (session/RecordingPolicy.h); the run's result fails either way.
+    RecordingFailure onRecordFailure = RecordingFailure::Stop;
     // Several supplies for a rig: true = the user named them (refused), false = the rule picks.
     bool suppliesChosen = false;
 };
@@ -137,6 +141,8 @@ public:
                   const std::vector<experiment::SampleSink*>& extraSinks = {});
 
     // --- Results (after finish() or runToEnd()) ---
+    // A failed recording fails the result (ok false; error "recording failed: FILE: ...: strerror
+    // (errno N)", or the safety trip it caused), whatever the run itself did.
     const experiment::RunResult& result() const { return result_; }
     const std::string& recordError() const { return recordError_; }  // empty: complete or none
     std::uint64_t recordedRows() const;
@@ -152,6 +158,13 @@ private:
     std::vector<std::string> laneNames() const;  // the supplies in lane order, in words
     // The machine's verdict on the run, into the result (complete, incompleteReason).
     void settleResult();
+    // A trip in words: the supervisor's, or for a recording trip the recording's failure.
+    std::string tripText(const rig::TripInfo& info) const;
+    // Controlling thread: the recording's failure, once it shows (the writer stopped, or close()
+    // threw): the setup's choice for a live run (a recording trip, or a warning event), then a
+    // failed result. Sets recordFailure_.
+    void checkRecording();
+    void failForRecording();  // a failed recording fails a result that is ok otherwise
 
     RunRequest request_;
     BackendUrl url_;
@@ -166,6 +179,7 @@ private:
     experiment::RunResult result_;
     experiment::LiveStatus finalStatus_;
     std::string recordError_;
+    std::string recordFailure_;  // "recording failed: ..." once the failure showed, else empty
     bool finished_ = false;
     bool interrupted_ = false;
     RunStateMachine ownMachine_;

@@ -32,6 +32,7 @@ nlohmann::json setupToJson(const Setup& s) {
                 {"unit_id", s.rig.unitId}};
     j["speed"] = s.speed;
     j["twin"] = s.twin;
+    j["recording"] = {{"on_failure", recordingFailureName(s.recordOnFailure)}};
     j["parameters"] = s.params.toJson();
     nlohmann::json ev = nlohmann::json::array();
     for (const auto& e : s.events) {
@@ -49,14 +50,14 @@ nlohmann::json setupToJson(const Setup& s) {
 Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::string& baseDir) {
     if (!j.is_object()) throw SetupError(src + ": a setup must be a JSON object");
     static const char* kKeys[] = {"format", "version", "experiment", "controller", "supplies", "profile",
-                                  "backend", "rig", "speed", "twin", "parameters", "events"};
+                                  "backend", "rig", "speed", "twin", "recording", "parameters", "events"};
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool known = false;
         for (const char* k : kKeys) known = known || it.key() == k;
         if (!known) {
             throw SetupError(src + ": unknown key '" + model::quoteCapped(it.key()) +
                              "'; allowed: format, version, experiment, controller, supplies, profile, backend, "
-                             "rig, speed, twin, parameters, events");
+                             "rig, speed, twin, recording, parameters, events");
         }
     }
     if (j.contains("format") && (!j["format"].is_string() || j["format"].get<std::string>() != kFormat)) {
@@ -121,6 +122,25 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
         if (j.contains("twin")) {
             if (!j["twin"].is_boolean()) throw SetupError(src + ": key 'twin' must be true or false, got " + model::quoteJson(j["twin"]));
             s.twin = j["twin"].get<bool>();
+        }
+        if (j.contains("recording")) {
+            const auto& r = j["recording"];
+            const std::string where = src + ": key 'recording";
+            if (!r.is_object()) throw SetupError(where + "' must be an object with on_failure (stop or continue)");
+            for (auto it = r.begin(); it != r.end(); ++it) {
+                if (it.key() != "on_failure") {
+                    throw SetupError(where + "." + model::quoteCapped(it.key()) + "' is unknown; allowed: on_failure");
+                }
+            }
+            if (r.contains("on_failure")) {
+                const auto& v = r["on_failure"];
+                if (!v.is_string() || (v != "stop" && v != "continue")) {
+                    throw SetupError(where + ".on_failure' = " + model::quoteJson(v) +
+                                     " is not a choice; allowed: \"stop\" (end the run safely), \"continue\" (run "
+                                     "on unrecorded, with a warning)");
+                }
+                s.recordOnFailure = parseRecordingFailure(v.get<std::string>(), "recording.on_failure");
+            }
         }
         if (j.contains("supplies")) {
             if (!j["supplies"].is_array() || j["supplies"].empty()) {
@@ -209,6 +229,7 @@ RunRequest requestFromSetup(const Setup& s, const std::string& src, const std::s
     r.rig = s.rig;
     r.speed = s.speed;
     r.runner.twin.enabled = s.twin;  // the twin's model: the run's parameters
+    r.onRecordFailure = s.recordOnFailure;
     return r;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // A setup: everything needed to repeat a session (parameters, experiment, controller, supplies,
-// profile, backend, speed, shadow twin) and the time-stamped parameter-change log of the run. Saved as
+// profile, backend, speed, shadow twin, what a failed recording does) and the time-stamped parameter-change log of the run. Saved as
 // JSON by ehss-lab and run by ehss-cli (`run --setup FILE.json`); Qt-free. Files are read
 // through model/JsonFile (the one JSON boundary: depth and number pre-scan, line and column).
 // Loading validates everything into a new Setup before anything is replaced; errors
@@ -15,6 +15,7 @@
 #include "model/Parameters.h"
 #include "model/PlantParams.h"
 #include "session/BackendFactory.h"
+#include "session/RecordingPolicy.h"
 
 namespace ehss::session {
 
@@ -43,6 +44,9 @@ struct Setup {
     // The shadow twin beside each lane (residual alarms, warnings only): "twin": true|false.
     // A file without the key (older setups) gets the GUI's default: on for a rig, off for "sim".
     bool twin = false;
+    // "recording": {"on_failure": "stop" | "continue"}: what a run does when its recording fails
+    // (session/RecordingPolicy.h); a file without it: stop.
+    RecordingFailure recordOnFailure = RecordingFailure::Stop;
     model::ParameterSet params;  // effective (experiment overrides applied, then the user's)
     std::vector<ParameterEvent> events;
 };

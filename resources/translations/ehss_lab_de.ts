@@ -669,6 +669,22 @@
         <source>step</source>
         <translation>Einzelschritt</translation>
     </message>
+    <message>
+        <source>warning</source>
+        <translation>Warnung</translation>
+    </message>
+    <message>
+        <source>recording failed: %1</source>
+        <translation>Aufzeichnung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>%1; the run goes on unrecorded (recording.on_failure = continue)</source>
+        <translation>%1; der Lauf geht ohne Aufzeichnung weiter (recording.on_failure = continue)</translation>
+    </message>
+    <message>
+        <source>recording failed</source>
+        <translation>Aufzeichnung fehlgeschlagen</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui</name>
@@ -2413,6 +2429,10 @@
         <source>Safe output latched: valve centred, PRV at its minimum, enable off. The run has ended: clear the cause, then Re-arm to acknowledge it and start a new run.</source>
         <translation>Sicherer Ausgang verriegelt: Ventil in Mittelstellung, PRV auf Minimum, Freigabe aus. Der Lauf ist beendet: die Ursache beheben, dann Entriegeln zum Quittieren und einen neuen Lauf starten.</translation>
     </message>
+    <message>
+        <source>WARNING: %1</source>
+        <translation>WARNUNG: %1</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::RunController</name>
@@ -3168,6 +3188,22 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
         <source>Simulated seconds per wall second</source>
         <translation>Simulierte Sekunden je Sekunde Echtzeit</translation>
     </message>
+    <message>
+        <source>on failure: stop the run</source>
+        <translation>bei Fehler: Lauf beenden</translation>
+    </message>
+    <message>
+        <source>on failure: continue unrecorded</source>
+        <translation>bei Fehler: ohne Aufzeichnung weiter</translation>
+    </message>
+    <message>
+        <source>Every rig run is recorded. If the recording fails (a full disk, an I/O error), stop ends the run at once through a safety trip (valve to safe); continue lets the run go on unrecorded with a warning banner. Saved with the setup (recording.on_failure).</source>
+        <translation>Jeder Lauf am Prüfstand wird aufgezeichnet. Schlägt die Aufzeichnung fehl (volle Platte, E/A-Fehler), beendet „bei Fehler: Lauf beenden“ den Lauf sofort über eine Sicherheitsabschaltung (Ventil in sichere Stellung); „bei Fehler: ohne Aufzeichnung weiter“ lässt den Lauf mit einem Warnbanner weiterlaufen. Wird mit dem Setup gespeichert (recording.on_failure).</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>Aufzeichnung</translation>
+    </message>
 </context>
 <context>
     <name>ehss::ui::StatusView</name>
@@ -3327,6 +3363,10 @@ Der Antrieb wird sich bewegen: zuerst auf x_d(0) = %5 mm mit bis zu %6 mm/s, fal
     <message>
         <source>TRIPPED (%1): the run has ended; every figure covers t = 0 - %2 s of the planned %3 s, the same interval for every supply.</source>
         <translation>ABGESCHALTET (%1): der Lauf ist zu Ende; jede Zahl deckt t = 0 - %2 s der geplanten %3 s ab, dasselbe Intervall für jede Versorgung.</translation>
+    </message>
+    <message>
+        <source>WARNING: %1</source>
+        <translation>WARNUNG: %1</translation>
     </message>
 </context>
 <context>

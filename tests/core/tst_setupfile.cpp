@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "session/Session.h"
 #include "session/SetupFile.h"
 
 using namespace ehss;
@@ -21,6 +22,7 @@ private slots:
         s.rig.replyTimeout_s = 0.05;
         s.rig.unitId = 7;
         s.speed = 2.0;
+        s.recordOnFailure = session::RecordingFailure::Continue;
         s.params.set("vspc.alpha", 0.7);
         s.params.set("pid.kp", 4000);
         session::ParameterEvent e;
@@ -42,6 +44,13 @@ private slots:
         QCOMPARE(r.events.size(), std::size_t{1});
         QCOMPARE(r.events[0].appliedTick, std::uint64_t{1501});
         QVERIFY(r.rig == s.rig);
+        QVERIFY(r.recordOnFailure == session::RecordingFailure::Continue);
+        QCOMPARE(session::setupToJson(r)["recording"]["on_failure"].get<std::string>(), std::string("continue"));
+        // The run it describes carries the choice; a file without the key stops (the default).
+        QVERIFY(session::requestFromSetup(r, path, dir.path().toStdString()).onRecordFailure ==
+                session::RecordingFailure::Continue);
+        QVERIFY(session::setupFromJson(nlohmann::json::object(), "empty", ".").recordOnFailure ==
+                session::RecordingFailure::Stop);
     }
 
     // fuzz_setup found it: a reply timeout of 26 ms saved as 26.000000000000004 ms after a
@@ -82,6 +91,10 @@ private slots:
         // fuzz_setup: an event's misspelt key was ignored; an 8 kB unknown key is quoted capped.
         QTest::newRow("event-unknown-key") << R"({"events": [{"key": "vspc.alpha", "new": 0.7, "appliid_tick": 2501}]})"
                                            << "events[0].appliid_tick' is unknown; allowed: wall_time";
+        QTest::newRow("recording-on-failure") << R"({"recording": {"on_failure": "ignore"}})"
+                                              << "key 'recording.on_failure' = \"ignore\" is not a choice; allowed: \"stop\"";
+        QTest::newRow("recording-unknown") << R"({"recording": {"format": "csv"}})"
+                                           << "recording.format' is unknown; allowed: on_failure";
         QTest::newRow("8kB-key") << "{\"" + QString(8192, 'k') + "\": 1}" << QString(80, 'k') + "...";
     }
     void malformedRefused() {

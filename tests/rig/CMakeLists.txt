@@ -27,9 +27,13 @@ add_dependencies(tst_unlike_model ehss-virtual-rig)
 ehss_add_test(NAME tst_twin_rig SOURCES tst_twin_rig.cpp RigTestSupport.h
               LIBS nlohmann_json::nlohmann_json PkgConfig::MODBUS LABELS rig TIMEOUT 480)
 add_dependencies(tst_twin_rig ehss-virtual-rig ehss-cli)
+# A rig run whose recording fails (a file size limit): a trip naming the file and errno, or a warning.
+ehss_add_test(NAME tst_record_failure SOURCES tst_record_failure.cpp RigTestSupport.h
+              LIBS nlohmann_json::nlohmann_json PkgConfig::MODBUS LABELS rig TIMEOUT 240)
+add_dependencies(tst_record_failure ehss-virtual-rig ehss-cli)
 # Real-time runs against a real-time child process: not beside other CPU-heavy tests on 2 vCPUs.
 set_tests_properties(tst_modbus_rig tst_rig_safety tst_fit_rig tst_plant_faults tst_twin_rig tst_unlike_model
-                     PROPERTIES RUN_SERIAL TRUE)
+                     tst_record_failure PROPERTIES RUN_SERIAL TRUE)
 # The GUI on the hardware backend against ehss-virtual-rig (offscreen).
 if(EHSS_BUILD_GUI)
   ehss_add_test(NAME tst_ui_rig SOURCES tst_ui_rig.cpp RigTestSupport.h

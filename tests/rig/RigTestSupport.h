@@ -2,6 +2,7 @@
 // Helpers of the rig tests: an ehss-virtual-rig (or any server script) child process on a free
 // loopback port, and a monitoring Modbus connection. Every wait is bounded.
 #include <QElapsedTimer>
+#include <QFile>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QString>
@@ -24,6 +25,41 @@ namespace ehss::rigtest {
 
 inline QString rigPath() { return QStringLiteral(EHSS_BINARY_DIR "/app/virtual-rig/ehss-virtual-rig"); }
 inline QString cliPath() { return QStringLiteral(EHSS_BINARY_DIR "/app/cli/ehss-cli"); }
+
+// Slack for a rig run whose test checks a cause, a fit or a flow rather than timing, so that a
+// loaded machine (two busy processes beside the test, freezes of about 100 ms a few times a
+// minute) does not end it on a timing interlock: ehss-cli's reply timeout 200 ms (not 20), the
+// loop-overload limit 90 % of the ticks of a second skipped (not 25 %); the virtual rig's
+// heartbeat watchdog 1 s (not 100 ms). Timing itself is the benchmarks' (tests/bench).
+constexpr double kSlackReplyTimeout_s = 0.2;
+constexpr double kSlackOverloadFraction = 0.9;
+inline QStringList cliSlackArgs() {
+    return {"--reply-timeout-ms", QString::number(kSlackReplyTimeout_s * 1e3), "--set",
+            QStringLiteral("safety.overload_fraction=%1").arg(kSlackOverloadFraction)};
+}
+inline QStringList rigSlackArgs() { return {"--watchdog-ms", "1000"}; }
+// The same slack for the GUI on a rig (Window: ui::MainWindow), set as an operator would: the
+// connection's reply timeout, the overload limit among the parameters.
+template <class Window>
+bool giveSlack(Window& w) {
+    auto connection = w.rigConnection();
+    connection.replyTimeout_s = kSlackReplyTimeout_s;
+    return w.setRigConnection(connection) &&
+           w.applyFittedParameters({{"safety.overload_fraction", kSlackOverloadFraction}},
+                                   "test: slack for a busy machine");
+}
+
+// The paper's harmonic cut to `seconds`, as an experiment file "harmonic-Ns.json" in dir.
+inline QString shortHarmonicFile(const QString& dir, int seconds) {
+    const QString path = dir + QStringLiteral("/harmonic-%1s.json").arg(seconds);
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly)) throw std::runtime_error("cannot write " + path.toStdString());
+    f.write(QStringLiteral(R"({"id": "harmonic-%1s", "title": "harmonic, %1 s", "duration_s": %1,
+        "reference": {"type": "builtin", "id": "harmonic"}})")
+                .arg(seconds)
+                .toUtf8());
+    return path;
+}
 
 // A child process that announces its port on stdout ("listening on HOST:PORT" or "port N").
 class ServerProcess {

@@ -38,11 +38,18 @@ nlohmann::json defaultMapJson() {
     return nlohmann::json::parse(in);
 }
 
+// These tests check the protocol, not timing: a reply timeout that a loaded machine (two busy
+// processes beside the test, 100 ms freezes) never reaches with a good reply. What a timeout
+// does is tested with replies later than it ("silence", "late reply").
+constexpr double kReplyTimeout_s = 0.5;
+
 // A raw Modbus TCP server: answers the first `good` requests properly (zeros), then `junk`
-// requests in the given way, then properly again. One connection at a time.
+// requests in the given way ("late reply": lateMs late), then properly again. One connection
+// at a time.
 class JunkServer {
 public:
-    JunkServer(QString mode, int good, int junk) : mode_(std::move(mode)), good_(good), junk_(junk) {
+    JunkServer(QString mode, int good, int junk, int lateMs = 0)
+        : mode_(std::move(mode)), good_(good), junk_(junk), lateMs_(lateMs) {
         fd_ = socket(AF_INET, SOCK_STREAM, 0);
         sockaddr_in a{};
         a.sin_family = AF_INET;
@@ -142,7 +149,7 @@ private:
                     r.insert(r.end(), fill.begin(), fill.end());
                     send(c, r.data(), r.size(), MSG_NOSIGNAL);
                 } else if (mode_ == "late reply") {
-                    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                    std::this_thread::sleep_for(std::chrono::milliseconds(lateMs_));
                     send(c, r.data(), r.size(), MSG_NOSIGNAL);
                 } else if (mode_ == "close") {
                     break;
@@ -153,7 +160,7 @@ private:
     }
 
     QString mode_;
-    int good_, junk_;
+    int good_, junk_, lateMs_;
     int fd_ = -1;
     int port_ = 0;
     std::atomic<bool> stop_{false};
@@ -165,6 +172,7 @@ rig::ModbusBackendConfig configFor(int port, const rig::RegisterMap& map = rig::
     c.port = port;
     c.map = map;
     c.connectTimeout_s = 2.0;
+    c.replyTimeout_s = kReplyTimeout_s;
     // These tests count requests (the junk server answers request N with junk): a late read
     // must not add one. The re-read of late samples is tested in tst_modbus_rig.
     c.maxSampleAge_s = 10.0;
@@ -235,10 +243,8 @@ private slots:
         }
         const auto map = rig::RegisterMap::fromJson(j, "test map");
         QCOMPARE(map.supportsReadWrite(), !inputRegisters);
-        // Protocol interop, not timing: a generous reply timeout for the Python server.
-        rig::ModbusBackendConfig cfg = configFor(py.port(), map);
-        cfg.replyTimeout_s = 0.5;
-        rig::ModbusBackend b(cfg);
+        // Protocol interop, not timing: configFor's generous reply timeout.
+        rig::ModbusBackend b(configFor(py.port(), map));
         b.activate();
         model::Measurement y;
         QCOMPARE(b.read(0.0, y), IoStatus::Ok);
@@ -299,15 +305,16 @@ private slots:
     }
 
     void lateReplyIsSkippedNotTaken() {
-        // The reply to request 5 (after FC43, coil off, FC23, FC3) arrives 100 ms late, after its 20 ms
-        // timeout: that cycle times out; the next skips the stale reply by its transaction id and takes its own.
-        JunkServer server("late reply", 4, 1);
+        // The reply to request 5 (after FC43, coil off, FC23, FC3) arrives 1.5 s late, after its
+        // 0.5 s timeout: that cycle times out; the next skips the stale reply by its transaction
+        // id and takes its own.
+        JunkServer server("late reply", 4, 1, 1500);
         rig::ModbusBackend b(configFor(server.port()));
         b.activate();
         model::Measurement y;
         QCOMPARE(b.read(0.0, y), IoStatus::Ok);
-        QCOMPARE(b.write({0.0, 0.0, false}), IoStatus::Timeout);  // the server answers after 100 ms
-        QThread::msleep(150);
+        QCOMPARE(b.write({0.0, 0.0, false}), IoStatus::Timeout);  // the server answers after 1.5 s
+        QThread::msleep(1200);  // the late reply is on its way or in
         QCOMPARE(b.write({0.0, 0.0, false}), IoStatus::Ok);
         QCOMPARE(b.stats().staleReplies, std::uint64_t{1});
     }
@@ -373,6 +380,7 @@ private slots:
         JunkServer server("silence", 0, 1000);  // answers nothing: activation must time out
         rig::ModbusBackendConfig c = configFor(server.port());
         c.connectTimeout_s = 0.3;
+        c.replyTimeout_s = 0.02;  // several attempts inside the connect timeout, as in a real start
         rig::ModbusBackend b(c);
         try {
             b.activate();

@@ -13,7 +13,6 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -24,12 +23,15 @@ using namespace ehss::rigtest;
 namespace {
 
 // run EXPERIMENT --backend <rig> --twin --json [extra]; the rig gets rigArgs. Returns the JSON.
+// These runs check the twin's alarms and causes, not the loop's timing: a busy machine (two
+// busy processes beside the test, 100 ms freezes) gets the slack the product's options give
+// (rigSlackArgs, cliSlackArgs: reply timeout, loop-overload limit, the rig's watchdog).
 nlohmann::json twinRun(const QString& experiment, const QStringList& rigArgs, const QStringList& extra = {}) {
-    auto rig = startRig(rigArgs);
+    auto rig = startRig(rigArgs + rigSlackArgs());
     QProcess cli;
     cli.start(cliPath(), QStringList{"run", experiment, "--backend", QString::fromStdString(rig.url()), "--twin",
                                      "--no-rt", "--json"} +
-                             extra);
+                             cliSlackArgs() + extra);
     if (!cli.waitForFinished(90000)) {
         cli.kill();
         throw std::runtime_error("ehss-cli run did not end within 90 s");
@@ -79,9 +81,7 @@ private slots:
     void initTestCase() {
         QVERIFY(dir_.isValid());
         // The paper's harmonic, 8 s: a fault at 5 s and 3 s to see it.
-        shortHarmonic_ = dir_.filePath("harmonic-8s.json");
-        std::ofstream(shortHarmonic_.toStdString()) << R"({"id": "harmonic-8s", "title": "harmonic, 8 s",
-            "duration_s": 8, "reference": {"type": "builtin", "id": "harmonic"}})";
+        shortHarmonic_ = shortHarmonicFile(dir_.path(), 8);
     }
 
     void cleanRunsRaiseNoAlarm_data() {

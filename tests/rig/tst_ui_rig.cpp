@@ -5,6 +5,7 @@
 // window during the run as PNGs.
 #include <QAction>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QLabel>
@@ -25,12 +26,14 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include "EnergyPanel.h"
 #include "LoopBridge.h"
 #include "MainWindow.h"
+#include "io/Recorder.h"
 #include "io/Recording.h"
 #include "RigConnectionDialog.h"
 #include "RigTestSupport.h"
@@ -222,6 +225,78 @@ private slots:
     // on the charts, in the event log); the rig dies during the approach: the trip banner names
     // the communication loss with its time, the state says TRIPPED, the charts shade it and the
     // event log has it. EHSS_SHOT_DIR saves both moments.
+    // Issue 20 item 11, the live Session path in the GUI: the rig run's recording fails (its
+    // file capped by a file size limit on this process, SIGXFSZ ignored as ehss-lab does:
+    // write() fails with EFBIG, errno 27). stop (the setup's default): the run trips at once,
+    // the banner and the event log naming the file and errno, the safe output latched.
+    // continue: a warning banner and event, and the run goes on, not tripped.
+    void recordingFailureTripsOrWarns_data() {
+        QTest::addColumn<int>("policy");
+        QTest::newRow("stop") << int(session::RecordingFailure::Stop);
+        QTest::newRow("continue") << int(session::RecordingFailure::Continue);
+    }
+    void recordingFailureTripsOrWarns() {
+        QFETCH(int, policy);
+        auto rigProc = startRig(QStringList{"--supply", "load_sensing"} + rigSlackArgs());
+        RigWindow rw(rigProc);
+        ui::MainWindow& w = rw.w;
+        QVERIFY(giveSlack(w));  // a cause and a flow are checked, not timing (RigTestSupport.h)
+        auto* box = w.findChild<QComboBox*>("recordFailureBox");
+        QVERIFY(box && box->isVisibleTo(&w));  // a rig's setup shows it
+        QCOMPARE(box->currentData().toInt(), int(session::RecordingFailure::Stop));  // the default
+        box->setCurrentIndex(box->findData(policy));
+        // 450 kB: the MAT header and about 2 s of rows (0.19 MB/s); the settings file is tiny.
+        io::ignoreFileSizeSignal();
+        rlimit old{};
+        QVERIFY(::getrlimit(RLIMIT_FSIZE, &old) == 0);
+        const rlimit cap{450 * 1024, old.rlim_max};
+        QVERIFY(::setrlimit(RLIMIT_FSIZE, &cap) == 0);
+        struct Restore {
+            rlimit lim;
+            ~Restore() { ::setrlimit(RLIMIT_FSIZE, &lim); }
+        } restore{old};
+        QVERIFY2(w.startRun(), qPrintable(w.lastError()));
+        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->isActive(), 10000);
+        const std::string path = w.bridge()->session()->request().recordPath;
+        auto* banner = w.banner();
+        if (policy == int(session::RecordingFailure::Stop)) {
+            QTRY_VERIFY_WITH_TIMEOUT(banner->tripShown(), 15000);
+            QVERIFY2(banner->text().contains("SAFETY TRIP") && banner->text().contains("recording failed: ") &&
+                         banner->text().contains(QString::fromStdString(path)) &&
+                         banner->text().contains("File too large (errno 27)"),
+                     qPrintable(banner->text()));
+            QVERIFY(w.bridge()->interlockTripped());
+            const QString log = w.eventLogLines().join("\n");
+            QVERIFY2(log.contains("safety trip: recording failed: " + QString::fromStdString(path)), qPrintable(log));
+            w.stopRun();
+            QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 5000);
+            // The run failed, and says why.
+            QVERIFY(w.bridge()->result() && !w.bridge()->result()->ok);
+            QVERIFY2(w.lastError().contains("errno 27"), qPrintable(w.lastError()));
+        } else {
+            QTRY_VERIFY_WITH_TIMEOUT(banner->warningShown(), 15000);
+            QVERIFY2(banner->text().contains("WARNING: recording failed: ") &&
+                         banner->text().contains(QString::fromStdString(path)) &&
+                         banner->text().contains("errno 27") && banner->text().contains("the run goes on unrecorded"),
+                     qPrintable(banner->text()));
+            QVERIFY(!banner->tripShown());
+            const std::uint64_t at = w.bridge()->samplesDrained();
+            QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->samplesDrained() > at + 1000, 5000);  // the run goes on
+            QVERIFY2(!w.bridge()->interlockTripped(), qPrintable(w.bridge()->interlockCause()));
+            QVERIFY(w.bridge()->isActive());
+            const QString log = w.eventLogLines().join("\n");
+            QVERIFY2(log.contains("recording failed: " + QString::fromStdString(path)), qPrintable(log));
+            w.stopRun();
+            QTRY_VERIFY_WITH_TIMEOUT(!w.bridge()->isActive(), 5000);
+            QVERIFY(banner->warningShown());  // until the next run
+        }
+        // What was recorded before the failure reads back: the chunked MAT file, incomplete.
+        std::size_t rows = 0;
+        const auto rec = io::readRecording(path, [&](const std::vector<std::string>&, const double*) { ++rows; });
+        QVERIFY(!rec.complete);
+        QVERIFY2(rows >= 500, qPrintable(QString::number(rows)));
+    }
+
     void approachThenTripBannerOnALostRig() {
         auto rigProc = startRig({"--supply", "load_sensing", "--initial-position-mm", "300"});
         QTemporaryDir dir;

@@ -160,10 +160,14 @@ private slots:
     // to about +3 bar (the pressure correction pulls the twin slowly toward the offset) and the
     // monitor names p1 and transmitter drift as the cause.
     void hardwareRunWithAPlantFaultRaisesATwinAlarm() {
-        auto rigProc = rigtest::startRig({"--supply", "load_sensing", "--plant-fault", "offset:p1:3e5@2"});
+        auto rigProc = rigtest::startRig(QStringList{"--supply", "load_sensing", "--plant-fault", "offset:p1:3e5@2"} +
+                                         rigtest::rigSlackArgs());
         TempWindow tw({1366, 860});
         ui::MainWindow& w = tw.w;
         QVERIFY(w.setBackendUrl(QString::fromStdString(rigProc.url())));
+        // The GUI flow and the alarm's cause are checked, not the loop's timing: slack for a
+        // busy machine (rigtest::giveSlack).
+        QVERIFY(rigtest::giveSlack(w));
         QVERIFY(w.findChild<QCheckBox*>("twinBox")->isChecked());  // from the GUI: on for the rig
         w.confirmHardwareStart();
         QVERIFY2(w.startRun(), qPrintable(w.lastError()));
