@@ -359,6 +359,48 @@ private slots:
         }
     }
 
+    // A recording that fails without root (issue 20 item 11): the file capped by a file size
+    // limit (EFBIG, errno 27). stop (the default): the batch run ends at the next tick, failed,
+    // the error naming the file and errno; continue: it runs to its end after a warning event,
+    // and fails all the same (ok false, exit 1). The CSV keeps its header and whole rows.
+    void recordUnderFileSizeLimit_data() {
+        QTest::addColumn<QString>("policy");
+        QTest::newRow("stop") << "stop";
+        QTest::newRow("continue") << "continue";
+    }
+    void recordUnderFileSizeLimit() {
+        QFETCH(QString, policy);
+        QTemporaryDir dir;
+        const QString path = dir.filePath("capped.csv");
+        // 400 kB: the header and about 1.5 s of three lanes' rows.
+        const Result r = ehss::test::runCli({"run", "harmonic", "--record", path, "--on-record-failure", policy, "--json"},
+                                            QProcessEnvironment::systemEnvironment(), 400 * 1024);
+        QCOMPARE(r.exitCode, 1);
+        const auto j = nlohmann::json::parse(r.out.toStdString());
+        QCOMPARE(j["ok"].get<bool>(), false);
+        const std::string error = j["error"].get<std::string>();
+        QVERIFY2(error.rfind("recording failed: " + path.toStdString() + ": ", 0) == 0 &&
+                     error.find("File too large (errno 27)") != std::string::npos,
+                 error.c_str());
+        QCOMPARE(j["recording"]["on_failure"].get<std::string>(), policy.toStdString());
+        QVERIFY2(r.err.contains(path.toUtf8()) && r.err.contains("errno 27"), r.err.constData());
+        std::string kinds;
+        for (const auto& e : j["events"]) kinds += e["kind"].get<std::string>() + " ";
+        if (policy == "stop") {
+            QVERIFY2(j["duration_s"].get<double>() < 14.0, j.dump().substr(0, 300).c_str());  // not 15 s
+            QCOMPARE(j["state"].get<std::string>(), std::string("finished_incomplete"));
+            QVERIFY2(kinds.find("failure") != std::string::npos, kinds.c_str());
+        } else {
+            QCOMPARE(j["state"].get<std::string>(), std::string("finished_complete"));
+            QVERIFY2(kinds.find("warning") != std::string::npos, kinds.c_str());
+        }
+        const Result rep = cli({"replay", path, "--json"});
+        QCOMPARE(rep.exitCode, 0);
+        const auto rj = nlohmann::json::parse(rep.out.toStdString());
+        QCOMPARE(rj["complete"].get<bool>(), false);
+        QVERIFY(rj["rows"].get<int>() > 100);
+    }
+
     // A recording whose header lists no supplies: a clear error (exit 2), not SIGSEGV.
     void replayHeaderWithoutSupplies() {
         QTemporaryDir dir;

@@ -11,6 +11,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -33,11 +34,15 @@ inline QString cliPath() { return QStringLiteral(EHSS_BINARY_DIR "/app/cli/ehss-
 // heartbeat watchdog 1 s (not 100 ms). Timing itself is the benchmarks' (tests/bench).
 constexpr double kSlackReplyTimeout_s = 0.2;
 constexpr double kSlackOverloadFraction = 0.9;
-inline QStringList cliSlackArgs() {
-    return {"--reply-timeout-ms", QString::number(kSlackReplyTimeout_s * 1e3), "--set",
-            QStringLiteral("safety.overload_fraction=%1").arg(kSlackOverloadFraction)};
-}
 inline QStringList rigSlackArgs() { return {"--watchdog-ms", "1000"}; }
+inline bool realtimeGranted();
+// ehss-cli run's: the slack, and --no-rt unless realtimeGranted() (startRigOnTime says why).
+inline QStringList cliSlackArgs() {
+    QStringList a{"--reply-timeout-ms", QString::number(kSlackReplyTimeout_s * 1e3), "--set",
+                  QStringLiteral("safety.overload_fraction=%1").arg(kSlackOverloadFraction)};
+    if (!realtimeGranted()) a << "--no-rt";
+    return a;
+}
 // The same slack for the GUI on a rig (Window: ui::MainWindow), set as an operator would: the
 // connection's reply timeout, the overload limit among the parameters.
 template <class Window>
@@ -123,6 +128,29 @@ inline ServerProcess startRig(QStringList extra = {}) {
     QStringList args{QStringLiteral("--listen"), QStringLiteral("127.0.0.1:0")};
     args += extra;
     return ServerProcess(rigPath(), args);
+}
+
+// Whether this machine grants SCHED_FIFO to the tests' processes (root, or an RLIMIT_RTPRIO of
+// at least 80, the console loop's priority) and has chrt (util-linux).
+inline bool realtimeGranted() {
+    rlimit r{};
+    const bool allowed = ::geteuid() == 0 || (::getrlimit(RLIMIT_RTPRIO, &r) == 0 && r.rlim_cur >= 80);
+    return allowed && QFile::exists(QStringLiteral("/usr/bin/chrt"));
+}
+
+// A test of a cause, a fit or a GUI flow on a rig needs the ticks it judges, not only no
+// timing trip: beside two busy processes a normal-priority loop skips a third of its ticks
+// (measured: 5272 of 15000 for the harmonic; the twin judged 3250), which degrades the twin's
+// residuals and the recordings a fit reads. Where the machine grants it, both ends run on
+// time the way a rig console does: the virtual rig under SCHED_FIFO 70 (chrt) and ehss-cli
+// asking for its loop's SCHED_FIFO 80 (no --no-rt; the GUI asks for a rig run itself):
+// measured 33 of 15000 skipped, the twin judging 14697. Elsewhere both run at normal
+// priority (ehss-cli says so in its JSON), with the slack above.
+inline ServerProcess startRigOnTime(QStringList extra = {}) {
+    extra += rigSlackArgs();
+    if (!realtimeGranted()) return startRig(extra);
+    return ServerProcess(QStringLiteral("/usr/bin/chrt"),
+                         QStringList{"-f", "70", rigPath(), "--listen", "127.0.0.1:0"} + extra);
 }
 
 // A second Modbus connection (reads status, flips fault-injection registers). Never writes

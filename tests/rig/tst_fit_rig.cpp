@@ -51,13 +51,12 @@ private slots:
     // interval, and the delay near 1.4 ms.
     void fitsTheRigsCommandDelay() {
         const double truth = 1.3e9;
-        // The recordings are what is checked (a fit), not the loop's timing: slack for a busy
-        // machine (RigTestSupport.h), as below.
-        auto rigProc = startRig(QStringList{"--set", "plant.bulk_modulus=1.3e9", "--command-delay-ms", "0.4"} +
-                                rigSlackArgs());
+        // The recordings are what is checked (a fit), not the loop's timing: slack and real-time
+        // priority where granted for a busy machine (RigTestSupport.h), as below.
+        auto rigProc = startRigOnTime({"--set", "plant.bulk_modulus=1.3e9", "--command-delay-ms", "0.4"});
         QTemporaryDir dir;
         const QString h = dir.filePath("harmonic.mat");
-        const Proc r = run(QStringList{"run", "harmonic", "--backend", QString::fromStdString(rigProc.url()), "--no-rt",
+        const Proc r = run(QStringList{"run", "harmonic", "--backend", QString::fromStdString(rigProc.url()),
                                        "--record", h, "--json"} +
                                cliSlackArgs(),
                            90000);
@@ -90,12 +89,12 @@ private slots:
     void recoversTheRigsParameters() {
         QStringList rigArgs;
         for (const auto& [k, v] : kTruth) rigArgs << "--set" << QString::fromStdString(k) + "=" + QString::number(v, 'g', 12);
-        auto rigProc = startRig(rigArgs + rigSlackArgs());
+        auto rigProc = startRigOnTime(rigArgs);
         QTemporaryDir dir;
         const QString h = dir.filePath("harmonic.mat"), m = dir.filePath("multistep.mat");
         const QString url = QString::fromStdString(rigProc.url());
         for (const auto& [exp, file] : {std::pair{"harmonic", h}, std::pair{"multistep", m}}) {
-            const Proc r = run(QStringList{"run", exp, "--backend", url, "--no-rt", "--record", file, "--json"} +
+            const Proc r = run(QStringList{"run", exp, "--backend", url, "--record", file, "--json"} +
                                    cliSlackArgs(),
                                90000);
             QVERIFY2(r.code == 0, r.err.constData());

@@ -80,9 +80,9 @@ private slots:
         QFETCH(QString, policy);
         QFETCH(int, limit);
         // A cause is checked, not timing: the slack of a busy machine (RigTestSupport.h).
-        auto rig = startRig(rigSlackArgs());
+        auto rig = startRigOnTime();
         const QString path = dir_.filePath(file);
-        QStringList args = QStringList{"run", experiment_, "--backend", QString::fromStdString(rig.url()), "--no-rt",
+        QStringList args = QStringList{"run", experiment_, "--backend", QString::fromStdString(rig.url()),
                                        "--record", path, "--json"} +
                            cliSlackArgs();
         if (policy != "stop") args << "--on-record-failure" << policy;  // stop: the default

@@ -25,12 +25,12 @@ namespace {
 // run EXPERIMENT --backend <rig> --twin --json [extra]; the rig gets rigArgs. Returns the JSON.
 // These runs check the twin's alarms and causes, not the loop's timing: a busy machine (two
 // busy processes beside the test, 100 ms freezes) gets the slack the product's options give
-// (rigSlackArgs, cliSlackArgs: reply timeout, loop-overload limit, the rig's watchdog).
+// and real-time priority where granted (RigTestSupport.h: startRigOnTime, cliSlackArgs).
 nlohmann::json twinRun(const QString& experiment, const QStringList& rigArgs, const QStringList& extra = {}) {
-    auto rig = startRig(rigArgs + rigSlackArgs());
+    auto rig = startRigOnTime(rigArgs);
     QProcess cli;
     cli.start(cliPath(), QStringList{"run", experiment, "--backend", QString::fromStdString(rig.url()), "--twin",
-                                     "--no-rt", "--json"} +
+                                     "--json"} +
                              cliSlackArgs() + extra);
     if (!cli.waitForFinished(90000)) {
         cli.kill();

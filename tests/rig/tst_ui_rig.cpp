@@ -237,7 +237,7 @@ private slots:
     }
     void recordingFailureTripsOrWarns() {
         QFETCH(int, policy);
-        auto rigProc = startRig(QStringList{"--supply", "load_sensing"} + rigSlackArgs());
+        auto rigProc = startRigOnTime({"--supply", "load_sensing"});
         RigWindow rw(rigProc);
         ui::MainWindow& w = rw.w;
         QVERIFY(giveSlack(w));  // a cause and a flow are checked, not timing (RigTestSupport.h)

@@ -160,8 +160,7 @@ private slots:
     // to about +3 bar (the pressure correction pulls the twin slowly toward the offset) and the
     // monitor names p1 and transmitter drift as the cause.
     void hardwareRunWithAPlantFaultRaisesATwinAlarm() {
-        auto rigProc = rigtest::startRig(QStringList{"--supply", "load_sensing", "--plant-fault", "offset:p1:3e5@2"} +
-                                         rigtest::rigSlackArgs());
+        auto rigProc = rigtest::startRigOnTime({"--supply", "load_sensing", "--plant-fault", "offset:p1:3e5@2"});
         TempWindow tw({1366, 860});
         ui::MainWindow& w = tw.w;
         QVERIFY(w.setBackendUrl(QString::fromStdString(rigProc.url())));
