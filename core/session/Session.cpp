@@ -56,7 +56,7 @@ nlohmann::json nullIfEmpty(const std::string& s) { return s.empty() ? nlohmann::
 class BatchStop final : public experiment::SampleSink {
 public:
     BatchStop(const io::Recorder* recorder, const std::atomic<bool>* interrupt)
-        : recorder_(recorder), interrupt_(interrupt) {}
+        : recorder_(recorder), interrupt_(interrupt), stop_(interrupt && interrupt->load()) {}  // set: no tick
     void onSample(const experiment::Sample&) noexcept override {
         if ((recorder_ && recorder_->failed()) || (interrupt_ && interrupt_->load(std::memory_order_relaxed))) {
             stop_.store(true, std::memory_order_relaxed);

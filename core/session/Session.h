@@ -134,7 +134,8 @@ public:
     // Simulation: the batch runner in this thread (lanes in lockstep; the recording, then
     // extraSinks, as sinks). Rig: start(), then drain every 20 ms into the recording, then
     // extraSinks. A safety trip or interrupt (set by a signal handler or another thread) stops
-    // the run, which then fails with the trip's cause or "interrupted by the operator". The
+    // the run, which then fails with the trip's cause or "interrupted by the operator"; so does
+    // a failed recording whose request says stop (a rig: through a recording trip). The
     // sinks see every sample of the run (on this thread; they outlive the call). Throws what
     // start() throws (activation failed).
     void runToEnd(const std::atomic<bool>* interrupt = nullptr,
