@@ -98,6 +98,7 @@ bool RunController::startRun() {
         const QString path = hardwareRecordingPath();
         if (path.isEmpty()) return false;  // refused, the folder named
         req.recordPath = run->recordingPath = path.toStdString();
+        req.onRecordFailure = parts_.setup->recordOnFailure();  // stop: a safety trip; continue: a banner
     }
     parts_.trips->clearForStart();
     if (run->hardware() && run->twin) {

@@ -104,6 +104,7 @@ session::Setup SetupController::currentSetup() const {
     s.speed = speed_;
     s.twin = parts_.setup->twin();
     s.twinBaseline = parts_.twin ? parts_.twin->baselineFor(parts_.backend->url()) : nullptr;  // kept with the rig's setup
+    s.recordOnFailure = parts_.setup->recordOnFailure();
     s.params = params_;
     s.events = events_;
     return s;

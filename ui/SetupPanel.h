@@ -83,6 +83,9 @@ public:
     // uncommissioned); empty: hidden (the simulation: its twin is the model).
     void setTwinNote(const QString& text, bool warn);
     QString twinNote() const;
+    // What a rig run does when its recording fails (every rig run is recorded): stop (the
+    // default: a safety trip) or continue unrecorded with a warning. Shown for a rig only.
+    session::RecordingFailure recordOnFailure() const;
 
 signals:
     void experimentChanged();
@@ -110,6 +113,8 @@ private:
     QComboBox* profileBox_ = nullptr;
     QCheckBox* twinBox_ = nullptr;
     QLabel* twinNote_ = nullptr;
+    QComboBox* recordFailureBox_ = nullptr;
+    QLabel* recordFailureLabel_ = nullptr;
     QComboBox* speedBox_ = nullptr;
     QLabel* description_ = nullptr;
     QLabel* hardwareNote_ = nullptr;

@@ -36,6 +36,7 @@ nlohmann::json setupToJson(const Setup& s) {
     j["speed"] = s.speed;
     j["twin"] = s.twin;
     if (!s.twinBaseline.is_null()) j["twin_baseline"] = s.twinBaseline;
+    j["recording"] = {{"on_failure", recordingFailureName(s.recordOnFailure)}};
     j["parameters"] = s.params.toJson();
     nlohmann::json ev = nlohmann::json::array();
     for (const auto& e : s.events) {
@@ -53,14 +54,14 @@ nlohmann::json setupToJson(const Setup& s) {
 Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::string& baseDir) {
     if (!j.is_object()) throw SetupError(src + ": a setup must be a JSON object");
     static const char* kKeys[] = {"format", "version", "experiment", "controller", "supplies", "profile",
-                                  "backend", "rig", "speed", "twin", "twin_baseline", "parameters", "events"};
+                                  "backend", "rig", "speed", "twin", "twin_baseline", "recording", "parameters", "events"};
     for (auto it = j.begin(); it != j.end(); ++it) {
         bool known = false;
         for (const char* k : kKeys) known = known || it.key() == k;
         if (!known) {
             throw SetupError(src + ": unknown key '" + model::quoteCapped(it.key()) +
                              "'; allowed: format, version, experiment, controller, supplies, profile, backend, "
-                             "rig, speed, twin, twin_baseline, parameters, events");
+                             "rig, speed, twin, twin_baseline, recording, parameters, events");
         }
     }
     if (j.contains("format") && (!j["format"].is_string() || j["format"].get<std::string>() != kFormat)) {
@@ -133,6 +134,25 @@ Setup setupFromJson(const nlohmann::json& j, const std::string& src, const std::
                 throw SetupError(e.what());
             }
             s.twinBaseline = j["twin_baseline"];
+        }
+        if (j.contains("recording")) {
+            const auto& r = j["recording"];
+            const std::string where = src + ": key 'recording";
+            if (!r.is_object()) throw SetupError(where + "' must be an object with on_failure (stop or continue)");
+            for (auto it = r.begin(); it != r.end(); ++it) {
+                if (it.key() != "on_failure") {
+                    throw SetupError(where + "." + model::quoteCapped(it.key()) + "' is unknown; allowed: on_failure");
+                }
+            }
+            if (r.contains("on_failure")) {
+                const auto& v = r["on_failure"];
+                if (!v.is_string() || (v != "stop" && v != "continue")) {
+                    throw SetupError(where + ".on_failure' = " + model::quoteJson(v) +
+                                     " is not a choice; allowed: \"stop\" (end the run safely), \"continue\" (run "
+                                     "on unrecorded, with a warning)");
+                }
+                s.recordOnFailure = parseRecordingFailure(v.get<std::string>(), "recording.on_failure");
+            }
         }
         if (j.contains("supplies")) {
             if (!j["supplies"].is_array() || j["supplies"].empty()) {
@@ -225,6 +245,7 @@ RunRequest requestFromSetup(const Setup& s, const std::string& src, const std::s
         r.runner.twin.monitor = rig::twinBaselineFromJson(s.twinBaseline, src + ": key 'twin_baseline'");
         r.runner.twin.baseline = src + " (twin_baseline)";
     }
+    r.onRecordFailure = s.recordOnFailure;
     return r;
 }
 

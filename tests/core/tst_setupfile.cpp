@@ -22,6 +22,7 @@ private slots:
         s.rig.replyTimeout_s = 0.05;
         s.rig.unitId = 7;
         s.speed = 2.0;
+        s.recordOnFailure = session::RecordingFailure::Continue;
         s.params.set("vspc.alpha", 0.7);
         s.params.set("pid.kp", 4000);
         session::ParameterEvent e;
@@ -50,6 +51,13 @@ private slots:
         const session::RunRequest req = session::requestFromSetup(r, "s.json", dir.path().toStdString());
         QCOMPARE(req.runner.twin.monitor.threshold[3], 1.5e5);
         QVERIFY(!req.runner.twin.baseline.empty());  // commissioned
+        QVERIFY(r.recordOnFailure == session::RecordingFailure::Continue);
+        QCOMPARE(session::setupToJson(r)["recording"]["on_failure"].get<std::string>(), std::string("continue"));
+        // The run it describes carries the choice; a file without the key stops (the default).
+        QVERIFY(session::requestFromSetup(r, path, dir.path().toStdString()).onRecordFailure ==
+                session::RecordingFailure::Continue);
+        QVERIFY(session::setupFromJson(nlohmann::json::object(), "empty", ".").recordOnFailure ==
+                session::RecordingFailure::Stop);
     }
 
     // fuzz_setup found it: a reply timeout of 26 ms saved as 26.000000000000004 ms after a
@@ -94,6 +102,10 @@ private slots:
         // fuzz_setup: an event's misspelt key was ignored; an 8 kB unknown key is quoted capped.
         QTest::newRow("event-unknown-key") << R"({"events": [{"key": "vspc.alpha", "new": 0.7, "appliid_tick": 2501}]})"
                                            << "events[0].appliid_tick' is unknown; allowed: wall_time";
+        QTest::newRow("recording-on-failure") << R"({"recording": {"on_failure": "ignore"}})"
+                                              << "key 'recording.on_failure' = \"ignore\" is not a choice; allowed: \"stop\"";
+        QTest::newRow("recording-unknown") << R"({"recording": {"format": "csv"}})"
+                                           << "recording.format' is unknown; allowed: on_failure";
         QTest::newRow("8kB-key") << "{\"" + QString(8192, 'k') + "\": 1}" << QString(80, 'k') + "...";
     }
     void malformedRefused() {
