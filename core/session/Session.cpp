@@ -200,8 +200,29 @@ std::size_t Session::finish(const SampleConsumer& consumer) {
     checkRecording();  // a failure only close() found: its event
     result_ = live_->result();
     finalStatus_ = live_->status();
-    if (hardware()) result_.wallTime_s = finalStatus_.wallRunning_s;  // the approach included
+    if (hardware()) {
+        result_.wallTime_s = finalStatus_.wallRunning_s;  // the approach included
+        releaseRig();
+    }
     return n;
+}
+
+void Session::releaseRig() noexcept {
+    // The run is over: its rig is released (the safe output again, enable off, disconnected),
+    // so that the rig, which serves one controlling client, takes the next run's console (this
+    // window's next run among them: the ended session lives on until the next one has started).
+    // Its link figures stay readable (hardwareJson). A failure here leaves a connection the rig
+    // will drop itself; the run's safe output was written at its end either way.
+    auto& runner = live_->runner();
+    for (std::size_t i = 0; i < runner.laneCount(); ++i) {
+        rig::Backend& b = runner.backend(i);
+        if (b.isSimulated() || b.state() != rig::BackendState::Active) continue;
+        try {
+            b.deactivate();
+        } catch (const std::exception& e) {
+            releaseError_ = e.what();
+        }
+    }
 }
 
 void Session::runToEnd(const std::atomic<bool>* interrupt, const std::vector<experiment::SampleSink*>& extraSinks) {
@@ -430,7 +451,8 @@ nlohmann::json Session::hardwareJson() const {
     nlohmann::json hwj;
     hwj["url"] = url_.text;
     hwj["supply"] = model::supplyName(request_.runner.supplies.front());
-    hwj["approach_s"] = st.approach_s;  // the move to x_d(0) before the experiment clock started
+    hwj["approach_s"] = st.approach_s;
+    if (!releaseError_.empty()) hwj["release_error"] = releaseError_;  // the rig not released at the end  // the move to x_d(0) before the experiment clock started
     hwj["ticks_done"] = st.ticksDone;
     hwj["ticks_skipped"] = st.ticksSkipped;
     hwj["overruns"] = st.overruns;

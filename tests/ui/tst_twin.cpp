@@ -335,7 +335,11 @@ private slots:
 
         // The next run on the rig: commissioned, judged by the kept thresholds.
         QVERIFY2(w.startRun(), qPrintable(w.lastError()));
-        QTRY_VERIFY_WITH_TIMEOUT(w.bridge()->isActive(), 10000);
+        (void)QTest::qWaitFor([&] { return w.bridge()->isActive(); }, 10000);
+        if (!w.bridge()->isActive()) {
+            for (const QString& l : w.eventLogLines()) qInfo("%s", qPrintable(l));
+        }
+        QVERIFY2(w.bridge()->isActive(), qPrintable(w.lastError()));
         QElapsedTimer t;
         t.start();
         while (w.bridge()->status().experimentTime_s < 3.0 && w.bridge()->isActive() && t.elapsed() < 20000) QTest::qWait(50);
