@@ -473,7 +473,7 @@ RunResult ExperimentRunner::finish() {
 }
 
 RunResult runSimulation(const RunnerConfig& config, const sim::IntegratorConfig& integrator,
-                        std::vector<SampleSink*> sinks, const std::atomic<bool>* stop) {
+                        std::vector<SampleSink*> sinks, const std::atomic<bool>* stop, rig::TickGuard* guard) {
     const auto wall0 = std::chrono::steady_clock::now();
     const model::ParameterSet params = config.experiment.applyTo(config.params);
     const double x0 = config.experiment.reference->evaluate(0.0).position_m;
@@ -488,6 +488,7 @@ RunResult runSimulation(const RunnerConfig& config, const sim::IntegratorConfig&
     }
     ExperimentRunner runner(config, std::move(backends));
     for (auto* s : sinks) runner.addSink(s);
+    if (guard) runner.setTickGuard(guard);
     runner.start();
     TickStatus st = TickStatus::Running;
     bool stopped = false;
@@ -497,6 +498,7 @@ RunResult runSimulation(const RunnerConfig& config, const sim::IntegratorConfig&
             break;
         }
         st = runner.tick(runner.tickTime(k));
+        if (runner.tripped()) break;  // the run ended at the trip, as a live one is stopped there
     }
     RunResult res = runner.finish();
     if (stopped) {

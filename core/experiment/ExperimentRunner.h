@@ -167,6 +167,8 @@ public:
     // measured state, reference blended from the measured position). A failed read() then no
     // longer ends the run; the guard decides.
     void setTickGuard(rig::TickGuard* guard) { guard_ = guard; }
+    // A guard's trip stopped the experiment clock: the run has ended (its loop stops it).
+    bool tripped() const { return frozen_; }
     rig::TickGuard* tickGuard() const { return guard_; }
 
 private:
@@ -226,8 +228,11 @@ private:
 };
 
 // A batch run on simulated backends, as fast as possible. stop (may be null): set from another
-// thread, the run ends at the next tick (ok = false, error "stopped").
+// thread, the run ends at the next tick (ok = false, error "stopped"). guard (may be null): the
+// tick guard a live run has (session::Session passes its SafetySupervisor, so a batch run trips
+// where a live one would; the run then ends frozen, RunResult::tripped).
 RunResult runSimulation(const RunnerConfig& config, const sim::IntegratorConfig& integrator,
-                        std::vector<SampleSink*> sinks = {}, const std::atomic<bool>* stop = nullptr);
+                        std::vector<SampleSink*> sinks = {}, const std::atomic<bool>* stop = nullptr,
+                        rig::TickGuard* guard = nullptr);
 
 }  // namespace ehss::experiment

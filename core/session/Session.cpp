@@ -135,8 +135,7 @@ const rig::Backend& Session::backend() const {
 std::uint64_t Session::recordedRows() const { return recorder_ ? recorder_->rowsWritten() : 0; }
 std::uint64_t Session::recordDropped() const { return recorder_ ? recorder_->dropped() : 0; }
 
-void Session::start() {
-    if (live_) throw std::logic_error("session: start() called twice");
+BackendRequest Session::backendRequest() const {
     BackendRequest br;
     br.url = url_;
     br.rig = request_.rig;
@@ -146,6 +145,12 @@ void Session::start() {
     br.integrator = request_.integrator;
     br.integrator.nominalInterval_s = params_.get("control.sample_time");
     br.initialPosition_m = request_.runner.experiment.reference->evaluate(0.0).position_m;
+    return br;
+}
+
+void Session::start() {
+    if (live_) throw std::logic_error("session: start() called twice");
+    const BackendRequest br = backendRequest();
     auto runner = std::make_unique<experiment::ExperimentRunner>(request_.runner, makeBackends(br));
     // The safety supervisor sits in the one tick path for every backend: limits from the
     // register map for a rig, from the stroke for the simulation.
@@ -238,8 +243,18 @@ void Session::runToEnd(const std::atomic<bool>* interrupt, const std::vector<exp
         sinks.insert(sinks.end(), extraSinks.begin(), extraSinks.end());
         sinks.push_back(&batchStop);
         machine_->apply(RunInput::Activated, RunClock{0.0, false});
-        result_ = experiment::runSimulation(request_.runner, request_.integrator, sinks, batchStop.flag());
+        // The supervisor of a live run (limits from the stroke): a batch run trips where
+        // ehss-lab would, and is reported the same way (the trip event, ok false, its cause).
+        supervisor_ = std::make_unique<rig::SafetySupervisor>(safetyLimitsFor(backendRequest()));
+        result_ = experiment::runSimulation(request_.runner, request_.integrator, sinks, batchStop.flag(),
+                                            supervisor_.get());
         finished_ = true;
+        if (supervisor_->tripped()) {
+            const rig::TripInfo info = supervisor_->tripInfo();
+            machine_->apply(RunInput::Trip, RunClock{info.experimentTime_s, false}, tripText(info));
+            result_.ok = false;
+            result_.error = "safety trip: " + tripText(info);
+        }
         interrupted_ = interrupt && interrupt->load() && !result_.ok;
         const bool recordStopped = !interrupted_ && !result_.ok && recorder_ && recorder_->failed() && stopOnFailure;
         // A failed recording (full disk, I/O error) fails the run for the caller.
@@ -249,7 +264,8 @@ void Session::runToEnd(const std::atomic<bool>* interrupt, const std::vector<exp
         else if (recordStopped) result_.error = recordFailure_;
         const RunClock end{result_.duration_s, false};
         if (!recordFailure_.empty() && !recordStopped) machine_->apply(RunInput::Warning, end, recordFailure_);
-        if (interrupted_) machine_->apply(RunInput::Stop, end);
+        // A tripped run ends as a tripped live one does when ehss-cli stops it (the trip stays latched).
+        if (interrupted_ || supervisor_->tripped()) machine_->apply(RunInput::Stop, end);
         else if (!result_.ok) machine_->apply(RunInput::Failed, end, result_.error);
         else machine_->apply(RunInput::Ended, end);
         settleResult();

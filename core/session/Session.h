@@ -173,6 +173,7 @@ private:
     std::unique_ptr<io::Recorder> recorder_;
     // Declared before live_: the loop thread uses the supervisor until live_ is destroyed.
     void releaseRig() noexcept;
+    BackendRequest backendRequest() const;  // this run's backends, as start() makes them
     std::string releaseError_;  // a failure of releaseRig(), for the record
     std::unique_ptr<rig::SafetySupervisor> supervisor_;
     std::shared_ptr<const rig::RegisterMap> registerMap_;  // a rig's map, read once by the constructor

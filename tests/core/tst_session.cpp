@@ -288,6 +288,44 @@ private slots:
         for (auto c : none.perLane) QCOMPARE(c, std::uint64_t{0});
     }
 
+    // Issue 20, item 7: a batch run (ehss-cli run, ehss.run) has the live run's supervisor, so
+    // it trips where ehss-lab's live run trips, reported the same way. Known answer: a
+    // following-error limit of 0.1 mm over 1 ms, below the ABSMC's 1 mm tracking error on the
+    // harmonic: the live run (the GUI's path) and the batch run trip at the same tick with the
+    // same cause; ok false, "safety trip: following error ...", incomplete, state tripped (a
+    // trip is latched).
+    void batchRunTripsWhereTheLiveRunTrips() {
+        session::RunRequest r = harmonic(2.0);
+        r.runner.params.set("safety.following_error_max", 1e-4);
+        r.runner.params.set("safety.following_error_time", 1e-3);
+        session::Session live(r);
+        live.begin("live");
+        live.start();
+        live.activated(true);
+        const auto none = [](const experiment::Sample*, std::size_t) {};
+        for (int k = 0; k < 20000 && !live.ended(); ++k) {
+            (void)live.live().waitEnded(0.01);
+            live.poll(none);
+            if (live.state() == session::RunState::Tripped) live.stop();
+        }
+        QVERIFY(live.ended());
+        QVERIFY(live.supervisor().tripped());
+        const rig::TripInfo liveTrip = live.supervisor().tripInfo();
+
+        session::Session batch(r);
+        batch.runToEnd();
+        QVERIFY(!batch.result().ok);
+        QVERIFY(!batch.result().complete);
+        QVERIFY(batch.result().tripped);
+        QVERIFY2(batch.result().error.rfind("safety trip: following error", 0) == 0, batch.result().error.c_str());
+        QVERIFY(batch.supervisor().tripped());
+        const rig::TripInfo batchTrip = batch.supervisor().tripInfo();
+        QCOMPARE(batchTrip.cause, liveTrip.cause);
+        QCOMPARE(batchTrip.experimentTime_s, liveTrip.experimentTime_s);
+        qInfo("tripped at t = %.3f s, live and batch: %s", batchTrip.experimentTime_s, batchTrip.describe().c_str());
+        QVERIFY(batch.resultJson()["ok"] == false);
+    }
+
     // Supplies by name, as every front end takes them.
     void suppliesParsed() {
         using V = std::vector<SupplyKind>;

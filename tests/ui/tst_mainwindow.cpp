@@ -294,8 +294,12 @@ private slots:
         QCOMPARE(last.u_V, 0.0);
         QCOMPARE(last.urv_V, 0.0);
         // The energy panel says at once that the run has ended, with the interval it covers.
-        QVERIFY2(w.energy()->coverage().startsWith("TRIPPED (emergency stop)") &&
-                     w.energy()->coverage().contains(QString("covers t = 0 - %1 s of the planned 15.0 s").arg(tTrip, 0, 'f', 2)),
+        // (the trip's own time, from its event: the tick it tripped at, which the clock above
+        // may have passed by one sample time; shown to 2 decimals)
+        const QRegularExpression covers(QStringLiteral("covers t = 0 - ([0-9.]+) s of the planned 15.0 s"));
+        const QRegularExpressionMatch m = covers.match(w.energy()->coverage());
+        QVERIFY2(w.energy()->coverage().startsWith("TRIPPED (emergency stop)") && m.hasMatch() &&
+                     std::abs(m.captured(1).toDouble() - tTrip) <= 0.0051 + 1e-3,
                  qPrintable(w.energy()->coverage() + " / " + QString::number(tTrip)));
         w.startRun();  // Resume of a tripped run: refused, with the reason in the log
         QCOMPARE(state(w), RunState::Tripped);
